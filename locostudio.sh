@@ -13,7 +13,8 @@ PACKAGES=(
   libode-dev libeigen3-dev libosmesa6-dev libqcustomplot-dev libfftw3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpagmo-dev
   clang libclang-rt-14-dev
-  xvfb xauth socat fonts-dejavu-core
+  xvfb xauth socat fonts-dejavu-core ffmpeg
+  liburdfdom-tools libboost-math-dev openmpi-bin libopenmpi-dev
 )
 
 install_missing() {

@@ -17,6 +17,10 @@ add_subdirectory(fitness)
 add_subdirectory(gait)
 add_subdirectory(optim)
 add_subdirectory(render)
+# Later areas add their sources to loco_core from their own list files.
+include(${CMAKE_CURRENT_SOURCE_DIR}/hardware/hardware.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/export/export.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/experiment/experiment.cmake OPTIONAL)
 target_include_directories(loco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(loco_core
   PUBLIC loco::flags Qt6::Core Eigen3::Eigen PkgConfig::ODE

@@ -14,5 +14,9 @@ add_executable(loco
   optimizecommand.h optimizecommand.cpp
   failurescommand.h failurescommand.cpp
 )
+# Verb groups add their sources from their own list files.
+include(${CMAKE_CURRENT_SOURCE_DIR}/hardwarecommands.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/exportcommand.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/experimentcommand.cmake OPTIONAL)
 # QtGui only for QImage (PNG frames); GL goes through OSMesa regardless.
 target_link_libraries(loco PRIVATE loco_core Qt6::Gui)

@@ -21,6 +21,7 @@ add_subdirectory(render)
 include(${CMAKE_CURRENT_SOURCE_DIR}/hardware/hardware.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/export/export.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/experiment/experiment.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/experiment/statistics.cmake OPTIONAL)
 target_include_directories(loco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(loco_core
   PUBLIC loco::flags Qt6::Core Eigen3::Eigen PkgConfig::ODE

@@ -19,3 +19,5 @@ foreach(area hardware export experiment)
     add_subdirectory(${area})
   endif()
 endforeach()
+# The study report's statistics and analyses (core side).
+include(${CMAKE_CURRENT_SOURCE_DIR}/experiment/report.cmake OPTIONAL)

@@ -18,5 +18,6 @@ add_executable(loco
 include(${CMAKE_CURRENT_SOURCE_DIR}/hardwarecommands.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/exportcommand.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/experimentcommand.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/reportcommand.cmake OPTIONAL)
 # QtGui only for QImage (PNG frames); GL goes through OSMesa regardless.
 target_link_libraries(loco PRIVATE loco_core Qt6::Gui)

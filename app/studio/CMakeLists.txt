@@ -1,6 +1,7 @@
 # The studio's window lives in a library so the GUI tests drive the same code.
 add_library(locostudio_ui STATIC
   mainwindow.h mainwindow.cpp
+  documentfiles.h documentfiles.cpp
   recentfiles.h recentfiles.cpp
   languageswitcher.h languageswitcher.cpp
 )

@@ -1,19 +1,17 @@
 #include "mainwindow.h"
 
-#include "editor/griddraft.h"
 #include "editor/organismeditor.h"
 #include "editor/shapelibrary.h"
 #include "failures/failurepanel.h"
 #include "failures/gaittable.h"
 #include "failures/parametereditor.h"
 #include "failures/signalsplot.h"
+#include "documentfiles.h"
 #include "languageswitcher.h"
 #include "optimizer/optimizationjob.h"
 #include "optimizer/optimizationsettings.h"
 #include "optimizer/optimizerpanel.h"
 #include "optimizer/progressplot.h"
-#include "organism/gridfile.h"
-#include "project/projectfile.h"
 #include "recentfiles.h"
 #include "studiodocument.h"
 #include "view3d/playbackbar.h"
@@ -24,15 +22,11 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDir>
-#include <QDateTime>
 #include <QDockWidget>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QPushButton>
-#include <QSaveFile>
 #include <QScreen>
 #include <QSettings>
 #include <QSplitter>
@@ -56,16 +50,11 @@ QString robotsDirectory()
     return QStringLiteral("robots");
 }
 
-bool isProjectFile(const QString &path)
-{
-    return path.endsWith(QLatin1String(".locoproj"), Qt::CaseInsensitive);
-}
-
 } // namespace
 
 MainWindow::MainWindow(QSettings &settings, LanguageSwitcher &languages, QWidget *parent)
     : QMainWindow(parent), m_settings(settings), m_languages(languages), m_recent(new RecentFiles(settings)),
-      m_document(new StudioDocument(this))
+      m_document(new StudioDocument(this)), m_files(new DocumentFiles(m_document, m_recent, this))
 {
     setObjectName(QStringLiteral("MainWindow"));
     setWindowIcon(QIcon(QStringLiteral(":/icons/locostudio.svg")));
@@ -91,10 +80,11 @@ MainWindow::MainWindow(QSettings &settings, LanguageSwitcher &languages, QWidget
     statusBar()->addPermanentWidget(m_speedLabel);
     statusBar()->addPermanentWidget(m_fpsLabel);
 
-    m_recoveryPath = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/recovery.locoproj");
+    m_files->setRecoveryPath(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)
+                             + QStringLiteral("/recovery.locoproj"));
     m_recoveryTimer = new QTimer(this);
     m_recoveryTimer->setInterval(60 * 1000);
-    connect(m_recoveryTimer, &QTimer::timeout, this, &MainWindow::writeRecoveryCopy);
+    connect(m_recoveryTimer, &QTimer::timeout, m_files, &DocumentFiles::writeRecoveryCopy);
     m_recoveryTimer->start();
 
     retranslateUi();
@@ -110,11 +100,6 @@ MainWindow::MainWindow(QSettings &settings, LanguageSwitcher &languages, QWidget
 MainWindow::~MainWindow()
 {
     delete m_recent;
-}
-
-QString MainWindow::currentFile() const
-{
-    return m_projectPath.isEmpty() ? m_document->fileName() : m_projectPath;
 }
 
 QDockWidget *MainWindow::addDock(QWidget *content, const QString &objectName, Qt::DockWidgetArea area)
@@ -180,11 +165,10 @@ void MainWindow::createActions()
         connect(a, &QAction::triggered, this, slot);
         return a;
     };
-    m_newAction = action("document-new", QKeySequence::New, [this] { newProject(); });
-    m_openAction = action("document-open", QKeySequence::Open, [this] { chooseFile(); });
-    m_saveAction = action("document-save", QKeySequence::Save, [this] { save(); });
-    m_saveAsAction = action("document-save-as", QKeySequence::SaveAs, [this] { saveAs(); });
-    m_exportGridAction = action("document-export", QKeySequence(Qt::CTRL | Qt::Key_E), [this] { exportGrid(); });
+    m_newAction = action("document-new", QKeySequence::New, [this] { m_files->newProject(); });
+    m_openAction = action("document-open", QKeySequence::Open, [this] { m_files->chooseAndOpen(robotsDirectory()); });
+    m_saveAction = action("document-save", QKeySequence::Save, [this] { m_files->save(); });
+    m_saveAsAction = action("document-save-as", QKeySequence::SaveAs, [this] { m_files->saveAs(); });
     m_clearRecentAction = action("edit-clear", QKeySequence(), [this] {
         m_recent->clear();
         updateRecentMenu();
@@ -228,7 +212,7 @@ void MainWindow::createMenusAndToolbar()
     m_fileMenu->addActions({m_newAction, m_openAction});
     m_recentMenu = m_fileMenu->addMenu(QString());
     m_fileMenu->addSeparator();
-    m_fileMenu->addActions({m_saveAction, m_saveAsAction, m_exportGridAction});
+    m_fileMenu->addActions({m_saveAction, m_saveAsAction});
     m_fileMenu->addSeparator();
     m_fileMenu->addAction(m_quitAction);
 
@@ -288,6 +272,13 @@ void MainWindow::connectPanels()
         m_optimizerDock->raise();
         statusBar()->showMessage(tr("The optimizer will train on %n scenario(s).", nullptr, static_cast<int>(s.size())), 5000);
     });
+    connect(m_files, &DocumentFiles::aboutToSaveProject, this,
+            [this] { m_document->setOptimizerSettings(m_optimizer->settings().toJson()); });
+    connect(m_files, &DocumentFiles::projectLoaded, this, &MainWindow::reloadFromProject);
+    connect(m_files, &DocumentFiles::documentReset, m_progress, &ProgressPlot::clear);
+    connect(m_files, &DocumentFiles::recentFilesChanged, this, &MainWindow::updateRecentMenu);
+    connect(m_files, &DocumentFiles::titleChanged, this, &MainWindow::updateTitle);
+    connect(m_files, &DocumentFiles::statusMessage, statusBar(), &QStatusBar::showMessage);
     connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, [this](bool clean) { setWindowModified(!clean); });
     connect(m_document, &StudioDocument::organismChanged, this, &MainWindow::updateTitle);
     connect(m_document, &StudioDocument::failuresChanged, m_document, &StudioDocument::markModified);
@@ -304,11 +295,9 @@ void MainWindow::retranslateUi()
     m_recentMenu->setTitle(tr("Open &Recent"));
     m_clearRecentAction->setText(tr("&Clear List"));
     m_saveAction->setText(tr("&Save"));
-    m_saveAction->setToolTip(tr("Save the project (Ctrl+S)"));
+    m_saveAction->setToolTip(tr("Save the project, or the robot file it came from (Ctrl+S)"));
     m_saveAsAction->setText(tr("Save &As…"));
-    m_saveAsAction->setToolTip(tr("Save the project under a new name (Ctrl+Shift+S)"));
-    m_exportGridAction->setText(tr("&Export Robot…"));
-    m_exportGridAction->setToolTip(tr("Write the robot as a .grid file (Ctrl+E)"));
+    m_saveAsAction->setToolTip(tr("Save as a project (.locoproj) or as a robot file (.grid) (Ctrl+Shift+S)"));
     m_quitAction->setText(tr("&Quit"));
     m_editMenu->setTitle(tr("&Edit"));
     m_undoAction->setToolTip(tr("Undo the last edit (Ctrl+Z)"));
@@ -379,198 +368,63 @@ void MainWindow::updateRecentMenu()
 
 bool MainWindow::openFile(const QString &path)
 {
-    if (path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive))
-        return openGaitFile(path); // adds to the project; nothing to save first
-    if (!maybeSave())
-        return false;
-    if (isProjectFile(path)) {
-        if (auto error = ProjectFile::load(path, *m_document)) {
-            QMessageBox::warning(this, tr("Cannot open project"),
-                                 tr("%1 cannot be opened. The open project is unchanged.").arg(QFileInfo(path).fileName())
-                                     + QStringLiteral("\n\n") + QString::fromStdString(error->toString()));
-            return false;
-        }
-        m_projectPath = QFileInfo(path).absoluteFilePath();
-        m_progress->clear();
-        for (const RunRecord &run : m_document->runs())
-            m_progress->addHistory(run.name, run.settings, run.history);
-        QString settingsError;
-        if (auto settings = OptimizationSettings::fromJson(m_document->optimizerSettings(), &settingsError))
-            m_optimizer->setSettings(*settings);
-    } else {
-        const GridParseResult strict = loadGridFile(path.toStdString());
-        if (!strict.ok()) {
-            QStringList lines;
-            for (const Error &e : strict.errors)
-                lines << QString::fromStdString(e.toString());
-            const GridDraft draft = readGridDraft(path);
-            QMessageBox box(QMessageBox::Warning, tr("Cannot open robot"),
-                            tr("%1 is not a valid robot file. The current robot is unchanged.").arg(QFileInfo(path).fileName()),
-                            QMessageBox::Cancel, this);
-            box.setObjectName(QStringLiteral("openErrorBox"));
-            box.setInformativeText(lines.join(QLatin1Char('\n')));
-            QPushButton *asDraft = draft.readable ? box.addButton(tr("Open as Draft"), QMessageBox::AcceptRole) : nullptr;
-            box.setDefaultButton(QMessageBox::Cancel);
-            box.exec();
-            if (!asDraft || box.clickedButton() != static_cast<QAbstractButton *>(asDraft))
-                return false;
-            applyGridDraft(*m_document, draft, path);
-        } else {
-            m_document->setOrganism(strict.organism);
-            m_document->setFileName(QFileInfo(path).absoluteFilePath());
-        }
-        m_document->replaceGaits({});
-        m_document->replaceRuns({});
-        m_document->setFailures({});
-        m_document->undoStack()->clear();
-        m_projectPath.clear();
-        m_progress->clear();
-    }
-    m_recent->add(path);
-    updateRecentMenu();
-    updateTitle();
-    return true;
+    return m_files->open(path);
 }
 
 bool MainWindow::openGaitFile(const QString &path)
 {
-    Error error;
-    auto gait = loadGaitFile(path.toStdString(), error);
-    if (!gait) {
-        QMessageBox::warning(this, tr("Cannot open gait"), QString::fromStdString(error.toString()));
-        return false;
-    }
-    const int index = m_document->addGait({QFileInfo(path).completeBaseName(), std::move(*gait)});
-    m_document->setCurrentGait(index);
-    m_document->markModified();
-    if (!m_document->gaitFits(index))
-        statusBar()->showMessage(tr("%1 was made for another robot; it is kept but cannot play.").arg(QFileInfo(path).fileName()), 6000);
-    m_recent->add(path);
-    updateRecentMenu();
-    return true;
-}
-
-void MainWindow::chooseFile()
-{
-    const QString dir = currentFile().isEmpty() ? robotsDirectory() : QFileInfo(currentFile()).absolutePath();
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Open"), dir, tr("Robots, projects and gaits (*.grid *.locoproj *.json);;Robot files (*.grid);;Projects (*.locoproj);;Gaits (*.json);;All files (*)"));
-    if (!path.isEmpty())
-        openFile(path);
+    return m_files->openGait(path);
 }
 
 bool MainWindow::saveProjectAs(const QString &path)
 {
-    m_document->setOptimizerSettings(m_optimizer->settings().toJson());
-    if (auto error = ProjectFile::save(*m_document, path)) {
-        QMessageBox::warning(this, tr("Cannot save"), QString::fromStdString(error->toString()));
-        return false;
-    }
-    m_projectPath = QFileInfo(path).absoluteFilePath();
-    m_document->undoStack()->setClean();
-    m_recent->add(path);
-    updateRecentMenu();
-    updateTitle();
-    QFile::remove(m_recoveryPath); // saved: nothing left to recover
-    statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 4000);
-    return true;
+    return m_files->saveProject(path);
 }
 
-bool MainWindow::save()
+QString MainWindow::currentFile() const
 {
-    return m_projectPath.isEmpty() ? saveAs() : saveProjectAs(m_projectPath);
-}
-
-bool MainWindow::saveAs()
-{
-    const QString base = m_projectPath.isEmpty() ? (m_document->name().isEmpty() ? tr("untitled") : m_document->name())
-                                                       + QStringLiteral(".locoproj")
-                                                 : m_projectPath;
-    const QString path = QFileDialog::getSaveFileName(this, tr("Save Project"), base, tr("Projects (*.locoproj)"));
-    return !path.isEmpty() && saveProjectAs(path);
-}
-
-void MainWindow::exportGrid()
-{
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export Robot"),
-                                                      (m_document->name().isEmpty() ? tr("robot") : m_document->name())
-                                                          + QStringLiteral(".grid"),
-                                                      tr("Robot files (*.grid)"));
-    if (path.isEmpty())
-        return;
-    QSaveFile file(path);
-    const QByteArray text = gridTextOf(*m_document).toUtf8();
-    if (!file.open(QIODevice::WriteOnly) || file.write(text) != text.size() || !file.commit())
-        QMessageBox::warning(this, tr("Cannot save"), tr("%1: %2").arg(path, file.errorString()));
-}
-
-void MainWindow::newProject()
-{
-    if (!maybeSave())
-        return;
-    m_document->setGrid({}, QString(), QString());
-    m_document->setFileName(QString());
-    m_document->replaceGaits({});
-    m_document->replaceRuns({});
-    m_document->setFailures({});
-    m_document->undoStack()->clear();
-    m_projectPath.clear();
-    m_progress->clear();
-    updateTitle();
-}
-
-bool MainWindow::maybeSave()
-{
-    if (m_document->undoStack()->isClean())
-        return true;
-    const auto answer = QMessageBox::question(this, tr("Unsaved changes"),
-                                              tr("The project has unsaved changes. Save them first?"),
-                                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
-                                              QMessageBox::Save);
-    if (answer == QMessageBox::Cancel)
-        return false;
-    return answer == QMessageBox::Discard || save();
-}
-
-void MainWindow::closeEvent(QCloseEvent *event)
-{
-    if (!maybeSave()) {
-        event->ignore();
-        return;
-    }
-    saveLayout();
-    QFile::remove(m_recoveryPath);
-    event->accept();
+    return m_files->currentFile();
 }
 
 void MainWindow::setRecoveryPath(const QString &path)
 {
-    m_recoveryPath = path;
+    m_files->setRecoveryPath(path);
+}
+
+QString MainWindow::recoveryPath() const
+{
+    return m_files->recoveryPath();
 }
 
 void MainWindow::writeRecoveryCopy()
 {
-    if (m_document->undoStack()->isClean())
-        return;
-    QDir().mkpath(QFileInfo(m_recoveryPath).absolutePath());
-    ProjectFile::save(*m_document, m_recoveryPath);
+    m_files->writeRecoveryCopy();
 }
 
 void MainWindow::offerRecovery()
 {
-    if (!QFileInfo::exists(m_recoveryPath))
+    m_files->offerRecovery();
+}
+
+void MainWindow::reloadFromProject()
+{
+    m_progress->clear();
+    for (const RunRecord &run : m_document->runs())
+        m_progress->addHistory(run.name, run.settings, run.history);
+    QString settingsError;
+    if (auto settings = OptimizationSettings::fromJson(m_document->optimizerSettings(), &settingsError))
+        m_optimizer->setSettings(*settings);
+}
+
+void MainWindow::closeEvent(QCloseEvent *event)
+{
+    if (!m_files->maybeSave()) {
+        event->ignore();
         return;
-    const auto answer = QMessageBox::question(
-        this, tr("Recover unsaved work"),
-        tr("LocoStudio did not close normally. Restore the unsaved project from %1?")
-            .arg(QFileInfo(m_recoveryPath).lastModified().toString(Qt::ISODate)),
-        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-    if (answer == QMessageBox::Yes && !ProjectFile::load(m_recoveryPath, *m_document)) {
-        m_projectPath.clear();      // save it under a name of the user's choice
-        m_document->markModified(); // it is unsaved work
-        updateTitle();
     }
-    QFile::remove(m_recoveryPath);
+    saveLayout();
+    m_files->discardRecoveryCopy();
+    event->accept();
 }
 
 void MainWindow::restoreLayout()

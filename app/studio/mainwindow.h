@@ -19,6 +19,7 @@ class LanguageSwitcher;
 class OptimizerPanel;
 class OrganismEditor;
 class ParameterEditor;
+class DocumentFiles;
 class ProgressPlot;
 class RecentFiles;
 class ShapeLibrary;
@@ -53,11 +54,12 @@ public:
     OptimizerPanel *optimizerPanel() const { return m_optimizer; }
     ProgressPlot *progressPlot() const { return m_progress; }
     FailurePanel *failurePanel() const { return m_failures; }
+    DocumentFiles *files() const { return m_files; }
     QString currentFile() const;
 
     // Where the crash-recovery copy goes (default: the app data folder).
     void setRecoveryPath(const QString &path);
-    QString recoveryPath() const { return m_recoveryPath; }
+    QString recoveryPath() const;
     void writeRecoveryCopy();
     // After a crash: offers the recovery copy left behind, if there is one.
     void offerRecovery();
@@ -74,12 +76,7 @@ private:
     void retranslateUi();
     void updateRecentMenu();
     void updateTitle();
-    void chooseFile();
-    bool save();
-    bool saveAs();
-    void newProject();
-    bool maybeSave();
-    void exportGrid();
+    void reloadFromProject();
     void showAbout();
     void selectLanguage(const QString &code);
     void restoreLayout();
@@ -90,6 +87,7 @@ private:
     LanguageSwitcher &m_languages;
     RecentFiles *m_recent = nullptr;
     StudioDocument *m_document = nullptr;
+    DocumentFiles *m_files = nullptr;
 
     SimView *m_view = nullptr;
     OrganismEditor *m_editor = nullptr;
@@ -111,8 +109,6 @@ private:
     QLabel *m_fpsLabel = nullptr;
     QLabel *m_robotLabel = nullptr;
     QTimer *m_recoveryTimer = nullptr;
-    QString m_recoveryPath;
-    QString m_projectPath;   // "" until saved as or opened from a project
 
     QMenu *m_fileMenu = nullptr;
     QMenu *m_recentMenu = nullptr;
@@ -126,7 +122,6 @@ private:
     QAction *m_openAction = nullptr;
     QAction *m_saveAction = nullptr;
     QAction *m_saveAsAction = nullptr;
-    QAction *m_exportGridAction = nullptr;
     QAction *m_clearRecentAction = nullptr;
     QAction *m_quitAction = nullptr;
     QAction *m_undoAction = nullptr;

@@ -1,6 +1,9 @@
 // The studio's first window, driven offscreen: open a robot, refuse a bad
 // file without losing the robot, recent files, and live language switching.
+#include "documentfiles.h"
 #include "languageswitcher.h"
+#include "editor/setcellscommand.h"
+#include "organism/gridfile.h"
 #include "mainwindow.h"
 #include "editor/organismeditor.h"
 #include "project/projectfile.h"
@@ -207,6 +210,68 @@ private Q_SLOTS:
         QCOMPARE(window.document()->currentGait(), 0);
         QVERIFY(window.document()->gaitFits(0));
         QVERIFY(window.isWindowModified());
+    }
+
+    void savesTheGridItWasOpenedFrom()
+    {
+        LanguageSwitcher languages;
+        MainWindow window(*m_settings, languages);
+        const QString path = m_dir.filePath(QStringLiteral("mine.grid"));
+        QVERIFY(QFile::copy(robot("snake3.grid"), path));
+        QVERIFY(window.openFile(path));
+        // Drop the last module: one undoable edit, so the title marks it.
+        StudioDocument *doc = window.document();
+        GridCells after = doc->cells();
+        after.erase(std::prev(after.end()));
+        doc->undoStack()->push(new SetCellsCommand(doc, doc->cells(), after, QStringLiteral("erase")));
+        QVERIFY(window.isWindowModified());
+        QVERIFY(window.files()->save());
+        QVERIFY(!window.isWindowModified());
+        const GridParseResult reread = loadGridFile(path.toStdString());
+        QVERIFY(reread.ok());
+        QCOMPARE(reread.organism.moduleCount(), 2);
+        QCOMPARE(window.currentFile(), QFileInfo(path).absoluteFilePath());
+    }
+
+    void savingOnlyTheGridKeepsGaitsUnsaved()
+    {
+        LanguageSwitcher languages;
+        MainWindow window(*m_settings, languages);
+        QVERIFY(window.openFile(robot("snake3.grid")));
+        window.document()->addGait({QStringLiteral("g"), gaitFor(*window.document()->organism(), CpgKind::Sine,
+                                                                   std::vector<double>(9, 0.1))});
+        window.document()->markModified();
+        const QString path = m_dir.filePath(QStringLiteral("shape-only.grid"));
+        QVERIFY(window.files()->saveGrid(path));
+        QVERIFY(loadGridFile(path.toStdString()).ok());
+        // The gait lives only in the open document: closing must still ask.
+        QVERIFY(window.isWindowModified());
+    }
+
+    void draftSavesAsGridAndReopensAsDraft()
+    {
+        LanguageSwitcher languages;
+        MainWindow window(*m_settings, languages);
+        StudioDocument *doc = window.document();
+        GridCells cells;
+        cells[{0, 0}] = Orientation{Direction::East, HingeKind::Pitch};
+        cells[{0, 2}] = Orientation{Direction::East, HingeKind::Pitch}; // not docked: invalid
+        doc->undoStack()->push(new SetCellsCommand(doc, doc->cells(), cells, QStringLiteral("paint")));
+        QVERIFY(!doc->organism());
+        const QString path = m_dir.filePath(QStringLiteral("draft.grid"));
+        QVERIFY(window.files()->saveGrid(path));
+        QVERIFY(!window.isWindowModified());
+        QVERIFY(!loadGridFile(path.toStdString()).ok());
+        QTimer::singleShot(0, this, [&] {
+            auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+            if (!box)
+                return;
+            for (QAbstractButton *b : box->buttons())
+                if (box->buttonRole(b) == QMessageBox::AcceptRole)
+                    b->click();
+        });
+        QVERIFY(window.openFile(path));
+        QCOMPARE(window.document()->cells().size(), std::size_t(2));
     }
 
 private:

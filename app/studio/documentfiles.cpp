@@ -1,0 +1,271 @@
+#include "documentfiles.h"
+
+#include "editor/griddraft.h"
+#include "gait/gait.h"
+#include "organism/gridfile.h"
+#include "project/projectfile.h"
+#include "recentfiles.h"
+#include "studiodocument.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QUndoStack>
+#include <QWidget>
+
+namespace loco {
+
+namespace {
+
+bool isProjectFile(const QString &path)
+{
+    return path.endsWith(QLatin1String(".locoproj"), Qt::CaseInsensitive);
+}
+
+bool isGridFile(const QString &path)
+{
+    return path.endsWith(QLatin1String(".grid"), Qt::CaseInsensitive);
+}
+
+} // namespace
+
+DocumentFiles::DocumentFiles(StudioDocument *document, RecentFiles *recent, QWidget *window)
+    : QObject(window), m_document(document), m_recent(recent), m_window(window)
+{
+}
+
+QString DocumentFiles::currentFile() const
+{
+    return m_projectPath.isEmpty() ? m_document->fileName() : m_projectPath;
+}
+
+void DocumentFiles::remember(const QString &path)
+{
+    m_recent->add(path);
+    Q_EMIT recentFilesChanged();
+}
+
+bool DocumentFiles::open(const QString &path)
+{
+    if (path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive))
+        return openGait(path); // adds to the project; nothing to save first
+    if (!maybeSave())
+        return false;
+    if (isProjectFile(path)) {
+        if (auto error = ProjectFile::load(path, *m_document)) {
+            QMessageBox::warning(m_window, tr("Cannot open project"),
+                                 tr("%1 cannot be opened. The open project is unchanged.").arg(QFileInfo(path).fileName())
+                                     + QStringLiteral("\n\n") + QString::fromStdString(error->toString()));
+            return false;
+        }
+        m_projectPath = QFileInfo(path).absoluteFilePath();
+        Q_EMIT projectLoaded();
+    } else if (!openRobot(path)) {
+        return false;
+    }
+    remember(path);
+    Q_EMIT titleChanged();
+    return true;
+}
+
+bool DocumentFiles::openRobot(const QString &path)
+{
+    const GridParseResult strict = loadGridFile(path.toStdString());
+    if (!strict.ok()) {
+        QStringList lines;
+        for (const Error &e : strict.errors)
+            lines << QString::fromStdString(e.toString());
+        const GridDraft draft = readGridDraft(path);
+        QMessageBox box(QMessageBox::Warning, tr("Cannot open robot"),
+                        tr("%1 is not a valid robot file. The current robot is unchanged.").arg(QFileInfo(path).fileName()),
+                        QMessageBox::Cancel, m_window);
+        box.setObjectName(QStringLiteral("openErrorBox"));
+        box.setInformativeText(lines.join(QLatin1Char('\n')));
+        QPushButton *asDraft = draft.readable ? box.addButton(tr("Open as Draft"), QMessageBox::AcceptRole) : nullptr;
+        box.setDefaultButton(QMessageBox::Cancel);
+        box.exec();
+        if (!asDraft || box.clickedButton() != static_cast<QAbstractButton *>(asDraft))
+            return false;
+        applyGridDraft(*m_document, draft, path);
+    } else {
+        m_document->setOrganism(strict.organism);
+        m_document->setFileName(QFileInfo(path).absoluteFilePath());
+    }
+    m_document->replaceGaits({});
+    m_document->replaceRuns({});
+    m_document->setFailures({});
+    m_document->undoStack()->clear();
+    m_projectPath.clear();
+    Q_EMIT documentReset();
+    return true;
+}
+
+bool DocumentFiles::openGait(const QString &path)
+{
+    Error error;
+    auto gait = loadGaitFile(path.toStdString(), error);
+    if (!gait) {
+        QMessageBox::warning(m_window, tr("Cannot open gait"), QString::fromStdString(error.toString()));
+        return false;
+    }
+    const int index = m_document->addGait({QFileInfo(path).completeBaseName(), std::move(*gait)});
+    m_document->setCurrentGait(index);
+    m_document->markModified();
+    if (!m_document->gaitFits(index))
+        Q_EMIT statusMessage(tr("%1 was made for another robot; it is kept but cannot play.").arg(QFileInfo(path).fileName()),
+                             6000);
+    remember(path);
+    return true;
+}
+
+void DocumentFiles::chooseAndOpen(const QString &robotsDirectory)
+{
+    const QString dir = currentFile().isEmpty() ? robotsDirectory : QFileInfo(currentFile()).absolutePath();
+    const QString path = QFileDialog::getOpenFileName(
+        m_window, tr("Open"), dir,
+        tr("Robots, projects and gaits (*.grid *.locoproj *.json);;Robot files (*.grid);;Projects (*.locoproj);;Gaits (*.json);;All files (*)"));
+    if (!path.isEmpty())
+        open(path);
+}
+
+bool DocumentFiles::saveProject(const QString &path)
+{
+    Q_EMIT aboutToSaveProject();
+    if (auto error = ProjectFile::save(*m_document, path)) {
+        QMessageBox::warning(m_window, tr("Cannot save"), QString::fromStdString(error->toString()));
+        return false;
+    }
+    m_projectPath = QFileInfo(path).absoluteFilePath();
+    m_document->undoStack()->setClean();
+    remember(path);
+    Q_EMIT titleChanged();
+    discardRecoveryCopy(); // saved: nothing left to recover
+    Q_EMIT statusMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 4000);
+    return true;
+}
+
+bool DocumentFiles::saveGrid(const QString &path)
+{
+    QSaveFile file(path);
+    const QByteArray text = gridTextOf(*m_document).toUtf8();
+    if (!file.open(QIODevice::WriteOnly) || file.write(text) != text.size() || !file.commit()) {
+        QMessageBox::warning(m_window, tr("Cannot save"), tr("%1: %2").arg(path, file.errorString()));
+        return false;
+    }
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    m_document->setFileName(absolute);
+    remember(absolute);
+    if (m_document->gaits().empty() && m_document->runs().empty() && m_projectPath.isEmpty()) {
+        m_document->undoStack()->setClean();
+        discardRecoveryCopy();
+        Q_EMIT statusMessage(m_document->organism() ? tr("Saved %1").arg(QFileInfo(path).fileName())
+                                                    : tr("Saved %1 as a draft: it is not a valid robot yet")
+                                                          .arg(QFileInfo(path).fileName()),
+                             5000);
+    } else {
+        // A .grid holds the shape only: the gaits and runs still need a project.
+        Q_EMIT statusMessage(tr("Saved the robot to %1. Gaits and runs are kept only in a project: save the project too.")
+                                 .arg(QFileInfo(path).fileName()),
+                             8000);
+    }
+    Q_EMIT titleChanged();
+    return true;
+}
+
+bool DocumentFiles::save()
+{
+    if (!m_projectPath.isEmpty())
+        return saveProject(m_projectPath);
+    if (isGridFile(m_document->fileName()) && m_document->gaits().empty() && m_document->runs().empty())
+        return saveGrid(m_document->fileName());
+    return saveAs();
+}
+
+bool DocumentFiles::saveAs()
+{
+    const QString name = m_document->name().isEmpty() ? tr("untitled") : m_document->name();
+    const bool asGrid = m_projectPath.isEmpty() && isGridFile(m_document->fileName()) && m_document->gaits().empty()
+                        && m_document->runs().empty();
+    const QString projectFilter = tr("Projects (*.locoproj)");
+    const QString gridFilter = tr("Robot files (*.grid)");
+    QString filter = asGrid ? gridFilter : projectFilter;
+    const QString start = !m_projectPath.isEmpty() ? m_projectPath
+                          : asGrid                 ? m_document->fileName()
+                                                   : name + QStringLiteral(".locoproj");
+    QString path = QFileDialog::getSaveFileName(m_window, tr("Save As"), start, projectFilter + QStringLiteral(";;") + gridFilter,
+                                                &filter);
+    if (path.isEmpty())
+        return false;
+    const bool grid = isGridFile(path) || (!isProjectFile(path) && filter == gridFilter);
+    if (grid && !isGridFile(path))
+        path += QStringLiteral(".grid");
+    else if (!grid && !isProjectFile(path))
+        path += QStringLiteral(".locoproj");
+    return grid ? saveGrid(path) : saveProject(path);
+}
+
+void DocumentFiles::newProject()
+{
+    if (!maybeSave())
+        return;
+    m_document->setGrid({}, QString(), QString());
+    m_document->setFileName(QString());
+    m_document->replaceGaits({});
+    m_document->replaceRuns({});
+    m_document->setFailures({});
+    m_document->undoStack()->clear();
+    m_projectPath.clear();
+    Q_EMIT documentReset();
+    Q_EMIT titleChanged();
+}
+
+bool DocumentFiles::maybeSave()
+{
+    if (m_document->undoStack()->isClean())
+        return true;
+    const auto answer = QMessageBox::question(m_window, tr("Unsaved changes"),
+                                              tr("The project has unsaved changes. Save them first?"),
+                                              QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel,
+                                              QMessageBox::Save);
+    if (answer == QMessageBox::Cancel)
+        return false;
+    return answer == QMessageBox::Discard || (save() && m_document->undoStack()->isClean());
+}
+
+void DocumentFiles::writeRecoveryCopy()
+{
+    if (m_document->undoStack()->isClean() || m_recoveryPath.isEmpty())
+        return;
+    QDir().mkpath(QFileInfo(m_recoveryPath).absolutePath());
+    ProjectFile::save(*m_document, m_recoveryPath);
+}
+
+void DocumentFiles::discardRecoveryCopy()
+{
+    if (!m_recoveryPath.isEmpty())
+        QFile::remove(m_recoveryPath);
+}
+
+void DocumentFiles::offerRecovery()
+{
+    if (m_recoveryPath.isEmpty() || !QFileInfo::exists(m_recoveryPath))
+        return;
+    const auto answer = QMessageBox::question(
+        m_window, tr("Recover unsaved work"),
+        tr("LocoStudio did not close normally. Restore the unsaved project from %1?")
+            .arg(QFileInfo(m_recoveryPath).lastModified().toString(Qt::ISODate)),
+        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+    if (answer == QMessageBox::Yes && !ProjectFile::load(m_recoveryPath, *m_document)) {
+        m_projectPath.clear();      // save it under a name of the user's choice
+        m_document->markModified(); // it is unsaved work
+        Q_EMIT projectLoaded();
+        Q_EMIT titleChanged();
+    }
+    discardRecoveryCopy();
+}
+
+} // namespace loco

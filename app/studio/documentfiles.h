@@ -1,0 +1,75 @@
+#pragma once
+
+#include <QObject>
+#include <QString>
+
+class QWidget;
+
+namespace loco {
+
+class RecentFiles;
+class StudioDocument;
+
+// The studio's file handling: opening robots, projects and gaits, saving a
+// project or a .grid, New, the unsaved-changes question and the crash
+// recovery copy. Dialogs are parented to the given window; the window
+// reacts to the signals (plots, optimizer settings, title).
+class DocumentFiles final : public QObject
+{
+    Q_OBJECT
+    Q_DISABLE_COPY_MOVE(DocumentFiles)
+
+public:
+    DocumentFiles(StudioDocument *document, RecentFiles *recent, QWidget *window);
+
+    // A .grid (invalid ones may open as a draft: the dialog asks), a
+    // .locoproj or a gait .json (added to the project). Refusing keeps the
+    // open work. Returns true when something was opened.
+    bool open(const QString &path);
+    bool openGait(const QString &path);
+    void chooseAndOpen(const QString &robotsDirectory);
+
+    // Save writes back where the work came from: the project, or the .grid
+    // it was opened from; otherwise it asks like Save As.
+    bool save();
+    bool saveAs();
+    bool saveProject(const QString &path);
+    // Writes the robot (a draft too). The document only becomes clean when
+    // it holds nothing a .grid cannot keep (gaits, runs).
+    bool saveGrid(const QString &path);
+    void newProject();
+    // Asks about unsaved changes; false when the user cancels.
+    bool maybeSave();
+
+    QString projectPath() const { return m_projectPath; }
+    QString currentFile() const;
+
+    void setRecoveryPath(const QString &path) { m_recoveryPath = path; }
+    QString recoveryPath() const { return m_recoveryPath; }
+    void writeRecoveryCopy();
+    void offerRecovery();
+    void discardRecoveryCopy();
+
+Q_SIGNALS:
+    // Before a project is written: the window stores its settings in the document.
+    void aboutToSaveProject();
+    // A project was opened or recovered: plots and settings reload from the document.
+    void projectLoaded();
+    // The document was emptied or replaced by a robot file: plots clear.
+    void documentReset();
+    void recentFilesChanged();
+    void titleChanged();
+    void statusMessage(const QString &message, int timeoutMs);
+
+private:
+    bool openRobot(const QString &path);
+    void remember(const QString &path);
+
+    StudioDocument *m_document;
+    RecentFiles *m_recent;
+    QWidget *m_window;
+    QString m_projectPath; // "" until saved as or opened from a project
+    QString m_recoveryPath;
+};
+
+} // namespace loco

@@ -21,5 +21,7 @@ qt_add_translations(locostudio_ui
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/widgets
   LUPDATE_OPTIONS -no-obsolete -locations none)
 
-add_executable(locostudio main.cpp)
+add_executable(locostudio main.cpp
+  performanceprobe.h performanceprobe.cpp
+  studioapplication.h studioapplication.cpp)
 target_link_libraries(locostudio PRIVATE locostudio_ui)

@@ -1,6 +1,8 @@
 // locostudio: the LocoStudio desktop application.
 #include "languageswitcher.h"
 #include "mainwindow.h"
+#include "performanceprobe.h"
+#include "studioapplication.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -8,7 +10,7 @@
 
 int main(int argc, char **argv)
 {
-    QApplication app(argc, argv);
+    loco::StudioApplication app(argc, argv);
     QApplication::setOrganizationName(QStringLiteral("LocoStudio"));
     QApplication::setApplicationName(QStringLiteral("LocoStudio"));
     QApplication::setApplicationVersion(QStringLiteral(LOCO_VERSION));
@@ -23,12 +25,27 @@ int main(int argc, char **argv)
     parser.addVersionOption();
     parser.addPositionalArgument(QStringLiteral("file"), QApplication::translate("main", "Robot file (.grid) to open."),
                                  QStringLiteral("[FILE]"));
+    const QCommandLineOption measure(
+        QStringLiteral("measure-performance"),
+        QApplication::translate("main", "Measure start-up, frame rate, GUI latency and memory during a PSO run of S "
+                                        "seconds on two threads; print JSON and quit."),
+        QStringLiteral("S"));
+    parser.addOption(measure);
     parser.process(app);
 
     loco::MainWindow window(settings, languages);
+    const QStringList files = parser.positionalArguments();
+    if (parser.isSet(measure)) {
+        const double seconds = parser.value(measure).toDouble();
+        if (!(seconds > 0) || files.isEmpty() || !window.openFile(files.front()))
+            return 2;
+        loco::PerformanceProbe probe(window, seconds);
+        window.show();
+        probe.start();
+        return app.exec();
+    }
     window.show();
     window.offerRecovery();
-    const QStringList files = parser.positionalArguments();
     if (!files.isEmpty())
         window.openFile(files.front());
     return app.exec();

@@ -1,0 +1,1 @@
+target_sources(loco PRIVATE exportcommand.h exportcommand.cpp)

@@ -1,0 +1,12 @@
+#pragma once
+
+#include <QStringList>
+
+namespace loco::cli {
+
+// `loco export urdf ROBOT [--out FILE]` and
+// `loco export c GAIT [--robot ROBOT] [--out FILE]`: the organism as URDF,
+// a gait's CPG as self-contained C99 (docs/export.md); stdout without --out.
+int runExport(const QStringList &arguments);
+
+} // namespace loco::cli

@@ -8,3 +8,7 @@ target_link_options(fuzz_gridparser PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_gaitfile fuzz_gaitfile.cpp)
 target_link_libraries(fuzz_gaitfile PRIVATE loco_core)
 target_link_options(fuzz_gaitfile PRIVATE -fsanitize=fuzzer)
+
+add_executable(fuzz_frame fuzz_frame.cpp)
+target_link_libraries(fuzz_frame PRIVATE loco_core)
+target_link_options(fuzz_frame PRIVATE -fsanitize=fuzzer)

@@ -1,0 +1,219 @@
+#include "pushcommand.h"
+
+#include "clisupport.h"
+#include "exitcode.h"
+#include "linkcommand.h"
+
+#include "cpg/cpg.h"
+#include "gait/gait.h"
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QTimer>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <vector>
+
+namespace loco::cli {
+
+namespace {
+
+// Send-interval statistics of a setpoint stream, in milliseconds.
+struct Jitter
+{
+    std::vector<double> intervals;
+
+    void print(const QString &peer, double rate, std::uint32_t underruns) const
+    {
+        if (intervals.empty())
+            return;
+        double sum = 0, sq = 0, worst = 0;
+        for (const double v : intervals) {
+            sum += v;
+            sq += v * v;
+            worst = std::max(worst, v);
+        }
+        const double n = double(intervals.size());
+        const double mean = sum / n;
+        const double sd = std::sqrt(std::max(0.0, sq / n - mean * mean));
+        std::printf("streamed %zu setpoints to %s: asked %.0f Hz, sent %.1f Hz, interval mean %.3f ms, sd %.3f ms, "
+                    "max %.3f ms; robot buffer underruns %u\n",
+                    intervals.size() + 1, qPrintable(peer), rate, 1000.0 / mean, mean, sd, worst, underruns);
+    }
+};
+
+} // namespace
+
+int runPush(const QStringList &arguments)
+{
+    const QString verb = QStringLiteral("push");
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Upload a gait to a robot (verified by SHA-256 before the robot accepts it) and optionally run it: sine "
+        "gaits run on the modules' own oscillators, coupled CPGs are integrated here and streamed as setpoints."));
+    parser.addPositionalArgument(QStringLiteral("gait"), QStringLiteral("Gait file (JSON)."), QStringLiteral("GAIT"));
+    LinkCommand::addOptions(parser, 10);
+    parser.addOptions({
+        {QStringLiteral("start"), QStringLiteral("Run the gait after the upload, then stop it.")},
+        {QStringLiteral("seconds"), QStringLiteral("How long to run it (default: the gait's duration)."),
+         QStringLiteral("S")},
+        {QStringLiteral("stream"), QStringLiteral("Stream setpoints even for a sine gait.")},
+        {QStringLiteral("rate"), QStringLiteral("Setpoint rate when streaming, 1..500 Hz (default 50)."),
+         QStringLiteral("HZ")},
+    });
+    if (auto stop = parseVerbArguments(parser, arguments, verb))
+        return *stop;
+    if (parser.positionalArguments().size() != 1) {
+        printUsageError(verb, QStringLiteral("usage: loco push GAIT --to URL [--start] [--timeout S]"));
+        return BadInput;
+    }
+    bool bad = false;
+    const auto seconds = numberOption(parser, QStringLiteral("seconds"), verb, bad);
+    const double rate = numberOption(parser, QStringLiteral("rate"), verb, bad).value_or(50.0);
+    if (bad)
+        return BadInput;
+    if ((seconds && !(*seconds > 0 && *seconds <= 3600)) || !(rate >= 1 && rate <= 500)) {
+        printUsageError(verb, QStringLiteral("--seconds must be in (0, 3600] and --rate in [1, 500]"));
+        return BadInput;
+    }
+    LinkCommand link(verb, parser);
+    if (!link.readOptions())
+        return BadInput;
+
+    const QString gaitPath = parser.positionalArguments().front();
+    Error error;
+    const auto gait = loadGaitFile(gaitPath.toStdString(), error);
+    if (!gait) {
+        printError(error);
+        return BadInput;
+    }
+    QFile file(gaitPath);
+    if (!file.open(QIODevice::ReadOnly)) {
+        std::fprintf(stderr, "%s: cannot read\n", qPrintable(gaitPath));
+        return BadInput;
+    }
+    const QByteArray bytes = file.readAll();
+    const bool run = parser.isSet(QStringLiteral("start"));
+    const bool stream = parser.isSet(QStringLiteral("stream")) || gait->kind != CpgKind::Sine;
+    const double runSeconds = seconds.value_or(gait->duration);
+
+    RobotClient &client = link.client();
+    QElapsedTimer uploadClock;
+    QTimer streamTimer;
+    streamTimer.setTimerType(Qt::PreciseTimer);
+    QTimer runTimer;
+    runTimer.setSingleShot(true);
+    std::unique_ptr<Cpg> cpg;
+    std::vector<double> measured(static_cast<std::size_t>(gait->moduleCount), 0.0);
+    Jitter jitter;
+    QElapsedTimer streamClock;
+    qint64 lastSendNs = -1;
+    std::uint32_t underruns = 0;
+    Telemetry lastTelemetry;
+    bool stopping = false;
+    long long samples = 0;
+    double largestAngle = 0, largestGap = 0;
+
+    auto stopRobot = [&] {
+        stopping = true;
+        streamTimer.stop();
+        client.stop();
+    };
+    QObject::connect(&client, &RobotClient::uploadFinished, &client, [&](const QString &hash) {
+        std::printf("pushed %s (%lld bytes, sha256 %s) to %s in %.1f ms; the robot verified and committed it\n",
+                    qPrintable(gaitPath), static_cast<long long>(bytes.size()), qPrintable(hash),
+                    qPrintable(client.peerName()), double(uploadClock.nsecsElapsed()) * 1e-6);
+        std::fflush(stdout);
+        if (!run) {
+            link.finish(Success);
+            return;
+        }
+        if (stream) {
+            cpg = makeCpg(gait->kind, gait->moduleCount, gait->parameters);
+            client.requestTelemetry(gait->kind == CpgKind::FbNonlinear ? 50 : 10);
+            client.start(StartMode::Streaming, 0, static_cast<int>(1e6 / rate));
+        } else {
+            client.requestTelemetry(10);
+            client.start(StartMode::Oscillators, 200);
+        }
+    });
+    QObject::connect(&client, &RobotClient::uploadFailed, &client, [&](const QString &message, bool refused) {
+        link.fail(QStringLiteral("upload of %1 failed: %2").arg(gaitPath, message), refused ? BadInput : RuntimeFailure);
+    });
+    QObject::connect(&client, &RobotClient::telemetryReceived, &client, [&](const Telemetry &t) {
+        lastTelemetry = t;
+        if (!stopping && RobotState(t.state) == RobotState::EStopped) {
+            streamTimer.stop();
+            link.fail(QStringLiteral("%1: emergency stop active; the gait was aborted").arg(client.peerName()),
+                      RuntimeFailure);
+            return;
+        }
+        underruns = t.streamUnderruns;
+        if (RobotState(t.state) == RobotState::Running || RobotState(t.state) == RobotState::Streaming) {
+            ++samples;
+            for (const ModuleTelemetry &m : t.modules) {
+                largestAngle = std::max(largestAngle, double(std::abs(m.actual)));
+                largestGap = std::max(largestGap, double(std::abs(m.commanded - m.actual)));
+            }
+        }
+        for (const ModuleTelemetry &m : t.modules)
+            if (m.moduleId >= 1 && m.moduleId <= measured.size())
+                measured[m.moduleId - 1] = m.actual;
+    });
+    QObject::connect(&client, &RobotClient::commandAcked, &client, [&](MessageType type) {
+        if (type == MessageType::Start) {
+            link.disarmDeadline();
+            std::printf("started on %s (%s) for %.3g s\n", qPrintable(client.peerName()),
+                        stream ? "streaming" : "on-board oscillators", runSeconds);
+            std::fflush(stdout);
+            runTimer.start(static_cast<int>(runSeconds * 1000) + (stream ? 0 : 200));
+            if (stream) {
+                streamClock.start();
+                streamTimer.start(std::max(1, static_cast<int>(std::lround(1000.0 / rate))));
+            }
+        } else if (type == MessageType::Stop && stopping) {
+            jitter.print(client.peerName(), rate, underruns);
+            std::printf("telemetry while moving: %lld samples, largest |actual| %.3f rad, largest command-angle gap "
+                        "%.3f rad\n",
+                        samples, largestAngle, largestGap);
+            std::printf("stopped: %s acknowledged the stop\n", qPrintable(client.peerName()));
+            link.finish(Success);
+        }
+    });
+    QObject::connect(&client, &RobotClient::commandNacked, &client,
+                     [&](MessageType type, NackReason, const QString &message) {
+                         if (type == MessageType::TelemetryRequest)
+                             return;
+                         link.fail(QStringLiteral("%1 refused %2: %3")
+                                       .arg(client.peerName(), QLatin1String(messageTypeName(type)), message),
+                                   RuntimeFailure);
+                     });
+    QObject::connect(&runTimer, &QTimer::timeout, &client, stopRobot);
+    QObject::connect(&streamTimer, &QTimer::timeout, &client, [&] {
+        // The CPG advances by the time that really passed, so a late tick
+        // does not slow the gait down.
+        const qint64 now = streamClock.nsecsElapsed();
+        const double dt = lastSendNs < 0 ? 1.0 / rate : double(now - lastSendNs) * 1e-9;
+        if (lastSendNs >= 0)
+            jitter.intervals.push_back(dt * 1e3);
+        lastSendNs = now;
+        cpg->step(dt, measured);
+        const auto targets = cpg->targets();
+        client.sendSetpoints(targets);
+    });
+    return link.run([&] {
+        if (client.hello().organismHash != gait->organismHash)
+            std::fprintf(stderr,
+                         "loco push: warning: %s is for organism %s, %s is %s %s; the robot will refuse it\n",
+                         qPrintable(gaitPath), gait->organismHash.substr(0, 12).c_str(),
+                         qPrintable(client.peerName()), client.hello().organismName.c_str(),
+                         client.hello().organismHash.substr(0, 12).c_str());
+        uploadClock.start();
+        client.uploadGait(bytes);
+    });
+}
+
+} // namespace loco::cli

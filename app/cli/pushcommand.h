@@ -1,0 +1,10 @@
+#pragma once
+
+#include <QStringList>
+
+namespace loco::cli {
+
+// loco push (docs/protocol.md); returns the exit code.
+int runPush(const QStringList &arguments);
+
+} // namespace loco::cli

@@ -1,0 +1,10 @@
+#pragma once
+
+#include <QStringList>
+
+namespace loco::cli {
+
+// loco robot-info (docs/protocol.md); returns the exit code.
+int runRobotInfo(const QStringList &arguments);
+
+} // namespace loco::cli

@@ -1,0 +1,10 @@
+#pragma once
+
+#include <QStringList>
+
+namespace loco::cli {
+
+// loco stop (docs/protocol.md); returns the exit code.
+int runStop(const QStringList &arguments);
+
+} // namespace loco::cli

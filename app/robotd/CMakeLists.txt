@@ -1,0 +1,8 @@
+# loco-robotd: the robot emulator (docs/protocol.md), the peer of every
+# hardware test.
+add_executable(loco-robotd
+  main.cpp
+  robotemulator.h robotemulator.cpp
+  faultinjector.h faultinjector.cpp
+)
+target_link_libraries(loco-robotd PRIVATE loco_core Qt6::Network Qt6::SerialPort)

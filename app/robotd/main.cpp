@@ -1,0 +1,134 @@
+// loco-robotd: a robot emulator speaking the LocoStudio robot protocol over
+// TCP or a serial line, running received gaits on the core simulator.
+#include "robotemulator.h"
+
+#include "hardware/linkurl.h"
+#include "organism/gridfile.h"
+
+#include <QCommandLineParser>
+#include <QCoreApplication>
+
+#include <cstdio>
+
+namespace {
+
+// Exit codes as the loco CLI: 0 ok, 1 runtime failure, 2 bad input.
+constexpr int kRuntimeFailure = 1;
+constexpr int kBadInput = 2;
+
+bool share(const QCommandLineParser &parser, const QString &name, double &out)
+{
+    if (!parser.isSet(name))
+        return true;
+    bool ok = false;
+    out = parser.value(name).toDouble(&ok);
+    if (!ok || !(out >= 0 && out <= 1)) {
+        std::fprintf(stderr, "loco-robotd: --%s expects a share in [0, 1], got '%s'\n", qPrintable(name),
+                     qPrintable(parser.value(name)));
+        return false;
+    }
+    return true;
+}
+
+bool integer(const QCommandLineParser &parser, const QString &name, long long low, long long high, long long &out)
+{
+    if (!parser.isSet(name))
+        return true;
+    bool ok = false;
+    out = parser.value(name).toLongLong(&ok);
+    if (!ok || out < low || out > high) {
+        std::fprintf(stderr, "loco-robotd: --%s expects an integer in [%lld, %lld], got '%s'\n", qPrintable(name), low,
+                     high, qPrintable(parser.value(name)));
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
+int main(int argc, char **argv)
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName(QStringLiteral("loco-robotd"));
+    QCoreApplication::setApplicationVersion(QStringLiteral(LOCO_VERSION));
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Robot emulator: speaks the LocoStudio robot protocol (docs/protocol.md) and runs received gaits on the "
+        "simulator. Prints 'listening URL' on stdout once ready."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addOptions({
+        {QStringLiteral("robot"), QStringLiteral("Robot file (.grid): the organism this robot is."), QStringLiteral("ROBOT")},
+        {QStringLiteral("listen"), QStringLiteral("tcp://HOST:PORT (port 0: any free port) or serial:DEVICE[?baud=N]."),
+         QStringLiteral("URL")},
+        {QStringLiteral("id"), QStringLiteral("Robot id reported in hello (default loco-robotd)."), QStringLiteral("ID")},
+        {QStringLiteral("heartbeat-timeout"), QStringLiteral("Stop a motion after this many ms without a frame from "
+                                                             "its studio (default 1000)."),
+         QStringLiteral("MS")},
+        {QStringLiteral("drop"), QStringLiteral("Share of frames to drop, each direction (0..1)."), QStringLiteral("P")},
+        {QStringLiteral("corrupt"), QStringLiteral("Share of frames to damage (one bit flipped)."), QStringLiteral("P")},
+        {QStringLiteral("delay"), QStringLiteral("Share of frames to hold back --delay-ms."), QStringLiteral("P")},
+        {QStringLiteral("delay-ms"), QStringLiteral("Delay of held frames (default 50)."), QStringLiteral("MS")},
+        {QStringLiteral("disconnect-after"), QStringLiteral("Cut the first connection after receiving N bytes."),
+         QStringLiteral("N")},
+        {QStringLiteral("fail"), QStringLiteral("Failed modules at start, e.g. 2:stuck=0,4:limp."),
+         QStringLiteral("SCENARIO")},
+        {QStringLiteral("seed"), QStringLiteral("Seed of the fault injection (default 1)."), QStringLiteral("N")},
+        {QStringLiteral("quiet"), QStringLiteral("No log on stderr.")},
+    });
+    parser.process(app);
+    if (!parser.isSet(QStringLiteral("robot")) || !parser.isSet(QStringLiteral("listen"))) {
+        std::fprintf(stderr, "loco-robotd: usage: loco-robotd --robot ROBOT.grid --listen URL (see --help)\n");
+        return kBadInput;
+    }
+    const loco::GridParseResult grid = loco::loadGridFile(parser.value(QStringLiteral("robot")).toStdString());
+    if (!grid.ok()) {
+        for (const loco::Error &e : grid.errors)
+            std::fprintf(stderr, "%s\n", e.toString().c_str());
+        return kBadInput;
+    }
+    QString error;
+    const auto url = loco::LinkUrl::parse(parser.value(QStringLiteral("listen")), error);
+    if (!url) {
+        std::fprintf(stderr, "loco-robotd: --listen %s\n", qPrintable(error));
+        return kBadInput;
+    }
+
+    loco::RobotIdentity identity;
+    identity.organism = grid.organism;
+    if (parser.isSet(QStringLiteral("id")))
+        identity.robotId = parser.value(QStringLiteral("id")).toStdString();
+    loco::FaultSettings faults;
+    long long timeout = identity.heartbeatTimeoutMs, delayMs = faults.delayMs, cut = 0, seed = 1;
+    if (!share(parser, QStringLiteral("drop"), faults.drop) || !share(parser, QStringLiteral("corrupt"), faults.corrupt) ||
+        !share(parser, QStringLiteral("delay"), faults.delay) ||
+        !integer(parser, QStringLiteral("heartbeat-timeout"), 50, 600000, timeout) ||
+        !integer(parser, QStringLiteral("delay-ms"), 0, 60000, delayMs) ||
+        !integer(parser, QStringLiteral("disconnect-after"), 0, 1LL << 40, cut) ||
+        !integer(parser, QStringLiteral("seed"), 0, 1LL << 62, seed))
+        return kBadInput;
+    identity.heartbeatTimeoutMs = static_cast<std::uint32_t>(timeout);
+    faults.delayMs = static_cast<int>(delayMs);
+    faults.disconnectAfter = cut;
+    faults.seed = static_cast<std::uint64_t>(seed);
+    if (parser.isSet(QStringLiteral("fail"))) {
+        loco::Error e;
+        const auto scenario = loco::FailureScenario::parse(parser.value(QStringLiteral("fail")).toStdString(),
+                                                           grid.organism.moduleCount(), e);
+        if (!scenario) {
+            std::fprintf(stderr, "--fail:%d: %s\n", e.column, e.message.c_str());
+            return kBadInput;
+        }
+        identity.failuresAtStart = *scenario;
+    }
+
+    loco::RobotEmulator emulator(identity, loco::SimConfig{}, faults, !parser.isSet(QStringLiteral("quiet")));
+    if (!emulator.listen(*url, error)) {
+        std::fprintf(stderr, "loco-robotd: %s\n", qPrintable(error));
+        return kRuntimeFailure;
+    }
+    std::printf("listening %s\n", qPrintable(emulator.boundUrl()));
+    std::fflush(stdout);
+    return app.exec();
+}

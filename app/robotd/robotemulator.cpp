@@ -1,0 +1,184 @@
+#include "robotemulator.h"
+
+#include "hardware/transport.h"
+
+#include <cstdio>
+
+namespace loco {
+
+namespace {
+
+// Physics steps a tick may run to catch up with the wall clock; beyond it
+// the emulator drops time rather than spiral (a heavy robot on a slow machine).
+constexpr int kMaxCatchUp = 20;
+
+} // namespace
+
+RobotEmulator::RobotEmulator(RobotIdentity identity, const SimConfig &config, const FaultSettings &faults,
+                             bool verbose, QObject *parent)
+    : QObject(parent), m_session(identity), m_sim(identity.organism, config, identity.failuresAtStart),
+      m_faults(faults), m_verbose(verbose)
+{
+    m_session.setFailures(identity.failuresAtStart);
+    m_lastFailures = identity.failuresAtStart;
+    connect(&m_listener, &LinkListener::newTransport, this, &RobotEmulator::accept);
+    m_timer.setTimerType(Qt::PreciseTimer);
+    connect(&m_timer, &QTimer::timeout, this, &RobotEmulator::tick);
+}
+
+bool RobotEmulator::listen(const LinkUrl &url, QString &error)
+{
+    if (!m_listener.listen(url, error))
+        return false;
+    m_clock.start();
+    m_timer.start(std::max(1, int(m_sim.config().dt * 1000 / 2)));
+    return true;
+}
+
+void RobotEmulator::log(const QString &line) const
+{
+    if (m_verbose)
+        std::fprintf(stderr, "loco-robotd: %s\n", qPrintable(line));
+}
+
+void RobotEmulator::accept(Transport *transport)
+{
+    const int id = m_nextPeer++;
+    auto peer = std::make_unique<Peer>();
+    peer->transport = transport;
+    m_peers[id] = std::move(peer);
+    m_session.peerConnected(id);
+    log(QStringLiteral("peer %1 connected from %2").arg(id).arg(transport->peerName()));
+    connect(transport, &Transport::received, this, [this, id](const QByteArray &bytes) { onBytes(id, bytes); });
+    connect(transport, &Transport::closed, this, [this, id](const QString &reason) { drop(id, reason); });
+}
+
+void RobotEmulator::drop(int id, const QString &reason)
+{
+    const auto it = m_peers.find(id);
+    if (it == m_peers.end())
+        return;
+    if (it->second->transport) {
+        it->second->transport->disconnect(this);
+        it->second->transport->close();
+        it->second->transport->deleteLater();
+    }
+    m_peers.erase(it);
+    m_session.peerDisconnected(id, nowUs());
+    log(QStringLiteral("peer %1 gone: %2").arg(id).arg(reason));
+}
+
+void RobotEmulator::onBytes(int id, const QByteArray &bytes)
+{
+    const auto it = m_peers.find(id);
+    if (it == m_peers.end())
+        return;
+    Peer &peer = *it->second;
+    qsizetype usable = bytes.size();
+    bool cut = false;
+    const long long limit = m_faults.settings().disconnectAfter;
+    if (limit > 0 && !m_cutDone && peer.received + usable >= limit) {
+        usable = static_cast<qsizetype>(limit - peer.received);
+        cut = true;
+    }
+    peer.received += usable;
+    const auto events = peer.decoder.feed(
+        std::span(reinterpret_cast<const std::uint8_t *>(bytes.constData()), static_cast<std::size_t>(usable)));
+    for (const DecodeEvent &e : events) {
+        if (!m_faults.active() || !e.ok) {
+            process(id, e);
+            continue;
+        }
+        switch (m_faults.decide()) {
+        case FaultInjector::Action::Pass: process(id, e); break;
+        case FaultInjector::Action::Drop: break;
+        case FaultInjector::Action::Corrupt: {
+            // Damage the frame as the wire would and decode it again.
+            std::vector<std::uint8_t> raw = encodeFrame(e.frame);
+            m_faults.damage(raw);
+            FrameDecoder fresh;
+            for (const DecodeEvent &d : fresh.feed(raw))
+                process(id, d);
+            break;
+        }
+        case FaultInjector::Action::Delay:
+            QTimer::singleShot(m_faults.settings().delayMs, this, [this, id, e] {
+                if (m_peers.count(id))
+                    process(id, e);
+            });
+            break;
+        }
+        if (!m_peers.count(id))
+            return;
+    }
+    if (cut) {
+        m_cutDone = true;
+        drop(id, QStringLiteral("fault injection: cut after %1 bytes").arg(limit));
+    }
+}
+
+void RobotEmulator::process(int id, const DecodeEvent &event)
+{
+    if (!event.ok)
+        log(QStringLiteral("peer %1: damaged frame").arg(id));
+    for (const Frame &reply : m_session.handle(id, event, nowUs()))
+        send(id, reply);
+    if (m_session.gaitHash() != m_lastGait) {
+        m_lastGait = m_session.gaitHash();
+        log(QStringLiteral("gait committed %1").arg(QString::fromStdString(m_lastGait)));
+    }
+}
+
+void RobotEmulator::send(int id, const Frame &frame)
+{
+    std::vector<std::uint8_t> bytes = encodeFrame(frame);
+    switch (m_faults.decide()) {
+    case FaultInjector::Action::Pass: write(id, bytes); break;
+    case FaultInjector::Action::Drop: break;
+    case FaultInjector::Action::Corrupt:
+        m_faults.damage(bytes);
+        write(id, bytes);
+        break;
+    case FaultInjector::Action::Delay:
+        QTimer::singleShot(m_faults.settings().delayMs, this, [this, id, bytes] { write(id, bytes); });
+        break;
+    }
+}
+
+void RobotEmulator::write(int id, const std::vector<std::uint8_t> &bytes)
+{
+    const auto it = m_peers.find(id);
+    if (it == m_peers.end() || !it->second->transport)
+        return;
+    it->second->transport->write(
+        QByteArray(reinterpret_cast<const char *>(bytes.data()), static_cast<qsizetype>(bytes.size())));
+}
+
+void RobotEmulator::tick()
+{
+    const double dt = m_sim.config().dt;
+    const std::uint64_t now = nowUs();
+    const long long due = static_cast<long long>(double(now) * 1e-6 / dt);
+    if (due - m_stepsDone > kMaxCatchUp)
+        m_stepsDone = due - kMaxCatchUp;
+    if (!(m_session.failures() == m_lastFailures)) {
+        m_lastFailures = m_session.failures();
+        m_sim.setFailures(m_lastFailures);
+        log(QStringLiteral("failures now '%1'").arg(QString::fromStdString(m_lastFailures.toString())));
+    }
+    for (; m_stepsDone < due; ++m_stepsDone) {
+        const std::uint64_t t = std::uint64_t(double(m_stepsDone + 1) * dt * 1e6);
+        const std::vector<double> &cmd = m_session.control(t, dt, m_sim.angles());
+        m_sim.step(cmd);
+    }
+    if (m_session.state() != m_lastState) {
+        log(QStringLiteral("state %1 (stop reason %2)")
+                .arg(QLatin1String(robotStateName(m_session.state()).data()),
+                     QLatin1String(stopReasonName(m_session.stopReason()).data())));
+        m_lastState = m_session.state();
+    }
+    for (const auto &[peer, frame] : m_session.telemetryDue(now))
+        send(peer, frame);
+}
+
+} // namespace loco

@@ -1,0 +1,68 @@
+#pragma once
+
+#include "faultinjector.h"
+
+#include "hardware/framedecoder.h"
+#include "hardware/linklistener.h"
+#include "hardware/robotsession.h"
+#include "sim/steppingsession.h"
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QPointer>
+#include <QTimer>
+
+#include <map>
+#include <memory>
+
+namespace loco {
+
+class Transport;
+
+// loco-robotd's engine: links in, RobotSession for the protocol, the core
+// simulator stepped in real time for the hinge angles, telemetry out.
+class RobotEmulator final : public QObject
+{
+    Q_OBJECT
+public:
+    RobotEmulator(RobotIdentity identity, const SimConfig &config, const FaultSettings &faults, bool verbose,
+                  QObject *parent = nullptr);
+
+    bool listen(const LinkUrl &url, QString &error);
+    QString boundUrl() const { return m_listener.boundUrl(); }
+
+private:
+    struct Peer
+    {
+        QPointer<Transport> transport;
+        FrameDecoder decoder;
+        long long received = 0;
+    };
+
+    void accept(Transport *transport);
+    void drop(int id, const QString &reason);
+    void onBytes(int id, const QByteArray &bytes);
+    void process(int id, const DecodeEvent &event);
+    void send(int id, const Frame &frame);
+    void write(int id, const std::vector<std::uint8_t> &bytes);
+    void tick();
+    std::uint64_t nowUs() const { return std::uint64_t(m_clock.nsecsElapsed() / 1000); }
+    void log(const QString &line) const;
+
+    RobotSession m_session;
+    SteppingSession m_sim;
+    FaultInjector m_faults;
+    bool m_verbose;
+    LinkListener m_listener;
+    std::map<int, std::unique_ptr<Peer>> m_peers;
+    int m_nextPeer = 1;
+    bool m_cutDone = false;
+    QElapsedTimer m_clock;
+    QTimer m_timer;
+    long long m_stepsDone = 0;
+    RobotState m_lastState = RobotState::Idle;
+    std::string m_lastGait;
+    FailureScenario m_lastFailures;
+};
+
+} // namespace loco

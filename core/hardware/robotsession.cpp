@@ -1,0 +1,412 @@
+#include "robotsession.h"
+
+#include "cpg/cpg.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace loco {
+
+namespace {
+
+constexpr std::size_t kReplyCache = 32; // requests per peer remembered for retransmissions
+
+bool isRequest(MessageType t)
+{
+    switch (t) {
+    case MessageType::UploadBegin:
+    case MessageType::UploadChunk:
+    case MessageType::UploadCommit:
+    case MessageType::Start:
+    case MessageType::Stop:
+    case MessageType::SetFailed:
+    case MessageType::TelemetryRequest:
+        return true;
+    default:
+        return false;
+    }
+}
+
+} // namespace
+
+RobotSession::RobotSession(RobotIdentity identity)
+    : m_identity(std::move(identity)), m_moduleCount(m_identity.organism.moduleCount()),
+      m_limiter(m_moduleCount, m_identity.hingeLimit, m_identity.maxSlew), m_stream(m_identity.streamBuffer),
+      m_targets(static_cast<std::size_t>(m_moduleCount), 0.0), m_actual(m_targets.size(), 0.0),
+      m_trackingFor(m_targets.size(), 0.0), m_clamped(m_targets.size(), false)
+{
+}
+
+void RobotSession::peerConnected(int peer)
+{
+    m_peers[peer] = Peer{};
+}
+
+void RobotSession::peerDisconnected(int peer, std::uint64_t nowUs)
+{
+    (void)nowUs;
+    m_peers.erase(peer);
+    if (m_uploadOwner == peer) {
+        m_upload.abort();
+        m_uploadOwner.reset();
+    }
+    if (m_motionOwner == peer && moving())
+        stopMotion(StopReason::LinkLost);
+}
+
+bool RobotSession::moving() const
+{
+    return m_state == RobotState::Armed || m_state == RobotState::Running || m_state == RobotState::Streaming;
+}
+
+void RobotSession::stopMotion(StopReason reason)
+{
+    m_stopReason = reason;
+    m_stream.clear();
+    m_motionOwner.reset();
+    if (reason == StopReason::Emergency) {
+        m_state = RobotState::EStopped;
+        m_holdPending = true;
+    } else {
+        m_state = RobotState::Stopping;
+    }
+}
+
+Frame RobotSession::ack(Peer &p, std::uint32_t inReplyTo)
+{
+    return encodeMessage(Ack{inReplyTo}, p.nextSeq++);
+}
+
+Frame RobotSession::nack(Peer &p, std::uint32_t inReplyTo, NackReason reason, std::string message)
+{
+    ++m_nacks;
+    if (message.empty())
+        message = std::string(nackReasonName(reason));
+    return encodeMessage(Nack{inReplyTo, reason, std::move(message)}, p.nextSeq++);
+}
+
+Frame RobotSession::hello(Peer &p, std::uint32_t inReplyTo, std::uint64_t nowUs)
+{
+    Hello h;
+    h.inReplyTo = inReplyTo;
+    h.robotId = m_identity.robotId;
+    h.firmware = m_identity.firmware;
+    for (const Module &m : m_identity.organism.modules())
+        h.moduleIds.push_back(static_cast<std::uint16_t>(m.id));
+    h.organismName = m_identity.organism.name();
+    h.canonicalGrid = m_identity.organism.canonicalGrid();
+    h.organismHash = m_identity.organism.contentHash();
+    h.robotTimeUs = nowUs;
+    h.heartbeatTimeoutMs = m_identity.heartbeatTimeoutMs;
+    h.streamBuffer = m_identity.streamBuffer;
+    h.state = static_cast<std::uint8_t>(m_state);
+    h.gaitHash = m_gaitHash;
+    return encodeMessage(h, p.nextSeq++);
+}
+
+std::vector<Frame> RobotSession::handle(int peer, const DecodeEvent &event, std::uint64_t nowUs)
+{
+    auto it = m_peers.find(peer);
+    if (it == m_peers.end())
+        it = m_peers.emplace(peer, Peer{}).first;
+    Peer &p = it->second;
+    if (!event.ok) {
+        // A frame we cannot read: say so, so the sender retransmits at once
+        // instead of waiting for its timeout.
+        const NackReason reason = event.error == DecodeError::UnsupportedVersion ? NackReason::UnsupportedVersion
+                                  : event.error == DecodeError::PayloadTooLarge  ? NackReason::PayloadTooLarge
+                                                                                 : NackReason::CorruptFrame;
+        return {nack(p, event.seqKnown ? event.seq : 0, reason)};
+    }
+    p.lastHeardUs = nowUs;
+    const Frame &frame = event.frame;
+    if (!isKnownMessageType(frame.type))
+        return {nack(p, frame.seq, NackReason::UnknownType,
+                     "unknown message type 0x" + std::string(1, "0123456789abcdef"[frame.type >> 4]) +
+                         std::string(1, "0123456789abcdef"[frame.type & 15]))};
+    const MessageType type = frame.messageType();
+    if (isRequest(type)) {
+        if (const auto cached = p.replies.find(frame.seq); cached != p.replies.end())
+            return cached->second; // a retransmission: same answer, not done twice
+    }
+    std::vector<Frame> replies = dispatch(peer, p, frame, nowUs);
+    if (isRequest(type)) {
+        p.replies[frame.seq] = replies;
+        while (p.replies.size() > kReplyCache)
+            p.replies.erase(p.replies.begin());
+    }
+    return replies;
+}
+
+std::vector<Frame> RobotSession::dispatch(int peer, Peer &p, const Frame &frame, std::uint64_t nowUs)
+{
+    switch (frame.messageType()) {
+    case MessageType::HelloRequest: {
+        const auto m = decodeHelloRequest(frame);
+        if (!m)
+            return {nack(p, frame.seq, NackReason::Malformed)};
+        if (m->nonce != p.nonce) {
+            p.nonce = m->nonce;
+            p.replies.clear(); // a new session reuses sequence numbers
+        }
+        return {hello(p, frame.seq, nowUs)};
+    }
+    case MessageType::UploadBegin: {
+        const auto m = decodeUploadBegin(frame);
+        if (!m)
+            return {nack(p, frame.seq, NackReason::Malformed)};
+        if (moving())
+            return {nack(p, frame.seq, NackReason::InMotion, "cannot take a gait while moving; stop first")};
+        if (m_uploadOwner && *m_uploadOwner != peer && m_upload.active())
+            return {nack(p, frame.seq, NackReason::Busy)};
+        if (const auto bad = m_upload.begin(m->totalSize, m->sha256))
+            return {nack(p, frame.seq, *bad, "gait of " + std::to_string(m->totalSize) + " bytes; limit " +
+                                                 std::to_string(protocol::kMaxGaitBytes))};
+        m_uploadOwner = peer;
+        return {ack(p, frame.seq)};
+    }
+    case MessageType::UploadChunk: {
+        const auto m = decodeUploadChunk(frame);
+        if (!m)
+            return {nack(p, frame.seq, NackReason::Malformed)};
+        if (m_upload.active() && m_uploadOwner != peer)
+            return {nack(p, frame.seq, NackReason::Busy)};
+        if (const auto bad = m_upload.chunk(m->offset, m->data))
+            return {nack(p, frame.seq, *bad,
+                         std::string(nackReasonName(*bad)) + ": offset " + std::to_string(m->offset) + ", robot has " +
+                             std::to_string(m_upload.received()))};
+        return {ack(p, frame.seq)};
+    }
+    case MessageType::UploadCommit:
+        return commit(peer, p, frame);
+    case MessageType::Start:
+        return start(peer, p, frame, nowUs);
+    case MessageType::Stop:
+        if (!decodeEmpty(frame))
+            return {nack(p, frame.seq, NackReason::Malformed)};
+        if (moving() || m_state == RobotState::EStopped)
+            stopMotion(StopReason::Command);
+        return {ack(p, frame.seq)};
+    case MessageType::EmergencyStop:
+        // Acted on before anything else and even when malformed: a garbled
+        // emergency stop is still an emergency stop.
+        if (m_state != RobotState::EStopped)
+            stopMotion(StopReason::Emergency);
+        return {ack(p, frame.seq)};
+    case MessageType::SetFailed: {
+        const auto m = decodeSetFailed(frame);
+        if (!m)
+            return {nack(p, frame.seq, NackReason::Malformed)};
+        FailureScenario scenario;
+        for (const FailedModule &f : m->modules) {
+            if (f.moduleId < 1 || f.moduleId > m_moduleCount)
+                return {nack(p, frame.seq, NackReason::BadModule,
+                             "no module " + std::to_string(f.moduleId) + "; the robot has " +
+                                 std::to_string(m_moduleCount))};
+            scenario.set(f.moduleId, ModuleFailure{static_cast<ModuleHealth>(f.health), f.value});
+        }
+        m_failures = scenario;
+        return {ack(p, frame.seq)};
+    }
+    case MessageType::Heartbeat:
+        if (!decodeHeartbeat(frame))
+            return {nack(p, frame.seq, NackReason::Malformed)};
+        return {};
+    case MessageType::Setpoints: {
+        const auto m = decodeSetpoints(frame);
+        if (!m)
+            return {nack(p, frame.seq, NackReason::Malformed)};
+        if (m->targets.size() != static_cast<std::size_t>(m_moduleCount))
+            return {nack(p, frame.seq, NackReason::Malformed,
+                         std::to_string(m->targets.size()) + " setpoints for " + std::to_string(m_moduleCount) +
+                             " modules")};
+        if (m_state != RobotState::Streaming || m_motionOwner != peer)
+            return {}; // stale stream frames after a stop: ignored, not an error
+        m_stream.push(m->streamSeq, std::vector<double>(m->targets.begin(), m->targets.end()));
+        return {};
+    }
+    case MessageType::TelemetryRequest: {
+        const auto m = decodeTelemetryRequest(frame);
+        if (!m)
+            return {nack(p, frame.seq, NackReason::Malformed)};
+        p.telemetryHz = std::min<std::uint16_t>(m->rateHz, 100);
+        p.nextTelemetryUs = nowUs;
+        return {ack(p, frame.seq)};
+    }
+    case MessageType::Hello:
+    case MessageType::Telemetry:
+    case MessageType::Ack:
+    case MessageType::Nack:
+        return {nack(p, frame.seq, NackReason::UnknownType, "robot-to-studio message sent to the robot")};
+    }
+    return {nack(p, frame.seq, NackReason::UnknownType)};
+}
+
+std::vector<Frame> RobotSession::commit(int peer, Peer &p, const Frame &frame)
+{
+    const auto m = decodeUploadCommit(frame);
+    if (!m)
+        return {nack(p, frame.seq, NackReason::Malformed)};
+    if (m_upload.active() && m_uploadOwner != peer)
+        return {nack(p, frame.seq, NackReason::Busy)};
+    if (moving()) {
+        m_upload.abort();
+        return {nack(p, frame.seq, NackReason::InMotion)};
+    }
+    std::vector<std::uint8_t> bytes;
+    if (const auto bad = m_upload.commit(m->sha256, bytes))
+        return {nack(p, frame.seq, *bad)};
+    m_uploadOwner.reset();
+    Error error;
+    const std::string_view json(reinterpret_cast<const char *>(bytes.data()), bytes.size());
+    auto gait = gaitFromJson(json, "upload", error);
+    if (!gait)
+        return {nack(p, frame.seq, NackReason::BadGait, error.toString())};
+    if (auto mismatch = checkGaitMatches(*gait, m_identity.organism, "upload"))
+        return {nack(p, frame.seq, NackReason::OrganismMismatch, mismatch->message)};
+    if (!makeCpg(gait->kind, gait->moduleCount, gait->parameters))
+        return {nack(p, frame.seq, NackReason::BadGait, "the gait's parameters do not make a CPG")};
+    m_gait = std::move(*gait);
+    m_gaitHash = toHex(m->sha256);
+    ++m_commits;
+    return {ack(p, frame.seq)};
+}
+
+std::vector<Frame> RobotSession::start(int peer, Peer &p, const Frame &frame, std::uint64_t nowUs)
+{
+    const auto m = decodeStart(frame);
+    if (!m)
+        return {nack(p, frame.seq, NackReason::Malformed)};
+    if (m_state == RobotState::EStopped)
+        return {nack(p, frame.seq, NackReason::EStopped, "emergency stop active; send stop to clear it")};
+    if (moving())
+        return {nack(p, frame.seq, NackReason::InMotion)};
+    if (!m_gait)
+        return {nack(p, frame.seq, NackReason::NoGait)};
+    if (m->mode == StartMode::Oscillators && m_gait->kind != CpgKind::Sine)
+        return {nack(p, frame.seq, NackReason::ModeUnsupported,
+                     "a " + std::string(cpgKindName(m_gait->kind)) +
+                         " CPG couples modules; the robot runs only sine oscillators on board, stream it instead")};
+    if (m->mode == StartMode::Streaming && (m->streamPeriodUs < 1000 || m->streamPeriodUs > 1000000))
+        return {nack(p, frame.seq, NackReason::Malformed, "stream period must be 1..1000 ms")};
+    m_motionOwner = peer;
+    m_stopReason = StopReason::None;
+    m_startUs = std::max(nowUs, m->startTimeUs);
+    m_underruns = 0;
+    m_stream.clear();
+    if (m->mode == StartMode::Streaming) {
+        m_state = RobotState::Streaming;
+        m_streamPeriodUs = m->streamPeriodUs;
+        m_nextSetpointUs = m_startUs;
+    } else {
+        m_state = m_startUs > nowUs ? RobotState::Armed : RobotState::Running;
+    }
+    return {ack(p, frame.seq)};
+}
+
+const std::vector<double> &RobotSession::control(std::uint64_t nowUs, double dt, std::span<const double> actual)
+{
+    for (std::size_t i = 0; i < m_actual.size() && i < actual.size(); ++i)
+        m_actual[i] = actual[i];
+    m_lastControlUs = nowUs;
+
+    if (moving() && m_motionOwner) {
+        const auto owner = m_peers.find(*m_motionOwner);
+        const std::uint64_t heard = owner == m_peers.end() ? 0 : owner->second.lastHeardUs;
+        if (nowUs > heard + std::uint64_t(m_identity.heartbeatTimeoutMs) * 1000)
+            stopMotion(StopReason::Watchdog);
+    }
+
+    switch (m_state) {
+    case RobotState::Armed:
+        if (nowUs >= m_startUs)
+            m_state = RobotState::Running;
+        else
+            std::fill(m_targets.begin(), m_targets.end(), 0.0);
+        break;
+    case RobotState::Stopping:
+    case RobotState::Idle:
+        std::fill(m_targets.begin(), m_targets.end(), 0.0);
+        break;
+    case RobotState::EStopped:
+        if (m_holdPending) {
+            m_limiter.hold(m_actual);
+            m_holdPending = false;
+        }
+        m_targets = m_limiter.commands();
+        break;
+    case RobotState::Streaming:
+        while (nowUs >= m_nextSetpointUs) {
+            if (auto next = m_stream.pop())
+                m_targets = std::move(*next);
+            else if (nowUs > m_startUs + 2 * m_streamPeriodUs)
+                ++m_underruns; // hold the last target
+            m_nextSetpointUs += m_streamPeriodUs;
+        }
+        break;
+    case RobotState::Running:
+        break;
+    }
+    if (m_state == RobotState::Running && m_gait) {
+        const double t = double(nowUs - m_startUs) * 1e-6;
+        const auto &q = m_gait->parameters;
+        for (std::size_t i = 0; i < m_targets.size() && 3 * i + 2 < q.size(); ++i)
+            m_targets[i] = q[3 * i + 1] * std::sin(2 * std::numbers::pi * q[3 * i] * t + q[3 * i + 2]);
+    }
+    if (m_state == RobotState::EStopped)
+        std::fill(m_clamped.begin(), m_clamped.end(), false);
+    else
+        m_clamped = m_limiter.apply(m_targets, dt);
+
+    const auto &cmd = m_limiter.commands();
+    if (m_state == RobotState::Stopping &&
+        std::all_of(cmd.begin(), cmd.end(), [](double c) { return c == 0.0; }))
+        m_state = RobotState::Idle;
+    for (std::size_t i = 0; i < cmd.size(); ++i)
+        m_trackingFor[i] = std::fabs(cmd[i] - m_actual[i]) > m_identity.trackingLimit ? m_trackingFor[i] + dt : 0.0;
+    return cmd;
+}
+
+std::vector<std::pair<int, Frame>> RobotSession::telemetryDue(std::uint64_t nowUs)
+{
+    std::vector<std::pair<int, Frame>> out;
+    for (auto &[peer, p] : m_peers) {
+        if (p.telemetryHz == 0 || nowUs < p.nextTelemetryUs)
+            continue;
+        p.nextTelemetryUs = std::max(p.nextTelemetryUs + 1000000 / p.telemetryHz, nowUs);
+        Telemetry t;
+        t.robotTimeUs = nowUs;
+        t.state = static_cast<std::uint8_t>(m_state);
+        t.stopReason = static_cast<std::uint8_t>(m_stopReason);
+        t.gaitTime = m_state == RobotState::Running || m_state == RobotState::Streaming
+                         ? static_cast<float>(double(nowUs - m_startUs) * 1e-6)
+                         : 0.0f;
+        t.streamUnderruns = m_underruns;
+        t.bufferLevel = static_cast<std::uint16_t>(m_stream.size());
+        const auto &cmd = m_limiter.commands();
+        for (int i = 0; i < m_moduleCount; ++i) {
+            const auto k = static_cast<std::size_t>(i);
+            ModuleTelemetry mt;
+            mt.moduleId = static_cast<std::uint16_t>(i + 1);
+            mt.commanded = static_cast<float>(cmd[k]);
+            mt.actual = static_cast<float>(m_actual[k]);
+            const ModuleFailure f = m_failures.failure(i + 1);
+            const bool disabled = f.health == ModuleHealth::Stuck || f.health == ModuleHealth::Limp;
+            mt.state = static_cast<std::uint8_t>(disabled ? ModuleState::Disabled : ModuleState::Ok);
+            ModuleFault fault = ModuleFault::None;
+            if (disabled)
+                fault = ModuleFault::Disabled;
+            else if (m_trackingFor[k] >= m_identity.trackingTime)
+                fault = ModuleFault::Tracking;
+            else if (m_clamped[k])
+                fault = ModuleFault::Clamped;
+            mt.fault = static_cast<std::uint8_t>(fault);
+            t.modules.push_back(mt);
+        }
+        out.emplace_back(peer, encodeMessage(t, p.nextSeq++));
+    }
+    return out;
+}
+
+} // namespace loco

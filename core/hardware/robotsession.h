@@ -1,0 +1,115 @@
+#pragma once
+
+#include "framedecoder.h"
+#include "messages.h"
+#include "motionlimiter.h"
+#include "setpointbuffer.h"
+#include "uploadassembler.h"
+
+#include "gait/gait.h"
+#include "organism/organism.h"
+#include "sim/failurescenario.h"
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace loco {
+
+// Who a robot is and the limits it enforces.
+struct RobotIdentity
+{
+    std::string robotId = "loco-robotd";
+    std::string firmware = "loco-robotd " LOCO_VERSION;
+    Organism organism;
+    FailureScenario failuresAtStart;        // emulator fault injection
+    std::uint32_t heartbeatTimeoutMs = 1000;
+    std::uint16_t streamBuffer = 8;
+    double hingeLimit = 1.5707963267948966; // rad, the CoSMO hinge range
+    double maxSlew = 3.0;                   // rad/s, below the motor's 3.2
+    double trackingLimit = 0.5;             // rad of command-angle error ...
+    double trackingTime = 0.5;              // ... held this long is a fault
+};
+
+// The robot's side of the protocol without sockets or clocks: frames and
+// time go in, reply frames and motor commands come out. Any number of peers
+// (connections) may talk to it; the one that started a motion owns it, and
+// its silence (heartbeat watchdog) or disconnection stops the robot.
+class RobotSession final
+{
+public:
+    explicit RobotSession(RobotIdentity identity);
+
+    void peerConnected(int peer);
+    void peerDisconnected(int peer, std::uint64_t nowUs);
+    // One decoder event from a peer; returns the frames to send back to it.
+    std::vector<Frame> handle(int peer, const DecodeEvent &event, std::uint64_t nowUs);
+    // One control period: the motor commands (clamped, slew limited) for
+    // the measured angles. Also runs the watchdog.
+    const std::vector<double> &control(std::uint64_t nowUs, double dt, std::span<const double> actual);
+    // Telemetry frames due now, per peer.
+    std::vector<std::pair<int, Frame>> telemetryDue(std::uint64_t nowUs);
+
+    RobotState state() const { return m_state; }
+    StopReason stopReason() const { return m_stopReason; }
+    const std::string &gaitHash() const { return m_gaitHash; }
+    const std::optional<Gait> &gait() const { return m_gait; }
+    const FailureScenario &failures() const { return m_failures; }
+    // Failures the robot starts with (fault injection); SetFailed replaces them.
+    void setFailures(const FailureScenario &failures) { m_failures = failures; }
+    // Counts for logs and tests.
+    std::uint64_t commitsAccepted() const { return m_commits; }
+    std::uint64_t nacksSent() const { return m_nacks; }
+    const RobotIdentity &identity() const { return m_identity; }
+
+private:
+    struct Peer
+    {
+        std::uint32_t nextSeq = 1;
+        std::uint32_t nonce = 0;
+        std::uint64_t lastHeardUs = 0;
+        std::uint16_t telemetryHz = 0;
+        std::uint64_t nextTelemetryUs = 0;
+        std::map<std::uint32_t, std::vector<Frame>> replies; // recent requests' replies, by seq
+    };
+
+    std::vector<Frame> dispatch(int peer, Peer &p, const Frame &frame, std::uint64_t nowUs);
+    Frame ack(Peer &p, std::uint32_t inReplyTo);
+    Frame nack(Peer &p, std::uint32_t inReplyTo, NackReason reason, std::string message = {});
+    Frame hello(Peer &p, std::uint32_t inReplyTo, std::uint64_t nowUs);
+    std::vector<Frame> commit(int peer, Peer &p, const Frame &frame);
+    std::vector<Frame> start(int peer, Peer &p, const Frame &frame, std::uint64_t nowUs);
+    void stopMotion(StopReason reason);
+    bool moving() const;
+
+    RobotIdentity m_identity;
+    int m_moduleCount;
+    std::map<int, Peer> m_peers;
+    RobotState m_state = RobotState::Idle;
+    StopReason m_stopReason = StopReason::None;
+    std::optional<int> m_motionOwner;
+    UploadAssembler m_upload;
+    std::optional<int> m_uploadOwner;
+    std::optional<Gait> m_gait;
+    std::string m_gaitHash;
+    FailureScenario m_failures;
+    MotionLimiter m_limiter;
+    SetpointBuffer m_stream;
+    std::uint64_t m_startUs = 0;
+    std::uint64_t m_streamPeriodUs = 0;
+    std::uint64_t m_nextSetpointUs = 0;
+    std::uint32_t m_underruns = 0;
+    std::vector<double> m_targets;   // before the limiter
+    std::vector<double> m_actual;
+    std::vector<double> m_trackingFor; // s each module has been off its command
+    std::vector<bool> m_clamped;
+    bool m_holdPending = false;      // emergency: freeze on the next measured angles
+    std::uint64_t m_lastControlUs = 0;
+    std::uint64_t m_commits = 0;
+    std::uint64_t m_nacks = 0;
+};
+
+} // namespace loco

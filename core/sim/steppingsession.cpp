@@ -1,0 +1,70 @@
+#include "steppingsession.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace loco {
+
+SteppingSession::SteppingSession(const Organism &organism, const SimConfig &config, const FailureScenario &failures)
+    : m_model(buildRobotModel(organism, config.moduleSize)), m_config(config),
+      m_world(std::make_unique<OdeWorld>(m_model, m_config)), m_guard(m_config),
+      m_angles(static_cast<std::size_t>(m_model.moduleCount()), 0.0)
+{
+    setFailures(failures);
+    readAngles();
+}
+
+SteppingSession::~SteppingSession() = default;
+
+void SteppingSession::setFailures(const FailureScenario &failures)
+{
+    m_failures.clear();
+    for (int id = 1; id <= m_model.moduleCount(); ++id)
+        m_failures.push_back(failures.failure(id));
+}
+
+void SteppingSession::readAngles()
+{
+    for (int i = 0; i < m_model.moduleCount(); ++i)
+        m_angles[static_cast<std::size_t>(i)] = m_world->hingeAngle(i);
+}
+
+void SteppingSession::step(std::span<const double> targets)
+{
+    const SimConfig &c = m_config;
+    for (int i = 0; i < m_model.moduleCount(); ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        // The module's position controller as in Simulator (docs/simulation.md).
+        double target = k < targets.size() ? targets[k] : 0.0;
+        double torque = c.torqueLimit;
+        double gain = c.gain;
+        const ModuleFailure &f = m_failures[k];
+        switch (f.health) {
+        case ModuleHealth::Healthy: break;
+        case ModuleHealth::Stuck:
+            target = f.value;
+            torque = c.stuckTorque;
+            gain = c.stuckGain;
+            break;
+        case ModuleHealth::Limp:
+            torque = 0;
+            gain = 0;
+            break;
+        case ModuleHealth::Weak: torque = c.torqueLimit * f.value; break;
+        }
+        const double velocity = std::clamp(gain * (target - m_angles[k]), -c.maxJointSpeed, c.maxJointSpeed);
+        m_world->setMotor(i, velocity, torque);
+    }
+    m_world->step();
+    ++m_steps;
+    m_time += c.dt;
+    std::string problem = m_guard.check(*m_world);
+    if (!problem.empty()) {
+        m_problem = std::move(problem);
+        ++m_resets;
+        m_world = std::make_unique<OdeWorld>(m_model, m_config);
+    }
+    readAngles();
+}
+
+} // namespace loco

@@ -1,0 +1,109 @@
+#pragma once
+// Starts the real loco-robotd and runs the real loco verbs against it.
+#include <QCryptographicHash>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QThread>
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+namespace loco::hwtest {
+
+inline const QString kSourceDir = QStringLiteral(LOCO_SOURCE_DIR);
+
+struct LocoRun
+{
+    int exitCode = -1;
+    QString out;
+    QString err;
+};
+
+// loco with arguments, bounded in time.
+inline LocoRun runLoco(const QStringList &arguments, int timeoutMs = 30000)
+{
+    QProcess p;
+    p.setWorkingDirectory(kSourceDir);
+    p.start(QStringLiteral(LOCO_BIN), arguments);
+    LocoRun r;
+    if (!p.waitForStarted(10000) || !p.waitForFinished(timeoutMs)) {
+        ADD_FAILURE() << "loco " << arguments.join(QLatin1Char(' ')).toStdString() << " did not finish";
+        p.kill();
+        p.waitForFinished(5000);
+        return r;
+    }
+    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
+    r.out = QString::fromUtf8(p.readAllStandardOutput());
+    r.err = QString::fromUtf8(p.readAllStandardError());
+    return r;
+}
+
+// A running loco-robotd; its URL is what it printed ("listening URL").
+class Robotd
+{
+public:
+    bool start(const QStringList &arguments)
+    {
+        m_process.setWorkingDirectory(kSourceDir);
+        m_process.setProcessChannelMode(QProcess::SeparateChannels);
+        // A file, not a pipe: nobody reads a pipe while a test waits, and a
+        // full one would block the emulator.
+        m_process.setStandardErrorFile(m_logDir.filePath(QStringLiteral("robotd.log")));
+        m_process.start(QStringLiteral(LOCO_ROBOTD), arguments);
+        if (!m_process.waitForStarted(10000))
+            return false;
+        QByteArray line;
+        for (int i = 0; i < 100 && !line.contains('\n'); ++i) {
+            m_process.waitForReadyRead(100);
+            line += m_process.readAllStandardOutput();
+        }
+        const QString text = QString::fromUtf8(line).trimmed();
+        if (!text.startsWith(QLatin1String("listening "))) {
+            ADD_FAILURE() << "loco-robotd said '" << text.toStdString() << "', stderr " << log().toStdString();
+            return false;
+        }
+        m_url = text.mid(10);
+        return true;
+    }
+    ~Robotd()
+    {
+        m_process.kill();
+        m_process.waitForFinished(5000);
+    }
+    const QString &url() const { return m_url; }
+    QString log() const
+    {
+        QFile f(m_logDir.filePath(QStringLiteral("robotd.log")));
+        return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
+    }
+
+private:
+    QTemporaryDir m_logDir;
+    QProcess m_process;
+    QString m_url;
+};
+
+// robot-info --json as an object (empty when it fails).
+inline QJsonObject robotInfo(const QString &url)
+{
+    const LocoRun r = runLoco({QStringLiteral("robot-info"), QStringLiteral("--to"), url, QStringLiteral("--json")});
+    if (r.exitCode != 0)
+        return {};
+    return QJsonDocument::fromJson(r.out.toUtf8()).object();
+}
+
+inline QString sha256File(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return {};
+    return QString::fromLatin1(QCryptographicHash::hash(f.readAll(), QCryptographicHash::Sha256).toHex());
+}
+
+} // namespace loco::hwtest

@@ -58,6 +58,7 @@ std::optional<OptimizeRequest> readRequest(const QCommandLineParser &parser, con
     const auto evaluations = numberOption(parser, QStringLiteral("evaluations"), verb, bad);
     const auto threads = numberOption(parser, QStringLiteral("threads"), verb, bad);
     r.options.rMin = numberOption(parser, QStringLiteral("r-min"), verb, bad);
+    r.options.vmax = numberOption(parser, QStringLiteral("vmax"), verb, bad);
     if (bad)
         return std::nullopt;
     if (!(r.settings.duration > 0 && r.settings.duration <= 600))
@@ -73,6 +74,8 @@ std::optional<OptimizeRequest> readRequest(const QCommandLineParser &parser, con
         return usage(QStringLiteral("--threads must be 0 (all cores) .. 256"));
     if (r.options.rMin && !(*r.options.rMin >= 0 && *r.options.rMin <= 1))
         return usage(QStringLiteral("--r-min must be in [0, 1]"));
+    if (r.options.vmax && !(*r.options.vmax > 0 && *r.options.vmax <= 1))
+        return usage(QStringLiteral("--vmax must be in (0, 1]"));
     bool seedOk = false;
     r.seed = parser.value(QStringLiteral("seed")).toULongLong(&seedOk);
     if (!seedOk)
@@ -131,6 +134,7 @@ int runOptimize(const QStringList &arguments)
          QStringLiteral("HOW"), QStringLiteral("sum")},
         {QStringLiteral("r-min"), QStringLiteral("Reliability threshold of fe-pso/fe-ga (default thesis Table 4.1)."),
          QStringLiteral("R")},
+        {QStringLiteral("vmax"), QStringLiteral("Maximal particle speed of pso/fe-pso (default 0.2)."), QStringLiteral("V")},
         {QStringLiteral("out"), QStringLiteral("Write the best gait here."), QStringLiteral("FILE")},
         {QStringLiteral("history"), QStringLiteral("Write the progress history as CSV."), QStringLiteral("FILE")},
         {QStringLiteral("checkpoint"), QStringLiteral("Save the state here after every iteration."), QStringLiteral("FILE")},

@@ -61,6 +61,7 @@ std::unique_ptr<Optimizer> makeOptimizer(std::string_view method, const Bounds &
         settings.fitnessEstimation = method == "fe-pso";
         settings.rMin = rMin(0.8);
         settings.trueEvaluationFloor = options.trueEvaluationFloor.value_or(settings.trueEvaluationFloor);
+        settings.vmax = options.vmax.value_or(settings.vmax);
         return std::make_unique<ParticleSwarm>(bounds, settings, seed);
     }
     if (method == "ga" || method == "fe-ga") {

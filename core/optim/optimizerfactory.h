@@ -24,6 +24,7 @@ struct MethodOptions
 {
     std::optional<double> rMin;   // fe-pso, fe-ga: default Table 4.1, else 0.8 (PSO) / 0.7 (GA)
     std::optional<double> trueEvaluationFloor; // P'_E of fe-pso, fe-ga: default 0.6 (thesis)
+    std::optional<double> vmax;   // pso, fe-pso: maximal particle speed (default 0.2, thesis 4.3.1)
 };
 
 // Builds an optimizer with the thesis's settings (4.2.1, 4.2.2).

@@ -1,0 +1,27 @@
+#pragma once
+
+#include "experiment/runscheduler.h"
+
+namespace loco::cli {
+
+// Spreads a study's runs over MPI ranks: rank 0 hands out run indices and
+// writes every result; ranks 1.. run them (each with its own thread pool) and
+// send back the files' bytes, so the study is byte-for-byte what one process writes.
+class MpiScheduler final : public RunScheduler
+{
+public:
+    MpiScheduler(int rank, int size) : m_rank(rank), m_size(size) {}
+
+    Outcome run(const std::vector<std::size_t> &pending, const RunExecutor &execute, const ResultSink &sink,
+                const std::function<bool()> &cancelled, std::string &error) override;
+
+private:
+    Outcome schedule(const std::vector<std::size_t> &pending, const ResultSink &sink,
+                     const std::function<bool()> &cancelled, std::string &error);
+    Outcome work(const RunExecutor &execute, const std::function<bool()> &cancelled, std::string &error);
+
+    int m_rank;
+    int m_size;
+};
+
+} // namespace loco::cli

@@ -1,0 +1,352 @@
+#include "experimentspec.h"
+
+#include "cpg/cpgkind.h"
+#include "fitness/task.h"
+#include "optim/failuretraining.h"
+#include "optim/optimizerfactory.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QLocale>
+#include <QRegularExpression>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+namespace loco {
+
+namespace {
+
+// Line and column (1-based, in code points) of a byte offset.
+std::pair<int, int> lineColumn(const QByteArray &bytes, qsizetype offset)
+{
+    int line = 1, column = 1;
+    for (qsizetype i = 0; i < std::min(offset, bytes.size()); ++i) {
+        const auto c = static_cast<unsigned char>(bytes[i]);
+        if (c == '\n') {
+            ++line;
+            column = 1;
+        } else if ((c & 0xC0) != 0x80) {
+            ++column;
+        }
+    }
+    return {line, column};
+}
+
+class SpecReader
+{
+public:
+    SpecReader(const QByteArray &bytes, const std::string &file) : m_bytes(bytes), m_file(file) {}
+
+    // An error at the first place `"key"` is written as a key, else at the whole file.
+    Error at(const QString &key, const std::string &message) const
+    {
+        Error e{m_file, 0, 0, message};
+        if (!key.isEmpty()) {
+            const QRegularExpression re(QStringLiteral("\"%1\"\\s*:").arg(QRegularExpression::escape(key)));
+            const QString text = QString::fromUtf8(m_bytes);
+            const auto match = re.match(text);
+            if (match.hasMatch()) {
+                const auto offset = text.left(match.capturedStart()).toUtf8().size();
+                std::tie(e.line, e.column) = lineColumn(m_bytes, offset);
+            }
+        }
+        return e;
+    }
+
+private:
+    const QByteArray &m_bytes;
+    std::string m_file;
+};
+
+std::string keyList(std::initializer_list<const char *> keys)
+{
+    std::string list;
+    for (const char *k : keys)
+        list += (list.empty() ? "" : ", ") + std::string(k);
+    return list;
+}
+
+bool isKnownSetting(const QString &name)
+{
+    return std::any_of(std::begin(kSettingNames), std::end(kSettingNames),
+                       [&](const char *n) { return name == QLatin1String(n); });
+}
+
+// Checks one value of a setting; an empty string when it is fine.
+std::string checkSettingValue(const std::string &name, const QJsonValue &v)
+{
+    if (name == "r_min") {
+        if (!v.isDouble() || !(v.toDouble() >= 0 && v.toDouble() <= 1))
+            return "r_min values must be numbers in [0, 1]";
+    } else if (name == "vmax") {
+        if (!v.isDouble() || !(v.toDouble() > 0 && v.toDouble() <= 1))
+            return "vmax values must be numbers in (0, 1] (a fraction of each parameter's range)";
+    } else if (name == "failures") {
+        if (!v.isString())
+            return "failures values must be strings: none, all:K, random:K:N or worst:K:N";
+        const std::string s = v.toString().toStdString();
+        if (s.rfind("scenarios:", 0) == 0)
+            return "failures \"scenarios:FILE\" is not supported in specs; use none, all:K, random:K:N or worst:K:N";
+        Error e;
+        if (!FailureTraining::parse(s, 1000, e))
+            return "bad failures value \"" + s + "\": " + e.message;
+    } else if (name == "aggregate") {
+        if (!v.isString() || !aggregateFromName(v.toString().toStdString()))
+            return "aggregate values must be \"sum\", \"mean\" or \"min\"";
+    } else if (name == "task") {
+        if (!v.isString() || !taskFromName(v.toString().toStdString()))
+            return "task values must be \"forward\", \"backward\", \"rotate-left\" or \"rotate-right\"";
+    }
+    return {};
+}
+
+// Methods a setting applies to; empty: every method.
+std::vector<std::string> methodsOf(const std::string &setting)
+{
+    if (setting == "r_min")
+        return {"fe-pso", "fe-ga"};
+    if (setting == "vmax")
+        return {"pso", "fe-pso"};
+    return {};
+}
+
+std::optional<std::vector<std::string>> stringList(const QJsonValue &v)
+{
+    if (!v.isArray() || v.toArray().isEmpty())
+        return std::nullopt;
+    std::vector<std::string> out;
+    for (const QJsonValue &item : v.toArray()) {
+        if (!item.isString() || item.toString().isEmpty())
+            return std::nullopt;
+        out.push_back(item.toString().toStdString());
+    }
+    return out;
+}
+
+} // namespace
+
+std::string_view experimentKindName(ExperimentSpec::Kind kind)
+{
+    switch (kind) {
+    case ExperimentSpec::Kind::Sweep: return "sweep";
+    case ExperimentSpec::Kind::Comparison: return "comparison";
+    case ExperimentSpec::Kind::Failures: return "failures";
+    }
+    return "comparison";
+}
+
+std::string settingText(const QJsonValue &value)
+{
+    if (value.isDouble())
+        return QString::number(value.toDouble(), 'g', QLocale::FloatingPointShortest).toStdString();
+    if (value.isBool())
+        return value.toBool() ? "true" : "false";
+    return value.toString().toStdString();
+}
+
+std::optional<ExperimentSpec> parseExperimentSpec(const QByteArray &bytes, const std::string &file, Error &error)
+{
+    const SpecReader reader(bytes, file);
+    QJsonParseError parseError;
+    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
+    if (parseError.error != QJsonParseError::NoError) {
+        const auto [line, column] = lineColumn(bytes, parseError.offset);
+        error = Error{file, line, column, "malformed JSON: " + parseError.errorString().toStdString()};
+        return std::nullopt;
+    }
+    if (!doc.isObject()) {
+        error = Error{file, 1, 1, "a spec is a JSON object"};
+        return std::nullopt;
+    }
+    const QJsonObject o = doc.object();
+    auto fail = [&](const QString &key, const std::string &message) {
+        error = reader.at(key, message);
+        return std::nullopt;
+    };
+    static const std::initializer_list<const char *> known{
+        "name", "kind", "description", "base_seed", "repeats", "robots", "cpgs", "methods", "budget", "seconds",
+        "threads", "settings", "baseline", "max_failed", "targets", "report"};
+    for (auto it = o.begin(); it != o.end(); ++it) {
+        if (std::none_of(known.begin(), known.end(), [&](const char *k) { return it.key() == QLatin1String(k); }))
+            return fail(it.key(), "unknown key \"" + it.key().toStdString() + "\"; a spec has " + keyList(known));
+    }
+    if (o.contains(QStringLiteral("report")) && !o.value(QStringLiteral("report")).isObject())
+        return fail(QStringLiteral("report"), "\"report\" (options of the report step) must be an object");
+    for (const char *required : {"name", "kind", "robots", "cpgs", "methods", "budget"}) {
+        if (!o.contains(QLatin1String(required)))
+            return fail({}, std::string("missing key \"") + required + "\"");
+    }
+
+    ExperimentSpec spec;
+    spec.json = o;
+    spec.name = o.value(QStringLiteral("name")).toString().toStdString();
+    if (!o.value(QStringLiteral("name")).isString() || spec.name.empty())
+        return fail(QStringLiteral("name"), "\"name\" must be a non-empty string");
+    spec.description = o.value(QStringLiteral("description")).toString().toStdString();
+    const QString kind = o.value(QStringLiteral("kind")).toString();
+    if (kind == QLatin1String("sweep"))
+        spec.kind = ExperimentSpec::Kind::Sweep;
+    else if (kind == QLatin1String("comparison"))
+        spec.kind = ExperimentSpec::Kind::Comparison;
+    else if (kind == QLatin1String("failures"))
+        spec.kind = ExperimentSpec::Kind::Failures;
+    else
+        return fail(QStringLiteral("kind"), "\"kind\" must be \"sweep\", \"comparison\" or \"failures\"");
+
+    if (o.contains(QStringLiteral("base_seed"))) {
+        const QJsonValue v = o.value(QStringLiteral("base_seed"));
+        const double d = v.toDouble(-1);
+        if (!v.isDouble() || d < 0 || d > 9007199254740991.0 || d != std::floor(d))
+            return fail(QStringLiteral("base_seed"), "\"base_seed\" must be an integer in [0, 2^53)");
+        spec.baseSeed = static_cast<std::uint64_t>(d);
+    }
+    if (o.contains(QStringLiteral("repeats"))) {
+        const double d = o.value(QStringLiteral("repeats")).toDouble(-1);
+        if (!(d >= 1 && d <= 10000 && d == std::floor(d)))
+            return fail(QStringLiteral("repeats"), "\"repeats\" must be an integer in [1, 10000]");
+        spec.repeats = static_cast<int>(d);
+    }
+
+    const auto robots = stringList(o.value(QStringLiteral("robots")));
+    if (!robots)
+        return fail(QStringLiteral("robots"), "\"robots\" must be a non-empty list of robot files or names");
+    spec.robots = *robots;
+    const auto cpgs = stringList(o.value(QStringLiteral("cpgs")));
+    if (!cpgs)
+        return fail(QStringLiteral("cpgs"), "\"cpgs\" must be a non-empty list of CPG kinds");
+    for (const std::string &c : *cpgs) {
+        if (!cpgKindFromName(c))
+            return fail(QStringLiteral("cpgs"), "unknown CPG kind \"" + c + "\"; use sine, nonlinear or fb-nonlinear");
+    }
+    spec.cpgs = *cpgs;
+    const auto methods = stringList(o.value(QStringLiteral("methods")));
+    if (!methods)
+        return fail(QStringLiteral("methods"), "\"methods\" must be a non-empty list of methods");
+    for (const std::string &m : *methods) {
+        if (!isMethod(m))
+            return fail(QStringLiteral("methods"),
+                        "unknown method \"" + m + "\"; use pso, fe-pso, ga, fe-ga, cmaes or hybrid");
+    }
+    spec.methods = *methods;
+    for (const auto *list : {&spec.robots, &spec.cpgs, &spec.methods}) {
+        if (std::set<std::string>(list->begin(), list->end()).size() != list->size())
+            return fail({}, "a robot, CPG kind or method is listed twice");
+    }
+
+    const QJsonValue budget = o.value(QStringLiteral("budget"));
+    const QJsonObject b = budget.toObject();
+    if (!budget.isObject() || b.size() != 1
+        || !(b.contains(QStringLiteral("iterations")) || b.contains(QStringLiteral("evaluations"))))
+        return fail(QStringLiteral("budget"), "\"budget\" must be {\"iterations\": N} or {\"evaluations\": N}");
+    const double n = b.begin().value().toDouble(-1);
+    if (!(n >= 1 && n <= 1e9 && n == std::floor(n)))
+        return fail(QStringLiteral("budget"), "the budget must be a positive integer");
+    if (b.contains(QStringLiteral("iterations")))
+        spec.iterations = static_cast<int>(std::min(n, 1e6));
+    else
+        spec.evaluations = static_cast<long long>(n);
+
+    if (o.contains(QStringLiteral("seconds"))) {
+        spec.seconds = o.value(QStringLiteral("seconds")).toDouble(-1);
+        if (!(spec.seconds > 0 && spec.seconds <= 600))
+            return fail(QStringLiteral("seconds"), "\"seconds\" must be a number in (0, 600]");
+    }
+    if (o.contains(QStringLiteral("threads"))) {
+        const double t = o.value(QStringLiteral("threads")).toDouble(-1);
+        if (!(t >= 0 && t <= 256 && t == std::floor(t)))
+            return fail(QStringLiteral("threads"), "\"threads\" must be an integer in [0, 256] (0: all cores)");
+        spec.threads = static_cast<int>(t);
+    }
+
+    if (o.contains(QStringLiteral("settings"))) {
+        const QJsonValue sv = o.value(QStringLiteral("settings"));
+        if (!sv.isObject())
+            return fail(QStringLiteral("settings"), "\"settings\" must be an object of setting name: [values...]");
+        // Qt sorts object keys; keep the order the file lists them in.
+        std::vector<std::pair<qsizetype, QString>> order;
+        const QJsonObject so = sv.toObject();
+        const QString text = QString::fromUtf8(bytes);
+        const qsizetype from = std::max<qsizetype>(0, text.indexOf(QStringLiteral("\"settings\"")));
+        for (auto it = so.begin(); it != so.end(); ++it)
+            order.emplace_back(text.indexOf(QLatin1Char('"') + it.key() + QLatin1Char('"'), from), it.key());
+        std::sort(order.begin(), order.end());
+        for (const auto &[pos, key] : order) {
+            if (!isKnownSetting(key))
+                return fail(key, "unknown setting \"" + key.toStdString()
+                                     + "\"; a spec may sweep r_min, vmax, failures, aggregate and task");
+            const QJsonValue values = so.value(key);
+            if (!values.isArray() || values.toArray().isEmpty())
+                return fail(key, "setting \"" + key.toStdString() + "\" must be a non-empty list of values");
+            SettingAxis axis{key.toStdString(), {}};
+            for (const QJsonValue &v : values.toArray()) {
+                if (const std::string problem = checkSettingValue(axis.name, v); !problem.empty())
+                    return fail(key, problem);
+                SettingValue value{v, settingText(v)};
+                if (std::find(axis.values.begin(), axis.values.end(), value) != axis.values.end())
+                    return fail(key, "setting \"" + axis.name + "\" lists the value " + value.text + " twice");
+                axis.values.push_back(value);
+            }
+            if (const auto applies = methodsOf(axis.name); !applies.empty()) {
+                for (const std::string &m : spec.methods) {
+                    if (std::find(applies.begin(), applies.end(), m) == applies.end())
+                        return fail(key, "setting \"" + axis.name + "\" applies to " + applies[0] + " and " + applies[1]
+                                             + " only, but the spec also lists method " + m);
+                }
+            }
+            spec.settings.push_back(std::move(axis));
+        }
+    }
+
+    if (o.contains(QStringLiteral("baseline"))) {
+        const QJsonValue bv = o.value(QStringLiteral("baseline"));
+        if (!bv.isObject())
+            return fail(QStringLiteral("baseline"), "\"baseline\" must be an object of setting name: value");
+        const QJsonObject bo = bv.toObject();
+        for (auto it = bo.begin(); it != bo.end(); ++it) {
+            const auto axis = std::find_if(spec.settings.begin(), spec.settings.end(),
+                                           [&](const SettingAxis &a) { return it.key().toStdString() == a.name; });
+            if (axis == spec.settings.end())
+                return fail(QStringLiteral("baseline"),
+                            "baseline setting \"" + it.key().toStdString() + "\" is not one of the swept settings");
+            const SettingValue value{it.value(), settingText(it.value())};
+            if (std::find(axis->values.begin(), axis->values.end(), value) == axis->values.end())
+                return fail(QStringLiteral("baseline"), "baseline value " + value.text + " of \"" + axis->name
+                                                            + "\" is not among its swept values");
+            spec.baseline.emplace_back(axis->name, value);
+        }
+    }
+
+    if (o.contains(QStringLiteral("max_failed"))) {
+        const double k = o.value(QStringLiteral("max_failed")).toDouble(-1);
+        if (!(k >= 0 && k <= 10 && k == std::floor(k)))
+            return fail(QStringLiteral("max_failed"), "\"max_failed\" must be an integer in [0, 10]");
+        spec.maxFailed = static_cast<int>(k);
+    } else if (spec.kind == ExperimentSpec::Kind::Failures) {
+        spec.maxFailed = 1;
+        for (const SettingAxis &a : spec.settings) {
+            if (a.name != "failures")
+                continue;
+            for (const SettingValue &v : a.values) {
+                Error e;
+                if (const auto t = FailureTraining::parse(v.text, 1000, e); t && t->mode != FailureTraining::Mode::None)
+                    spec.maxFailed = std::max(spec.maxFailed, t->maxFailed);
+            }
+        }
+    }
+
+    if (o.contains(QStringLiteral("targets"))) {
+        const QJsonValue tv = o.value(QStringLiteral("targets"));
+        if (!tv.isArray())
+            return fail(QStringLiteral("targets"), "\"targets\" must be a list of fitness values");
+        for (const QJsonValue &t : tv.toArray()) {
+            if (!t.isDouble())
+                return fail(QStringLiteral("targets"), "\"targets\" must be a list of fitness values");
+            spec.targets.push_back(t.toDouble());
+        }
+    }
+    return spec;
+}
+
+} // namespace loco

@@ -1,0 +1,16 @@
+#pragma once
+
+#include "runscheduler.h"
+
+namespace loco {
+
+// Runs the pending runs one after another in this process; each run uses the
+// whole evaluator thread pool the executor was given.
+class LocalScheduler final : public RunScheduler
+{
+public:
+    Outcome run(const std::vector<std::size_t> &pending, const RunExecutor &execute, const ResultSink &sink,
+                const std::function<bool()> &cancelled, std::string &error) override;
+};
+
+} // namespace loco

@@ -1,0 +1,164 @@
+#include "runexecution.h"
+
+#include "gait/gait.h"
+#include "optim/bestgait.h"
+#include "optim/optimizationrun.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <chrono>
+#include <exception>
+
+namespace loco {
+
+namespace {
+
+QString qs(std::string_view s)
+{
+    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
+}
+
+const SettingValue *findSetting(const PlannedRun &run, std::string_view name)
+{
+    for (const auto &[n, v] : run.settings) {
+        if (n == name)
+            return &v;
+    }
+    return nullptr;
+}
+
+std::string settingOr(const PlannedRun &run, std::string_view name, const char *fallback)
+{
+    const SettingValue *v = findSetting(run, name);
+    return v ? v->text : std::string(fallback);
+}
+
+// The best gait under every scenario of at most K stuck modules, healthy first.
+QByteArray failuresCsv(const LocomotionProblem &problem, const Gait &gait, int maxFailed, Evaluator &evaluator)
+{
+    const LocomotionProblem healthy(problem.organism(), problem.kind(), problem.settings(), problem.config(),
+                                    FailureTraining());
+    const std::vector<FailureScenario> scenarios = stuckCombinations(problem.organism().moduleCount(), maxFailed);
+    const Eigen::VectorXd x =
+        Eigen::Map<const Eigen::VectorXd>(gait.parameters.data(), static_cast<Eigen::Index>(gait.parameters.size()));
+    const std::vector<double> fitness = healthy.evaluateEach({x}, scenarios, evaluator).front();
+    std::string csv = "scenario,failed_count,failed_modules,fitness\n";
+    for (std::size_t i = 0; i < scenarios.size(); ++i) {
+        std::string text = scenarios[i].toString(), modules;
+        int count = 0;
+        for (const auto &[id, f] : scenarios[i].failures()) {
+            modules += (modules.empty() ? "" : ";") + std::to_string(id);
+            ++count;
+        }
+        for (char &c : text) {
+            if (c == ',')
+                c = ';'; // keeps every field free of commas and quotes
+        }
+        char value[40];
+        std::snprintf(value, sizeof value, "%.17g", fitness[i]);
+        csv += (text.empty() ? std::string("none") : text) + ',' + std::to_string(count) + ',' + modules + ',' + value
+               + '\n';
+    }
+    return QByteArray::fromStdString(csv);
+}
+
+} // namespace
+
+RunSetup runSetup(const Study &study, const PlannedRun &run)
+{
+    const ExperimentSpec &spec = study.spec();
+    const Organism &organism = study.organisms()[static_cast<std::size_t>(run.robot)];
+    EvaluationSettings settings;
+    settings.task = *taskFromName(settingOr(run, "task", "forward"));
+    settings.duration = spec.seconds;
+    Error error; // checked when the study was loaded
+    FailureTraining training = *FailureTraining::parse(settingOr(run, "failures", "none"), organism.moduleCount(), error);
+    training.aggregate = *aggregateFromName(settingOr(run, "aggregate", "sum"));
+    MethodOptions options;
+    if (const SettingValue *v = findSetting(run, "r_min"))
+        options.rMin = v->json.toDouble();
+    if (const SettingValue *v = findSetting(run, "vmax"))
+        options.vmax = v->json.toDouble();
+    return RunSetup{LocomotionProblem(organism, *cpgKindFromName(run.cpg), settings, SimConfig(), training), options};
+}
+
+std::optional<RunResult> executeRun(const Study &study, const PlannedRun &planned, Evaluator &evaluator,
+                                    const std::function<bool()> &cancelled, std::string &error)
+{
+    const ExperimentSpec &spec = study.spec();
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        RunSetup setup = runSetup(study, planned);
+        const MethodOptions options = setup.options;
+        OptimizationRun run(std::move(setup.problem), planned.method, planned.seed, options);
+        RunBudget budget;
+        budget.iterations = spec.iterations;
+        budget.evaluations = spec.evaluations;
+        const bool finished = run.run(evaluator, budget, [&](const ProgressRecord &) { return !cancelled(); });
+        if (!finished)
+            return std::nullopt;
+
+        const LocomotionProblem &p = run.problem();
+        const Gait best = bestGait(run);
+        RunResult result;
+        result.index = planned.index;
+        std::string history = ProgressRecord::csvHeader() + "\n";
+        for (const ProgressRecord &r : run.history())
+            history += r.csvRow() + "\n";
+        result.historyCsv = QByteArray::fromStdString(history);
+        result.bestJson = QByteArray::fromStdString(gaitToJson(best));
+        if (spec.kind == ExperimentSpec::Kind::Failures)
+            result.failuresCsv = failuresCsv(p, best, spec.maxFailed, evaluator);
+
+        const bool pso = planned.method == "pso" || planned.method == "fe-pso";
+        const bool fe = planned.method == "fe-pso" || planned.method == "fe-ga";
+        const double rMin = options.rMin.value_or(
+            thesisReliabilityThreshold(planned.method, p.organism().name(), p.kind()).value_or(pso ? 0.8 : 0.7));
+        QJsonObject settings{
+            {QStringLiteral("r_min"), fe ? QJsonValue(rMin) : QJsonValue()},
+            {QStringLiteral("vmax"), pso ? QJsonValue(options.vmax.value_or(0.2)) : QJsonValue()},
+            {QStringLiteral("failures"), qs(p.training().toString())},
+            {QStringLiteral("aggregate"), qs(aggregateName(p.training().aggregate))},
+            {QStringLiteral("task"), qs(taskName(p.settings().task))},
+        };
+        QJsonObject swept;
+        for (const auto &[name, value] : planned.settings)
+            swept.insert(qs(name), value.json);
+        const OptimizerStats stats = run.optimizer().stats();
+        const QJsonObject budgetJson = spec.iterations > 0
+                                           ? QJsonObject{{QStringLiteral("iterations"), spec.iterations}}
+                                           : QJsonObject{{QStringLiteral("evaluations"), static_cast<qint64>(spec.evaluations)}};
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const QJsonObject runJson{
+            {QStringLiteral("id"), qs(planned.id)},
+            {QStringLiteral("group"), qs(planned.group)},
+            {QStringLiteral("index"), static_cast<qint64>(planned.index)},
+            {QStringLiteral("robot"), qs(planned.robotName)},
+            {QStringLiteral("robot_hash"), qs(p.organism().contentHash())},
+            {QStringLiteral("cpg"), qs(planned.cpg)},
+            {QStringLiteral("method"), qs(planned.method)},
+            {QStringLiteral("settings"), settings},
+            {QStringLiteral("swept"), swept},
+            {QStringLiteral("repeat"), planned.repeat},
+            {QStringLiteral("seed"), static_cast<qint64>(planned.seed)},
+            {QStringLiteral("budget"), budgetJson},
+            {QStringLiteral("seconds"), spec.seconds},
+            {QStringLiteral("best_fitness"), stats.bestFitness},
+            {QStringLiteral("true_evaluations"), static_cast<qint64>(run.trueEvaluations())},
+            {QStringLiteral("estimated_evaluations"), static_cast<qint64>(stats.estimatedEvaluations)},
+            {QStringLiteral("iterations"), run.iteration()},
+            {QStringLiteral("wall_seconds"), wall},
+            {QStringLiteral("optimizer_settings"), qs(run.settingsText())},
+            {QStringLiteral("tool"), QStringLiteral("loco " LOCO_VERSION)},
+        };
+        result.runJson = QJsonDocument(runJson).toJson(QJsonDocument::Indented);
+        return result;
+    } catch (const std::exception &e) {
+        error = planned.id + ": " + e.what();
+        return std::nullopt;
+    }
+}
+
+} // namespace loco

@@ -1,0 +1,31 @@
+#pragma once
+
+#include "optim/evaluator.h"
+#include "optim/locomotionproblem.h"
+#include "optim/optimizerfactory.h"
+#include "runresult.h"
+#include "study.h"
+
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace loco {
+
+// A run's problem and method options, built exactly as `loco optimize` builds
+// them from the same options, so both give bit-identical results.
+struct RunSetup
+{
+    LocomotionProblem problem;
+    MethodOptions options;
+};
+
+RunSetup runSetup(const Study &study, const PlannedRun &run);
+
+// Runs one planned run to its budget and renders its files. Returns nullopt
+// when `cancelled` said stop between two iterations (error left empty: the
+// run is abandoned) or when it failed (error says why).
+std::optional<RunResult> executeRun(const Study &study, const PlannedRun &run, Evaluator &evaluator,
+                                    const std::function<bool()> &cancelled, std::string &error);
+
+} // namespace loco

@@ -1,0 +1,119 @@
+#include "study.h"
+
+#include "optim/failuretraining.h"
+#include "organism/gridfile.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+
+#include <set>
+
+namespace loco {
+
+namespace {
+
+// Where a spec's robot entry lives: the path itself relative to the spec's
+// folder, or robots/ENTRY(.grid) in that folder or one of the four above it
+// (specs ship in experiments/ and experiments/quick/ beside robots/).
+std::optional<QString> resolveRobot(const QString &entry, const QString &specDir)
+{
+    const QDir base(specDir);
+    QStringList candidates{base.filePath(entry)};
+    if (!entry.endsWith(QLatin1String(".grid")))
+        candidates.append(base.filePath(entry + QStringLiteral(".grid")));
+    QDir dir(specDir);
+    for (int up = 0; up < 5; ++up) {
+        candidates.append(dir.filePath(QStringLiteral("robots/") + entry));
+        if (!entry.endsWith(QLatin1String(".grid")))
+            candidates.append(dir.filePath(QStringLiteral("robots/") + entry + QStringLiteral(".grid")));
+        if (!dir.cdUp())
+            break;
+    }
+    for (const QString &c : candidates) {
+        if (QFileInfo(c).isFile())
+            return QDir::cleanPath(c);
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+std::optional<Study> Study::load(const std::string &specPath, Errors &errors)
+{
+    QFile file(QString::fromStdString(specPath));
+    if (!file.open(QIODevice::ReadOnly)) {
+        errors.push_back(Error{specPath, 0, 0, "cannot open: " + file.errorString().toStdString()});
+        return std::nullopt;
+    }
+    const QByteArray bytes = file.read(16 * 1024 * 1024);
+    return fromBytes(bytes, specPath, QFileInfo(file).absolutePath().toStdString(), errors);
+}
+
+std::optional<Study> Study::fromBytes(const QByteArray &bytes, const std::string &specFile, const std::string &specDir,
+                                      Errors &errors)
+{
+    Error error;
+    auto spec = parseExperimentSpec(bytes, specFile, error);
+    if (!spec) {
+        errors.push_back(error);
+        return std::nullopt;
+    }
+    Study study;
+    study.m_spec = std::move(*spec);
+    study.m_bytes = bytes;
+    std::vector<std::string> names;
+    for (const std::string &entry : study.m_spec.robots) {
+        const auto path = resolveRobot(QString::fromStdString(entry), QString::fromStdString(specDir));
+        if (!path) {
+            errors.push_back(Error{specFile, 0, 0, "robot \"" + entry + "\" not found (looked beside the spec and in robots/)"});
+            continue;
+        }
+        GridParseResult parsed = loadGridFile(path->toStdString());
+        if (!parsed.ok()) {
+            errors.insert(errors.end(), parsed.errors.begin(), parsed.errors.end());
+            continue;
+        }
+        study.m_robotPaths.push_back(path->toStdString());
+        study.m_organisms.push_back(std::move(parsed.organism));
+        names.push_back(QFileInfo(*path).completeBaseName().toStdString());
+    }
+    if (!errors.empty())
+        return std::nullopt;
+    if (std::set<std::string>(names.begin(), names.end()).size() != names.size()) {
+        errors.push_back(Error{specFile, 0, 0, "two robots have the same file name; run ids need distinct names"});
+        return std::nullopt;
+    }
+    for (const SettingAxis &axis : study.m_spec.settings) {
+        if (axis.name != "failures")
+            continue;
+        for (const SettingValue &v : axis.values) {
+            for (std::size_t r = 0; r < names.size(); ++r) {
+                Error e;
+                if (!FailureTraining::parse(v.text, study.m_organisms[r].moduleCount(), e)) {
+                    errors.push_back(Error{specFile, 0, 0, "failures \"" + v.text + "\" does not fit robot " + names[r]
+                                                               + ": " + e.message});
+                    return std::nullopt;
+                }
+            }
+        }
+    }
+    for (std::size_t r = 0; r < names.size(); ++r) {
+        if (study.m_spec.maxFailed > study.m_organisms[r].moduleCount()) {
+            errors.push_back(Error{specFile, 0, 0, "max_failed " + std::to_string(study.m_spec.maxFailed)
+                                                       + " exceeds the module count of robot " + names[r]});
+            return std::nullopt;
+        }
+    }
+    study.m_runs = enumerateRuns(study.m_spec, names);
+    std::set<std::string> ids;
+    for (const PlannedRun &run : study.m_runs) {
+        if (!ids.insert(run.id).second) {
+            errors.push_back(Error{specFile, 0, 0, "two runs get the same id " + run.id + "; make the setting values distinct"});
+            return std::nullopt;
+        }
+    }
+    return study;
+}
+
+} // namespace loco

@@ -1,0 +1,44 @@
+#pragma once
+
+#include "runresult.h"
+#include "study.h"
+
+#include <QString>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace loco {
+
+// The study directory (docs/experiments.md): study.json, runs/<id>/{run.json,
+// history.csv, best.json, failures.csv} and the runs.csv index. Every file is
+// written atomically and run.json last, so its presence means "finished".
+class StudyDirectory final
+{
+public:
+    // Starts a study in `dir` (made if missing); refuses one that holds a study already.
+    static std::optional<StudyDirectory> create(const QString &dir, const Study &study, std::string &error);
+    // Reopens the study in `dir`; refuses when its study.json is another spec
+    // or a finished run was made from a robot file that has changed since.
+    static std::optional<StudyDirectory> resume(const QString &dir, const Study &study, std::string &error);
+
+    const QString &path() const { return m_dir; }
+    bool isFinished(std::size_t index) const { return m_rows[index].has_value(); }
+    std::size_t finishedCount() const;
+
+    // Writes a finished run's files and then rewrites runs.csv; a message when it cannot.
+    std::optional<std::string> write(const RunResult &result);
+
+    static std::string indexHeader();
+
+private:
+    StudyDirectory(QString dir, const Study &study);
+    std::optional<std::string> writeIndex() const;
+
+    QString m_dir;
+    std::vector<std::string> m_ids;
+    std::vector<std::optional<std::string>> m_rows; // runs.csv row of each planned run, when finished
+};
+
+} // namespace loco

@@ -1,20 +1,29 @@
 // loco: the LocoStudio command line. Each verb parses its own options.
 #include "exitcode.h"
 #include "benchcommand.h"
+#include "exportcommand.h"
+#include "experimentcommand.h"
 #include "failurescommand.h"
 #include "gaitcommand.h"
 #include "optimizecommand.h"
+#include "pushcommand.h"
+#include "robotinfocommand.h"
+#include "stopcommand.h"
+#include "telemetrycommand.h"
 #include "rendercommand.h"
+#include "reportcommand.h"
 #include "infocommand.h"
 #include "simulatecommand.h"
 #include "validatecommand.h"
 
+#include <QApplication>
 #include <QCoreApplication>
 #include <QStringList>
 
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <memory>
 
 namespace {
 
@@ -29,7 +38,14 @@ const char *const kUsage =
     "  render ROBOT --gait G --out DIR   PNG frames of a simulated gait\n"
     "  bench sim [--json]      simulation and rendering speed\n"
     "  optimize ROBOT --cpg K --method M   tune a CPG (pso, ga, fe-*, cmaes, hybrid)\n"
-    "  failures ROBOT --gait G --max-failed K   a gait under every failure\n\n"
+    "  failures ROBOT --gait G --max-failed K   a gait under every failure\n"
+    "  experiment SPEC --out DIR [--resume]   run a study (also under mpirun)\n"
+    "  report DIR              report.html, tables and figures of a study\n"
+    "  export urdf ROBOT | export c GAIT   URDF of the robot, C99 firmware of a gait\n"
+    "  push GAIT --to URL [--start]   upload a gait to a robot (and run it)\n"
+    "  stop --to URL [--emergency]    stop a robot (at once with --emergency)\n"
+    "  telemetry --to URL [--csv F]   record a robot's commanded and actual angles\n"
+    "  robot-info --to URL [--json]   who a robot is: modules, organism, gait\n\n"
     "Options:\n"
     "  -h, --help              show this help (or 'loco VERB --help')\n"
     "  -v, --version           show the version\n\n"
@@ -39,7 +55,13 @@ const char *const kUsage =
 
 int main(int argc, char **argv)
 {
-    QCoreApplication app(argc, argv);
+    // QCustomPlot draws on QPixmap: the verbs that write figures need a
+    // QApplication, on the offscreen platform unless one is chosen.
+    const bool draws = argc > 1 && (qstrcmp(argv[1], "report") == 0 || qstrcmp(argv[1], "experiment") == 0);
+    if (draws && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    const std::unique_ptr<QCoreApplication> app =
+        draws ? std::make_unique<QApplication>(argc, argv) : std::make_unique<QCoreApplication>(argc, argv);
     QCoreApplication::setApplicationName(QStringLiteral("loco"));
     QCoreApplication::setApplicationVersion(QStringLiteral(LOCO_VERSION));
 
@@ -66,6 +88,13 @@ int main(int argc, char **argv)
         {QStringLiteral("bench"), loco::cli::runBench},
         {QStringLiteral("optimize"), loco::cli::runOptimize},
         {QStringLiteral("failures"), loco::cli::runFailures},
+        {QStringLiteral("push"), loco::cli::runPush},
+        {QStringLiteral("stop"), loco::cli::runStop},
+        {QStringLiteral("telemetry"), loco::cli::runTelemetry},
+        {QStringLiteral("robot-info"), loco::cli::runRobotInfo},
+        {QStringLiteral("report"), loco::cli::runReport},
+        {QStringLiteral("experiment"), loco::cli::runExperiment},
+        {QStringLiteral("export"), loco::cli::runExport},
     };
     const auto it = verbs.find(verb);
     if (it == verbs.end()) {

@@ -1,0 +1,10 @@
+#pragma once
+
+#include <QStringList>
+
+namespace loco::cli {
+
+// `loco report DIR`: (re)writes the report of a finished or partial study.
+int runReport(const QStringList &arguments);
+
+} // namespace loco::cli

@@ -1,0 +1,44 @@
+#include "experiment/analysisresults.h"
+
+#include <QDir>
+#include <QSaveFile>
+
+namespace loco {
+
+AnalysisResults analyseStudy(const AnalysisStudy &study)
+{
+    AnalysisResults results;
+    if (study.kind == "sweep") {
+        results.sweep = analyseSweep(study);
+        results.tables.emplace_back("sweep.csv", sweepCsv(*results.sweep));
+        results.tables.emplace_back("sweep_choice.csv", sweepChoiceCsv(*results.sweep));
+    } else if (study.kind == "comparison") {
+        results.comparison = analyseComparison(study);
+        results.tables.emplace_back("comparison_boxes.csv", comparisonBoxesCsv(*results.comparison));
+        results.tables.emplace_back("comparison_median.csv", comparisonMedianCsv(*results.comparison));
+        results.tables.emplace_back("comparison_targets.csv", comparisonTargetsCsv(*results.comparison));
+    } else if (study.kind == "failures") {
+        results.failures = analyseFailures(study);
+        results.tables.emplace_back("failures.csv", failuresCsv(*results.failures));
+        results.tables.emplace_back("failures_worst.csv", failuresWorstCsv(*results.failures));
+    }
+    return results;
+}
+
+std::optional<Error> writeAnalysisTables(const QString &dir, const AnalysisResults &results)
+{
+    const QString tables = QDir(dir).filePath(QStringLiteral("tables"));
+    if (!QDir().mkpath(tables))
+        return Error{QDir::toNativeSeparators(tables).toStdString(), 0, 0, "cannot create the folder"};
+    for (const auto &[name, text] : results.tables) {
+        const QString path = QDir(tables).filePath(QString::fromStdString(name));
+        QSaveFile file(path);
+        const QByteArray bytes = QByteArray::fromStdString(text);
+        if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
+            return Error{QDir::toNativeSeparators(path).toStdString(), 0, 0,
+                         "cannot write: " + file.errorString().toStdString()};
+    }
+    return std::nullopt;
+}
+
+} // namespace loco

@@ -1,0 +1,14 @@
+# The study report's statistics and analyses; included from tests/ so it does
+# not depend on the runner's tests/experiment/CMakeLists.txt.
+# Included from tests/ and possibly again from tests/experiment/: define once.
+if(TARGET test_report_statistics)
+  return()
+endif()
+foreach(unit statistics analysis)
+  add_executable(test_report_${unit} ${CMAKE_CURRENT_LIST_DIR}/test_${unit}.cpp)
+  target_link_libraries(test_report_${unit} PRIVATE loco_core GTest::gtest_main)
+  target_compile_definitions(test_report_${unit} PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(test_report_${unit}
+    TEST_PREFIX "experiment.${unit}."
+    PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS core TIMEOUT 60)
+endforeach()

@@ -6,6 +6,7 @@
 #include "failures/gaittable.h"
 #include "failures/parametereditor.h"
 #include "failures/signalsplot.h"
+#include "hardware/hardwarepanel.h"
 #include "documentfiles.h"
 #include "languageswitcher.h"
 #include "optimizer/optimizationjob.h"
@@ -140,6 +141,9 @@ void MainWindow::createDocks()
     gaitsLayout->addWidget(m_parameters, 2);
     m_gaitsDock = addDock(gaits, QStringLiteral("GaitsDock"), Qt::RightDockWidgetArea);
     tabifyDockWidget(m_failuresDock, m_gaitsDock);
+    m_hardware = new HardwarePanel(m_document, m_settings, this);
+    m_hardwareDock = addDock(m_hardware, QStringLiteral("HardwareDock"), Qt::RightDockWidgetArea);
+    tabifyDockWidget(m_gaitsDock, m_hardwareDock);
 
     m_progress = new ProgressPlot(this);
     m_optimizer->setProgressPlot(m_progress);
@@ -222,7 +226,8 @@ void MainWindow::createMenusAndToolbar()
     m_viewMenu = menuBar()->addMenu(QString());
     m_viewMenu->addActions({m_playAction, m_restartAction, m_resetCameraAction});
     m_viewMenu->addSeparator();
-    for (QDockWidget *dock : {m_organismDock, m_optimizerDock, m_failuresDock, m_gaitsDock, m_progressDock, m_signalsDock})
+    for (QDockWidget *dock : {m_organismDock, m_optimizerDock, m_failuresDock, m_gaitsDock, m_hardwareDock, m_progressDock,
+                              m_signalsDock})
         m_viewMenu->addAction(dock->toggleViewAction());
 
     m_settingsMenu = menuBar()->addMenu(QString());
@@ -239,6 +244,10 @@ void MainWindow::createMenusAndToolbar()
     m_toolbar->addActions({m_undoAction, m_redoAction});
     m_toolbar->addSeparator();
     m_toolbar->addActions({m_playAction, m_restartAction, m_resetCameraAction});
+    m_toolbar->addSeparator();
+    // Esc works anywhere in the window while a robot is connected.
+    addAction(m_hardware->emergencyStopAction());
+    m_toolbar->addAction(m_hardware->emergencyStopAction());
 }
 
 void MainWindow::connectPanels()
@@ -247,6 +256,8 @@ void MainWindow::connectPanels()
     connect(m_editor, &OrganismEditor::moduleFailureToggleRequested, m_failures, &FailurePanel::cycleFailure);
     connect(m_editor, &OrganismEditor::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, 4000); });
     connect(m_view, &SimView::moduleClicked, m_failures, &FailurePanel::cycleFailure);
+    connect(m_hardware, &HardwarePanel::robotFaultsChanged, m_failures, &FailurePanel::setRobotFaults);
+    connect(m_hardware, &HardwarePanel::statusChanged, this, [this](const QString &m) { statusBar()->showMessage(m, 6000); });
     connect(m_view, &SimView::statsChanged, this, [this](double realtime, double fps) {
         m_speedLabel->setText(tr("Simulation %1× real time").arg(realtime, 0, 'f', realtime < 10 ? 1 : 0));
         m_fpsLabel->setText(tr("%1 frames/s").arg(fps, 0, 'f', 0));
@@ -321,6 +332,7 @@ void MainWindow::retranslateUi()
     m_optimizerDock->setWindowTitle(tr("Optimizer"));
     m_failuresDock->setWindowTitle(tr("Failures"));
     m_gaitsDock->setWindowTitle(tr("Gaits"));
+    m_hardwareDock->setWindowTitle(tr("Hardware"));
     m_progressDock->setWindowTitle(tr("Progress"));
     m_signalsDock->setWindowTitle(tr("Signals"));
     updateRecentMenu();

@@ -15,6 +15,7 @@ namespace loco {
 
 class FailurePanel;
 class GaitTable;
+class HardwarePanel;
 class LanguageSwitcher;
 class OptimizerPanel;
 class OrganismEditor;
@@ -54,6 +55,7 @@ public:
     OptimizerPanel *optimizerPanel() const { return m_optimizer; }
     ProgressPlot *progressPlot() const { return m_progress; }
     FailurePanel *failurePanel() const { return m_failures; }
+    HardwarePanel *hardwarePanel() const { return m_hardware; }
     DocumentFiles *files() const { return m_files; }
     QString currentFile() const;
 
@@ -98,12 +100,14 @@ private:
     FailurePanel *m_failures = nullptr;
     GaitTable *m_gaits = nullptr;
     ParameterEditor *m_parameters = nullptr;
+    HardwarePanel *m_hardware = nullptr;
     QDockWidget *m_organismDock = nullptr;
     QDockWidget *m_optimizerDock = nullptr;
     QDockWidget *m_progressDock = nullptr;
     QDockWidget *m_signalsDock = nullptr;
     QDockWidget *m_failuresDock = nullptr;
     QDockWidget *m_gaitsDock = nullptr;
+    QDockWidget *m_hardwareDock = nullptr;
 
     QLabel *m_speedLabel = nullptr;
     QLabel *m_fpsLabel = nullptr;

@@ -34,6 +34,7 @@ namespace {
 
 constexpr int kValueColumn = 2;
 constexpr int kStateColumn = 1;
+constexpr int kRobotColumn = 3;
 constexpr double kHalfPi = std::numbers::pi / 2;
 // What cycleFailure and a fresh combo choice start from.
 constexpr double kDefaultStuckAngle = 0.0; // the thesis's case
@@ -55,7 +56,7 @@ double defaultValue(ModuleHealth health)
 
 FailurePanel::FailurePanel(StudioDocument *document, QWidget *parent) : QWidget(parent), m_document(document)
 {
-    m_table = new QTableWidget(0, 3, this);
+    m_table = new QTableWidget(0, 4, this);
     m_table->verticalHeader()->hide();
     m_table->setSelectionMode(QAbstractItemView::NoSelection);
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
@@ -208,7 +209,13 @@ void FailurePanel::rebuildRows()
         auto *spin = new QDoubleSpinBox(m_table);
         connect(spin, &QDoubleSpinBox::valueChanged, this, [this, id](double value) { valueEdited(id, value); });
         m_table->setCellWidget(row, kValueColumn, spin);
+
+        auto *robot = new QTableWidgetItem;
+        robot->setFlags(Qt::ItemIsEnabled);
+        robot->setForeground(QColor(183, 28, 28));
+        m_table->setItem(row, kRobotColumn, robot);
     }
+    showRobotFaults();
     retranslate();
     refreshRows();
 }
@@ -387,6 +394,20 @@ void FailurePanel::requestTraining()
     Q_EMIT trainForScenariosRequested(scenarios);
 }
 
+void FailurePanel::setRobotFaults(const std::map<int, QString> &faults)
+{
+    m_robotFaults = faults;
+    showRobotFaults();
+}
+
+void FailurePanel::showRobotFaults()
+{
+    for (int id = 1; id <= m_table->rowCount(); ++id) {
+        const auto it = m_robotFaults.find(id);
+        m_table->item(id - 1, kRobotColumn)->setText(it == m_robotFaults.end() ? QString() : it->second);
+    }
+}
+
 void FailurePanel::updateButtons()
 {
     const bool valid = m_document->organism().has_value();
@@ -411,7 +432,8 @@ void FailurePanel::exportMatrix()
 
 void FailurePanel::retranslate()
 {
-    m_table->setHorizontalHeaderLabels({tr("Module"), tr("State"), tr("Value")});
+    m_table->setHorizontalHeaderLabels({tr("Module"), tr("State"), tr("Value"), tr("Robot reports")});
+    m_table->horizontalHeaderItem(kRobotColumn)->setToolTip(tr("What the connected robot says is wrong with the module"));
     for (int id = 1; id <= m_table->rowCount(); ++id) {
         m_table->item(id - 1, 0)->setText(tr("Module %1").arg(id));
         QComboBox *combo = stateEditor(id);

@@ -3,8 +3,10 @@
 #include "failurematrix.h"
 #include "sim/failurescenario.h"
 
+#include <QString>
 #include <QWidget>
 
+#include <map>
 #include <memory>
 #include <vector>
 
@@ -64,6 +66,9 @@ public Q_SLOTS:
     // Emits trainForScenariosRequested with the healthy robot and the
     // current scenario.
     void requestTraining();
+    // What a connected robot says is wrong with its modules (module id →
+    // short text), shown in the "Robot reports" column; empty clears it.
+    void setRobotFaults(const std::map<int, QString> &faults);
 
 Q_SIGNALS:
     void trainForScenariosRequested(const std::vector<loco::FailureScenario> &scenarios);
@@ -85,6 +90,7 @@ private:
     void abandonJob();
     void exportMatrix();
     void retranslate();
+    void showRobotFaults();
 
     StudioDocument *m_document;
     QTableWidget *m_table = nullptr;
@@ -103,6 +109,7 @@ private:
     int m_threads = 0;
     FailureMatrix m_matrix;
     std::unique_ptr<FailureMatrixJob> m_job;
+    std::map<int, QString> m_robotFaults;
 };
 
 } // namespace loco

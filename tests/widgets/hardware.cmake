@@ -1,0 +1,9 @@
+# Hardware panel against the real robot emulator over loopback TCP.
+add_executable(test_hardwarepanel test_hardwarepanel.cpp)
+target_link_libraries(test_hardwarepanel PRIVATE loco_widgets Qt6::Test)
+target_compile_definitions(test_hardwarepanel PRIVATE
+  LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LOCO_ROBOTD="$<TARGET_FILE:loco-robotd>")
+add_dependencies(test_hardwarepanel loco-robotd)
+add_test(NAME gui.hardwarepanel COMMAND test_hardwarepanel)
+set_tests_properties(gui.hardwarepanel PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 180)

@@ -1,0 +1,373 @@
+// Hardware panel against the real robot emulator (loco-robotd) over
+// loopback TCP: connect, organism check, push, start, telemetry against
+// the simulation, emergency stop, a refused gait, a robot that dies
+// mid-session, a streamed nonlinear gait, and faults in the failure panel.
+// Set LOCO_GRAB_DIR to also write a PNG of the panel with live curves there.
+#include "failures/failurepanel.h"
+#include "failures/wavegait.h"
+#include "hardware/hardwarepanel.h"
+#include "hardware/setpointstreamer.h"
+#include "hardware/telemetryplot.h"
+#include "studiodocument.h"
+
+#include "cpg/cpg.h"
+#include "hardware/robotclient.h"
+#include "organism/gridfile.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QProcess>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+#include "optimizer/qcustomplotheader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+using namespace loco;
+
+namespace {
+
+constexpr int kWaitMs = 15000; // generous: CI runs these under sanitizers and load
+
+Organism robot(const char *name)
+{
+    return loadGridFile(std::string(LOCO_SOURCE_DIR "/robots/") + name + ".grid").organism;
+}
+
+// One loco-robotd on 127.0.0.1, any free port; killed with the object.
+class Robotd
+{
+public:
+    explicit Robotd(const char *robotName, const QStringList &extra = {})
+    {
+        m_process.setProgram(QStringLiteral(LOCO_ROBOTD));
+        m_process.setArguments(QStringList{QStringLiteral("--robot"),
+                                           QStringLiteral(LOCO_SOURCE_DIR "/robots/%1.grid").arg(robotName),
+                                           QStringLiteral("--listen"), QStringLiteral("tcp://127.0.0.1:0"),
+                                           QStringLiteral("--quiet")} +
+                               extra);
+        m_process.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+        m_process.start();
+        // It prints "listening URL" once it accepts connections.
+        QElapsedTimer clock;
+        clock.start();
+        QByteArray out;
+        while (clock.elapsed() < kWaitMs && !out.contains('\n') && m_process.state() != QProcess::NotRunning) {
+            m_process.waitForReadyRead(100);
+            out += m_process.readAll();
+        }
+        const QString line = QString::fromUtf8(out).trimmed();
+        if (line.startsWith(QLatin1String("listening ")))
+            m_url = line.mid(10);
+    }
+    ~Robotd() { kill(); }
+
+    QString url() const { return m_url; }
+    void kill()
+    {
+        if (m_process.state() != QProcess::NotRunning) {
+            m_process.kill();
+            m_process.waitForFinished(5000);
+        }
+    }
+
+private:
+    QProcess m_process;
+    QString m_url;
+};
+
+// A panel with its own settings file, its document and a snake5 wave gait.
+struct Fixture
+{
+    QTemporaryDir dir;
+    QSettings settings{dir.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat};
+    StudioDocument document;
+    std::unique_ptr<HardwarePanel> panel;
+
+    explicit Fixture(const char *organism = "snake5")
+    {
+        const Organism o = robot(organism);
+        document.setOrganism(o);
+        document.addGait({QStringLiteral("wave"), travellingWaveGait(o)});
+        document.setCurrentGait(0);
+        panel = std::make_unique<HardwarePanel>(&document, settings);
+        panel->resize(700, 800);
+    }
+    void connectTo(const QString &url)
+    {
+        panel->urlBox()->setCurrentText(url);
+        QTest::mouseClick(panel->connectButton(), Qt::LeftButton);
+    }
+};
+
+bool anyVisibleData(TelemetryPlot *plot, int moduleId)
+{
+    return plot->commandedGraph(moduleId)->dataCount() > 0 && plot->actualGraph(moduleId)->dataCount() > 0;
+}
+
+bool anyCommandedAbove(const Telemetry &t, double rad)
+{
+    return std::any_of(t.modules.begin(), t.modules.end(),
+                       [rad](const ModuleTelemetry &m) { return std::abs(m.commanded) > rad; });
+}
+
+} // namespace
+
+class TestHardwarePanel : public QObject
+{
+    Q_OBJECT
+
+private Q_SLOTS:
+    void initTestCase()
+    {
+        QVERIFY2(QFileInfo::exists(QStringLiteral(LOCO_ROBOTD)), LOCO_ROBOTD);
+    }
+
+    void pushStartTelemetryEmergencyStop()
+    {
+        Robotd robotd("snake5");
+        QVERIFY(!robotd.url().isEmpty());
+        Fixture f;
+        f.panel->show();
+        QVERIFY(QTest::qWaitForWindowActive(f.panel.get()));
+        QVERIFY(!f.panel->emergencyStopAction()->isEnabled());
+        QVERIFY(!f.panel->pushButton()->isEnabled());
+        QSignalSpy connection(f.panel.get(), &HardwarePanel::connectionChanged);
+
+        f.connectTo(robotd.url());
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->isConnected(), kWaitMs);
+        QCOMPARE(connection.count(), 1);
+        QCOMPARE(f.settings.value(QLatin1String(HardwarePanel::kUrlKey)).toString(), robotd.url());
+        QVERIFY2(f.panel->statusText().contains(robotd.url()), qPrintable(f.panel->statusText()));
+        QVERIFY(f.panel->robotInfoText().contains(QLatin1String("loco-robotd")));
+        QVERIFY(f.panel->robotInfoText().contains(QLatin1String("Modules: 5")));
+        QVERIFY(f.panel->robotInfoText().contains(QLatin1String("snake5")));
+        QVERIFY(f.panel->organismMatches());
+        QVERIFY2(f.panel->organismCheckText().contains(QLatin1String("matches")),
+                 qPrintable(f.panel->organismCheckText()));
+        QVERIFY(f.panel->emergencyStopAction()->isEnabled());
+        QVERIFY(f.panel->pushButton()->isEnabled());
+        QVERIFY(!f.panel->startButton()->isEnabled()); // nothing pushed yet
+        QVERIFY(!f.panel->startButton()->toolTip().isEmpty());
+
+        QTest::mouseClick(f.panel->pushButton(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->robotGait().has_value(), kWaitMs);
+        QVERIFY2(f.panel->statusText().contains(QLatin1String("Pushed")), qPrintable(f.panel->statusText()));
+        QCOMPARE(f.panel->pushProgress()->value(), f.panel->pushProgress()->maximum());
+        QVERIFY(f.panel->pushProgress()->maximum() > 1);
+        // The simulator's own run of the wave, for the comparison.
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->telemetryPlot()->simulationSampleCount() > 100, kWaitMs);
+        QVERIFY(f.panel->telemetryPlot()->simulatedGraph(3)->dataCount() > 100);
+
+        QVERIFY(f.panel->startButton()->isEnabled());
+        QTest::mouseClick(f.panel->startButton(), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(f.panel->lastTelemetry().state, std::uint8_t(RobotState::Running), kWaitMs);
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->telemetryPlot()->robotSampleCount() >= 10, kWaitMs);
+        for (int id = 1; id <= 5; ++id)
+            QVERIFY(anyVisibleData(f.panel->telemetryPlot(), id));
+        // The wave moves the hinges: some commanded angle is away from 0.
+        QTRY_VERIFY_WITH_TIMEOUT(std::abs(f.panel->lastTelemetry().modules.at(0).commanded) > 0.05, kWaitMs);
+        QVERIFY(!f.panel->pushButton()->isEnabled()); // not while it moves
+
+        // One module only; the others are hidden.
+        f.panel->telemetryPlot()->setVisibleModule(2);
+        QVERIFY(f.panel->telemetryPlot()->actualGraph(2)->visible());
+        QVERIFY(!f.panel->telemetryPlot()->actualGraph(1)->visible());
+        QVERIFY(!f.panel->telemetryPlot()->simulatedGraph(4)->visible());
+        f.panel->telemetryPlot()->setVisibleModule(0);
+        QVERIFY(f.panel->telemetryPlot()->actualGraph(1)->visible());
+        for (const char *suffix : {"png", "svg", "pdf"}) {
+            const QString path = f.dir.filePath(QStringLiteral("telemetry.%1").arg(QLatin1String(suffix)));
+            QVERIFY(f.panel->telemetryPlot()->exportTo(path, 640, 400));
+            QVERIFY(QFileInfo(path).size() > 0);
+        }
+
+        if (qEnvironmentVariableIsSet("LOCO_GRAB_DIR")) {
+            QTest::qWait(3000); // a few seconds of curves
+            f.panel->telemetryPlot()->replotNow();
+            QVERIFY(f.panel->grab().save(qEnvironmentVariable("LOCO_GRAB_DIR") + QStringLiteral("/hardwarepanel.png")));
+        }
+
+        // Esc is the emergency stop.
+        QTest::keyClick(f.panel.get(), Qt::Key_Escape);
+        QTRY_COMPARE_WITH_TIMEOUT(f.panel->lastTelemetry().state, std::uint8_t(RobotState::EStopped), kWaitMs);
+        QCOMPARE(f.panel->lastTelemetry().stopReason, std::uint8_t(StopReason::Emergency));
+        QVERIFY2(f.panel->robotStateText().contains(QLatin1String("emergency-stopped")),
+                 qPrintable(f.panel->robotStateText()));
+        QVERIFY(f.panel->emergencyStopAction()->isEnabled());
+        QVERIFY(!f.panel->startButton()->isEnabled());
+        QVERIFY(f.panel->startButton()->toolTip().contains(QLatin1String("Stop")));
+        // Stop clears it; the gait can run again.
+        QTest::mouseClick(f.panel->stopButton(), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(f.panel->lastTelemetry().state, std::uint8_t(RobotState::Idle), kWaitMs);
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->startButton()->isEnabled(), kWaitMs);
+
+        QTest::mouseClick(f.panel->connectButton(), Qt::LeftButton);
+        QVERIFY(!f.panel->isConnected());
+        QCOMPARE(connection.count(), 2);
+        QVERIFY(!f.panel->emergencyStopAction()->isEnabled());
+        QVERIFY(!f.panel->pushButton()->isEnabled());
+        QVERIFY(f.panel->statusText().contains(QLatin1String("Disconnected from")));
+        QVERIFY(f.panel->robotInfoText().contains(QLatin1String("No robot")));
+
+        // The URL is remembered for the next panel.
+        HardwarePanel again(&f.document, f.settings);
+        QCOMPARE(again.urlBox()->currentText(), robotd.url());
+    }
+
+    void anotherOrganismIsRefused()
+    {
+        Robotd robotd("cross");
+        QVERIFY(!robotd.url().isEmpty());
+        Fixture f("snake5");
+        f.connectTo(QStringLiteral("tcp//nowhere"));
+        QVERIFY2(f.panel->statusText().contains(QLatin1String("Not a robot link")), qPrintable(f.panel->statusText()));
+        QVERIFY(!f.panel->isConnected());
+        f.connectTo(robotd.url());
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->isConnected(), kWaitMs);
+        QVERIFY(!f.panel->organismMatches());
+        const QString check = f.panel->organismCheckText();
+        QVERIFY2(check.contains(QLatin1String("cross")) && check.contains(QLatin1String("snake5")), qPrintable(check));
+        QVERIFY(!f.panel->pushButton()->isEnabled());
+        QVERIFY2(f.panel->pushButton()->toolTip().contains(QLatin1String("not the document's organism")),
+                 qPrintable(f.panel->pushButton()->toolTip()));
+        QVERIFY(f.panel->emergencyStopAction()->isEnabled());
+
+        // The document becomes the cross, but its gait is still the snake's:
+        // the robot itself refuses it, and says why.
+        f.document.setOrganism(robot("cross"));
+        QVERIFY(f.panel->organismMatches());
+        QVERIFY(f.panel->pushButton()->isEnabled());
+        QVERIFY(f.panel->pushButton()->toolTip().contains(QLatin1String("refuse")));
+        QTest::mouseClick(f.panel->pushButton(), Qt::LeftButton);
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->statusText().contains(QLatin1String("refused")), kWaitMs);
+        QVERIFY2(f.panel->statusText().contains(QLatin1String("snake5")), qPrintable(f.panel->statusText()));
+        QVERIFY(!f.panel->robotGait());
+        QVERIFY(f.panel->isConnected());
+
+        // The panel keeps working: the cross's own wave goes through and runs.
+        f.document.setCurrentGait(f.document.addGait({QStringLiteral("cross wave"), travellingWaveGait(robot("cross"))}));
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->pushButton()->isEnabled(), kWaitMs);
+        f.panel->pushCurrentGait();
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->robotGait().has_value(), kWaitMs);
+        f.panel->startGait();
+        QTRY_COMPARE_WITH_TIMEOUT(f.panel->lastTelemetry().state, std::uint8_t(RobotState::Running), kWaitMs);
+        f.panel->stopGait();
+        QTRY_COMPARE_WITH_TIMEOUT(f.panel->lastTelemetry().state, std::uint8_t(RobotState::Idle), kWaitMs);
+        f.panel->disconnectFromRobot();
+    }
+
+    void deadRobotIsReportedWithoutStallingTheGui()
+    {
+        auto robotd = std::make_unique<Robotd>("snake5");
+        const QString url = robotd->url();
+        QVERIFY(!url.isEmpty());
+        Fixture f;
+        f.connectTo(url);
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->isConnected(), kWaitMs);
+        f.panel->pushCurrentGait();
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->robotGait().has_value(), kWaitMs);
+        f.panel->startGait();
+        QTRY_COMPARE_WITH_TIMEOUT(f.panel->lastTelemetry().state, std::uint8_t(RobotState::Running), kWaitMs);
+
+        // A timer on the GUI thread: the longest gap between its ticks is
+        // how long the GUI stalled.
+        QTimer ticker;
+        QElapsedTimer sinceTick;
+        qint64 worstGapMs = 0;
+        QObject::connect(&ticker, &QTimer::timeout, &ticker, [&] {
+            worstGapMs = std::max(worstGapMs, sinceTick.restart());
+        });
+        QStringList statuses;
+        QObject::connect(f.panel.get(), &HardwarePanel::statusChanged, f.panel.get(),
+                         [&](const QString &s) { statuses << s; });
+        QSignalSpy connection(f.panel.get(), &HardwarePanel::connectionChanged);
+        sinceTick.start();
+        ticker.start(10);
+
+        robotd->kill();
+        QTRY_VERIFY_WITH_TIMEOUT(connection.count() == 1, kWaitMs);
+        ticker.stop();
+        QCOMPARE(connection.at(0).at(0).toBool(), false);
+        QVERIFY(!f.panel->isConnected());
+        const QString status = f.panel->statusText();
+        QVERIFY2(status.startsWith(QLatin1String("Error")) && status.contains(url), qPrintable(status));
+        QVERIFY2(statuses.filter(QStringLiteral("Reconnecting")).size() >= 1, qPrintable(statuses.join('\n')));
+        QVERIFY2(worstGapMs < 500, qPrintable(QString::number(worstGapMs)));
+        QVERIFY(!f.panel->emergencyStopAction()->isEnabled());
+        QVERIFY(f.panel->connectButton()->isEnabled());
+        qInfo("GUI thread: longest gap between 10 ms ticks while the robot died: %lld ms", worstGapMs);
+    }
+
+    void nonlinearGaitStreamsSetpoints()
+    {
+        Robotd robotd("snake5");
+        QVERIFY(!robotd.url().isEmpty());
+        Fixture f;
+        // The middle of every bound: coupled oscillators that do move.
+        const Organism o = robot("snake5");
+        std::vector<double> p;
+        for (const ParameterSpec &s : cpgParameterSpecs(CpgKind::Nonlinear, o.moduleCount()))
+            p.push_back((s.lower + s.upper) / 2);
+        f.document.setCurrentGait(f.document.addGait({QStringLiteral("coupled"), gaitFor(o, CpgKind::Nonlinear, p)}));
+        f.connectTo(robotd.url());
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->isConnected(), kWaitMs);
+        f.panel->pushCurrentGait();
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->robotGait().has_value(), kWaitMs);
+        QCOMPARE(f.panel->robotGait()->kind, CpgKind::Nonlinear);
+        QVERIFY(f.panel->startButton()->toolTip().contains(QLatin1String("streamed")));
+        f.panel->startGait();
+        QElapsedTimer streaming;
+        streaming.start();
+        QTRY_COMPARE_WITH_TIMEOUT(f.panel->lastTelemetry().state, std::uint8_t(RobotState::Streaming), kWaitMs);
+        QVERIFY(f.panel->streamer()->isStreaming());
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->streamer()->setpointsSent() >= 40, kWaitMs);
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->telemetryPlot()->robotSampleCount() >= 10, kWaitMs);
+        // The robot follows what we stream (the oscillators' amplitude
+        // grows from 0 first).
+        QTRY_VERIFY_WITH_TIMEOUT(anyCommandedAbove(f.panel->lastTelemetry(), 0.02), kWaitMs);
+        QCOMPARE(f.panel->lastTelemetry().state, std::uint8_t(RobotState::Streaming));
+        qInfo("streamed %lld setpoints in %.2f s (asked %.0f Hz); robot buffer underruns %u",
+              f.panel->streamer()->setpointsSent(), streaming.elapsed() / 1000.0, f.panel->streamer()->rateHz(),
+              f.panel->lastTelemetry().streamUnderruns);
+        f.panel->stopGait();
+        QVERIFY(!f.panel->streamer()->isStreaming());
+        QTRY_COMPARE_WITH_TIMEOUT(f.panel->lastTelemetry().state, std::uint8_t(RobotState::Idle), kWaitMs);
+        f.panel->disconnectFromRobot();
+    }
+
+    void robotFaultsReachTheFailurePanel()
+    {
+        Robotd robotd("snake5", {QStringLiteral("--fail"), QStringLiteral("3:limp")});
+        QVERIFY(!robotd.url().isEmpty());
+        Fixture f;
+        FailurePanel failures(&f.document);
+        QObject::connect(f.panel.get(), &HardwarePanel::robotFaultsChanged, &failures, &FailurePanel::setRobotFaults);
+        auto *table = failures.findChild<QTableWidget *>();
+        QVERIFY(table && table->columnCount() == 4);
+        QSignalSpy faults(f.panel.get(), &HardwarePanel::robotFaultsChanged);
+
+        f.connectTo(robotd.url());
+        QTRY_VERIFY_WITH_TIMEOUT(table->item(2, 3)->text() == QLatin1String("disabled"), kWaitMs);
+        QVERIFY(table->item(0, 3)->text().isEmpty());
+        const auto last = faults.last().at(0).value<std::map<int, QString>>();
+        QCOMPARE(last.count(3), 1u);
+
+        f.panel->disconnectFromRobot();
+        QVERIFY(table->item(2, 3)->text().isEmpty());
+    }
+};
+
+QTEST_MAIN(TestHardwarePanel)
+#include "test_hardwarepanel.moc"

@@ -1,0 +1,598 @@
+#include "hardwarepanel.h"
+
+#include "failures/signalsjob.h"
+#include "robotinfoview.h"
+#include "setpointstreamer.h"
+#include "studiodocument.h"
+#include "telemetryplot.h"
+
+#include "hardware/linkurl.h"
+#include "hardware/robotclient.h"
+#include "hardware/uploadassembler.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QEvent>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSplitter>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <span>
+
+namespace loco {
+
+namespace {
+
+constexpr int kMaxRecentUrls = 8;
+constexpr int kTelemetryHz = 25;          // enough for the plot and the fault column
+constexpr int kFeedbackTelemetryHz = 50;  // the feedback CPG reads the measured angles
+constexpr int kOscillatorStartDelayMs = 200; // every module starts on the same robot tick
+constexpr double kMinSimulationSeconds = 30;
+const char *const kDefaultUrl = "tcp://127.0.0.1:7700";
+
+QByteArray gaitBytes(const Gait &gait)
+{
+    const std::string json = gaitToJson(gait);
+    return QByteArray(json.data(), static_cast<qsizetype>(json.size()));
+}
+
+std::string gaitSha(const QByteArray &bytes)
+{
+    return toHex(sha256Of(
+        std::span(reinterpret_cast<const std::uint8_t *>(bytes.constData()), static_cast<std::size_t>(bytes.size()))));
+}
+
+bool moving(std::uint8_t state)
+{
+    return state == std::uint8_t(RobotState::Armed) || state == std::uint8_t(RobotState::Running) ||
+           state == std::uint8_t(RobotState::Streaming);
+}
+
+} // namespace
+
+HardwarePanel::HardwarePanel(StudioDocument *document, QSettings &settings, QWidget *parent)
+    : QWidget(parent), m_document(document), m_settings(settings), m_streamer(new SetpointStreamer(this))
+{
+    m_linkBox = new QGroupBox(this);
+    m_urlLabel = new QLabel(m_linkBox);
+    m_url = new QComboBox(m_linkBox);
+    m_url->setObjectName(QStringLiteral("hardwareUrl"));
+    m_url->setEditable(true);
+    m_url->setInsertPolicy(QComboBox::NoInsert);
+    m_url->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    m_url->addItems(m_settings.value(QLatin1String(kRecentUrlsKey)).toStringList());
+    m_url->setCurrentText(m_settings.value(QLatin1String(kUrlKey), QLatin1String(kDefaultUrl)).toString());
+    m_urlLabel->setBuddy(m_url);
+    connect(m_url->lineEdit(), &QLineEdit::returnPressed, this, [this] {
+        if (!m_wanted)
+            connectToRobot();
+    });
+    m_connect = new QPushButton(m_linkBox);
+    connect(m_connect, &QPushButton::clicked, this, [this] {
+        if (m_wanted)
+            disconnectFromRobot();
+        else
+            connectToRobot();
+    });
+    m_status = new QLabel(m_linkBox);
+    m_status->setWordWrap(true);
+    m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    auto *urlRow = new QHBoxLayout;
+    urlRow->addWidget(m_urlLabel);
+    urlRow->addWidget(m_url, 1);
+    urlRow->addWidget(m_connect);
+    auto *linkLayout = new QVBoxLayout(m_linkBox);
+    linkLayout->addLayout(urlRow);
+    linkLayout->addWidget(m_status);
+
+    m_robotBox = new RobotInfoView(this);
+
+    m_gaitBox = new QGroupBox(this);
+    m_gaitLabel = new QLabel(m_gaitBox);
+    m_gaitLabel->setWordWrap(true);
+    m_push = new QPushButton(m_gaitBox);
+    connect(m_push, &QPushButton::clicked, this, &HardwarePanel::pushCurrentGait);
+    m_progress = new QProgressBar(m_gaitBox);
+    m_progress->setRange(0, 1);
+    m_progress->setValue(0);
+    m_start = new QPushButton(m_gaitBox);
+    connect(m_start, &QPushButton::clicked, this, &HardwarePanel::startGait);
+    m_stop = new QPushButton(m_gaitBox);
+    connect(m_stop, &QPushButton::clicked, this, &HardwarePanel::stopGait);
+    m_estopAction = new QAction(this);
+    m_estopAction->setObjectName(QStringLiteral("emergencyStop"));
+    m_estopAction->setShortcut(QKeySequence(Qt::Key_Escape));
+    m_estopAction->setShortcutContext(Qt::WindowShortcut);
+    connect(m_estopAction, &QAction::triggered, this, &HardwarePanel::emergencyStop);
+    addAction(m_estopAction); // Esc works in this panel's window even before MainWindow adds it
+    m_estopButton = new QToolButton(m_gaitBox);
+    m_estopButton->setDefaultAction(m_estopAction);
+    m_estopButton->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    m_estopButton->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+    m_estopButton->setMinimumHeight(36);
+    // Red whatever the style, so it is found without reading.
+    m_estopButton->setStyleSheet(QStringLiteral(
+        "QToolButton { background: #c62828; color: white; font-weight: bold; border: 1px solid #7f0000;"
+        " border-radius: 3px; padding: 4px 12px; }"
+        "QToolButton:disabled { background: #e8b4b4; color: #f8eaea; border-color: #c99; }"));
+    auto *pushRow = new QHBoxLayout;
+    pushRow->addWidget(m_push);
+    pushRow->addWidget(m_progress, 1);
+    auto *runRow = new QHBoxLayout;
+    runRow->addWidget(m_start);
+    runRow->addWidget(m_stop);
+    runRow->addWidget(m_estopButton, 1);
+    auto *gaitLayout = new QVBoxLayout(m_gaitBox);
+    gaitLayout->addWidget(m_gaitLabel);
+    gaitLayout->addLayout(pushRow);
+    gaitLayout->addLayout(runRow);
+
+    m_plot = new TelemetryPlot(this);
+    auto *controls = new QWidget(this);
+    auto *controlsLayout = new QVBoxLayout(controls);
+    controlsLayout->setContentsMargins(0, 0, 0, 0);
+    controlsLayout->addWidget(m_linkBox);
+    controlsLayout->addWidget(m_robotBox);
+    controlsLayout->addWidget(m_gaitBox);
+    controlsLayout->addStretch(1);
+    auto *splitter = new QSplitter(Qt::Vertical, this);
+    splitter->addWidget(controls);
+    splitter->addWidget(m_plot);
+    splitter->setStretchFactor(1, 1);
+    auto *layout = new QVBoxLayout(this);
+    layout->addWidget(splitter);
+
+    connect(m_document, &StudioDocument::organismChanged, this, &HardwarePanel::checkOrganism);
+    connect(m_document, &StudioDocument::gaitsChanged, this, &HardwarePanel::updateControls);
+    connect(m_document, &StudioDocument::currentGaitChanged, this, &HardwarePanel::updateControls);
+    retranslate();
+    setStatus(tr("Not connected."));
+    checkOrganism();
+}
+
+HardwarePanel::~HardwarePanel()
+{
+    // The robot must not keep walking on a gait nobody streams any more;
+    // its heartbeat watchdog would stop it, this is sooner.
+    if (m_client && m_linkUp && moving(m_telemetry.state))
+        m_client->stop();
+    m_streamer->stop();
+    // Before our child widgets go: a closing link still reports, and
+    // nothing of this panel may hear it.
+    if (m_client) {
+        disconnect(m_client, nullptr, this, nullptr);
+        delete m_client;
+        m_client = nullptr;
+    }
+    // m_simJob's destructor cancels and joins its thread.
+}
+
+bool HardwarePanel::isConnected() const
+{
+    return m_linkUp;
+}
+
+bool HardwarePanel::isSimulating() const
+{
+    return m_simJob && m_simJob->isRunning();
+}
+
+QString HardwarePanel::statusText() const
+{
+    return m_status->text();
+}
+
+QString HardwarePanel::robotInfoText() const
+{
+    return m_robotBox->infoText();
+}
+
+QString HardwarePanel::organismCheckText() const
+{
+    return m_robotBox->checkText();
+}
+
+QString HardwarePanel::robotStateText() const
+{
+    return m_robotBox->stateText();
+}
+
+void HardwarePanel::setStatus(const QString &text, Tone tone)
+{
+    m_tone = tone;
+    m_status->setText(text);
+    static const char *const colours[] = {"", "color: #1b5e20;", "color: #8a5a00;", "color: #b71c1c;"};
+    m_status->setStyleSheet(QLatin1String(colours[static_cast<int>(tone)]));
+    Q_EMIT statusChanged(text);
+}
+
+void HardwarePanel::rememberUrl(const QString &url)
+{
+    QStringList recent = m_settings.value(QLatin1String(kRecentUrlsKey)).toStringList();
+    recent.removeAll(url);
+    recent.prepend(url);
+    while (recent.size() > kMaxRecentUrls)
+        recent.removeLast();
+    m_settings.setValue(QLatin1String(kUrlKey), url);
+    m_settings.setValue(QLatin1String(kRecentUrlsKey), recent);
+    const QSignalBlocker block(m_url);
+    m_url->clear();
+    m_url->addItems(recent);
+    m_url->setCurrentText(url);
+}
+
+void HardwarePanel::connectToRobot()
+{
+    const QString text = m_url->currentText().trimmed();
+    QString error;
+    const auto url = LinkUrl::parse(text, error);
+    if (!url) {
+        setStatus(tr("Not a robot link: %1").arg(error), Tone::Error);
+        return;
+    }
+    if (m_wanted) {
+        dropClient();
+        linkEnded();
+    }
+    rememberUrl(text);
+    // A fresh client per connection: nothing queued for the last robot
+    // (an upload, a start) can reach this one.
+    m_client = new RobotClient(this);
+    RobotClient *c = m_client;
+    connect(c, &RobotClient::helloReceived, this, &HardwarePanel::onHello);
+    connect(c, &RobotClient::reconnecting, this, [this](const QString &reason, int attempt) {
+        m_linkUp = false;
+        m_streamer->stop();
+        m_startPending = false;
+        setStatus(tr("Reconnecting, attempt %1 (%2)…").arg(attempt).arg(reason), Tone::Warning);
+        updateControls();
+    });
+    connect(c, &RobotClient::uploadProgress, this, [this](qint64 done, qint64 total) {
+        m_progress->setRange(0, static_cast<int>(std::max<qint64>(1, total)));
+        m_progress->setValue(static_cast<int>(done));
+    });
+    connect(c, &RobotClient::uploadFinished, this, [this](const QString &sha) {
+        m_uploading = false;
+        m_robotGait = m_pushing;
+        m_robotGaitName = m_pushingName;
+        m_pushing.reset();
+        m_progress->setValue(m_progress->maximum());
+        setStatus(tr("Pushed “%1” to %2; the robot verified it (SHA-256 %3).")
+                      .arg(m_robotGaitName, m_client->peerName(), sha.left(12)),
+                  Tone::Good);
+        updateControls();
+    });
+    connect(c, &RobotClient::uploadFailed, this, [this](const QString &message, bool refused) {
+        m_uploading = false;
+        m_pushing.reset();
+        m_progress->setValue(0);
+        setStatus(refused ? tr("The robot refused the gait: %1").arg(message) : tr("Push failed: %1").arg(message),
+                  Tone::Error);
+        updateControls();
+    });
+    connect(c, &RobotClient::commandAcked, this, &HardwarePanel::onAcked);
+    connect(c, &RobotClient::commandNacked, this, &HardwarePanel::onNacked);
+    connect(c, &RobotClient::emergencyStopAcked, this, [this] {
+        setStatus(tr("%1 acknowledged the emergency stop. Stop clears it.").arg(m_client->peerName()), Tone::Warning);
+    });
+    connect(c, &RobotClient::telemetryReceived, this, &HardwarePanel::onTelemetry);
+    connect(c, &RobotClient::errorOccurred, this,
+            [this](const QString &message) { setStatus(tr("Error: %1").arg(message), Tone::Error); });
+    connect(c, &RobotClient::disconnected, this, &HardwarePanel::linkEnded);
+    m_wanted = true;
+    setStatus(tr("Connecting to %1…").arg(url->toString()));
+    updateControls();
+    c->connectTo(*url);
+}
+
+void HardwarePanel::disconnectFromRobot()
+{
+    if (!m_wanted)
+        return;
+    const QString peer = m_client ? m_client->peerName() : QString();
+    if (m_client && m_linkUp && moving(m_telemetry.state))
+        m_client->stop(); // best effort; the robot's watchdog stops it anyway
+    dropClient();
+    linkEnded();
+    setStatus(tr("Disconnected from %1.").arg(peer));
+}
+
+void HardwarePanel::dropClient()
+{
+    if (!m_client)
+        return;
+    RobotClient *c = m_client;
+    m_client = nullptr;
+    disconnect(c, nullptr, this, nullptr);
+    c->disconnectFromRobot();
+    // Later: we may be inside one of its signals.
+    c->deleteLater();
+}
+
+void HardwarePanel::linkEnded()
+{
+    const bool was = m_linkUp || m_wanted;
+    m_wanted = false;
+    m_linkUp = false;
+    m_hello.reset();
+    m_uploading = false;
+    m_startPending = false;
+    m_pushing.reset();
+    m_robotGait.reset();
+    m_telemetry = {};
+    m_streamer->stop();
+    m_progress->setValue(0);
+    setFaults({});
+    checkOrganism();
+    updateRobotState();
+    if (was)
+        Q_EMIT connectionChanged(false);
+}
+
+void HardwarePanel::onHello(const Hello &hello)
+{
+    const bool first = !m_hello.has_value();
+    m_hello = hello;
+    m_linkUp = true;
+    // Telemetry subscriptions do not survive a new link.
+    const bool feedback = m_robotGait && m_robotGait->kind == CpgKind::FbNonlinear;
+    m_client->requestTelemetry(feedback ? kFeedbackTelemetryHz : kTelemetryHz);
+    // The robot may already hold the document's gait (pushed in an earlier session).
+    if (!m_robotGait && !hello.gaitHash.empty()) {
+        const int index = m_document->currentGait();
+        if (index >= 0 && gaitSha(gaitBytes(m_document->gaits()[std::size_t(index)].gait)) == hello.gaitHash) {
+            m_robotGait = m_document->gaits()[std::size_t(index)].gait;
+            m_robotGaitName = m_document->gaits()[std::size_t(index)].name;
+        }
+    }
+    m_plot->setModuleCount(static_cast<int>(hello.moduleIds.size()));
+    checkOrganism();
+    setStatus(tr("Connected to %1.").arg(m_client->peerName()), Tone::Good);
+    if (first)
+        Q_EMIT connectionChanged(true);
+}
+
+void HardwarePanel::checkOrganism()
+{
+    m_matches = m_robotBox->setRobot(m_hello, m_document->organism());
+    updateControls();
+}
+
+void HardwarePanel::pushCurrentGait()
+{
+    const int index = m_document->currentGait();
+    if (!m_client || !m_linkUp || m_uploading || index < 0 || index >= int(m_document->gaits().size()))
+        return;
+    const NamedGait &named = m_document->gaits()[std::size_t(index)];
+    m_pushing = named.gait;
+    m_pushingName = named.name;
+    m_uploading = true;
+    const QByteArray bytes = gaitBytes(named.gait);
+    m_progress->setRange(0, static_cast<int>(bytes.size()));
+    m_progress->setValue(0);
+    setStatus(tr("Pushing “%1” (%2 bytes) to %3…").arg(named.name).arg(bytes.size()).arg(m_client->peerName()));
+    m_client->uploadGait(bytes);
+    // The simulator's run of the same gait is what the telemetry is compared with.
+    if (m_document->gaitFits(index))
+        simulate(named.gait, named.name);
+    else
+        m_plot->clearSimulation();
+    updateControls();
+}
+
+void HardwarePanel::simulate(const Gait &gait, const QString &name)
+{
+    m_simJob.reset(); // a stale run: cancelled and joined (it checks often)
+    const double seconds = std::max(kMinSimulationSeconds, gait.duration);
+    m_simJob = std::make_unique<SignalsJob>(*m_document->organism(), gait, m_document->failures(), seconds);
+    SignalsJob *job = m_simJob.get();
+    connect(job, &SignalsJob::finished, this, [this, job, name] { m_plot->setSimulation(job->trajectory(), name); });
+    connect(job, &SignalsJob::failed, this, [this](const QString &message) {
+        m_plot->clearSimulation();
+        setStatus(tr("Could not simulate the gait for comparison: %1").arg(message), Tone::Warning);
+    });
+    job->start();
+}
+
+void HardwarePanel::startGait()
+{
+    if (!m_client || !m_linkUp || !m_robotGait)
+        return;
+    m_plot->clearRobot();
+    m_startPending = true;
+    if (m_robotGait->kind == CpgKind::Sine) {
+        m_client->start(StartMode::Oscillators, kOscillatorStartDelayMs);
+        setStatus(tr("Starting “%1” on the modules' oscillators…").arg(m_robotGaitName));
+    } else {
+        if (!m_streamer->prepare(m_client, *m_robotGait)) {
+            m_startPending = false;
+            setStatus(tr("The gait's parameters do not make a CPG."), Tone::Error);
+            return;
+        }
+        if (m_robotGait->kind == CpgKind::FbNonlinear)
+            m_client->requestTelemetry(kFeedbackTelemetryHz);
+        m_client->start(StartMode::Streaming, 0, m_streamer->periodUs());
+        setStatus(tr("Starting “%1”, streamed at %2 Hz…").arg(m_robotGaitName).arg(m_streamer->rateHz()));
+    }
+    updateControls();
+}
+
+void HardwarePanel::stopGait()
+{
+    if (!m_client || !m_linkUp)
+        return;
+    m_streamer->stop();
+    m_startPending = false;
+    m_client->stop();
+    setStatus(tr("Stopping…"));
+    updateControls();
+}
+
+void HardwarePanel::emergencyStop()
+{
+    if (!m_client || !m_linkUp)
+        return;
+    m_streamer->stop();
+    m_startPending = false;
+    m_client->emergencyStop();
+    setStatus(tr("Emergency stop sent to %1.").arg(m_client->peerName()), Tone::Warning);
+    updateControls();
+}
+
+void HardwarePanel::onAcked(MessageType type)
+{
+    if (type == MessageType::Start) {
+        m_startPending = false;
+        if (m_robotGait && m_robotGait->kind != CpgKind::Sine)
+            m_streamer->start();
+        setStatus(tr("“%1” is running on %2.").arg(m_robotGaitName, m_client->peerName()), Tone::Good);
+    } else if (type == MessageType::Stop) {
+        setStatus(tr("%1 stopped.").arg(m_client->peerName()));
+    }
+    updateControls();
+}
+
+void HardwarePanel::onNacked(MessageType type, NackReason reason, const QString &message)
+{
+    if (type == MessageType::Start) {
+        m_startPending = false;
+        m_streamer->stop();
+    }
+    const QString why = message.isEmpty() ? QLatin1String(nackReasonName(reason)) : message;
+    setStatus(tr("%1 refused %2: %3").arg(m_client->peerName(), QLatin1String(messageTypeName(type)), why),
+              Tone::Error);
+    updateControls();
+}
+
+void HardwarePanel::onTelemetry(const Telemetry &telemetry)
+{
+    const bool changed = telemetry.state != m_telemetry.state || telemetry.stopReason != m_telemetry.stopReason;
+    m_telemetry = telemetry;
+    m_streamer->noteTelemetry(telemetry);
+    // The robot ended the motion itself (watchdog, its own stop): stop streaming.
+    if (telemetry.state != std::uint8_t(RobotState::Streaming) && m_streamer->isStreaming() && !m_startPending)
+        m_streamer->stop();
+    m_plot->addTelemetry(telemetry);
+    std::map<int, QString> faults;
+    for (const ModuleTelemetry &m : telemetry.modules) {
+        switch (static_cast<ModuleFault>(m.fault)) {
+        case ModuleFault::None: break;
+        case ModuleFault::Tracking: faults[m.moduleId] = tr("tracking"); break;
+        case ModuleFault::Disabled: faults[m.moduleId] = tr("disabled"); break;
+        case ModuleFault::Clamped: faults[m.moduleId] = tr("clamped"); break;
+        }
+    }
+    setFaults(std::move(faults));
+    updateRobotState();
+    if (changed)
+        updateControls();
+}
+
+void HardwarePanel::setFaults(std::map<int, QString> faults)
+{
+    if (faults == m_faults)
+        return;
+    m_faults = std::move(faults);
+    Q_EMIT robotFaultsChanged(m_faults);
+}
+
+void HardwarePanel::updateRobotState()
+{
+    m_robotBox->setTelemetry(m_linkUp ? &m_telemetry : nullptr);
+}
+
+void HardwarePanel::updateControls()
+{
+    m_connect->setText(m_wanted ? tr("Disconnect") : tr("Connect"));
+    m_connect->setToolTip(m_wanted ? tr("Close the link to the robot (a running gait is stopped first)")
+                                   : tr("Open the link to the robot at this URL"));
+    m_url->setEnabled(!m_wanted);
+
+    const int index = m_document->currentGait();
+    const bool hasGait = index >= 0 && index < int(m_document->gaits().size());
+    const Gait *gait = hasGait ? &m_document->gaits()[std::size_t(index)].gait : nullptr;
+    QString gaitText = hasGait ? tr("Current gait: %1 (%2)")
+                                     .arg(m_document->gaits()[std::size_t(index)].name,
+                                          QString::fromStdString(std::string(cpgKindName(gait->kind))))
+                               : tr("Current gait: none");
+    if (m_robotGait)
+        gaitText += QLatin1Char('\n') + tr("On the robot: %1").arg(m_robotGaitName);
+    m_gaitLabel->setText(gaitText);
+
+    const bool robotMoving = moving(m_telemetry.state);
+    QString pushWhy;
+    if (!m_linkUp)
+        pushWhy = tr("Connect to a robot first.");
+    else if (!m_matches)
+        pushWhy = tr("The robot is not the document's organism: %1").arg(m_robotBox->checkText());
+    else if (!hasGait)
+        pushWhy = tr("The document has no gait selected.");
+    else if (m_uploading)
+        pushWhy = tr("A push is in progress.");
+    else if (robotMoving)
+        pushWhy = tr("The robot is moving; stop it first.");
+    m_push->setEnabled(pushWhy.isEmpty());
+    if (!pushWhy.isEmpty())
+        m_push->setToolTip(pushWhy);
+    else if (gait && m_hello && gait->organismHash != m_hello->organismHash)
+        m_push->setToolTip(tr("Upload the current gait. It was made for %1, not for this robot: the robot will "
+                              "refuse it.")
+                               .arg(QString::fromStdString(gait->organismName)));
+    else
+        m_push->setToolTip(tr("Upload the current gait; the robot verifies it (SHA-256) before it accepts it"));
+
+    QString startWhy;
+    if (!m_linkUp)
+        startWhy = tr("Connect to a robot first.");
+    else if (!m_robotGait)
+        startWhy = tr("Push a gait first.");
+    else if (m_uploading)
+        startWhy = tr("A push is in progress.");
+    else if (m_startPending || robotMoving)
+        startWhy = tr("The gait is already running.");
+    else if (m_telemetry.state == std::uint8_t(RobotState::EStopped))
+        startWhy = tr("Emergency stop active: press Stop to clear it.");
+    m_start->setEnabled(startWhy.isEmpty());
+    m_start->setToolTip(startWhy.isEmpty()
+                            ? (m_robotGait->kind == CpgKind::Sine
+                                   ? tr("Run the pushed gait on the modules' own oscillators")
+                                   : tr("Run the pushed gait: its coupled CPG is integrated here and streamed"))
+                            : startWhy);
+    m_stop->setEnabled(m_linkUp);
+    m_stop->setToolTip(tr("Stop the gait: the modules return to 0; also clears an emergency stop"));
+    // Never grey while a robot is connected, whatever else is going on.
+    m_estopAction->setEnabled(m_linkUp);
+}
+
+void HardwarePanel::retranslate()
+{
+    m_linkBox->setTitle(tr("Link"));
+    m_urlLabel->setText(tr("&URL:"));
+    m_url->setToolTip(tr("tcp://HOST:PORT or serial:DEVICE?baud=115200"));
+    m_gaitBox->setTitle(tr("Gait"));
+    m_push->setText(tr("&Push"));
+    m_progress->setToolTip(tr("Upload progress"));
+    m_start->setText(tr("&Start"));
+    m_stop->setText(tr("S&top"));
+    m_estopAction->setText(tr("EMERGENCY STOP"));
+    m_estopAction->setToolTip(tr("Freeze every module where it is now (Esc)"));
+    checkOrganism();
+    updateRobotState();
+}
+
+void HardwarePanel::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QWidget::changeEvent(event);
+}
+
+} // namespace loco

@@ -1,0 +1,153 @@
+#pragma once
+
+#include "gait/gait.h"
+#include "hardware/messages.h"
+
+#include <QWidget>
+
+#include <map>
+#include <memory>
+#include <optional>
+
+class QAction;
+class QComboBox;
+class QGroupBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSettings;
+class QToolButton;
+
+namespace loco {
+
+class RobotClient;
+class RobotInfoView;
+class SetpointStreamer;
+class SignalsJob;
+class StudioDocument;
+class TelemetryPlot;
+
+// The studio's end of a real robot (or loco-robotd): connects to a link URL
+// (remembered in the settings), shows the robot's hello and whether it is
+// the document's organism, pushes the current gait with progress, starts
+// and stops it (sine gaits on the modules' own oscillators, coupled CPGs
+// streamed from here), and plots telemetry against the simulation of the
+// same gait. Nothing here waits on the link: RobotClient reports through
+// signals. The emergency stop is enabled whenever a robot is connected.
+class HardwarePanel final : public QWidget
+{
+    Q_OBJECT
+    Q_DISABLE_COPY_MOVE(HardwarePanel)
+
+public:
+    // Settings keys read and written here.
+    static constexpr const char *kUrlKey = "hardware/url";
+    static constexpr const char *kRecentUrlsKey = "hardware/recentUrls";
+
+    HardwarePanel(StudioDocument *document, QSettings &settings, QWidget *parent = nullptr);
+    ~HardwarePanel() override;
+
+    // Red, Esc (Qt::WindowShortcut): add it to the main window and its
+    // toolbar so it works wherever the focus is.
+    QAction *emergencyStopAction() const { return m_estopAction; }
+
+    bool isConnected() const;
+    // The robot's hello since it connected; nullopt while not connected.
+    const std::optional<Hello> &robotHello() const { return m_hello; }
+    // True when the connected robot is the document's organism.
+    bool organismMatches() const { return m_matches; }
+    // The gait the robot holds as far as this panel knows.
+    const std::optional<Gait> &robotGait() const { return m_robotGait; }
+    // The last telemetry frame (state 0 before the first).
+    const Telemetry &lastTelemetry() const { return m_telemetry; }
+    QString statusText() const;
+    QString robotInfoText() const;
+    QString organismCheckText() const;
+    // "Robot state: running, gait time 3.2 s" from the last telemetry.
+    QString robotStateText() const;
+    TelemetryPlot *telemetryPlot() const { return m_plot; }
+    RobotClient *client() const { return m_client; }
+    SetpointStreamer *streamer() const { return m_streamer; }
+    QComboBox *urlBox() const { return m_url; }
+    QPushButton *connectButton() const { return m_connect; }
+    QPushButton *pushButton() const { return m_push; }
+    QPushButton *startButton() const { return m_start; }
+    QPushButton *stopButton() const { return m_stop; }
+    QProgressBar *pushProgress() const { return m_progress; }
+    bool isSimulating() const;
+
+public Q_SLOTS:
+    void connectToRobot();          // the URL in the box
+    void disconnectFromRobot();
+    // Uploads the document's current gait (and simulates it for the plot).
+    void pushCurrentGait();
+    void startGait();
+    void stopGait();
+    void emergencyStop();
+
+Q_SIGNALS:
+    // Module id → what the robot says is wrong ("tracking", "disabled",
+    // "clamped"); empty when none, on disconnect too. Only on change.
+    void robotFaultsChanged(const std::map<int, QString> &faults);
+    void connectionChanged(bool connected);
+    void statusChanged(const QString &text);
+
+protected:
+    void changeEvent(QEvent *event) override;
+
+private:
+    enum class Tone { Normal, Good, Warning, Error };
+
+    void setStatus(const QString &text, Tone tone = Tone::Normal);
+    void dropClient();
+    void linkEnded();
+    void onHello(const Hello &hello);
+    void onTelemetry(const Telemetry &telemetry);
+    void onAcked(MessageType type);
+    void onNacked(MessageType type, NackReason reason, const QString &message);
+    void checkOrganism();
+    void simulate(const Gait &gait, const QString &name);
+    void setFaults(std::map<int, QString> faults);
+    void rememberUrl(const QString &url);
+    void updateControls();
+    void updateRobotState();
+    void retranslate();
+
+    StudioDocument *m_document;
+    QSettings &m_settings;
+    RobotClient *m_client = nullptr; // one per connection, ours
+    SetpointStreamer *m_streamer = nullptr;
+    std::unique_ptr<SignalsJob> m_simJob;
+
+    QGroupBox *m_linkBox = nullptr;
+    QLabel *m_urlLabel = nullptr;
+    QComboBox *m_url = nullptr;
+    QPushButton *m_connect = nullptr;
+    QLabel *m_status = nullptr;
+    RobotInfoView *m_robotBox = nullptr;
+    QGroupBox *m_gaitBox = nullptr;
+    QLabel *m_gaitLabel = nullptr;
+    QPushButton *m_push = nullptr;
+    QProgressBar *m_progress = nullptr;
+    QPushButton *m_start = nullptr;
+    QPushButton *m_stop = nullptr;
+    QToolButton *m_estopButton = nullptr;
+    QAction *m_estopAction = nullptr;
+    TelemetryPlot *m_plot = nullptr;
+
+    bool m_wanted = false;          // the user asked for the link
+    bool m_linkUp = false;          // hello received, not lost since
+    std::optional<Hello> m_hello;
+    bool m_matches = false;
+    bool m_uploading = false;
+    bool m_startPending = false;
+    std::optional<Gait> m_pushing;  // the gait being uploaded
+    QString m_pushingName;
+    std::optional<Gait> m_robotGait;
+    QString m_robotGaitName;
+    Telemetry m_telemetry;
+    std::map<int, QString> m_faults;
+    Tone m_tone = Tone::Normal;
+};
+
+} // namespace loco

@@ -5,6 +5,7 @@
 #include "fitness/evaluation.h"
 #include "gaitsetup.h"
 #include "render/camera.h"
+#include "render/clipencoder.h"
 #include "render/offscreenrenderer.h"
 
 #include <QDir>
@@ -19,7 +20,7 @@ int runRender(const QStringList &arguments)
 {
     const QString verb = QStringLiteral("render");
     QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral("Render a simulated gait to numbered PNG frames."));
+    parser.setApplicationDescription(QStringLiteral("Render a simulated gait to numbered PNG frames or a clip."));
     parser.addPositionalArgument(QStringLiteral("robot"), QStringLiteral("Robot file (.grid)."), QStringLiteral("ROBOT"));
     parser.addOptions({
         {QStringLiteral("gait"), QStringLiteral("Gait file (JSON)."), QStringLiteral("G")},
@@ -30,12 +31,14 @@ int runRender(const QStringList &arguments)
         {QStringLiteral("height"), QStringLiteral("Frame height (default 480)."), QStringLiteral("H")},
         {QStringLiteral("fail"), QStringLiteral("Failures MODULE:STATE[=VALUE],... ('none': healthy)."),
          QStringLiteral("SCENARIO")},
+        {QStringLiteral("clip"), QStringLiteral("Animated GIF or MP4 file (by extension; needs ffmpeg)."),
+         QStringLiteral("FILE")},
     });
     if (auto stop = parseVerbArguments(parser, arguments, verb))
         return *stop;
     if (parser.positionalArguments().size() != 1 || !parser.isSet(QStringLiteral("gait"))
-        || !parser.isSet(QStringLiteral("out"))) {
-        printUsageError(verb, QStringLiteral("usage: loco render ROBOT --gait G --out DIR"));
+        || !(parser.isSet(QStringLiteral("out")) || parser.isSet(QStringLiteral("clip")))) {
+        printUsageError(verb, QStringLiteral("usage: loco render ROBOT --gait G (--out DIR | --clip FILE)"));
         return BadInput;
     }
     bool bad = false;
@@ -45,6 +48,11 @@ int runRender(const QStringList &arguments)
     const double height = numberOption(parser, QStringLiteral("height"), verb, bad).value_or(480);
     if (bad)
         return BadInput;
+    const QString clipPath = parser.value(QStringLiteral("clip"));
+    if (!clipPath.isEmpty() && !ClipEncoder::formatFor(clipPath.toStdString())) {
+        printUsageError(verb, QStringLiteral("--clip: the file name must end in .gif or .mp4"));
+        return BadInput;
+    }
     if (!(seconds > 0 && seconds <= 600) || !(fps > 0 && fps <= 240) || !(width >= 16 && width <= 4096)
         || !(height >= 16 && height <= 4096)) {
         printUsageError(verb, QStringLiteral("need 0 < seconds <= 600, 0 < fps <= 240, 16 <= width, height <= 4096"));
@@ -58,8 +66,13 @@ int runRender(const QStringList &arguments)
         return BadInput;
     const FailureScenario failures = *chosen;
 
+    // Checked before anything is rendered: a clip is the point of the run.
+    if (!clipPath.isEmpty() && !ClipEncoder::isAvailable()) {
+        std::fprintf(stderr, "loco render: %s\n", ClipEncoder::missingFfmpegMessage().c_str());
+        return RuntimeFailure;
+    }
     const QString outDir = parser.value(QStringLiteral("out"));
-    if (!QDir().mkpath(outDir)) {
+    if (!outDir.isEmpty() && !QDir().mkpath(outDir)) {
         std::fprintf(stderr, "%s: cannot create the directory\n", qPrintable(outDir));
         return RuntimeFailure;
     }
@@ -73,6 +86,15 @@ int runRender(const QStringList &arguments)
     const Simulator simulator(loaded->organism, config, failures);
     SimOptions options;
     options.observeEvery = std::max(1, static_cast<int>(std::lround(1.0 / (fps * config.dt))));
+    ClipEncoder clip;
+    if (!clipPath.isEmpty()) {
+        // The rate the frame spacing really gives, so the clip plays in real time.
+        const double clipFps = 1.0 / (options.observeEvery * config.dt);
+        if (auto error = clip.open(clipPath.toStdString(), renderer.width(), renderer.height(), clipFps)) {
+            std::fprintf(stderr, "%s\n", error->toString().c_str());
+            return RuntimeFailure;
+        }
+    }
     int frame = 0;
     bool failed = false;
     Camera camera;
@@ -86,12 +108,23 @@ int runRender(const QStringList &arguments)
             failed = true;
             return false;
         }
-        const QImage image(renderer.rgba().data(), renderer.width(), renderer.height(), QImage::Format_RGBA8888);
-        const QString path = QDir(outDir).filePath(QStringLiteral("frame-%1.png").arg(frame, 5, 10, QLatin1Char('0')));
-        if (!image.save(path)) {
-            std::fprintf(stderr, "%s: cannot write the frame\n", qPrintable(path));
-            failed = true;
-            return false;
+        if (clip.isOpen()) {
+            if (auto error = clip.addFrame(renderer.rgba())) {
+                std::fprintf(stderr, "%s\n", error->toString().c_str());
+                failed = true;
+                return false;
+            }
+        }
+        if (!outDir.isEmpty()) {
+            const QImage image(renderer.rgba().data(), renderer.width(), renderer.height(),
+                               QImage::Format_RGBA8888);
+            const QString path =
+                QDir(outDir).filePath(QStringLiteral("frame-%1.png").arg(frame, 5, 10, QLatin1Char('0')));
+            if (!image.save(path)) {
+                std::fprintf(stderr, "%s: cannot write the frame\n", qPrintable(path));
+                failed = true;
+                return false;
+            }
         }
         ++frame;
         return true;
@@ -99,8 +132,17 @@ int runRender(const QStringList &arguments)
     const Evaluation result = evaluate(simulator, loaded->gait.kind, loaded->gait.parameters,
                                        {loaded->gait.task, loaded->gait.weights, seconds}, options);
     if (failed)
-        return RuntimeFailure;
-    std::printf("%d frames in %s (fitness %.6f%s)\n", frame, qPrintable(outDir), result.fitness,
+        return RuntimeFailure; // the encoder's destructor removes a partial clip
+    if (clip.isOpen()) {
+        if (auto error = clip.finish()) {
+            std::fprintf(stderr, "%s\n", error->toString().c_str());
+            return RuntimeFailure;
+        }
+    }
+    const QString where = outDir.isEmpty()   ? clipPath
+                          : clipPath.isEmpty() ? outDir
+                                               : outDir + QStringLiteral(" and ") + clipPath;
+    std::printf("%d frames in %s (fitness %.6f%s)\n", frame, qPrintable(where), result.fitness,
                 result.sim.unstable ? ", unstable" : "");
     return Success;
 }

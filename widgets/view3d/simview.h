@@ -58,6 +58,8 @@ public:
     Task task() const { return m_task; }
     const Camera &camera() const { return m_camera; }
     const std::optional<Gait> &overrideGait() const { return m_override; }
+    // What is played (robot, failures, config, CPG); nullopt while nothing is.
+    const std::optional<SimScene> &scene() const { return m_scene; }
     // What is played: the gait's name, "Travelling wave", ...; empty if nothing.
     QString playingName() const { return m_playingName; }
     // The text shown instead of (or over) the simulation; empty when none.

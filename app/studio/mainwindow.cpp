@@ -7,6 +7,8 @@
 #include "failures/parametereditor.h"
 #include "failures/signalsplot.h"
 #include "hardware/hardwarepanel.h"
+#include "clip/clipexportdialog.h"
+#include "render/clipencoder.h"
 #include "documentfiles.h"
 #include "languageswitcher.h"
 #include "optimizer/optimizationjob.h"
@@ -191,6 +193,7 @@ void MainWindow::createActions()
     m_playAction->setCheckable(true);
     m_restartAction = action("media-skip-backward", QKeySequence(Qt::CTRL | Qt::Key_Home), [this] { m_view->restart(); });
     m_resetCameraAction = action("zoom-original", QKeySequence(Qt::CTRL | Qt::Key_0), [this] { m_view->resetCamera(); });
+    m_exportClipAction = action("video-x-generic", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E), [this] { exportClip(); });
 
     m_aboutAction = action("help-about", QKeySequence::HelpContents, [this] { showAbout(); });
     m_aboutAction->setMenuRole(QAction::AboutRole);
@@ -225,6 +228,8 @@ void MainWindow::createMenusAndToolbar()
 
     m_viewMenu = menuBar()->addMenu(QString());
     m_viewMenu->addActions({m_playAction, m_restartAction, m_resetCameraAction});
+    m_viewMenu->addSeparator();
+    m_viewMenu->addAction(m_exportClipAction);
     m_viewMenu->addSeparator();
     for (QDockWidget *dock : {m_organismDock, m_optimizerDock, m_failuresDock, m_gaitsDock, m_hardwareDock, m_progressDock,
                               m_signalsDock})
@@ -320,6 +325,10 @@ void MainWindow::retranslateUi()
     m_restartAction->setToolTip(tr("Restart the gait from the start pose (Ctrl+Home)"));
     m_resetCameraAction->setText(tr("Reset &Camera"));
     m_resetCameraAction->setToolTip(tr("Frame the robot again (Ctrl+0)"));
+    m_exportClipAction->setText(tr("Export &Clip…"));
+    m_exportClipAction->setToolTip(ClipEncoder::isAvailable()
+                                       ? tr("Save the gait in the view as an animated GIF or MP4 (Ctrl+Shift+E)")
+                                       : tr("Exporting clips needs ffmpeg: install Debian's ffmpeg package"));
     m_settingsMenu->setTitle(tr("&Settings"));
     m_languageMenu->setTitle(tr("&Language"));
     m_englishAction->setText(tr("English"));
@@ -449,6 +458,21 @@ void MainWindow::saveLayout()
 {
     m_settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     m_settings.setValue(QStringLiteral("window/state"), saveState());
+}
+
+void MainWindow::exportClip()
+{
+    const auto &scene = m_view->scene();
+    if (!scene) {
+        statusBar()->showMessage(tr("Nothing is playing: the robot is not valid yet."), 5000);
+        return;
+    }
+    Gait gait = gaitFor(scene->organism, scene->kind, scene->parameters);
+    gait.duration = scene->duration;
+    ClipExportDialog dialog(scene->organism, gait, scene->failures, scene->config, m_view->camera(), m_view->size(), this);
+    connect(&dialog, &ClipExportDialog::exported, this,
+            [this](const QString &file) { statusBar()->showMessage(tr("Saved the clip %1").arg(file), 6000); });
+    dialog.exec();
 }
 
 void MainWindow::showAbout()

@@ -79,6 +79,7 @@ private:
     void updateRecentMenu();
     void updateTitle();
     void reloadFromProject();
+    void exportClip();
     void showAbout();
     void selectLanguage(const QString &code);
     void restoreLayout();
@@ -133,6 +134,7 @@ private:
     QAction *m_playAction = nullptr;
     QAction *m_restartAction = nullptr;
     QAction *m_resetCameraAction = nullptr;
+    QAction *m_exportClipAction = nullptr;
     QAction *m_aboutAction = nullptr;
     QAction *m_aboutQtAction = nullptr;
     QAction *m_englishAction = nullptr;

@@ -89,6 +89,235 @@
     </message>
 </context>
 <context>
+    <name>loco::ClipExportDialog</name>
+    <message>
+        <source>Export Clip</source>
+        <translation>Exportovat klip</translation>
+    </message>
+    <message>
+        <source>Browse…</source>
+        <translation>Procházet…</translation>
+    </message>
+    <message>
+        <source>Animated GIF (.gif)</source>
+        <translation>Animovaný GIF (.gif)</translation>
+    </message>
+    <message>
+        <source>MP4 video, H.264 (.mp4)</source>
+        <translation>Video MP4, H.264 (.mp4)</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source> px</source>
+        <translation> px</translation>
+    </message>
+    <message>
+        <source>×</source>
+        <translation>×</translation>
+    </message>
+    <message>
+        <source>Camera follows the robot</source>
+        <translation>Kamera sleduje robota</translation>
+    </message>
+    <message>
+        <source>&amp;File:</source>
+        <translation>&amp;Soubor:</translation>
+    </message>
+    <message>
+        <source>F&amp;ormat:</source>
+        <translation>F&amp;ormát:</translation>
+    </message>
+    <message>
+        <source>&amp;Length:</source>
+        <translation>&amp;Délka:</translation>
+    </message>
+    <message>
+        <source>Frames per &amp;second:</source>
+        <translation>Snímků za se&amp;kundu:</translation>
+    </message>
+    <message>
+        <source>Si&amp;ze:</source>
+        <translation>&amp;Velikost:</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Exportovat</translation>
+    </message>
+    <message>
+        <source>ffmpeg not found: install Debian&apos;s ffmpeg to export clips.</source>
+        <translation>ffmpeg nebyl nalezen: pro export klipů nainstalujte balíček ffmpeg z Debianu.</translation>
+    </message>
+    <message>
+        <source>Animated GIF (*.gif)</source>
+        <translation>Animovaný GIF (*.gif)</translation>
+    </message>
+    <message>
+        <source>MP4 video (*.mp4)</source>
+        <translation>Video MP4 (*.mp4)</translation>
+    </message>
+    <message>
+        <source>The file name must end in .gif or .mp4.</source>
+        <translation>Název souboru musí končit na .gif nebo .mp4.</translation>
+    </message>
+    <message>
+        <source>Rendering…</source>
+        <translation>Vykreslování…</translation>
+    </message>
+    <message>
+        <source>Cancelling…</source>
+        <translation>Rušení…</translation>
+    </message>
+    <message>
+        <source>Encoding with ffmpeg…</source>
+        <translation>Kódování pomocí ffmpeg…</translation>
+    </message>
+    <message>
+        <source>Rendering frame %1 of %2…</source>
+        <translation>Vykreslování snímku %1 z %2…</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %n frame(s) to %1.</source>
+        <translation>
+            <numerusform>Uložen %n snímek do %1.</numerusform>
+            <numerusform>Uloženy %n snímky do %1.</numerusform>
+            <numerusform>Uloženo %n snímků do %1.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cancelled: no file was written or changed.</source>
+        <translation>Zrušeno: žádný soubor nebyl zapsán ani změněn.</translation>
+    </message>
+</context>
+<context>
+    <name>loco::ClipExportJob</name>
+    <message>
+        <source>The export is already running.</source>
+        <translation>Export již probíhá.</translation>
+    </message>
+    <message>
+        <source>The gait does not fit this robot.</source>
+        <translation>Chůze neodpovídá tomuto robotovi.</translation>
+    </message>
+    <message>
+        <source>The simulation settings are invalid (time step).</source>
+        <translation>Nastavení simulace je neplatné (časový krok).</translation>
+    </message>
+    <message>
+        <source>The clip needs 0 &lt; seconds &lt;= 600, 0 &lt; frames per second &lt;= 240 and a size of 16..4096 pixels each way.</source>
+        <translation>Klip vyžaduje 0 &lt; sekundy &lt;= 600, 0 &lt; snímky za sekundu &lt;= 240 a velikost 16..4096 pixelů v každém směru.</translation>
+    </message>
+    <message>
+        <source>The file name must end in .gif or .mp4.</source>
+        <translation>Název souboru musí končit na .gif nebo .mp4.</translation>
+    </message>
+    <message>
+        <source>ffmpeg not found: install Debian&apos;s ffmpeg to export clips.</source>
+        <translation>ffmpeg nebyl nalezen: pro export klipů nainstalujte balíček ffmpeg z Debianu.</translation>
+    </message>
+    <message>
+        <source>Cannot export the clip: %1</source>
+        <translation>Klip nelze exportovat: %1</translation>
+    </message>
+    <message>
+        <source>Cannot draw the clip: %1</source>
+        <translation>Klip nelze vykreslit: %1</translation>
+    </message>
+</context>
+<context>
+    <name>loco::DocumentFiles</name>
+    <message>
+        <source>Cannot open project</source>
+        <translation>Projekt nelze otevřít</translation>
+    </message>
+    <message>
+        <source>%1 cannot be opened. The open project is unchanged.</source>
+        <translation>%1 nelze otevřít. Otevřený projekt zůstává beze změny.</translation>
+    </message>
+    <message>
+        <source>Cannot open robot</source>
+        <translation>Robota nelze otevřít</translation>
+    </message>
+    <message>
+        <source>%1 is not a valid robot file. The current robot is unchanged.</source>
+        <translation>%1 není platný soubor robota. Aktuální robot zůstává beze změny.</translation>
+    </message>
+    <message>
+        <source>Open as Draft</source>
+        <translation>Otevřít jako koncept</translation>
+    </message>
+    <message>
+        <source>Cannot open gait</source>
+        <translation>Chůzi nelze otevřít</translation>
+    </message>
+    <message>
+        <source>%1 was made for another robot; it is kept but cannot play.</source>
+        <translation>%1 byla vytvořena pro jiného robota; zůstává v projektu, ale nelze ji přehrát.</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>Otevřít</translation>
+    </message>
+    <message>
+        <source>Robots, projects and gaits (*.grid *.locoproj *.json);;Robot files (*.grid);;Projects (*.locoproj);;Gaits (*.json);;All files (*)</source>
+        <translation>Roboti, projekty a chůze (*.grid *.locoproj *.json);;Soubory robotů (*.grid);;Projekty (*.locoproj);;Chůze (*.json);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <source>Cannot save</source>
+        <translation>Nelze uložit</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>Uloženo: %1</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Saved %1 as a draft: it is not a valid robot yet</source>
+        <translation>%1 uloženo jako koncept: zatím nejde o platného robota</translation>
+    </message>
+    <message>
+        <source>Saved the robot to %1. Gaits and runs are kept only in a project: save the project too.</source>
+        <translation>Robot uložen do %1. Chůze a běhy se uchovávají pouze v projektu: uložte také projekt.</translation>
+    </message>
+    <message>
+        <source>untitled</source>
+        <translation>bez názvu</translation>
+    </message>
+    <message>
+        <source>Projects (*.locoproj)</source>
+        <translation>Projekty (*.locoproj)</translation>
+    </message>
+    <message>
+        <source>Robot files (*.grid)</source>
+        <translation>Soubory robotů (*.grid)</translation>
+    </message>
+    <message>
+        <source>Save As</source>
+        <translation>Uložit jako</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>Neuložené změny</translation>
+    </message>
+    <message>
+        <source>The project has unsaved changes. Save them first?</source>
+        <translation>Projekt obsahuje neuložené změny. Chcete je nejprve uložit?</translation>
+    </message>
+    <message>
+        <source>Recover unsaved work</source>
+        <translation>Obnovit neuloženou práci</translation>
+    </message>
+    <message>
+        <source>LocoStudio did not close normally. Restore the unsaved project from %1?</source>
+        <translation>LocoStudio nebylo řádně ukončeno. Obnovit neuložený projekt z %1?</translation>
+    </message>
+</context>
+<context>
     <name>loco::FailureMatrixJob</name>
     <message>
         <source>The robot has no modules.</source>
@@ -266,6 +495,14 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Export…</source>
         <translation>Exportovat…</translation>
     </message>
+    <message>
+        <source>Robot reports</source>
+        <translation>Hlášení robota</translation>
+    </message>
+    <message>
+        <source>What the connected robot says is wrong with the module</source>
+        <translation>Co připojený robot hlásí jako závadu modulu</translation>
+    </message>
 </context>
 <context>
     <name>loco::GaitTableModel</name>
@@ -308,6 +545,225 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Origin</source>
         <translation>Původ</translation>
+    </message>
+</context>
+<context>
+    <name>loco::HardwarePanel</name>
+    <message>
+        <source>Not connected.</source>
+        <translation>Nepřipojeno.</translation>
+    </message>
+    <message>
+        <source>Not a robot link: %1</source>
+        <translation>Nejde o spojení s robotem: %1</translation>
+    </message>
+    <message>
+        <source>Reconnecting, attempt %1 (%2)…</source>
+        <translation>Opětovné připojování, pokus %1 (%2)…</translation>
+    </message>
+    <message>
+        <source>Pushed “%1” to %2; the robot verified it (SHA-256 %3).</source>
+        <translation>Chůze „%1“ byla odeslána do %2; robot ji ověřil (SHA-256 %3).</translation>
+    </message>
+    <message>
+        <source>The robot refused the gait: %1</source>
+        <translation>Robot chůzi odmítl: %1</translation>
+    </message>
+    <message>
+        <source>Push failed: %1</source>
+        <translation>Odeslání selhalo: %1</translation>
+    </message>
+    <message>
+        <source>%1 acknowledged the emergency stop. Stop clears it.</source>
+        <translation>%1: nouzové zastavení potvrzeno. Zrušíte jej tlačítkem Zastavit.</translation>
+    </message>
+    <message>
+        <source>Error: %1</source>
+        <translation>Chyba: %1</translation>
+    </message>
+    <message>
+        <source>Connecting to %1…</source>
+        <translation>Připojování k %1…</translation>
+    </message>
+    <message>
+        <source>Disconnected from %1.</source>
+        <translation>Odpojeno od %1.</translation>
+    </message>
+    <message>
+        <source>Connected to %1.</source>
+        <translation>Připojeno k %1.</translation>
+    </message>
+    <message>
+        <source>Pushing “%1” (%2 bytes) to %3…</source>
+        <translation>Odesílání chůze „%1“ (bajtů: %2) do %3…</translation>
+    </message>
+    <message>
+        <source>Could not simulate the gait for comparison: %1</source>
+        <translation>Chůzi nelze pro porovnání simulovat: %1</translation>
+    </message>
+    <message>
+        <source>Starting “%1” on the modules&apos; oscillators…</source>
+        <translation>Spouštění chůze „%1“ na oscilátorech modulů…</translation>
+    </message>
+    <message>
+        <source>The gait&apos;s parameters do not make a CPG.</source>
+        <translation>Z parametrů chůze nelze sestavit CPG.</translation>
+    </message>
+    <message>
+        <source>Starting “%1”, streamed at %2 Hz…</source>
+        <translation>Spouštění chůze „%1“ se streamováním na %2 Hz…</translation>
+    </message>
+    <message>
+        <source>Stopping…</source>
+        <translation>Zastavování…</translation>
+    </message>
+    <message>
+        <source>Emergency stop sent to %1.</source>
+        <translation>Nouzové zastavení odesláno do %1.</translation>
+    </message>
+    <message>
+        <source>“%1” is running on %2.</source>
+        <translation>Chůze „%1“ běží na %2.</translation>
+    </message>
+    <message>
+        <source>%1 stopped.</source>
+        <translation>%1: zastaveno.</translation>
+    </message>
+    <message>
+        <source>%1 refused %2: %3</source>
+        <translation>%1: zpráva %2 odmítnuta: %3</translation>
+    </message>
+    <message>
+        <source>tracking</source>
+        <translation>chyba sledování</translation>
+    </message>
+    <message>
+        <source>disabled</source>
+        <translation>vypnutý</translation>
+    </message>
+    <message>
+        <source>clamped</source>
+        <translation>omezený</translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation>Odpojit</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Připojit</translation>
+    </message>
+    <message>
+        <source>Close the link to the robot (a running gait is stopped first)</source>
+        <translation>Ukončit spojení s robotem (běžící chůze se nejprve zastaví)</translation>
+    </message>
+    <message>
+        <source>Open the link to the robot at this URL</source>
+        <translation>Navázat spojení s robotem na této adrese URL</translation>
+    </message>
+    <message>
+        <source>Current gait: %1 (%2)</source>
+        <translation>Aktuální chůze: %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Current gait: none</source>
+        <translation>Aktuální chůze: žádná</translation>
+    </message>
+    <message>
+        <source>On the robot: %1</source>
+        <translation>V robotovi: %1</translation>
+    </message>
+    <message>
+        <source>Connect to a robot first.</source>
+        <translation>Nejprve se připojte k robotovi.</translation>
+    </message>
+    <message>
+        <source>The robot is not the document&apos;s organism: %1</source>
+        <translation>Robot neodpovídá organismu v dokumentu: %1</translation>
+    </message>
+    <message>
+        <source>The document has no gait selected.</source>
+        <translation>V dokumentu není vybrána žádná chůze.</translation>
+    </message>
+    <message>
+        <source>A push is in progress.</source>
+        <translation>Probíhá odesílání.</translation>
+    </message>
+    <message>
+        <source>The robot is moving; stop it first.</source>
+        <translation>Robot se pohybuje; nejprve jej zastavte.</translation>
+    </message>
+    <message>
+        <source>Upload the current gait. It was made for %1, not for this robot: the robot will refuse it.</source>
+        <translation>Nahrát aktuální chůzi. Byla vytvořena pro %1, ne pro tohoto robota: robot ji odmítne.</translation>
+    </message>
+    <message>
+        <source>Upload the current gait; the robot verifies it (SHA-256) before it accepts it</source>
+        <translation>Nahrát aktuální chůzi; robot ji před přijetím ověří (SHA-256)</translation>
+    </message>
+    <message>
+        <source>Push a gait first.</source>
+        <translation>Nejprve odešlete chůzi.</translation>
+    </message>
+    <message>
+        <source>The gait is already running.</source>
+        <translation>Chůze již běží.</translation>
+    </message>
+    <message>
+        <source>Emergency stop active: press Stop to clear it.</source>
+        <translation>Nouzové zastavení je aktivní: zrušíte jej tlačítkem Zastavit.</translation>
+    </message>
+    <message>
+        <source>Run the pushed gait on the modules&apos; own oscillators</source>
+        <translation>Spustit odeslanou chůzi na vlastních oscilátorech modulů</translation>
+    </message>
+    <message>
+        <source>Run the pushed gait: its coupled CPG is integrated here and streamed</source>
+        <translation>Spustit odeslanou chůzi: její vázané CPG se počítá zde a streamuje se do robota</translation>
+    </message>
+    <message>
+        <source>Stop the gait: the modules return to 0; also clears an emergency stop</source>
+        <translation>Zastavit chůzi: moduly se vrátí do 0; zároveň zruší nouzové zastavení</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>Spojení</translation>
+    </message>
+    <message>
+        <source>&amp;URL:</source>
+        <translation>&amp;URL:</translation>
+    </message>
+    <message>
+        <source>tcp://HOST:PORT or serial:DEVICE?baud=115200</source>
+        <translation>tcp://HOST:PORT nebo serial:DEVICE?baud=115200</translation>
+    </message>
+    <message>
+        <source>Gait</source>
+        <translation>Chůze</translation>
+    </message>
+    <message>
+        <source>&amp;Push</source>
+        <translation>&amp;Odeslat</translation>
+    </message>
+    <message>
+        <source>Upload progress</source>
+        <translation>Průběh nahrávání</translation>
+    </message>
+    <message>
+        <source>&amp;Start</source>
+        <translation>&amp;Spustit</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>Zastav&amp;it</translation>
+    </message>
+    <message>
+        <source>EMERGENCY STOP</source>
+        <translation>NOUZOVÉ ZASTAVENÍ</translation>
+    </message>
+    <message>
+        <source>Freeze every module where it is now (Esc)</source>
+        <translation>Zastavit každý modul v jeho aktuální poloze (Esc)</translation>
     </message>
 </context>
 <context>
@@ -396,14 +852,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Žádné nedávné soubory</translation>
     </message>
     <message>
-        <source>Cannot open robot</source>
-        <translation>Robota nelze otevřít</translation>
-    </message>
-    <message>
-        <source>%1 is not a valid robot file. The current robot is unchanged.</source>
-        <translation>%1 není platný soubor robota. Aktuální robot zůstává beze změny.</translation>
-    </message>
-    <message>
         <source>About LocoStudio</source>
         <translation>O aplikaci LocoStudio</translation>
     </message>
@@ -452,24 +900,8 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>U&amp;ložit</translation>
     </message>
     <message>
-        <source>Save the project (Ctrl+S)</source>
-        <translation>Uložit projekt (Ctrl+S)</translation>
-    </message>
-    <message>
         <source>Save &amp;As…</source>
         <translation>Uložit &amp;jako…</translation>
-    </message>
-    <message>
-        <source>Save the project under a new name (Ctrl+Shift+S)</source>
-        <translation>Uložit projekt pod novým názvem (Ctrl+Shift+S)</translation>
-    </message>
-    <message>
-        <source>&amp;Export Robot…</source>
-        <translation>&amp;Exportovat robota…</translation>
-    </message>
-    <message>
-        <source>Write the robot as a .grid file (Ctrl+E)</source>
-        <translation>Zapsat robota jako soubor .grid (Ctrl+E)</translation>
     </message>
     <message>
         <source>&amp;Edit</source>
@@ -552,84 +984,36 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Robot zatím není platný</translation>
     </message>
     <message>
-        <source>Cannot open project</source>
-        <translation>Projekt nelze otevřít</translation>
+        <source>Save the project, or the robot file it came from (Ctrl+S)</source>
+        <translation>Uložit projekt nebo soubor robota, ze kterého pochází (Ctrl+S)</translation>
     </message>
     <message>
-        <source>%1 cannot be opened. The open project is unchanged.</source>
-        <translation>%1 nelze otevřít. Otevřený projekt zůstává beze změny.</translation>
+        <source>Save as a project (.locoproj) or as a robot file (.grid) (Ctrl+Shift+S)</source>
+        <translation>Uložit jako projekt (.locoproj) nebo jako soubor robota (.grid) (Ctrl+Shift+S)</translation>
     </message>
     <message>
-        <source>Open as Draft</source>
-        <translation>Otevřít jako koncept</translation>
+        <source>Export &amp;Clip…</source>
+        <translation>Exportovat &amp;klip…</translation>
     </message>
     <message>
-        <source>Open</source>
-        <translation>Otevřít</translation>
+        <source>Save the gait in the view as an animated GIF or MP4 (Ctrl+Shift+E)</source>
+        <translation>Uložit zobrazenou chůzi jako animovaný GIF nebo MP4 (Ctrl+Shift+E)</translation>
     </message>
     <message>
-        <source>Cannot save</source>
-        <translation>Nelze uložit</translation>
+        <source>Exporting clips needs ffmpeg: install Debian&apos;s ffmpeg package</source>
+        <translation>Export klipů vyžaduje ffmpeg: nainstalujte balíček ffmpeg z Debianu</translation>
     </message>
     <message>
-        <source>Saved %1</source>
-        <translation>Uloženo: %1</translation>
+        <source>Hardware</source>
+        <translation>Hardware</translation>
     </message>
     <message>
-        <source>untitled</source>
-        <translation>bez názvu</translation>
+        <source>Nothing is playing: the robot is not valid yet.</source>
+        <translation>Nic se nepřehrává: robot zatím není platný.</translation>
     </message>
     <message>
-        <source>Save Project</source>
-        <translation>Uložit projekt</translation>
-    </message>
-    <message>
-        <source>Projects (*.locoproj)</source>
-        <translation>Projekty (*.locoproj)</translation>
-    </message>
-    <message>
-        <source>Export Robot</source>
-        <translation>Exportovat robota</translation>
-    </message>
-    <message>
-        <source>robot</source>
-        <translation>robot</translation>
-    </message>
-    <message>
-        <source>Robot files (*.grid)</source>
-        <translation>Soubory robotů (*.grid)</translation>
-    </message>
-    <message>
-        <source>%1: %2</source>
-        <translation>%1: %2</translation>
-    </message>
-    <message>
-        <source>Unsaved changes</source>
-        <translation>Neuložené změny</translation>
-    </message>
-    <message>
-        <source>The project has unsaved changes. Save them first?</source>
-        <translation>Projekt obsahuje neuložené změny. Chcete je nejprve uložit?</translation>
-    </message>
-    <message>
-        <source>Recover unsaved work</source>
-        <translation>Obnovit neuloženou práci</translation>
-    </message>
-    <message>
-        <source>LocoStudio did not close normally. Restore the unsaved project from %1?</source>
-        <translation>LocoStudio nebylo řádně ukončeno. Obnovit neuložený projekt z %1?</translation>
-    </message>
-    <message>
-        <source>Cannot open gait</source>
-        <translation>Chůzi nelze otevřít</translation>
-    </message>
-    <message>
-        <source>%1 was made for another robot; it is kept but cannot play.</source>
-        <translation>%1 byla vytvořena pro jiného robota; zůstává v projektu, ale nelze ji přehrát.</translation>
-    </message>
-    <message>
-        <source>Robots, projects and gaits (*.grid *.locoproj *.json);;Robot files (*.grid);;Projects (*.locoproj);;Gaits (*.json);;All files (*)</source>
-        <translation>Roboti, projekty a chůze (*.grid *.locoproj *.json);;Soubory robotů (*.grid);;Projekty (*.locoproj);;Chůze (*.json);;Všechny soubory (*)</translation>
+        <source>Saved the clip %1</source>
+        <translation>Klip uložen: %1</translation>
     </message>
 </context>
 <context>
@@ -1359,6 +1743,107 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     </message>
 </context>
 <context>
+    <name>loco::RobotInfoView</name>
+    <message>
+        <source>Robot</source>
+        <translation>Robot</translation>
+    </message>
+    <message>
+        <source>No robot connected.</source>
+        <translation>Není připojen žádný robot.</translation>
+    </message>
+    <message>
+        <source>Robot: %1
+Firmware: %2
+Modules: %3
+Organism: %4 (%5)</source>
+        <translation>Robot: %1
+Firmware: %2
+Moduly: %3
+Organismus: %4 (%5)</translation>
+    </message>
+    <message>
+        <source>Organism hash %1</source>
+        <translation>Hash organismu %1</translation>
+    </message>
+    <message>
+        <source>⚠ The document&apos;s robot is not valid; it cannot be compared.</source>
+        <translation>⚠ Robot v dokumentu není platný; nelze jej porovnat.</translation>
+    </message>
+    <message>
+        <source>✔ The robot matches the document&apos;s organism %1.</source>
+        <translation>✔ Robot odpovídá organismu %1 v dokumentu.</translation>
+    </message>
+    <message>
+        <source>⚠ Another organism: the robot is %1 (%2), the document is %3 (%4). Its gaits will not fit this robot.</source>
+        <translation>⚠ Jiný organismus: robot je %1 (%2), dokument je %3 (%4). Chůze z dokumentu tomuto robotovi neodpovídají.</translation>
+    </message>
+    <message>
+        <source>Robot state: %1</source>
+        <translation>Stav robota: %1</translation>
+    </message>
+    <message>
+        <source>, gait time %1 s</source>
+        <translation>, čas chůze %1 s</translation>
+    </message>
+    <message>
+        <source>stop command</source>
+        <translation>příkaz k zastavení</translation>
+    </message>
+    <message>
+        <source>no heartbeat from the studio</source>
+        <translation>ze studia nepřichází heartbeat</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>nouzové zastavení</translation>
+    </message>
+    <message>
+        <source>link lost</source>
+        <translation>ztráta spojení</translation>
+    </message>
+    <message>
+        <source>stream ended</source>
+        <translation>konec streamu</translation>
+    </message>
+    <message>
+        <source> (last stop: %1)</source>
+        <translation> (poslední zastavení: %1)</translation>
+    </message>
+    <message>
+        <source>, buffer %1, underruns %2</source>
+        <translation>, vyrovnávací paměť %1, podtečení %2</translation>
+    </message>
+    <message>
+        <source>idle</source>
+        <translation>nečinný</translation>
+    </message>
+    <message>
+        <source>armed</source>
+        <translation>připravený</translation>
+    </message>
+    <message>
+        <source>running</source>
+        <translation>běží</translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation>streamuje</translation>
+    </message>
+    <message>
+        <source>stopping</source>
+        <translation>zastavuje se</translation>
+    </message>
+    <message>
+        <source>emergency-stopped</source>
+        <translation>nouzově zastaven</translation>
+    </message>
+    <message>
+        <source>unknown (%1)</source>
+        <translation>neznámý (%1)</translation>
+    </message>
+</context>
+<context>
     <name>loco::ShapeLibrary</name>
     <message>
         <source>Shape library</source>
@@ -1608,6 +2093,77 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     </message>
 </context>
 <context>
+    <name>loco::TelemetryPlot</name>
+    <message>
+        <source>Gait time (s)</source>
+        <translation>Čas chůze (s)</translation>
+    </message>
+    <message>
+        <source>Hinge angle (rad)</source>
+        <translation>Úhel kloubu (rad)</translation>
+    </message>
+    <message>
+        <source>robot: commanded</source>
+        <translation>robot: požadovaný</translation>
+    </message>
+    <message>
+        <source>robot: actual</source>
+        <translation>robot: skutečný</translation>
+    </message>
+    <message>
+        <source>simulation: actual</source>
+        <translation>simulace: skutečný</translation>
+    </message>
+    <message>
+        <source>Module %1</source>
+        <translation>Modul %1</translation>
+    </message>
+    <message>
+        <source>Show every module or only one</source>
+        <translation>Zobrazit všechny moduly, nebo jen jeden</translation>
+    </message>
+    <message>
+        <source>Export…</source>
+        <translation>Exportovat…</translation>
+    </message>
+    <message>
+        <source>Save the plot as PNG, SVG or PDF</source>
+        <translation>Uložit graf jako PNG, SVG nebo PDF</translation>
+    </message>
+    <message>
+        <source>Clear</source>
+        <translation>Vymazat</translation>
+    </message>
+    <message>
+        <source>Forget the robot&apos;s samples (the simulation stays)</source>
+        <translation>Zahodit vzorky z robota (simulace zůstane)</translation>
+    </message>
+    <message>
+        <source>Telemetry</source>
+        <translation>Telemetrie</translation>
+    </message>
+    <message>
+        <source>Telemetry against the simulation of %1</source>
+        <translation>Telemetrie v porovnání se simulací %1</translation>
+    </message>
+    <message>
+        <source>All modules</source>
+        <translation>Všechny moduly</translation>
+    </message>
+    <message>
+        <source>Export telemetry plot</source>
+        <translation>Exportovat graf telemetrie</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG image (*.svg);;PDF document (*.pdf)</source>
+        <translation>Obrázek PNG (*.png);;Obrázek SVG (*.svg);;Dokument PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Could not write %1.</source>
+        <translation>Soubor %1 nelze zapsat.</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>LocoStudio: modular-robot locomotion studio</source>
@@ -1616,6 +2172,10 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Robot file (.grid) to open.</source>
         <translation>Soubor robota (.grid), který se má otevřít.</translation>
+    </message>
+    <message>
+        <source>Measure start-up, frame rate, GUI latency and memory during a PSO run of S seconds on two threads; print JSON and quit.</source>
+        <translation>Změřit spuštění, snímkovou frekvenci, odezvu GUI a paměť během běhu PSO trvajícího S sekund ve dvou vláknech; vypsat JSON a skončit.</translation>
     </message>
 </context>
 </TS>

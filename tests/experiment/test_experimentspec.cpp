@@ -163,6 +163,7 @@ TEST(ShippedSpecs, FullSizeMatchTheThesis)
         {"thesis-4.3.3-failures-1.json", 3 * 3 * 3 * 25},
         {"thesis-4.3.3-failures-2.json", 3 * 3 * 3 * 25},
         {"comparison-cmaes-hybrid.json", 5 * 2 * 5 * 50},
+        {"thesis-4.3.2-snake5-pso-fepso.json", 50 * 2},
     };
     for (const auto &[file, count] : expected) {
         for (const char *folder : {"/experiments/", "/experiments/quick/"}) {

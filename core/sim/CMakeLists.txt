@@ -5,6 +5,7 @@ target_sources(loco_core PRIVATE
   plausibilityguard.h plausibilityguard.cpp
   failurescenario.h failurescenario.cpp
   trajectory.h trajectory.cpp
+  motorcommand.h motorcommand.cpp
   simulator.h simulator.cpp
   barereplay.h barereplay.cpp
   worldsnapshot.h

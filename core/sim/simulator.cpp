@@ -1,6 +1,7 @@
 #include "simulator.h"
 
 #include "fitness/heading.h"
+#include "motorcommand.h"
 #include "odeworld.h"
 #include "plausibilityguard.h"
 
@@ -17,32 +18,6 @@ Simulator::Simulator(const Organism &organism, const SimConfig &config, const Fa
 }
 
 namespace {
-
-struct MotorCommand
-{
-    double velocity;
-    double torque;
-};
-
-// The module's position controller: velocity = gain × error, capped, with the
-// torque its health leaves it.
-MotorCommand motorFor(const ModuleFailure &f, double target, double angle, const SimConfig &c)
-{
-    double torque = c.torqueLimit;
-    double gain = c.gain;
-    switch (f.health) {
-    case ModuleHealth::Healthy: break;
-    case ModuleHealth::Stuck:
-        target = f.value;
-        torque = c.stuckTorque;
-        gain = c.stuckGain;
-        break;
-    case ModuleHealth::Limp: return {0.0, 0.0};
-    case ModuleHealth::Weak: torque = c.torqueLimit * f.value; break;
-    }
-    const double velocity = std::clamp(gain * (target - angle), -c.maxJointSpeed, c.maxJointSpeed);
-    return {velocity, torque};
-}
 
 void recordSample(const OdeWorld &world, double time, const std::vector<double> &targets,
                   const std::vector<double> &angles, Trajectory &trajectory)

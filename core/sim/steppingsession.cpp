@@ -1,5 +1,7 @@
 #include "steppingsession.h"
 
+#include "motorcommand.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -34,26 +36,8 @@ void SteppingSession::step(std::span<const double> targets)
     const SimConfig &c = m_config;
     for (int i = 0; i < m_model.moduleCount(); ++i) {
         const auto k = static_cast<std::size_t>(i);
-        // The module's position controller as in Simulator (docs/simulation.md).
-        double target = k < targets.size() ? targets[k] : 0.0;
-        double torque = c.torqueLimit;
-        double gain = c.gain;
-        const ModuleFailure &f = m_failures[k];
-        switch (f.health) {
-        case ModuleHealth::Healthy: break;
-        case ModuleHealth::Stuck:
-            target = f.value;
-            torque = c.stuckTorque;
-            gain = c.stuckGain;
-            break;
-        case ModuleHealth::Limp:
-            torque = 0;
-            gain = 0;
-            break;
-        case ModuleHealth::Weak: torque = c.torqueLimit * f.value; break;
-        }
-        const double velocity = std::clamp(gain * (target - m_angles[k]), -c.maxJointSpeed, c.maxJointSpeed);
-        m_world->setMotor(i, velocity, torque);
+        const MotorCommand motor = motorFor(m_failures[k], k < targets.size() ? targets[k] : 0.0, m_angles[k], c);
+        m_world->setMotor(i, motor.velocity, motor.torque);
     }
     m_world->step();
     ++m_steps;

@@ -1,0 +1,25 @@
+#include "motorcommand.h"
+
+#include <algorithm>
+
+namespace loco {
+
+MotorCommand motorFor(const ModuleFailure &f, double target, double angle, const SimConfig &c)
+{
+    double torque = c.torqueLimit;
+    double gain = c.gain;
+    switch (f.health) {
+    case ModuleHealth::Healthy: break;
+    case ModuleHealth::Stuck:
+        target = f.value;
+        torque = c.stuckTorque;
+        gain = c.stuckGain;
+        break;
+    case ModuleHealth::Limp: return {0.0, 0.0};
+    case ModuleHealth::Weak: torque = c.torqueLimit * f.value; break;
+    }
+    const double velocity = std::clamp(gain * (target - angle), -c.maxJointSpeed, c.maxJointSpeed);
+    return {velocity, torque};
+}
+
+} // namespace loco

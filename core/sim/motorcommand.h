@@ -1,0 +1,20 @@
+#pragma once
+
+#include "failurescenario.h"
+#include "simconfig.h"
+
+namespace loco {
+
+// What a module's hinge motor is told in one step.
+struct MotorCommand
+{
+    double velocity = 0;
+    double torque = 0;
+};
+
+// The module's position controller: velocity = gain × error, capped, with
+// the torque its health leaves it (docs/simulation.md). The simulator and the
+// robot emulator's stepping session drive every hinge through it.
+MotorCommand motorFor(const ModuleFailure &failure, double target, double angle, const SimConfig &config);
+
+} // namespace loco

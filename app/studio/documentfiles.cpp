@@ -95,13 +95,19 @@ bool DocumentFiles::openRobot(const QString &path)
         m_document->setOrganism(strict.organism);
         m_document->setFileName(QFileInfo(path).absoluteFilePath());
     }
+    startOver();
+    return true;
+}
+
+void DocumentFiles::startOver()
+{
+    // A new robot starts without the old one's gaits, runs, failures and history.
     m_document->replaceGaits({});
     m_document->replaceRuns({});
     m_document->setFailures({});
     m_document->undoStack()->clear();
     m_projectPath.clear();
     Q_EMIT documentReset();
-    return true;
 }
 
 bool DocumentFiles::openGait(const QString &path)
@@ -214,12 +220,7 @@ void DocumentFiles::newProject()
         return;
     m_document->setGrid({}, QString(), QString());
     m_document->setFileName(QString());
-    m_document->replaceGaits({});
-    m_document->replaceRuns({});
-    m_document->setFailures({});
-    m_document->undoStack()->clear();
-    m_projectPath.clear();
-    Q_EMIT documentReset();
+    startOver();
     Q_EMIT titleChanged();
 }
 

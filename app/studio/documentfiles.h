@@ -63,6 +63,7 @@ Q_SIGNALS:
 
 private:
     bool openRobot(const QString &path);
+    void startOver();
     void remember(const QString &path);
 
     StudioDocument *m_document;

@@ -36,6 +36,19 @@ QStringList menuTitles(const QMainWindow &window)
     return titles;
 }
 
+// Clicks the accepting button ("Open as Draft") of the next message box.
+void acceptNextMessageBox(QObject *context)
+{
+    QTimer::singleShot(0, context, [] {
+        auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
+        if (!box)
+            return;
+        for (QAbstractButton *b : box->buttons())
+            if (box->buttonRole(b) == QMessageBox::AcceptRole)
+                b->click();
+    });
+}
+
 } // namespace
 
 class TestMainWindow : public QObject
@@ -167,14 +180,7 @@ private Q_SLOTS:
         QVERIFY(file.open(QIODevice::WriteOnly));
         file.write(">> >>\n");
         file.close();
-        QTimer::singleShot(0, this, [&] {
-            auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
-            if (!box)
-                return;
-            for (QAbstractButton *b : box->buttons())
-                if (box->buttonRole(b) == QMessageBox::AcceptRole)
-                    b->click();
-        });
+        acceptNextMessageBox(this);
         QVERIFY(window.openFile(bad));
         QVERIFY(!window.document()->organism());
         QCOMPARE(window.document()->cells().size(), std::size_t(4));
@@ -262,14 +268,7 @@ private Q_SLOTS:
         QVERIFY(window.files()->saveGrid(path));
         QVERIFY(!window.isWindowModified());
         QVERIFY(!loadGridFile(path.toStdString()).ok());
-        QTimer::singleShot(0, this, [&] {
-            auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget());
-            if (!box)
-                return;
-            for (QAbstractButton *b : box->buttons())
-                if (box->buttonRole(b) == QMessageBox::AcceptRole)
-                    b->click();
-        });
+        acceptNextMessageBox(this);
         QVERIFY(window.openFile(path));
         QCOMPARE(window.document()->cells().size(), std::size_t(2));
     }

@@ -133,7 +133,6 @@ void MainWindow::createDocks()
     m_failures = new FailurePanel(m_document, this);
     m_failuresDock = addDock(m_failures, QStringLiteral("FailuresDock"), Qt::RightDockWidgetArea);
     tabifyDockWidget(m_optimizerDock, m_failuresDock);
-    m_optimizerDock->raise();
 
     auto *gaits = new QWidget(this);
     auto *gaitsLayout = new QVBoxLayout(gaits);
@@ -146,6 +145,7 @@ void MainWindow::createDocks()
     m_hardware = new HardwarePanel(m_document, m_settings, this);
     m_hardwareDock = addDock(m_hardware, QStringLiteral("HardwareDock"), Qt::RightDockWidgetArea);
     tabifyDockWidget(m_gaitsDock, m_hardwareDock);
+    m_optimizerDock->raise(); // the first tab a new user needs
 
     m_progress = new ProgressPlot(this);
     m_optimizer->setProgressPlot(m_progress);

@@ -1,6 +1,6 @@
 # libFuzzer targets; configure with clang and -DLOCO_FUZZ=ON. Run with a
 # scratch directory first so new inputs stay out of the seed corpus:
-#   fuzz_gridparser -max_total_time=60 /tmp/corpus tests/fuzz/corpus/gridparser
+#   fuzz_gridparser -max_total_time=60 "$(mktemp -d)" tests/fuzz/corpus/gridparser
 add_executable(fuzz_gridparser fuzz_gridparser.cpp)
 target_link_libraries(fuzz_gridparser PRIVATE loco_core)
 target_link_options(fuzz_gridparser PRIVATE -fsanitize=fuzzer)

@@ -53,7 +53,7 @@ std::pair<int, std::string> robotOrder(const AnalysisStudy &study, const Analysi
     return {INT_MAX, run.robotName};
 }
 
-std::pair<int, std::string> settingOrder(const AnalysisStudy &study, const std::string &name, const SettingValue &value)
+std::pair<int, std::string> settingOrder(const AnalysisStudy &study, const std::string &name, const SweptValue &value)
 {
     const int order = study.settingOrder(name, value);
     return {order < 0 ? INT_MAX : order, value.text};

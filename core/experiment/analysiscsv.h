@@ -20,7 +20,7 @@ std::string csvNumber(double value);
 using OrderKey = std::vector<std::pair<int, std::string>>;
 std::pair<int, std::string> robotOrder(const AnalysisStudy &study, const AnalysisRun &run);
 std::pair<int, std::string> listOrder(const std::vector<std::string> &list, const std::string &value);
-std::pair<int, std::string> settingOrder(const AnalysisStudy &study, const std::string &name, const SettingValue &value);
+std::pair<int, std::string> settingOrder(const AnalysisStudy &study, const std::string &name, const SweptValue &value);
 
 // "a=1 b=x" for the given settings of a run; "" for none.
 std::string settingsText(const AnalysisRun &run, const std::vector<std::string> &names);

@@ -32,7 +32,7 @@ AnalysisFailures analyseFailures(const AnalysisStudy &study)
     std::map<OrderKey, ColumnRuns> columns;
     std::map<std::pair<int, std::string>, bool> robots;
     for (const AnalysisRun &run : study.runs) {
-        const SettingValue training = run.setting("failures");
+        const SweptValue training = run.setting("failures");
         OrderKey key{analysis::robotOrder(study, run), analysis::listOrder(study.cpgs, run.cpg),
                      analysis::settingOrder(study, "failures", training), analysis::listOrder(study.methods, run.method)};
         for (const std::string &name : context)

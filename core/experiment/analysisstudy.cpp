@@ -76,7 +76,7 @@ std::vector<std::string> stringList(const QJsonValue &value)
     if (value.isString())
         list.push_back(value.toString().toStdString());
     for (const QJsonValue &item : value.toArray())
-        list.push_back(item.isString() ? item.toString().toStdString() : settingValueFromJson(item).text);
+        list.push_back(item.isString() ? item.toString().toStdString() : sweptValueFromJson(item).text);
     return list;
 }
 
@@ -292,7 +292,7 @@ std::optional<AnalysisRun> readRun(const QString &folder, bool failureStudy, Err
     run.method = json->value(QLatin1String("method")).toString().toStdString();
     const QJsonObject settings = json->value(QLatin1String("settings")).toObject();
     for (auto it = settings.begin(); it != settings.end(); ++it)
-        run.settings[it.key().toStdString()] = settingValueFromJson(it.value());
+        run.settings[it.key().toStdString()] = sweptValueFromJson(it.value());
     run.repeat = json->value(QLatin1String("repeat")).toInt();
     const QJsonValue seed = json->value(QLatin1String("seed"));
     // Integers parse exactly (Qt keeps them as 64-bit); print them in full, not as 1.2e+18.
@@ -321,7 +321,7 @@ std::optional<AnalysisRun> readRun(const QString &folder, bool failureStudy, Err
 
 } // namespace
 
-bool SettingValue::operator==(const SettingValue &other) const
+bool SweptValue::operator==(const SweptValue &other) const
 {
     if (number && other.number)
         return std::fabs(*number - *other.number) <= 1e-12 * std::max(1.0, std::fabs(*number));
@@ -338,10 +338,10 @@ std::optional<double> AnalysisRun::bestSoFar(long long evaluations) const
     return std::prev(it)->best;
 }
 
-SettingValue AnalysisRun::setting(const std::string &name) const
+SweptValue AnalysisRun::setting(const std::string &name) const
 {
     const auto it = settings.find(name);
-    return it == settings.end() ? SettingValue{} : it->second;
+    return it == settings.end() ? SweptValue{} : it->second;
 }
 
 long long AnalysisStudy::expectedRuns() const
@@ -355,7 +355,7 @@ long long AnalysisStudy::expectedRuns() const
     return count;
 }
 
-int AnalysisStudy::settingOrder(const std::string &name, const SettingValue &value) const
+int AnalysisStudy::settingOrder(const std::string &name, const SweptValue &value) const
 {
     for (const auto &[key, values] : settings) {
         if (key != name)
@@ -373,9 +373,9 @@ bool AnalysisStudy::isSwept(const std::string &name) const
     return std::any_of(settings.begin(), settings.end(), [&](const auto &entry) { return entry.first == name; });
 }
 
-SettingValue settingValueFromJson(const QJsonValue &value)
+SweptValue sweptValueFromJson(const QJsonValue &value)
 {
-    SettingValue result;
+    SweptValue result;
     if (value.isDouble()) {
         result.number = value.toDouble();
         result.text = shortest(*result.number);
@@ -451,18 +451,18 @@ std::optional<AnalysisStudy> loadStudy(const QString &dir, Error &error)
     study.methods = stringList(spec->value(QLatin1String("methods")));
     const QJsonObject settings = spec->value(QLatin1String("settings")).toObject();
     for (auto it = settings.begin(); it != settings.end(); ++it) {
-        std::vector<SettingValue> values;
+        std::vector<SweptValue> values;
         if (it.value().isArray()) {
             for (const QJsonValue &v : it.value().toArray())
-                values.push_back(settingValueFromJson(v));
+                values.push_back(sweptValueFromJson(v));
         } else {
-            values.push_back(settingValueFromJson(it.value()));
+            values.push_back(sweptValueFromJson(it.value()));
         }
         study.settings.emplace_back(it.key().toStdString(), std::move(values));
     }
     const QJsonObject baseline = spec->value(QLatin1String("baseline")).toObject();
     for (auto it = baseline.begin(); it != baseline.end(); ++it)
-        study.baseline[it.key().toStdString()] = settingValueFromJson(it.value());
+        study.baseline[it.key().toStdString()] = sweptValueFromJson(it.value());
     study.maxFailed = spec->value(QLatin1String("max_failed")).toInt();
     for (const QJsonValue &v : spec->value(QLatin1String("targets")).toArray()) {
         if (!v.isDouble()) {

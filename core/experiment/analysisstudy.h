@@ -18,12 +18,12 @@ namespace loco {
 
 // One swept-setting value: its canonical text (numbers in shortest
 // round-trip form, "0.8") and the number when it is one.
-struct SettingValue
+struct SweptValue
 {
     std::string text;
     std::optional<double> number;
 
-    bool operator==(const SettingValue &other) const;
+    bool operator==(const SweptValue &other) const;
 };
 
 // One row of a run's history.csv.
@@ -54,7 +54,7 @@ struct AnalysisRun
     std::string robotName; // file base name: "snake5"
     std::string cpg;
     std::string method;
-    std::map<std::string, SettingValue> settings;
+    std::map<std::string, SweptValue> settings;
     int repeat = 0;
     std::string seed; // as printed in run.json (64-bit seeds may be strings)
     double bestFitness = 0;
@@ -70,7 +70,7 @@ struct AnalysisRun
     // when even the first row needed more.
     std::optional<double> bestSoFar(long long evaluations) const;
     // A setting's value, or an empty value when the run does not name it.
-    SettingValue setting(const std::string &name) const;
+    SweptValue setting(const std::string &name) const;
 };
 
 // Settings of the report itself, from the spec's optional "report" object
@@ -94,8 +94,8 @@ struct AnalysisStudy
     std::vector<std::string> robots;
     std::vector<std::string> cpgs;
     std::vector<std::string> methods;
-    std::vector<std::pair<std::string, std::vector<SettingValue>>> settings; // swept grid, spec order
-    std::map<std::string, SettingValue> baseline;
+    std::vector<std::pair<std::string, std::vector<SweptValue>>> settings; // swept grid, spec order
+    std::map<std::string, SweptValue> baseline;
     int maxFailed = 0;
     std::vector<double> targets;
     AnalysisOptions options;
@@ -112,12 +112,12 @@ struct AnalysisStudy
     long long expectedRuns() const;
     bool isPartial() const { return static_cast<long long>(runs.size()) < expectedRuns(); }
     // Position of a value in the spec's list of that setting (for ordering); -1 when absent.
-    int settingOrder(const std::string &name, const SettingValue &value) const;
+    int settingOrder(const std::string &name, const SweptValue &value) const;
     bool isSwept(const std::string &name) const;
 };
 
 // Canonical text of a JSON setting value (shortest round-trip numbers).
-SettingValue settingValueFromJson(const QJsonValue &value);
+SweptValue sweptValueFromJson(const QJsonValue &value);
 
 // Reads study.json, runs/*/run.json and each finished run's history.csv
 // (and failures.csv for a failure study). Errors name the file, and for a

@@ -18,7 +18,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct RowRuns
 {
-    std::vector<std::pair<std::string, SettingValue>> coordinates;
+    std::vector<std::pair<std::string, SweptValue>> coordinates;
     std::vector<const AnalysisRun *> runs;
 };
 
@@ -48,7 +48,7 @@ std::vector<double> evaluations(const std::vector<const AnalysisRun *> &runs)
     return values;
 }
 
-std::string coordinatesText(const std::vector<std::pair<std::string, SettingValue>> &coordinates)
+std::string coordinatesText(const std::vector<std::pair<std::string, SweptValue>> &coordinates)
 {
     std::string text;
     for (const auto &[key, value] : coordinates)
@@ -90,7 +90,7 @@ AnalysisSweep analyseSweep(const AnalysisStudy &study)
         s.context = analysis::settingsText(run, context);
         s.name = s.robot + " " + s.cpg + " " + s.method + (s.context.empty() ? "" : " " + s.context);
         OrderKey rowKey;
-        std::vector<std::pair<std::string, SettingValue>> coordinates;
+        std::vector<std::pair<std::string, SweptValue>> coordinates;
         for (const std::string &name : sweep.keys) {
             rowKey.push_back(analysis::settingOrder(study, name, run.setting(name)));
             coordinates.emplace_back(name, run.setting(name));

@@ -20,7 +20,7 @@ struct SweepRow
     std::string cpg;
     std::string method;
     std::string context; // "vmax=0.2" etc.: the other swept settings; "" when none
-    std::vector<std::pair<std::string, SettingValue>> coordinates; // the baseline keys' values
+    std::vector<std::pair<std::string, SweptValue>> coordinates; // the baseline keys' values
     int n = 0;
     double meanBest = 0;
     double sdBest = 0;

@@ -5,6 +5,8 @@
 #include <QProcess>
 #include <QTemporaryDir>
 
+#include "../support/boundedprocess.h"
+
 #include <gtest/gtest.h>
 
 #include <ostream>
@@ -32,25 +34,9 @@ struct Result
 
 inline Result loco(const QStringList &arguments)
 {
-    QProcess process;
-    process.setWorkingDirectory(kSourceDir);
-    process.start(QStringLiteral(LOCO_BIN), arguments);
-    Result run;
-    if (!process.waitForStarted(30000)) {
-        ADD_FAILURE() << "cannot start " LOCO_BIN ": " << process.errorString().toStdString();
-        return run;
-    }
-    if (!process.waitForFinished(30000)) {
-        ADD_FAILURE() << "loco " << arguments.join(QLatin1Char(' ')).toStdString() << " did not finish";
-        process.kill();
-        process.waitForFinished(5000);
-        return run;
-    }
-    EXPECT_EQ(process.exitStatus(), QProcess::NormalExit) << arguments.join(QLatin1Char(' ')).toStdString();
-    run.exitCode = process.exitCode();
-    run.out = QString::fromUtf8(process.readAllStandardOutput());
-    run.err = QString::fromUtf8(process.readAllStandardError());
-    return run;
+    const testsupport::ProcessRun run = testsupport::runBounded(QStringLiteral(LOCO_BIN), arguments, 30000, kSourceDir);
+    EXPECT_TRUE(run.exitedNormally) << arguments.join(QLatin1Char(' ')).toStdString();
+    return {run.exitCode, QString::fromUtf8(run.out), QString::fromUtf8(run.err)};
 }
 
 inline QStringList lines(const QString &text)

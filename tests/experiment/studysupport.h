@@ -10,6 +10,8 @@
 #include <QStringList>
 #include <QTemporaryDir>
 
+#include "../support/boundedprocess.h"
+
 #include <gtest/gtest.h>
 
 namespace loco::studytest {
@@ -33,26 +35,8 @@ inline QProcessEnvironment testEnvironment()
 
 inline Result runProgram(const QString &program, const QStringList &arguments, int timeoutMs = 240000)
 {
-    QProcess process;
-    process.setWorkingDirectory(kSourceDir);
-    process.setProcessEnvironment(testEnvironment());
-    process.start(program, arguments);
-    Result run;
-    if (!process.waitForStarted(30000)) {
-        ADD_FAILURE() << "cannot start " << program.toStdString() << ": " << process.errorString().toStdString();
-        return run;
-    }
-    if (!process.waitForFinished(timeoutMs)) {
-        ADD_FAILURE() << program.toStdString() << " " << arguments.join(QLatin1Char(' ')).toStdString()
-                      << " did not finish";
-        process.kill();
-        process.waitForFinished(5000);
-        return run;
-    }
-    run.exitCode = process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1;
-    run.out = QString::fromUtf8(process.readAllStandardOutput());
-    run.err = QString::fromUtf8(process.readAllStandardError());
-    return run;
+    const testsupport::ProcessRun run = testsupport::runBounded(program, arguments, timeoutMs, kSourceDir, testEnvironment());
+    return {run.exitedNormally ? run.exitCode : -1, QString::fromUtf8(run.out), QString::fromUtf8(run.err)};
 }
 
 inline Result loco(const QStringList &arguments)

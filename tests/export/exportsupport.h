@@ -11,6 +11,8 @@
 #include <QString>
 #include <QStringList>
 
+#include "../support/boundedprocess.h"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -19,37 +21,11 @@ namespace loco::exporttest {
 
 inline const QString kSourceDir = QStringLiteral(LOCO_SOURCE_DIR);
 
-struct Run
-{
-    bool finished = false;
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using Run = testsupport::ProcessRun;
 
-// Bounded: a hung tool fails the test instead of hanging ctest.
 inline Run run(const QString &program, const QStringList &arguments, const QString &workingDirectory = QString())
 {
-    QProcess process;
-    if (!workingDirectory.isEmpty())
-        process.setWorkingDirectory(workingDirectory);
-    process.start(program, arguments);
-    Run result;
-    if (!process.waitForStarted(30000)) {
-        ADD_FAILURE() << "cannot start " << program.toStdString() << ": " << process.errorString().toStdString();
-        return result;
-    }
-    if (!process.waitForFinished(60000)) {
-        ADD_FAILURE() << program.toStdString() << " did not finish";
-        process.kill();
-        process.waitForFinished(5000);
-        return result;
-    }
-    result.finished = process.exitStatus() == QProcess::NormalExit;
-    result.exitCode = process.exitCode();
-    result.out = process.readAllStandardOutput();
-    result.err = process.readAllStandardError();
-    return result;
+    return testsupport::runBounded(program, arguments, 60000, workingDirectory);
 }
 
 inline bool writeFile(const QString &path, const std::string &text)

@@ -172,7 +172,7 @@ TEST(Urdf, EveryShippedRobotAndLoopShapePassesCheckUrdf)
         const QString path = dir.filePath(QString::fromStdString(organism.name()) + QStringLiteral(".urdf"));
         ASSERT_TRUE(exporttest::writeFile(path, organismToUrdf(organism)));
         const exporttest::Run result = exporttest::run(checkUrdf, {path});
-        EXPECT_TRUE(result.finished);
+        EXPECT_TRUE(result.exitedNormally);
         EXPECT_EQ(result.exitCode, 0) << organism.name() << ": " << result.err.toStdString() << result.out.toStdString();
         EXPECT_TRUE(result.out.contains("robot name is: " + QByteArray::fromStdString(organism.name())))
             << result.out.toStdString();

@@ -10,6 +10,8 @@
 #include <QTemporaryDir>
 #include <QThread>
 
+#include "../support/boundedprocess.h"
+
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -28,20 +30,8 @@ struct LocoRun
 // loco with arguments, bounded in time.
 inline LocoRun runLoco(const QStringList &arguments, int timeoutMs = 30000)
 {
-    QProcess p;
-    p.setWorkingDirectory(kSourceDir);
-    p.start(QStringLiteral(LOCO_BIN), arguments);
-    LocoRun r;
-    if (!p.waitForStarted(10000) || !p.waitForFinished(timeoutMs)) {
-        ADD_FAILURE() << "loco " << arguments.join(QLatin1Char(' ')).toStdString() << " did not finish";
-        p.kill();
-        p.waitForFinished(5000);
-        return r;
-    }
-    r.exitCode = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1;
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
+    const testsupport::ProcessRun run = testsupport::runBounded(QStringLiteral(LOCO_BIN), arguments, timeoutMs, kSourceDir);
+    return {run.exitedNormally ? run.exitCode : -1, QString::fromUtf8(run.out), QString::fromUtf8(run.err)};
 }
 
 // A running loco-robotd; its URL is what it printed ("listening URL").

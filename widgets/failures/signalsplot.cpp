@@ -17,6 +17,7 @@
 #include <QPushButton>
 #include <QSplitter>
 #include <QVBoxLayout>
+#include "optimizer/modulegraphs.h"
 #include "optimizer/qcustomplotheader.h"
 
 #include <algorithm>
@@ -26,20 +27,6 @@
 namespace loco {
 
 namespace {
-
-QCPGraph *graphAt(const std::vector<QCPGraph *> &graphs, int moduleId)
-{
-    return moduleId >= 1 && moduleId <= static_cast<int>(graphs.size()) ? graphs[static_cast<std::size_t>(moduleId - 1)]
-                                                                          : nullptr;
-}
-
-// The palette's colours are pastel fills; a thin line needs the same hue
-// stronger to read on white. The actual angle keeps the pastel (lighter).
-QColor strongColor(int id)
-{
-    const QColor c = moduleColor(id);
-    return QColor::fromHsvF(c.hsvHueF(), std::min(1.0f, c.hsvSaturationF() * 2.0f), c.valueF() * 0.72f);
-}
 
 void styleLegend(QCustomPlot *plot)
 {
@@ -134,17 +121,17 @@ SignalsPlot::~SignalsPlot() = default;
 
 QCPGraph *SignalsPlot::targetGraph(int moduleId) const
 {
-    return graphAt(m_targets, moduleId);
+    return graphForModule(m_targets, moduleId);
 }
 
 QCPGraph *SignalsPlot::actualGraph(int moduleId) const
 {
-    return graphAt(m_actuals, moduleId);
+    return graphForModule(m_actuals, moduleId);
 }
 
 QCPGraph *SignalsPlot::spectrumGraph(int moduleId) const
 {
-    return graphAt(m_spectra, moduleId);
+    return graphForModule(m_spectra, moduleId);
 }
 
 void SignalsPlot::clear()
@@ -192,7 +179,7 @@ void SignalsPlot::setTrajectory(const Trajectory &trajectory, const SimConfig &c
         }
         m_amplitude = std::max(m_amplitude, (high - low) / 2);
 
-        const QColor colour = strongColor(id);
+        const QColor colour = moduleLineColor(id);
         QCPGraph *t = m_timePlot->addGraph();
         t->setPen(QPen(colour, 2));
         t->setName(tr("module %1").arg(id));

@@ -11,6 +11,7 @@
 #include <QMessageBox>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include "optimizer/modulegraphs.h"
 #include "optimizer/qcustomplotheader.h"
 
 #include <algorithm>
@@ -22,19 +23,6 @@ namespace {
 
 constexpr int kReplotIntervalMs = 100;  // at most ten redraws a second, however fast telemetry comes
 constexpr double kKeepWindows = 6;      // robot data older than this many windows is dropped
-
-QCPGraph *graphAt(const std::vector<QCPGraph *> &graphs, int moduleId)
-{
-    return moduleId >= 1 && moduleId <= static_cast<int>(graphs.size()) ? graphs[static_cast<std::size_t>(moduleId - 1)]
-                                                                          : nullptr;
-}
-
-// The palette's pastel fills made strong enough for a thin line on white.
-QColor strongColor(int id)
-{
-    const QColor c = moduleColor(id);
-    return QColor::fromHsvF(c.hsvHueF(), std::min(1.0f, c.hsvSaturationF() * 2.0f), c.valueF() * 0.72f);
-}
 
 bool isMoving(std::uint8_t state)
 {
@@ -139,7 +127,7 @@ void TelemetryPlot::setModuleCount(int modules)
         list->clear();
     }
     for (int id = 1; id <= modules; ++id) {
-        const QColor strong = strongColor(id);
+        const QColor strong = moduleLineColor(id);
         QCPGraph *commanded = m_plot->addGraph();
         commanded->setPen(QPen(strong, 1));
         commanded->removeFromLegend();
@@ -241,17 +229,17 @@ void TelemetryPlot::applyVisibility()
 
 QCPGraph *TelemetryPlot::commandedGraph(int moduleId) const
 {
-    return graphAt(m_commanded, moduleId);
+    return graphForModule(m_commanded, moduleId);
 }
 
 QCPGraph *TelemetryPlot::actualGraph(int moduleId) const
 {
-    return graphAt(m_actual, moduleId);
+    return graphForModule(m_actual, moduleId);
 }
 
 QCPGraph *TelemetryPlot::simulatedGraph(int moduleId) const
 {
-    return graphAt(m_simulated, moduleId);
+    return graphForModule(m_simulated, moduleId);
 }
 
 void TelemetryPlot::scheduleReplot()

@@ -2,6 +2,7 @@
 target_sources(loco_widgets PRIVATE
   optimizer/optimizationsettings.h optimizer/optimizationsettings.cpp
   optimizer/optimizationjob.h optimizer/optimizationjob.cpp
+  optimizer/modulegraphs.h
   optimizer/progressplot.h optimizer/progressplot.cpp
   optimizer/qcustomplotheader.h
   optimizer/plotexport.h optimizer/plotexport.cpp

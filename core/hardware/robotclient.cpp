@@ -76,13 +76,22 @@ void RobotClient::connectTo(const LinkUrl &url)
 
 void RobotClient::disconnectFromRobot()
 {
+    const bool wasLinked = m_wanted || m_ready;
     m_wanted = false;
     m_ready = false;
     m_commandTimer.stop();
     m_heartbeatTimer.stop();
     m_backoffTimer.stop();
+    m_estopTimer.stop();
     if (m_transport)
         m_transport->close();
+    // Nothing queued for this robot may reach the next one: the transport's
+    // close reports nothing, so the client ends its own state here.
+    if (m_uploading)
+        failUpload(QStringLiteral("%1: disconnected").arg(peerName()));
+    m_queue.clear();
+    if (wasLinked)
+        Q_EMIT disconnected();
 }
 
 void RobotClient::openLink()

@@ -4,8 +4,10 @@
 
 #include "cpg/cpg.h"
 #include "gait/gait.h"
+#include "hardware/robotclient.h"
 #include "organism/gridfile.h"
 
+#include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -174,6 +176,45 @@ void fullRound(const QString &url, const QTemporaryDir &dir, bool concurrent)
 }
 
 } // namespace
+
+// Disconnecting mid-upload ends the upload and the queue at once and says
+// so, whatever the transport reports: nothing queued reaches a later robot.
+TEST(RobotLink, DisconnectEndsQueuedWorkAndSaysSo)
+{
+    int argc = 1;
+    char name[] = "test_hw_link";
+    char *argv[] = {name, nullptr};
+    QCoreApplication app(argc, argv);
+    QTemporaryDir dir;
+    Robotd robotd;
+    ASSERT_TRUE(robotd.start({QStringLiteral("--robot"), robotFile(QStringLiteral("snake5")), QStringLiteral("--listen"),
+                              QStringLiteral("tcp://127.0.0.1:0")}));
+    QString error;
+    const auto url = LinkUrl::parse(robotd.url(), error);
+    ASSERT_TRUE(url) << error.toStdString();
+    QFile gait(sineGait(dir, QStringLiteral("g.json")));
+    ASSERT_TRUE(gait.open(QIODevice::ReadOnly));
+
+    RobotClient client;
+    bool connected = false, failed = false, disconnected = false;
+    QObject::connect(&client, &RobotClient::connected, [&] { connected = true; });
+    QObject::connect(&client, &RobotClient::uploadFailed, [&](const QString &, bool) { failed = true; });
+    QObject::connect(&client, &RobotClient::disconnected, [&] { disconnected = true; });
+    client.connectTo(*url);
+    QElapsedTimer clock;
+    clock.start();
+    while (!connected && clock.elapsed() < 10000)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 50);
+    ASSERT_TRUE(connected);
+    client.uploadGait(gait.readAll());
+    client.start(StartMode::Oscillators, 200);
+    EXPECT_GT(client.pendingCommands(), 0);
+    client.disconnectFromRobot();
+    EXPECT_TRUE(failed);
+    EXPECT_TRUE(disconnected);
+    EXPECT_EQ(client.pendingCommands(), 0);
+    EXPECT_FALSE(client.isConnected());
+}
 
 TEST(RobotLink, TcpHelloPushStartTelemetryStopEmergency)
 {

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 namespace loco {
@@ -185,6 +186,44 @@ TEST(ShippedSpecs, FullSizeMatchTheThesis)
     ASSERT_TRUE(failures);
     EXPECT_EQ(failures->spec().maxFailed, 2);
     EXPECT_EQ(failures->spec().iterations, 100);
+}
+
+// The sized variants (experiments/sized/, what docs/results.md ran here) are
+// slices of the full studies: every run has the full study's id and seed, so
+// the full study computes exactly these runs among its own.
+TEST(ShippedSpecs, SizedVariantsAreSlicesOfTheFullStudies)
+{
+    const std::map<std::string, std::string> fullOf{
+        {"thesis-4.3.2-snake4-sine.json", "thesis-4.3.2-comparison.json"},
+        {"thesis-4.3.2-nonlinear.json", "thesis-4.3.2-comparison.json"},
+        {"comparison-cmaes-hybrid.json", "comparison-cmaes-hybrid.json"},
+        {"thesis-4.3.3-failures-1.json", "thesis-4.3.3-failures-1.json"},
+    };
+    std::set<std::string> shipped;
+    for (const QString &f : QDir(QString::fromStdString(kSourceDir + "/experiments/sized")).entryList({"*.json"}))
+        shipped.insert(f.toStdString());
+    std::set<std::string> mapped;
+    for (const auto &[sized, full] : fullOf)
+        mapped.insert(sized);
+    EXPECT_EQ(shipped, mapped) << "every sized spec names its full study here";
+
+    for (const auto &[sizedFile, fullFile] : fullOf) {
+        Errors errors;
+        const auto sized = Study::load(kSourceDir + "/experiments/sized/" + sizedFile, errors);
+        ASSERT_TRUE(sized) << sizedFile << ": " << (errors.empty() ? "" : errors.front().toString());
+        const auto full = Study::load(kSourceDir + "/experiments/" + fullFile, errors);
+        ASSERT_TRUE(full) << fullFile;
+        EXPECT_LT(sized->runs().size(), full->runs().size()) << sizedFile;
+        EXPECT_EQ(sized->spec().seconds, full->spec().seconds) << sizedFile;
+        std::map<std::string, std::uint64_t> fullSeeds;
+        for (const PlannedRun &run : full->runs())
+            fullSeeds[run.id] = run.seed;
+        for (const PlannedRun &run : sized->runs()) {
+            const auto it = fullSeeds.find(run.id);
+            ASSERT_NE(it, fullSeeds.end()) << sizedFile << ": run " << run.id << " is not in " << fullFile;
+            EXPECT_EQ(run.seed, it->second) << sizedFile << ": " << run.id;
+        }
+    }
 }
 
 } // namespace

@@ -119,16 +119,14 @@ AnalysisComparison analyseComparison(const AnalysisStudy &study)
                     group.curve.push_back({order.second, e, *median});
             }
         }
-        // Targets: the spec's; without them, each method's final median,
-        // which answers "how long does A take to match B's result".
+        // Targets: the spec's, then each method's final median, which answers
+        // the thesis's "how long does A take to match B's result".
         std::vector<std::pair<double, std::string>> targets;
         for (double t : study.targets)
             targets.emplace_back(t, "spec");
-        if (targets.empty()) {
-            for (const auto &[order, runs] : g.methods) {
-                if (const auto final = medianBestSoFar(runs, std::numeric_limits<long long>::max()))
-                    targets.emplace_back(*final, "final median of " + order.second);
-            }
+        for (const auto &[order, runs] : g.methods) {
+            if (const auto final = medianBestSoFar(runs, std::numeric_limits<long long>::max()))
+                targets.emplace_back(*final, "final median of " + order.second);
         }
         for (const auto &[target, source] : targets) {
             for (const auto &[order, runs] : g.methods)

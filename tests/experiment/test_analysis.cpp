@@ -254,10 +254,20 @@ TEST(Comparison, BoxesMedianCurveAndTargets)
     }
     EXPECT_TRUE(seenPso && seenFe);
     // Median >= 0.5: pso's medians are 0.2, 0.4, 0.6 at 100, 200, 300; fe-pso's 0.2, 0.4, 0.5 at 50, 100, 150.
-    ASSERT_EQ(g.targets.size(), 2u);
+    // Then each method's final median: pso's 0.8 (pso at 400, fe-pso never),
+    // fe-pso's 0.6 (pso at 300, fe-pso at 200): "pso needs 300 to match fe-pso".
+    ASSERT_EQ(g.targets.size(), 6u);
     EXPECT_EQ(g.targets[0].method, "pso");
     EXPECT_EQ(g.targets[0].evaluations.value_or(-1), 300);
     EXPECT_EQ(g.targets[1].evaluations.value_or(-1), 150);
+    EXPECT_EQ(g.targets[2].source, "final median of pso");
+    EXPECT_DOUBLE_EQ(g.targets[2].target, 0.8);
+    EXPECT_EQ(g.targets[2].evaluations.value_or(-1), 400);
+    EXPECT_FALSE(g.targets[3].evaluations);
+    EXPECT_EQ(g.targets[4].source, "final median of fe-pso");
+    EXPECT_DOUBLE_EQ(g.targets[4].target, 0.6);
+    EXPECT_EQ(g.targets[4].evaluations.value_or(-1), 300);
+    EXPECT_EQ(g.targets[5].evaluations.value_or(-1), 200);
 
     ASSERT_FALSE(writeAnalysisTables(dir.path(), results));
     const std::string boxes = readFile(dir.filePath("tables/comparison_boxes.csv"));

@@ -153,8 +153,8 @@ bool comparisonSection(const QString &dir, const AnalysisStudy &study, const Ana
         "Median curves: the median over the runs of the best fitness so far at %1 evenly spaced evaluation counts (a "
         "run with no result yet counts as −∞, so the curve starts once half the runs have one). Evaluations to reach a "
         "target: the smallest true-evaluation count at which the method's median reaches the target; the targets are "
-        "the spec's \"targets\", or without them each method's final median (how long one method takes to match "
-        "another's result).")
+        "the spec's \"targets\", then each method's final median (how long one method takes to match another's "
+        "result).")
                        .arg(study.options.curvePoints));
     for (const ComparisonGroup &g : comparison.groups) {
         html.subheading(q(g.name));

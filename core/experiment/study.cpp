@@ -15,21 +15,25 @@ namespace {
 
 // Where a spec's robot entry lives: the path itself relative to the spec's
 // folder, or robots/ENTRY(.grid) in that folder or one of the four above it
-// (specs ship in experiments/ and experiments/quick/ beside robots/).
+// (specs ship in experiments/ and experiments/quick/ beside robots/), or in
+// the current folder (a spec kept elsewhere, run from the project).
 std::optional<QString> resolveRobot(const QString &entry, const QString &specDir)
 {
-    const QDir base(specDir);
-    QStringList candidates{base.filePath(entry)};
-    if (!entry.endsWith(QLatin1String(".grid")))
-        candidates.append(base.filePath(entry + QStringLiteral(".grid")));
+    const bool hasSuffix = entry.endsWith(QLatin1String(".grid"));
+    QStringList candidates;
+    const auto addCandidates = [&](const QDir &dir, const QString &prefix) {
+        candidates.append(dir.filePath(prefix + entry));
+        if (!hasSuffix)
+            candidates.append(dir.filePath(prefix + entry + QStringLiteral(".grid")));
+    };
+    addCandidates(QDir(specDir), QString());
     QDir dir(specDir);
     for (int up = 0; up < 5; ++up) {
-        candidates.append(dir.filePath(QStringLiteral("robots/") + entry));
-        if (!entry.endsWith(QLatin1String(".grid")))
-            candidates.append(dir.filePath(QStringLiteral("robots/") + entry + QStringLiteral(".grid")));
+        addCandidates(dir, QStringLiteral("robots/"));
         if (!dir.cdUp())
             break;
     }
+    addCandidates(QDir::current(), QStringLiteral("robots/"));
     for (const QString &c : candidates) {
         if (QFileInfo(c).isFile())
             return QDir::cleanPath(c);
@@ -66,7 +70,7 @@ std::optional<Study> Study::fromBytes(const QByteArray &bytes, const std::string
     for (const std::string &entry : study.m_spec.robots) {
         const auto path = resolveRobot(QString::fromStdString(entry), QString::fromStdString(specDir));
         if (!path) {
-            errors.push_back(Error{specFile, 0, 0, "robot \"" + entry + "\" not found (looked beside the spec and in robots/)"});
+            errors.push_back(Error{specFile, 0, 0, "robot \"" + entry + "\" not found (looked beside the spec, in robots/ of its folder and the four above it, and in robots/ of the current folder)"});
             continue;
         }
         GridParseResult parsed = loadGridFile(path->toStdString());

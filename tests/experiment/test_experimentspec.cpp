@@ -4,6 +4,7 @@
 #include "experiment/study.h"
 
 #include <QDir>
+#include <QTemporaryDir>
 
 #include <gtest/gtest.h>
 
@@ -152,6 +153,28 @@ TEST(Plan, RobotsResolveByNameAndFailuresMustFit)
                                   errors));
     ASSERT_FALSE(errors.empty());
     EXPECT_NE(errors.front().message.find("robot \"snake9\" not found"), std::string::npos);
+}
+
+// A spec kept outside the project still names shipped robots when it is run
+// from the project folder.
+TEST(Plan, RobotsResolveFromTheCurrentFolder)
+{
+    QTemporaryDir elsewhere;
+    ASSERT_TRUE(elsewhere.isValid());
+    const QString previous = QDir::currentPath();
+    Errors errors;
+    ASSERT_TRUE(QDir::setCurrent(QString::fromStdString(kSourceDir)));
+    const auto found = Study::fromBytes(minimal().c_str(), "t.json", elsewhere.path().toStdString(), errors);
+    ASSERT_TRUE(QDir::setCurrent(elsewhere.path()));
+    Errors missing;
+    const auto notFound = Study::fromBytes(minimal().c_str(), "t.json", elsewhere.path().toStdString(), missing);
+    QDir::setCurrent(previous);
+
+    ASSERT_TRUE(found) << (errors.empty() ? "" : errors.front().toString());
+    EXPECT_EQ(found->runs().front().robotName, "snake3");
+    EXPECT_FALSE(notFound);
+    ASSERT_FALSE(missing.empty());
+    EXPECT_NE(missing.front().message.find("robots/ of the current folder"), std::string::npos);
 }
 
 // The shipped specs load and plan the thesis's run counts.

@@ -1688,24 +1688,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Odebrat z grafu všechny běhy</translation>
     </message>
     <message>
-        <source>True evaluations</source>
-        <translation>Skutečná vyhodnocení</translation>
-    </message>
-    <message>
-        <source>Fitness (solid: best, dashed: mean)</source>
-        <translation>Fitness (plná: nejlepší, čárkovaná: průměr)</translation>
-    </message>
-    <message>
-        <source>Iteration</source>
-        <translation>Iterace</translation>
-    </message>
-    <message>
-        <source>Evaluations / iteration
-(solid: true, dashed: estimated)</source>
-        <translation>Vyhodnocení / iterace
-(plná: skutečná, čárkovaná: odhadnutá)</translation>
-    </message>
-    <message>
         <source>Drag or wheel to zoom; double-click to fit again</source>
         <translation>Tažením nebo kolečkem přiblížíte; dvojklikem opět přizpůsobíte</translation>
     </message>
@@ -1740,6 +1722,22 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>%1 true evaluations: %2</source>
         <translation>skutečná vyhodnocení %1: %2</translation>
+    </message>
+    <message>
+        <source>True evaluations · solid: best, dashed: mean</source>
+        <translation>Skutečná vyhodnocení · plná: nejlepší, čárkovaná: průměr</translation>
+    </message>
+    <message>
+        <source>Fitness</source>
+        <translation>Fitness</translation>
+    </message>
+    <message>
+        <source>Iteration · solid: true, dashed: estimated</source>
+        <translation>Iterace · plná: skutečná, čárkovaná: odhadnutá</translation>
+    </message>
+    <message>
+        <source>Evaluations</source>
+        <translation>Vyhodnocení</translation>
     </message>
 </context>
 <context>

@@ -96,7 +96,7 @@ MainWindow::MainWindow(QSettings &settings, LanguageSwitcher &languages, QWidget
     if (const QScreen *screen = QGuiApplication::primaryScreen())
         resize(screen->availableGeometry().size() * 0.92);
     resizeDocks({m_organismDock, m_optimizerDock}, {340, 400}, Qt::Horizontal);
-    resizeDocks({m_progressDock}, {220}, Qt::Vertical);
+    resizeDocks({m_progressDock}, {260}, Qt::Vertical);
     restoreLayout();
 }
 
@@ -452,6 +452,14 @@ void MainWindow::restoreLayout()
 {
     restoreGeometry(m_settings.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(m_settings.value(QStringLiteral("window/state")).toByteArray());
+    // A layout saved on a larger screen must still fit this one.
+    if (const QScreen *current = screen()) {
+        const QRect available = current->availableGeometry();
+        const QSize frame = frameGeometry().size() - size();
+        resize(size().boundedTo(available.size() - frame));
+        if (!available.contains(frameGeometry()))
+            move(available.topLeft());
+    }
 }
 
 void MainWindow::saveLayout()

@@ -15,6 +15,7 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QResizeEvent>
 #include <QSplitter>
 #include <QVBoxLayout>
 #include "optimizer/modulegraphs.h"
@@ -46,6 +47,7 @@ SignalsPlot::SignalsPlot(StudioDocument *document, QWidget *parent) : QWidget(pa
     m_timePlot = new QCustomPlot(this);
     m_spectrumPlot = new QCustomPlot(this);
     m_timePlot->setMinimumSize(240, 160);
+    m_timePlot->installEventFilter(this);
     m_spectrumPlot->setMinimumSize(240, 120);
     styleLegend(m_timePlot);
     // The legend sits right of the axes, so it never covers a signal.
@@ -75,16 +77,19 @@ SignalsPlot::SignalsPlot(StudioDocument *document, QWidget *parent) : QWidget(pa
     m_limitLine = new QCPItemStraightLine(m_spectrumPlot);
     m_limitLine->setPen(QPen(QColor(200, 30, 30), 1.5, Qt::DashLine));
     m_limitLabel = new QCPItemText(m_spectrumPlot);
-    m_limitLabel->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
-    m_limitLabel->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+    // In the shaded region's top right corner, so it stays inside a narrow plot.
+    m_limitLabel->position->setType(QCPItemPosition::ptAxisRectRatio);
+    m_limitLabel->position->setCoords(0.99, 0.02);
+    m_limitLabel->setPositionAlignment(Qt::AlignRight | Qt::AlignTop);
+    m_limitLabel->setTextAlignment(Qt::AlignRight);
     m_limitLabel->setColor(QColor(170, 20, 20));
     m_limitLabel->setPadding(QMargins(4, 2, 4, 2));
 
-    auto *splitter = new QSplitter(Qt::Vertical, this);
-    splitter->addWidget(m_timePlot);
-    splitter->addWidget(m_spectrumPlot);
-    splitter->setStretchFactor(0, 1);
-    splitter->setStretchFactor(1, 1);
+    m_splitter = new QSplitter(Qt::Vertical, this);
+    m_splitter->addWidget(m_timePlot);
+    m_splitter->addWidget(m_spectrumPlot);
+    m_splitter->setStretchFactor(0, 1);
+    m_splitter->setStretchFactor(1, 1);
 
     auto *layout = new QVBoxLayout(this);
     auto *bar = new QHBoxLayout;
@@ -111,7 +116,7 @@ SignalsPlot::SignalsPlot(StudioDocument *document, QWidget *parent) : QWidget(pa
     connect(m_export, &QPushButton::clicked, this, &SignalsPlot::exportPlots);
     bar->addWidget(m_export);
     layout->addLayout(bar);
-    layout->addWidget(splitter, 1);
+    layout->addWidget(m_splitter, 1);
     retranslate();
     clear();
 }
@@ -226,6 +231,7 @@ void SignalsPlot::setTrajectory(const Trajectory &trajectory, const SimConfig &c
     m_targetKey->setVisible(m_modules > 0);
     m_actualKey->setVisible(m_modules > 0);
     m_timePlot->legend->setVisible(m_modules > 0);
+    fitLegendColumns();
     if (n > 1)
         m_timePlot->xAxis->setRange(time.front(), time.back());
     else
@@ -258,7 +264,6 @@ void SignalsPlot::setTrajectory(const Trajectory &trajectory, const SimConfig &c
         m_limitLine->point2->setCoords(m_followable, 1);
         m_limitShade->topLeft->setCoords(m_followable, 1e6);
         m_limitShade->bottomRight->setCoords(1e6, -1e6);
-        m_limitLabel->position->setCoords(m_followable, 0.02);
     }
     retranslate();
     m_timePlot->replot(QCustomPlot::rpQueuedReplot);
@@ -359,6 +364,41 @@ void SignalsPlot::retranslate()
     }
     m_export->setText(tr("Export…"));
     m_export->setEnabled(m_modules > 0);
+}
+
+void SignalsPlot::resizeEvent(QResizeEvent *event)
+{
+    // The wide, short bottom dock shows the two plots side by side.
+    const Qt::Orientation wanted = width() > 2 * height() ? Qt::Horizontal : Qt::Vertical;
+    if (m_splitter->orientation() != wanted)
+        m_splitter->setOrientation(wanted);
+    QWidget::resizeEvent(event);
+}
+
+bool SignalsPlot::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == m_timePlot && event->type() == QEvent::Resize)
+        fitLegendColumns();
+    return QWidget::eventFilter(watched, event);
+}
+
+void SignalsPlot::fitLegendColumns()
+{
+    // As many rows as the plot's height holds, then another column: a
+    // sixteen-module robot in a short dock still shows every entry.
+    QCPLegend *legend = m_timePlot->legend;
+    const int items = legend->itemCount();
+    if (items == 0)
+        return;
+    const int rowHeight = std::max(legend->iconSize().height(), QFontMetrics(legend->font()).height())
+                          + legend->rowSpacing() + 4; // an item's own top and bottom margin
+    constexpr int kAxisAndFrame = 50;                 // the time axis below, the legend's border
+    const int rows = std::clamp((m_timePlot->height() - kAxisAndFrame) / rowHeight, 1, items);
+    if (legend->wrap() == rows)
+        return;
+    legend->setWrap(rows);
+    legend->setFillOrder(QCPLayoutGrid::foRowsFirst, true);
+    m_timePlot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void SignalsPlot::changeEvent(QEvent *event)

@@ -15,6 +15,7 @@ class QCPItemText;
 class QCustomPlot;
 class QDoubleSpinBox;
 class QLabel;
+class QSplitter;
 class QPushButton;
 
 namespace loco {
@@ -67,10 +68,13 @@ Q_SIGNALS:
 
 protected:
     void changeEvent(QEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
     void retranslate();
     void exportPlots();
+    void fitLegendColumns();
 
     StudioDocument *m_document;
     QLabel *m_title = nullptr;
@@ -80,6 +84,7 @@ private:
     QPushButton *m_export = nullptr;
     QCustomPlot *m_timePlot = nullptr;
     QCustomPlot *m_spectrumPlot = nullptr;
+    QSplitter *m_splitter = nullptr; // the two plots, stacked or side by side
     QCPGraph *m_targetKey = nullptr;    // legend entries explaining the line styles
     QCPGraph *m_actualKey = nullptr;
     QCPItemStraightLine *m_limitLine = nullptr;

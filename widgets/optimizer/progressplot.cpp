@@ -67,22 +67,21 @@ ProgressPlot::ProgressPlot(QWidget *parent) : QWidget(parent), m_plot(new QCusto
     layout->addLayout(tools);
     layout->addWidget(m_plot, 1);
 
-    m_plot->setMinimumSize(320, 260);
+    m_plot->setMinimumSize(320, 160); // the bottom dock's height; side by side there
     m_plot->setNoAntialiasingOnDrag(true);
     m_fitnessRect = m_plot->axisRect();
     m_countRect = new QCPAxisRect(m_plot);
     m_plot->plotLayout()->addElement(1, 0, m_countRect);
-    m_plot->plotLayout()->setRowStretchFactor(0, 2);
-    m_plot->plotLayout()->setRowStretchFactor(1, 1);
-    auto *margins = new QCPMarginGroup(m_plot); // keeps both plots' left edges aligned
-    m_fitnessRect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
-    m_countRect->setMarginGroup(QCP::msLeft | QCP::msRight, margins);
+    auto *margins = new QCPMarginGroup(m_plot); // keeps the two plots' edges aligned, stacked or side by side
+    m_fitnessRect->setMarginGroup(QCP::msAll, margins);
+    m_countRect->setMarginGroup(QCP::msAll, margins);
+    arrangeRects();
     auto iterationTicker = QSharedPointer<QCPAxisTickerFixed>::create();
     iterationTicker->setTickStep(1.0); // whole iterations only, multiples of them on long runs
     iterationTicker->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
     m_countRect->axis(QCPAxis::atBottom)->setTicker(iterationTicker);
 
-    m_plot->legend->setVisible(true);
+    m_plot->legend->setVisible(false);
     QFont legendFont = font();
     legendFont.setPointSizeF(legendFont.pointSizeF() * 0.9);
     m_plot->legend->setFont(legendFont);
@@ -118,12 +117,35 @@ void ProgressPlot::retranslate()
     m_exportButton->setToolTip(tr("Save the plot as PNG, SVG or PDF"));
     m_clearButton->setText(tr("Clear"));
     m_clearButton->setToolTip(tr("Remove every run from the plot"));
-    m_fitnessRect->axis(QCPAxis::atBottom)->setLabel(tr("True evaluations"));
-    m_fitnessRect->axis(QCPAxis::atLeft)->setLabel(tr("Fitness (solid: best, dashed: mean)"));
-    m_countRect->axis(QCPAxis::atBottom)->setLabel(tr("Iteration"));
-    m_countRect->axis(QCPAxis::atLeft)->setLabel(tr("Evaluations / iteration\n(solid: true, dashed: estimated)"));
+    // The line-style keys sit under the x axes, where a short, wide dock has room.
+    m_fitnessRect->axis(QCPAxis::atBottom)->setLabel(tr("True evaluations · solid: best, dashed: mean"));
+    m_fitnessRect->axis(QCPAxis::atLeft)->setLabel(tr("Fitness"));
+    m_countRect->axis(QCPAxis::atBottom)->setLabel(tr("Iteration · solid: true, dashed: estimated"));
+    m_countRect->axis(QCPAxis::atLeft)->setLabel(tr("Evaluations"));
     m_plot->setToolTip(tr("Drag or wheel to zoom; double-click to fit again"));
     m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+void ProgressPlot::arrangeRects()
+{
+    // A wide, short plot (the bottom dock) puts the two plots side by side;
+    // a tall one (docked at a side) stacks them.
+    const bool sideBySide = m_plot->width() > 2 * m_plot->height();
+    QCPLayoutGrid *grid = m_plot->plotLayout();
+    const bool isSideBySide = grid->columnCount() == 2;
+    if (grid->elementCount() == 2 && sideBySide == isSideBySide)
+        return;
+    grid->take(m_countRect);
+    grid->simplify();
+    if (sideBySide) {
+        grid->addElement(0, 1, m_countRect);
+        grid->setColumnStretchFactors({2, 1});
+        grid->setRowStretchFactors({1});
+    } else {
+        grid->addElement(1, 0, m_countRect);
+        grid->setRowStretchFactors({2, 1});
+        grid->setColumnStretchFactors({1});
+    }
 }
 
 void ProgressPlot::changeEvent(QEvent *event)
@@ -289,6 +311,7 @@ void ProgressPlot::exportDialog()
 void ProgressPlot::replotNow()
 {
     m_replotTimer.stop();
+    m_plot->legend->setVisible(!m_runs.empty()); // no empty box before the first run
     fitAxes();
     m_plot->replot(QCustomPlot::rpQueuedRefresh);
 }
@@ -321,6 +344,8 @@ const ProgressPlot::Run *ProgressPlot::runOf(const QCPGraph *graph) const
 
 bool ProgressPlot::eventFilter(QObject *watched, QEvent *event)
 {
+    if (watched == m_plot && event->type() == QEvent::Resize)
+        arrangeRects(); // before the plot lays itself out for the new size
     if (watched != m_plot || event->type() != QEvent::ToolTip)
         return QWidget::eventFilter(watched, event);
     const auto *help = static_cast<QHelpEvent *>(event);

@@ -82,6 +82,7 @@ private:
     };
 
     void retranslate();
+    void arrangeRects(); // side by side or stacked, by the plot's shape
     const Run *runOf(const QCPGraph *graph) const;
     void scheduleReplot();
     void fitAxes();

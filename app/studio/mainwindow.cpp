@@ -17,6 +17,7 @@
 #include "optimizer/progressplot.h"
 #include "recentfiles.h"
 #include "studiodocument.h"
+#include "verticalscrollarea.h"
 #include "view3d/playbackbar.h"
 #include "view3d/simview.h"
 
@@ -38,6 +39,8 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace loco {
 
@@ -96,7 +99,8 @@ MainWindow::MainWindow(QSettings &settings, LanguageSwitcher &languages, QWidget
     if (const QScreen *screen = QGuiApplication::primaryScreen())
         resize(screen->availableGeometry().size() * 0.92);
     resizeDocks({m_organismDock, m_optimizerDock}, {340, 400}, Qt::Horizontal);
-    resizeDocks({m_progressDock}, {260}, Qt::Vertical);
+    // The plots get about a quarter of the height: 260 px on a desktop, less on a laptop.
+    resizeDocks({m_progressDock}, {std::clamp(height() * 28 / 100, 180, 260)}, Qt::Vertical);
     restoreLayout();
 }
 
@@ -109,7 +113,11 @@ QDockWidget *MainWindow::addDock(QWidget *content, const QString &objectName, Qt
 {
     auto *dock = new QDockWidget(this);
     dock->setObjectName(objectName); // saveState() keys the layout by it
-    dock->setWidget(content);
+    if (area == Qt::BottomDockWidgetArea) {
+        dock->setWidget(content); // plots shrink to fit themselves
+    } else {
+        dock->setWidget(new VerticalScrollArea(content, dock));
+    }
     addDockWidget(area, dock);
     return dock;
 }
@@ -124,6 +132,7 @@ void MainWindow::createDocks()
     split->addWidget(m_editor);
     split->addWidget(m_library);
     split->setStretchFactor(0, 3);
+    split->setChildrenCollapsible(false); // a short screen scrolls the dock, never hides the grid
     organismLayout->addWidget(split, 1);
     m_organismDock = addDock(organism, QStringLiteral("OrganismDock"), Qt::LeftDockWidgetArea);
 

@@ -214,7 +214,10 @@ QSize OrganismEditor::sizeHint() const
 
 QSize OrganismEditor::minimumSizeHint() const
 {
-    return {std::max(240, m_palette->minimumSizeHint().width() + 12), 220};
+    // The palette, the status and help lines, and a grid still big enough to draw on.
+    constexpr int kMinimumGridHeight = 140;
+    return {std::max(240, m_palette->minimumSizeHint().width() + 12),
+            m_palette->minimumSizeHint().height() + 4 * fontMetrics().height() + 24 + kMinimumGridHeight};
 }
 
 // ---------------------------------------------------------------------------

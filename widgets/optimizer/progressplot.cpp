@@ -67,7 +67,7 @@ ProgressPlot::ProgressPlot(QWidget *parent) : QWidget(parent), m_plot(new QCusto
     layout->addLayout(tools);
     layout->addWidget(m_plot, 1);
 
-    m_plot->setMinimumSize(320, 160); // the bottom dock's height; side by side there
+    m_plot->setMinimumSize(320, 130); // fits a laptop's bottom dock, where the plots sit side by side
     m_plot->setNoAntialiasingOnDrag(true);
     m_fitnessRect = m_plot->axisRect();
     m_countRect = new QCPAxisRect(m_plot);

@@ -1,0 +1,42 @@
+#include "verticalscrollarea.h"
+
+#include <QScrollBar>
+#include <QStyle>
+
+#include <algorithm>
+
+namespace loco {
+
+namespace {
+
+constexpr int kMinimumHeight = 120; // a few rows of the form stay visible
+
+} // namespace
+
+VerticalScrollArea::VerticalScrollArea(QWidget *content, QWidget *parent) : QScrollArea(parent)
+{
+    setWidget(content);
+    setWidgetResizable(true);
+    setFrameShape(QFrame::NoFrame);
+    setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+}
+
+int VerticalScrollArea::scrollBarWidth() const
+{
+    return style()->pixelMetric(QStyle::PM_ScrollBarExtent, nullptr, this);
+}
+
+QSize VerticalScrollArea::minimumSizeHint() const
+{
+    // Asked again whenever the form's layout changes (a retranslation, say).
+    const QSize form = widget() ? widget()->minimumSizeHint() : QSize();
+    return {form.width() + scrollBarWidth(), std::min(form.height(), kMinimumHeight)};
+}
+
+QSize VerticalScrollArea::sizeHint() const
+{
+    const QSize form = widget() ? widget()->sizeHint() : QSize();
+    return {form.width() + scrollBarWidth(), form.height()};
+}
+
+} // namespace loco

@@ -1,0 +1,22 @@
+#pragma once
+
+#include <QScrollArea>
+
+namespace loco {
+
+// Holds a dock's form: as wide as the form needs, scrolling vertically when
+// the screen is shorter than the form (a laptop), so the window never grows
+// past the screen's bottom edge.
+class VerticalScrollArea : public QScrollArea
+{
+public:
+    explicit VerticalScrollArea(QWidget *content, QWidget *parent = nullptr);
+
+    QSize minimumSizeHint() const override;
+    QSize sizeHint() const override;
+
+private:
+    int scrollBarWidth() const;
+};
+
+} // namespace loco

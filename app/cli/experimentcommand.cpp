@@ -26,17 +26,6 @@ namespace loco::cli {
 
 namespace {
 
-// True when an MPI launcher (mpirun, or srun with PMI/PMIx) started this
-// process; a plain `loco experiment` never touches MPI.
-bool launchedByMpi()
-{
-    for (const char *name : {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE"}) {
-        if (std::getenv(name))
-            return true;
-    }
-    return false;
-}
-
 std::string duration(double seconds)
 {
     const long long s = static_cast<long long>(seconds + 0.5);

@@ -12,7 +12,13 @@
 #include <QFile>
 #include <QJsonDocument>
 
+#ifdef LOCO_HAVE_MPI
+#include "mpibatchspreader.h"
+#include "mpisession.h"
+#endif
+
 #include <cstdio>
+#include <memory>
 
 namespace loco::cli {
 
@@ -115,7 +121,8 @@ int runOptimize(const QStringList &arguments)
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
         "Optimize a CPG for a robot. Progress shows on a terminal; with --checkpoint the state is saved after\n"
-        "every iteration and on Ctrl-C, and --resume continues it to the same result as an uninterrupted run."));
+        "every iteration and on Ctrl-C, and --resume continues it to the same result as an uninterrupted run.\n"
+        "Under mpirun or srun every rank simulates a share of each batch; rank 0 writes (docs/experiments.md)."));
     parser.addPositionalArgument(QStringLiteral("robot"), QStringLiteral("Robot file (.grid)."), QStringLiteral("ROBOT"));
     parser.addOptions({
         {QStringLiteral("cpg"), QStringLiteral("sine, nonlinear or fb-nonlinear."), QStringLiteral("KIND"), QStringLiteral("sine")},
@@ -145,11 +152,51 @@ int runOptimize(const QStringList &arguments)
     });
     if (auto stop = parseVerbArguments(parser, arguments, verb))
         return *stop;
+#ifdef LOCO_HAVE_MPI
+    // Under mpirun or srun every rank reads the same arguments; rank 0
+    // optimizes and writes, every rank simulates a share of each batch.
+    std::unique_ptr<MpiSession> mpi;
+    if (launchedByMpi())
+        mpi = std::make_unique<MpiSession>();
     auto request = readRequest(parser, verb);
+    if (mpi && !mpi->allAgree(request.has_value())) {
+        if (request && mpi->rank() == 0)
+            std::fprintf(stderr, "loco optimize: another MPI rank could not read the robot or the options (above)\n");
+        return BadInput;
+    }
+#else
+    auto request = readRequest(parser, verb);
+#endif
     if (!request)
         return BadInput;
 
     LocomotionProblem problem(*request->organism, request->kind, request->settings, SimConfig(), request->training);
+    Evaluator evaluator(request->threads);
+#ifdef LOCO_HAVE_MPI
+    std::unique_ptr<MpiBatchSpreader> spreader;
+    if (mpi && mpi->size() > 1) {
+        const QByteArray identity =
+            QJsonDocument(OptimizationRun::problemIdentity(problem)).toJson(QJsonDocument::Compact);
+        if (!mpi->sameAsRankZero(identity.toStdString())) {
+            if (mpi->rank() == 0)
+                std::fprintf(stderr, "loco optimize: the MPI ranks read different robots or settings; every rank "
+                                     "must see the same robot file\n");
+            return BadInput;
+        }
+        spreader = std::make_unique<MpiBatchSpreader>(mpi->rank(), mpi->size());
+        if (mpi->rank() != 0) {
+            installInterruptionHandlers(); // rank 0 decides when to stop
+            std::string error;
+            if (!spreader->serve(problem, evaluator, error)) {
+                std::fprintf(stderr, "loco optimize: %s\n", error.c_str());
+                mpi->abort(RuntimeFailure);
+            }
+            return Success;
+        }
+        evaluator.setSpreader(spreader.get());
+        std::fprintf(stderr, "spreading every batch over %d MPI ranks\n", mpi->size());
+    }
+#endif
     OptimizationRun run(std::move(problem), request->method, request->seed, request->options);
     const QString resumePath = parser.value(QStringLiteral("resume"));
     const QString checkpointPath = parser.isSet(QStringLiteral("checkpoint")) ? parser.value(QStringLiteral("checkpoint"))
@@ -174,7 +221,6 @@ int runOptimize(const QStringList &arguments)
     }
 
     installInterruptionHandlers();
-    Evaluator evaluator(request->threads);
     ProgressBar bar(stderr);
     std::string saveError;
     const bool finished = run.run(evaluator, request->budget, [&](const ProgressRecord &record) {

@@ -4,6 +4,7 @@ target_sources(loco_core PRIVATE
   optimizer.h
   jsonvector.h jsonvector.cpp
   fitnessestimation.h fitnessestimation.cpp
+  batchspreader.h
   evaluator.h evaluator.cpp
   failuretraining.h failuretraining.cpp
   locomotionproblem.h locomotionproblem.cpp

@@ -9,6 +9,8 @@
 
 namespace loco {
 
+class BatchSpreader;
+
 // Runs a batch of independent jobs on a fixed pool of worker threads (plain
 // std::thread, one of the two places threads live; the GUI's jobs are the
 // other). Each job writes its own result slot, so results do not depend on
@@ -29,6 +31,11 @@ public:
     // rethrown here after the batch has finished.
     void run(std::size_t count, const std::function<void(std::size_t)> &job);
 
+    // Optional: other processes share every simulation batch (see
+    // BatchSpreader); not owned, must outlive its use here.
+    void setSpreader(BatchSpreader *spreader) { m_spreader = spreader; }
+    BatchSpreader *spreader() const { return m_spreader; }
+
 private:
     void workerLoop();
     void work(const std::function<void(std::size_t)> &job);
@@ -45,6 +52,7 @@ private:
     int m_busyWorkers = 0;
     bool m_stop = false;
     std::exception_ptr m_error;
+    BatchSpreader *m_spreader = nullptr;
 };
 
 } // namespace loco

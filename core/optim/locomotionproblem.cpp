@@ -1,6 +1,9 @@
 #include "locomotionproblem.h"
 
+#include "batchspreader.h"
 #include "cpg/cpg.h"
+
+#include <numeric>
 
 namespace loco {
 
@@ -18,24 +21,40 @@ LocomotionProblem::LocomotionProblem(Organism organism, CpgKind kind, Evaluation
     }
 }
 
-std::vector<std::vector<double>> LocomotionProblem::evaluateEach(const std::vector<Eigen::VectorXd> &candidates,
-                                                                 const std::vector<FailureScenario> &scenarios,
-                                                                 Evaluator &evaluator) const
+std::vector<double> LocomotionProblem::evaluateJobs(const std::vector<Eigen::VectorXd> &candidates,
+                                                    const std::vector<FailureScenario> &scenarios,
+                                                    const std::vector<std::size_t> &jobs, Evaluator &evaluator) const
 {
     const std::size_t perCandidate = scenarios.size();
-    std::vector<double> flat(candidates.size() * perCandidate);
     // One simulator per scenario, shared read-only by the jobs.
     std::vector<Simulator> simulators;
     simulators.reserve(perCandidate);
     for (const FailureScenario &s : scenarios)
         simulators.emplace_back(m_organism, m_config, s);
-    evaluator.run(flat.size(), [&](std::size_t job) {
-        const std::size_t c = job / perCandidate, s = job % perCandidate;
+    std::vector<double> fitness(jobs.size());
+    evaluator.run(jobs.size(), [&](std::size_t k) {
+        const std::size_t c = jobs[k] / perCandidate, s = jobs[k] % perCandidate;
         const Eigen::VectorXd &x = candidates[c];
-        flat[job] = loco::evaluate(simulators[s], m_kind, std::span<const double>(x.data(), static_cast<std::size_t>(x.size())),
-                                   m_settings)
-                        .fitness;
+        fitness[k] = loco::evaluate(simulators[s], m_kind, std::span<const double>(x.data(), static_cast<std::size_t>(x.size())),
+                                    m_settings)
+                         .fitness;
     });
+    return fitness;
+}
+
+std::vector<std::vector<double>> LocomotionProblem::evaluateEach(const std::vector<Eigen::VectorXd> &candidates,
+                                                                 const std::vector<FailureScenario> &scenarios,
+                                                                 Evaluator &evaluator) const
+{
+    const std::size_t perCandidate = scenarios.size();
+    std::vector<double> flat;
+    if (BatchSpreader *spreader = evaluator.spreader()) {
+        flat = spreader->spread(*this, candidates, scenarios, evaluator);
+    } else {
+        std::vector<std::size_t> all(candidates.size() * perCandidate);
+        std::iota(all.begin(), all.end(), std::size_t{0});
+        flat = evaluateJobs(candidates, scenarios, all, evaluator);
+    }
     std::vector<std::vector<double>> result(candidates.size());
     for (std::size_t c = 0; c < candidates.size(); ++c)
         result[c].assign(flat.begin() + static_cast<std::ptrdiff_t>(c * perCandidate),

@@ -40,6 +40,13 @@ public:
                                                   const std::vector<FailureScenario> &scenarios,
                                                   Evaluator &evaluator) const;
 
+    // The simulations numbered `jobs` of a batch, in that order (job j is
+    // candidate j / S under scenario j % S): one process's share of a batch
+    // a BatchSpreader splits.
+    std::vector<double> evaluateJobs(const std::vector<Eigen::VectorXd> &candidates,
+                                     const std::vector<FailureScenario> &scenarios, const std::vector<std::size_t> &jobs,
+                                     Evaluator &evaluator) const;
+
 private:
     Organism m_organism;
     CpgKind m_kind;

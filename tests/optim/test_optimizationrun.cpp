@@ -1,5 +1,6 @@
 // The optimization driver on the real simulator: counting, thread
 // independence, checkpoints and resume.
+#include "optim/batchspreader.h"
 #include "optim/optimizationrun.h"
 #include "organism/gridfile.h"
 
@@ -57,6 +58,46 @@ TEST(OptimizationRun, WorstModePaysForRankingTheScenarios)
     run.step(evaluator);
     run.step(evaluator); // re-ranks after this one: the best under all 4 scenarios
     EXPECT_EQ(run.trueEvaluations(), 20 * 2 + 20 * 2 + 4);
+}
+
+// Splits every batch into three shares the way MPI ranks do, each share
+// computed on its own and put back by job number.
+class ThreeShares final : public BatchSpreader
+{
+public:
+    std::vector<double> spread(const LocomotionProblem &problem, const std::vector<Eigen::VectorXd> &candidates,
+                               const std::vector<FailureScenario> &scenarios, Evaluator &local) override
+    {
+        ++batches;
+        const std::size_t jobs = candidates.size() * scenarios.size();
+        std::vector<double> flat(jobs);
+        for (int rank = 0; rank < 3; ++rank) {
+            const std::vector<std::size_t> share = shareOfBatch(jobs, rank, 3);
+            const std::vector<double> fitness = problem.evaluateJobs(candidates, scenarios, share, local);
+            for (std::size_t k = 0; k < share.size(); ++k)
+                flat[share[k]] = fitness[k];
+        }
+        return flat;
+    }
+    int batches = 0;
+};
+
+TEST(OptimizationRun, BatchesSplitIntoSharesGiveTheSameResult)
+{
+    EXPECT_EQ(shareOfBatch(7, 1, 3), (std::vector<std::size_t>{1, 4}));
+    EXPECT_TRUE(shareOfBatch(2, 2, 3).empty());
+    const auto bestAfter = [](BatchSpreader *spreader) {
+        Evaluator evaluator(2);
+        evaluator.setSpreader(spreader);
+        OptimizationRun run(quickProblem("snake3", mode("worst:1:2", 3)), "pso", 5);
+        run.run(evaluator, RunBudget{11, 0}, {}); // iteration 10 re-ranks the scenarios: a batch of its own
+        return std::pair{run.optimizer().stats().best, run.trueEvaluations()};
+    };
+    ThreeShares shares;
+    const auto whole = bestAfter(nullptr), split = bestAfter(&shares);
+    EXPECT_EQ(shares.batches, 12);
+    EXPECT_EQ(whole.first, split.first);
+    EXPECT_EQ(whole.second, split.second);
 }
 
 TEST(OptimizationRun, SameResultOnOneAndTwoThreads)

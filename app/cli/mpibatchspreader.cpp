@@ -1,0 +1,136 @@
+#include "mpibatchspreader.h"
+
+#include "optim/locomotionproblem.h"
+#include "sim/failurescenario.h"
+
+#include <mpi.h>
+
+#include <array>
+#include <string>
+
+namespace loco::cli {
+
+namespace {
+
+// A batch's header: what follows, the candidate count and size, the scenario count.
+enum : long long { kDone = 0, kBatch = 1 };
+using Header = std::array<long long, 4>;
+
+void broadcast(Header &header)
+{
+    MPI_Bcast(header.data(), static_cast<int>(header.size()), MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+}
+
+// Scenarios travel as their text, one per line (%.17g values: exact).
+std::string joinScenarios(const std::vector<FailureScenario> &scenarios)
+{
+    std::string text;
+    for (const FailureScenario &s : scenarios)
+        text += s.toString() + '\n';
+    return text;
+}
+
+} // namespace
+
+MpiBatchSpreader::MpiBatchSpreader(int rank, int size) : m_rank(rank), m_size(size) {}
+
+MpiBatchSpreader::~MpiBatchSpreader()
+{
+    if (m_rank == 0) {
+        Header done{kDone, 0, 0, 0};
+        broadcast(done);
+    }
+}
+
+std::vector<double> MpiBatchSpreader::gather(const std::vector<double> &share, std::size_t jobs) const
+{
+    std::vector<int> counts(static_cast<std::size_t>(m_size)), offsets(static_cast<std::size_t>(m_size));
+    int offset = 0;
+    for (int r = 0; r < m_size; ++r) {
+        counts[static_cast<std::size_t>(r)] = static_cast<int>(shareOfBatch(jobs, r, m_size).size());
+        offsets[static_cast<std::size_t>(r)] = offset;
+        offset += counts[static_cast<std::size_t>(r)];
+    }
+    std::vector<double> byRank(m_rank == 0 ? jobs : 0);
+    MPI_Gatherv(share.data(), static_cast<int>(share.size()), MPI_DOUBLE, byRank.data(), counts.data(), offsets.data(),
+                MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    if (m_rank != 0)
+        return {};
+    // Rank r's k-th value is job r + k·size.
+    std::vector<double> flat(jobs);
+    for (int r = 0; r < m_size; ++r) {
+        const std::vector<std::size_t> own = shareOfBatch(jobs, r, m_size);
+        for (std::size_t k = 0; k < own.size(); ++k)
+            flat[own[k]] = byRank[static_cast<std::size_t>(offsets[static_cast<std::size_t>(r)]) + k];
+    }
+    return flat;
+}
+
+std::vector<double> MpiBatchSpreader::spread(const LocomotionProblem &problem,
+                                             const std::vector<Eigen::VectorXd> &candidates,
+                                             const std::vector<FailureScenario> &scenarios, Evaluator &local)
+{
+    const long long dimension = candidates.empty() ? 0 : candidates.front().size();
+    Header header{kBatch, static_cast<long long>(candidates.size()), dimension, static_cast<long long>(scenarios.size())};
+    broadcast(header);
+    std::vector<double> packed;
+    packed.reserve(candidates.size() * static_cast<std::size_t>(dimension));
+    for (const Eigen::VectorXd &x : candidates)
+        packed.insert(packed.end(), x.data(), x.data() + x.size());
+    MPI_Bcast(packed.data(), static_cast<int>(packed.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+    std::string text = joinScenarios(scenarios);
+    long long length = static_cast<long long>(text.size());
+    MPI_Bcast(&length, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+    MPI_Bcast(text.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
+
+    const std::size_t jobs = candidates.size() * scenarios.size();
+    const std::vector<double> share =
+        problem.evaluateJobs(candidates, scenarios, shareOfBatch(jobs, m_rank, m_size), local);
+    return gather(share, jobs);
+}
+
+bool MpiBatchSpreader::serve(const LocomotionProblem &problem, Evaluator &local, std::string &error)
+{
+    for (;;) {
+        Header header{};
+        broadcast(header);
+        if (header[0] == kDone)
+            return true;
+        const std::size_t count = static_cast<std::size_t>(header[1]);
+        const Eigen::Index dimension = static_cast<Eigen::Index>(header[2]);
+        std::vector<double> packed(count * static_cast<std::size_t>(dimension));
+        MPI_Bcast(packed.data(), static_cast<int>(packed.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+        long long length = 0;
+        MPI_Bcast(&length, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
+        std::string text(static_cast<std::size_t>(length), '\0');
+        MPI_Bcast(text.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
+
+        std::vector<Eigen::VectorXd> candidates;
+        for (std::size_t c = 0; c < count; ++c)
+            candidates.push_back(Eigen::Map<const Eigen::VectorXd>(packed.data() + c * static_cast<std::size_t>(dimension),
+                                                                    dimension));
+        std::vector<FailureScenario> scenarios;
+        for (std::size_t start = 0; start < text.size();) {
+            const std::size_t end = text.find('\n', start);
+            Error parseError;
+            auto scenario = FailureScenario::parse(std::string_view(text).substr(start, end - start),
+                                                   problem.organism().moduleCount(), parseError);
+            if (!scenario) {
+                error = "rank " + std::to_string(m_rank) + ": a batch's failure scenario does not fit this robot: "
+                        + parseError.message;
+                return false;
+            }
+            scenarios.push_back(std::move(*scenario));
+            start = end + 1;
+        }
+        if (static_cast<long long>(scenarios.size()) != header[3]) {
+            error = "rank " + std::to_string(m_rank) + ": a batch arrived with " + std::to_string(scenarios.size())
+                    + " failure scenarios, " + std::to_string(header[3]) + " announced";
+            return false;
+        }
+        const std::size_t jobs = count * scenarios.size();
+        gather(problem.evaluateJobs(candidates, scenarios, shareOfBatch(jobs, m_rank, m_size), local), jobs);
+    }
+}
+
+} // namespace loco::cli

@@ -8,6 +8,7 @@
 #include "optimizecommand.h"
 #include "pushcommand.h"
 #include "robotinfocommand.h"
+#include "setfailedcommand.h"
 #include "stopcommand.h"
 #include "telemetrycommand.h"
 #include "rendercommand.h"
@@ -37,13 +38,14 @@ const char *const kUsage =
     "  simulate ROBOT --gait G simulate a gait, print fitness and speed\n"
     "  render ROBOT --gait G (--out DIR | --clip FILE)   PNG frames, GIF or MP4\n"
     "  bench sim [--json]      simulation and rendering speed\n"
-    "  optimize ROBOT --cpg K --method M   tune a CPG (pso, ga, fe-*, cmaes, hybrid)\n"
+    "  optimize ROBOT --cpg K --method M   tune a CPG (pso, ga, fe-*, cmaes, hybrid; also under mpirun)\n"
     "  failures ROBOT --gait G --max-failed K   a gait under every failure\n"
     "  experiment SPEC --out DIR [--resume]   run a study (also under mpirun)\n"
     "  report DIR              report.html, tables and figures of a study\n"
     "  export urdf ROBOT | export c GAIT   URDF of the robot, C99 firmware of a gait\n"
     "  push GAIT --to URL [--start]   upload a gait to a robot (and run it)\n"
     "  stop --to URL [--emergency]    stop a robot (at once with --emergency)\n"
+    "  set-failed FAILURES --to URL   tell a robot its failed modules (2:stuck=0,4:limp | none)\n"
     "  telemetry --to URL [--csv F]   record a robot's commanded and actual angles\n"
     "  robot-info --to URL [--json]   who a robot is: modules, organism, gait\n\n"
     "Options:\n"
@@ -90,6 +92,7 @@ int main(int argc, char **argv)
         {QStringLiteral("failures"), loco::cli::runFailures},
         {QStringLiteral("push"), loco::cli::runPush},
         {QStringLiteral("stop"), loco::cli::runStop},
+        {QStringLiteral("set-failed"), loco::cli::runSetFailed},
         {QStringLiteral("telemetry"), loco::cli::runTelemetry},
         {QStringLiteral("robot-info"), loco::cli::runRobotInfo},
         {QStringLiteral("report"), loco::cli::runReport},

@@ -282,6 +282,51 @@ TEST(RobotLink, StreamsACoupledCpg)
     EXPECT_TRUE(r.out.contains(QLatin1String("streamed"))) << r.out.toStdString();
 }
 
+// Which modules a robot reports disabled in one telemetry sample.
+static QStringList disabledModules(const QString &url, const QTemporaryDir &dir)
+{
+    const QString csv = dir.filePath(QStringLiteral("failed.csv"));
+    const LocoRun r = runLoco({QStringLiteral("telemetry"), kTo, url, QStringLiteral("--seconds"), QStringLiteral("0.3"),
+                               QStringLiteral("--csv"), csv});
+    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QStringList rows = csvRows(csv);
+    EXPECT_GE(rows.size(), 5);
+    QStringList disabled;
+    for (const QString &row : rows.mid(0, 5)) { // the first sample's five modules
+        const QStringList c = row.split(QLatin1Char(','));
+        if (c.size() == 9 && c[7] == QLatin1String("disabled"))
+            disabled << c[4];
+    }
+    return disabled;
+}
+
+TEST(RobotLink, SetFailedDisablesModulesAndNoneClearsThem)
+{
+    QTemporaryDir dir;
+    Robotd robotd;
+    ASSERT_TRUE(robotd.start({QStringLiteral("--robot"), robotFile(QStringLiteral("snake5")), QStringLiteral("--listen"),
+                              QStringLiteral("tcp://127.0.0.1:0"), QStringLiteral("--quiet")}));
+    const QString url = robotd.url();
+    LocoRun r = runLoco({QStringLiteral("set-failed"), QStringLiteral("2:stuck=0.2,4:limp"), kTo, url});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(r.out.contains(QLatin1String("failed modules 2:stuck=0.2,4:limp"))) << r.out.toStdString();
+    EXPECT_EQ(disabledModules(url, dir), (QStringList{QStringLiteral("2"), QStringLiteral("4")}));
+
+    // A module the robot does not have, or a state that does not exist: a
+    // located error before anything is sent; the robot keeps its failures.
+    r = runLoco({QStringLiteral("set-failed"), QStringLiteral("9:limp"), kTo, url});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QLatin1String("9:limp, column 1: module 9 does not exist"))) << r.err.toStdString();
+    r = runLoco({QStringLiteral("set-failed"), QStringLiteral("3:bogus"), kTo, url});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QLatin1String("unknown state 'bogus'"))) << r.err.toStdString();
+    EXPECT_EQ(disabledModules(url, dir), (QStringList{QStringLiteral("2"), QStringLiteral("4")}));
+
+    r = runLoco({QStringLiteral("set-failed"), QStringLiteral("none"), kTo, url});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_TRUE(disabledModules(url, dir).isEmpty());
+}
+
 TEST(RobotLink, UnreachableRobotIsNamed)
 {
     // Port 9 on loopback: nothing listens there in a test environment.

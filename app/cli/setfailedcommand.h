@@ -1,0 +1,10 @@
+#pragma once
+
+#include <QStringList>
+
+namespace loco::cli {
+
+// loco set-failed (docs/protocol.md); returns the exit code.
+int runSetFailed(const QStringList &arguments);
+
+} // namespace loco::cli

@@ -34,10 +34,6 @@ int MpiSession::broadcast(int value) const
     return value;
 }
 
-} // namespace loco::cli
-
-namespace loco::cli {
-
 bool MpiSession::allAgree(bool value) const
 {
     int mine = value ? 1 : 0, all = 0;

@@ -58,6 +58,7 @@ SignalsPlot::SignalsPlot(StudioDocument *document, QWidget *parent) : QWidget(pa
     side->addElement(0, 0, m_timePlot->legend);
     side->addElement(1, 0, new QCPLayoutElement(m_timePlot)); // pushes the legend up
     side->setRowStretchFactor(0, 0.001);
+    side->setMargins(QMargins(0, 0, 4, 0)); // the legend's right border stays inside the plot
     auto *margins = new QCPMarginGroup(m_timePlot);
     m_timePlot->axisRect()->setMarginGroup(QCP::msTop, margins);
     side->setMarginGroup(QCP::msTop, margins);

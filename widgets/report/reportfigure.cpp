@@ -32,6 +32,7 @@ void placeLegendRight(QCustomPlot *plot)
     side->addElement(0, 0, plot->legend);
     side->addElement(1, 0, new QCPLayoutElement(plot));
     side->setRowStretchFactor(0, 0.001);
+    side->setMargins(QMargins(0, 0, 4, 0)); // room for the legend's right border inside the image
     plot->plotLayout()->setColumnStretchFactor(1, 0.001);
 }
 

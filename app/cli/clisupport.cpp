@@ -61,16 +61,20 @@ std::optional<double> numberOption(const QCommandLineParser &parser, const QStri
     return value;
 }
 
+std::optional<FailureScenario> parseFailuresArgument(const std::string &text, int moduleCount, Error &error)
+{
+    if (text == "none")
+        return FailureScenario();
+    return FailureScenario::parse(text, moduleCount, error);
+}
+
 std::optional<FailureScenario> failOption(const QCommandLineParser &parser, int moduleCount,
                                           const FailureScenario &fallback)
 {
     if (!parser.isSet(QStringLiteral("fail")))
         return fallback;
-    const std::string text = parser.value(QStringLiteral("fail")).toStdString();
-    if (text == "none")
-        return FailureScenario();
     Error error;
-    auto parsed = FailureScenario::parse(text, moduleCount, error);
+    auto parsed = parseFailuresArgument(parser.value(QStringLiteral("fail")).toStdString(), moduleCount, error);
     if (!parsed)
         std::fprintf(stderr, "--fail:%d: %s\n", error.column, error.message.c_str());
     return parsed;

@@ -30,6 +30,9 @@ std::optional<double> numberOption(const QCommandLineParser &parser, const QStri
 
 // The --fail option: the scenario given, `fallback` when absent, healthy for
 // "none"; nullopt (message printed as --fail:COL: ...) when malformed.
+// Failures as the command line writes them: MODULE:STATE[=VALUE],... or
+// "none" for a healthy robot.
+std::optional<FailureScenario> parseFailuresArgument(const std::string &text, int moduleCount, Error &error);
 std::optional<FailureScenario> failOption(const QCommandLineParser &parser, int moduleCount,
                                           const FailureScenario &fallback);
 

@@ -44,25 +44,24 @@ MpiBatchSpreader::~MpiBatchSpreader()
 
 std::vector<double> MpiBatchSpreader::gather(const std::vector<double> &share, std::size_t jobs) const
 {
-    std::vector<int> counts(static_cast<std::size_t>(m_size)), offsets(static_cast<std::size_t>(m_size));
+    // Rank r holds jobs r, r + size, r + 2·size, ... (shareOfBatch), in order.
+    const std::size_t size = static_cast<std::size_t>(m_size);
+    std::vector<int> counts(size), offsets(size);
     int offset = 0;
-    for (int r = 0; r < m_size; ++r) {
-        counts[static_cast<std::size_t>(r)] = static_cast<int>(shareOfBatch(jobs, r, m_size).size());
-        offsets[static_cast<std::size_t>(r)] = offset;
-        offset += counts[static_cast<std::size_t>(r)];
+    for (std::size_t r = 0; r < size; ++r) {
+        counts[r] = static_cast<int>(r < jobs ? (jobs - r + size - 1) / size : 0);
+        offsets[r] = offset;
+        offset += counts[r];
     }
     std::vector<double> byRank(m_rank == 0 ? jobs : 0);
     MPI_Gatherv(share.data(), static_cast<int>(share.size()), MPI_DOUBLE, byRank.data(), counts.data(), offsets.data(),
                 MPI_DOUBLE, 0, MPI_COMM_WORLD);
     if (m_rank != 0)
         return {};
-    // Rank r's k-th value is job r + k·size.
     std::vector<double> flat(jobs);
-    for (int r = 0; r < m_size; ++r) {
-        const std::vector<std::size_t> own = shareOfBatch(jobs, r, m_size);
-        for (std::size_t k = 0; k < own.size(); ++k)
-            flat[own[k]] = byRank[static_cast<std::size_t>(offsets[static_cast<std::size_t>(r)]) + k];
-    }
+    for (std::size_t r = 0; r < size; ++r)
+        for (int k = 0; k < counts[r]; ++k)
+            flat[r + static_cast<std::size_t>(k) * size] = byRank[static_cast<std::size_t>(offsets[r] + k)];
     return flat;
 }
 

@@ -58,22 +58,18 @@ int runSetFailed(const QStringList &arguments)
                      });
     return link.run([&] {
         // Checked against the robot's own module count, which hello told.
-        FailureScenario scenario;
-        if (text != QLatin1String("none")) {
-            Error error;
-            const auto parsed = FailureScenario::parse(text.toStdString(),
-                                                       static_cast<int>(client.hello().moduleIds.size()), error);
-            if (!parsed) {
-                link.fail(QStringLiteral("%1, column %2: %3; nothing sent to %4")
-                              .arg(text)
-                              .arg(error.column)
-                              .arg(QString::fromStdString(error.message), client.peerName()),
-                          BadInput);
-                return;
-            }
-            scenario = *parsed;
+        Error error;
+        const auto scenario = parseFailuresArgument(text.toStdString(),
+                                                    static_cast<int>(client.hello().moduleIds.size()), error);
+        if (!scenario) {
+            link.fail(QStringLiteral("%1, column %2: %3; nothing sent to %4")
+                          .arg(text)
+                          .arg(error.column)
+                          .arg(QString::fromStdString(error.message), client.peerName()),
+                      BadInput);
+            return;
         }
-        client.setFailed(toMessage(scenario));
+        client.setFailed(toMessage(*scenario));
     });
 }
 

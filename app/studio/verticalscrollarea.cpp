@@ -1,6 +1,5 @@
 #include "verticalscrollarea.h"
 
-#include <QScrollBar>
 #include <QStyle>
 
 #include <algorithm>

@@ -132,8 +132,7 @@ void ProgressPlot::arrangeRects()
     // a tall one (docked at a side) stacks them.
     const bool sideBySide = m_plot->width() > 2 * m_plot->height();
     QCPLayoutGrid *grid = m_plot->plotLayout();
-    const bool isSideBySide = grid->columnCount() == 2;
-    if (grid->elementCount() == 2 && sideBySide == isSideBySide)
+    if (sideBySide == (grid->columnCount() == 2))
         return;
     grid->take(m_countRect);
     grid->simplify();

@@ -2,6 +2,101 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="cs_CZ">
 <context>
+    <name>OptimizationRequest</name>
+    <message>
+        <source>must be pso, fe-pso, ga, fe-ga, cmaes or hybrid, not &quot;%1&quot;</source>
+        <translation>musí být pso, fe-pso, ga, fe-ga, cmaes nebo hybrid, ne „%1“</translation>
+    </message>
+    <message>
+        <source>must be in (0, 600] s</source>
+        <translation>musí být v (0, 600] s</translation>
+    </message>
+    <message>
+        <source>must be a whole number 0..1000000</source>
+        <translation>musí být celé číslo 0..1000000</translation>
+    </message>
+    <message>
+        <source>must be a whole number 0..1000000000</source>
+        <translation>musí být celé číslo 0..1000000000</translation>
+    </message>
+    <message>
+        <source>must be in [0, 100000]</source>
+        <translation>musí být v [0, 100000]</translation>
+    </message>
+    <message>
+        <source>give a budget: iterations, true evaluations or minutes</source>
+        <translation>zadejte rozpočet: iterace, skutečná vyhodnocení nebo minuty</translation>
+    </message>
+    <message>
+        <source>must be 0 (all cores) .. 256</source>
+        <translation>musí být 0 (všechna jádra) .. 256</translation>
+    </message>
+    <message>
+        <source>a and b must be in [0, 1000]</source>
+        <translation>a i b musí být v [0, 1000]</translation>
+    </message>
+    <message>
+        <source>must be in [0, 1]</source>
+        <translation>musí být v [0, 1]</translation>
+    </message>
+    <message>
+        <source>must be in (0, 1]</source>
+        <translation>musí být v (0, 1]</translation>
+    </message>
+    <message>
+        <source>The list of training scenarios is empty.</source>
+        <translation>Seznam trénovacích scénářů je prázdný.</translation>
+    </message>
+    <message>
+        <source>Training scenario &quot;%1&quot; names module %2, but the robot has %3 modules.</source>
+        <translation>Trénovací scénář „%1“ uvádí modul %2, ale robot má %3 modulů.</translation>
+    </message>
+    <message>
+        <source>Failure training &quot;%1&quot;: %2</source>
+        <translation>Trénování s poruchami „%1“: %2</translation>
+    </message>
+    <message>
+        <source>must be %1</source>
+        <translation>musí být %1</translation>
+    </message>
+    <message>
+        <source>must be forward, backward, rotate-left or rotate-right</source>
+        <translation>musí být forward, backward, rotate-left nebo rotate-right</translation>
+    </message>
+    <message>
+        <source>must be {&quot;a&quot;: A, &quot;b&quot;: B} with numbers</source>
+        <translation>musí být {"a": A, "b": B} s čísly</translation>
+    </message>
+    <message>
+        <source>must be an object of physics settings</source>
+        <translation>musí být objekt s nastavením fyziky</translation>
+    </message>
+    <message>
+        <source>is not a physics setting</source>
+        <translation>není nastavení fyziky</translation>
+    </message>
+    <message>
+        <source>must be a number</source>
+        <translation>musí být číslo</translation>
+    </message>
+    <message>
+        <source>must be a non-negative integer</source>
+        <translation>musí být nezáporné celé číslo</translation>
+    </message>
+    <message>
+        <source>must be sum, mean or min</source>
+        <translation>musí být sum, mean nebo min</translation>
+    </message>
+    <message>
+        <source>must be a list of scenario strings</source>
+        <translation>musí být seznam řetězců se scénáři</translation>
+    </message>
+    <message>
+        <source>has a bad entry &quot;%1&quot;</source>
+        <translation>má chybnou položku „%1“</translation>
+    </message>
+</context>
+<context>
     <name>OptimizationSettings</name>
     <message>
         <source>The list of training scenarios is empty.</source>
@@ -34,10 +129,6 @@
     <message>
         <source>optimization settings: &quot;%1&quot; %2</source>
         <translation>nastavení optimalizace: „%1“ %2</translation>
-    </message>
-    <message>
-        <source>must be sine, nonlinear or fb-nonlinear</source>
-        <translation>musí být sine, nonlinear nebo fb-nonlinear</translation>
     </message>
     <message>
         <source>must be pso, fe-pso, ga, fe-ga, cmaes or hybrid</source>
@@ -86,6 +177,10 @@
     <message>
         <source>has a bad entry &quot;%1&quot;</source>
         <translation>obsahuje chybnou položku „%1“</translation>
+    </message>
+    <message>
+        <source>must be %1</source>
+        <translation>musí být %1</translation>
     </message>
 </context>
 <context>
@@ -316,6 +411,10 @@
         <source>LocoStudio did not close normally. Restore the unsaved project from %1?</source>
         <translation>LocoStudio nebylo řádně ukončeno. Obnovit neuložený projekt z %1?</translation>
     </message>
+    <message>
+        <source>%1 is an older gait: its recorded fitness counts metres, not module lengths.</source>
+        <translation>%1 je starší chůze: její zaznamenaná fitness počítá metry, ne délky modulů.</translation>
+    </message>
 </context>
 <context>
     <name>loco::FailureMatrixJob</name>
@@ -523,10 +622,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Vytvořena pro jiný tvar: %1 (moduly: %2). Lze ji vybrat, ale ne přehrát.</translation>
     </message>
     <message>
-        <source>%1 over %2 s%3</source>
-        <translation>%1 za %2 s%3</translation>
-    </message>
-    <message>
         <source>, failures %1</source>
         <translation>, poruchy %1</translation>
     </message>
@@ -539,12 +634,28 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>CPG</translation>
     </message>
     <message>
-        <source>Fitness</source>
-        <translation>Fitness</translation>
-    </message>
-    <message>
         <source>Origin</source>
         <translation>Původ</translation>
+    </message>
+    <message>
+        <source>%1 (m, old)</source>
+        <translation>%1 (m, stará)</translation>
+    </message>
+    <message>
+        <source>%1 over %2 s%3; distance in %4</source>
+        <translation>%1 za %2 s%3; vzdálenost v %4</translation>
+    </message>
+    <message>
+        <source>metres (a gait from before fitness counted module lengths; simulate it to score it again)</source>
+        <translation>metrech (chůze z doby, kdy fitness nepočítala délky modulů; nasimulujte ji pro nové ohodnocení)</translation>
+    </message>
+    <message>
+        <source>module lengths</source>
+        <translation>délkách modulů</translation>
+    </message>
+    <message>
+        <source>Fitness (Eq. 4.1)</source>
+        <translation>Fitness (rov. 4.1)</translation>
     </message>
 </context>
 <context>
@@ -1229,6 +1340,10 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Checkpoints (*.ckpt);;All files (*)</source>
         <translation>Kontrolní body (*.ckpt);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <source>Nonlinear, two-sided output</source>
+        <translation>Nelineární, oboustranný výstup</translation>
     </message>
 </context>
 <context>

@@ -4,6 +4,7 @@
 #include "exitcode.h"
 #include "fitness/evaluation.h"
 #include "gait/gait.h"
+#include "cpg/cpg.h"
 #include "cpg/travellingwave.h"
 
 #include <cmath>
@@ -18,13 +19,17 @@ int runGait(const QStringList &arguments)
     parser.setApplicationDescription(QStringLiteral(
         "Write a hand-set gait. 'wave': the thesis's travelling wave (2.2.1), a sine CPG with equal\n"
         "amplitude and frequency and phase pi/c * i for module i. With the modules' heads pointing +x,\n"
-        "a negative c moves the robot forward (+x), a positive c backward."));
+        "a negative c moves the robot forward (+x), a positive c backward. With --cpg nonlinear (or\n"
+        "another nonlinear kind) the same wave drives uncoupled nonlinear oscillators: R = amplitude,\n"
+        "theta0 = pi/c * i, every w and phi zero."));
     parser.addPositionalArgument(QStringLiteral("kind"), QStringLiteral("Gait to write: wave."), QStringLiteral("wave"));
     parser.addPositionalArgument(QStringLiteral("robot"), QStringLiteral("Robot file (.grid)."), QStringLiteral("ROBOT"));
     parser.addOption({QStringLiteral("c"), QStringLiteral("Wave shape constant c (default -3)."), QStringLiteral("C"), QStringLiteral("-3")});
+    parser.addOption({QStringLiteral("cpg"), QStringLiteral("CPG kind: %1 (default sine).").arg(QString::fromStdString(cpgKindChoices())),
+                      QStringLiteral("KIND"), QStringLiteral("sine")});
     parser.addOption({QStringLiteral("amplitude"), QStringLiteral("Amplitude A in rad (default pi/5, the upper bound)."),
                       QStringLiteral("A")});
-    parser.addOption({QStringLiteral("frequency"), QStringLiteral("Frequency f in Hz (default 0.2, the upper bound)."),
+    parser.addOption({QStringLiteral("frequency"), QStringLiteral("Frequency f in Hz (default the CPG's upper bound: 0.2 sine, 0.15 nonlinear)."),
                       QStringLiteral("F")});
     parser.addOption({{QStringLiteral("o"), QStringLiteral("out")}, QStringLiteral("Write to FILE instead of stdout."),
                       QStringLiteral("FILE")});
@@ -36,10 +41,16 @@ int runGait(const QStringList &arguments)
         printUsageError(verb, QStringLiteral("usage: loco gait wave ROBOT [--c C] [--amplitude A] [--frequency F]"));
         return BadInput;
     }
+    const auto kind = cpgKindFromName(parser.value(QStringLiteral("cpg")).toStdString());
+    if (!kind) {
+        printUsageError(verb, QStringLiteral("--cpg must be %1").arg(QString::fromStdString(cpgKindChoices())));
+        return BadInput;
+    }
     bool bad = false;
     const double c = numberOption(parser, QStringLiteral("c"), verb, bad).value_or(-3.0);
     const double amplitude = numberOption(parser, QStringLiteral("amplitude"), verb, bad).value_or(M_PI / 5);
-    const double frequency = numberOption(parser, QStringLiteral("frequency"), verb, bad).value_or(0.2);
+    const double frequency = numberOption(parser, QStringLiteral("frequency"), verb, bad)
+                                 .value_or(cpgParameterSpecs(*kind, 1).front().upper); // the kind's upper bound
     if (bad)
         return BadInput;
     if (c == 0 || amplitude < 0 || amplitude > M_PI / 2 || frequency < 0 || frequency > 5) {
@@ -50,7 +61,7 @@ int runGait(const QStringList &arguments)
     if (!organism)
         return BadInput;
 
-    Gait gait = gaitFor(*organism, CpgKind::Sine, travellingWave(organism->moduleCount(), c, amplitude, frequency));
+    Gait gait = gaitFor(*organism, *kind, travellingWave(*kind, organism->moduleCount(), c, amplitude, frequency));
     char method[128];
     std::snprintf(method, sizeof method, "wave c=%.17g amplitude=%.17g frequency=%.17g", c, amplitude, frequency);
     gait.provenance.method = method;

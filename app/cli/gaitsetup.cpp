@@ -2,6 +2,8 @@
 
 #include "clisupport.h"
 
+#include <cstdio>
+
 namespace loco::cli {
 
 std::optional<RobotAndGait> loadRobotAndGait(const QString &robotPath, const QString &gaitPath)
@@ -19,6 +21,8 @@ std::optional<RobotAndGait> loadRobotAndGait(const QString &robotPath, const QSt
         printError(*mismatch);
         return std::nullopt;
     }
+    if (auto note = fitnessUnitNote(*gait, gaitPath.toStdString()))
+        std::fprintf(stderr, "note: %s\n", note->c_str());
     return RobotAndGait{std::move(*organism), std::move(*gait)};
 }
 

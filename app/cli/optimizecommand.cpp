@@ -49,7 +49,7 @@ std::optional<OptimizeRequest> readRequest(const QCommandLineParser &parser, con
         return usage(QStringLiteral("usage: loco optimize ROBOT --cpg KIND --method METHOD"));
     const auto kind = cpgKindFromName(parser.value(QStringLiteral("cpg")).toStdString());
     if (!kind)
-        return usage(QStringLiteral("--cpg must be sine, nonlinear or fb-nonlinear"));
+        return usage(QStringLiteral("--cpg must be %1").arg(QString::fromStdString(cpgKindChoices())));
     r.kind = *kind;
     r.method = parser.value(QStringLiteral("method")).toStdString();
     if (!isMethod(r.method))
@@ -125,7 +125,7 @@ int runOptimize(const QStringList &arguments)
         "Under mpirun or srun every rank simulates a share of each batch; rank 0 writes (docs/experiments.md)."));
     parser.addPositionalArgument(QStringLiteral("robot"), QStringLiteral("Robot file (.grid)."), QStringLiteral("ROBOT"));
     parser.addOptions({
-        {QStringLiteral("cpg"), QStringLiteral("sine, nonlinear or fb-nonlinear."), QStringLiteral("KIND"), QStringLiteral("sine")},
+        {QStringLiteral("cpg"), QString::fromStdString(cpgKindChoices()) + QLatin1Char('.'), QStringLiteral("KIND"), QStringLiteral("sine")},
         {QStringLiteral("method"), QStringLiteral("pso, fe-pso, ga, fe-ga, cmaes or hybrid."), QStringLiteral("METHOD"),
          QStringLiteral("pso")},
         {QStringLiteral("task"), QStringLiteral("forward, backward, rotate-left or rotate-right."), QStringLiteral("TASK"),

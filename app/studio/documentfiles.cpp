@@ -124,6 +124,10 @@ bool DocumentFiles::openGait(const QString &path)
     if (!m_document->gaitFits(index))
         Q_EMIT statusMessage(tr("%1 was made for another robot; it is kept but cannot play.").arg(QFileInfo(path).fileName()),
                              6000);
+    else if (m_document->gaits()[static_cast<std::size_t>(index)].gait.fitnessUnit == FitnessUnit::Metres)
+        Q_EMIT statusMessage(tr("%1 is an older gait: its recorded fitness counts metres, not module lengths.")
+                                 .arg(QFileInfo(path).fileName()),
+                             8000);
     remember(path);
     return true;
 }

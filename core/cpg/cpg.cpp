@@ -44,6 +44,7 @@ std::size_t cpgParameterCount(CpgKind kind, int moduleCount)
     case CpgKind::Sine:
         return 3 * m;
     case CpgKind::Nonlinear:
+    case CpgKind::NonlinearTwoSided:
         return 2 * m * m + m;
     case CpgKind::FbNonlinear:
         return m * m + 2 * m;
@@ -73,7 +74,7 @@ std::vector<ParameterSpec> cpgParameterSpecs(CpgKind kind, int moduleCount)
         specs.push_back({"theta0_" + id(i), 0.0, kTwoPi});
     }
     appendPairs(specs, m, "w", -1.0, 1.0);
-    if (kind == CpgKind::Nonlinear)
+    if (kind != CpgKind::FbNonlinear)
         appendPairs(specs, m, "phi", 0.0, kTwoPi);
     return specs;
 }

@@ -43,11 +43,11 @@ public:
 // Module ids in names are 1-based; "i_j" entries exist only for j != i and
 // run row-major (w1_2, w1_3, ..., w2_1, w2_3, ...).
 //   sine (3m):            f1 A1 phi1  f2 A2 phi2 ...  (module-major)
-//   nonlinear (2m^2+m):   f1 R1 theta0_1  f2 R2 theta0_2 ...  then all w<i>_<j>,
-//                         then all phi<i>_<j>
+//   nonlinear, nonlinear-2s (2m^2+m): f1 R1 theta0_1  f2 R2 theta0_2 ...  then
+//                         all w<i>_<j>, then all phi<i>_<j>
 //   fb-nonlinear (m^2+2m): f1 R1 theta0_1 ...  then all w<i>_<j>
-// Bounds: sine f [0, 0.2] Hz, A [0, pi/5], phi [0, 2pi]; nonlinear and
-// fb-nonlinear f [0, 0.15] Hz, R [0, pi/5], theta0 [0, 2pi], w [-1, 1],
+// Bounds: sine f [0, 0.2] Hz, A [0, pi/5], phi [0, 2pi]; the nonlinear
+// kinds f [0, 0.15] Hz, R [0, pi/5], theta0 [0, 2pi], w [-1, 1],
 // phi [0, 2pi]. Empty for moduleCount < 1.
 std::vector<ParameterSpec> cpgParameterSpecs(CpgKind kind, int moduleCount);
 

@@ -7,20 +7,20 @@
 
 namespace loco {
 
-namespace {
-
-// Thesis: a_i = 1 for every module; it sets how fast r reaches R
-// (critically damped, time constant 2/a).
-constexpr double kConvergence = 1.0;
-
-} // namespace
+// a sets how fast r reaches R (critically damped, time constant 2/a);
+// the thesis fixes a_i = 1 for every module.
+double NonlinearCpg::convergence(CpgKind kind)
+{
+    return kind == CpgKind::NonlinearTwoSided ? kTwoSidedConvergence : 1.0;
+}
 
 NonlinearCpg::NonlinearCpg(CpgKind kind, int moduleCount, std::span<const double> parameters)
     : m_kind(kind)
+    , m_convergence(convergence(kind))
     , m_moduleCount(moduleCount)
 {
-    if (kind != CpgKind::Nonlinear && kind != CpgKind::FbNonlinear)
-        throw std::invalid_argument("NonlinearCpg: kind must be nonlinear or fb-nonlinear");
+    if (kind == CpgKind::Sine)
+        throw std::invalid_argument("NonlinearCpg: kind must be one of the nonlinear kinds");
     if (moduleCount < 1 || parameters.size() != cpgParameterCount(kind, moduleCount))
         throw std::invalid_argument("NonlinearCpg: wrong parameter count");
 
@@ -107,7 +107,7 @@ void NonlinearCpg::derivative(std::span<const double> state, std::span<double> o
             out[i] = m_omega[i] + coupling;
         }
         out[m + i] = dr[i];
-        out[2 * m + i] = kConvergence * (kConvergence / 4.0 * (m_amplitude[i] - r[i]) - dr[i]);
+        out[2 * m + i] = m_convergence * (m_convergence / 4.0 * (m_amplitude[i] - r[i]) - dr[i]);
     }
 }
 
@@ -149,6 +149,13 @@ void NonlinearCpg::step(double dt, std::span<const double> measuredAngles)
 
 void NonlinearCpg::updateTargets()
 {
+    // One-sided (thesis): bends a hinge one way only, 0 .. 2R. Two-sided:
+    // the difference of a left and a right oscillator in antiphase, -R .. R.
+    if (twoSided()) {
+        for (std::size_t i = 0; i < m_m; ++i)
+            m_targets[i] = m_state[m_m + i] * std::cos(m_state[i]);
+        return;
+    }
     for (std::size_t i = 0; i < m_m; ++i)
         m_targets[i] = m_state[m_m + i] * (1.0 + std::cos(m_state[i]));
 }

@@ -8,12 +8,15 @@
 
 namespace loco {
 
-// The coupled nonlinear oscillators of thesis Eq. 3.2, and their feedback
-// variant (4.3.3), which differ only in the coupling term of the phase:
-//   nonlinear:     dtheta_i/dt = 2 pi f_i + sum_{j!=i} w_ij r_j sin(theta_j - theta_i - phi_ij)
+// The coupled nonlinear oscillators of thesis Eq. 3.2, their feedback
+// variant (4.3.3), which differs only in the coupling term of the phase, and
+// the two-sided variant nonlinear-2s (docs/simulation.md), which differs in
+// the output and in how fast the amplitude settles:
+//   nonlinear, nonlinear-2s: dtheta_i/dt = 2 pi f_i + sum_{j!=i} w_ij r_j sin(theta_j - theta_i - phi_ij)
 //   fb-nonlinear:  dtheta_i/dt = 2 pi f_i + sum_{j!=i} w_ij (measured_j - measured_i)
-//   both:          d2r_i/dt2   = a (a/4 (R_i - r_i) - dr_i/dt),  a = 1
-//                  u_i         = r_i (1 + cos theta_i)
+//   all:           d2r_i/dt2   = a (a/4 (R_i - r_i) - dr_i/dt)
+//                  a = 1 (thesis 4.2.4); nonlinear-2s: a = kTwoSidedConvergence
+//   output:        u_i = r_i (1 + cos theta_i);  nonlinear-2s: u_i = r_i cos theta_i
 // with r(0) = dr/dt(0) = 0 and theta_i(0) a parameter. Sign convention: the
 // nonlinear coupling pulls theta_j - theta_i towards phi_ij, so a pair locks
 // at theta_2 - theta_1 = phi_12 when phi_21 = -phi_12 (mod 2 pi).
@@ -26,7 +29,13 @@ namespace loco {
 class NonlinearCpg final : public Cpg
 {
 public:
-    // `kind` is Nonlinear or FbNonlinear and `parameters` must have the
+    // a of the two-sided variant: r reaches 96 % of R after 1 s (thesis
+    // a = 1: 59 % after 4 s), chosen by measurement (docs/simulation.md).
+    static constexpr double kTwoSidedConvergence = 10.0;
+    // a of a kind (1 for the thesis's kinds).
+    static double convergence(CpgKind kind);
+
+    // `kind` is one of the nonlinear kinds and `parameters` must have the
     // length cpgParameterCount(kind, moduleCount) (std::invalid_argument
     // otherwise); makeCpg checks sizes and finiteness before calling this.
     NonlinearCpg(CpgKind kind, int moduleCount, std::span<const double> parameters);
@@ -49,8 +58,10 @@ private:
     void derivative(std::span<const double> state, std::span<double> out) const;
     void updateTargets();
     bool feedback() const { return m_kind == CpgKind::FbNonlinear; }
+    bool twoSided() const { return m_kind == CpgKind::NonlinearTwoSided; }
 
     CpgKind m_kind;
+    double m_convergence = 1.0; // a
     int m_moduleCount = 0;
     std::size_t m_m = 0;
     std::vector<double> m_omega;     // 2 pi f_i

@@ -1,5 +1,7 @@
 #include "travellingwave.h"
 
+#include "cpg.h"
+
 #include <cmath>
 
 namespace loco {
@@ -13,6 +15,13 @@ std::vector<double> travellingWave(int modules, double c, double amplitude, doub
             phase += 2 * M_PI;
         parameters.insert(parameters.end(), {frequency, amplitude, phase});
     }
+    return parameters;
+}
+
+std::vector<double> travellingWave(CpgKind kind, int modules, double c, double amplitude, double frequency)
+{
+    std::vector<double> parameters = travellingWave(modules, c, amplitude, frequency);
+    parameters.resize(cpgParameterCount(kind, modules), 0.0); // the nonlinear kinds' couplings
     return parameters;
 }
 

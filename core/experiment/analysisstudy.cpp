@@ -480,6 +480,7 @@ std::optional<AnalysisStudy> loadStudy(const QString &dir, Error &error)
     study.version = provenance.value(QLatin1String("version")).toString().toStdString();
     study.specSha256 = provenance.value(QLatin1String("spec_sha256")).toString().toStdString();
     study.started = provenance.value(QLatin1String("started")).toString().toStdString();
+    study.fitnessUnit = provenance.value(QLatin1String("fitness_unit")).toString(QStringLiteral("metres")).toStdString();
 
     const QDir runsDir(QDir(dir).filePath(QStringLiteral("runs")));
     const QStringList folders = runsDir.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name);

@@ -104,6 +104,9 @@ struct AnalysisStudy
     std::string version;
     std::string specSha256;
     std::string started;
+    // What fitness counts distance in: studies before format 2 of the
+    // results record no unit and counted metres.
+    std::string fitnessUnit = "metres";
 
     std::vector<AnalysisRun> runs; // sorted by id
     int unfinishedRuns = 0;        // run folders without run.json

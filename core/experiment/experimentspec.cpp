@@ -218,7 +218,7 @@ std::optional<ExperimentSpec> parseExperimentSpec(const QByteArray &bytes, const
         return fail(QStringLiteral("cpgs"), "\"cpgs\" must be a non-empty list of CPG kinds");
     for (const std::string &c : *cpgs) {
         if (!cpgKindFromName(c))
-            return fail(QStringLiteral("cpgs"), "unknown CPG kind \"" + c + "\"; use sine, nonlinear or fb-nonlinear");
+            return fail(QStringLiteral("cpgs"), "unknown CPG kind \"" + c + "\"; use " + cpgKindChoices());
     }
     spec.cpgs = *cpgs;
     const auto methods = stringList(o.value(QStringLiteral("methods")));

@@ -146,6 +146,7 @@ std::optional<RunResult> executeRun(const Study &study, const PlannedRun &planne
             {QStringLiteral("budget"), budgetJson},
             {QStringLiteral("seconds"), spec.seconds},
             {QStringLiteral("best_fitness"), stats.bestFitness},
+            {QStringLiteral("fitness_unit"), QStringLiteral("module-lengths")},
             {QStringLiteral("true_evaluations"), static_cast<qint64>(run.trueEvaluations())},
             {QStringLiteral("estimated_evaluations"), static_cast<qint64>(stats.estimatedEvaluations)},
             {QStringLiteral("iterations"), run.iteration()},

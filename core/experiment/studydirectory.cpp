@@ -120,6 +120,7 @@ std::optional<StudyDirectory> StudyDirectory::create(const QString &dir, const S
                     {QStringLiteral("spec_sha256"),
                      QString::fromLatin1(QCryptographicHash::hash(study.specBytes(), QCryptographicHash::Sha256).toHex())},
                     {QStringLiteral("started"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate)},
+                    {QStringLiteral("fitness_unit"), QStringLiteral("module-lengths")},
                 });
     if (auto e = writeAtomically(d.filePath(QStringLiteral("study.json")), QJsonDocument(json).toJson()))
         return error = *e, std::nullopt;
@@ -135,6 +136,13 @@ std::optional<StudyDirectory> StudyDirectory::resume(const QString &dir, const S
     const auto saved = readJsonObject(d.filePath(QStringLiteral("study.json")));
     if (!saved) {
         error = dir.toStdString() + " holds no study to resume (no readable study.json)";
+        return std::nullopt;
+    }
+    if (saved->value(QStringLiteral("provenance")).toObject().value(QStringLiteral("fitness_unit")).toString()
+        != QLatin1String("module-lengths")) {
+        error = "--resume: the study in " + dir.toStdString()
+                + " was made before fitness counted distance in module lengths (its fitness is in metres); "
+                  "resuming would mix the two scales, so start a new study";
         return std::nullopt;
     }
     if (withoutProvenance(*saved) != study.spec().json) {

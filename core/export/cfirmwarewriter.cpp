@@ -1,6 +1,7 @@
 #include "cfirmwarewriter.h"
 
 #include "cpg/cpg.h"
+#include "cpg/nonlinearcpg.h"
 #include "exporttext.h"
 
 #include <cmath>
@@ -92,8 +93,11 @@ void loco_gait_step(loco_gait_state *s, double dt, const double *measured, doubl
 )";
 }
 
-void writeNonlinear(std::ostringstream &out, std::size_t m, bool feedback, const std::vector<double> &p)
+void writeNonlinear(std::ostringstream &out, std::size_t m, CpgKind kind, const std::vector<double> &p)
 {
+    const bool feedback = kind == CpgKind::FbNonlinear;
+    const bool twoSided = kind == CpgKind::NonlinearTwoSided;
+    const std::string convergence = roundTripNumber(NonlinearCpg::convergence(kind));
     std::vector<double> f(m), r(m), theta0(m), w(m * m, 0.0), phi(m * m, 0.0);
     for (std::size_t i = 0; i < m; ++i) {
         f[i] = p[3 * i];
@@ -115,10 +119,11 @@ void writeNonlinear(std::ostringstream &out, std::size_t m, bool feedback, const
         out << "/* dtheta_i/dt = 2 pi f_i + sum_j w_ij (measured_j - measured_i)\n";
     else
         out << "/* dtheta_i/dt = 2 pi f_i + sum_j w_ij r_j sin(theta_j - theta_i - phi_ij)\n";
-    out << " * d2r_i/dt2 = a (a/4 (R_i - r_i) - dr_i/dt), a = 1;  u_i = r_i (1 + cos theta_i)\n"
+    out << " * d2r_i/dt2 = a (a/4 (R_i - r_i) - dr_i/dt), a = " << convergence << ";  u_i = "
+        << (twoSided ? "r_i cos theta_i" : "r_i (1 + cos theta_i)") << "\n"
         << " * r(0) = dr/dt(0) = 0, theta_i(0) = theta0_i; classic RK4 per step. */\n"
         << "#define LOCO_GAIT_STATE_SIZE (3 * LOCO_GAIT_MODULES)\n"
-        << "#define LOCO_GAIT_CONVERGENCE 1.0\n\n"
+        << "#define LOCO_GAIT_CONVERGENCE " << convergence << "\n\n"
         << "typedef struct loco_gait_state {\n"
         << "    double time;\n"
         << "    double state[LOCO_GAIT_STATE_SIZE]; /* theta_1..m, r_1..m, dr_1..m */\n"
@@ -171,7 +176,9 @@ void loco_gait_targets(const loco_gait_state *s, double *out_targets)
     if (out_targets == NULL)
         return;
     for (i = 0; i < LOCO_GAIT_MODULES; ++i)
-        out_targets[i] = s->state[LOCO_GAIT_MODULES + i] * (1.0 + cos(s->state[i]));
+        out_targets[i] = )" << (twoSided ? "s->state[LOCO_GAIT_MODULES + i] * cos(s->state[i]);"
+                                            : "s->state[LOCO_GAIT_MODULES + i] * (1.0 + cos(s->state[i]));")
+        << R"(
 }
 
 void loco_gait_init(loco_gait_state *s, double *out_targets)
@@ -276,7 +283,7 @@ std::optional<std::string> gaitToC(const Gait &gait, const std::string &origin, 
     if (gait.kind == CpgKind::Sine)
         writeSine(out, m, gait.parameters);
     else
-        writeNonlinear(out, m, gait.kind == CpgKind::FbNonlinear, gait.parameters);
+        writeNonlinear(out, m, gait.kind, gait.parameters);
 
     out << R"(
 size_t loco_gait_module_count(void)

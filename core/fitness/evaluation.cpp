@@ -18,7 +18,8 @@ Evaluation evaluate(const Simulator &simulator, CpgKind kind, std::span<const do
     result.sim = simulator.run(*cpg, runOptions);
     result.motion = measureMotion(result.sim.startCentres, result.sim.endCentres, result.sim.headingChange);
     result.fitness = result.sim.unstable ? kUnstableFitness
-                                         : taskFitness(settings.task, result.motion, settings.weights);
+                                         : taskFitness(settings.task, result.motion, settings.weights,
+                                                       simulator.config().moduleSize);
     return result;
 }
 

@@ -41,12 +41,18 @@ Motion measureMotion(const std::vector<Eigen::Vector3d> &start, const std::vecto
     return motion;
 }
 
-double taskFitness(Task task, const Motion &m, const FitnessWeights &w)
+std::string_view fitnessUnitName(FitnessUnit unit)
 {
-    const double drift = std::hypot(m.dx, m.dy);
+    return unit == FitnessUnit::Metres ? "metres" : "module lengths";
+}
+
+double taskFitness(Task task, const Motion &m, const FitnessWeights &w, double moduleLength)
+{
+    const double dx = m.dx / moduleLength;
+    const double drift = std::hypot(m.dx, m.dy) / moduleLength;
     switch (task) {
-    case Task::Forward: return w.a * m.dx - w.b * std::fabs(m.dheading);
-    case Task::Backward: return -w.a * m.dx - w.b * std::fabs(m.dheading);
+    case Task::Forward: return w.a * dx - w.b * std::fabs(m.dheading);
+    case Task::Backward: return -w.a * dx - w.b * std::fabs(m.dheading);
     case Task::RotateLeft: return w.b * m.dheading - w.a * drift;
     case Task::RotateRight: return -w.b * m.dheading - w.a * drift;
     }

@@ -24,7 +24,8 @@ struct FitnessWeights
     bool operator==(const FitnessWeights &) const = default;
 };
 
-// How the organism moved between the start and the end of the gait.
+// How the organism moved between the start and the end of the gait, in
+// metres: what a person reads. Fitness converts to module lengths.
 struct Motion
 {
     double dx = 0;            // m, mean over modules of x' − x
@@ -35,11 +36,19 @@ struct Motion
 Motion measureMotion(const std::vector<Eigen::Vector3d> &start, const std::vector<Eigen::Vector3d> &end,
                      double headingChange);
 
+// The unit fitness counts distance in. Eq. 4.1's distance is in module
+// lengths (docs/simulation.md, "Fitness units": the thesis's figures read
+// that way); gaits and results of format 1 counted metres.
+enum class FitnessUnit { ModuleLengths, Metres };
+std::string_view fitnessUnitName(FitnessUnit unit); // "module lengths", "metres"
+
+// With d = distance / moduleLength (module lengths, the thesis's unit):
 // Forward (Eq. 4.1):   a·dx − b·|dheading|
 // Backward:            −a·dx − b·|dheading|
 // Rotate-left:         b·dheading − a·√(dx² + dy²)
 // Rotate-right:        −b·dheading − a·√(dx² + dy²)
-double taskFitness(Task task, const Motion &motion, const FitnessWeights &weights);
+// `moduleLength` is the cube edge in metres (SimConfig::moduleSize).
+double taskFitness(Task task, const Motion &motion, const FitnessWeights &weights, double moduleLength);
 
 // The fitness of an evaluation the plausibility guard stopped.
 inline constexpr double kUnstableFitness = -10.0;

@@ -49,6 +49,17 @@ Gait gaitFor(const Organism &organism, CpgKind kind, std::vector<double> paramet
     return gait;
 }
 
+std::optional<std::string> fitnessUnitNote(const Gait &gait, const std::string &fileName)
+{
+    if (gait.fitnessUnit == FitnessUnit::ModuleLengths)
+        return std::nullopt;
+    std::string note = fileName + ": a format 1 gait; its recorded fitness";
+    if (gait.fitness)
+        note += " " + std::to_string(*gait.fitness);
+    return note + " counts distance in metres, not in module lengths as this version does; simulate it to "
+                  "score it again";
+}
+
 std::string gaitToJson(const Gait &gait)
 {
     QJsonObject parameters;
@@ -80,6 +91,8 @@ std::string gaitToJson(const Gait &gait)
         {QStringLiteral("sim_config"), simConfigToJson(gait.config)},
         {QStringLiteral("failures"), qs(gait.failures.toString())},
         {QStringLiteral("fitness"), gait.fitness ? QJsonValue(*gait.fitness) : QJsonValue()},
+        {QStringLiteral("fitness_unit"), gait.fitnessUnit == FitnessUnit::Metres ? QStringLiteral("metres")
+                                                                                 : QStringLiteral("module-lengths")},
         {QStringLiteral("provenance"), provenance},
     };
     return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
@@ -104,11 +117,18 @@ std::optional<Gait> gaitFromJson(std::string_view json, const std::string &fileN
     if (root.value(QStringLiteral("format")).toString() != QLatin1String("locostudio-gait"))
         return fail("not a LocoStudio gait: \"format\" must be \"locostudio-gait\"");
     const int version = root.value(QStringLiteral("version")).toInt(-1);
-    if (version != Gait::kFormatVersion)
-        return fail("unsupported gait format version " + std::to_string(version) + " (this version reads "
+    if (version < 1 || version > Gait::kFormatVersion)
+        return fail("unsupported gait format version " + std::to_string(version) + " (this version reads 1 to "
                     + std::to_string(Gait::kFormatVersion) + ")");
 
     Gait gait;
+    // Format 1 counted Eq. 4.1's distance in metres and had no unit key.
+    gait.fitnessUnit = version == 1 ? FitnessUnit::Metres : FitnessUnit::ModuleLengths;
+    const QString unit = root.value(QStringLiteral("fitness_unit")).toString();
+    if (version >= 2 && unit != QLatin1String("module-lengths") && unit != QLatin1String("metres"))
+        return fail("fitness_unit must be \"module-lengths\" or \"metres\"");
+    if (unit == QLatin1String("metres"))
+        gait.fitnessUnit = FitnessUnit::Metres;
     const QJsonObject organism = root.value(QStringLiteral("organism")).toObject();
     gait.organismName = organism.value(QStringLiteral("name")).toString().toStdString();
     gait.organismHash = organism.value(QStringLiteral("hash")).toString().toStdString();
@@ -119,7 +139,7 @@ std::optional<Gait> gaitFromJson(std::string_view json, const std::string &fileN
     const QJsonObject cpg = root.value(QStringLiteral("cpg")).toObject();
     const auto kind = cpgKindFromName(cpg.value(QStringLiteral("kind")).toString().toStdString());
     if (!kind)
-        return fail("cpg.kind must be \"sine\", \"nonlinear\" or \"fb-nonlinear\"");
+        return fail("cpg.kind must be " + cpgKindChoices());
     gait.kind = *kind;
     const QJsonObject params = cpg.value(QStringLiteral("parameters")).toObject();
     for (const ParameterSpec &spec : cpgParameterSpecs(gait.kind, gait.moduleCount)) {

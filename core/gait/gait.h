@@ -27,7 +27,8 @@ struct Provenance
 // scored. Stored as JSON (docs/gait-format.md).
 struct Gait
 {
-    static constexpr int kFormatVersion = 1;
+    // 2: fitness counts distance in module lengths; 1 (still read): metres.
+    static constexpr int kFormatVersion = 2;
 
     CpgKind kind = CpgKind::Sine;
     std::vector<double> parameters;      // in cpgParameterSpecs order
@@ -40,11 +41,16 @@ struct Gait
     SimConfig config;
     FailureScenario failures;            // the scenario it was scored under
     std::optional<double> fitness;
+    FitnessUnit fitnessUnit = FitnessUnit::ModuleLengths; // what `fitness` counts distance in
     Provenance provenance;
 };
 
 // A gait made for `organism` from parameters (fills name, hash, count).
 Gait gaitFor(const Organism &organism, CpgKind kind, std::vector<double> parameters);
+
+// For a gait whose recorded fitness is not in this version's unit: a note
+// that says so, naming the file (for people to read; the gait works as is).
+std::optional<std::string> fitnessUnitNote(const Gait &gait, const std::string &fileName);
 
 std::string gaitToJson(const Gait &gait);
 // Errors carry `fileName` and, for malformed JSON, the line and column.

@@ -17,7 +17,9 @@ namespace loco {
 namespace {
 
 constexpr const char *kCheckpointFormat = "locostudio-checkpoint";
-constexpr int kCheckpointVersion = 1;
+// 2: fitness counts distance in module lengths. A version 1 checkpoint's
+// optimizer state holds fitness in metres, so it cannot be continued.
+constexpr int kCheckpointVersion = 2;
 
 QString qs(std::string_view s)
 {
@@ -34,9 +36,10 @@ QJsonArray scenarioList(const std::vector<FailureScenario> &scenarios)
 
 } // namespace
 
-bool RunBudget::reached(int iteration, long long spent) const
+bool RunBudget::reached(int iteration, long long spent, double elapsedSeconds) const
 {
-    return (iterations > 0 && iteration >= iterations) || (evaluations > 0 && spent >= evaluations);
+    return (iterations > 0 && iteration >= iterations) || (evaluations > 0 && spent >= evaluations)
+           || (wallSeconds > 0 && elapsedSeconds >= wallSeconds);
 }
 
 OptimizationRun::OptimizationRun(LocomotionProblem problem, std::string method, std::uint64_t seed,
@@ -135,7 +138,8 @@ ProgressRecord OptimizationRun::step(Evaluator &evaluator)
 bool OptimizationRun::run(Evaluator &evaluator, const RunBudget &budget,
                           const std::function<bool(const ProgressRecord &)> &progress)
 {
-    while (!budget.reached(iteration(), m_trueEvaluations)) {
+    const auto elapsed = [&] { return m_history.empty() ? m_elapsedBefore : m_history.back().elapsedSeconds; };
+    while (!budget.reached(iteration(), m_trueEvaluations, elapsed())) {
         ProgressRecord record = step(evaluator);
         const double perIteration = record.elapsedSeconds / record.iteration;
         if (budget.iterations > 0)
@@ -143,9 +147,13 @@ bool OptimizationRun::run(Evaluator &evaluator, const RunBudget &budget,
         else if (budget.evaluations > 0)
             record.remainingSeconds = record.elapsedSeconds / double(record.trueEvaluations)
                                       * double(std::max(0ll, budget.evaluations - record.trueEvaluations));
+        if (budget.wallSeconds > 0) {
+            const double left = std::max(0.0, budget.wallSeconds - record.elapsedSeconds);
+            record.remainingSeconds = record.remainingSeconds > 0 ? std::min(record.remainingSeconds, left) : left;
+        }
         m_history.back().remainingSeconds = record.remainingSeconds;
         if (progress && !progress(record))
-            return budget.reached(iteration(), m_trueEvaluations);
+            return budget.reached(iteration(), m_trueEvaluations, elapsed());
     }
     return true;
 }
@@ -195,9 +203,19 @@ QJsonObject OptimizationRun::checkpoint() const
 
 bool OptimizationRun::restore(const QJsonObject &c, std::string &error)
 {
-    if (c.value(QStringLiteral("format")).toString() != QLatin1String(kCheckpointFormat)
-        || c.value(QStringLiteral("version")).toInt() != kCheckpointVersion) {
-        error = "not a LocoStudio checkpoint (format version 1)";
+    if (c.value(QStringLiteral("format")).toString() != QLatin1String(kCheckpointFormat)) {
+        error = "not a LocoStudio checkpoint";
+        return false;
+    }
+    const int version = c.value(QStringLiteral("version")).toInt();
+    if (version == 1) {
+        error = "a format 1 checkpoint: its fitness values count distance in metres, this version counts module "
+                "lengths, so the run cannot be continued; start it again";
+        return false;
+    }
+    if (version != kCheckpointVersion) {
+        error = "unsupported checkpoint format version " + std::to_string(version) + " (this version reads "
+                + std::to_string(kCheckpointVersion) + ")";
         return false;
     }
     const QJsonObject identity = problemIdentity(m_problem);

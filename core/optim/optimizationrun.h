@@ -18,13 +18,17 @@
 
 namespace loco {
 
-// When a run stops: after a number of iterations, or once a number of true
-// evaluations has been spent (the iteration that crosses it completes).
+// When a run stops: after a number of iterations, once a number of true
+// evaluations has been spent, or once a wall-clock time has passed (the
+// iteration that crosses a limit completes). A wall-clock budget depends on
+// the machine: the run's history records the iterations it reached, which
+// give the same result again as an iteration budget.
 struct RunBudget
 {
     int iterations = 0;            // 0: no limit
     long long evaluations = 0;     // 0: no limit
-    bool reached(int iteration, long long evaluations) const;
+    double wallSeconds = 0;        // 0: no limit
+    bool reached(int iteration, long long evaluations, double elapsedSeconds) const;
 };
 
 // One optimization of a LocomotionProblem: drives an ask/tell optimizer,

@@ -36,8 +36,8 @@ bool isMethod(std::string_view method)
 
 std::optional<double> thesisReliabilityThreshold(std::string_view method, std::string_view robot, CpgKind kind)
 {
-    if (kind == CpgKind::FbNonlinear)
-        return std::nullopt;
+    if (kind != CpgKind::Sine && kind != CpgKind::Nonlinear)
+        return std::nullopt; // the thesis's Table 4.1 covers only these two
     for (const ThesisRow &row : kTable41) {
         if (row.robot != robot)
             continue;

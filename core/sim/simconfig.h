@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -40,5 +42,29 @@ struct SimConfig
 };
 
 std::string_view solverName(StepSolver s);
+
+// One numeric field of SimConfig: its key in files and on the command line
+// (as written in gaits' "sim_config"), and the range a simulation accepts.
+struct SimConfigField
+{
+    const char *name;
+    double SimConfig::*member = nullptr; // set for double fields
+    int SimConfig::*intMember = nullptr; // set for integer fields
+    double lower;
+    double upper;
+    bool lowerOpen;                      // lower itself is not allowed
+    const char *unit;
+};
+
+// Every numeric field, in the order files list them.
+std::span<const SimConfigField> simConfigFields();
+const SimConfigField *simConfigField(std::string_view name);
+double fieldValue(const SimConfig &config, const SimConfigField &field);
+void setFieldValue(SimConfig &config, const SimConfigField &field, double value);
+// "must be in (0, 0.1] s" for a value outside the field's range, else nullopt.
+std::optional<std::string> checkFieldValue(const SimConfigField &field, double value);
+// The first field outside its range, as "friction must be in [0, 10]";
+// nullopt for a config a simulation accepts.
+std::optional<std::string> validateSimConfig(const SimConfig &config);
 
 } // namespace loco

@@ -25,7 +25,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kDt = 0.005; // the physics rate the studio runs at
-constexpr CpgKind kAllKinds[] = {CpgKind::Sine, CpgKind::Nonlinear, CpgKind::FbNonlinear};
+constexpr auto &kAllKinds = kCpgKinds;
 
 int stepsFor(double seconds, double dt)
 {
@@ -51,7 +51,7 @@ std::vector<double> nonlinearParameters(CpgKind kind, const std::vector<double> 
         for (std::size_t j = 0; j < m; ++j)
             if (j != i)
                 p.push_back(w[i][j]);
-    if (kind == CpgKind::Nonlinear) {
+    if (kind != CpgKind::FbNonlinear) {
         for (std::size_t i = 0; i < m; ++i)
             for (std::size_t j = 0; j < m; ++j)
                 if (j != i)
@@ -97,6 +97,8 @@ TEST(CpgKindName, RoundTripsEveryKind)
     EXPECT_EQ(cpgKindName(CpgKind::Sine), "sine");
     EXPECT_EQ(cpgKindName(CpgKind::Nonlinear), "nonlinear");
     EXPECT_EQ(cpgKindName(CpgKind::FbNonlinear), "fb-nonlinear");
+    EXPECT_EQ(cpgKindName(CpgKind::NonlinearTwoSided), "nonlinear-2s");
+    EXPECT_EQ(cpgKindChoices(), "sine, nonlinear, fb-nonlinear or nonlinear-2s");
     for (CpgKind kind : kAllKinds)
         EXPECT_EQ(cpgKindFromName(cpgKindName(kind)), kind);
 }
@@ -374,6 +376,36 @@ TEST(NonlinearCpg, AmplitudeFollowsCriticallyDampedRise)
         const double expected = r * (1 - (1 + t / 2) * std::exp(-t / 2));
         EXPECT_NEAR(cpg->amplitudes()[0], expected, 1e-9) << "t=" << t;
         EXPECT_NEAR(cpg->amplitudeRates()[0], r * t / 4 * std::exp(-t / 2), 1e-9) << "t=" << t;
+    }
+}
+
+TEST(NonlinearCpg, TwoSidedVariantSwingsBothWaysAndSettlesFaster)
+{
+    // nonlinear-2s: u = r cos theta spans -R..R (the thesis's form 0..2R),
+    // and a = 10 gives r(t) = R (1 - (1 + 5t) e^(-5t)): 96 % of R after 1 s.
+    const double r = 0.5, a = NonlinearCpg::kTwoSidedConvergence;
+    auto cpg = makeNonlinear(CpgKind::NonlinearTwoSided,
+                             nonlinearParameters(CpgKind::NonlinearTwoSided, {0.1}, {r}, {0.0}, zeros(1)), 1);
+    ASSERT_NE(cpg, nullptr);
+    double minU = 0, maxU = 0;
+    int n = 0;
+    for (double t : {1.0, 2.0, 5.0, 20.0}) {
+        for (; n < stepsFor(t, kDt); ++n) {
+            cpg->step(kDt, {});
+            minU = std::min(minU, cpg->targets()[0]);
+            maxU = std::max(maxU, cpg->targets()[0]);
+            EXPECT_NEAR(cpg->targets()[0], cpg->amplitudes()[0] * std::cos(cpg->phases()[0]), 1e-15);
+        }
+        EXPECT_NEAR(cpg->amplitudes()[0], r * (1 - (1 + a * t / 2) * std::exp(-a * t / 2)), 1e-9) << "t=" << t;
+    }
+    EXPECT_NEAR(maxU, r, 0.01 * r);
+    EXPECT_NEAR(minU, -r, 0.01 * r);
+    // The same parameters in the thesis's form stay on one side.
+    auto thesis = makeNonlinear(CpgKind::Nonlinear,
+                                nonlinearParameters(CpgKind::Nonlinear, {0.1}, {r}, {0.0}, zeros(1)), 1);
+    for (int k = 0; k < stepsFor(20, kDt); ++k) {
+        thesis->step(kDt, {});
+        EXPECT_GE(thesis->targets()[0], 0.0);
     }
 }
 

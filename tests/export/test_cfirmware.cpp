@@ -157,6 +157,12 @@ TEST(CFirmware, NonlinearSixteenModulesMatchesCoreCpg)
     expectSameRun(gaitFor(organism, CpgKind::Nonlinear, randomParameters(CpgKind::Nonlinear, 16, 13)));
 }
 
+TEST(CFirmware, TwoSidedNonlinearMatchesCoreCpgOverAWholeRun)
+{
+    const Organism organism = snake5();
+    expectSameRun(gaitFor(organism, CpgKind::NonlinearTwoSided, randomParameters(CpgKind::NonlinearTwoSided, 5, 23)));
+}
+
 TEST(CFirmware, FeedbackNonlinearMatchesCoreCpgWithTheSameMeasuredAngles)
 {
     const Organism organism = snake5();
@@ -178,7 +184,7 @@ TEST(CFirmware, IsSelfContainedC99)
     ASSERT_FALSE(compiler().isEmpty()) << "the C firmware test needs gcc";
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
-    for (CpgKind kind : {CpgKind::Sine, CpgKind::Nonlinear, CpgKind::FbNonlinear}) {
+    for (CpgKind kind : kCpgKinds) {
         SCOPED_TRACE(std::string(cpgKindName(kind)));
         Gait gait = gaitFor(snake5(), kind, randomParameters(kind, 5, 23));
         gait.provenance.method = "a method */ with /* comment ?? characters";

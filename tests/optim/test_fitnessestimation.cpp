@@ -60,6 +60,19 @@ TEST(FitnessEstimation, FourParentEstimateMatchesEqs313And314)
     EXPECT_NEAR(e.reliability, 0.7298813531241194, 1e-13);
 }
 
+TEST(FitnessEstimation, EstimateScalesWithTheFitnessAndReliabilityDoesNot)
+{
+    // The fitness unit change multiplies every fitness by ten: estimates
+    // scale with it, reliabilities (which decide true evaluations) stay.
+    const Bounds b = box({0, 0}, {1, 1});
+    const Eigen::VectorXd child = vec(0.5, 0.5), p1 = vec(0.4, 0.6), p2 = vec(0.7, 0.2), p3 = vec(0.1, 0.9);
+    const std::vector<EstimationParent> metres{{&p1, {0.21, 1}}, {&p2, {-0.05, 0.8}}, {&p3, {0.35, 0.6}}};
+    const std::vector<EstimationParent> moduleLengths{{&p1, {2.1, 1}}, {&p2, {-0.5, 0.8}}, {&p3, {3.5, 0.6}}};
+    const RatedFitness a = estimateFitness(child, metres, b), c = estimateFitness(child, moduleLengths, b);
+    EXPECT_NEAR(c.fitness, 10 * a.fitness, 1e-14);
+    EXPECT_EQ(c.reliability, a.reliability);
+}
+
 TEST(FitnessEstimation, ChildOnATrueParentAloneIsThatParent)
 {
     const Bounds b = box({0, 0}, {1, 1});

@@ -220,6 +220,19 @@ TEST(Roulette, NegativeFitnessFavoursTheBetter)
     EXPECT_GT(count[0], 0); // the worst still gets a chance
 }
 
+TEST(Roulette, SelectionIsTheSameOnAnyFitnessScale)
+{
+    // Fitness in module lengths is ten times fitness in metres for the same
+    // motion (docs/simulation.md, "Fitness units"): the slots' shares must not move.
+    const std::vector<double> metres{0.21, -0.05, 0.35, 0.02, -0.3, 0.11};
+    std::vector<double> moduleLengths;
+    for (double f : metres)
+        moduleLengths.push_back(10 * f);
+    const std::vector<double> a = rouletteWheel(metres), b = rouletteWheel(moduleLengths);
+    for (std::size_t i = 0; i < a.size(); ++i)
+        EXPECT_NEAR(a[i] / a.back(), b[i] / b.back(), 1e-15) << i;
+}
+
 TEST(Roulette, DegenerateWheels)
 {
     for (const std::vector<double> &fitness :

@@ -160,7 +160,16 @@ TEST(OptimizationRun, RefusesACheckpointOfAnotherProblem)
     EXPECT_FALSE(same.restore(corrupt, error));
     EXPECT_EQ(error.rfind("corrupt checkpoint", 0), 0u) << error;
     EXPECT_FALSE(same.restore(QJsonObject{{QStringLiteral("format"), QStringLiteral("x")}}, error));
-    EXPECT_EQ(error, "not a LocoStudio checkpoint (format version 1)");
+    EXPECT_EQ(error, "not a LocoStudio checkpoint");
+
+    // A checkpoint written before fitness counted module lengths is refused
+    // with the reason, not continued on a mixed scale.
+    QJsonObject metres = saved;
+    metres.insert(QStringLiteral("version"), 1);
+    EXPECT_FALSE(same.restore(metres, error));
+    EXPECT_NE(error.find("format 1 checkpoint"), std::string::npos) << error;
+    EXPECT_NE(error.find("metres"), std::string::npos) << error;
+    EXPECT_EQ(same.iteration(), 0);
 }
 
 TEST(OptimizationRun, ProgressCallbackCanStopTheRun)

@@ -41,23 +41,26 @@ TEST(Heading, UnwrapsOverSeveralTurns)
     EXPECT_NEAR(unwrapped, 20.0, 1e-9);
 }
 
-TEST(TaskFitness, ForwardIsEquation41)
+TEST(TaskFitness, ForwardIsEquation41InModuleLengths)
 {
+    // 0.3 m with 10 cm modules is 3 module lengths; the heading term stays in radians.
     const Motion m{0.3, 0.1, -0.05};
-    EXPECT_DOUBLE_EQ(taskFitness(Task::Forward, m, {}), 0.3 - 2 * 0.05);
-    EXPECT_DOUBLE_EQ(taskFitness(Task::Backward, m, {}), -0.3 - 2 * 0.05);
-    EXPECT_DOUBLE_EQ(taskFitness(Task::Forward, m, {2.0, 0.5}), 0.6 - 0.025);
+    EXPECT_NEAR(taskFitness(Task::Forward, m, {}, 0.1), 3.0 - 2 * 0.05, 1e-12);
+    EXPECT_NEAR(taskFitness(Task::Backward, m, {}, 0.1), -3.0 - 2 * 0.05, 1e-12);
+    EXPECT_NEAR(taskFitness(Task::Forward, m, {2.0, 0.5}, 0.1), 6.0 - 0.025, 1e-12);
+    // A robot of 20 cm cubes covers half as many module lengths.
+    EXPECT_NEAR(taskFitness(Task::Forward, m, {}, 0.2), 1.5 - 2 * 0.05, 1e-12);
 }
 
 TEST(TaskFitness, RotateTasksHaveTheDocumentedSign)
 {
     const Motion ccw{0.0, 0.0, 0.5}; // turned counter-clockwise on the spot
-    EXPECT_GT(taskFitness(Task::RotateLeft, ccw, {}), 0);
-    EXPECT_LT(taskFitness(Task::RotateRight, ccw, {}), 0);
-    EXPECT_DOUBLE_EQ(taskFitness(Task::RotateLeft, ccw, {}), 1.0);
-    const Motion cw{0.03, 0.04, -0.5};
-    EXPECT_DOUBLE_EQ(taskFitness(Task::RotateRight, cw, {}), 1.0 - 0.05);
-    EXPECT_DOUBLE_EQ(taskFitness(Task::RotateLeft, cw, {}), -1.0 - 0.05);
+    EXPECT_GT(taskFitness(Task::RotateLeft, ccw, {}, 0.1), 0);
+    EXPECT_LT(taskFitness(Task::RotateRight, ccw, {}, 0.1), 0);
+    EXPECT_DOUBLE_EQ(taskFitness(Task::RotateLeft, ccw, {}, 0.1), 1.0);
+    const Motion cw{0.03, 0.04, -0.5}; // drifted 0.05 m, half a module length
+    EXPECT_NEAR(taskFitness(Task::RotateRight, cw, {}, 0.1), 1.0 - 0.5, 1e-12);
+    EXPECT_NEAR(taskFitness(Task::RotateLeft, cw, {}, 0.1), -1.0 - 0.5, 1e-12);
 }
 
 TEST(TaskFitness, MeasureMotionAveragesModules)

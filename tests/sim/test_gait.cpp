@@ -4,6 +4,8 @@
 #include "cpg/cpg.h"
 #include "gait/gait.h"
 
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTemporaryDir>
 
 using namespace loco;
@@ -51,6 +53,43 @@ TEST(GaitFile, JsonRoundTripsEveryField)
     EXPECT_EQ(back->provenance.seed, gait.provenance.seed);
     EXPECT_EQ(back->provenance.settings, "swarm=20");
     EXPECT_EQ(gaitToJson(*back), gaitToJson(gait));
+}
+
+TEST(GaitFile, FormatOneGaitsLoadWithTheirFitnessInMetres)
+{
+    // A gait written before fitness counted module lengths: version 1, no unit key.
+    QJsonObject old = QJsonDocument::fromJson(QByteArray::fromStdString(gaitToJson(sampleGait()))).object();
+    old.insert(QStringLiteral("version"), 1);
+    old.remove(QStringLiteral("fitness_unit"));
+    const std::string json = QJsonDocument(old).toJson().toStdString();
+    Error error;
+    const auto back = gaitFromJson(json, "old.json", error);
+    ASSERT_TRUE(back) << error.toString();
+    EXPECT_EQ(back->fitnessUnit, FitnessUnit::Metres);
+    EXPECT_EQ(back->fitness, sampleGait().fitness);
+    const auto note = fitnessUnitNote(*back, "old.json");
+    ASSERT_TRUE(note);
+    EXPECT_EQ(note->rfind("old.json: a format 1 gait", 0), 0u) << *note;
+    EXPECT_NE(note->find("metres"), std::string::npos) << *note;
+    // Saved again it stays marked as metres; this version's gaits carry no note.
+    const auto again = gaitFromJson(gaitToJson(*back), "again.json", error);
+    ASSERT_TRUE(again) << error.toString();
+    EXPECT_EQ(again->fitnessUnit, FitnessUnit::Metres);
+    EXPECT_EQ(sampleGait().fitnessUnit, FitnessUnit::ModuleLengths);
+    EXPECT_FALSE(fitnessUnitNote(sampleGait(), "new.json"));
+    EXPECT_NE(gaitToJson(sampleGait()).find("\"fitness_unit\": \"module-lengths\""), std::string::npos);
+}
+
+TEST(GaitFile, RefusesAnUnknownFitnessUnitAndNewerFormats)
+{
+    QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(gaitToJson(sampleGait()))).object();
+    o.insert(QStringLiteral("fitness_unit"), QStringLiteral("feet"));
+    Error error;
+    EXPECT_FALSE(gaitFromJson(QJsonDocument(o).toJson().toStdString(), "g.json", error));
+    EXPECT_EQ(error.message, "fitness_unit must be \"module-lengths\" or \"metres\"");
+    o.insert(QStringLiteral("version"), 3);
+    EXPECT_FALSE(gaitFromJson(QJsonDocument(o).toJson().toStdString(), "g.json", error));
+    EXPECT_EQ(error.message, "unsupported gait format version 3 (this version reads 1 to 2)");
 }
 
 TEST(GaitFile, SaveAndLoad)

@@ -84,7 +84,7 @@ private Q_SLOTS:
         QCOMPARE(cell(1, GaitTableModel::FitnessColumn).toString(), QStringLiteral("-0.1250"));
         QVERIFY(cell(0, GaitTableModel::OriginColumn).toString().startsWith(QStringLiteral("wave c=-3")));
         QCOMPARE(cell(1, GaitTableModel::OriginColumn).toString(), QStringLiteral("pso, seed 7"));
-        QCOMPARE(model->headerData(GaitTableModel::FitnessColumn, Qt::Horizontal).toString(), QStringLiteral("Fitness"));
+        QCOMPARE(model->headerData(GaitTableModel::FitnessColumn, Qt::Horizontal).toString(), QStringLiteral("Fitness (Eq. 4.1)"));
 
         // The snake4 gait: listed, greyed, italic, with an icon and a tooltip.
         QCOMPARE(cell(0, 0, GaitTableModel::FitsRole).toBool(), true);

@@ -47,7 +47,11 @@ QVariant GaitTableModel::data(const QModelIndex &index, int role) const
         case NameColumn: return named.name;
         case KindColumn: return QString::fromUtf8(cpgKindName(gait.kind));
         case FitnessColumn:
-            return gait.fitness ? QString::number(*gait.fitness, 'f', 4) : tr("not scored");
+            if (!gait.fitness)
+                return tr("not scored");
+            // A format 1 gait's fitness counted metres: say so rather than mix scales.
+            return gait.fitnessUnit == FitnessUnit::Metres ? tr("%1 (m, old)").arg(*gait.fitness, 0, 'f', 4)
+                                                           : QString::number(*gait.fitness, 'f', 4);
         case OriginColumn: {
             QString origin = QString::fromStdString(gait.provenance.method);
             if (origin.isEmpty())
@@ -64,12 +68,15 @@ QVariant GaitTableModel::data(const QModelIndex &index, int role) const
                 .arg(QString::fromStdString(gait.organismName))
                 .arg(gait.moduleCount);
         if (index.column() == FitnessColumn)
-            return tr("%1 over %2 s%3")
+            return tr("%1 over %2 s%3; distance in %4")
                 .arg(QString::fromUtf8(taskName(gait.task)))
                 .arg(gait.duration)
                 .arg(gait.failures.isHealthy()
                          ? QString()
-                         : tr(", failures %1").arg(QString::fromStdString(gait.failures.toString())));
+                         : tr(", failures %1").arg(QString::fromStdString(gait.failures.toString())))
+                .arg(gait.fitnessUnit == FitnessUnit::Metres
+                         ? tr("metres (a gait from before fitness counted module lengths; simulate it to score it again)")
+                         : tr("module lengths"));
         if (index.column() == OriginColumn && !gait.provenance.settings.empty())
             return QString::fromStdString(gait.provenance.tool + "\n" + gait.provenance.settings);
         return {};
@@ -103,7 +110,7 @@ QVariant GaitTableModel::headerData(int section, Qt::Orientation orientation, in
     switch (section) {
     case NameColumn: return tr("Name");
     case KindColumn: return tr("CPG");
-    case FitnessColumn: return tr("Fitness");
+    case FitnessColumn: return tr("Fitness (Eq. 4.1)");
     case OriginColumn: return tr("Origin");
     default: return {};
     }

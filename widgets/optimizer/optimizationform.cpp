@@ -54,7 +54,7 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
 
     m_cpg = new QComboBox(this);
     m_cpg->setObjectName(QStringLiteral("cpgCombo"));
-    for (const CpgKind k : {CpgKind::Sine, CpgKind::Nonlinear, CpgKind::FbNonlinear})
+    for (const CpgKind k : kCpgKinds)
         m_cpg->addItem(QString(), qs(cpgKindName(k)));
     form->addRow(m_labels.cpg, m_cpg);
 
@@ -215,6 +215,7 @@ void OptimizationForm::retranslate()
     m_cpg->setItemText(0, tr("Sine"));
     m_cpg->setItemText(1, tr("Nonlinear oscillator"));
     m_cpg->setItemText(2, tr("Nonlinear with feedback"));
+    m_cpg->setItemText(3, tr("Nonlinear, two-sided output"));
     m_cpg->setToolTip(tr("The central pattern generator whose parameters are tuned"));
     m_method->setItemText(0, tr("PSO"));
     m_method->setItemText(1, tr("FE-PSO (fitness estimation)"));

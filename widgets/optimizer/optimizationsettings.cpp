@@ -156,7 +156,7 @@ std::optional<OptimizationSettings> OptimizationSettings::fromJson(const QJsonOb
 
     const auto kind = cpgKindFromName(text("cpg", "sine"));
     if (!kind)
-        return bad("cpg", tr("must be sine, nonlinear or fb-nonlinear"));
+        return bad("cpg", tr("must be %1").arg(QString::fromStdString(cpgKindChoices())));
     s.kind = *kind;
     s.method = text("method", "pso");
     if (!isMethod(s.method))

@@ -246,6 +246,7 @@ void provenanceSection(const AnalysisStudy &study, ReportHtml &html)
         {QStringLiteral("run by"), q(study.tool) + QLatin1Char(' ') + q(study.version)},
         {QStringLiteral("spec SHA-256"), q(study.specSha256)},
         {QStringLiteral("started"), q(study.started)},
+        {QStringLiteral("fitness distance unit"), q(study.fitnessUnit)},
         {QStringLiteral("base seed"), QString::number(study.baseSeed)},
         {QStringLiteral("repeats"), QString::number(study.repeats)},
         {QStringLiteral("report by"), QStringLiteral("loco " LOCO_VERSION)},

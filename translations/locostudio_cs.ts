@@ -65,7 +65,7 @@
     </message>
     <message>
         <source>must be {&quot;a&quot;: A, &quot;b&quot;: B} with numbers</source>
-        <translation>musí být {"a": A, "b": B} s čísly</translation>
+        <translation>musí být {&quot;a&quot;: A, &quot;b&quot;: B} s čísly</translation>
     </message>
     <message>
         <source>must be an object of physics settings</source>
@@ -95,92 +95,13 @@
         <source>has a bad entry &quot;%1&quot;</source>
         <translation>má chybnou položku „%1“</translation>
     </message>
-</context>
-<context>
-    <name>OptimizationSettings</name>
     <message>
-        <source>The list of training scenarios is empty.</source>
-        <translation>Seznam trénovacích scénářů je prázdný.</translation>
+        <source>must be [a, b]</source>
+        <translation>musí být [a, b]</translation>
     </message>
     <message>
-        <source>Training scenario &quot;%1&quot; names module %2, but the robot has %3 modules.</source>
-        <translation>Trénovací scénář „%1“ uvádí modul %2, ale robot má modulů: %3.</translation>
-    </message>
-    <message>
-        <source>Failure training from a file is not supported here; give the scenarios instead.</source>
-        <translation>Trénink s poruchami ze souboru zde není podporován; zadejte místo toho scénáře.</translation>
-    </message>
-    <message>
-        <source>Failure training &quot;%1&quot;: %2</source>
-        <translation>Trénink s poruchami „%1“: %2</translation>
-    </message>
-    <message>
-        <source>Unknown optimization method &quot;%1&quot;.</source>
-        <translation>Neznámá optimalizační metoda „%1“.</translation>
-    </message>
-    <message>
-        <source>The evaluation time must be in (0, 600] s.</source>
-        <translation>Doba vyhodnocení musí ležet v intervalu (0, 600] s.</translation>
-    </message>
-    <message>
-        <source>Give a budget: a number of iterations or of true evaluations.</source>
-        <translation>Zadejte rozpočet: počet iterací nebo skutečných vyhodnocení.</translation>
-    </message>
-    <message>
-        <source>optimization settings: &quot;%1&quot; %2</source>
-        <translation>nastavení optimalizace: „%1“ %2</translation>
-    </message>
-    <message>
-        <source>must be pso, fe-pso, ga, fe-ga, cmaes or hybrid</source>
-        <translation>musí být pso, fe-pso, ga, fe-ga, cmaes nebo hybrid</translation>
-    </message>
-    <message>
-        <source>must be forward, backward, rotate-left or rotate-right</source>
-        <translation>musí být forward, backward, rotate-left nebo rotate-right</translation>
-    </message>
-    <message>
-        <source>must be a whole number 0..1000000</source>
-        <translation>musí být celé číslo 0..1000000</translation>
-    </message>
-    <message>
-        <source>must be a whole number 0..1000000000</source>
-        <translation>musí být celé číslo 0..1000000000</translation>
-    </message>
-    <message>
-        <source>and &quot;evaluations&quot; are both 0: no budget</source>
-        <translation>a „evaluations“ jsou obě 0: žádný rozpočet</translation>
-    </message>
-    <message>
-        <source>must be in (0, 600]</source>
-        <translation>musí ležet v intervalu (0, 600]</translation>
-    </message>
-    <message>
-        <source>must be a non-negative integer</source>
-        <translation>musí být nezáporné celé číslo</translation>
-    </message>
-    <message>
-        <source>must be 0 (all cores) .. 256</source>
-        <translation>musí být 0 (všechna jádra) .. 256</translation>
-    </message>
-    <message>
-        <source>must be a number in [0, 1]</source>
-        <translation>musí být číslo v intervalu [0, 1]</translation>
-    </message>
-    <message>
-        <source>must be sum, mean or min</source>
-        <translation>musí být sum, mean nebo min</translation>
-    </message>
-    <message>
-        <source>must be a list of scenario strings</source>
-        <translation>musí být seznam řetězců se scénáři</translation>
-    </message>
-    <message>
-        <source>has a bad entry &quot;%1&quot;</source>
-        <translation>obsahuje chybnou položku „%1“</translation>
-    </message>
-    <message>
-        <source>must be %1</source>
-        <translation>musí být %1</translation>
+        <source>has a bad entry &quot;%1&quot;: %2</source>
+        <translation>má chybnou položku „%1“: %2</translation>
     </message>
 </context>
 <context>

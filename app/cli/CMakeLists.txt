@@ -12,6 +12,7 @@ add_executable(loco
   interruption.h interruption.cpp
   progressbar.h progressbar.cpp
   optimizecommand.h optimizecommand.cpp
+  physicsoptions.h physicsoptions.cpp
   failurescommand.h failurescommand.cpp
 )
 # Verb groups add their sources from their own list files.

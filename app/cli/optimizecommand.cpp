@@ -6,7 +6,9 @@
 #include "interruption.h"
 #include "optim/bestgait.h"
 #include "optim/jsonvector.h"
+#include "optim/optimizationrequest.h"
 #include "optim/optimizationrun.h"
+#include "physicsoptions.h"
 #include "progressbar.h"
 
 #include <QFile>
@@ -17,6 +19,7 @@
 #include "mpisession.h"
 #endif
 
+#include <cmath>
 #include <cstdio>
 #include <memory>
 
@@ -24,23 +27,27 @@ namespace loco::cli {
 
 namespace {
 
-struct OptimizeRequest
+// The request and the robot it is for.
+struct OptimizeInput
 {
-    std::optional<Organism> organism;
-    CpgKind kind = CpgKind::Sine;
-    std::string method;
-    EvaluationSettings settings;
-    FailureTraining training;
-    RunBudget budget;
-    std::uint64_t seed = 1;
-    int threads = 0;
-    MethodOptions options;
+    OptimizationRequest request;
+    Organism organism;
 };
 
-// Reads and checks every option; prints the problem and returns nullopt on bad input.
-std::optional<OptimizeRequest> readRequest(const QCommandLineParser &parser, const QString &verb)
+// Prints a request problem as the option that set it and what it must be.
+void printRequestError(const QString &verb, const RequestError &error)
 {
-    OptimizeRequest r;
+    if (error.key == "failures" || error.key == "scenarios")
+        printUsageError(verb, QStringLiteral("--failures: ") + error.message);
+    else
+        printUsageError(verb, optionForKey(error.key) + QLatin1Char(' ') + error.message);
+}
+
+// Reads every option into a request, which checks them; prints the problem
+// and returns nullopt on bad input.
+std::optional<OptimizeInput> readRequest(const QCommandLineParser &parser, const QString &verb)
+{
+    OptimizationRequest r;
     auto usage = [&](const QString &message) {
         printUsageError(verb, message);
         return std::nullopt;
@@ -52,57 +59,64 @@ std::optional<OptimizeRequest> readRequest(const QCommandLineParser &parser, con
         return usage(QStringLiteral("--cpg must be %1").arg(QString::fromStdString(cpgKindChoices())));
     r.kind = *kind;
     r.method = parser.value(QStringLiteral("method")).toStdString();
-    if (!isMethod(r.method))
-        return usage(QStringLiteral("--method must be pso, fe-pso, ga, fe-ga, cmaes or hybrid"));
     const auto task = taskFromName(parser.value(QStringLiteral("task")).toStdString());
     if (!task)
         return usage(QStringLiteral("--task must be forward, backward, rotate-left or rotate-right"));
-    r.settings.task = *task;
+    r.task = *task;
+    const auto aggregate = aggregateFromName(parser.value(QStringLiteral("aggregate")).toStdString());
+    if (!aggregate)
+        return usage(QStringLiteral("--aggregate must be sum, mean or min"));
+    r.aggregate = *aggregate;
+    r.failures = parser.value(QStringLiteral("failures")).toStdString();
+    if (r.failures.starts_with("scenarios:"))
+        r.scenarioSource = r.failures.substr(10);
+
     bool bad = false;
-    r.settings.duration = numberOption(parser, QStringLiteral("seconds"), verb, bad).value_or(10.0);
+    r.seconds = numberOption(parser, QStringLiteral("seconds"), verb, bad).value_or(10.0);
     const auto iterations = numberOption(parser, QStringLiteral("iterations"), verb, bad);
     const auto evaluations = numberOption(parser, QStringLiteral("evaluations"), verb, bad);
+    const auto minutes = numberOption(parser, QStringLiteral("minutes"), verb, bad);
     const auto threads = numberOption(parser, QStringLiteral("threads"), verb, bad);
-    r.options.rMin = numberOption(parser, QStringLiteral("r-min"), verb, bad);
-    r.options.vmax = numberOption(parser, QStringLiteral("vmax"), verb, bad);
+    r.rMin = numberOption(parser, QStringLiteral("r-min"), verb, bad);
+    r.vmax = numberOption(parser, QStringLiteral("vmax"), verb, bad);
     if (bad)
         return std::nullopt;
-    if (!(r.settings.duration > 0 && r.settings.duration <= 600))
-        return usage(QStringLiteral("--seconds must be in (0, 600]"));
     if (iterations && evaluations)
         return usage(QStringLiteral("give --iterations or --evaluations, not both"));
-    r.budget.iterations = iterations ? static_cast<int>(*iterations) : (evaluations ? 0 : 30);
-    r.budget.evaluations = evaluations ? static_cast<long long>(*evaluations) : 0;
-    if ((iterations && (*iterations < 1 || *iterations > 1e6)) || (evaluations && (*evaluations < 1 || *evaluations > 1e9)))
-        return usage(QStringLiteral("--iterations and --evaluations must be positive"));
+    for (const auto &[value, name] : {std::pair{iterations, "--iterations"}, std::pair{evaluations, "--evaluations"},
+                                      std::pair{threads, "--threads"}}) {
+        if (value && (*value != std::floor(*value) || *value < 0 || *value > 1e9))
+            return usage(QStringLiteral("%1 must be a whole number").arg(QLatin1String(name)));
+        if (value && *value == 0 && name != std::string_view("--threads"))
+            return usage(QStringLiteral("%1 must be positive").arg(QLatin1String(name)));
+    }
+    if (minutes && !(*minutes > 0))
+        return usage(QStringLiteral("--minutes must be positive"));
+    // Without any budget: the thesis's 30 iterations. --minutes alone is a wall-clock budget.
+    r.iterations = iterations ? static_cast<int>(*iterations) : (evaluations || minutes ? 0 : 30);
+    r.evaluations = evaluations ? static_cast<long long>(*evaluations) : 0;
+    r.minutes = minutes.value_or(0);
     r.threads = threads ? static_cast<int>(*threads) : 0;
-    if (threads && (*threads < 0 || *threads > 256))
-        return usage(QStringLiteral("--threads must be 0 (all cores) .. 256"));
-    if (r.options.rMin && !(*r.options.rMin >= 0 && *r.options.rMin <= 1))
-        return usage(QStringLiteral("--r-min must be in [0, 1]"));
-    if (r.options.vmax && !(*r.options.vmax > 0 && *r.options.vmax <= 1))
-        return usage(QStringLiteral("--vmax must be in (0, 1]"));
     bool seedOk = false;
     r.seed = parser.value(QStringLiteral("seed")).toULongLong(&seedOk);
     if (!seedOk)
         return usage(QStringLiteral("--seed must be a non-negative integer"));
-
-    r.organism = loadOrganism(parser.positionalArguments().front());
-    if (!r.organism)
+    if (!applyPhysicsOptions(parser, verb, r.sim, r.weights))
         return std::nullopt;
-    Error error;
-    auto training = FailureTraining::parse(parser.value(QStringLiteral("failures")).toStdString(),
-                                           r.organism->moduleCount(), error);
-    if (!training) {
-        printError(error);
+    if (auto problem = r.validate()) {
+        printRequestError(verb, *problem);
         return std::nullopt;
     }
-    r.training = *training;
-    const auto aggregate = aggregateFromName(parser.value(QStringLiteral("aggregate")).toStdString());
-    if (!aggregate)
-        return usage(QStringLiteral("--aggregate must be sum, mean or min"));
-    r.training.aggregate = *aggregate;
-    return r;
+
+    auto organism = loadOrganism(parser.positionalArguments().front());
+    if (!organism)
+        return std::nullopt;
+    RequestError trainingError;
+    if (!r.training(organism->moduleCount(), &trainingError)) {
+        printRequestError(verb, trainingError);
+        return std::nullopt;
+    }
+    return OptimizeInput{std::move(r), std::move(*organism)};
 }
 
 std::string historyCsv(const OptimizationRun &run)
@@ -132,6 +146,9 @@ int runOptimize(const QStringList &arguments)
          QStringLiteral("forward")},
         {QStringLiteral("iterations"), QStringLiteral("Iterations to run (default 30)."), QStringLiteral("N")},
         {QStringLiteral("evaluations"), QStringLiteral("Run until this many true evaluations."), QStringLiteral("N")},
+        {QStringLiteral("minutes"), QStringLiteral("Run for about this many minutes of wall-clock time (the iteration\n"
+                                                   "that crosses it completes; re-run with --iterations N for the same result)."),
+         QStringLiteral("M")},
         {QStringLiteral("seconds"), QStringLiteral("Simulated seconds per evaluation (default 10)."), QStringLiteral("S")},
         {QStringLiteral("seed"), QStringLiteral("Random seed (default 1)."), QStringLiteral("S"), QStringLiteral("1")},
         {QStringLiteral("threads"), QStringLiteral("Evaluation threads (default 0: all cores)."), QStringLiteral("T")},
@@ -150,6 +167,7 @@ int runOptimize(const QStringList &arguments)
         {QStringLiteral("progress"), QStringLiteral("Append one JSON line per iteration to FILE."), QStringLiteral("FILE")},
         {QStringLiteral("json"), QStringLiteral("Print a JSON summary.")},
     });
+    parser.addOptions(physicsOptions());
     if (auto stop = parseVerbArguments(parser, arguments, verb))
         return *stop;
 #ifdef LOCO_HAVE_MPI
@@ -170,8 +188,8 @@ int runOptimize(const QStringList &arguments)
     if (!request)
         return BadInput;
 
-    LocomotionProblem problem(*request->organism, request->kind, request->settings, SimConfig(), request->training);
-    Evaluator evaluator(request->threads);
+    LocomotionProblem problem = *request->request.problem(request->organism); // checked by readRequest
+    Evaluator evaluator(request->request.threads);
 #ifdef LOCO_HAVE_MPI
     std::unique_ptr<MpiBatchSpreader> spreader;
     if (mpi && mpi->size() > 1) {
@@ -197,7 +215,8 @@ int runOptimize(const QStringList &arguments)
         std::fprintf(stderr, "spreading every batch over %d MPI ranks\n", mpi->size());
     }
 #endif
-    OptimizationRun run(std::move(problem), request->method, request->seed, request->options);
+    const OptimizationRequest &asked = request->request;
+    OptimizationRun run(std::move(problem), asked.method, asked.seed, asked.methodOptions());
     const QString resumePath = parser.value(QStringLiteral("resume"));
     const QString checkpointPath = parser.isSet(QStringLiteral("checkpoint")) ? parser.value(QStringLiteral("checkpoint"))
                                                                               : resumePath;
@@ -223,7 +242,7 @@ int runOptimize(const QStringList &arguments)
     installInterruptionHandlers();
     ProgressBar bar(stderr);
     std::string saveError;
-    const bool finished = run.run(evaluator, request->budget, [&](const ProgressRecord &record) {
+    const bool finished = run.run(evaluator, asked.budget(), [&](const ProgressRecord &record) {
         if (!checkpointPath.isEmpty()) {
             if (auto e = saveCheckpointFile(run.checkpoint(), checkpointPath.toStdString())) {
                 saveError = checkpointPath.toStdString() + ": " + *e;
@@ -234,7 +253,7 @@ int runOptimize(const QStringList &arguments)
             progressFile.write(QJsonDocument(record.toJson()).toJson(QJsonDocument::Compact) + '\n');
             progressFile.flush();
         }
-        bar.show(record, request->budget.iterations, request->budget.evaluations);
+        bar.show(record, asked.iterations, asked.evaluations);
         return !interruptionRequested();
     });
     bar.finish();
@@ -263,6 +282,8 @@ int runOptimize(const QStringList &arguments)
             {QStringLiteral("method"), QString::fromStdString(run.method())},
             {QStringLiteral("seed"), QString::number(run.seed())},
             {QStringLiteral("best_fitness"), stats.bestFitness},
+            {QStringLiteral("fitness_unit"), QStringLiteral("module-lengths")},
+            {QStringLiteral("request"), asked.toJson()},
             {QStringLiteral("true_evaluations"), static_cast<double>(run.trueEvaluations())},
             {QStringLiteral("estimated_evaluations"), static_cast<double>(stats.estimatedEvaluations)},
             {QStringLiteral("iterations"), run.iteration()},

@@ -6,6 +6,7 @@
 #include "gait/gait.h"
 #include "gait/simconfigjson.h"
 #include "gaitsetup.h"
+#include "physicsoptions.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -38,11 +39,10 @@ int runSimulate(const QStringList &arguments)
         {QStringLiteral("fail"), QStringLiteral("Failures MODULE:STATE[=VALUE],... e.g. 2:stuck=0,4:limp,5:weak=0.3 "
                                                 "(default: the gait's; 'none' for a healthy robot)."),
          QStringLiteral("SCENARIO")},
-        {QStringLiteral("friction"), QStringLiteral("Coulomb friction coefficient."), QStringLiteral("MU")},
-        {QStringLiteral("dt"), QStringLiteral("Physics step in seconds."), QStringLiteral("DT")},
         {QStringLiteral("trajectory"), QStringLiteral("Write the trajectory as CSV."), QStringLiteral("FILE")},
         {QStringLiteral("json"), QStringLiteral("Print a JSON object.")},
     });
+    parser.addOptions(physicsOptions()); // default: the physics and weights the gait records
     if (auto stop = parseVerbArguments(parser, arguments, verb))
         return *stop;
     if (parser.positionalArguments().size() != 1 || !parser.isSet(QStringLiteral("gait"))) {
@@ -51,8 +51,6 @@ int runSimulate(const QStringList &arguments)
     }
     bool bad = false;
     const auto seconds = numberOption(parser, QStringLiteral("seconds"), verb, bad);
-    const auto friction = numberOption(parser, QStringLiteral("friction"), verb, bad);
-    const auto dt = numberOption(parser, QStringLiteral("dt"), verb, bad);
     if (bad)
         return BadInput;
 
@@ -85,20 +83,8 @@ int runSimulate(const QStringList &arguments)
     if (!chosen)
         return BadInput;
     const FailureScenario failures = *chosen;
-    if (friction) {
-        if (*friction < 0) {
-            printUsageError(verb, QStringLiteral("--friction must be >= 0"));
-            return BadInput;
-        }
-        config.friction = *friction;
-    }
-    if (dt) {
-        if (!(*dt > 0 && *dt <= 0.1)) {
-            printUsageError(verb, QStringLiteral("--dt must be in (0, 0.1]"));
-            return BadInput;
-        }
-        config.dt = *dt;
-    }
+    if (!applyPhysicsOptions(parser, verb, config, settings.weights))
+        return BadInput;
 
     const Simulator simulator(*organism, config, failures);
     SimOptions options;
@@ -122,6 +108,9 @@ int runSimulate(const QStringList &arguments)
             {QStringLiteral("failures"), qs(failures.toString())},
             {QStringLiteral("seconds"), settings.duration},
             {QStringLiteral("fitness"), result.fitness},
+            {QStringLiteral("fitness_unit"), QStringLiteral("module-lengths")},
+            {QStringLiteral("weights"),
+             QJsonObject{{QStringLiteral("a"), settings.weights.a}, {QStringLiteral("b"), settings.weights.b}}},
             {QStringLiteral("dx"), result.motion.dx},
             {QStringLiteral("dy"), result.motion.dy},
             {QStringLiteral("dheading"), result.motion.dheading},
@@ -140,7 +129,8 @@ int runSimulate(const QStringList &arguments)
     std::printf("gait       %s CPG, task %s, %.3g s%s%s\n", std::string(cpgKindName(gait->kind)).c_str(),
                 std::string(taskName(settings.task)).c_str(), settings.duration,
                 failures.isHealthy() ? "" : ", failures ", failures.toString().c_str());
-    std::printf("fitness    %.6f\n", result.fitness);
+    std::printf("fitness    %.6f (Eq. 4.1, a=%g b=%g, distance in module lengths of %g m)\n", result.fitness,
+                settings.weights.a, settings.weights.b, config.moduleSize);
     std::printf("mean dx    %.6f m\n", result.motion.dx);
     std::printf("dheading   %.6f rad\n", result.motion.dheading);
     std::printf("unstable   %s%s%s\n", result.sim.unstable ? "yes" : "no", result.sim.unstable ? ": " : "",

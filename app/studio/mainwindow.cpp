@@ -12,7 +12,7 @@
 #include "documentfiles.h"
 #include "languageswitcher.h"
 #include "optimizer/optimizationjob.h"
-#include "optimizer/optimizationsettings.h"
+#include "optim/optimizationrequest.h"
 #include "optimizer/optimizerpanel.h"
 #include "optimizer/progressplot.h"
 #include "recentfiles.h"
@@ -441,8 +441,7 @@ void MainWindow::reloadFromProject()
     m_progress->clear();
     for (const RunRecord &run : m_document->runs())
         m_progress->addHistory(run.name, run.settings, run.history);
-    QString settingsError;
-    if (auto settings = OptimizationSettings::fromJson(m_document->optimizerSettings(), &settingsError))
+    if (auto settings = OptimizationRequest::fromJson(m_document->optimizerSettings()))
         m_optimizer->setSettings(*settings);
 }
 

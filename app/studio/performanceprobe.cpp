@@ -80,7 +80,7 @@ void PerformanceProbe::windowUsable()
     m_window.simView()->setPlaying(true);
 
     OptimizerPanel *panel = m_window.optimizerPanel();
-    OptimizationSettings settings = panel->settings();
+    OptimizationRequest settings = panel->settings();
     settings.method = "pso";
     settings.kind = CpgKind::Sine;
     settings.iterations = 100000; // stopped by the clock, not the budget

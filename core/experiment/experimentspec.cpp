@@ -70,14 +70,35 @@ std::string keyList(std::initializer_list<const char *> keys)
 
 bool isKnownSetting(const QString &name)
 {
+    if (name.startsWith(QLatin1String("sim.")))
+        return simConfigField(name.mid(4).toStdString()) != nullptr;
+    if (name == QLatin1String("weights.a") || name == QLatin1String("weights.b"))
+        return true;
     return std::any_of(std::begin(kSettingNames), std::end(kSettingNames),
                        [&](const char *n) { return name == QLatin1String(n); });
+}
+
+// "must be in [0, 10]" for a bad weight; empty when it is fine.
+std::string checkWeight(const QJsonValue &v)
+{
+    if (!v.isDouble() || !(v.toDouble() >= 0 && v.toDouble() <= 1000))
+        return "must be a number in [0, 1000]";
+    return {};
 }
 
 // Checks one value of a setting; an empty string when it is fine.
 std::string checkSettingValue(const std::string &name, const QJsonValue &v)
 {
-    if (name == "r_min") {
+    if (name.starts_with("sim.")) {
+        const SimConfigField *field = simConfigField(name.substr(4));
+        if (!v.isDouble())
+            return name + " values must be numbers";
+        if (auto why = checkFieldValue(*field, v.toDouble()))
+            return name + " values " + *why;
+    } else if (name == "weights.a" || name == "weights.b") {
+        if (const std::string why = checkWeight(v); !why.empty())
+            return name + " values " + why;
+    } else if (name == "r_min") {
         if (!v.isDouble() || !(v.toDouble() >= 0 && v.toDouble() <= 1))
             return "r_min values must be numbers in [0, 1]";
     } else if (name == "vmax") {
@@ -167,7 +188,7 @@ std::optional<ExperimentSpec> parseExperimentSpec(const QByteArray &bytes, const
     };
     static const std::initializer_list<const char *> known{
         "name", "kind", "description", "base_seed", "repeats", "robots", "cpgs", "methods", "budget", "seconds",
-        "threads", "settings", "baseline", "max_failed", "targets", "report"};
+        "threads", "settings", "baseline", "max_failed", "targets", "report", "sim", "weights"};
     for (auto it = o.begin(); it != o.end(); ++it) {
         if (std::none_of(known.begin(), known.end(), [&](const char *k) { return it.key() == QLatin1String(k); }))
             return fail(it.key(), "unknown key \"" + it.key().toStdString() + "\"; a spec has " + keyList(known));
@@ -253,6 +274,39 @@ std::optional<ExperimentSpec> parseExperimentSpec(const QByteArray &bytes, const
         if (!(spec.seconds > 0 && spec.seconds <= 600))
             return fail(QStringLiteral("seconds"), "\"seconds\" must be a number in (0, 600]");
     }
+    if (o.contains(QStringLiteral("sim"))) {
+        const QJsonValue sv = o.value(QStringLiteral("sim"));
+        if (!sv.isObject())
+            return fail(QStringLiteral("sim"), "\"sim\" must be an object of physics settings, as gaits record them");
+        const QJsonObject so = sv.toObject();
+        for (auto it = so.begin(); it != so.end(); ++it) {
+            const SimConfigField *field = simConfigField(it.key().toStdString());
+            if (!field)
+                return fail(it.key(), "\"" + it.key().toStdString() + "\" is not a physics setting");
+            if (!it.value().isDouble())
+                return fail(it.key(), "sim." + it.key().toStdString() + " must be a number");
+            if (auto why = checkFieldValue(*field, it.value().toDouble()))
+                return fail(it.key(), "sim." + it.key().toStdString() + " " + *why);
+            setFieldValue(spec.sim, *field, it.value().toDouble());
+        }
+        if (auto why = validateSimConfig(spec.sim))
+            return fail(QStringLiteral("sim"), "sim: " + *why);
+    }
+    if (o.contains(QStringLiteral("weights"))) {
+        const QJsonValue wv = o.value(QStringLiteral("weights"));
+        const QJsonObject wo = wv.toObject();
+        if (!wv.isObject() || wo.isEmpty())
+            return fail(QStringLiteral("weights"), "\"weights\" must be {\"a\": A, \"b\": B}");
+        for (auto it = wo.begin(); it != wo.end(); ++it) {
+            if (it.key() != QLatin1String("a") && it.key() != QLatin1String("b"))
+                return fail(QStringLiteral("weights"), "\"weights\" has only \"a\" and \"b\", not \""
+                                                           + it.key().toStdString() + "\"");
+            if (const std::string why = checkWeight(it.value()); !why.empty())
+                return fail(QStringLiteral("weights"), "weights." + it.key().toStdString() + " " + why);
+        }
+        spec.weights.a = wo.value(QStringLiteral("a")).toDouble(spec.weights.a);
+        spec.weights.b = wo.value(QStringLiteral("b")).toDouble(spec.weights.b);
+    }
     if (o.contains(QStringLiteral("threads"))) {
         const double t = o.value(QStringLiteral("threads")).toDouble(-1);
         if (!(t >= 0 && t <= 256 && t == std::floor(t)))
@@ -275,7 +329,8 @@ std::optional<ExperimentSpec> parseExperimentSpec(const QByteArray &bytes, const
         for (const auto &[pos, key] : order) {
             if (!isKnownSetting(key))
                 return fail(key, "unknown setting \"" + key.toStdString()
-                                     + "\"; a spec may sweep r_min, vmax, failures, aggregate and task");
+                                     + "\"; a spec may sweep r_min, vmax, failures, aggregate, task, "
+                                       "sim.<physics key> (e.g. sim.friction) and weights.a, weights.b");
             const QJsonValue values = so.value(key);
             if (!values.isArray() || values.toArray().isEmpty())
                 return fail(key, "setting \"" + key.toStdString() + "\" must be a non-empty list of values");

@@ -1,6 +1,8 @@
 #pragma once
 
 #include "error.h"
+#include "fitness/task.h"
+#include "sim/simconfig.h"
 
 #include <QByteArray>
 #include <QJsonObject>
@@ -46,6 +48,8 @@ struct ExperimentSpec
     int iterations = 0;                    // budget: one of these is set
     long long evaluations = 0;
     double seconds = 10.0;                 // simulated seconds per evaluation
+    SimConfig sim;                         // "sim": the physics of every run
+    FitnessWeights weights;                // "weights": Eq. 4.1's a and b
     std::optional<int> threads;
     std::vector<SettingAxis> settings;
     std::vector<std::pair<std::string, SettingValue>> baseline;
@@ -54,7 +58,9 @@ struct ExperimentSpec
     QJsonObject json;                      // the spec as given
 };
 
-// Settings a spec may sweep.
+// Settings a spec may sweep, besides "sim.<key>" for every SimConfig key
+// (as gaits record them: "sim.friction", "sim.torque_limit", ...) and
+// "weights.a", "weights.b".
 inline constexpr const char *kSettingNames[] = {"r_min", "vmax", "failures", "aggregate", "task"};
 
 std::string_view experimentKindName(ExperimentSpec::Kind kind);

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <exception>
+#include <stdexcept>
 
 namespace loco {
 
@@ -66,22 +67,44 @@ QByteArray failuresCsv(const LocomotionProblem &problem, const Gait &gait, int m
 
 } // namespace
 
-RunSetup runSetup(const Study &study, const PlannedRun &run)
+OptimizationRequest runRequest(const Study &study, const PlannedRun &run)
 {
     const ExperimentSpec &spec = study.spec();
-    const Organism &organism = study.organisms()[static_cast<std::size_t>(run.robot)];
-    EvaluationSettings settings;
-    settings.task = *taskFromName(settingOr(run, "task", "forward"));
-    settings.duration = spec.seconds;
-    Error error; // checked when the study was loaded
-    FailureTraining training = *FailureTraining::parse(settingOr(run, "failures", "none"), organism.moduleCount(), error);
-    training.aggregate = *aggregateFromName(settingOr(run, "aggregate", "sum"));
-    MethodOptions options;
+    OptimizationRequest r; // every value was checked when the study was loaded
+    r.kind = *cpgKindFromName(run.cpg);
+    r.method = run.method;
+    r.seed = run.seed;
+    r.task = *taskFromName(settingOr(run, "task", "forward"));
+    r.seconds = spec.seconds;
+    r.iterations = spec.iterations;
+    r.evaluations = spec.evaluations;
+    r.sim = spec.sim;
+    r.weights = spec.weights;
+    r.failures = settingOr(run, "failures", "none");
+    r.aggregate = *aggregateFromName(settingOr(run, "aggregate", "sum"));
     if (const SettingValue *v = findSetting(run, "r_min"))
-        options.rMin = v->json.toDouble();
+        r.rMin = v->json.toDouble();
     if (const SettingValue *v = findSetting(run, "vmax"))
-        options.vmax = v->json.toDouble();
-    return RunSetup{LocomotionProblem(organism, *cpgKindFromName(run.cpg), settings, SimConfig(), training), options};
+        r.vmax = v->json.toDouble();
+    for (const auto &[name, value] : run.settings) {
+        if (name.starts_with("sim."))
+            setFieldValue(r.sim, *simConfigField(name.substr(4)), value.json.toDouble());
+        else if (name == "weights.a")
+            r.weights.a = value.json.toDouble();
+        else if (name == "weights.b")
+            r.weights.b = value.json.toDouble();
+    }
+    return r;
+}
+
+RunSetup runSetup(const Study &study, const PlannedRun &run)
+{
+    const OptimizationRequest request = runRequest(study, run);
+    RequestError error;
+    auto problem = request.problem(study.organisms()[static_cast<std::size_t>(run.robot)], &error);
+    if (!problem)
+        throw std::invalid_argument(run.id + ": " + error.text().toStdString());
+    return RunSetup{std::move(*problem), request.methodOptions()};
 }
 
 std::optional<RunResult> executeRun(const Study &study, const PlannedRun &planned, Evaluator &evaluator,
@@ -124,8 +147,11 @@ std::optional<RunResult> executeRun(const Study &study, const PlannedRun &planne
             {QStringLiteral("task"), qs(taskName(p.settings().task))},
         };
         QJsonObject swept;
-        for (const auto &[name, value] : planned.settings)
+        for (const auto &[name, value] : planned.settings) {
             swept.insert(qs(name), value.json);
+            if (!settings.contains(qs(name)))
+                settings.insert(qs(name), value.json); // a swept physics or weight setting
+        }
         const OptimizerStats stats = run.optimizer().stats();
         const QJsonObject budgetJson = spec.iterations > 0
                                            ? QJsonObject{{QStringLiteral("iterations"), spec.iterations}}
@@ -152,6 +178,7 @@ std::optional<RunResult> executeRun(const Study &study, const PlannedRun &planne
             {QStringLiteral("iterations"), run.iteration()},
             {QStringLiteral("wall_seconds"), wall},
             {QStringLiteral("optimizer_settings"), qs(run.settingsText())},
+            {QStringLiteral("request"), runRequest(study, planned).toJson()},
             {QStringLiteral("tool"), QStringLiteral("loco " LOCO_VERSION)},
         };
         result.runJson = QJsonDocument(runJson).toJson(QJsonDocument::Indented);

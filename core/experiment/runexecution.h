@@ -2,6 +2,7 @@
 
 #include "optim/evaluator.h"
 #include "optim/locomotionproblem.h"
+#include "optim/optimizationrequest.h"
 #include "optim/optimizerfactory.h"
 #include "runresult.h"
 #include "study.h"
@@ -12,8 +13,12 @@
 
 namespace loco {
 
-// A run's problem and method options, built exactly as `loco optimize` builds
-// them from the same options, so both give bit-identical results.
+// A run's request: the spec's physics, weights and budget with the run's
+// CPG, method, seed and swept settings. `loco optimize` builds the same
+// request from the same options, so both give bit-identical results.
+OptimizationRequest runRequest(const Study &study, const PlannedRun &run);
+
+// The run's problem and method options, from its request.
 struct RunSetup
 {
     LocomotionProblem problem;

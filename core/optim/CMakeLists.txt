@@ -11,6 +11,7 @@ target_sources(loco_core PRIVATE
   progressrecord.h progressrecord.cpp
   optimizerfactory.h optimizerfactory.cpp
   optimizationrun.h optimizationrun.cpp
+  optimizationrequest.h optimizationrequest.cpp
   bestgait.h bestgait.cpp
   hybridoptimizer.h hybridoptimizer.cpp
 )

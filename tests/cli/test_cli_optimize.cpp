@@ -162,6 +162,133 @@ TEST_F(CliOptimize, ProgressLinesAndUsageErrors)
               2);
 }
 
+TEST_F(CliOptimize, EveryBadRequestFieldNamesItsOptionAndRange)
+{
+    writeTemp(m_dir, QStringLiteral("wind.json"), "{\"friction\": 0.3, \"wind\": 2}");
+    writeTemp(m_dir, QStringLiteral("cut.json"), "{\"friction\": 0.3,");
+    writeTemp(m_dir, QStringLiteral("slow.json"), "{\"gain\": 0}");
+    struct Case
+    {
+        QStringList args;
+        QString message;
+    };
+    const std::vector<Case> cases = {
+        {{QStringLiteral("--friction"), QStringLiteral("-1")}, QStringLiteral("--friction must be in [0, 10]")},
+        {{QStringLiteral("--torque"), QStringLiteral("0")}, QStringLiteral("--torque must be in (0, 10000] N·m")},
+        {{QStringLiteral("--gain"), QStringLiteral("2000")}, QStringLiteral("--gain must be in (0, 1000] 1/s")},
+        {{QStringLiteral("--dt"), QStringLiteral("0.5")}, QStringLiteral("--dt must be in (0, 0.1] s")},
+        {{QStringLiteral("--friction"), QStringLiteral("slippery")}, QStringLiteral("--friction")},
+        {{QStringLiteral("--weights"), QStringLiteral("1")}, QStringLiteral("--weights must be A,B with both in [0, 1000]")},
+        {{QStringLiteral("--weights"), QStringLiteral("1,-2")}, QStringLiteral("--weights must be A,B with both in [0, 1000]")},
+        {{QStringLiteral("--vmax"), QStringLiteral("2")}, QStringLiteral("--vmax must be in (0, 1]")},
+        {{QStringLiteral("--r-min"), QStringLiteral("1.5")}, QStringLiteral("--r-min must be in [0, 1]")},
+        {{QStringLiteral("--seconds"), QStringLiteral("0")}, QStringLiteral("--seconds must be in (0, 600] s")},
+        {{QStringLiteral("--minutes"), QStringLiteral("-3")}, QStringLiteral("--minutes must be positive")},
+        {{QStringLiteral("--threads"), QStringLiteral("999")}, QStringLiteral("--threads must be 0 (all cores) .. 256")},
+        {{QStringLiteral("--cpg"), QStringLiteral("cosine")},
+         QStringLiteral("--cpg must be sine, nonlinear, fb-nonlinear or nonlinear-2s")},
+        {{QStringLiteral("--failures"), QStringLiteral("random:9:2")}, QStringLiteral("--failures: Failure training \"random:9:2\"")},
+        {{QStringLiteral("--sim-config"), file("wind.json")}, file("wind.json") + QStringLiteral(": \"wind\" is not a physics setting")},
+        {{QStringLiteral("--sim-config"), file("cut.json")}, file("cut.json") + QStringLiteral(":1:18: malformed JSON")},
+        {{QStringLiteral("--sim-config"), file("slow.json")}, file("slow.json") + QStringLiteral(": sim_config.gain must be in (0, 1000] 1/s")},
+        {{QStringLiteral("--sim-config"), file("missing.json")}, file("missing.json") + QStringLiteral(": cannot open")},
+    };
+    for (const Case &c : cases) {
+        const Result run = loco(optimizeArgs(QStringList{QStringLiteral("--iterations"), QStringLiteral("1")} + c.args));
+        EXPECT_EQ(run.exitCode, 2) << c.args.join(QLatin1Char(' ')).toStdString();
+        EXPECT_TRUE(run.err.contains(c.message)) << run.err.toStdString() << " | wanted: " << c.message.toStdString();
+        EXPECT_TRUE(run.out.isEmpty()) << run.out.toStdString();
+    }
+}
+
+TEST_F(CliOptimize, PhysicsAndWeightsReachTheGaitAndACheckpointResumesWithThem)
+{
+    writeTemp(m_dir, QStringLiteral("light.json"), "{\"module_mass\": 0.8}");
+    const QStringList physics{QStringLiteral("--friction"), QStringLiteral("0.6"), QStringLiteral("--torque"),
+                              QStringLiteral("10"), QStringLiteral("--weights"), QStringLiteral("1,0.5"),
+                              QStringLiteral("--sim-config"), file("light.json"), QStringLiteral("--iterations"),
+                              QStringLiteral("6")};
+    const Result straight = loco(optimizeArgs(physics + QStringList{QStringLiteral("--out"), file("best.json")}));
+    ASSERT_EQ(straight.exitCode, 0) << straight.err.toStdString();
+    const QJsonObject reference = parseJson(straight.out);
+    const QJsonObject sim = reference[QStringLiteral("request")].toObject()[QStringLiteral("sim")].toObject();
+    EXPECT_EQ(sim[QStringLiteral("friction")].toDouble(), 0.6);
+    EXPECT_EQ(sim[QStringLiteral("torque_limit")].toDouble(), 10.0);
+    EXPECT_EQ(sim[QStringLiteral("module_mass")].toDouble(), 0.8);
+
+    // The gait records the physics and weights, and simulating it gives its fitness back.
+    const Result check = loco({QStringLiteral("simulate"), QStringLiteral("robots/snake4.grid"), QStringLiteral("--gait"),
+                               file("best.json"), QStringLiteral("--seconds"), QStringLiteral("3"), QStringLiteral("--json")});
+    ASSERT_EQ(check.exitCode, 0) << check.err.toStdString();
+    const QJsonObject simulated = parseJson(check.out);
+    EXPECT_EQ(simulated[QStringLiteral("fitness")].toDouble(), reference[QStringLiteral("best_fitness")].toDouble());
+    EXPECT_EQ(simulated[QStringLiteral("sim_config")].toObject()[QStringLiteral("friction")].toDouble(), 0.6);
+    EXPECT_EQ(simulated[QStringLiteral("weights")].toObject()[QStringLiteral("b")].toDouble(), 0.5);
+    // The same gait under the default physics moves differently.
+    const Result defaults = loco({QStringLiteral("simulate"), QStringLiteral("robots/snake4.grid"), QStringLiteral("--gait"),
+                                  file("best.json"), QStringLiteral("--seconds"), QStringLiteral("3"), QStringLiteral("--friction"),
+                                  QStringLiteral("1"), QStringLiteral("--torque"), QStringLiteral("16"), QStringLiteral("--json")});
+    ASSERT_EQ(defaults.exitCode, 0) << defaults.err.toStdString();
+    EXPECT_NE(parseJson(defaults.out)[QStringLiteral("dx")].toDouble(), simulated[QStringLiteral("dx")].toDouble());
+
+    // Stopped after 2 iterations and resumed with the same options: the uninterrupted result.
+    const QString checkpoint = file("physics.ckpt");
+    const QString progress = file("physics.jsonl");
+    EXPECT_EQ(interruptAfter(optimizeArgs(physics + QStringList{QStringLiteral("--checkpoint"), checkpoint,
+                                                                QStringLiteral("--progress"), progress}),
+                             progress, 2, SIGINT),
+              1);
+    const Result resumed = loco(optimizeArgs(physics + QStringList{QStringLiteral("--resume"), checkpoint}));
+    ASSERT_EQ(resumed.exitCode, 0) << resumed.err.toStdString();
+    const QJsonObject result = parseJson(resumed.out);
+    EXPECT_EQ(result[QStringLiteral("best_parameters")], reference[QStringLiteral("best_parameters")]);
+    EXPECT_EQ(result[QStringLiteral("best_fitness")].toDouble(), reference[QStringLiteral("best_fitness")].toDouble());
+    // Resuming it with other physics is refused, naming what differs.
+    const Result other = loco(optimizeArgs({QStringLiteral("--iterations"), QStringLiteral("6"), QStringLiteral("--resume"),
+                                            checkpoint}));
+    EXPECT_EQ(other.exitCode, 2);
+    EXPECT_TRUE(other.err.contains(QStringLiteral("another problem"))) << other.err.toStdString();
+}
+
+TEST_F(CliOptimize, AWallClockBudgetStopsAndRecordsItsIterations)
+{
+    const Result run = loco(optimizeArgs({QStringLiteral("--minutes"), QStringLiteral("0.02"), QStringLiteral("--method"),
+                                          QStringLiteral("cmaes")}));
+    ASSERT_EQ(run.exitCode, 0) << run.err.toStdString();
+    const QJsonObject result = parseJson(run.out);
+    EXPECT_GE(result[QStringLiteral("iterations")].toInt(), 1);
+    EXPECT_GE(result[QStringLiteral("elapsed_seconds")].toDouble(), 1.2);
+    EXPECT_LT(result[QStringLiteral("elapsed_seconds")].toDouble(), 20.0);
+    EXPECT_EQ(result[QStringLiteral("request")].toObject()[QStringLiteral("minutes")].toDouble(), 0.02);
+    // The iterations it reached give the same result again as an iteration budget.
+    const Result again = loco(optimizeArgs({QStringLiteral("--iterations"),
+                                            QString::number(result[QStringLiteral("iterations")].toInt()),
+                                            QStringLiteral("--method"), QStringLiteral("cmaes")}));
+    ASSERT_EQ(again.exitCode, 0) << again.err.toStdString();
+    EXPECT_EQ(parseJson(again.out)[QStringLiteral("best_parameters")], result[QStringLiteral("best_parameters")]);
+}
+
+TEST_F(CliOptimize, AGaitOfFormatOnePlaysWithANoteOnItsUnit)
+{
+    const Result wave = loco({QStringLiteral("gait"), QStringLiteral("wave"), QStringLiteral("robots/snake4.grid")});
+    ASSERT_EQ(wave.exitCode, 0) << wave.err.toStdString();
+    QJsonObject old = parseJson(wave.out);
+    old.insert(QStringLiteral("version"), 1);
+    old.remove(QStringLiteral("fitness_unit"));
+    old.insert(QStringLiteral("fitness"), 0.1982); // as format 1 scored it, in metres
+    const QString path = writeTemp(m_dir, QStringLiteral("old.json"), QJsonDocument(old).toJson());
+    const Result run = loco({QStringLiteral("simulate"), QStringLiteral("robots/snake4.grid"), QStringLiteral("--gait"), path,
+                             QStringLiteral("--json")});
+    ASSERT_EQ(run.exitCode, 0) << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral("note: ") + path + QStringLiteral(": a format 1 gait")))
+        << run.err.toStdString();
+    EXPECT_TRUE(run.err.contains(QStringLiteral("counts distance in metres"))) << run.err.toStdString();
+    // Scored again, in module lengths: ten times the old distance term.
+    const QJsonObject now = parseJson(run.out);
+    EXPECT_EQ(now[QStringLiteral("fitness_unit")].toString(), QStringLiteral("module-lengths"));
+    EXPECT_NEAR(now[QStringLiteral("fitness")].toDouble(), 10 * now[QStringLiteral("dx")].toDouble(), 0.01);
+}
+
 TEST_F(CliOptimize, FailuresListsEveryScenarioHealthyFirst)
 {
     const QString gait = file("wave.json");

@@ -186,6 +186,72 @@ TEST_F(Experiment, OneRunReRunAloneWithOptimize)
     EXPECT_EQ(readAll(path(QStringLiteral("alone.json"))), readAll(run + QStringLiteral("/best.json")));
 }
 
+// Physics and weights in a spec: fixed under "sim" and "weights", swept like r_min.
+TEST_F(Experiment, ASpecSweepsFrictionAndEachRunIsOptimizeWithThatFriction)
+{
+    const QString file = spec(QStringLiteral(R"({
+  "name": "friction",
+  "kind": "sweep",
+  "base_seed": 3,
+  "robots": ["%1/robots/snake3.grid"],
+  "cpgs": ["sine"],
+  "methods": ["cmaes"],
+  "budget": {"iterations": 2},
+  "seconds": 1,
+  "sim": {"torque_limit": 12},
+  "weights": {"b": 1},
+  "settings": {"sim.friction": [0.4, 1.2]},
+  "baseline": {"sim.friction": 1.2}
+}
+)")
+                                  .arg(kSourceDir)
+                                  .toUtf8());
+    const QString study = path(QStringLiteral("friction"));
+    const Result r = loco({QStringLiteral("experiment"), file, QStringLiteral("--out"), study});
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QStringList ids = runIds(study);
+    ASSERT_EQ(ids.size(), 2) << ids.join(QLatin1Char(' ')).toStdString();
+    std::vector<double> fitness;
+    for (const QString &id : ids) {
+        const QJsonObject json = readJson(study + QStringLiteral("/runs/") + id + QStringLiteral("/run.json"));
+        const QJsonObject request = json.value(QStringLiteral("request")).toObject();
+        const double friction = json.value(QStringLiteral("swept")).toObject().value(QStringLiteral("sim.friction")).toDouble();
+        EXPECT_EQ(request.value(QStringLiteral("sim")).toObject().value(QStringLiteral("friction")).toDouble(), friction) << id.toStdString();
+        EXPECT_EQ(request.value(QStringLiteral("sim")).toObject().value(QStringLiteral("torque_limit")).toDouble(), 12.0);
+        EXPECT_EQ(request.value(QStringLiteral("weights")).toObject().value(QStringLiteral("b")).toDouble(), 1.0);
+        EXPECT_EQ(json.value(QStringLiteral("settings")).toObject().value(QStringLiteral("sim.friction")).toDouble(), friction);
+        fitness.push_back(json.value(QStringLiteral("best_fitness")).toDouble());
+        // The run alone, through loco optimize with the same physics: the same gait.
+        const Result alone = loco({QStringLiteral("optimize"), kSourceDir + QStringLiteral("/robots/snake3.grid"),
+                                   QStringLiteral("--method"), QStringLiteral("cmaes"), QStringLiteral("--iterations"),
+                                   QStringLiteral("2"), QStringLiteral("--seconds"), QStringLiteral("1"), QStringLiteral("--seed"),
+                                   QString::number(json.value(QStringLiteral("seed")).toInteger()), QStringLiteral("--friction"),
+                                   QString::number(friction), QStringLiteral("--torque"), QStringLiteral("12"),
+                                   QStringLiteral("--weights"), QStringLiteral("1,1"), QStringLiteral("--out"),
+                                   path(id + QStringLiteral(".json"))});
+        ASSERT_EQ(alone.exitCode, 0) << alone.err.toStdString();
+        EXPECT_EQ(readAll(path(id + QStringLiteral(".json"))),
+                  readAll(study + QStringLiteral("/runs/") + id + QStringLiteral("/best.json")));
+    }
+    EXPECT_NE(fitness[0], fitness[1]);
+    // The report treats the friction as the swept setting.
+    const Result report = loco({QStringLiteral("report"), study});
+    ASSERT_EQ(report.exitCode, 0) << report.err.toStdString();
+    EXPECT_TRUE(readAll(study + QStringLiteral("/report.html")).contains("sim.friction"));
+
+    // A bad physics value in a spec is located.
+    const QString bad = spec(QStringLiteral(R"({"name": "x", "kind": "sweep", "robots": ["snake3"], "cpgs": ["sine"],
+  "methods": ["cmaes"], "budget": {"iterations": 1},
+  "settings": {"sim.friction": [0.4, -1]}}
+)")
+                                 .toUtf8(),
+                             QStringLiteral("bad.json"));
+    const Result refused = loco({QStringLiteral("experiment"), bad, QStringLiteral("--out"), path(QStringLiteral("b"))});
+    EXPECT_EQ(refused.exitCode, 2);
+    EXPECT_TRUE(refused.err.contains(QStringLiteral("bad.json:3:16: sim.friction values must be in [0, 10]")))
+        << refused.err.toStdString();
+}
+
 TEST_F(Experiment, FailureStudyScoresEveryScenario)
 {
     const QByteArray s = QStringLiteral(R"({"name": "f", "kind": "failures", "robots": ["%1/robots/snake3.grid"],

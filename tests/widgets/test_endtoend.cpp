@@ -4,7 +4,7 @@
 #include "failures/failurepanel.h"
 #include "languageswitcher.h"
 #include "mainwindow.h"
-#include "optimizer/optimizationsettings.h"
+#include "optim/optimizationrequest.h"
 #include "optimizer/optimizerpanel.h"
 #include "optimizer/progressplot.h"
 #include "studiodocument.h"
@@ -38,7 +38,7 @@ private Q_SLOTS:
             QVERIFY(window.openFile(QStringLiteral(LOCO_SOURCE_DIR "/robots/snake5.grid")));
             QTRY_VERIFY_WITH_TIMEOUT(window.simView()->simulatedTime() > 0.2, 15000);
 
-            OptimizationSettings run = window.optimizerPanel()->settings();
+            OptimizationRequest run = window.optimizerPanel()->settings();
             run.method = "pso";
             run.iterations = 3;
             run.seconds = 2;

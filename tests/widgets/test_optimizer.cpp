@@ -41,9 +41,9 @@ Organism snake3()
     return r.organism;
 }
 
-OptimizationSettings shortPso(int iterations)
+OptimizationRequest shortPso(int iterations)
 {
-    OptimizationSettings s;
+    OptimizationRequest s;
     s.method = "pso";
     s.kind = CpgKind::Sine;
     s.seconds = 1;
@@ -92,48 +92,10 @@ class TestOptimizer : public QObject
 private Q_SLOTS:
     void initTestCase() { QVERIFY(m_dir.isValid()); }
 
-    void settingsRoundTripAndTraining()
+    void fitnessEstimationFloorReachesTheOptimizer()
     {
-        OptimizationSettings s;
-        s.kind = CpgKind::Nonlinear;
-        s.method = "fe-ga";
-        s.task = Task::RotateLeft;
-        s.iterations = 0;
-        s.evaluations = 12345;
-        s.seconds = 7.5;
-        s.seed = 18446744073709551557ull; // survives JSON as a string
-        s.threads = 3;
-        s.rMin = 0.65;
-        s.trueEvaluationFloor = 0.4;
-        s.failures = "worst:1:2";
-        s.aggregate = FailureTraining::Aggregate::Min;
-        Error e;
-        s.scenarios = std::vector<FailureScenario>{*FailureScenario::parse("", 3, e), *FailureScenario::parse("2:stuck=0", 3, e)};
-        QString error;
-        const auto back = OptimizationSettings::fromJson(s.toJson(), &error);
-        QVERIFY2(back, qPrintable(error));
-        QVERIFY(*back == s);
-
-        QJsonObject bad = s.toJson();
-        bad.insert(QStringLiteral("method"), QStringLiteral("annealing"));
-        QVERIFY(!OptimizationSettings::fromJson(bad, &error));
-        QVERIFY2(error.contains(QLatin1String("method")), qPrintable(error));
-
-        // Explicit scenarios win over the mode text.
-        const auto training = s.training(3, &error);
-        QVERIFY2(training, qPrintable(error));
-        QCOMPARE(training->mode, FailureTraining::Mode::Scenarios);
-        QCOMPARE(training->scenarios.size(), std::size_t(2));
-        QCOMPARE(training->aggregate, FailureTraining::Aggregate::Min);
-        s.scenarios.reset();
-        s.failures = "random:1:2";
-        QCOMPARE(s.training(3)->mode, FailureTraining::Mode::Random);
-        s.failures = "random:9:2";
-        QVERIFY(!s.training(3, &error));
-        QVERIFY(!error.isEmpty());
-
         // P'_E reaches the optimizer through the factory.
-        OptimizationSettings fe = shortPso(1);
+        OptimizationRequest fe = shortPso(1);
         fe.method = "fe-pso";
         fe.trueEvaluationFloor = 0.3;
         OptimizationJob job(snake3(), fe);
@@ -166,7 +128,7 @@ private Q_SLOTS:
         doc.setOrganism(snake3());
         OptimizerPanel panel;
         panel.setDocument(&doc);
-        const OptimizationSettings defaults = panel.settings();
+        const OptimizationRequest defaults = panel.settings();
         QCOMPARE(defaults.method, std::string("pso"));
         QCOMPARE(defaults.iterations, 30);
         QCOMPARE(defaults.seconds, 10.0);
@@ -217,7 +179,7 @@ private Q_SLOTS:
         host.show();
         QVERIFY(QTest::qWaitForWindowExposed(&host));
 
-        const OptimizationSettings settings = shortPso(6);
+        const OptimizationRequest settings = shortPso(6);
         panel->setSettings(settings);
         QVERIFY(panel->settings() == settings);
         const QString checkpoint = m_dir.filePath(QStringLiteral("panel.ckpt"));
@@ -313,7 +275,7 @@ private Q_SLOTS:
         QCOMPARE(plot->runSettings(first), job->settingsText());
 
         // A second run overlays a second series.
-        OptimizationSettings second = shortPso(3);
+        OptimizationRequest second = shortPso(3);
         second.seed = 2;
         panel->setSettings(second);
         QTest::mouseClick(start, Qt::LeftButton);
@@ -474,7 +436,7 @@ private Q_SLOTS:
         OptimizerPanel panel;
         panel.setDocument(&doc);
         panel.setProgressPlot(&plot);
-        OptimizationSettings longer = shortPso(4);
+        OptimizationRequest longer = shortPso(4);
         longer.seed = 99; // replaced by the checkpoint's
         panel.setSettings(longer);
         QVERIFY(panel.startFromCheckpoint(ckpt));

@@ -270,9 +270,9 @@ void OptimizationForm::setRobot(const QString &name, const QString &description)
     refreshDefaultRMin();
 }
 
-OptimizationSettings OptimizationForm::settings() const
+OptimizationRequest OptimizationForm::settings() const
 {
-    OptimizationSettings s;
+    OptimizationRequest s;
     s.kind = cpgKindFromName(m_cpg->currentData().toString().toStdString()).value_or(CpgKind::Sine);
     s.method = m_method->currentData().toString().toStdString();
     s.task = taskFromName(m_task->currentData().toString().toStdString()).value_or(Task::Forward);
@@ -298,7 +298,7 @@ OptimizationSettings OptimizationForm::settings() const
     return s;
 }
 
-void OptimizationForm::setSettings(const OptimizationSettings &s)
+void OptimizationForm::setSettings(const OptimizationRequest &s)
 {
     m_updatingForm = true;
     m_cpg->setCurrentIndex(comboIndexOf(m_cpg, qs(cpgKindName(s.kind))));

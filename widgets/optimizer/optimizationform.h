@@ -1,6 +1,6 @@
 #pragma once
 
-#include "optimizationsettings.h"
+#include "optim/optimizationrequest.h"
 #include "sim/failurescenario.h"
 
 #include <QWidget>
@@ -29,8 +29,8 @@ class OptimizationForm final : public QWidget
 public:
     explicit OptimizationForm(QWidget *parent = nullptr);
 
-    OptimizationSettings settings() const;
-    void setSettings(const OptimizationSettings &settings);
+    OptimizationRequest settings() const;
+    void setSettings(const OptimizationRequest &settings);
     // The failure panel's scenarios replace the mode text until cleared.
     void setTrainingScenarios(const std::vector<FailureScenario> &scenarios);
     void clearTrainingScenarios();

@@ -10,17 +10,17 @@
 
 namespace loco {
 
-OptimizationJob::OptimizationJob(const Organism &organism, const OptimizationSettings &settings, QObject *parent)
+OptimizationJob::OptimizationJob(const Organism &organism, const OptimizationRequest &settings, QObject *parent)
     : QObject(parent), m_settings(settings)
 {
     // Receivers in other threads get these by queued connections.
     qRegisterMetaType<ProgressRecord>();
     qRegisterMetaType<Gait>();
     qRegisterMetaType<State>();
-    QString error;
+    RequestError error;
     auto problem = settings.problem(organism, &error);
     if (!problem) {
-        m_error = error;
+        m_error = error.text();
         return;
     }
     try {

@@ -3,7 +3,7 @@
 #include "gait/gait.h"
 #include "optim/optimizationrun.h"
 #include "optim/progressrecord.h"
-#include "optimizationsettings.h"
+#include "optim/optimizationrequest.h"
 
 #include <QObject>
 #include <QString>
@@ -34,12 +34,12 @@ public:
     Q_ENUM(State)
 
     // Builds the run; check isValid() (errorString() says what is wrong).
-    OptimizationJob(const Organism &organism, const OptimizationSettings &settings, QObject *parent = nullptr);
+    OptimizationJob(const Organism &organism, const OptimizationRequest &settings, QObject *parent = nullptr);
     ~OptimizationJob() override;
 
     bool isValid() const { return m_run != nullptr; }
     QString errorString() const { return m_error; }
-    const OptimizationSettings &settings() const { return m_settings; }
+    const OptimizationRequest &settings() const { return m_settings; }
     QString settingsText() const { return m_settingsText; }
     State state() const { return m_state; }
 
@@ -76,7 +76,7 @@ private:
     bool holdOrContinue();   // worker: between iterations; false to stop
     void setState(State state);
 
-    OptimizationSettings m_settings;
+    OptimizationRequest m_settings;
     std::unique_ptr<OptimizationRun> m_run; // the worker's while it runs
     QString m_error;
     QString m_settingsText;

@@ -1,6 +1,5 @@
 # The optimizer panel, its background job and the live progress plot.
 target_sources(loco_widgets PRIVATE
-  optimizer/optimizationsettings.h optimizer/optimizationsettings.cpp
   optimizer/optimizationjob.h optimizer/optimizationjob.cpp
   optimizer/modulegraphs.h
   optimizer/progressplot.h optimizer/progressplot.cpp

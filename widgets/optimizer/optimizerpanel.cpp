@@ -114,12 +114,12 @@ void OptimizerPanel::setProgressPlot(ProgressPlot *plot)
     m_plotRun = -1;
 }
 
-OptimizationSettings OptimizerPanel::settings() const
+OptimizationRequest OptimizerPanel::settings() const
 {
     return m_form->settings();
 }
 
-void OptimizerPanel::setSettings(const OptimizationSettings &settings)
+void OptimizerPanel::setSettings(const OptimizationRequest &settings)
 {
     m_form->setSettings(settings);
 }
@@ -188,7 +188,7 @@ void OptimizerPanel::updateControls()
                        || state == OptimizationJob::State::Paused);
 }
 
-QString OptimizerPanel::nextRunName(const OptimizationSettings &settings) const
+QString OptimizerPanel::nextRunName(const OptimizationRequest &settings) const
 {
     // "pso sine #3": one more than the highest number the project uses.
     const QString prefix = settings.shortName() + QStringLiteral(" #");
@@ -230,33 +230,17 @@ bool OptimizerPanel::startFromCheckpoint(const QString &path)
         return false;
     }
     // The checkpoint says what was optimized; budget and threads stay the form's.
-    const QJsonObject problem = checkpoint->value(QStringLiteral("problem")).toObject();
-    OptimizationSettings s = settings();
-    s.kind = cpgKindFromName(problem.value(QStringLiteral("cpg")).toString().toStdString()).value_or(s.kind);
-    s.task = taskFromName(problem.value(QStringLiteral("task")).toString().toStdString()).value_or(s.task);
-    s.seconds = problem.value(QStringLiteral("seconds")).toDouble(s.seconds);
-    s.method = checkpoint->value(QStringLiteral("method")).toString().toStdString();
-    s.seed = checkpoint->value(QStringLiteral("seed")).toString().toULongLong();
-    const QJsonValue rMin = checkpoint->value(QStringLiteral("r_min"));
-    s.rMin = rMin.isDouble() ? std::optional<double>(rMin.toDouble()) : std::nullopt;
-    s.aggregate = aggregateFromName(problem.value(QStringLiteral("aggregate")).toString().toStdString()).value_or(s.aggregate);
-    const QString failures = problem.value(QStringLiteral("failures")).toString();
-    s.scenarios.reset();
-    if (failures.startsWith(QLatin1String("scenarios:"))) {
-        std::vector<FailureScenario> list;
-        Error error;
-        for (const QJsonValue &v : problem.value(QStringLiteral("scenarios")).toArray())
-            if (auto scenario = FailureScenario::parse(v.toString().toStdString(), 0, error))
-                list.push_back(*scenario);
-        s.scenarios = std::move(list);
-    } else {
-        s.failures = failures.toStdString();
+    RequestError error;
+    const auto s = OptimizationRequest::fromCheckpoint(*checkpoint, settings(), &error);
+    if (!s) {
+        showStatus(QStringLiteral("%1: %2").arg(QDir::toNativeSeparators(path), error.text()), true);
+        return false;
     }
-    setSettings(s);
-    return startJob(s, path);
+    setSettings(*s);
+    return startJob(*s, path);
 }
 
-bool OptimizerPanel::startJob(const OptimizationSettings &settings, const QString &restorePath)
+bool OptimizerPanel::startJob(const OptimizationRequest &settings, const QString &restorePath)
 {
     if (isRunning())
         return false;

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "gait/gait.h"
-#include "optimizationsettings.h"
+#include "optim/optimizationrequest.h"
 #include "sim/failurescenario.h"
 
 #include <QPointer>
@@ -42,8 +42,8 @@ public:
     ProgressPlot *progressPlot() const { return m_plot; }
 
     // The form as settings, and back (projects keep them).
-    OptimizationSettings settings() const;
-    void setSettings(const OptimizationSettings &settings);
+    OptimizationRequest settings() const;
+    void setSettings(const OptimizationRequest &settings);
     // "Train for these failures": the failure panel's scenarios replace the
     // mode text until cleared.
     void setTrainingScenarios(const std::vector<FailureScenario> &scenarios);
@@ -77,11 +77,11 @@ protected:
 private:
     void buildControls();
     void retranslate();
-    bool startJob(const OptimizationSettings &settings, const QString &restorePath);
+    bool startJob(const OptimizationRequest &settings, const QString &restorePath);
     void onProgress(const ProgressRecord &record);
     void onFinished(bool completed);
     void updateControls();
-    QString nextRunName(const OptimizationSettings &settings) const;
+    QString nextRunName(const OptimizationRequest &settings) const;
     void showStatus(const QString &text, bool error = false);
     void browseResume();
 

@@ -1,0 +1,137 @@
+#include "physicsoptions.h"
+
+#include "clisupport.h"
+#include "gait/simconfigjson.h"
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonParseError>
+
+namespace loco::cli {
+
+namespace {
+
+// Single options for the physics a user changes most, and the SimConfig
+// key each sets.
+struct PhysicsOption
+{
+    const char *option;
+    const char *key;
+    const char *help;
+};
+
+constexpr PhysicsOption kPhysics[] = {
+    {"friction", "friction", "Coulomb friction coefficient, module-ground and module-module (default 1)."},
+    {"torque", "torque_limit", "Motor torque limit in N·m (default 16)."},
+    {"gain", "gain", "Motor gain in 1/s: velocity = gain × angle error (default 5)."},
+    {"dt", "dt", "Physics step in seconds (default 0.01)."},
+};
+
+} // namespace
+
+QList<QCommandLineOption> physicsOptions()
+{
+    QList<QCommandLineOption> options;
+    for (const PhysicsOption &p : kPhysics)
+        options.append({QLatin1String(p.option), QString::fromUtf8(p.help), QStringLiteral("X")});
+    options.append({QStringLiteral("weights"), QStringLiteral("Fitness weights A,B of Eq. 4.1 (default 1,2)."),
+                    QStringLiteral("A,B")});
+    options.append({QStringLiteral("sim-config"),
+                    QStringLiteral("Physics from a JSON file with the keys a gait's sim_config records."),
+                    QStringLiteral("FILE")});
+    return options;
+}
+
+QString optionForKey(const std::string &key)
+{
+    for (const PhysicsOption &p : kPhysics) {
+        if (key == std::string("sim.") + p.key)
+            return QStringLiteral("--") + QLatin1String(p.option);
+    }
+    if (key == "weights")
+        return QStringLiteral("--weights");
+    if (key.starts_with("sim"))
+        return QStringLiteral("--sim-config ") + QString::fromStdString(key.size() > 4 ? key.substr(4) : key);
+    if (key == "r_min")
+        return QStringLiteral("--r-min");
+    if (key == "cpg" || key == "method" || key == "task" || key == "iterations" || key == "evaluations"
+        || key == "minutes" || key == "seconds" || key == "seed" || key == "threads" || key == "vmax"
+        || key == "failures" || key == "aggregate")
+        return QStringLiteral("--") + QString::fromStdString(key);
+    return QString::fromStdString(key);
+}
+
+bool applyPhysicsOptions(const QCommandLineParser &parser, const QString &verb, SimConfig &config,
+                         FitnessWeights &weights)
+{
+    if (parser.isSet(QStringLiteral("sim-config"))) {
+        const QString path = parser.value(QStringLiteral("sim-config"));
+        QFile file(path);
+        if (!file.open(QIODevice::ReadOnly)) {
+            printError(Error{path.toStdString(), 0, 0, "cannot open: " + file.errorString().toStdString()});
+            return false;
+        }
+        const QByteArray bytes = file.readAll();
+        QJsonParseError parseError;
+        const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
+        if (parseError.error != QJsonParseError::NoError || !doc.isObject()) {
+            const QByteArray before = bytes.left(parseError.offset);
+            const int line = int(before.count('\n')) + 1;
+            const int column = int(parseError.offset - (before.lastIndexOf('\n') + 1)) + 1;
+            printError(Error{path.toStdString(), line, column,
+                             doc.isObject() || parseError.error != QJsonParseError::NoError
+                                 ? "malformed JSON: " + parseError.errorString().toStdString()
+                                 : "expected a JSON object of physics settings"});
+            return false;
+        }
+        // Start from the config given so that a file with a few keys changes only those.
+        QJsonObject merged = simConfigToJson(config);
+        const QJsonObject given = doc.object();
+        for (auto it = given.begin(); it != given.end(); ++it) {
+            if (!simConfigField(it.key().toStdString()) && it.key() != QLatin1String("solver")) {
+                printError(Error{path.toStdString(), 0, 0, "\"" + it.key().toStdString() + "\" is not a physics setting"});
+                return false;
+            }
+            merged.insert(it.key(), it.value());
+        }
+        std::string why;
+        const auto read = simConfigFromJson(merged, why);
+        if (!read) {
+            printError(Error{path.toStdString(), 0, 0, why});
+            return false;
+        }
+        config = *read;
+    }
+    bool bad = false;
+    for (const PhysicsOption &p : kPhysics) {
+        const auto value = numberOption(parser, QLatin1String(p.option), verb, bad);
+        if (!value)
+            continue;
+        const SimConfigField *field = simConfigField(p.key);
+        if (auto why = checkFieldValue(*field, *value)) {
+            printUsageError(verb, QStringLiteral("--%1 %2").arg(QLatin1String(p.option), QString::fromStdString(*why)));
+            return false;
+        }
+        setFieldValue(config, *field, *value);
+    }
+    if (bad)
+        return false;
+    if (parser.isSet(QStringLiteral("weights"))) {
+        const QStringList parts = parser.value(QStringLiteral("weights")).split(QLatin1Char(','));
+        bool okA = false, okB = false;
+        const double a = parts.size() == 2 ? parts[0].trimmed().toDouble(&okA) : 0;
+        const double b = parts.size() == 2 ? parts[1].trimmed().toDouble(&okB) : 0;
+        if (!okA || !okB || !(a >= 0 && a <= 1000 && b >= 0 && b <= 1000)) {
+            printUsageError(verb, QStringLiteral("--weights must be A,B with both in [0, 1000], e.g. 1,2"));
+            return false;
+        }
+        weights = {a, b};
+    }
+    if (auto why = validateSimConfig(config)) {
+        printUsageError(verb, QString::fromStdString(*why));
+        return false;
+    }
+    return true;
+}
+
+} // namespace loco::cli

@@ -1,0 +1,33 @@
+#pragma once
+
+#include "fitness/task.h"
+#include "sim/simconfig.h"
+
+#include <QCommandLineOption>
+#include <QCommandLineParser>
+#include <QJsonObject>
+#include <QList>
+#include <QString>
+
+#include <optional>
+#include <string>
+
+namespace loco::cli {
+
+// The physics and fitness options `optimize` and `simulate` share:
+// --friction, --torque, --gain, --dt, --weights A,B and --sim-config FILE
+// (a JSON SimConfig with the keys a gait's "sim_config" records).
+QList<QCommandLineOption> physicsOptions();
+
+// The option that sets a request or SimConfig key ("sim.friction" ->
+// "--friction"), or the key itself when no option sets it alone.
+QString optionForKey(const std::string &key);
+
+// The physics and weights the options give, on top of `config` and
+// `weights`: --sim-config first, then the single options. Prints the
+// problem (naming the option or file, and the allowed range) and returns
+// false on bad input.
+bool applyPhysicsOptions(const QCommandLineParser &parser, const QString &verb, SimConfig &config,
+                         FitnessWeights &weights);
+
+} // namespace loco::cli

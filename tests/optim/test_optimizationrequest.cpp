@@ -1,0 +1,190 @@
+// One optimization request for the CLI, the studio and studies: JSON round
+// trip, one located message per bad field, physics reaching the problem.
+#include "optim/optimizationrequest.h"
+#include "organism/gridfile.h"
+
+#include <QJsonArray>
+
+#include <gtest/gtest.h>
+
+using namespace loco;
+
+namespace {
+
+Organism robot(const char *name)
+{
+    return loadGridFile(std::string(LOCO_SOURCE_DIR) + "/robots/" + name + ".grid").organism;
+}
+
+OptimizationRequest everyFieldSet()
+{
+    OptimizationRequest s;
+    s.kind = CpgKind::NonlinearTwoSided;
+    s.method = "fe-ga";
+    s.task = Task::RotateLeft;
+    s.weights = {1.5, 0.25};
+    s.sim.friction = 0.4;
+    s.sim.torqueLimit = 8;
+    s.sim.gain = 3;
+    s.sim.dt = 0.005;
+    s.iterations = 0;
+    s.evaluations = 12345;
+    s.minutes = 2.5;
+    s.seconds = 7.5;
+    s.seed = 18446744073709551557ull; // survives JSON as a string
+    s.threads = 3;
+    s.rMin = 0.65;
+    s.trueEvaluationFloor = 0.4;
+    s.vmax = 0.3;
+    s.failures = "worst:1:2";
+    s.aggregate = FailureTraining::Aggregate::Min;
+    Error e;
+    s.scenarios = std::vector<FailureScenario>{*FailureScenario::parse("", 3, e), *FailureScenario::parse("2:stuck=0", 3, e)};
+    s.scenarioSource = "mine.json";
+    return s;
+}
+
+// The key and message fromJson gives for `request` with `key` set to `value`.
+RequestError errorFor(const QString &key, const QJsonValue &value)
+{
+    QJsonObject o = OptimizationRequest().toJson();
+    if (key.startsWith(QLatin1String("sim."))) {
+        QJsonObject sim = o.value(QStringLiteral("sim")).toObject();
+        sim.insert(key.mid(4), value);
+        o.insert(QStringLiteral("sim"), sim);
+    } else {
+        o.insert(key, value);
+    }
+    RequestError error;
+    EXPECT_FALSE(OptimizationRequest::fromJson(o, &error)) << key.toStdString();
+    return error;
+}
+
+} // namespace
+
+TEST(OptimizationRequest, JsonRoundTripsEveryField)
+{
+    const OptimizationRequest s = everyFieldSet();
+    RequestError error;
+    const auto back = OptimizationRequest::fromJson(s.toJson(), &error);
+    ASSERT_TRUE(back) << error.text().toStdString();
+    EXPECT_TRUE(*back == s);
+    // A project saved before physics and weights were settings reads with the defaults.
+    QJsonObject old = s.toJson();
+    old.remove(QStringLiteral("sim"));
+    old.remove(QStringLiteral("weights"));
+    old.remove(QStringLiteral("minutes"));
+    const auto older = OptimizationRequest::fromJson(old, &error);
+    ASSERT_TRUE(older) << error.text().toStdString();
+    EXPECT_EQ(older->sim, SimConfig());
+    EXPECT_EQ(older->weights, FitnessWeights());
+}
+
+TEST(OptimizationRequest, EveryBadFieldIsNamedWithItsRange)
+{
+    struct Case
+    {
+        const char *key;
+        QJsonValue value;
+        const char *expectedKey;
+        const char *message;
+    };
+    const Case cases[] = {
+        {"cpg", QStringLiteral("sin"), "cpg", "must be sine, nonlinear, fb-nonlinear or nonlinear-2s"},
+        {"method", QStringLiteral("annealing"), "method", "must be pso, fe-pso, ga, fe-ga, cmaes or hybrid, not \"annealing\""},
+        {"task", QStringLiteral("jump"), "task", "must be forward, backward, rotate-left or rotate-right"},
+        {"iterations", 2.5, "iterations", "must be a whole number 0..1000000"},
+        {"evaluations", -1, "evaluations", "must be a whole number 0..1000000000"},
+        {"minutes", -1, "minutes", "must be in [0, 100000]"},
+        {"seconds", 0, "seconds", "must be in (0, 600] s"},
+        {"threads", 300, "threads", "must be 0 (all cores) .. 256"},
+        {"seed", QStringLiteral("-1"), "seed", "must be a non-negative integer"},
+        {"r_min", 1.5, "r_min", "must be in [0, 1]"},
+        {"vmax", 0, "vmax", "must be in (0, 1]"},
+        {"aggregate", QStringLiteral("max"), "aggregate", "must be sum, mean or min"},
+        {"weights", QJsonObject{{QStringLiteral("a"), -1}}, "weights", "a and b must be in [0, 1000]"},
+        {"weights", QStringLiteral("1,2"), "weights", "must be {\"a\": A, \"b\": B} with numbers"},
+        {"sim.friction", -0.1, "sim.friction", "must be in [0, 10]"},
+        {"sim.torque_limit", 0, "sim.torque_limit", "must be in (0, 10000] N·m"},
+        {"sim.gain", 5000, "sim.gain", "must be in (0, 1000] 1/s"},
+        {"sim.dt", 0.5, "sim.dt", "must be in (0, 0.1] s"},
+        {"sim.contacts_per_pair", 2.5, "sim.contacts_per_pair", "must be an integer in [1, 16]"},
+        {"sim.friction", QStringLiteral("high"), "sim.friction", "must be a number"},
+        {"sim.wind", 3, "sim.wind", "is not a physics setting"},
+    };
+    for (const Case &c : cases) {
+        const RequestError e = errorFor(QString::fromLatin1(c.key), c.value);
+        EXPECT_EQ(e.key, c.expectedKey) << c.key;
+        EXPECT_EQ(e.message.toStdString(), c.message) << c.key;
+    }
+    // No budget at all.
+    QJsonObject none = OptimizationRequest().toJson();
+    none.insert(QStringLiteral("iterations"), 0);
+    RequestError e;
+    EXPECT_FALSE(OptimizationRequest::fromJson(none, &e));
+    EXPECT_EQ(e.key, "iterations");
+    EXPECT_EQ(e.text().toStdString(), "iterations give a budget: iterations, true evaluations or minutes");
+}
+
+TEST(OptimizationRequest, TrainingAndProblemCarryPhysicsAndWeights)
+{
+    OptimizationRequest s = everyFieldSet();
+    RequestError error;
+    // Explicit scenarios win over the mode text, and keep where they came from.
+    const auto training = s.training(3, &error);
+    ASSERT_TRUE(training) << error.text().toStdString();
+    EXPECT_EQ(training->mode, FailureTraining::Mode::Scenarios);
+    EXPECT_EQ(training->scenarios.size(), 2u);
+    EXPECT_EQ(training->aggregate, FailureTraining::Aggregate::Min);
+    EXPECT_EQ(training->toString(), "scenarios:mine.json");
+    s.scenarios.reset();
+    s.failures = "random:9:2";
+    EXPECT_FALSE(s.training(3, &error));
+    EXPECT_EQ(error.key, "failures");
+    EXPECT_NE(error.message.indexOf(QLatin1String("random:9:2")), -1) << error.message.toStdString();
+
+    s.failures = "none";
+    const auto problem = s.problem(robot("snake3"), &error);
+    ASSERT_TRUE(problem) << error.text().toStdString();
+    EXPECT_EQ(problem->config().friction, 0.4);
+    EXPECT_EQ(problem->config().dt, 0.005);
+    EXPECT_EQ(problem->settings().weights, (FitnessWeights{1.5, 0.25}));
+    EXPECT_EQ(problem->settings().duration, 7.5);
+    EXPECT_EQ(s.budget().wallSeconds, 150.0);
+    EXPECT_EQ(*s.methodOptions().vmax, 0.3);
+}
+
+TEST(OptimizationRequest, ACheckpointGivesBackWhatItOptimized)
+{
+    OptimizationRequest s;
+    s.sim.friction = 0.5;
+    s.weights = {2, 1};
+    s.seconds = 1;
+    s.method = "cmaes";
+    s.seed = 7;
+    s.scenarios = std::vector<FailureScenario>{FailureScenario()};
+    const auto problem = s.problem(robot("snake3"));
+    ASSERT_TRUE(problem);
+    const OptimizationRun run(*problem, s.method, s.seed, s.methodOptions());
+    OptimizationRequest base;
+    base.iterations = 99;
+    RequestError error;
+    const auto back = OptimizationRequest::fromCheckpoint(run.checkpoint(), base, &error);
+    ASSERT_TRUE(back) << error.text().toStdString();
+    EXPECT_EQ(back->sim, s.sim);
+    EXPECT_EQ(back->weights, s.weights);
+    EXPECT_EQ(back->method, "cmaes");
+    EXPECT_EQ(back->seed, 7u);
+    EXPECT_EQ(back->iterations, 99);
+    ASSERT_TRUE(back->scenarios);
+    EXPECT_EQ(back->scenarios->size(), 1u);
+
+    // A scenario this version cannot read is reported, not dropped.
+    QJsonObject checkpoint = run.checkpoint();
+    QJsonObject identity = checkpoint.value(QStringLiteral("problem")).toObject();
+    identity.insert(QStringLiteral("scenarios"), QJsonArray{QStringLiteral("2:melted")});
+    checkpoint.insert(QStringLiteral("problem"), identity);
+    EXPECT_FALSE(OptimizationRequest::fromCheckpoint(checkpoint, base, &error));
+    EXPECT_EQ(error.key, "checkpoint scenarios");
+    EXPECT_NE(error.message.indexOf(QLatin1String("2:melted")), -1) << error.message.toStdString();
+}

@@ -1683,6 +1683,73 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     </message>
 </context>
 <context>
+    <name>loco::PhysicsForm</name>
+    <message>
+        <source>Physics and fitness</source>
+        <translation>Fyzika a fitness</translation>
+    </message>
+    <message>
+        <source>&amp;Friction:</source>
+        <translation>&amp;Tření:</translation>
+    </message>
+    <message>
+        <source>Coulomb friction coefficient between modules and the ground (default 1)</source>
+        <translation>Coulombův součinitel tření mezi moduly a zemí (výchozí 1)</translation>
+    </message>
+    <message>
+        <source>Motor &amp;torque limit:</source>
+        <translation>Mez &amp;točivého momentu motoru:</translation>
+    </message>
+    <message>
+        <source> N·m</source>
+        <translation> N·m</translation>
+    </message>
+    <message>
+        <source>The most torque a hinge motor gives (default 16 N·m: holds five modules straight out)</source>
+        <translation>Největší moment, který motor kloubu vyvine (výchozí 16 N·m: udrží pět modulů vodorovně)</translation>
+    </message>
+    <message>
+        <source>Motor &amp;gain:</source>
+        <translation>&amp;Zesílení motoru:</translation>
+    </message>
+    <message>
+        <source> 1/s</source>
+        <translation> 1/s</translation>
+    </message>
+    <message>
+        <source>Hinge speed per radian of angle error (default 5)</source>
+        <translation>Rychlost kloubu na radián odchylky úhlu (výchozí 5)</translation>
+    </message>
+    <message>
+        <source>Time &amp;step:</source>
+        <translation>Časový &amp;krok:</translation>
+    </message>
+    <message>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>Physics and CPG step (default 0.01 s); fitness is compared only at equal steps</source>
+        <translation>Krok fyziky a CPG (výchozí 0,01 s); fitness se porovnává jen při stejném kroku</translation>
+    </message>
+    <message>
+        <source>Distance weight &amp;a:</source>
+        <translation>Váha vzdálenosti &amp;a:</translation>
+    </message>
+    <message>
+        <source>Eq. 4.1: a rewards each module length moved (thesis: 1)</source>
+        <translation>Rov. 4.1: a odměňuje každou ujetou délku modulu (diplomová práce: 1)</translation>
+    </message>
+    <message>
+        <source>Heading weight &amp;b:</source>
+        <translation>Váha směru &amp;b:</translation>
+    </message>
+    <message>
+        <source>Eq. 4.1: b penalises each radian of heading change (thesis: 2)</source>
+        <translation>Rov. 4.1: b penalizuje každý radián změny směru (diplomová práce: 2)</translation>
+    </message>
+</context>
+<context>
     <name>loco::PlaybackBar</name>
     <message>
         <source>As fast as possible</source>

@@ -270,6 +270,9 @@ void MainWindow::connectPanels()
     connect(m_editor, &OrganismEditor::moduleFailureToggleRequested, m_failures, &FailurePanel::cycleFailure);
     connect(m_editor, &OrganismEditor::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, 4000); });
     connect(m_view, &SimView::moduleClicked, m_failures, &FailurePanel::cycleFailure);
+    // The travelling wave plays with the physics the optimizer will use.
+    connect(m_optimizer, &OptimizerPanel::physicsChanged, m_view, &SimView::setWaveConfig);
+    m_view->setWaveConfig(m_optimizer->settings().sim);
     connect(m_hardware, &HardwarePanel::robotFaultsChanged, m_failures, &FailurePanel::setRobotFaults);
     connect(m_hardware, &HardwarePanel::statusChanged, this, [this](const QString &m) { statusBar()->showMessage(m, 6000); });
     connect(m_view, &SimView::statsChanged, this, [this](double realtime, double fps) {

@@ -10,7 +10,11 @@
 #include "studiodocument.h"
 #include "view3d/simview.h"
 
+#include "optimizer/optimizerpanel.h"
+#include "optimizer/progressplot.h"
+
 #include <QApplication>
+#include <QDoubleSpinBox>
 #include <QMenuBar>
 #include <QAbstractButton>
 #include <QMessageBox>
@@ -169,6 +173,40 @@ private Q_SLOTS:
         QCOMPARE(reopened.document()->organism()->name(), std::string("snake5"));
         QCOMPARE(reopened.document()->failures().toString(), std::string("3:stuck=0"));
         QVERIFY(!reopened.isWindowModified());
+    }
+
+    void physicsInTheOptimizerAreSavedAndDriveTheLiveView()
+    {
+        LanguageSwitcher languages;
+        const QString project = m_dir.filePath(QStringLiteral("slippery.locoproj"));
+        {
+            MainWindow window(*m_settings, languages);
+            QVERIFY(window.openFile(robot("cross.grid")));
+            auto *friction = window.findChild<QDoubleSpinBox *>(QStringLiteral("frictionSpin"));
+            auto *torque = window.findChild<QDoubleSpinBox *>(QStringLiteral("torqueSpin"));
+            auto *weightB = window.findChild<QDoubleSpinBox *>(QStringLiteral("weightBSpin"));
+            QVERIFY(friction && torque && weightB);
+            QCOMPARE(friction->value(), 1.0); // SimConfig's defaults
+            QCOMPARE(torque->value(), 16.0);
+            QCOMPARE(weightB->value(), 2.0);
+            friction->setValue(0.3);
+            torque->setValue(9.5);
+            weightB->setValue(1.0);
+            // The next run and the travelling wave in the view use them.
+            const OptimizationRequest request = window.optimizerPanel()->settings();
+            QCOMPARE(request.sim.friction, 0.3);
+            QCOMPARE(request.sim.torqueLimit, 9.5);
+            QCOMPARE(request.weights.b, 1.0);
+            QCOMPARE(window.simView()->waveConfig().friction, 0.3);
+            QCOMPARE(window.simView()->waveConfig().torqueLimit, 9.5);
+            QVERIFY(window.saveProjectAs(project));
+        }
+        MainWindow reopened(*m_settings, languages);
+        QVERIFY(reopened.openFile(project));
+        QCOMPARE(reopened.optimizerPanel()->settings().sim.friction, 0.3);
+        QCOMPARE(reopened.optimizerPanel()->settings().weights.b, 1.0);
+        QCOMPARE(reopened.simView()->waveConfig().friction, 0.3);
+        QCOMPARE(reopened.findChild<QDoubleSpinBox *>(QStringLiteral("torqueSpin"))->value(), 9.5);
     }
 
     void invalidGridOpensAsDraftWhenAsked()

@@ -1,5 +1,7 @@
 #include "optimizationform.h"
 
+#include "physicsform.h"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
@@ -149,6 +151,10 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
     checkpointRow->addWidget(m_browseCheckpoint);
     form->addRow(m_labels.checkpoint, checkpointRow);
 
+    m_physics = new PhysicsForm(this);
+    form->addRow(m_physics);
+    connect(m_physics, &PhysicsForm::changed, this, [this] { Q_EMIT physicsChanged(m_physics->config()); });
+
     connect(m_browseCheckpoint, &QToolButton::clicked, this, &OptimizationForm::browseCheckpoint);
     connect(m_clearScenarios, &QToolButton::clicked, this, &OptimizationForm::clearTrainingScenarios);
     connect(m_method, &QComboBox::currentIndexChanged, this, [this] {
@@ -295,6 +301,8 @@ OptimizationRequest OptimizationForm::settings() const
     s.failures = m_failures->currentText().trimmed().toStdString();
     s.aggregate = aggregateFromName(m_aggregate->currentData().toString().toStdString()).value_or(FailureTraining::Aggregate::Sum);
     s.scenarios = m_scenarios;
+    s.sim = m_physics->config();
+    s.weights = m_physics->weights();
     return s;
 }
 
@@ -327,7 +335,9 @@ void OptimizationForm::setSettings(const OptimizationRequest &s)
     m_failures->setCurrentText(QString::fromStdString(s.failures));
     m_aggregate->setCurrentIndex(comboIndexOf(m_aggregate, qs(aggregateName(s.aggregate))));
     m_scenarios = s.scenarios;
+    m_physics->setValues(s.sim, s.weights);
     m_updatingForm = false;
+    Q_EMIT physicsChanged(s.sim);
     refreshDefaultRMin();
     updateMethodDependentFields();
 }

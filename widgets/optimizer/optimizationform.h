@@ -17,10 +17,12 @@ class QToolButton;
 
 namespace loco {
 
+class PhysicsForm;
+
 // The optimizer's settings as a form with the thesis's defaults: CPG,
 // method, task, budget, evaluation time, seed, threads, r_min (Table 4.1 for
 // the robot and CPG until the user changes it), P'_E, failure training and
-// aggregate, and the checkpoint file.
+// aggregate, the physics and fitness weights, and the checkpoint file.
 class OptimizationForm final : public QWidget
 {
     Q_OBJECT
@@ -38,6 +40,10 @@ public:
     QString checkpointPath() const;
     // The robot's name (for Table 4.1) and the line shown for it.
     void setRobot(const QString &name, const QString &description);
+
+Q_SIGNALS:
+    // The physics the optimizer will use changed (by the user or setSettings).
+    void physicsChanged(const SimConfig &config);
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -80,6 +86,7 @@ private:
     QComboBox *m_aggregate = nullptr;
     QLineEdit *m_checkpoint = nullptr;
     QToolButton *m_browseCheckpoint = nullptr;
+    PhysicsForm *m_physics = nullptr;
 };
 
 } // namespace loco

@@ -7,5 +7,6 @@ target_sources(loco_widgets PRIVATE
   optimizer/plotexport.h optimizer/plotexport.cpp
   optimizer/historyfile.h optimizer/historyfile.cpp
   optimizer/optimizationform.h optimizer/optimizationform.cpp
+  optimizer/physicsform.h optimizer/physicsform.cpp
   optimizer/optimizerpanel.h optimizer/optimizerpanel.cpp
 )

@@ -34,6 +34,7 @@ OptimizerPanel::~OptimizerPanel()
 void OptimizerPanel::buildControls()
 {
     m_form = new OptimizationForm(this);
+    connect(m_form, &OptimizationForm::physicsChanged, this, &OptimizerPanel::physicsChanged);
     m_start = new QPushButton(this);
     m_start->setObjectName(QStringLiteral("startButton"));
     m_pause = new QPushButton(this);

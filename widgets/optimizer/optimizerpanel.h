@@ -70,6 +70,9 @@ Q_SIGNALS:
     void bestGaitChanged(const loco::Gait &gait);        // on every improvement
     void runFinished(bool completed, int gaitIndex);      // gaitIndex: in the document, -1 when none was added
     void errorOccurred(const QString &message);
+    // The physics in the form: what the next run, and the live view's
+    // travelling wave, simulate with.
+    void physicsChanged(const loco::SimConfig &config);
 
 protected:
     void changeEvent(QEvent *event) override;

@@ -181,6 +181,7 @@ SimScene SimView::sceneFor(const Organism &organism, QString &name) const
     } else {
         scene.kind = CpgKind::Sine;
         scene.parameters = travellingWave(m, kWaveC, kWaveAmplitude, kWaveFrequency);
+        scene.config = m_waveConfig;
         scene.duration = kDefaultDuration;
         name = tr("Travelling wave");
     }
@@ -190,6 +191,14 @@ SimScene SimView::sceneFor(const Organism &organism, QString &name) const
 void SimView::setOverrideGait(std::optional<Gait> gait)
 {
     m_override = std::move(gait);
+    rebuild(false);
+}
+
+void SimView::setWaveConfig(const SimConfig &config)
+{
+    if (config == m_waveConfig)
+        return;
+    m_waveConfig = config;
     rebuild(false);
 }
 

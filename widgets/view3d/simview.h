@@ -34,8 +34,9 @@ class StudioDocument;
 // ever blocks it. The destructor stops and joins the thread.
 //
 // It plays the document's current gait when that gait fits the organism,
-// else the thesis's travelling wave (c = -3, A = pi/5, f = 0.2 Hz, sine CPG),
-// under the document's failure scenario, looped; setOverrideGait() takes
+// else the thesis's travelling wave (c = -3, A = pi/5, f = 0.2 Hz, sine CPG)
+// with the optimizer's physics (setWaveConfig), under the document's failure
+// scenario, looped; a gait plays with the physics it records; setOverrideGait() takes
 // precedence (the optimizer shows its best gait so far). Any change of what
 // is played restarts the loop. A hidden view pauses simulation and drawing.
 class SimView final : public QWidget
@@ -94,6 +95,9 @@ public:
     // Best-so-far gait of a running optimization; nullopt returns to the
     // document's gait. Restarts only when the gait differs from the one played.
     void setOverrideGait(std::optional<Gait> gait);
+    // The physics the travelling wave plays with (a gait brings its own).
+    void setWaveConfig(const SimConfig &config);
+    const SimConfig &waveConfig() const { return m_waveConfig; }
     void setTask(Task task);
     void setCamera(const Camera &camera);
 
@@ -153,6 +157,7 @@ private:
     std::uint64_t m_generation = 0;     // of the scene frames must carry
     std::optional<SimScene> m_scene;    // what plays now
     std::optional<Gait> m_override;
+    SimConfig m_waveConfig;
     QString m_playingName;
     bool m_invalid = false;             // the organism is not valid
     QString m_invalidReason;

@@ -1,0 +1,127 @@
+#include "physicsform.h"
+
+#include <QDoubleSpinBox>
+#include <QEvent>
+#include <QFormLayout>
+#include <QLabel>
+
+#include <cmath>
+#include <tuple>
+
+namespace loco {
+
+namespace {
+
+constexpr double kMaxWeight = 1000; // the request's range for a and b
+
+// The smallest allowed value when the range is open at its lower end.
+double lowest(const SimConfigField &field, int decimals)
+{
+    return field.lowerOpen ? field.lower + std::pow(10.0, -decimals) : field.lower;
+}
+
+} // namespace
+
+PhysicsForm::PhysicsForm(QWidget *parent) : QGroupBox(parent)
+{
+    setObjectName(QStringLiteral("physicsGroup"));
+    auto *form = new QFormLayout(this);
+    form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    // Ranges come from the SimConfig table, so the form cannot accept what a run refuses.
+    m_friction = addField(form, m_frictionLabel, "frictionSpin", simConfigField("friction"), 2, 0.1);
+    m_torque = addField(form, m_torqueLabel, "torqueSpin", simConfigField("torque_limit"), 1, 1);
+    m_gain = addField(form, m_gainLabel, "gainSpin", simConfigField("gain"), 1, 0.5);
+    m_dt = addField(form, m_dtLabel, "dtSpin", simConfigField("dt"), 4, 0.001);
+    for (auto [spin, label, name] : {std::tuple{&m_weightA, &m_weightALabel, "weightASpin"},
+                                     std::tuple{&m_weightB, &m_weightBLabel, "weightBSpin"}}) {
+        *label = new QLabel(this);
+        *spin = new QDoubleSpinBox(this);
+        (*spin)->setObjectName(QLatin1String(name));
+        (*spin)->setRange(0, kMaxWeight);
+        (*spin)->setDecimals(2);
+        (*spin)->setSingleStep(0.1);
+        (*label)->setBuddy(*spin);
+        form->addRow(*label, *spin);
+        connect(*spin, &QDoubleSpinBox::valueChanged, this, [this] {
+            if (!m_updating)
+                Q_EMIT changed();
+        });
+    }
+    setValues(SimConfig(), FitnessWeights());
+    retranslate();
+}
+
+QDoubleSpinBox *PhysicsForm::addField(QFormLayout *form, QLabel *&label, const char *objectName,
+                                      const SimConfigField *field, int decimals, double step)
+{
+    label = new QLabel(this);
+    auto *spin = new QDoubleSpinBox(this);
+    spin->setObjectName(QLatin1String(objectName));
+    spin->setDecimals(decimals);
+    spin->setRange(lowest(*field, decimals), field->upper);
+    spin->setSingleStep(step);
+    label->setBuddy(spin);
+    form->addRow(label, spin);
+    connect(spin, &QDoubleSpinBox::valueChanged, this, [this] {
+        if (!m_updating)
+            Q_EMIT changed();
+    });
+    return spin;
+}
+
+SimConfig PhysicsForm::config() const
+{
+    SimConfig c = m_config;
+    c.friction = m_friction->value();
+    c.torqueLimit = m_torque->value();
+    c.gain = m_gain->value();
+    c.dt = m_dt->value();
+    return c;
+}
+
+FitnessWeights PhysicsForm::weights() const
+{
+    return {m_weightA->value(), m_weightB->value()};
+}
+
+void PhysicsForm::setValues(const SimConfig &config, const FitnessWeights &weights)
+{
+    m_updating = true;
+    m_config = config;
+    m_friction->setValue(config.friction);
+    m_torque->setValue(config.torqueLimit);
+    m_gain->setValue(config.gain);
+    m_dt->setValue(config.dt);
+    m_weightA->setValue(weights.a);
+    m_weightB->setValue(weights.b);
+    m_updating = false;
+}
+
+void PhysicsForm::retranslate()
+{
+    setTitle(tr("Physics and fitness"));
+    m_frictionLabel->setText(tr("&Friction:"));
+    m_friction->setToolTip(tr("Coulomb friction coefficient between modules and the ground (default 1)"));
+    m_torqueLabel->setText(tr("Motor &torque limit:"));
+    m_torque->setSuffix(tr(" N·m"));
+    m_torque->setToolTip(tr("The most torque a hinge motor gives (default 16 N·m: holds five modules straight out)"));
+    m_gainLabel->setText(tr("Motor &gain:"));
+    m_gain->setSuffix(tr(" 1/s"));
+    m_gain->setToolTip(tr("Hinge speed per radian of angle error (default 5)"));
+    m_dtLabel->setText(tr("Time &step:"));
+    m_dt->setSuffix(tr(" s"));
+    m_dt->setToolTip(tr("Physics and CPG step (default 0.01 s); fitness is compared only at equal steps"));
+    m_weightALabel->setText(tr("Distance weight &a:"));
+    m_weightA->setToolTip(tr("Eq. 4.1: a rewards each module length moved (thesis: 1)"));
+    m_weightBLabel->setText(tr("Heading weight &b:"));
+    m_weightB->setToolTip(tr("Eq. 4.1: b penalises each radian of heading change (thesis: 2)"));
+}
+
+void PhysicsForm::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        retranslate();
+    QGroupBox::changeEvent(event);
+}
+
+} // namespace loco

@@ -1,0 +1,49 @@
+#pragma once
+
+#include "fitness/task.h"
+#include "sim/simconfig.h"
+
+#include <QGroupBox>
+
+class QDoubleSpinBox;
+class QFormLayout;
+class QLabel;
+
+namespace loco {
+
+// The physics and fitness weights an optimization runs with, as a group of
+// the Optimizer dock: friction, motor torque limit and gain, the time step,
+// and Eq. 4.1's a and b. The other SimConfig values pass through unchanged.
+class PhysicsForm final : public QGroupBox
+{
+    Q_OBJECT
+    Q_DISABLE_COPY_MOVE(PhysicsForm)
+
+public:
+    explicit PhysicsForm(QWidget *parent = nullptr);
+
+    SimConfig config() const;
+    FitnessWeights weights() const;
+    void setValues(const SimConfig &config, const FitnessWeights &weights);
+
+Q_SIGNALS:
+    // The user changed a value (not emitted by setValues).
+    void changed();
+
+protected:
+    void changeEvent(QEvent *event) override;
+
+private:
+    QDoubleSpinBox *addField(QFormLayout *form, QLabel *&label, const char *objectName, const SimConfigField *field,
+                             int decimals, double step);
+    void retranslate();
+
+    SimConfig m_config; // the values this form does not show
+    QLabel *m_frictionLabel = nullptr, *m_torqueLabel = nullptr, *m_gainLabel = nullptr, *m_dtLabel = nullptr,
+           *m_weightALabel = nullptr, *m_weightBLabel = nullptr;
+    QDoubleSpinBox *m_friction = nullptr, *m_torque = nullptr, *m_gain = nullptr, *m_dt = nullptr,
+                   *m_weightA = nullptr, *m_weightB = nullptr;
+    bool m_updating = false;
+};
+
+} // namespace loco

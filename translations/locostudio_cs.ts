@@ -103,6 +103,14 @@
         <source>has a bad entry &quot;%1&quot;: %2</source>
         <translation>má chybnou položku „%1“: %2</translation>
     </message>
+    <message>
+        <source>structured applies to cmaes only; use random with %1</source>
+        <translation>structured platí jen pro cmaes; s %1 použijte random</translation>
+    </message>
+    <message>
+        <source>must be random or structured</source>
+        <translation>musí být random nebo structured</translation>
+    </message>
 </context>
 <context>
     <name>loco::ClipExportDialog</name>

@@ -68,6 +68,10 @@ std::optional<OptimizeInput> readRequest(const QCommandLineParser &parser, const
         return usage(QStringLiteral("--aggregate must be sum, mean or min"));
     r.aggregate = *aggregate;
     r.failures = parser.value(QStringLiteral("failures")).toStdString();
+    const QString starts = parser.value(QStringLiteral("starts"));
+    if (starts != QLatin1String("random") && starts != QLatin1String("structured"))
+        return usage(QStringLiteral("--starts must be random or structured"));
+    r.structuredStarts = starts == QLatin1String("structured");
     if (r.failures.starts_with("scenarios:"))
         r.scenarioSource = r.failures.substr(10);
 
@@ -159,6 +163,9 @@ int runOptimize(const QStringList &arguments)
         {QStringLiteral("r-min"), QStringLiteral("Reliability threshold of fe-pso/fe-ga (default thesis Table 4.1)."),
          QStringLiteral("R")},
         {QStringLiteral("vmax"), QStringLiteral("Maximal particle speed of pso/fe-pso (default 0.2)."), QStringLiteral("V")},
+        {QStringLiteral("starts"), QStringLiteral("cmaes: random (the box centre) or structured (the best of the\n"
+                                                  "travelling waves along the robot, docs/gaits.md)."),
+         QStringLiteral("HOW"), QStringLiteral("random")},
         {QStringLiteral("out"), QStringLiteral("Write the best gait here."), QStringLiteral("FILE")},
         {QStringLiteral("history"), QStringLiteral("Write the progress history as CSV."), QStringLiteral("FILE")},
         {QStringLiteral("checkpoint"), QStringLiteral("Save the state here after every iteration."), QStringLiteral("FILE")},

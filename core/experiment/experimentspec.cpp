@@ -116,6 +116,9 @@ std::string checkSettingValue(const std::string &name, const QJsonValue &v)
     } else if (name == "aggregate") {
         if (!v.isString() || !aggregateFromName(v.toString().toStdString()))
             return "aggregate values must be \"sum\", \"mean\" or \"min\"";
+    } else if (name == "starts") {
+        if (!v.isString() || (v.toString() != QLatin1String("random") && v.toString() != QLatin1String("structured")))
+            return "starts values must be \"random\" or \"structured\"";
     } else if (name == "task") {
         if (!v.isString() || !taskFromName(v.toString().toStdString()))
             return "task values must be \"forward\", \"backward\", \"rotate-left\" or \"rotate-right\"";
@@ -130,6 +133,8 @@ std::vector<std::string> methodsOf(const std::string &setting)
         return {"fe-pso", "fe-ga"};
     if (setting == "vmax")
         return {"pso", "fe-pso"};
+    if (setting == "starts")
+        return {"cmaes"};
     return {};
 }
 
@@ -346,7 +351,8 @@ std::optional<ExperimentSpec> parseExperimentSpec(const QByteArray &bytes, const
             if (const auto applies = methodsOf(axis.name); !applies.empty()) {
                 for (const std::string &m : spec.methods) {
                     if (std::find(applies.begin(), applies.end(), m) == applies.end())
-                        return fail(key, "setting \"" + axis.name + "\" applies to " + applies[0] + " and " + applies[1]
+                        return fail(key, "setting \"" + axis.name + "\" applies to " + applies[0]
+                                             + (applies.size() > 1 ? " and " + applies[1] : std::string())
                                              + " only, but the spec also lists method " + m);
                 }
             }

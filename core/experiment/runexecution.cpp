@@ -86,6 +86,7 @@ OptimizationRequest runRequest(const Study &study, const PlannedRun &run)
         r.rMin = v->json.toDouble();
     if (const SettingValue *v = findSetting(run, "vmax"))
         r.vmax = v->json.toDouble();
+    r.structuredStarts = settingOr(run, "starts", "random") == "structured";
     for (const auto &[name, value] : run.settings) {
         if (name.starts_with("sim."))
             setFieldValue(r.sim, *simConfigField(name.substr(4)), value.json.toDouble());

@@ -14,6 +14,8 @@ target_sources(loco_core PRIVATE
   optimizationrequest.h optimizationrequest.cpp
   bestgait.h bestgait.cpp
   hybridoptimizer.h hybridoptimizer.cpp
+  structuredstarts.h structuredstarts.cpp
+  startedoptimizer.h startedoptimizer.cpp
 )
 # Each method adds its own file list here.
 include(${CMAKE_CURRENT_LIST_DIR}/pso.cmake OPTIONAL)

@@ -50,6 +50,7 @@ MethodOptions OptimizationRequest::methodOptions() const
     o.rMin = rMin;
     o.trueEvaluationFloor = trueEvaluationFloor;
     o.vmax = vmax;
+    o.structuredStarts = structuredStarts;
     return o;
 }
 
@@ -87,6 +88,8 @@ std::optional<RequestError> OptimizationRequest::validate() const
         return problemAt("true_evaluation_floor", tr("must be in [0, 1]"));
     if (vmax && !(*vmax > 0 && *vmax <= 1))
         return problemAt("vmax", tr("must be in (0, 1]"));
+    if (structuredStarts && method != "cmaes")
+        return problemAt("starts", tr("structured applies to cmaes only; use random with %1").arg(qs(method)));
     for (const SimConfigField &f : simConfigFields()) {
         if (auto why = checkFieldValue(f, fieldValue(sim, f)))
             return RequestError{std::string("sim.") + f.name, qs(*why)};
@@ -165,6 +168,7 @@ QJsonObject OptimizationRequest::toJson() const
         {QStringLiteral("threads"), threads},
         {QStringLiteral("failures"), qs(failures)},
         {QStringLiteral("aggregate"), qs(aggregateName(aggregate))},
+        {QStringLiteral("starts"), structuredStarts ? QStringLiteral("structured") : QStringLiteral("random")},
     };
     if (rMin)
         o.insert(QStringLiteral("r_min"), *rMin);
@@ -279,6 +283,10 @@ std::optional<OptimizationRequest> OptimizationRequest::fromJson(const QJsonObje
             return bad(key, tr("must be a number"));
         *target = v.toDouble();
     }
+    const std::string starts = text("starts", "random");
+    if (starts != "random" && starts != "structured")
+        return bad("starts", tr("must be random or structured"));
+    s.structuredStarts = starts == "structured";
     s.failures = text("failures", "none");
     const auto aggregate = aggregateFromName(text("aggregate", "sum"));
     if (!aggregate)

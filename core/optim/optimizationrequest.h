@@ -55,6 +55,7 @@ public:
     std::optional<double> rMin;              // fe-pso, fe-ga: default thesis Table 4.1
     std::optional<double> trueEvaluationFloor; // P'_E of fe-pso, fe-ga: default 0.6
     std::optional<double> vmax;              // pso, fe-pso: default 0.2
+    bool structuredStarts = false;           // cmaes: start from the best structured gait ("starts")
     std::string failures = "none";           // "none", "all:K", "random:K:N", "worst:K:N"
     FailureTraining::Aggregate aggregate = FailureTraining::Aggregate::Sum;
     // Explicit training scenarios (the studio's "Train for these failures",

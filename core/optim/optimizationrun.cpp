@@ -1,5 +1,7 @@
 #include "optimizationrun.h"
 
+#include "structuredstarts.h"
+
 #include "gait/simconfigjson.h"
 
 #include <QFile>
@@ -47,6 +49,8 @@ OptimizationRun::OptimizationRun(LocomotionProblem problem, std::string method, 
     : m_problem(std::move(problem)), m_method(std::move(method)), m_seed(seed), m_options(options),
       m_random(seed ^ 0x9E3779B97F4A7C15ull)
 {
+    if (m_options.structuredStarts && m_options.starts.empty())
+        m_options.starts = structuredStarts(m_problem.organism(), m_problem.kind());
     m_optimizer = makeOptimizer(m_method, m_problem.bounds(), seed, m_problem.organism().name(), m_problem.kind(),
                                 m_options);
     if (!m_optimizer)

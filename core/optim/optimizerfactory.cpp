@@ -1,6 +1,7 @@
 #include "optimizerfactory.h"
 
 #include "cmaes.h"
+#include "startedoptimizer.h"
 #include "geneticalgorithm.h"
 #include "hybridoptimizer.h"
 #include "particleswarm.h"
@@ -70,6 +71,14 @@ std::unique_ptr<Optimizer> makeOptimizer(std::string_view method, const Bounds &
         settings.rMin = rMin(0.7);
         settings.trueEvaluationFloor = options.trueEvaluationFloor.value_or(settings.trueEvaluationFloor);
         return std::make_unique<GeneticAlgorithm>(bounds, settings, seed);
+    }
+    if (method == "cmaes" && !options.starts.empty()) {
+        return std::make_unique<StartedOptimizer>(bounds, options.starts, [bounds, seed](const Eigen::VectorXd &start) {
+            CmaesSettings settings;
+            settings.start = start;
+            settings.sigma0 = kStartedSigma;
+            return std::make_unique<Cmaes>(bounds, settings, seed);
+        });
     }
     if (method == "cmaes")
         return std::make_unique<Cmaes>(bounds, CmaesSettings{}, seed);

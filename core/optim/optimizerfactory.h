@@ -4,11 +4,14 @@
 #include "cpg/cpgkind.h"
 #include "optimizer.h"
 
+#include <Eigen/Core>
+
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace loco {
 
@@ -25,7 +28,15 @@ struct MethodOptions
     std::optional<double> rMin;   // fe-pso, fe-ga: default Table 4.1, else 0.8 (PSO) / 0.7 (GA)
     std::optional<double> trueEvaluationFloor; // P'_E of fe-pso, fe-ga: default 0.6 (thesis)
     std::optional<double> vmax;   // pso, fe-pso: maximal particle speed (default 0.2, thesis 4.3.1)
+    // cmaes: start from the best of the structured gaits (structuredstarts.h)
+    // instead of the box centre; OptimizationRun fills `starts` from it.
+    bool structuredStarts = false;
+    std::vector<Eigen::VectorXd> starts;
 };
+
+// Initial CMA-ES step size (fraction of each range) from a structured start:
+// smaller than the default 0.3, to search around the start rather than the box.
+inline constexpr double kStartedSigma = 0.2;
 
 // Builds an optimizer with the thesis's settings (4.2.1, 4.2.2).
 std::unique_ptr<Optimizer> makeOptimizer(std::string_view method, const Bounds &bounds, std::uint64_t seed,

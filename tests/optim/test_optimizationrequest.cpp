@@ -111,6 +111,8 @@ TEST(OptimizationRequest, EveryBadFieldIsNamedWithItsRange)
         {"sim.contacts_per_pair", 2.5, "sim.contacts_per_pair", "must be an integer in [1, 16]"},
         {"sim.friction", QStringLiteral("high"), "sim.friction", "must be a number"},
         {"sim.wind", 3, "sim.wind", "is not a physics setting"},
+        {"starts", QStringLiteral("sideways"), "starts", "must be random or structured"},
+        {"starts", QStringLiteral("structured"), "starts", "structured applies to cmaes only; use random with pso"},
     };
     for (const Case &c : cases) {
         const RequestError e = errorFor(QString::fromLatin1(c.key), c.value);

@@ -1151,10 +1151,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Hybridní PSO → GA</translation>
     </message>
     <message>
-        <source>The optimization method, with the thesis&apos;s settings</source>
-        <translation>Optimalizační metoda s nastavením z diplomové práce</translation>
-    </message>
-    <message>
         <source>Move forward</source>
         <translation>Pohyb vpřed</translation>
     </message>
@@ -1273,6 +1269,26 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Nonlinear, two-sided output</source>
         <translation>Nelineární, oboustranný výstup</translation>
+    </message>
+    <message>
+        <source>Start &amp;from:</source>
+        <translation>Začít &amp;od:</translation>
+    </message>
+    <message>
+        <source>The optimization method, with the thesis&apos;s settings; CMA-ES is the default (docs/gaits.md)</source>
+        <translation>Optimalizační metoda s nastavením z diplomové práce; výchozí je CMA-ES (docs/gaits.md)</translation>
+    </message>
+    <message>
+        <source>Travelling waves (best of 12)</source>
+        <translation>Postupné vlny (nejlepší z 12)</translation>
+    </message>
+    <message>
+        <source>Centre of the parameter box</source>
+        <translation>Střed prostoru parametrů</translation>
+    </message>
+    <message>
+        <source>CMA-ES: search from the best of twelve travelling waves along the robot, or from the middle of every parameter&apos;s range</source>
+        <translation>CMA-ES: hledat od nejlepší z dvanácti postupných vln podél robota, nebo od středu rozsahu každého parametru</translation>
     </message>
 </context>
 <context>

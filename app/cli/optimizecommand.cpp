@@ -69,9 +69,10 @@ std::optional<OptimizeInput> readRequest(const QCommandLineParser &parser, const
     r.aggregate = *aggregate;
     r.failures = parser.value(QStringLiteral("failures")).toStdString();
     const QString starts = parser.value(QStringLiteral("starts"));
-    if (starts != QLatin1String("random") && starts != QLatin1String("structured"))
+    if (parser.isSet(QStringLiteral("starts")) && starts != QLatin1String("random") && starts != QLatin1String("structured"))
         return usage(QStringLiteral("--starts must be random or structured"));
-    r.structuredStarts = starts == QLatin1String("structured");
+    r.structuredStarts = parser.isSet(QStringLiteral("starts")) ? starts == QLatin1String("structured")
+                                                                : r.method == "cmaes" && kDefaultStructuredStarts;
     if (r.failures.starts_with("scenarios:"))
         r.scenarioSource = r.failures.substr(10);
 
@@ -144,8 +145,9 @@ int runOptimize(const QStringList &arguments)
     parser.addPositionalArgument(QStringLiteral("robot"), QStringLiteral("Robot file (.grid)."), QStringLiteral("ROBOT"));
     parser.addOptions({
         {QStringLiteral("cpg"), QString::fromStdString(cpgKindChoices()) + QLatin1Char('.'), QStringLiteral("KIND"), QStringLiteral("sine")},
-        {QStringLiteral("method"), QStringLiteral("pso, fe-pso, ga, fe-ga, cmaes or hybrid."), QStringLiteral("METHOD"),
-         QStringLiteral("pso")},
+        {QStringLiteral("method"), QStringLiteral("pso, fe-pso, ga, fe-ga, cmaes or hybrid (default %1, docs/gaits.md).")
+                                       .arg(QLatin1String(kDefaultMethod.data(), kDefaultMethod.size())),
+         QStringLiteral("METHOD"), QString::fromLatin1(kDefaultMethod.data(), kDefaultMethod.size())},
         {QStringLiteral("task"), QStringLiteral("forward, backward, rotate-left or rotate-right."), QStringLiteral("TASK"),
          QStringLiteral("forward")},
         {QStringLiteral("iterations"), QStringLiteral("Iterations to run (default 30)."), QStringLiteral("N")},
@@ -164,8 +166,8 @@ int runOptimize(const QStringList &arguments)
          QStringLiteral("R")},
         {QStringLiteral("vmax"), QStringLiteral("Maximal particle speed of pso/fe-pso (default 0.2)."), QStringLiteral("V")},
         {QStringLiteral("starts"), QStringLiteral("cmaes: random (the box centre) or structured (the best of the\n"
-                                                  "travelling waves along the robot, docs/gaits.md)."),
-         QStringLiteral("HOW"), QStringLiteral("random")},
+                                                  "travelling waves along the robot; the default, docs/gaits.md)."),
+         QStringLiteral("HOW")},
         {QStringLiteral("out"), QStringLiteral("Write the best gait here."), QStringLiteral("FILE")},
         {QStringLiteral("history"), QStringLiteral("Write the progress history as CSV."), QStringLiteral("FILE")},
         {QStringLiteral("checkpoint"), QStringLiteral("Save the state here after every iteration."), QStringLiteral("FILE")},

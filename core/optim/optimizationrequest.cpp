@@ -209,7 +209,7 @@ std::optional<OptimizationRequest> OptimizationRequest::fromJson(const QJsonObje
     if (!kind)
         return bad("cpg", tr("must be %1").arg(qs(cpgKindChoices())));
     s.kind = *kind;
-    s.method = text("method", "pso");
+    s.method = text("method", std::string(kDefaultMethod).c_str());
     const auto task = taskFromName(text("task", "forward"));
     if (!task)
         return bad("task", tr("must be forward, backward, rotate-left or rotate-right"));

@@ -42,7 +42,7 @@ struct OptimizationRequest
 
 public:
     CpgKind kind = CpgKind::Sine;
-    std::string method = "pso";              // one of kMethods
+    std::string method = std::string(kDefaultMethod); // one of kMethods
     Task task = Task::Forward;
     FitnessWeights weights;                  // Eq. 4.1's a and b
     SimConfig sim;                           // the physics every evaluation runs with
@@ -55,7 +55,10 @@ public:
     std::optional<double> rMin;              // fe-pso, fe-ga: default thesis Table 4.1
     std::optional<double> trueEvaluationFloor; // P'_E of fe-pso, fe-ga: default 0.6
     std::optional<double> vmax;              // pso, fe-pso: default 0.2
-    bool structuredStarts = false;           // cmaes: start from the best structured gait ("starts")
+    // cmaes: start from the best structured gait ("starts"). False here so a
+    // request stays valid for any method; the CLI and the studio apply
+    // kDefaultStructuredStarts when the user does not choose.
+    bool structuredStarts = false;
     std::string failures = "none";           // "none", "all:K", "random:K:N", "worst:K:N"
     FailureTraining::Aggregate aggregate = FailureTraining::Aggregate::Sum;
     // Explicit training scenarios (the studio's "Train for these failures",

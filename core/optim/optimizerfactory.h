@@ -19,6 +19,11 @@ inline constexpr std::string_view kMethods[] = {"pso", "fe-pso", "ga", "fe-ga", 
 
 bool isMethod(std::string_view method);
 
+// What the CLI and the studio use when the user does not choose, by
+// measurement (docs/gaits.md): the thesis's methods stay as they are.
+inline constexpr std::string_view kDefaultMethod = "cmaes";
+inline constexpr bool kDefaultStructuredStarts = true;
+
 // The reliability threshold r_min of thesis Table 4.1 for a robot (by the
 // thesis's shape names) and CPG; nullopt where the thesis gives none.
 std::optional<double> thesisReliabilityThreshold(std::string_view method, std::string_view robot, CpgKind kind);

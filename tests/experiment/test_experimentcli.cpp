@@ -227,7 +227,8 @@ TEST_F(Experiment, ASpecSweepsFrictionAndEachRunIsOptimizeWithThatFriction)
                                    QStringLiteral("2"), QStringLiteral("--seconds"), QStringLiteral("1"), QStringLiteral("--seed"),
                                    QString::number(json.value(QStringLiteral("seed")).toInteger()), QStringLiteral("--friction"),
                                    QString::number(friction), QStringLiteral("--torque"), QStringLiteral("12"),
-                                   QStringLiteral("--weights"), QStringLiteral("1,1"), QStringLiteral("--out"),
+                                   QStringLiteral("--weights"), QStringLiteral("1,1"), QStringLiteral("--starts"),
+                                   QStringLiteral("random"), QStringLiteral("--out"),
                                    path(id + QStringLiteral(".json"))});
         ASSERT_EQ(alone.exitCode, 0) << alone.err.toStdString();
         EXPECT_EQ(readAll(path(id + QStringLiteral(".json"))),

@@ -112,13 +112,20 @@ TEST(OptimizationRequest, EveryBadFieldIsNamedWithItsRange)
         {"sim.friction", QStringLiteral("high"), "sim.friction", "must be a number"},
         {"sim.wind", 3, "sim.wind", "is not a physics setting"},
         {"starts", QStringLiteral("sideways"), "starts", "must be random or structured"},
-        {"starts", QStringLiteral("structured"), "starts", "structured applies to cmaes only; use random with pso"},
     };
     for (const Case &c : cases) {
         const RequestError e = errorFor(QString::fromLatin1(c.key), c.value);
         EXPECT_EQ(e.key, c.expectedKey) << c.key;
         EXPECT_EQ(e.message.toStdString(), c.message) << c.key;
     }
+    // Structured starts are CMA-ES's.
+    QJsonObject pso = OptimizationRequest().toJson();
+    pso.insert(QStringLiteral("method"), QStringLiteral("pso"));
+    pso.insert(QStringLiteral("starts"), QStringLiteral("structured"));
+    RequestError startsError;
+    EXPECT_FALSE(OptimizationRequest::fromJson(pso, &startsError));
+    EXPECT_EQ(startsError.key, "starts");
+    EXPECT_EQ(startsError.message.toStdString(), "structured applies to cmaes only; use random with pso");
     // No budget at all.
     QJsonObject none = OptimizationRequest().toJson();
     none.insert(QStringLiteral("iterations"), 0);

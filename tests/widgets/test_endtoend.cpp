@@ -2,6 +2,7 @@
 // briefly, see the progress plot fill, mark module 3 stuck, evaluate the
 // failure matrix, save the project, reopen it and find everything back.
 #include "failures/failurepanel.h"
+#include "fitness/evaluation.h"
 #include "languageswitcher.h"
 #include "mainwindow.h"
 #include "optim/optimizationrequest.h"
@@ -78,6 +79,45 @@ private Q_SLOTS:
         QCOMPARE(reopened.progressPlot()->runCount(), 1);
         QCOMPARE(reopened.optimizerPanel()->settings().iterations, 3);
         QVERIFY(!reopened.isWindowModified());
+    }
+
+    // A new user's journey on a branched shape: open the cross, press Start
+    // with the Optimizer's defaults (only a shorter budget), and watch the
+    // best gait walk forward in the view.
+    void crossWalksForwardWithTheDefaultMethod()
+    {
+        QTemporaryDir dir;
+        QSettings settings(dir.filePath(QStringLiteral("s.ini")), QSettings::IniFormat);
+        LanguageSwitcher languages;
+        MainWindow window(settings, languages);
+        window.setRecoveryPath(dir.filePath(QStringLiteral("recovery.locoproj")));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openFile(QStringLiteral(LOCO_SOURCE_DIR "/robots/cross.grid")));
+
+        OptimizationRequest run = window.optimizerPanel()->settings();
+        QCOMPARE(run.method, std::string(kDefaultMethod));
+        QCOMPARE(run.structuredStarts, kDefaultStructuredStarts);
+        run.iterations = 0;
+        run.evaluations = 300;
+        run.threads = 2;
+        window.optimizerPanel()->setSettings(run);
+        QSignalSpy finished(window.optimizerPanel(), &OptimizerPanel::runFinished);
+        QVERIFY(window.optimizerPanel()->start());
+        QVERIFY(finished.wait(300000));
+        QCOMPARE(window.document()->gaits().size(), std::size_t(1));
+        const Gait &best = window.document()->gaits().front().gait;
+
+        // It moves the cross forward, by the simulator the studio uses ...
+        const Simulator simulator(*window.document()->organism(), best.config);
+        const Evaluation walked = evaluate(simulator, best.kind, best.parameters, {best.task, best.weights, best.duration});
+        QVERIFY2(walked.motion.dx > 0.05, qPrintable(QString::number(walked.motion.dx)));
+        QVERIFY2(std::abs(walked.motion.dheading) < 0.2, qPrintable(QString::number(walked.motion.dheading)));
+        // ... and the view plays it.
+        QCOMPARE(window.document()->currentGait(), 0);
+        QTRY_VERIFY_WITH_TIMEOUT(window.simView()->scene() && window.simView()->scene()->parameters == best.parameters, 10000);
+        const double from = window.simView()->simulatedTime();
+        QTRY_VERIFY_WITH_TIMEOUT(window.simView()->simulatedTime() > from + 0.5, 15000);
     }
 };
 

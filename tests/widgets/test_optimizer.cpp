@@ -129,7 +129,9 @@ private Q_SLOTS:
         OptimizerPanel panel;
         panel.setDocument(&doc);
         const OptimizationRequest defaults = panel.settings();
-        QCOMPARE(defaults.method, std::string("pso"));
+        // The measured default method (docs/gaits.md); the thesis's budget and evaluation time.
+        QCOMPARE(defaults.method, std::string(kDefaultMethod));
+        QCOMPARE(defaults.structuredStarts, kDefaultStructuredStarts);
         QCOMPARE(defaults.iterations, 30);
         QCOMPARE(defaults.seconds, 10.0);
         QCOMPARE(defaults.seed, std::uint64_t(1));
@@ -139,6 +141,11 @@ private Q_SLOTS:
         auto *rMin = panel.findChild<QDoubleSpinBox *>(QStringLiteral("rMinSpin"));
         auto *floor = panel.findChild<QDoubleSpinBox *>(QStringLiteral("floorSpin"));
         QVERIFY(method && cpg && rMin && floor);
+        auto *starts = panel.findChild<QComboBox *>(QStringLiteral("startsCombo"));
+        QVERIFY(starts && starts->isEnabled());
+        method->setCurrentIndex(method->findData(QStringLiteral("pso")));
+        QVERIFY(!starts->isEnabled()); // structured starts are CMA-ES's
+        QVERIFY(!panel.settings().structuredStarts);
         QVERIFY(!rMin->isEnabled()); // PSO has no r_min
         method->setCurrentIndex(method->findData(QStringLiteral("fe-pso")));
         QVERIFY(rMin->isEnabled());

@@ -46,7 +46,7 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
     form->setContentsMargins(0, 0, 0, 0);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     const auto label = [this] { return new QLabel(this); };
-    m_labels = Labels{label(), label(), label(), label(), label(), label(), label(),
+    m_labels = Labels{label(), label(), label(), label(), label(), label(), label(), label(),
                       label(), label(), label(), label(), label(), label()};
 
     m_robotLabel = new QLabel(this);
@@ -65,6 +65,13 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
     for (const std::string_view m : kMethods)
         m_method->addItem(QString(), qs(m));
     form->addRow(m_labels.method, m_method);
+
+    m_starts = new QComboBox(this);
+    m_starts->setObjectName(QStringLiteral("startsCombo"));
+    m_starts->addItem(QString(), QStringLiteral("structured"));
+    m_starts->addItem(QString(), QStringLiteral("random"));
+    m_starts->setCurrentIndex(kDefaultStructuredStarts ? 0 : 1);
+    form->addRow(m_labels.starts, m_starts);
 
     m_task = new QComboBox(this);
     m_task->setObjectName(QStringLiteral("taskCombo"));
@@ -185,6 +192,7 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
         if (!m_updatingForm)
             m_floorEdited = true;
     });
+    m_method->setCurrentIndex(comboIndexOf(m_method, qs(kDefaultMethod)));
     retranslate();
     updateMethodDependentFields();
     refreshDefaultRMin();
@@ -197,6 +205,8 @@ void OptimizationForm::retranslate()
     m_labels.cpg->setBuddy(m_cpg);
     m_labels.method->setText(tr("&Method:"));
     m_labels.method->setBuddy(m_method);
+    m_labels.starts->setText(tr("Start &from:"));
+    m_labels.starts->setBuddy(m_starts);
     m_labels.task->setText(tr("&Task:"));
     m_labels.task->setBuddy(m_task);
     m_labels.budget->setText(tr("&Budget:"));
@@ -229,7 +239,11 @@ void OptimizationForm::retranslate()
     m_method->setItemText(3, tr("FE-GA (fitness estimation)"));
     m_method->setItemText(4, tr("CMA-ES"));
     m_method->setItemText(5, tr("Hybrid PSO → GA"));
-    m_method->setToolTip(tr("The optimization method, with the thesis's settings"));
+    m_method->setToolTip(tr("The optimization method, with the thesis's settings; CMA-ES is the default (docs/gaits.md)"));
+    m_starts->setItemText(0, tr("Travelling waves (best of 12)"));
+    m_starts->setItemText(1, tr("Centre of the parameter box"));
+    m_starts->setToolTip(tr("CMA-ES: search from the best of twelve travelling waves along the robot, or from the "
+                            "middle of every parameter's range"));
     m_task->setItemText(0, tr("Move forward"));
     m_task->setItemText(1, tr("Move backward"));
     m_task->setItemText(2, tr("Rotate left"));
@@ -301,6 +315,7 @@ OptimizationRequest OptimizationForm::settings() const
     s.failures = m_failures->currentText().trimmed().toStdString();
     s.aggregate = aggregateFromName(m_aggregate->currentData().toString().toStdString()).value_or(FailureTraining::Aggregate::Sum);
     s.scenarios = m_scenarios;
+    s.structuredStarts = s.method == "cmaes" && m_starts->currentData().toString() == QLatin1String("structured");
     s.sim = m_physics->config();
     s.weights = m_physics->weights();
     return s;
@@ -336,6 +351,9 @@ void OptimizationForm::setSettings(const OptimizationRequest &s)
     m_aggregate->setCurrentIndex(comboIndexOf(m_aggregate, qs(aggregateName(s.aggregate))));
     m_scenarios = s.scenarios;
     m_physics->setValues(s.sim, s.weights);
+    // A non-CMA-ES request says nothing about starts: keep the form's choice.
+    if (s.method == "cmaes")
+        m_starts->setCurrentIndex(s.structuredStarts ? 0 : 1);
     m_updatingForm = false;
     Q_EMIT physicsChanged(s.sim);
     refreshDefaultRMin();
@@ -384,6 +402,7 @@ void OptimizationForm::refreshDefaultRMin()
 void OptimizationForm::updateMethodDependentFields()
 {
     const bool fe = usesFitnessEstimation(m_method->currentData().toString());
+    m_starts->setEnabled(m_method->currentData().toString() == QLatin1String("cmaes"));
     m_rMin->setEnabled(fe);
     m_floor->setEnabled(fe);
     const bool explicitScenarios = m_scenarios.has_value();

@@ -57,7 +57,7 @@ private:
 
     struct Labels
     {
-        QLabel *robot, *cpg, *method, *task, *budget, *seconds, *seed, *threads, *rMin, *floor, *failures,
+        QLabel *robot, *cpg, *method, *starts, *task, *budget, *seconds, *seed, *threads, *rMin, *floor, *failures,
             *aggregate, *checkpoint;
     };
     Labels m_labels{};
@@ -72,6 +72,7 @@ private:
     QLabel *m_robotLabel = nullptr;
     QComboBox *m_cpg = nullptr;
     QComboBox *m_method = nullptr;
+    QComboBox *m_starts = nullptr;
     QComboBox *m_task = nullptr;
     QComboBox *m_budgetKind = nullptr;
     QSpinBox *m_budget = nullptr;

@@ -111,6 +111,18 @@
         <source>must be random or structured</source>
         <translation>musí být random nebo structured</translation>
     </message>
+    <message>
+        <source>mirror applies to the sine CPG only</source>
+        <translation>mirror platí jen pro sinusový CPG</translation>
+    </message>
+    <message>
+        <source>robot &quot;%1&quot; has no modules that mirror each other across its long axis</source>
+        <translation>robot „%1“ nemá moduly, které by se zrcadlily podél jeho podélné osy</translation>
+    </message>
+    <message>
+        <source>must be none or mirror</source>
+        <translation>musí být none nebo mirror</translation>
+    </message>
 </context>
 <context>
     <name>loco::ClipExportDialog</name>
@@ -1289,6 +1301,14 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>CMA-ES: search from the best of twelve travelling waves along the robot, or from the middle of every parameter&apos;s range</source>
         <translation>CMA-ES: hledat od nejlepší z dvanácti postupných vln podél robota, nebo od středu rozsahu každého parametru</translation>
+    </message>
+    <message>
+        <source>Mirrored modules share frequency and amplitude</source>
+        <translation>Zrcadlové moduly sdílejí frekvenci a amplitudu</translation>
+    </message>
+    <message>
+        <source>Sine CPG: modules that mirror each other across the robot&apos;s long axis get one frequency and amplitude, their phases one common offset; fewer parameters to search</source>
+        <translation>Sinusový CPG: moduly, které se zrcadlí podél podélné osy robota, dostanou jednu frekvenci a amplitudu a jejich fáze jeden společný posun; méně parametrů k hledání</translation>
     </message>
 </context>
 <context>

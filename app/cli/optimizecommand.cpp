@@ -71,6 +71,10 @@ std::optional<OptimizeInput> readRequest(const QCommandLineParser &parser, const
     const QString starts = parser.value(QStringLiteral("starts"));
     if (parser.isSet(QStringLiteral("starts")) && starts != QLatin1String("random") && starts != QLatin1String("structured"))
         return usage(QStringLiteral("--starts must be random or structured"));
+    const QString sharing = parser.value(QStringLiteral("sharing"));
+    if (sharing != QLatin1String("none") && sharing != QLatin1String("mirror"))
+        return usage(QStringLiteral("--sharing must be none or mirror"));
+    r.mirrorSharing = sharing == QLatin1String("mirror");
     r.structuredStarts = parser.isSet(QStringLiteral("starts")) ? starts == QLatin1String("structured")
                                                                 : r.method == "cmaes" && kDefaultStructuredStarts;
     if (r.failures.starts_with("scenarios:"))
@@ -168,6 +172,9 @@ int runOptimize(const QStringList &arguments)
         {QStringLiteral("starts"), QStringLiteral("cmaes: random (the box centre) or structured (the best of the\n"
                                                   "travelling waves along the robot; the default, docs/gaits.md)."),
          QStringLiteral("HOW")},
+        {QStringLiteral("sharing"), QStringLiteral("sine: none, or mirror (modules mirrored across the long axis share\n"
+                                                   "frequency and amplitude; the gait holds every module's parameters)."),
+         QStringLiteral("HOW"), QStringLiteral("none")},
         {QStringLiteral("out"), QStringLiteral("Write the best gait here."), QStringLiteral("FILE")},
         {QStringLiteral("history"), QStringLiteral("Write the progress history as CSV."), QStringLiteral("FILE")},
         {QStringLiteral("checkpoint"), QStringLiteral("Save the state here after every iteration."), QStringLiteral("FILE")},
@@ -299,7 +306,8 @@ int runOptimize(const QStringList &arguments)
             {QStringLiteral("elapsed_seconds"), elapsed},
             {QStringLiteral("finished"), finished},
             {QStringLiteral("settings"), QString::fromStdString(run.settingsText())},
-            {QStringLiteral("best_parameters"), toJson(stats.best)},
+            {QStringLiteral("best_parameters"),
+             toJson(stats.best.size() > 0 ? run.problem().cpgParameters(stats.best) : stats.best)},
         };
         std::fputs(QJsonDocument(out).toJson(QJsonDocument::Indented).constData(), stdout);
     } else {

@@ -56,7 +56,7 @@ QString optionForKey(const std::string &key)
         return QStringLiteral("--r-min");
     if (key == "cpg" || key == "method" || key == "task" || key == "iterations" || key == "evaluations"
         || key == "minutes" || key == "seconds" || key == "seed" || key == "threads" || key == "vmax"
-        || key == "failures" || key == "aggregate" || key == "starts")
+        || key == "failures" || key == "aggregate" || key == "starts" || key == "sharing")
         return QStringLiteral("--") + QString::fromStdString(key);
     return QString::fromStdString(key);
 }

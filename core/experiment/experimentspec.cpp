@@ -119,6 +119,9 @@ std::string checkSettingValue(const std::string &name, const QJsonValue &v)
     } else if (name == "starts") {
         if (!v.isString() || (v.toString() != QLatin1String("random") && v.toString() != QLatin1String("structured")))
             return "starts values must be \"random\" or \"structured\"";
+    } else if (name == "sharing") {
+        if (!v.isString() || (v.toString() != QLatin1String("none") && v.toString() != QLatin1String("mirror")))
+            return "sharing values must be \"none\" or \"mirror\"";
     } else if (name == "task") {
         if (!v.isString() || !taskFromName(v.toString().toStdString()))
             return "task values must be \"forward\", \"backward\", \"rotate-left\" or \"rotate-right\"";

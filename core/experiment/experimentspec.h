@@ -61,7 +61,7 @@ struct ExperimentSpec
 // Settings a spec may sweep, besides "sim.<key>" for every SimConfig key
 // (as gaits record them: "sim.friction", "sim.torque_limit", ...) and
 // "weights.a", "weights.b".
-inline constexpr const char *kSettingNames[] = {"r_min", "vmax", "failures", "aggregate", "task", "starts"};
+inline constexpr const char *kSettingNames[] = {"r_min", "vmax", "failures", "aggregate", "task", "starts", "sharing"};
 
 std::string_view experimentKindName(ExperimentSpec::Kind kind);
 

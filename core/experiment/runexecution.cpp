@@ -87,6 +87,7 @@ OptimizationRequest runRequest(const Study &study, const PlannedRun &run)
     if (const SettingValue *v = findSetting(run, "vmax"))
         r.vmax = v->json.toDouble();
     r.structuredStarts = settingOr(run, "starts", "random") == "structured";
+    r.mirrorSharing = settingOr(run, "sharing", "none") == "mirror";
     for (const auto &[name, value] : run.settings) {
         if (name.starts_with("sim."))
             setFieldValue(r.sim, *simConfigField(name.substr(4)), value.json.toDouble());

@@ -15,6 +15,7 @@ target_sources(loco_core PRIVATE
   bestgait.h bestgait.cpp
   hybridoptimizer.h hybridoptimizer.cpp
   structuredstarts.h structuredstarts.cpp
+  mirrorsharing.h mirrorsharing.cpp
   startedoptimizer.h startedoptimizer.cpp
 )
 # Each method adds its own file list here.

@@ -6,7 +6,8 @@ Gait bestGait(const OptimizationRun &run)
 {
     const LocomotionProblem &p = run.problem();
     const OptimizerStats stats = run.optimizer().stats();
-    Gait gait = gaitFor(p.organism(), p.kind(), std::vector<double>(stats.best.data(), stats.best.data() + stats.best.size()));
+    const Eigen::VectorXd best = stats.best.size() > 0 ? p.cpgParameters(stats.best) : stats.best;
+    Gait gait = gaitFor(p.organism(), p.kind(), std::vector<double>(best.data(), best.data() + best.size()));
     gait.task = p.settings().task;
     gait.weights = p.settings().weights;
     gait.duration = p.settings().duration;
@@ -14,7 +15,7 @@ Gait bestGait(const OptimizationRun &run)
     gait.fitness = stats.bestFitness;
     gait.provenance.method = run.method();
     gait.provenance.seed = run.seed();
-    gait.provenance.settings = run.settingsText() + " iterations=" + std::to_string(run.iteration())
+    gait.provenance.settings = run.settingsText() + (p.sharing() ? " sharing=mirror" : "") + " iterations=" + std::to_string(run.iteration())
                                + " true_evaluations=" + std::to_string(run.trueEvaluations())
                                + (p.training().mode == FailureTraining::Mode::None
                                       ? std::string()

@@ -4,14 +4,24 @@
 #include "cpg/cpg.h"
 
 #include <numeric>
+#include <stdexcept>
 
 namespace loco {
 
 LocomotionProblem::LocomotionProblem(Organism organism, CpgKind kind, EvaluationSettings settings, SimConfig config,
-                                     FailureTraining training)
+                                     FailureTraining training, bool mirrorSharing)
     : m_organism(std::move(organism)), m_kind(kind), m_settings(settings), m_config(config),
       m_training(std::move(training))
 {
+    if (mirrorSharing) {
+        if (m_kind != CpgKind::Sine)
+            throw std::invalid_argument("mirror sharing is for the sine CPG only");
+        m_sharing = MirrorSharing::forOrganism(m_organism);
+        if (!m_sharing)
+            throw std::invalid_argument("robot '" + m_organism.name() + "' has no modules that mirror each other");
+        m_bounds = m_sharing->reducedBounds();
+        return;
+    }
     const auto specs = cpgParameterSpecs(m_kind, m_organism.moduleCount());
     m_bounds.lower.resize(static_cast<Eigen::Index>(specs.size()));
     m_bounds.upper.resize(static_cast<Eigen::Index>(specs.size()));
@@ -34,12 +44,17 @@ std::vector<double> LocomotionProblem::evaluateJobs(const std::vector<Eigen::Vec
     std::vector<double> fitness(jobs.size());
     evaluator.run(jobs.size(), [&](std::size_t k) {
         const std::size_t c = jobs[k] / perCandidate, s = jobs[k] % perCandidate;
-        const Eigen::VectorXd &x = candidates[c];
+        const Eigen::VectorXd x = cpgParameters(candidates[c]);
         fitness[k] = loco::evaluate(simulators[s], m_kind, std::span<const double>(x.data(), static_cast<std::size_t>(x.size())),
                                     m_settings)
                          .fitness;
     });
     return fitness;
+}
+
+Eigen::VectorXd LocomotionProblem::cpgParameters(const Eigen::VectorXd &candidate) const
+{
+    return m_sharing ? m_sharing->expand(candidate) : candidate;
 }
 
 std::vector<std::vector<double>> LocomotionProblem::evaluateEach(const std::vector<Eigen::VectorXd> &candidates,

@@ -4,6 +4,7 @@
 #include "evaluator.h"
 #include "failuretraining.h"
 #include "fitness/evaluation.h"
+#include "mirrorsharing.h"
 #include "organism/organism.h"
 #include "sim/simconfig.h"
 
@@ -19,15 +20,21 @@ namespace loco {
 class LocomotionProblem final
 {
 public:
+    // With `mirrorSharing` (sine only, and only for a robot with mirrored
+    // pairs; std::invalid_argument otherwise) candidates are the reduced
+    // vectors of MirrorSharing, expanded before every simulation.
     LocomotionProblem(Organism organism, CpgKind kind, EvaluationSettings settings, SimConfig config,
-                      FailureTraining training);
+                      FailureTraining training, bool mirrorSharing = false);
 
     const Organism &organism() const { return m_organism; }
     CpgKind kind() const { return m_kind; }
     const EvaluationSettings &settings() const { return m_settings; }
     const SimConfig &config() const { return m_config; }
     const FailureTraining &training() const { return m_training; }
-    const Bounds &bounds() const { return m_bounds; }
+    const Bounds &bounds() const { return m_bounds; } // of the candidates the optimizer sees
+    const std::optional<MirrorSharing> &sharing() const { return m_sharing; }
+    // The per-module CPG parameters of a candidate (itself without sharing).
+    Eigen::VectorXd cpgParameters(const Eigen::VectorXd &candidate) const;
 
     // Aggregated fitness of every candidate over `scenarios`; one simulation
     // (one true evaluation) per candidate and scenario, spread over the
@@ -53,6 +60,7 @@ private:
     EvaluationSettings m_settings;
     SimConfig m_config;
     FailureTraining m_training;
+    std::optional<MirrorSharing> m_sharing;
     Bounds m_bounds;
 };
 

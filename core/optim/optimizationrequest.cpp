@@ -88,6 +88,8 @@ std::optional<RequestError> OptimizationRequest::validate() const
         return problemAt("true_evaluation_floor", tr("must be in [0, 1]"));
     if (vmax && !(*vmax > 0 && *vmax <= 1))
         return problemAt("vmax", tr("must be in (0, 1]"));
+    if (mirrorSharing && kind != CpgKind::Sine)
+        return problemAt("sharing", tr("mirror applies to the sine CPG only"));
     if (structuredStarts && method != "cmaes")
         return problemAt("starts", tr("structured applies to cmaes only; use random with %1").arg(qs(method)));
     for (const SimConfigField &f : simConfigFields()) {
@@ -144,7 +146,13 @@ std::optional<LocomotionProblem> OptimizationRequest::problem(const Organism &or
     auto t = training(organism.moduleCount(), error);
     if (!t)
         return std::nullopt;
-    return LocomotionProblem(organism, kind, evaluationSettings(), sim, *t);
+    if (mirrorSharing && !MirrorSharing::forOrganism(organism)) {
+        if (error)
+            *error = RequestError{"sharing", tr("robot \"%1\" has no modules that mirror each other across its long axis")
+                                                 .arg(qs(organism.name()))};
+        return std::nullopt;
+    }
+    return LocomotionProblem(organism, kind, evaluationSettings(), sim, *t, mirrorSharing);
 }
 
 QString OptimizationRequest::shortName() const
@@ -169,6 +177,7 @@ QJsonObject OptimizationRequest::toJson() const
         {QStringLiteral("failures"), qs(failures)},
         {QStringLiteral("aggregate"), qs(aggregateName(aggregate))},
         {QStringLiteral("starts"), structuredStarts ? QStringLiteral("structured") : QStringLiteral("random")},
+        {QStringLiteral("sharing"), mirrorSharing ? QStringLiteral("mirror") : QStringLiteral("none")},
     };
     if (rMin)
         o.insert(QStringLiteral("r_min"), *rMin);
@@ -287,6 +296,10 @@ std::optional<OptimizationRequest> OptimizationRequest::fromJson(const QJsonObje
     if (starts != "random" && starts != "structured")
         return bad("starts", tr("must be random or structured"));
     s.structuredStarts = starts == "structured";
+    const std::string sharing = text("sharing", "none");
+    if (sharing != "none" && sharing != "mirror")
+        return bad("sharing", tr("must be none or mirror"));
+    s.mirrorSharing = sharing == "mirror";
     s.failures = text("failures", "none");
     const auto aggregate = aggregateFromName(text("aggregate", "sum"));
     if (!aggregate)

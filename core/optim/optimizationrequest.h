@@ -59,6 +59,8 @@ public:
     // request stays valid for any method; the CLI and the studio apply
     // kDefaultStructuredStarts when the user does not choose.
     bool structuredStarts = false;
+    // sine: modules mirrored across the long axis share f and A ("sharing": "mirror").
+    bool mirrorSharing = false;
     std::string failures = "none";           // "none", "all:K", "random:K:N", "worst:K:N"
     FailureTraining::Aggregate aggregate = FailureTraining::Aggregate::Sum;
     // Explicit training scenarios (the studio's "Train for these failures",

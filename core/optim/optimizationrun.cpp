@@ -49,8 +49,13 @@ OptimizationRun::OptimizationRun(LocomotionProblem problem, std::string method, 
     : m_problem(std::move(problem)), m_method(std::move(method)), m_seed(seed), m_options(options),
       m_random(seed ^ 0x9E3779B97F4A7C15ull)
 {
-    if (m_options.structuredStarts && m_options.starts.empty())
+    if (m_options.structuredStarts && m_options.starts.empty()) {
         m_options.starts = structuredStarts(m_problem.organism(), m_problem.kind());
+        if (const auto &sharing = m_problem.sharing()) {
+            for (Eigen::VectorXd &start : m_options.starts)
+                start = sharing->reduce(start);
+        }
+    }
     m_optimizer = makeOptimizer(m_method, m_problem.bounds(), seed, m_problem.organism().name(), m_problem.kind(),
                                 m_options);
     if (!m_optimizer)
@@ -176,6 +181,7 @@ QJsonObject OptimizationRun::problemIdentity(const LocomotionProblem &p)
         {QStringLiteral("failures"), qs(t.toString())},
         {QStringLiteral("aggregate"), qs(aggregateName(t.aggregate))},
         {QStringLiteral("worst_period"), t.worstPeriod},
+        {QStringLiteral("sharing"), p.sharing() ? QStringLiteral("mirror") : QStringLiteral("none")},
     };
     if (t.mode == FailureTraining::Mode::Scenarios)
         identity.insert(QStringLiteral("scenarios"), scenarioList(t.scenarios));

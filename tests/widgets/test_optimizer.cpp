@@ -13,6 +13,7 @@
 #include "studiodocument.h"
 
 #include <QApplication>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -146,6 +147,15 @@ private Q_SLOTS:
         method->setCurrentIndex(method->findData(QStringLiteral("pso")));
         QVERIFY(!starts->isEnabled()); // structured starts are CMA-ES's
         QVERIFY(!panel.settings().structuredStarts);
+        auto *mirror = panel.findChild<QCheckBox *>(QStringLiteral("mirrorCheck"));
+        QVERIFY(mirror && mirror->isEnabled() && !mirror->isChecked()); // sine: offered, off by default
+        mirror->setChecked(true);
+        QVERIFY(panel.settings().mirrorSharing);
+        cpg->setCurrentIndex(cpg->findData(QStringLiteral("nonlinear")));
+        QVERIFY(!mirror->isEnabled());
+        QVERIFY(!panel.settings().mirrorSharing); // sine only
+        cpg->setCurrentIndex(cpg->findData(QStringLiteral("sine")));
+        mirror->setChecked(false);
         QVERIFY(!rMin->isEnabled()); // PSO has no r_min
         method->setCurrentIndex(method->findData(QStringLiteral("fe-pso")));
         QVERIFY(rMin->isEnabled());

@@ -2,6 +2,7 @@
 
 #include "physicsform.h"
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
@@ -72,6 +73,10 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
     m_starts->addItem(QString(), QStringLiteral("random"));
     m_starts->setCurrentIndex(kDefaultStructuredStarts ? 0 : 1);
     form->addRow(m_labels.starts, m_starts);
+
+    m_mirror = new QCheckBox(this);
+    m_mirror->setObjectName(QStringLiteral("mirrorCheck"));
+    form->addRow(QString(), m_mirror);
 
     m_task = new QComboBox(this);
     m_task->setObjectName(QStringLiteral("taskCombo"));
@@ -168,7 +173,10 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
         updateMethodDependentFields();
         refreshDefaultRMin();
     });
-    connect(m_cpg, &QComboBox::currentIndexChanged, this, &OptimizationForm::refreshDefaultRMin);
+    connect(m_cpg, &QComboBox::currentIndexChanged, this, [this] {
+        refreshDefaultRMin();
+        updateMethodDependentFields();
+    });
     connect(m_failures, &QComboBox::currentTextChanged, this, &OptimizationForm::updateMethodDependentFields);
     connect(m_budgetKind, &QComboBox::currentIndexChanged, this, [this](int index) {
         // Each kind keeps its own value and range.
@@ -240,6 +248,9 @@ void OptimizationForm::retranslate()
     m_method->setItemText(4, tr("CMA-ES"));
     m_method->setItemText(5, tr("Hybrid PSO → GA"));
     m_method->setToolTip(tr("The optimization method, with the thesis's settings; CMA-ES is the default (docs/gaits.md)"));
+    m_mirror->setText(tr("Mirrored modules share frequency and amplitude"));
+    m_mirror->setToolTip(tr("Sine CPG: modules that mirror each other across the robot's long axis get one frequency "
+                            "and amplitude, their phases one common offset; fewer parameters to search"));
     m_starts->setItemText(0, tr("Travelling waves (best of 12)"));
     m_starts->setItemText(1, tr("Centre of the parameter box"));
     m_starts->setToolTip(tr("CMA-ES: search from the best of twelve travelling waves along the robot, or from the "
@@ -316,6 +327,7 @@ OptimizationRequest OptimizationForm::settings() const
     s.aggregate = aggregateFromName(m_aggregate->currentData().toString().toStdString()).value_or(FailureTraining::Aggregate::Sum);
     s.scenarios = m_scenarios;
     s.structuredStarts = s.method == "cmaes" && m_starts->currentData().toString() == QLatin1String("structured");
+    s.mirrorSharing = s.kind == CpgKind::Sine && m_mirror->isChecked();
     s.sim = m_physics->config();
     s.weights = m_physics->weights();
     return s;
@@ -351,6 +363,7 @@ void OptimizationForm::setSettings(const OptimizationRequest &s)
     m_aggregate->setCurrentIndex(comboIndexOf(m_aggregate, qs(aggregateName(s.aggregate))));
     m_scenarios = s.scenarios;
     m_physics->setValues(s.sim, s.weights);
+    m_mirror->setChecked(s.mirrorSharing);
     // A non-CMA-ES request says nothing about starts: keep the form's choice.
     if (s.method == "cmaes")
         m_starts->setCurrentIndex(s.structuredStarts ? 0 : 1);
@@ -403,6 +416,7 @@ void OptimizationForm::updateMethodDependentFields()
 {
     const bool fe = usesFitnessEstimation(m_method->currentData().toString());
     m_starts->setEnabled(m_method->currentData().toString() == QLatin1String("cmaes"));
+    m_mirror->setEnabled(m_cpg->currentData().toString() == QLatin1String("sine"));
     m_rMin->setEnabled(fe);
     m_floor->setEnabled(fe);
     const bool explicitScenarios = m_scenarios.has_value();

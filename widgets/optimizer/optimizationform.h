@@ -8,6 +8,7 @@
 #include <optional>
 #include <vector>
 
+class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
@@ -73,6 +74,7 @@ private:
     QComboBox *m_cpg = nullptr;
     QComboBox *m_method = nullptr;
     QComboBox *m_starts = nullptr;
+    QCheckBox *m_mirror = nullptr;
     QComboBox *m_task = nullptr;
     QComboBox *m_budgetKind = nullptr;
     QSpinBox *m_budget = nullptr;

@@ -1310,6 +1310,14 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Sine CPG: modules that mirror each other across the robot&apos;s long axis get one frequency and amplitude, their phases one common offset; fewer parameters to search</source>
         <translation>Sinusový CPG: moduly, které se zrcadlí podél podélné osy robota, dostanou jednu frekvenci a amplitudu a jejich fáze jeden společný posun; méně parametrů k hledání</translation>
     </message>
+    <message>
+        <source>minutes</source>
+        <translation>minut</translation>
+    </message>
+    <message>
+        <source>Run for about this many minutes of wall-clock time; the result records the iterations reached</source>
+        <translation>Běžet přibližně tolik minut skutečného času; výsledek zaznamená dosažené iterace</translation>
+    </message>
 </context>
 <context>
     <name>loco::OptimizationJob</name>

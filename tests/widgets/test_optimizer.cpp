@@ -147,6 +147,15 @@ private Q_SLOTS:
         method->setCurrentIndex(method->findData(QStringLiteral("pso")));
         QVERIFY(!starts->isEnabled()); // structured starts are CMA-ES's
         QVERIFY(!panel.settings().structuredStarts);
+        // A wall-clock budget, kept apart from the other kinds' values.
+        auto *budgetKind = panel.findChild<QComboBox *>(QStringLiteral("budgetKindCombo"));
+        QVERIFY(budgetKind);
+        budgetKind->setCurrentIndex(budgetKind->findData(QStringLiteral("minutes")));
+        QCOMPARE(panel.settings().minutes, 10.0);
+        QCOMPARE(panel.settings().iterations, 0);
+        budgetKind->setCurrentIndex(budgetKind->findData(QStringLiteral("iterations")));
+        QCOMPARE(panel.settings().iterations, 30);
+        QCOMPARE(panel.settings().minutes, 0.0);
         auto *mirror = panel.findChild<QCheckBox *>(QStringLiteral("mirrorCheck"));
         QVERIFY(mirror && mirror->isEnabled() && !mirror->isChecked()); // sine: offered, off by default
         mirror->setChecked(true);

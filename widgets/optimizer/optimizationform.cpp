@@ -16,6 +16,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace loco {
@@ -85,12 +86,14 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
     form->addRow(m_labels.task, m_task);
 
     m_budgetKind = new QComboBox(this);
+    m_budgetKind->setObjectName(QStringLiteral("budgetKindCombo"));
     m_budgetKind->addItem(QString(), QStringLiteral("iterations"));
     m_budgetKind->addItem(QString(), QStringLiteral("evaluations"));
+    m_budgetKind->addItem(QString(), QStringLiteral("minutes"));
     m_budget = new QSpinBox(this);
     m_budget->setObjectName(QStringLiteral("budgetSpin"));
     m_budget->setRange(1, 1000000);
-    m_budget->setValue(m_iterationsValue);
+    m_budget->setValue(m_budgetValues[0]);
     auto *budgetRow = new QHBoxLayout;
     budgetRow->addWidget(m_budget, 1);
     budgetRow->addWidget(m_budgetKind);
@@ -180,16 +183,8 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
     connect(m_failures, &QComboBox::currentTextChanged, this, &OptimizationForm::updateMethodDependentFields);
     connect(m_budgetKind, &QComboBox::currentIndexChanged, this, [this](int index) {
         // Each kind keeps its own value and range.
-        const QSignalBlocker block(m_budget);
-        if (index == 0) {
-            m_evaluationsValue = m_budget->value();
-            m_budget->setRange(1, 1000000);
-            m_budget->setValue(m_iterationsValue);
-        } else {
-            m_iterationsValue = m_budget->value();
-            m_budget->setRange(1, 1000000000);
-            m_budget->setValue(m_evaluationsValue);
-        }
+        m_budgetValues[m_budgetShown] = m_budget->value();
+        showBudget(index, m_budgetValues[index]);
         retranslate();
     });
     connect(m_rMin, &QDoubleSpinBox::valueChanged, this, [this] {
@@ -261,9 +256,11 @@ void OptimizationForm::retranslate()
     m_task->setItemText(3, tr("Rotate right"));
     m_budgetKind->setItemText(0, tr("iterations"));
     m_budgetKind->setItemText(1, tr("true evaluations"));
-    m_budget->setToolTip(m_budgetKind->currentIndex() == 0
-                             ? tr("Iterations to run")
-                             : tr("Run until this many simulations (true evaluations) have been spent"));
+    m_budgetKind->setItemText(2, tr("minutes"));
+    m_budget->setToolTip(m_budgetKind->currentIndex() == 0   ? tr("Iterations to run")
+                         : m_budgetKind->currentIndex() == 1 ? tr("Run until this many simulations (true evaluations) have been spent")
+                                                             : tr("Run for about this many minutes of wall-clock time; the "
+                                                                  "result records the iterations reached"));
     m_seconds->setSuffix(tr(" s"));
     m_seconds->setToolTip(tr("Simulated seconds per evaluation"));
     m_seed->setToolTip(tr("Same seed and settings give the same result, whatever the thread count"));
@@ -307,13 +304,10 @@ OptimizationRequest OptimizationForm::settings() const
     s.kind = cpgKindFromName(m_cpg->currentData().toString().toStdString()).value_or(CpgKind::Sine);
     s.method = m_method->currentData().toString().toStdString();
     s.task = taskFromName(m_task->currentData().toString().toStdString()).value_or(Task::Forward);
-    if (m_budgetKind->currentIndex() == 0) {
-        s.iterations = m_budget->value();
-        s.evaluations = 0;
-    } else {
-        s.iterations = 0;
-        s.evaluations = m_budget->value();
-    }
+    const int budgetKind = m_budgetKind->currentIndex();
+    s.iterations = budgetKind == 0 ? m_budget->value() : 0;
+    s.evaluations = budgetKind == 1 ? m_budget->value() : 0;
+    s.minutes = budgetKind == 2 ? m_budget->value() : 0;
     s.seconds = m_seconds->value();
     s.seed = static_cast<std::uint64_t>(m_seed->value());
     s.threads = m_threads->value();
@@ -339,18 +333,19 @@ void OptimizationForm::setSettings(const OptimizationRequest &s)
     m_cpg->setCurrentIndex(comboIndexOf(m_cpg, qs(cpgKindName(s.kind))));
     m_method->setCurrentIndex(comboIndexOf(m_method, QString::fromStdString(s.method)));
     m_task->setCurrentIndex(comboIndexOf(m_task, qs(taskName(s.task))));
-    if (s.iterations > 0 || s.evaluations <= 0) {
-        m_evaluationsValue = s.evaluations > 0 ? static_cast<int>(std::min(s.evaluations, 1000000000ll)) : m_evaluationsValue;
-        m_iterationsValue = std::clamp(s.iterations, 1, 1000000);
-        m_budgetKind->setCurrentIndex(0);
-        m_budget->setRange(1, 1000000);
-        m_budget->setValue(m_iterationsValue);
-    } else {
-        m_evaluationsValue = static_cast<int>(std::min(s.evaluations, 1000000000ll));
-        m_budgetKind->setCurrentIndex(1);
-        m_budget->setRange(1, 1000000000);
-        m_budget->setValue(m_evaluationsValue);
+    // The form shows one budget: iterations first, then evaluations, then minutes.
+    if (s.evaluations > 0)
+        m_budgetValues[1] = static_cast<int>(std::min(s.evaluations, 1000000000ll));
+    if (s.minutes > 0)
+        m_budgetValues[2] = static_cast<int>(std::clamp(std::ceil(s.minutes), 1.0, 100000.0));
+    if (s.iterations > 0)
+        m_budgetValues[0] = std::clamp(s.iterations, 1, 1000000);
+    const int kind = s.iterations > 0 ? 0 : s.evaluations > 0 ? 1 : s.minutes > 0 ? 2 : 0;
+    {
+        const QSignalBlocker block(m_budgetKind);
+        m_budgetKind->setCurrentIndex(kind);
     }
+    showBudget(kind, m_budgetValues[kind]);
     m_seconds->setValue(s.seconds);
     m_seed->setValue(static_cast<int>(std::min<std::uint64_t>(s.seed, std::numeric_limits<int>::max())));
     m_threads->setValue(s.threads);
@@ -371,6 +366,15 @@ void OptimizationForm::setSettings(const OptimizationRequest &s)
     Q_EMIT physicsChanged(s.sim);
     refreshDefaultRMin();
     updateMethodDependentFields();
+}
+
+void OptimizationForm::showBudget(int kind, int value)
+{
+    static constexpr int kMaximum[3] = {1000000, 1000000000, 100000};
+    const QSignalBlocker block(m_budget);
+    m_budget->setRange(1, kMaximum[kind]);
+    m_budget->setValue(value);
+    m_budgetShown = kind;
 }
 
 void OptimizationForm::setTrainingScenarios(const std::vector<FailureScenario> &scenarios)

@@ -52,6 +52,7 @@ protected:
 private:
     void retranslate();
     void updateMethodDependentFields();
+    void showBudget(int kind, int value);
     void refreshDefaultRMin();
     double defaultRMin() const;
     void browseCheckpoint();
@@ -67,8 +68,10 @@ private:
     bool m_updatingForm = false;
     bool m_rMinEdited = false;      // then the user's r_min, not Table 4.1's
     bool m_floorEdited = false;
-    int m_iterationsValue = 30;     // the budget spin box keeps one value per kind
-    int m_evaluationsValue = 3000;
+    // The budget spin box keeps one value per kind: iterations, true
+    // evaluations, minutes; m_budgetShown is the kind it shows now.
+    int m_budgetValues[3] = {30, 3000, 10};
+    int m_budgetShown = 0;
 
     QLabel *m_robotLabel = nullptr;
     QComboBox *m_cpg = nullptr;

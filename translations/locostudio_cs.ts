@@ -395,8 +395,8 @@
         <translation>chůze</translation>
     </message>
     <message>
-        <source>fitness</source>
-        <translation>fitness</translation>
+        <source>fitness (Eq. 4.1, module lengths)</source>
+        <translation>fitness (rov. 4.1, délky modulů)</translation>
     </message>
 </context>
 <context>
@@ -1883,16 +1883,16 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Skutečná vyhodnocení · plná: nejlepší, čárkovaná: průměr</translation>
     </message>
     <message>
-        <source>Fitness</source>
-        <translation>Fitness</translation>
-    </message>
-    <message>
         <source>Iteration · solid: true, dashed: estimated</source>
         <translation>Iterace · plná: skutečná, čárkovaná: odhadnutá</translation>
     </message>
     <message>
         <source>Evaluations</source>
         <translation>Vyhodnocení</translation>
+    </message>
+    <message>
+        <source>Fitness (Eq. 4.1, module lengths)</source>
+        <translation>Fitness (rov. 4.1, délky modulů)</translation>
     </message>
 </context>
 <context>

@@ -79,7 +79,7 @@ void printTable(const Organism &organism)
                     std::string(axisName(hingeAxis(m.orientation))).c_str(), neighbours.c_str());
     }
     const ParameterCounts counts = parameterCounts(organism.moduleCount());
-    std::printf("\nCPG parameters: sine %d (3m), nonlinear %d (2m^2+m), fb-nonlinear %d (m^2+2m)\n",
+    std::printf("\nCPG parameters: sine %d (3m), nonlinear and nonlinear-2s %d (2m^2+m), fb-nonlinear %d (m^2+2m)\n",
                 counts.sine, counts.nonlinear, counts.fbNonlinear);
 }
 

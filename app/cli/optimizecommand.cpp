@@ -120,9 +120,9 @@ std::optional<OptimizeInput> readRequest(const QCommandLineParser &parser, const
     auto organism = loadOrganism(parser.positionalArguments().front());
     if (!organism)
         return std::nullopt;
-    RequestError trainingError;
-    if (!r.training(organism->moduleCount(), &trainingError)) {
-        printRequestError(verb, trainingError);
+    RequestError problemError; // what depends on the robot: failure modules, mirrored pairs
+    if (!r.problem(*organism, &problemError)) {
+        printRequestError(verb, problemError);
         return std::nullopt;
     }
     return OptimizeInput{std::move(r), std::move(*organism)};

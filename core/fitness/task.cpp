@@ -41,11 +41,6 @@ Motion measureMotion(const std::vector<Eigen::Vector3d> &start, const std::vecto
     return motion;
 }
 
-std::string_view fitnessUnitName(FitnessUnit unit)
-{
-    return unit == FitnessUnit::Metres ? "metres" : "module lengths";
-}
-
 double taskFitness(Task task, const Motion &m, const FitnessWeights &w, double moduleLength)
 {
     const double dx = m.dx / moduleLength;

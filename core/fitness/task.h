@@ -40,7 +40,6 @@ Motion measureMotion(const std::vector<Eigen::Vector3d> &start, const std::vecto
 // lengths (docs/simulation.md, "Fitness units": the thesis's figures read
 // that way); gaits and results of format 1 counted metres.
 enum class FitnessUnit { ModuleLengths, Metres };
-std::string_view fitnessUnitName(FitnessUnit unit); // "module lengths", "metres"
 
 // With d = distance / moduleLength (module lengths, the thesis's unit):
 // Forward (Eq. 4.1):   a·dx − b·|dheading|

@@ -191,7 +191,7 @@ TEST(Cli, InfoTable)
                   QStringLiteral("   4    0    3  >      pitch -y    5 (east), 3 (west)"),
                   QStringLiteral("   5    0    4  >      pitch -y    4 (west)"),
                   QString(),
-                  QStringLiteral("CPG parameters: sine 15 (3m), nonlinear 55 (2m^2+m), fb-nonlinear 35 (m^2+2m)"),
+                  QStringLiteral("CPG parameters: sine 15 (3m), nonlinear and nonlinear-2s 55 (2m^2+m), fb-nonlinear 35 (m^2+2m)"),
               }));
 }
 

@@ -192,6 +192,11 @@ TEST_F(CliOptimize, EveryBadRequestFieldNamesItsOptionAndRange)
         {{QStringLiteral("--sim-config"), file("cut.json")}, file("cut.json") + QStringLiteral(":1:18: malformed JSON")},
         {{QStringLiteral("--sim-config"), file("slow.json")}, file("slow.json") + QStringLiteral(": sim_config.gain must be in (0, 1000] 1/s")},
         {{QStringLiteral("--sim-config"), file("missing.json")}, file("missing.json") + QStringLiteral(": cannot open")},
+        {{QStringLiteral("--sharing"), QStringLiteral("mirror")},
+         QStringLiteral("--sharing robot \"snake4\" has no modules that mirror each other across its long axis")},
+        {{QStringLiteral("--sharing"), QStringLiteral("halves")}, QStringLiteral("--sharing must be none or mirror")},
+        {{QStringLiteral("--starts"), QStringLiteral("structured")},
+         QStringLiteral("--starts structured applies to cmaes only; use random with pso")},
     };
     for (const Case &c : cases) {
         const Result run = loco(optimizeArgs(QStringList{QStringLiteral("--iterations"), QStringLiteral("1")} + c.args));

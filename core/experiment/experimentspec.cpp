@@ -78,7 +78,7 @@ bool isKnownSetting(const QString &name)
                        [&](const char *n) { return name == QLatin1String(n); });
 }
 
-// "must be in [0, 10]" for a bad weight; empty when it is fine.
+// Why a weight a or b is refused; empty when it is fine.
 std::string checkWeight(const QJsonValue &v)
 {
     if (!v.isDouble() || !(v.toDouble() >= 0 && v.toDouble() <= 1000))

@@ -361,6 +361,10 @@ std::optional<OptimizationRequest> OptimizationRequest::fromCheckpoint(const QJs
         return bad("seed", tr("must be a non-negative integer"));
     const QJsonValue rMin = checkpoint.value(QStringLiteral("r_min"));
     r.rMin = rMin.isDouble() ? std::optional<double>(rMin.toDouble()) : std::nullopt;
+    r.mirrorSharing = problem.value(QStringLiteral("sharing")).toString() == QLatin1String("mirror");
+    // A search from structured starts saves its state as "started" (startedoptimizer.h).
+    r.structuredStarts = checkpoint.value(QStringLiteral("optimizer")).toObject().value(QStringLiteral("method")).toString()
+                         == QLatin1String("started");
     const auto aggregate = aggregateFromName(problem.value(QStringLiteral("aggregate")).toString().toStdString());
     if (!aggregate)
         return bad("aggregate", tr("must be sum, mean or min"));

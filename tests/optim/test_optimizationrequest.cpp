@@ -187,6 +187,20 @@ TEST(OptimizationRequest, ACheckpointGivesBackWhatItOptimized)
     EXPECT_EQ(back->iterations, 99);
     ASSERT_TRUE(back->scenarios);
     EXPECT_EQ(back->scenarios->size(), 1u);
+    EXPECT_FALSE(back->structuredStarts);
+    EXPECT_FALSE(back->mirrorSharing);
+
+    // Structured starts and mirror sharing come back too.
+    OptimizationRequest shared = s;
+    shared.structuredStarts = true;
+    shared.mirrorSharing = true;
+    const auto crossProblem = shared.problem(robot("cross"));
+    ASSERT_TRUE(crossProblem);
+    const OptimizationRun sharedRun(*crossProblem, shared.method, shared.seed, shared.methodOptions());
+    const auto sharedBack = OptimizationRequest::fromCheckpoint(sharedRun.checkpoint(), base, &error);
+    ASSERT_TRUE(sharedBack) << error.text().toStdString();
+    EXPECT_TRUE(sharedBack->structuredStarts);
+    EXPECT_TRUE(sharedBack->mirrorSharing);
 
     // A scenario this version cannot read is reported, not dropped.
     QJsonObject checkpoint = run.checkpoint();

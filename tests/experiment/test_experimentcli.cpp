@@ -296,7 +296,7 @@ TEST_P(QuickSpec, Runs)
 INSTANTIATE_TEST_SUITE_P(Thesis, QuickSpec,
                          ::testing::Values("thesis-4.3.1-vmax", "thesis-4.3.1-rmin", "thesis-4.3.2-comparison",
                                            "thesis-4.3.3-failures-1", "thesis-4.3.3-failures-2", "comparison-cmaes-hybrid",
-                                           "thesis-4.3.2-snake5-pso-fepso"),
+                                           "thesis-4.3.2-snake5-pso-fepso", "every-shape"),
                          [](const auto &info) {
                              std::string name = info.param;
                              for (char &c : name)

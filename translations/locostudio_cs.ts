@@ -395,8 +395,8 @@
         <translation>chůze</translation>
     </message>
     <message>
-        <source>fitness (Eq. 4.1, module lengths)</source>
-        <translation>fitness (rov. 4.1, délky modulů)</translation>
+        <source>fitness (Eq. 4.1)</source>
+        <translation>fitness (rov. 4.1)</translation>
     </message>
 </context>
 <context>
@@ -1891,8 +1891,8 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Vyhodnocení</translation>
     </message>
     <message>
-        <source>Fitness (Eq. 4.1, module lengths)</source>
-        <translation>Fitness (rov. 4.1, délky modulů)</translation>
+        <source>Fitness (Eq. 4.1)</source>
+        <translation>Fitness (rov. 4.1)</translation>
     </message>
 </context>
 <context>

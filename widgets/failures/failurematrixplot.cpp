@@ -102,7 +102,7 @@ void FailureMatrixPlot::retranslate()
     m_graphs[2]->setName(tr("2 failed modules"));
     m_graphs[3]->setName(tr("3 or more failed modules"));
     xAxis->setLabel(tr("gait"));
-    yAxis->setLabel(tr("fitness (Eq. 4.1, module lengths)"));
+    yAxis->setLabel(tr("fitness (Eq. 4.1)"));
     replot(QCustomPlot::rpQueuedReplot);
 }
 

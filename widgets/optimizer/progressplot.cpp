@@ -119,7 +119,7 @@ void ProgressPlot::retranslate()
     m_clearButton->setToolTip(tr("Remove every run from the plot"));
     // The line-style keys sit under the x axes, where a short, wide dock has room.
     m_fitnessRect->axis(QCPAxis::atBottom)->setLabel(tr("True evaluations · solid: best, dashed: mean"));
-    m_fitnessRect->axis(QCPAxis::atLeft)->setLabel(tr("Fitness (Eq. 4.1, module lengths)"));
+    m_fitnessRect->axis(QCPAxis::atLeft)->setLabel(tr("Fitness (Eq. 4.1)"));
     m_countRect->axis(QCPAxis::atBottom)->setLabel(tr("Iteration · solid: true, dashed: estimated"));
     m_countRect->axis(QCPAxis::atLeft)->setLabel(tr("Evaluations"));
     m_plot->setToolTip(tr("Drag or wheel to zoom; double-click to fit again"));

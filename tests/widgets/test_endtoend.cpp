@@ -116,8 +116,11 @@ private Q_SLOTS:
         // ... and the view plays it.
         QCOMPARE(window.document()->currentGait(), 0);
         QTRY_VERIFY_WITH_TIMEOUT(window.simView()->scene() && window.simView()->scene()->parameters == best.parameters, 10000);
+        // New frames of a moving simulation (the 10 s loop may restart meanwhile).
+        const std::uint64_t frames = window.simView()->framesShown();
         const double from = window.simView()->simulatedTime();
-        QTRY_VERIFY_WITH_TIMEOUT(window.simView()->simulatedTime() > from + 0.5, 15000);
+        QTRY_VERIFY_WITH_TIMEOUT(window.simView()->framesShown() > frames + 10, 15000);
+        QVERIFY(window.simView()->simulatedTime() != from);
     }
 };
 

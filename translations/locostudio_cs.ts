@@ -1303,10 +1303,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>CMA-ES: hledat od nejlepší z dvanácti postupných vln podél robota, nebo od středu rozsahu každého parametru</translation>
     </message>
     <message>
-        <source>Mirrored modules share frequency and amplitude</source>
-        <translation>Zrcadlové moduly sdílejí frekvenci a amplitudu</translation>
-    </message>
-    <message>
         <source>Sine CPG: modules that mirror each other across the robot&apos;s long axis get one frequency and amplitude, their phases one common offset; fewer parameters to search</source>
         <translation>Sinusový CPG: moduly, které se zrcadlí podél podélné osy robota, dostanou jednu frekvenci a amplitudu a jejich fáze jeden společný posun; méně parametrů k hledání</translation>
     </message>
@@ -1317,6 +1313,10 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Run for about this many minutes of wall-clock time; the result records the iterations reached</source>
         <translation>Běžet přibližně tolik minut skutečného času; výsledek zaznamená dosažené iterace</translation>
+    </message>
+    <message>
+        <source>Mirrored modules share f and A</source>
+        <translation>Zrcadlové moduly sdílejí f a A</translation>
     </message>
 </context>
 <context>

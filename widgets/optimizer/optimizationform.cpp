@@ -243,7 +243,7 @@ void OptimizationForm::retranslate()
     m_method->setItemText(4, tr("CMA-ES"));
     m_method->setItemText(5, tr("Hybrid PSO → GA"));
     m_method->setToolTip(tr("The optimization method, with the thesis's settings; CMA-ES is the default (docs/gaits.md)"));
-    m_mirror->setText(tr("Mirrored modules share frequency and amplitude"));
+    m_mirror->setText(tr("Mirrored modules share f and A"));
     m_mirror->setToolTip(tr("Sine CPG: modules that mirror each other across the robot's long axis get one frequency "
                             "and amplitude, their phases one common offset; fewer parameters to search"));
     m_starts->setItemText(0, tr("Travelling waves (best of 12)"));

@@ -1,5 +1,7 @@
 #include "study.h"
 
+#include "runexecution.h"
+
 #include "optim/failuretraining.h"
 #include "organism/gridfile.h"
 
@@ -114,6 +116,15 @@ std::optional<Study> Study::fromBytes(const QByteArray &bytes, const std::string
     for (const PlannedRun &run : study.m_runs) {
         if (!ids.insert(run.id).second) {
             errors.push_back(Error{specFile, 0, 0, "two runs get the same id " + run.id + "; make the setting values distinct"});
+            return std::nullopt;
+        }
+    }
+    // A combination no run can make (mirror sharing on a robot without
+    // mirrored modules, say) is refused now, not hours into the study.
+    for (const PlannedRun &run : study.m_runs) {
+        RequestError why;
+        if (!runRequest(study, run).problem(study.m_organisms[static_cast<std::size_t>(run.robot)], &why)) {
+            errors.push_back(Error{specFile, 0, 0, "run " + run.id + ": " + why.text().toStdString()});
             return std::nullopt;
         }
     }

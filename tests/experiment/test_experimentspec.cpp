@@ -4,6 +4,7 @@
 #include "experiment/study.h"
 
 #include <QDir>
+#include <QDirIterator>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -155,6 +156,21 @@ TEST(Plan, RobotsResolveByNameAndFailuresMustFit)
     EXPECT_NE(errors.front().message.find("robot \"snake9\" not found"), std::string::npos);
 }
 
+// A run no optimizer could start is refused when the study loads, naming the
+// run, instead of failing after the runs before it have spent their time.
+TEST(Plan, ARunThatCannotStartIsRefusedBeforeAnyRuns)
+{
+    Errors errors;
+    const std::string text = R"({"name": "t", "kind": "comparison", "robots": ["cross", "snake3"], "cpgs": ["sine"],
+ "methods": ["cmaes"], "budget": {"iterations": 2}, "settings": {"sharing": ["none", "mirror"]}})";
+    EXPECT_FALSE(Study::fromBytes(QByteArray::fromStdString(text), "t.json", kSourceDir, errors));
+    ASSERT_FALSE(errors.empty());
+    EXPECT_NE(errors.front().message.find("run snake3-sine-cmaes-sharing=mirror-rep01"), std::string::npos)
+        << errors.front().message;
+    EXPECT_NE(errors.front().message.find("no modules that mirror each other"), std::string::npos)
+        << errors.front().message;
+}
+
 // A spec kept outside the project still names shipped robots when it is run
 // from the project folder.
 TEST(Plan, RobotsResolveFromTheCurrentFolder)
@@ -209,6 +225,21 @@ TEST(ShippedSpecs, FullSizeMatchTheThesis)
     ASSERT_TRUE(failures);
     EXPECT_EQ(failures->spec().maxFailed, 2);
     EXPECT_EQ(failures->spec().iterations, 100);
+}
+
+// Every spec the project ships loads and plans (the docs' commands run them).
+TEST(ShippedSpecs, EverySpecLoads)
+{
+    QDirIterator it(QString::fromStdString(kSourceDir + "/experiments"), {QStringLiteral("*.json")}, QDir::Files,
+                    QDirIterator::Subdirectories);
+    int count = 0;
+    while (it.hasNext()) {
+        const std::string path = it.next().toStdString();
+        Errors errors;
+        EXPECT_TRUE(Study::load(path, errors)) << path << ": " << (errors.empty() ? "" : errors.front().toString());
+        ++count;
+    }
+    EXPECT_GE(count, 20);
 }
 
 // The sized variants (experiments/sized/, what docs/results.md ran here) are

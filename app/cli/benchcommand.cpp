@@ -2,6 +2,7 @@
 
 #include "clisupport.h"
 #include "exitcode.h"
+#include "physicsoptions.h"
 #include "fitness/evaluation.h"
 #include "render/camera.h"
 #include "render/offscreenrenderer.h"
@@ -31,12 +32,16 @@ double secondsSince(Clock::time_point start)
 struct RobotFigures
 {
     std::string name;
+    std::string path;       // "reference" or "fast"
+    SimConfig config;
     long long steps = 0;
     double stepsPerSecond = 0;
     double realtimeFactor = 0;
     double overheadVsBare = 0;
     double speedup2Threads = 0;
     bool sameMotion = false;
+    double fitness = 0;     // of the wave gait: the paths' accuracy at a glance
+    StepProfile profile;    // one profiled bare replay
 };
 
 // Best of `repeats`: the least disturbed run is the closest to the code's cost.
@@ -52,9 +57,8 @@ double bestTime(int repeats, F &&work)
     return best;
 }
 
-RobotFigures measureRobot(const Organism &organism, double seconds, int repeats)
+RobotFigures measureRobot(const Organism &organism, const SimConfig &config, double seconds, int repeats)
 {
-    const SimConfig config;
     const Simulator simulator(organism, config);
     const std::vector<double> wave = travellingWave(organism.moduleCount(), -3.0, M_PI / 5, 0.2);
     const EvaluationSettings settings{Task::Forward, {}, seconds};
@@ -62,11 +66,14 @@ RobotFigures measureRobot(const Organism &organism, double seconds, int repeats)
 
     RobotFigures figures;
     figures.name = organism.name();
+    figures.config = config;
     std::vector<double> motorLog;
     SimOptions logging;
     logging.motorLog = &motorLog;
     const Evaluation logged = evaluate(simulator, CpgKind::Sine, wave, settings, logging);
     figures.steps = logged.sim.steps;
+    figures.fitness = logged.fitness;
+    replayBare(simulator.model(), config, motorLog, &figures.profile);
 
     const double ours = bestTime(repeats, once);
     BareReplayResult bare;
@@ -119,6 +126,72 @@ double measureRenderFps(const Organism &organism, int frames)
     return frames / secondsSince(start);
 }
 
+std::string solverLabel(const SimConfig &config)
+{
+    if (config.solver == StepSolver::QuickStep)
+        return "quickstep(" + std::to_string(config.quickStepIterations) + ")";
+    return std::string(solverName(config.solver));
+}
+
+QJsonObject profileJson(const RobotFigures &f)
+{
+    const double steps = double(std::max(1LL, f.steps));
+    const double total = f.profile.collideSeconds + f.profile.solveSeconds;
+    return QJsonObject{
+        {QStringLiteral("collide_share"), total > 0 ? f.profile.collideSeconds / total : 0.0},
+        {QStringLiteral("solve_share"), total > 0 ? f.profile.solveSeconds / total : 0.0},
+        {QStringLiteral("contacts_per_step"), double(f.profile.contacts) / steps},
+        {QStringLiteral("rows_per_step"), double(3 * f.profile.contacts + f.profile.hingeRows) / steps},
+    };
+}
+
+QJsonObject robotJson(const RobotFigures &f, const RobotFigures *reference)
+{
+    QJsonObject robot{
+        {QStringLiteral("name"), QString::fromStdString(f.name)},
+        {QStringLiteral("path"), QString::fromStdString(f.path)},
+        {QStringLiteral("solver"), QString::fromStdString(solverLabel(f.config))},
+        {QStringLiteral("contacts_per_pair"), f.config.contactsPerPair},
+        {QStringLiteral("steps"), static_cast<double>(f.steps)},
+        {QStringLiteral("steps_per_second"), f.stepsPerSecond},
+        {QStringLiteral("realtime_factor"), f.realtimeFactor},
+        {QStringLiteral("overhead_vs_bare_ode"), f.overheadVsBare},
+        {QStringLiteral("bare_replay_identical"), f.sameMotion},
+        {QStringLiteral("speedup_2_threads"), f.speedup2Threads},
+        {QStringLiteral("wave_fitness"), f.fitness},
+        {QStringLiteral("profile"), profileJson(f)},
+    };
+    if (reference)
+        robot.insert(QStringLiteral("speed_vs_reference"), f.stepsPerSecond / reference->stepsPerSecond);
+    return robot;
+}
+
+void printTable(const std::vector<RobotFigures> &all, bool profile)
+{
+    std::printf("%-10s %-9s %-14s %8s %10s %9s %8s %9s %7s %8s %8s\n", "robot", "path", "solver", "steps",
+                "steps/s", "realtime", "vs bare", "2 threads", "replay", "vs ref", "wave fit");
+    for (std::size_t i = 0; i < all.size(); ++i) {
+        const RobotFigures &f = all[i];
+        const bool isFast = i % 2 == 1;
+        std::printf("%-10s %-9s %-14s %8lld %10.0f %8.0fx %8.3f %8.2fx %7s %7s %8.3f\n", f.name.c_str(), f.path.c_str(),
+                    solverLabel(f.config).c_str(), f.steps, f.stepsPerSecond, f.realtimeFactor, f.overheadVsBare,
+                    f.speedup2Threads, f.sameMotion ? "same" : "DIFFERS",
+                    isFast ? qPrintable(QString::asprintf("%.2fx", f.stepsPerSecond / all[i - 1].stepsPerSecond))
+                           : "",
+                    f.fitness);
+    }
+    if (!profile)
+        return;
+    std::printf("\nwhere a step's time goes (one bare replay of the same motion):\n");
+    std::printf("%-10s %-9s %9s %9s %13s %13s\n", "robot", "path", "collide", "solve", "contacts/step", "rows/step");
+    for (const RobotFigures &f : all) {
+        const QJsonObject p = profileJson(f);
+        std::printf("%-10s %-9s %8.1f%% %8.1f%% %13.1f %13.1f\n", f.name.c_str(), f.path.c_str(),
+                    100 * p[QStringLiteral("collide_share")].toDouble(), 100 * p[QStringLiteral("solve_share")].toDouble(),
+                    p[QStringLiteral("contacts_per_step")].toDouble(), p[QStringLiteral("rows_per_step")].toDouble());
+    }
+}
+
 } // namespace
 
 int runBench(const QStringList &arguments)
@@ -126,22 +199,32 @@ int runBench(const QStringList &arguments)
     const QString verb = QStringLiteral("bench");
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
-        "Measure, in one run: simulation steps per second and real-time factor per robot on one thread,\n"
-        "the overhead over a bare ODE loop replaying the same motion, two-thread throughput, and\n"
-        "OSMesa frames per second at 640x480. Figures are ratios of this run, not absolute promises."));
+        "Measure, in one run, every robot on the reference path (dWorldStep, four contacts per touching pair)\n"
+        "and on the opt-in fast path (QuickStep, 20 iterations, or --sim-config FILE on top of the default): steps per second and real-time\n"
+        "factor on one thread, the speed against the reference, the overhead over a bare ODE loop replaying\n"
+        "the same motion, two-thread throughput, and OSMesa frames per second at 640x480. Figures are\n"
+        "ratios of this run, not absolute promises."));
     parser.addPositionalArgument(QStringLiteral("what"), QStringLiteral("What to measure: sim."), QStringLiteral("sim"));
     parser.addOptions({
         {QStringLiteral("json"), QStringLiteral("Print a JSON object.")},
         {QStringLiteral("quick"), QStringLiteral("Short runs (for the test suite): 1 s of gait, 1 repeat.")},
+        {QStringLiteral("profile"), QStringLiteral("Also print where a step's time goes: collision against the solver, contacts and rows.")},
         {QStringLiteral("robots"), QStringLiteral("Directory of robots (default robots)."), QStringLiteral("DIR"),
          QStringLiteral("robots")},
+        {QStringLiteral("sim-config"), QStringLiteral("The path to compare with the reference: a JSON SimConfig on top of the default (default: QuickStep, 20 iterations)."),
+         QStringLiteral("FILE")},
     });
     if (auto stop = parseVerbArguments(parser, arguments, verb))
         return *stop;
     if (parser.positionalArguments() != QStringList{QStringLiteral("sim")}) {
-        printUsageError(verb, QStringLiteral("usage: loco bench sim [--json] [--quick]"));
+        printUsageError(verb, QStringLiteral("usage: loco bench sim [--json] [--quick] [--profile] [--sim-config FILE]"));
         return BadInput;
     }
+    const bool given = parser.isSet(QStringLiteral("sim-config"));
+    SimConfig fast = given ? SimConfig() : fastSimConfig();
+    if (given && !loadSimConfigOption(parser.value(QStringLiteral("sim-config")), fast))
+        return BadInput;
+    const SimConfig reference = referenceSimConfig();
     const bool quick = parser.isSet(QStringLiteral("quick"));
     const double seconds = quick ? 1.0 : 10.0;
     const int repeats = quick ? 1 : 5;
@@ -152,7 +235,7 @@ int runBench(const QStringList &arguments)
         std::fprintf(stderr, "%s: no robot files (*.grid) here\n", qPrintable(dir.path()));
         return BadInput;
     }
-    std::vector<RobotFigures> all;
+    std::vector<RobotFigures> all; // per robot: reference, then fast
     std::optional<Organism> snake5;
     for (const QString &file : files) {
         const auto organism = loadOrganism(dir.filePath(file));
@@ -160,7 +243,10 @@ int runBench(const QStringList &arguments)
             return BadInput;
         if (organism->name() == "snake5")
             snake5 = organism;
-        all.push_back(measureRobot(*organism, seconds, repeats));
+        for (const auto &[path, config] : {std::pair{"reference", reference}, std::pair{"fast", fast}}) {
+            all.push_back(measureRobot(*organism, config, seconds, repeats));
+            all.back().path = path;
+        }
         if (!parser.isSet(QStringLiteral("json")))
             std::fprintf(stderr, "measured %s\n", organism->name().c_str());
     }
@@ -168,35 +254,23 @@ int runBench(const QStringList &arguments)
 
     if (parser.isSet(QStringLiteral("json"))) {
         QJsonArray robots;
-        for (const RobotFigures &f : all)
-            robots.append(QJsonObject{
-                {QStringLiteral("name"), QString::fromStdString(f.name)},
-                {QStringLiteral("steps"), static_cast<double>(f.steps)},
-                {QStringLiteral("steps_per_second"), f.stepsPerSecond},
-                {QStringLiteral("realtime_factor"), f.realtimeFactor},
-                {QStringLiteral("overhead_vs_bare_ode"), f.overheadVsBare},
-                {QStringLiteral("bare_replay_identical"), f.sameMotion},
-                {QStringLiteral("speedup_2_threads"), f.speedup2Threads},
-            });
+        for (std::size_t i = 0; i < all.size(); ++i)
+            robots.append(robotJson(all[i], i % 2 == 1 ? &all[i - 1] : nullptr));
         const QJsonObject out{
             {QStringLiteral("robots"), robots},
             {QStringLiteral("render_fps_640x480"), fps},
             {QStringLiteral("gait"), QStringLiteral("sine travelling wave c=-3, A=pi/5, f=0.2 Hz")},
             {QStringLiteral("seconds_of_gait"), seconds},
             {QStringLiteral("repeats"), repeats},
-            {QStringLiteral("dt"), SimConfig().dt},
+            {QStringLiteral("dt"), fast.dt},
             {QStringLiteral("tool"), QStringLiteral("loco " LOCO_VERSION)},
         };
         std::fputs(QJsonDocument(out).toJson(QJsonDocument::Indented).constData(), stdout);
         return Success;
     }
-    std::printf("%-10s %8s %12s %10s %10s %10s %8s\n", "robot", "steps", "steps/s", "realtime", "vs bare", "2 threads",
-                "replay");
-    for (const RobotFigures &f : all)
-        std::printf("%-10s %8lld %12.0f %9.0fx %10.3f %9.2fx %8s\n", f.name.c_str(), f.steps, f.stepsPerSecond,
-                    f.realtimeFactor, f.overheadVsBare, f.speedup2Threads, f.sameMotion ? "same" : "DIFFERS");
+    printTable(all, parser.isSet(QStringLiteral("profile")));
     std::printf("OSMesa render at 640x480: %.0f frames/s\n", fps);
-    std::printf("(dt %.4g s, %g s of the travelling-wave gait, best of %d)\n", SimConfig().dt, seconds, repeats);
+    std::printf("(dt %.4g s, %g s of the travelling-wave gait, best of %d)\n", fast.dt, seconds, repeats);
     return Success;
 }
 

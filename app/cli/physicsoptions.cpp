@@ -34,6 +34,10 @@ QList<QCommandLineOption> physicsOptions()
     QList<QCommandLineOption> options;
     for (const PhysicsOption &p : kPhysics)
         options.append({QLatin1String(p.option), QString::fromUtf8(p.help), QStringLiteral("X")});
+    options.append({QStringLiteral("solver"),
+                    QStringLiteral("ODE stepper: step (exact, the default) or quickstep (opt-in, 4-13x faster on "
+                                   "contact-rich robots, less accurate: docs/performance.md)."),
+                    QStringLiteral("NAME")});
     options.append({QStringLiteral("weights"), QStringLiteral("Fitness weights A,B of Eq. 4.1 (default 1,2)."),
                     QStringLiteral("A,B")});
     options.append({QStringLiteral("sim-config"),
@@ -50,6 +54,8 @@ QString optionForKey(const std::string &key)
     }
     if (key == "weights")
         return QStringLiteral("--weights");
+    if (key == "sim.solver")
+        return QStringLiteral("--solver");
     if (key.starts_with("sim"))
         return QStringLiteral("--sim-config ") + QString::fromStdString(key.size() > 4 ? key.substr(4) : key);
     if (key == "r_min")
@@ -61,47 +67,51 @@ QString optionForKey(const std::string &key)
     return QString::fromStdString(key);
 }
 
+bool loadSimConfigOption(const QString &path, SimConfig &config)
+{
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        printError(Error{path.toStdString(), 0, 0, "cannot open: " + file.errorString().toStdString()});
+        return false;
+    }
+    const QByteArray bytes = file.readAll();
+    QJsonParseError parseError;
+    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
+    if (parseError.error != QJsonParseError::NoError || !doc.isObject()) {
+        const QByteArray before = bytes.left(parseError.offset);
+        const int line = int(before.count('\n')) + 1;
+        const int column = int(parseError.offset - (before.lastIndexOf('\n') + 1)) + 1;
+        printError(Error{path.toStdString(), line, column,
+                         doc.isObject() || parseError.error != QJsonParseError::NoError
+                             ? "malformed JSON: " + parseError.errorString().toStdString()
+                             : "expected a JSON object of physics settings"});
+        return false;
+    }
+    // Start from the config given so that a file with a few keys changes only those.
+    QJsonObject merged = simConfigToJson(config);
+    const QJsonObject given = doc.object();
+    for (auto it = given.begin(); it != given.end(); ++it) {
+        if (!simConfigField(it.key().toStdString()) && it.key() != QLatin1String("solver")) {
+            printError(Error{path.toStdString(), 0, 0, "\"" + it.key().toStdString() + "\" is not a physics setting"});
+            return false;
+        }
+        merged.insert(it.key(), it.value());
+    }
+    std::string why;
+    const auto read = simConfigFromJson(merged, why);
+    if (!read) {
+        printError(Error{path.toStdString(), 0, 0, why});
+        return false;
+    }
+    config = *read;
+    return true;
+}
+
 bool applyPhysicsOptions(const QCommandLineParser &parser, const QString &verb, SimConfig &config,
                          FitnessWeights &weights)
 {
-    if (parser.isSet(QStringLiteral("sim-config"))) {
-        const QString path = parser.value(QStringLiteral("sim-config"));
-        QFile file(path);
-        if (!file.open(QIODevice::ReadOnly)) {
-            printError(Error{path.toStdString(), 0, 0, "cannot open: " + file.errorString().toStdString()});
-            return false;
-        }
-        const QByteArray bytes = file.readAll();
-        QJsonParseError parseError;
-        const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
-        if (parseError.error != QJsonParseError::NoError || !doc.isObject()) {
-            const QByteArray before = bytes.left(parseError.offset);
-            const int line = int(before.count('\n')) + 1;
-            const int column = int(parseError.offset - (before.lastIndexOf('\n') + 1)) + 1;
-            printError(Error{path.toStdString(), line, column,
-                             doc.isObject() || parseError.error != QJsonParseError::NoError
-                                 ? "malformed JSON: " + parseError.errorString().toStdString()
-                                 : "expected a JSON object of physics settings"});
-            return false;
-        }
-        // Start from the config given so that a file with a few keys changes only those.
-        QJsonObject merged = simConfigToJson(config);
-        const QJsonObject given = doc.object();
-        for (auto it = given.begin(); it != given.end(); ++it) {
-            if (!simConfigField(it.key().toStdString()) && it.key() != QLatin1String("solver")) {
-                printError(Error{path.toStdString(), 0, 0, "\"" + it.key().toStdString() + "\" is not a physics setting"});
-                return false;
-            }
-            merged.insert(it.key(), it.value());
-        }
-        std::string why;
-        const auto read = simConfigFromJson(merged, why);
-        if (!read) {
-            printError(Error{path.toStdString(), 0, 0, why});
-            return false;
-        }
-        config = *read;
-    }
+    if (parser.isSet(QStringLiteral("sim-config")) && !loadSimConfigOption(parser.value(QStringLiteral("sim-config")), config))
+        return false;
     bool bad = false;
     for (const PhysicsOption &p : kPhysics) {
         const auto value = numberOption(parser, QLatin1String(p.option), verb, bad);
@@ -116,6 +126,17 @@ bool applyPhysicsOptions(const QCommandLineParser &parser, const QString &verb, 
     }
     if (bad)
         return false;
+    if (parser.isSet(QStringLiteral("solver"))) {
+        const QString name = parser.value(QStringLiteral("solver"));
+        if (name == QLatin1String("step"))
+            config.solver = StepSolver::Step;
+        else if (name == QLatin1String("quickstep"))
+            config.solver = StepSolver::QuickStep;
+        else {
+            printUsageError(verb, QStringLiteral("--solver must be step or quickstep, not \"%1\"").arg(name));
+            return false;
+        }
+    }
     if (parser.isSet(QStringLiteral("weights"))) {
         const QStringList parts = parser.value(QStringLiteral("weights")).split(QLatin1Char(','));
         bool okA = false, okB = false;

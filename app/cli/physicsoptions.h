@@ -15,13 +15,18 @@
 namespace loco::cli {
 
 // The physics and fitness options `optimize` and `simulate` share:
-// --friction, --torque, --gain, --dt, --weights A,B and --sim-config FILE
+// --friction, --torque, --gain, --dt, --solver, --weights A,B and --sim-config FILE
 // (a JSON SimConfig with the keys a gait's "sim_config" records).
 QList<QCommandLineOption> physicsOptions();
 
 // The option that sets a request or SimConfig key ("sim.friction" ->
 // "--friction"), or the key itself when no option sets it alone.
 QString optionForKey(const std::string &key);
+
+// Reads a --sim-config FILE on top of `config` (a file with a few keys
+// changes only those). Prints the problem, naming the file, and returns
+// false on bad input.
+bool loadSimConfigOption(const QString &path, SimConfig &config);
 
 // The physics and weights the options give, on top of `config` and
 // `weights`: --sim-config first, then the single options. Prints the

@@ -2,6 +2,7 @@ target_sources(loco_core PRIVATE
   simconfig.h simconfig.cpp
   robotmodel.h robotmodel.cpp
   odeworld.h odeworld.cpp
+  steprandom.h steprandom.cpp
   plausibilityguard.h plausibilityguard.cpp
   failurescenario.h failurescenario.cpp
   trajectory.h trajectory.cpp

@@ -2,9 +2,32 @@
 
 #include "odeworld.h"
 
+#include <chrono>
+
 namespace loco {
 
-BareReplayResult replayBare(const RobotModel &model, const SimConfig &config, const std::vector<double> &motorLog)
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void profiledStep(OdeWorld &world, StepProfile &profile)
+{
+    const auto start = Clock::now();
+    world.collide();
+    const auto collided = Clock::now();
+    world.solve();
+    const auto solved = Clock::now();
+    profile.collideSeconds += std::chrono::duration<double>(collided - start).count();
+    profile.solveSeconds += std::chrono::duration<double>(solved - collided).count();
+    profile.contacts += world.contactCount();
+    for (int i = 0; i < world.moduleCount(); ++i)
+        profile.hingeRows += world.hingeLocked(i) ? 0 : 6;
+}
+
+} // namespace
+
+BareReplayResult replayBare(const RobotModel &model, const SimConfig &config, const std::vector<double> &motorLog,
+                            StepProfile *profile)
 {
     OdeWorld world(model, config);
     const int m = world.moduleCount();
@@ -14,7 +37,10 @@ BareReplayResult replayBare(const RobotModel &model, const SimConfig &config, co
         for (int i = 0; i < m; ++i)
             world.setMotor(i, motorLog[at + 2 * static_cast<std::size_t>(i)],
                            motorLog[at + 2 * static_cast<std::size_t>(i) + 1]);
-        world.step();
+        if (profile)
+            profiledStep(world, *profile);
+        else
+            world.step();
         ++result.steps;
     }
     for (dBodyID body : world.bodies()) {

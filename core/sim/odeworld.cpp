@@ -144,14 +144,19 @@ void OdeWorld::collidePair(dGeomID a, dGeomID b)
     m_contactsThisStep += n;
 }
 
-void OdeWorld::step()
+void OdeWorld::collide()
 {
     m_contactsThisStep = 0;
     dSpaceCollide(m_space, this, &OdeWorld::nearCallback);
     m_lastContacts = m_contactsThisStep;
-    if (m_config.solver == StepSolver::QuickStep)
+}
+
+void OdeWorld::solve()
+{
+    if (m_config.solver == StepSolver::QuickStep) {
+        const ScopedStepRandom shuffles(m_stepRandom);
         dWorldQuickStep(m_world, m_config.dt);
-    else
+    } else
         dWorldStep(m_world, m_config.dt);
     dJointGroupEmpty(m_contacts);
 }

@@ -2,6 +2,7 @@
 
 #include "robotmodel.h"
 #include "simconfig.h"
+#include "steprandom.h"
 #include "worldsnapshot.h"
 
 #include <ode/ode.h>
@@ -24,8 +25,15 @@ public:
     OdeWorld &operator=(const OdeWorld &) = delete;
 
     // Collision detection, one dWorldStep/dWorldQuickStep of config.dt, and
-    // clearing the contacts.
-    void step();
+    // clearing the contacts: collide() then solve().
+    void step()
+    {
+        collide();
+        solve();
+    }
+    // The two halves of step(), apart so a profile can time them.
+    void collide();
+    void solve();
 
     int moduleCount() const { return static_cast<int>(m_hinges.size()); }
     // Hinge angle of module `index` (0-based), positive as in docs/robot-format.md.
@@ -59,6 +67,7 @@ private:
     std::vector<Eigen::Vector3d> m_halfInBody;   // per half, offset in its part's frame
     std::vector<dJointID> m_hinges;          // per module, nullptr when locked
     std::vector<Eigen::Vector3d> m_centreInBody; // per module, in its body half's part frame
+    StepRandom m_stepRandom;                 // QuickStep's row shuffles (steprandom.h)
     int m_lastContacts = 0;
     int m_contactsThisStep = 0;
 };

@@ -41,6 +41,22 @@ std::string number(double v)
 
 } // namespace
 
+SimConfig referenceSimConfig()
+{
+    SimConfig config;
+    config.solver = StepSolver::Step;
+    config.contactsPerPair = 4;
+    return config;
+}
+
+SimConfig fastSimConfig()
+{
+    SimConfig config;
+    config.solver = StepSolver::QuickStep;
+    config.quickStepIterations = 20;
+    return config;
+}
+
 std::string_view solverName(StepSolver s)
 {
     return s == StepSolver::Step ? "step" : "quickstep";

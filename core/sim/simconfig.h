@@ -43,6 +43,17 @@ struct SimConfig
 
 std::string_view solverName(StepSolver s);
 
+// The reference path every faster one is measured against (docs/performance.md):
+// dWorldStep with up to four contacts per touching pair, the physics every
+// result before the contact-rich speed-up was computed with.
+SimConfig referenceSimConfig();
+
+// The opt-in fast path: dWorldQuickStep (20 iterations), with each world's
+// own constraint shuffles so results stay bit-identical across threads
+// (steprandom.h). 4-13x faster on contact-rich robots but not accurate
+// enough to be the default (docs/performance.md, "Contact-rich robots").
+SimConfig fastSimConfig();
+
 // One numeric field of SimConfig: its key in files and on the command line
 // (as written in gaits' "sim_config"), and the range a simulation accepts.
 struct SimConfigField

@@ -151,10 +151,14 @@ TEST_F(CliEngine, BenchQuickReportsEveryRobot)
     ASSERT_EQ(run.exitCode, 0) << run.err.toStdString();
     const QJsonObject out = parseJson(run);
     const QJsonArray robots = out[QStringLiteral("robots")].toArray();
-    EXPECT_EQ(robots.size(), robotFiles().size());
+    EXPECT_EQ(robots.size(), 2 * robotFiles().size()) << "each robot on the reference and the fast path";
     for (const QJsonValue &r : robots) {
         const QJsonObject robot = r.toObject();
         EXPECT_FALSE(robot[QStringLiteral("name")].toString().isEmpty());
+        const bool fast = robot[QStringLiteral("path")].toString() == QLatin1String("fast");
+        EXPECT_EQ(robot[QStringLiteral("solver")].toString(), fast ? QStringLiteral("quickstep(20)") : QStringLiteral("step"));
+        EXPECT_EQ(robot.contains(QStringLiteral("speed_vs_reference")), fast);
+        EXPECT_GT(robot[QStringLiteral("profile")].toObject()[QStringLiteral("rows_per_step")].toDouble(), 0.0);
         for (const char *key : {"steps_per_second", "realtime_factor", "overhead_vs_bare_ode", "speedup_2_threads"})
             EXPECT_GT(robot[QLatin1String(key)].toDouble(), 0.0) << key;
         EXPECT_TRUE(robot[QStringLiteral("bare_replay_identical")].toBool()) << robot[QStringLiteral("name")].toString().toStdString();

@@ -178,6 +178,7 @@ TEST_F(CliOptimize, EveryBadRequestFieldNamesItsOptionAndRange)
         {{QStringLiteral("--gain"), QStringLiteral("2000")}, QStringLiteral("--gain must be in (0, 1000] 1/s")},
         {{QStringLiteral("--dt"), QStringLiteral("0.5")}, QStringLiteral("--dt must be in (0, 0.1] s")},
         {{QStringLiteral("--friction"), QStringLiteral("slippery")}, QStringLiteral("--friction")},
+        {{QStringLiteral("--solver"), QStringLiteral("fast")}, QStringLiteral("--solver must be step or quickstep, not \"fast\"")},
         {{QStringLiteral("--weights"), QStringLiteral("1")}, QStringLiteral("--weights must be A,B with both in [0, 1000]")},
         {{QStringLiteral("--weights"), QStringLiteral("1,-2")}, QStringLiteral("--weights must be A,B with both in [0, 1000]")},
         {{QStringLiteral("--vmax"), QStringLiteral("2")}, QStringLiteral("--vmax must be in (0, 1]")},
@@ -204,6 +205,24 @@ TEST_F(CliOptimize, EveryBadRequestFieldNamesItsOptionAndRange)
         EXPECT_TRUE(run.err.contains(c.message)) << run.err.toStdString() << " | wanted: " << c.message.toStdString();
         EXPECT_TRUE(run.out.isEmpty()) << run.out.toStdString();
     }
+}
+
+// The opt-in fast path is recorded like any physics setting: the gait says
+// which solver found it, and simulating it uses that solver again.
+TEST_F(CliOptimize, TheQuickStepSolverIsRecordedAndReplayed)
+{
+    const Result run = loco(optimizeArgs({QStringLiteral("--solver"), QStringLiteral("quickstep"), QStringLiteral("--iterations"),
+                                          QStringLiteral("3"), QStringLiteral("--out"), file("fast.json")}));
+    ASSERT_EQ(run.exitCode, 0) << run.err.toStdString();
+    const QJsonObject result = parseJson(run.out);
+    EXPECT_EQ(result[QStringLiteral("request")].toObject()[QStringLiteral("sim")].toObject()[QStringLiteral("solver")].toString(),
+              QStringLiteral("quickstep"));
+    const Result again = loco({QStringLiteral("simulate"), QStringLiteral("robots/snake4.grid"), QStringLiteral("--gait"),
+                               file("fast.json"), QStringLiteral("--seconds"), QStringLiteral("3"), QStringLiteral("--json")});
+    ASSERT_EQ(again.exitCode, 0) << again.err.toStdString();
+    const QJsonObject simulated = parseJson(again.out);
+    EXPECT_EQ(simulated[QStringLiteral("sim_config")].toObject()[QStringLiteral("solver")].toString(), QStringLiteral("quickstep"));
+    EXPECT_EQ(simulated[QStringLiteral("fitness")].toDouble(), result[QStringLiteral("best_fitness")].toDouble());
 }
 
 TEST_F(CliOptimize, PhysicsAndWeightsReachTheGaitAndACheckpointResumesWithThem)

@@ -113,6 +113,23 @@ TEST(OptimizationRun, SameResultOnOneAndTwoThreads)
     EXPECT_EQ(one.second, two.second);
 }
 
+// The opt-in QuickStep path on the most contact-rich robot: each world
+// draws its own constraint shuffles, so the thread count cannot change them.
+TEST(OptimizationRun, QuickStepGivesTheSameQuadrupedResultOnOneAndTwoThreads)
+{
+    auto bestAfter = [](int threads) {
+        Evaluator evaluator(threads);
+        EvaluationSettings settings;
+        settings.duration = 1.0;
+        OptimizationRun run(LocomotionProblem(robot("quadruped"), CpgKind::Sine, settings, fastSimConfig(), FailureTraining{}), "cmaes", 3);
+        run.run(evaluator, RunBudget{3, 0}, {});
+        return std::pair{run.optimizer().stats().best, run.optimizer().stats().bestFitness};
+    };
+    const auto one = bestAfter(1), two = bestAfter(2);
+    EXPECT_EQ(one.first, two.first);
+    EXPECT_EQ(one.second, two.second);
+}
+
 TEST(OptimizationRun, ResumedRunEndsIdenticalToAnUninterruptedOne)
 {
     for (const char *method : {"pso", "fe-pso", "ga", "cmaes"}) {

@@ -1800,6 +1800,22 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Eq. 4.1: b penalises each radian of heading change (thesis: 2)</source>
         <translation>Rov. 4.1: b penalizuje každý radián změny směru (diplomová práce: 2)</translation>
     </message>
+    <message>
+        <source>S&amp;olver:</source>
+        <translation>Ř&amp;ešič:</translation>
+    </message>
+    <message>
+        <source>Exact (dWorldStep)</source>
+        <translation>Přesný (dWorldStep)</translation>
+    </message>
+    <message>
+        <source>Fast, approximate (QuickStep)</source>
+        <translation>Rychlý, přibližný (QuickStep)</translation>
+    </message>
+    <message>
+        <source>Exact is the default. QuickStep runs robots with many ground contacts 2-5 times faster, but its gaits move differently and may not walk on the exact solver</source>
+        <translation>Výchozí je přesný řešič. QuickStep simuluje roboty s mnoha body dotyku se zemí 2–5krát rychleji, jeho chůze se ale pohybují jinak a s přesným řešičem nemusí chodit</translation>
+    </message>
 </context>
 <context>
     <name>loco::PlaybackBar</name>

@@ -14,6 +14,7 @@
 #include "optimizer/progressplot.h"
 
 #include <QApplication>
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QMenuBar>
 #include <QAbstractButton>
@@ -189,15 +190,21 @@ private Q_SLOTS:
             QCOMPARE(friction->value(), 1.0); // SimConfig's defaults
             QCOMPARE(torque->value(), 16.0);
             QCOMPARE(weightB->value(), 2.0);
+            auto *solver = window.findChild<QComboBox *>(QStringLiteral("solverCombo"));
+            QVERIFY(solver);
+            QCOMPARE(solver->currentIndex(), 0); // exact, the default
             friction->setValue(0.3);
             torque->setValue(9.5);
+            solver->setCurrentIndex(1);
             weightB->setValue(1.0);
             // The next run and the travelling wave in the view use them.
             const OptimizationRequest request = window.optimizerPanel()->settings();
             QCOMPARE(request.sim.friction, 0.3);
             QCOMPARE(request.sim.torqueLimit, 9.5);
             QCOMPARE(request.weights.b, 1.0);
+            QVERIFY(request.sim.solver == StepSolver::QuickStep);
             QCOMPARE(window.simView()->waveConfig().friction, 0.3);
+            QVERIFY(window.simView()->waveConfig().solver == StepSolver::QuickStep);
             QCOMPARE(window.simView()->waveConfig().torqueLimit, 9.5);
             QVERIFY(window.saveProjectAs(project));
         }
@@ -207,6 +214,7 @@ private Q_SLOTS:
         QCOMPARE(reopened.optimizerPanel()->settings().weights.b, 1.0);
         QCOMPARE(reopened.simView()->waveConfig().friction, 0.3);
         QCOMPARE(reopened.findChild<QDoubleSpinBox *>(QStringLiteral("torqueSpin"))->value(), 9.5);
+        QVERIFY(reopened.optimizerPanel()->settings().sim.solver == StepSolver::QuickStep);
     }
 
     void invalidGridOpensAsDraftWhenAsked()

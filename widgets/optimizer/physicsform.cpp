@@ -1,5 +1,6 @@
 #include "physicsform.h"
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFormLayout>
@@ -32,6 +33,17 @@ PhysicsForm::PhysicsForm(QWidget *parent) : QGroupBox(parent)
     m_torque = addField(form, m_torqueLabel, "torqueSpin", simConfigField("torque_limit"), 1, 1);
     m_gain = addField(form, m_gainLabel, "gainSpin", simConfigField("gain"), 1, 0.5);
     m_dt = addField(form, m_dtLabel, "dtSpin", simConfigField("dt"), 4, 0.001);
+    m_solverLabel = new QLabel(this);
+    m_solver = new QComboBox(this);
+    m_solver->setObjectName(QStringLiteral("solverCombo"));
+    m_solver->addItem(QString(), static_cast<int>(StepSolver::Step));
+    m_solver->addItem(QString(), static_cast<int>(StepSolver::QuickStep));
+    m_solverLabel->setBuddy(m_solver);
+    form->addRow(m_solverLabel, m_solver);
+    connect(m_solver, &QComboBox::currentIndexChanged, this, [this] {
+        if (!m_updating)
+            Q_EMIT changed();
+    });
     for (auto [spin, label, name] : {std::tuple{&m_weightA, &m_weightALabel, "weightASpin"},
                                      std::tuple{&m_weightB, &m_weightBLabel, "weightBSpin"}}) {
         *label = new QLabel(this);
@@ -76,6 +88,7 @@ SimConfig PhysicsForm::config() const
     c.torqueLimit = m_torque->value();
     c.gain = m_gain->value();
     c.dt = m_dt->value();
+    c.solver = static_cast<StepSolver>(m_solver->currentData().toInt());
     return c;
 }
 
@@ -92,6 +105,7 @@ void PhysicsForm::setValues(const SimConfig &config, const FitnessWeights &weigh
     m_torque->setValue(config.torqueLimit);
     m_gain->setValue(config.gain);
     m_dt->setValue(config.dt);
+    m_solver->setCurrentIndex(m_solver->findData(static_cast<int>(config.solver)));
     m_weightA->setValue(weights.a);
     m_weightB->setValue(weights.b);
     m_updating = false;
@@ -111,6 +125,11 @@ void PhysicsForm::retranslate()
     m_dtLabel->setText(tr("Time &step:"));
     m_dt->setSuffix(tr(" s"));
     m_dt->setToolTip(tr("Physics and CPG step (default 0.01 s); fitness is compared only at equal steps"));
+    m_solverLabel->setText(tr("S&olver:"));
+    m_solver->setItemText(0, tr("Exact (dWorldStep)"));
+    m_solver->setItemText(1, tr("Fast, approximate (QuickStep)"));
+    m_solver->setToolTip(tr("Exact is the default. QuickStep runs robots with many ground contacts 2-5 times "
+                            "faster, but its gaits move differently and may not walk on the exact solver"));
     m_weightALabel->setText(tr("Distance weight &a:"));
     m_weightA->setToolTip(tr("Eq. 4.1: a rewards each module length moved (thesis: 1)"));
     m_weightBLabel->setText(tr("Heading weight &b:"));

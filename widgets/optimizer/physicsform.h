@@ -5,6 +5,7 @@
 
 #include <QGroupBox>
 
+class QComboBox;
 class QDoubleSpinBox;
 class QFormLayout;
 class QLabel;
@@ -13,7 +14,8 @@ namespace loco {
 
 // The physics and fitness weights an optimization runs with, as a group of
 // the Optimizer dock: friction, motor torque limit and gain, the time step,
-// and Eq. 4.1's a and b. The other SimConfig values pass through unchanged.
+// the solver (exact, or the opt-in fast QuickStep) and Eq. 4.1's a and b.
+// The other SimConfig values pass through unchanged.
 class PhysicsForm final : public QGroupBox
 {
     Q_OBJECT
@@ -40,7 +42,8 @@ private:
 
     SimConfig m_config; // the values this form does not show
     QLabel *m_frictionLabel = nullptr, *m_torqueLabel = nullptr, *m_gainLabel = nullptr, *m_dtLabel = nullptr,
-           *m_weightALabel = nullptr, *m_weightBLabel = nullptr;
+           *m_solverLabel = nullptr, *m_weightALabel = nullptr, *m_weightBLabel = nullptr;
+    QComboBox *m_solver = nullptr;
     QDoubleSpinBox *m_friction = nullptr, *m_torque = nullptr, *m_gain = nullptr, *m_dt = nullptr,
                    *m_weightA = nullptr, *m_weightB = nullptr;
     bool m_updating = false;

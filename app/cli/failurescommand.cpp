@@ -3,7 +3,9 @@
 #include "clisupport.h"
 #include "exitcode.h"
 #include "gaitsetup.h"
-#include "optim/locomotionproblem.h"
+#include "optim/evaluator.h"
+#include "optim/failurematrix.h"
+#include "optim/failuretraining.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -61,17 +63,15 @@ int runFailures(const QStringList &arguments)
         printUsageError(verb, QStringLiteral("--max-failed must be 0..%1").arg(m));
         return BadInput;
     }
-    EvaluationSettings settings{loaded->gait.task, loaded->gait.weights, seconds.value_or(loaded->gait.duration)};
-    if (!(settings.duration > 0 && settings.duration <= 600)) {
+    const double duration = seconds.value_or(loaded->gait.duration);
+    if (!(duration > 0 && duration <= 600)) {
         printUsageError(verb, QStringLiteral("--seconds must be in (0, 600]"));
         return BadInput;
     }
-    const LocomotionProblem problem(loaded->organism, loaded->gait.kind, settings, loaded->gait.config, FailureTraining());
     const std::vector<FailureScenario> scenarios = stuckCombinations(m, static_cast<int>(maxFailed));
-    const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(loaded->gait.parameters.data(),
-                                                                 static_cast<Eigen::Index>(loaded->gait.parameters.size()));
     Evaluator evaluator(static_cast<int>(threads));
-    const std::vector<double> fitness = problem.evaluateEach({x}, scenarios, evaluator).front();
+    const std::vector<double> fitness =
+        *fitnessUnderFailures(loaded->organism, loaded->gait, duration, scenarios, evaluator);
 
     // Healthy (scenario 0) first, then the rest by fitness, best first.
     std::vector<std::size_t> order(scenarios.size());
@@ -90,7 +90,7 @@ int runFailures(const QStringList &arguments)
         }
         const QJsonObject out{{QStringLiteral("robot"), QString::fromStdString(loaded->organism.name())},
                               {QStringLiteral("max_failed"), static_cast<int>(maxFailed)},
-                              {QStringLiteral("seconds"), settings.duration},
+                              {QStringLiteral("seconds"), duration},
                               {QStringLiteral("scenarios"), rows}};
         std::fputs(QJsonDocument(out).toJson(QJsonDocument::Indented).constData(), stdout);
         return Success;

@@ -2,6 +2,7 @@
 
 #include "gait/gait.h"
 #include "optim/bestgait.h"
+#include "optim/failurematrix.h"
 #include "optim/optimizationrun.h"
 
 #include <QJsonArray>
@@ -39,12 +40,9 @@ std::string settingOr(const PlannedRun &run, std::string_view name, const char *
 // The best gait under every scenario of at most K stuck modules, healthy first.
 QByteArray failuresCsv(const LocomotionProblem &problem, const Gait &gait, int maxFailed, Evaluator &evaluator)
 {
-    const LocomotionProblem healthy(problem.organism(), problem.kind(), problem.settings(), problem.config(),
-                                    FailureTraining());
     const std::vector<FailureScenario> scenarios = stuckCombinations(problem.organism().moduleCount(), maxFailed);
-    const Eigen::VectorXd x =
-        Eigen::Map<const Eigen::VectorXd>(gait.parameters.data(), static_cast<Eigen::Index>(gait.parameters.size()));
-    const std::vector<double> fitness = healthy.evaluateEach({x}, scenarios, evaluator).front();
+    const std::vector<double> fitness =
+        *fitnessUnderFailures(problem.organism(), gait, problem.settings().duration, scenarios, evaluator);
     std::string csv = "scenario,failed_count,failed_modules,fitness\n";
     for (std::size_t i = 0; i < scenarios.size(); ++i) {
         std::string text = scenarios[i].toString(), modules;

@@ -7,6 +7,7 @@ target_sources(loco_core PRIVATE
   batchspreader.h
   evaluator.h evaluator.cpp
   failuretraining.h failuretraining.cpp
+  failurematrix.h failurematrix.cpp
   locomotionproblem.h locomotionproblem.cpp
   progressrecord.h progressrecord.cpp
   optimizerfactory.h optimizerfactory.cpp

@@ -1,6 +1,7 @@
 target_sources(loco_core PRIVATE
   simconfig.h simconfig.cpp
   robotmodel.h robotmodel.cpp
+  heading.h heading.cpp
   odeworld.h odeworld.cpp
   steprandom.h steprandom.cpp
   plausibilityguard.h plausibilityguard.cpp

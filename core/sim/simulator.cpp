@@ -1,6 +1,6 @@
 #include "simulator.h"
 
-#include "fitness/heading.h"
+#include "heading.h"
 #include "motorcommand.h"
 #include "odeworld.h"
 #include "plausibilityguard.h"

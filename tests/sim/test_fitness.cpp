@@ -1,7 +1,7 @@
 // Fitness tasks and the organism heading (docs/simulation.md).
 #include "simtestsupport.h"
 
-#include "fitness/heading.h"
+#include "sim/heading.h"
 #include "fitness/task.h"
 
 using namespace loco;

@@ -2,8 +2,8 @@
 
 #include "cpg/cpg.h"
 #include "optim/evaluator.h"
+#include "optim/failurematrix.h"
 #include "optim/failuretraining.h"
-#include "optim/locomotionproblem.h"
 
 #include <QMetaObject>
 
@@ -74,38 +74,25 @@ void FailureMatrixJob::run(FailureMatrix matrix)
     const int total = static_cast<int>(m_input.gaits.size() * scenarioCount);
     try {
         Evaluator evaluator(m_input.threads);
-        // Batches of one scenario per thread: cancelling waits for at most
-        // one simulation per thread, and the values do not depend on the
-        // batching (each simulation is independent and deterministic).
-        const std::size_t batch = static_cast<std::size_t>(std::max(1, evaluator.threads()));
         int done = 0;
         for (const Gait &gait : m_input.gaits) {
-            const EvaluationSettings settings{gait.task, gait.weights,
-                                              m_input.seconds > 0 ? m_input.seconds : gait.duration};
+            const double seconds = m_input.seconds > 0 ? m_input.seconds : gait.duration;
             if (matrix.seconds <= 0)
-                matrix.seconds = settings.duration;
-            const LocomotionProblem problem(m_input.organism, gait.kind, settings, gait.config, FailureTraining());
-            const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(gait.parameters.data(),
-                                                                         static_cast<Eigen::Index>(gait.parameters.size()));
-            std::vector<double> row;
-            row.reserve(scenarioCount);
-            for (std::size_t first = 0; first < scenarioCount; first += batch) {
-                if (m_cancel.load()) {
-                    post([this] {
-                        m_running = false;
-                        Q_EMIT cancelled();
-                    });
-                    return;
-                }
-                const auto begin = matrix.scenarios.begin() + static_cast<std::ptrdiff_t>(first);
-                const std::vector<FailureScenario> some(begin, begin + static_cast<std::ptrdiff_t>(
-                                                                           std::min(batch, scenarioCount - first)));
-                const std::vector<double> values = problem.evaluateEach({x}, some, evaluator).front();
-                row.insert(row.end(), values.begin(), values.end());
-                done += static_cast<int>(values.size());
-                post([this, done, total] { Q_EMIT progress(done, total); });
+                matrix.seconds = seconds;
+            auto row = fitnessUnderFailures(m_input.organism, gait, seconds, matrix.scenarios, evaluator,
+                                            [&](int doneInRow, int) {
+                                                post([this, now = done + doneInRow, total] { Q_EMIT progress(now, total); });
+                                                return !m_cancel.load();
+                                            });
+            if (!row) {
+                post([this] {
+                    m_running = false;
+                    Q_EMIT cancelled();
+                });
+                return;
             }
-            matrix.fitness.push_back(std::move(row));
+            done += static_cast<int>(scenarioCount);
+            matrix.fitness.push_back(std::move(*row));
         }
     } catch (const std::exception &e) {
         post([this, message = QString::fromLocal8Bit(e.what())] {

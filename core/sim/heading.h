@@ -6,6 +6,8 @@
 
 namespace loco {
 
+// Measured by the simulator while it runs (it needs it every step), read
+// by fitness through SimResult::headingChange.
 // The organism's heading change between two poses: the rotation about z that
 // best maps the start module centres onto the current ones (2-D Procrustes
 // fit of the centred x-y positions), in (-π, π], counter-clockwise positive.

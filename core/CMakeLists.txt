@@ -1,5 +1,7 @@
 add_library(loco_core STATIC
   error.h error.cpp
+  qtstring.h
+  atomicfile.h atomicfile.cpp
   organism/orientation.h organism/orientation.cpp
   organism/organism.h organism/organism.cpp
   organism/gridlimits.h

@@ -60,7 +60,7 @@ double bestTime(int repeats, F &&work)
 RobotFigures measureRobot(const Organism &organism, const SimConfig &config, double seconds, int repeats)
 {
     const Simulator simulator(organism, config);
-    const std::vector<double> wave = travellingWave(organism.moduleCount(), -3.0, M_PI / 5, 0.2);
+    const std::vector<double> wave = forwardWave(organism.moduleCount());
     const EvaluationSettings settings{Task::Forward, {}, seconds};
     auto once = [&] { return evaluate(simulator, CpgKind::Sine, wave, settings); };
 
@@ -116,7 +116,7 @@ double measureRenderFps(const Organism &organism, int frames)
         return true;
     };
     options.observeEvery = 50;
-    evaluate(simulator, CpgKind::Sine, travellingWave(organism.moduleCount(), -3.0, M_PI / 5, 0.2),
+    evaluate(simulator, CpgKind::Sine, forwardWave(organism.moduleCount()),
              {Task::Forward, {}, 2.0}, options);
     const Camera camera = Camera::framing(last, 640.0 / 480.0);
     renderer.render(last, camera); // first frame pays for shader compilation

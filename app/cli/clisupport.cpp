@@ -2,8 +2,7 @@
 
 #include "exitcode.h"
 #include "organism/gridfile.h"
-
-#include <QSaveFile>
+#include "atomicfile.h"
 
 #include <cmath>
 #include <cstdio>
@@ -82,11 +81,7 @@ std::optional<FailureScenario> failOption(const QCommandLineParser &parser, int 
 
 bool writeTextFile(const QString &path, const std::string &text)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return false;
-    file.write(text.data(), static_cast<qint64>(text.size()));
-    return file.commit();
+    return !writeFileAtomically(path, QByteArray::fromStdString(text));
 }
 
 } // namespace loco::cli

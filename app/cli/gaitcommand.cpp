@@ -47,8 +47,8 @@ int runGait(const QStringList &arguments)
         return BadInput;
     }
     bool bad = false;
-    const double c = numberOption(parser, QStringLiteral("c"), verb, bad).value_or(-3.0);
-    const double amplitude = numberOption(parser, QStringLiteral("amplitude"), verb, bad).value_or(M_PI / 5);
+    const double c = numberOption(parser, QStringLiteral("c"), verb, bad).value_or(kForwardWave.c);
+    const double amplitude = numberOption(parser, QStringLiteral("amplitude"), verb, bad).value_or(kForwardWave.amplitude);
     const double frequency = numberOption(parser, QStringLiteral("frequency"), verb, bad)
                                  .value_or(cpgParameterSpecs(*kind, 1).front().upper); // the kind's upper bound
     if (bad)
@@ -62,9 +62,7 @@ int runGait(const QStringList &arguments)
         return BadInput;
 
     Gait gait = gaitFor(*organism, *kind, travellingWave(*kind, organism->moduleCount(), c, amplitude, frequency));
-    char method[128];
-    std::snprintf(method, sizeof method, "wave c=%.17g amplitude=%.17g frequency=%.17g", c, amplitude, frequency);
-    gait.provenance.method = method;
+    gait.provenance.method = waveProvenance(c, amplitude, frequency);
     if (!parser.isSet(QStringLiteral("no-score"))) {
         const Simulator simulator(*organism, gait.config, gait.failures);
         gait.fitness = evaluate(simulator, gait.kind, gait.parameters,

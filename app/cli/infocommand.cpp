@@ -3,6 +3,7 @@
 #include "exitcode.h"
 #include "organism/gridfile.h"
 #include "organism/parametercounts.h"
+#include "qtstring.h"
 
 #include <QCommandLineParser>
 #include <QJsonArray>
@@ -14,11 +15,6 @@
 namespace loco::cli {
 
 namespace {
-
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
 
 QJsonObject toJson(const Organism &organism)
 {

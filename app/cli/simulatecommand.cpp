@@ -7,6 +7,7 @@
 #include "gait/simconfigjson.h"
 #include "gaitsetup.h"
 #include "physicsoptions.h"
+#include "qtstring.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -15,15 +16,6 @@
 #include <cstdio>
 
 namespace loco::cli {
-
-namespace {
-
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
-
-} // namespace
 
 int runSimulate(const QStringList &arguments)
 {

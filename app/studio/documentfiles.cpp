@@ -6,6 +6,7 @@
 #include "project/projectfile.h"
 #include "recentfiles.h"
 #include "studiodocument.h"
+#include "atomicfile.h"
 
 #include <QDateTime>
 #include <QDir>
@@ -13,7 +14,6 @@
 #include <QFileInfo>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QUndoStack>
 #include <QWidget>
 
@@ -160,10 +160,8 @@ bool DocumentFiles::saveProject(const QString &path)
 
 bool DocumentFiles::saveGrid(const QString &path)
 {
-    QSaveFile file(path);
-    const QByteArray text = gridTextOf(*m_document).toUtf8();
-    if (!file.open(QIODevice::WriteOnly) || file.write(text) != text.size() || !file.commit()) {
-        QMessageBox::warning(m_window, tr("Cannot save"), tr("%1: %2").arg(path, file.errorString()));
+    if (auto why = writeFileAtomically(path, gridTextOf(*m_document).toUtf8())) {
+        QMessageBox::warning(m_window, tr("Cannot save"), tr("%1: %2").arg(path, QString::fromStdString(*why)));
         return false;
     }
     const QString absolute = QFileInfo(path).absoluteFilePath();

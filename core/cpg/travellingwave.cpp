@@ -3,6 +3,7 @@
 #include "cpg.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace loco {
 
@@ -23,6 +24,18 @@ std::vector<double> travellingWave(CpgKind kind, int modules, double c, double a
     std::vector<double> parameters = travellingWave(modules, c, amplitude, frequency);
     parameters.resize(cpgParameterCount(kind, modules), 0.0); // the nonlinear kinds' couplings
     return parameters;
+}
+
+std::vector<double> forwardWave(int modules)
+{
+    return travellingWave(modules, kForwardWave.c, kForwardWave.amplitude, kForwardWave.frequency);
+}
+
+std::string waveProvenance(double c, double amplitude, double frequency)
+{
+    char text[128];
+    std::snprintf(text, sizeof text, "wave c=%.17g amplitude=%.17g frequency=%.17g", c, amplitude, frequency);
+    return text;
 }
 
 } // namespace loco

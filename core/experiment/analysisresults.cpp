@@ -1,7 +1,8 @@
 #include "experiment/analysisresults.h"
 
+#include "atomicfile.h"
+
 #include <QDir>
-#include <QSaveFile>
 
 namespace loco {
 
@@ -32,11 +33,8 @@ std::optional<Error> writeAnalysisTables(const QString &dir, const AnalysisResul
         return Error{QDir::toNativeSeparators(tables).toStdString(), 0, 0, "cannot create the folder"};
     for (const auto &[name, text] : results.tables) {
         const QString path = QDir(tables).filePath(QString::fromStdString(name));
-        QSaveFile file(path);
-        const QByteArray bytes = QByteArray::fromStdString(text);
-        if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
-            return Error{QDir::toNativeSeparators(path).toStdString(), 0, 0,
-                         "cannot write: " + file.errorString().toStdString()};
+        if (auto why = writeFileAtomically(path, QByteArray::fromStdString(text)))
+            return Error{QDir::toNativeSeparators(path).toStdString(), 0, 0, *why};
     }
     return std::nullopt;
 }

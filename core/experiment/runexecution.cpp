@@ -4,6 +4,7 @@
 #include "optim/bestgait.h"
 #include "optim/failurematrix.h"
 #include "optim/optimizationrun.h"
+#include "qtstring.h"
 
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -16,11 +17,6 @@
 namespace loco {
 
 namespace {
-
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
 
 const SettingValue *findSetting(const PlannedRun &run, std::string_view name)
 {

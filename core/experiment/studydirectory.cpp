@@ -1,5 +1,7 @@
 #include "studydirectory.h"
 
+#include "atomicfile.h"
+
 #include <QCryptographicHash>
 #include <QDateTime>
 #include <QDir>
@@ -7,7 +9,6 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLocale>
-#include <QSaveFile>
 
 #include <cmath>
 #include <cstdio>
@@ -18,9 +19,8 @@ namespace {
 
 std::optional<std::string> writeAtomically(const QString &path, const QByteArray &bytes)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
-        return path.toStdString() + ": cannot write: " + file.errorString().toStdString();
+    if (auto why = writeFileAtomically(path, bytes))
+        return path.toStdString() + ": " + *why;
     return std::nullopt;
 }
 

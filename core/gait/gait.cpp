@@ -2,23 +2,19 @@
 
 #include "cpg/cpg.h"
 #include "simconfigjson.h"
+#include "atomicfile.h"
+#include "qtstring.h"
 
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 #include <cmath>
 
 namespace loco {
 
 namespace {
-
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
 
 // Line and column (1-based) of a byte offset, for JSON parse errors.
 std::pair<int, int> lineColumn(std::string_view text, qsizetype offset)
@@ -209,13 +205,8 @@ std::optional<Gait> loadGaitFile(const std::string &path, Error &error)
 
 std::optional<Error> saveGaitFile(const Gait &gait, const std::string &path)
 {
-    QSaveFile file(QString::fromStdString(path));
-    if (!file.open(QIODevice::WriteOnly))
-        return Error{path, 0, 0, "cannot write: " + file.errorString().toStdString()};
-    const std::string json = gaitToJson(gait);
-    file.write(json.data(), static_cast<qint64>(json.size()));
-    if (!file.commit())
-        return Error{path, 0, 0, "cannot write: " + file.errorString().toStdString()};
+    if (auto why = writeFileAtomically(QString::fromStdString(path), QByteArray::fromStdString(gaitToJson(gait))))
+        return Error{path, 0, 0, *why};
     return std::nullopt;
 }
 

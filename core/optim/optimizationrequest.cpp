@@ -1,6 +1,7 @@
 #include "optimizationrequest.h"
 
 #include "gait/simconfigjson.h"
+#include "qtstring.h"
 
 #include <QJsonArray>
 
@@ -9,11 +10,6 @@
 namespace loco {
 
 namespace {
-
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
 
 RequestError problemAt(const char *key, const QString &message)
 {

@@ -1,13 +1,13 @@
 #include "optimizationrun.h"
 
 #include "structuredstarts.h"
-
 #include "gait/simconfigjson.h"
+#include "atomicfile.h"
+#include "qtstring.h"
 
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
-#include <QSaveFile>
 
 #include <algorithm>
 #include <chrono>
@@ -22,11 +22,6 @@ constexpr const char *kCheckpointFormat = "locostudio-checkpoint";
 // 2: fitness counts distance in module lengths. A version 1 checkpoint's
 // optimizer state holds fitness in metres, so it cannot be continued.
 constexpr int kCheckpointVersion = 2;
-
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
 
 QJsonArray scenarioList(const std::vector<FailureScenario> &scenarios)
 {
@@ -289,13 +284,7 @@ bool OptimizationRun::restore(const QJsonObject &c, std::string &error)
 
 std::optional<std::string> saveCheckpointFile(const QJsonObject &checkpoint, const std::string &path)
 {
-    QSaveFile file(QString::fromStdString(path));
-    if (!file.open(QIODevice::WriteOnly))
-        return "cannot write: " + file.errorString().toStdString();
-    file.write(QJsonDocument(checkpoint).toJson(QJsonDocument::Compact));
-    if (!file.commit())
-        return "cannot write: " + file.errorString().toStdString();
-    return std::nullopt;
+    return writeFileAtomically(QString::fromStdString(path), QJsonDocument(checkpoint).toJson(QJsonDocument::Compact));
 }
 
 std::optional<QJsonObject> loadCheckpointFile(const std::string &path, std::string &error)

@@ -2,10 +2,10 @@
 
 #include "gridlimits.h"
 #include "gridwriter.h"
+#include "atomicfile.h"
 
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
 
 namespace loco {
 
@@ -31,13 +31,8 @@ GridParseResult loadGridFile(const std::string &path)
 
 std::optional<Error> saveGridFile(const Organism &organism, const std::string &path)
 {
-    QSaveFile file(QString::fromStdString(path));
-    if (!file.open(QIODevice::WriteOnly))
-        return Error{path, 0, 0, "cannot write: " + file.errorString().toStdString()};
-    const std::string text = writeGrid(organism);
-    file.write(text.data(), static_cast<qint64>(text.size()));
-    if (!file.commit())
-        return Error{path, 0, 0, "cannot write: " + file.errorString().toStdString()};
+    if (auto why = writeFileAtomically(QString::fromStdString(path), QByteArray::fromStdString(writeGrid(organism))))
+        return Error{path, 0, 0, *why};
     return std::nullopt;
 }
 

@@ -24,11 +24,8 @@ inline Organism fromGrid(const std::string &text)
     return r.organism;
 }
 
-// The forward travelling wave of `loco gait wave` (c = -3, A = π/5, f = 0.2).
-inline std::vector<double> forwardWave(int modules)
-{
-    return travellingWave(modules, -3.0, M_PI / 5, 0.2);
-}
+// The forward travelling wave of `loco gait wave` (kForwardWave).
+using loco::forwardWave;
 
 inline const char *const kShippedRobots[] = {"snake3", "snake4", "snake5", "cross", "s-shape", "quadruped", "lizard"};
 

@@ -1,6 +1,7 @@
 #include "optimizationform.h"
 
 #include "physicsform.h"
+#include "qtstring.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -24,11 +25,6 @@ namespace loco {
 namespace {
 
 constexpr double kThesisTrueEvaluationFloor = 0.6; // P'_E (thesis 4.2.1, 4.2.2)
-
-QString qs(std::string_view s)
-{
-    return QString::fromUtf8(s.data(), static_cast<qsizetype>(s.size()));
-}
 
 bool usesFitnessEstimation(const QString &method)
 {

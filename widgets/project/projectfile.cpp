@@ -1,12 +1,12 @@
 #include "projectfile.h"
 
 #include "studiodocument.h"
+#include "atomicfile.h"
 
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
 
 namespace loco {
 
@@ -141,12 +141,8 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
 
 std::optional<Error> ProjectFile::save(const StudioDocument &document, const QString &path)
 {
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly))
-        return Error{path.toStdString(), 0, 0, "cannot write: " + file.errorString().toStdString()};
-    file.write(toJson(document));
-    if (!file.commit())
-        return Error{path.toStdString(), 0, 0, "cannot write: " + file.errorString().toStdString()};
+    if (auto why = writeFileAtomically(path, toJson(document)))
+        return Error{path.toStdString(), 0, 0, *why};
     return std::nullopt;
 }
 

@@ -5,13 +5,12 @@
 #include "reportfigure.h"
 #include "reporthtml.h"
 #include "sweepfigure.h"
-
 #include "experiment/analysiscsv.h"
 #include "experiment/analysisresults.h"
+#include "atomicfile.h"
 
 #include <QDir>
 #include <QJsonDocument>
-#include <QSaveFile>
 
 #include <algorithm>
 #include <functional>
@@ -321,10 +320,8 @@ std::optional<StudyReportSummary> writeStudyReport(const QString &dir, const Stu
     provenanceSection(*study, html);
 
     const QString path = QDir(dir).filePath(QStringLiteral("report.html"));
-    QSaveFile file(path);
-    const QByteArray bytes = html.toHtml().toUtf8();
-    if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit()) {
-        error = Error{QDir::toNativeSeparators(path).toStdString(), 0, 0, "cannot write: " + file.errorString().toStdString()};
+    if (auto why = writeFileAtomically(path, html.toHtml().toUtf8())) {
+        error = Error{QDir::toNativeSeparators(path).toStdString(), 0, 0, *why};
         return std::nullopt;
     }
     return summary;

@@ -30,10 +30,6 @@ namespace {
 constexpr std::array<double, 8> kSpeeds{0.1, 0.25, 0.5, 1.0, 2.0, 5.0, 10.0, SimView::kAsFastAsPossible};
 constexpr double kOrbitPerPixel = 0.008;   // rad
 constexpr double kZoomPerWheelStep = 0.85; // one notch 15 % closer
-// The thesis's hand-set travelling wave (docs/simulation.md).
-constexpr double kWaveC = -3.0;
-constexpr double kWaveAmplitude = std::numbers::pi / 5;
-constexpr double kWaveFrequency = 0.2;
 constexpr double kDefaultDuration = 10.0;
 constexpr double kFramingRoom = 1.3;       // distance factor over a tight fit
 
@@ -180,7 +176,7 @@ SimScene SimView::sceneFor(const Organism &organism, QString &name) const
         scene.duration = std::isfinite(gait->duration) ? std::clamp(gait->duration, 0.5, 3600.0) : kDefaultDuration;
     } else {
         scene.kind = CpgKind::Sine;
-        scene.parameters = travellingWave(m, kWaveC, kWaveAmplitude, kWaveFrequency);
+        scene.parameters = forwardWave(m);
         scene.config = m_waveConfig;
         scene.duration = kDefaultDuration;
         name = tr("Travelling wave");

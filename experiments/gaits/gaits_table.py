@@ -3,7 +3,7 @@
 
     experiments/gaits/gaits_table.py STUDY_DIR [LOCO]
 
-For every robot, CPG and method: median over the runs of dx (m) and |dheading| (rad)
+For every robot, CPG and method (with its starts and sharing): median over the runs of dx (m) and |dheading| (rad)
 of the best gait (simulated again with `loco simulate --json`), of the best
 fitness, and of the run's wall time; a markdown table on stdout.
 """
@@ -34,7 +34,9 @@ def main():
         sim = json.loads(subprocess.run([loco, "simulate", grid, "--gait", os.path.join(path, "best.json"), "--json"],
                                         check=True, capture_output=True, text=True).stdout)
         starts = run.get("request", {}).get("starts", "random")
-        key = (run["robot"], run["cpg"], run["method"] + (" from structured starts" if starts == "structured" else ""))
+        sharing = run.get("request", {}).get("sharing", "none")
+        key = (run["robot"], run["cpg"], run["method"] + (" from structured starts" if starts == "structured" else "")
+               + (", mirror sharing" if sharing == "mirror" else ""))
         groups.setdefault(key, []).append((sim["dx"], abs(sim["dheading"]), run["best_fitness"], run["wall_seconds"]))
     print("| robot | CPG | method | runs | median dx (m) | median \\|Δheading\\| (rad) | median fitness | median wall time (s) | dx of each run (m) |")
     print("|---|---|---|---|---|---|---|---|---|")

@@ -1,5 +1,3 @@
 add_subdirectory(cli)
 add_subdirectory(studio)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/robotd/CMakeLists.txt)
-  add_subdirectory(robotd)
-endif()
+add_subdirectory(robotd)

@@ -15,10 +15,37 @@ add_executable(loco
   physicsoptions.h physicsoptions.cpp
   failurescommand.h failurescommand.cpp
 )
-# Verb groups add their sources from their own list files.
-include(${CMAKE_CURRENT_SOURCE_DIR}/hardwarecommands.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/exportcommand.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/experimentcommand.cmake OPTIONAL)
-include(${CMAKE_CURRENT_SOURCE_DIR}/reportcommand.cmake OPTIONAL)
+# The hardware verbs: push, stop, set-failed, telemetry, robot-info (docs/protocol.md).
+target_sources(loco PRIVATE
+  linkcommand.h linkcommand.cpp
+  pushcommand.h pushcommand.cpp
+  stopcommand.h stopcommand.cpp
+  setfailedcommand.h setfailedcommand.cpp
+  telemetrycommand.h telemetrycommand.cpp
+  robotinfocommand.h robotinfocommand.cpp
+)
+target_link_libraries(loco PRIVATE Qt6::Network Qt6::SerialPort)
+# loco export urdf | c (docs/export.md).
+target_sources(loco PRIVATE exportcommand.h exportcommand.cpp)
+# loco experiment: the study runner. MPI distribution (of a study's runs, and
+# of one optimization's batches) only where MPI is found.
+target_sources(loco PRIVATE
+  experimentcommand.h experimentcommand.cpp)
+find_package(MPI COMPONENTS C QUIET)
+if(MPI_C_FOUND)
+  target_sources(loco PRIVATE
+    mpisession.h mpisession.cpp
+    mpischeduler.h mpischeduler.cpp
+    mpibatchspreader.h mpibatchspreader.cpp)
+  # The C API only: mpi.h in C++ would otherwise pull in the removed C++ bindings.
+  target_compile_definitions(loco PRIVATE LOCO_HAVE_MPI OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
+  target_link_libraries(loco PRIVATE MPI::MPI_C)
+endif()
 # QtGui only for QImage (PNG frames); GL goes through OSMesa regardless.
 target_link_libraries(loco PRIVATE loco_core Qt6::Gui)
+# `loco report` (and `experiment`, which writes its report): the report
+# library draws with QCustomPlot, so those two verbs create a QApplication,
+# on the offscreen platform when there is no display (main.cpp).
+target_sources(loco PRIVATE
+  reportcommand.h reportcommand.cpp)
+target_link_libraries(loco PRIVATE loco_report)

@@ -19,7 +19,9 @@ target_sources(loco_core PRIVATE
   mirrorsharing.h mirrorsharing.cpp
   startedoptimizer.h startedoptimizer.cpp
 )
-# Each method adds its own file list here.
-include(${CMAKE_CURRENT_LIST_DIR}/pso.cmake OPTIONAL)
-include(${CMAKE_CURRENT_LIST_DIR}/ga.cmake OPTIONAL)
-include(${CMAKE_CURRENT_LIST_DIR}/cmaes.cmake OPTIONAL)
+# The methods.
+target_sources(loco_core PRIVATE
+  particleswarm.h particleswarm.cpp
+  geneticalgorithm.h geneticalgorithm.cpp undx.h undx.cpp
+  cmaes.h cmaes.cpp
+)

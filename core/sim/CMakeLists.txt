@@ -10,5 +10,6 @@ target_sources(loco_core PRIVATE
   motorcommand.h motorcommand.cpp
   simulator.h simulator.cpp
   barereplay.h barereplay.cpp
+  steppingsession.h steppingsession.cpp
   worldsnapshot.h
 )

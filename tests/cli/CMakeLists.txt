@@ -1,4 +1,4 @@
-foreach(unit cli cli_engine cli_optimize)
+foreach(unit cli cli_engine cli_optimize cli_headless)
   add_executable(test_${unit} test_${unit}.cpp clirunner.h)
   target_link_libraries(test_${unit} PRIVATE loco::flags Qt6::Gui GTest::gtest_main)
   target_compile_definitions(test_${unit} PRIVATE
@@ -15,3 +15,6 @@ gtest_discover_tests(test_cli_engine
 gtest_discover_tests(test_cli_optimize
   TEST_PREFIX "cli."
   PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS cli TIMEOUT 600)
+gtest_discover_tests(test_cli_headless
+  TEST_PREFIX "cli."
+  PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS cli TIMEOUT 300)

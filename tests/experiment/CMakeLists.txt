@@ -1,5 +1,4 @@
-# The experiment runner's tests (ctest names experiment.*). The report's tests
-# in this folder register themselves from report.cmake (tests/CMakeLists.txt).
+# The experiment runner's tests (ctest names experiment.*), then the report's.
 add_executable(test_experiment_spec test_experimentspec.cpp)
 target_link_libraries(test_experiment_spec PRIVATE loco_core GTest::gtest_main)
 target_compile_definitions(test_experiment_spec PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -32,3 +31,4 @@ if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
     TEST_PREFIX "experiment."
     PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS mpi TIMEOUT 300)
 endif()
+include(${CMAKE_CURRENT_LIST_DIR}/report.cmake)

@@ -1,9 +1,4 @@
-# The study report's statistics and analyses; included from tests/ so it does
-# not depend on the runner's tests/experiment/CMakeLists.txt.
-# Included from tests/ and possibly again from tests/experiment/: define once.
-if(TARGET test_report_statistics)
-  return()
-endif()
+# The study report's statistics and analyses (core side).
 foreach(unit statistics analysis)
   add_executable(test_report_${unit} ${CMAKE_CURRENT_LIST_DIR}/test_${unit}.cpp)
   target_link_libraries(test_report_${unit} PRIVATE loco_core GTest::gtest_main)

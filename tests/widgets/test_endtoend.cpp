@@ -16,7 +16,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 
-#include "optimizer/qcustomplotheader.h"
+#include "plot/qcustomplotheader.h"
 
 using namespace loco;
 

@@ -19,7 +19,7 @@
 #include <QSignalSpy>
 #include <QTableWidget>
 #include <QTest>
-#include "optimizer/qcustomplotheader.h"
+#include "plot/qcustomplotheader.h"
 
 #include <cmath>
 #include <numbers>

@@ -28,7 +28,7 @@
 #include <QTest>
 #include <QTimer>
 
-#include "optimizer/qcustomplotheader.h"
+#include "plot/qcustomplotheader.h"
 
 #include <algorithm>
 #include <cmath>

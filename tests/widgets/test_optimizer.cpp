@@ -25,7 +25,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
-#include "optimizer/qcustomplotheader.h"
+#include "plot/qcustomplotheader.h"
 
 #include <algorithm>
 #include <fstream>

@@ -2,7 +2,7 @@
 
 #include "failurematrix.h"
 
-#include "optimizer/qcustomplotheader.h"
+#include "plot/qcustomplotheader.h"
 
 namespace loco {
 

@@ -3,7 +3,7 @@
 #include "failurematrixjob.h"
 #include "failurematrixplot.h"
 #include "modulepalette.h"
-#include "optimizer/plotexport.h"
+#include "plot/plotexport.h"
 #include "studiodocument.h"
 #include "wavegait.h"
 

@@ -1,7 +1,7 @@
 #include "signalsplot.h"
 
 #include "modulepalette.h"
-#include "optimizer/plotexport.h"
+#include "plot/plotexport.h"
 #include "signalsjob.h"
 #include "spectrum.h"
 #include "studiodocument.h"
@@ -18,8 +18,8 @@
 #include <QResizeEvent>
 #include <QSplitter>
 #include <QVBoxLayout>
-#include "optimizer/modulegraphs.h"
-#include "optimizer/qcustomplotheader.h"
+#include "plot/modulegraphs.h"
+#include "plot/qcustomplotheader.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "telemetryplot.h"
 
 #include "modulepalette.h"
-#include "optimizer/plotexport.h"
+#include "plot/plotexport.h"
 
 #include <QComboBox>
 #include <QEvent>
@@ -11,8 +11,8 @@
 #include <QMessageBox>
 #include <QToolButton>
 #include <QVBoxLayout>
-#include "optimizer/modulegraphs.h"
-#include "optimizer/qcustomplotheader.h"
+#include "plot/modulegraphs.h"
+#include "plot/qcustomplotheader.h"
 
 #include <algorithm>
 #include <cmath>

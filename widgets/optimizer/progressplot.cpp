@@ -1,7 +1,7 @@
 #include "progressplot.h"
 
 #include "historyfile.h"
-#include "plotexport.h"
+#include "plot/plotexport.h"
 
 #include <QFileDialog>
 #include <QFileInfo>
@@ -10,7 +10,7 @@
 #include <QToolButton>
 #include <QToolTip>
 #include <QVBoxLayout>
-#include "qcustomplotheader.h"
+#include "plot/qcustomplotheader.h"
 
 #include <algorithm>
 #include <array>

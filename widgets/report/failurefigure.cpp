@@ -2,7 +2,7 @@
 
 #include "reportfigure.h"
 
-#include "optimizer/qcustomplotheader.h"
+#include "plot/qcustomplotheader.h"
 
 #include <algorithm>
 #include <map>

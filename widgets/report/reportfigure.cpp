@@ -1,7 +1,7 @@
 #include "reportfigure.h"
 
-#include "optimizer/plotexport.h"
-#include "optimizer/qcustomplotheader.h"
+#include "plot/plotexport.h"
+#include "plot/qcustomplotheader.h"
 
 #include <QDir>
 #include <QFile>

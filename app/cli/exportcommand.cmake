@@ -1,1 +1,0 @@
-target_sources(loco PRIVATE exportcommand.h exportcommand.cpp)

@@ -1,0 +1,23 @@
+# The robot link (docs/protocol.md). The codec is plain C++ and always built
+# (the fuzz configuration has no Qt Network); the robot-side state machine,
+# transports and client need QtNetwork / QtSerialPort.
+target_sources(loco_core PRIVATE
+  crc32.h crc32.cpp
+  frame.h frame.cpp
+  framedecoder.h framedecoder.cpp
+  messages.h messages.cpp
+)
+if(NOT LOCO_FUZZ)
+  target_sources(loco_core PRIVATE
+    uploadassembler.h uploadassembler.cpp
+    motionlimiter.h motionlimiter.cpp
+    setpointbuffer.h setpointbuffer.cpp
+    robotsession.h robotsession.cpp
+    linkurl.h linkurl.cpp
+    transport.h transport.cpp
+    tcptransport.h tcptransport.cpp
+    serialtransport.h serialtransport.cpp
+    linklistener.h linklistener.cpp
+    robotclient.h robotclient.cpp
+  )
+endif()

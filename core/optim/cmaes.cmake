@@ -1,1 +1,0 @@
-target_sources(loco_core PRIVATE cmaes.h cmaes.cpp)

@@ -1,1 +1,0 @@
-target_sources(loco_core PRIVATE particleswarm.h particleswarm.cpp)

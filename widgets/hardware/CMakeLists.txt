@@ -1,0 +1,8 @@
+# The Hardware panel: robot link, push / start / stop / emergency stop, and
+# the telemetry plot against the simulation.
+target_sources(loco_widgets PRIVATE
+  hardwarepanel.h hardwarepanel.cpp
+  robotinfoview.h robotinfoview.cpp
+  setpointstreamer.h setpointstreamer.cpp
+  telemetryplot.h telemetryplot.cpp
+)

@@ -1,0 +1,9 @@
+# The optimizer panel, its background job and the live progress plot.
+target_sources(loco_widgets PRIVATE
+  optimizationjob.h optimizationjob.cpp
+  progressplot.h progressplot.cpp
+  historyfile.h historyfile.cpp
+  optimizationform.h optimizationform.cpp
+  physicsform.h physicsform.cpp
+  optimizerpanel.h optimizerpanel.cpp
+)

@@ -1,0 +1,9 @@
+# The live 3D view: simulation and OSMesa rendering in a worker thread.
+target_sources(loco_widgets PRIVATE
+  simscene.h
+  simulationworker.h simulationworker.cpp
+  simview.h simview.cpp
+  taskarrow.h taskarrow.cpp
+  modulepicker.h modulepicker.cpp
+  playbackbar.h playbackbar.cpp
+)

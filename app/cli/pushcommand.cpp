@@ -4,8 +4,8 @@
 #include "exitcode.h"
 #include "linkcommand.h"
 
-#include "cpg/cpg.h"
 #include "gait/gait.h"
+#include "hardware/setpointstreamer.h"
 
 #include <QElapsedTimer>
 #include <QFile>
@@ -14,20 +14,37 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <memory>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace loco::cli {
 
 namespace {
 
-// Send-interval statistics of a setpoint stream, in milliseconds.
-struct Jitter
+// What the stream and the telemetry showed, printed when the robot stops.
+struct RunSummary
 {
-    std::vector<double> intervals;
+    long long samples = 0;   // telemetry while moving
+    double largestAngle = 0; // |actual|, rad
+    double largestGap = 0;   // |commanded - actual|, rad
+    std::uint32_t underruns = 0;
 
-    void print(const QString &peer, double rate, std::uint32_t underruns) const
+    void note(const Telemetry &t)
     {
+        underruns = t.streamUnderruns;
+        if (RobotState(t.state) != RobotState::Running && RobotState(t.state) != RobotState::Streaming)
+            return;
+        ++samples;
+        for (const ModuleTelemetry &m : t.modules) {
+            largestAngle = std::max(largestAngle, double(std::abs(m.actual)));
+            largestGap = std::max(largestGap, double(std::abs(m.commanded - m.actual)));
+        }
+    }
+
+    void printStream(const SetpointStreamer &streamer, const QString &peer) const
+    {
+        const std::vector<double> &intervals = streamer.sendIntervalsMs();
         if (intervals.empty())
             return;
         double sum = 0, sq = 0, worst = 0;
@@ -39,11 +56,37 @@ struct Jitter
         const double n = double(intervals.size());
         const double mean = sum / n;
         const double sd = std::sqrt(std::max(0.0, sq / n - mean * mean));
-        std::printf("streamed %zu setpoints to %s: asked %.0f Hz, sent %.1f Hz, interval mean %.3f ms, sd %.3f ms, "
+        std::printf("streamed %lld setpoints to %s: asked %.0f Hz, sent %.1f Hz, interval mean %.3f ms, sd %.3f ms, "
                     "max %.3f ms; robot buffer underruns %u\n",
-                    intervals.size() + 1, qPrintable(peer), rate, 1000.0 / mean, mean, sd, worst, underruns);
+                    streamer.setpointsSent(), qPrintable(peer), streamer.rateHz(), 1000.0 / mean, mean, sd, worst,
+                    underruns);
+    }
+
+    void printTelemetry() const
+    {
+        std::printf("telemetry while moving: %lld samples, largest |actual| %.3f rad, largest command-angle gap "
+                    "%.3f rad\n",
+                    samples, largestAngle, largestGap);
     }
 };
+
+// The gait, and its file's bytes as they go to the robot (which checks
+// their SHA-256); prints the problem and returns nullopt on bad input.
+std::optional<std::pair<Gait, QByteArray>> loadGaitAndBytes(const QString &path)
+{
+    Error error;
+    auto gait = loadGaitFile(path.toStdString(), error);
+    if (!gait) {
+        printError(error);
+        return std::nullopt;
+    }
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        std::fprintf(stderr, "%s: cannot read\n", qPrintable(path));
+        return std::nullopt;
+    }
+    return std::pair{std::move(*gait), file.readAll()};
+}
 
 } // namespace
 
@@ -84,42 +127,26 @@ int runPush(const QStringList &arguments)
         return BadInput;
 
     const QString gaitPath = parser.positionalArguments().front();
-    Error error;
-    const auto gait = loadGaitFile(gaitPath.toStdString(), error);
-    if (!gait) {
-        printError(error);
+    const auto loaded = loadGaitAndBytes(gaitPath);
+    if (!loaded)
         return BadInput;
-    }
-    QFile file(gaitPath);
-    if (!file.open(QIODevice::ReadOnly)) {
-        std::fprintf(stderr, "%s: cannot read\n", qPrintable(gaitPath));
-        return BadInput;
-    }
-    const QByteArray bytes = file.readAll();
+    const Gait *gait = &loaded->first;
+    const QByteArray &bytes = loaded->second;
     const bool run = parser.isSet(QStringLiteral("start"));
     const bool stream = parser.isSet(QStringLiteral("stream")) || gait->kind != CpgKind::Sine;
     const double runSeconds = seconds.value_or(gait->duration);
 
     RobotClient &client = link.client();
     QElapsedTimer uploadClock;
-    QTimer streamTimer;
-    streamTimer.setTimerType(Qt::PreciseTimer);
+    SetpointStreamer streamer;
     QTimer runTimer;
     runTimer.setSingleShot(true);
-    std::unique_ptr<Cpg> cpg;
-    std::vector<double> measured(static_cast<std::size_t>(gait->moduleCount), 0.0);
-    Jitter jitter;
-    QElapsedTimer streamClock;
-    qint64 lastSendNs = -1;
-    std::uint32_t underruns = 0;
-    Telemetry lastTelemetry;
+    RunSummary summary;
     bool stopping = false;
-    long long samples = 0;
-    double largestAngle = 0, largestGap = 0;
 
     auto stopRobot = [&] {
         stopping = true;
-        streamTimer.stop();
+        streamer.stop();
         client.stop();
     };
     QObject::connect(&client, &RobotClient::uploadFinished, &client, [&](const QString &hash) {
@@ -132,9 +159,9 @@ int runPush(const QStringList &arguments)
             return;
         }
         if (stream) {
-            cpg = makeCpg(gait->kind, gait->moduleCount, gait->parameters);
+            streamer.prepare(&client, *gait, rate);
             client.requestTelemetry(gait->kind == CpgKind::FbNonlinear ? 50 : 10);
-            client.start(StartMode::Streaming, 0, static_cast<int>(1e6 / rate));
+            client.start(StartMode::Streaming, 0, streamer.periodUs());
         } else {
             client.requestTelemetry(10);
             client.start(StartMode::Oscillators, 200);
@@ -144,24 +171,14 @@ int runPush(const QStringList &arguments)
         link.fail(QStringLiteral("upload of %1 failed: %2").arg(gaitPath, message), refused ? BadInput : RuntimeFailure);
     });
     QObject::connect(&client, &RobotClient::telemetryReceived, &client, [&](const Telemetry &t) {
-        lastTelemetry = t;
         if (!stopping && RobotState(t.state) == RobotState::EStopped) {
-            streamTimer.stop();
+            streamer.stop();
             link.fail(QStringLiteral("%1: emergency stop active; the gait was aborted").arg(client.peerName()),
                       RuntimeFailure);
             return;
         }
-        underruns = t.streamUnderruns;
-        if (RobotState(t.state) == RobotState::Running || RobotState(t.state) == RobotState::Streaming) {
-            ++samples;
-            for (const ModuleTelemetry &m : t.modules) {
-                largestAngle = std::max(largestAngle, double(std::abs(m.actual)));
-                largestGap = std::max(largestGap, double(std::abs(m.commanded - m.actual)));
-            }
-        }
-        for (const ModuleTelemetry &m : t.modules)
-            if (m.moduleId >= 1 && m.moduleId <= measured.size())
-                measured[m.moduleId - 1] = m.actual;
+        summary.note(t);
+        streamer.noteTelemetry(t);
     });
     QObject::connect(&client, &RobotClient::commandAcked, &client, [&](MessageType type) {
         if (type == MessageType::Start) {
@@ -170,15 +187,11 @@ int runPush(const QStringList &arguments)
                         stream ? "streaming" : "on-board oscillators", runSeconds);
             std::fflush(stdout);
             runTimer.start(static_cast<int>(runSeconds * 1000) + (stream ? 0 : 200));
-            if (stream) {
-                streamClock.start();
-                streamTimer.start(std::max(1, static_cast<int>(std::lround(1000.0 / rate))));
-            }
+            if (stream)
+                streamer.start();
         } else if (type == MessageType::Stop && stopping) {
-            jitter.print(client.peerName(), rate, underruns);
-            std::printf("telemetry while moving: %lld samples, largest |actual| %.3f rad, largest command-angle gap "
-                        "%.3f rad\n",
-                        samples, largestAngle, largestGap);
+            summary.printStream(streamer, client.peerName());
+            summary.printTelemetry();
             std::printf("stopped: %s acknowledged the stop\n", qPrintable(client.peerName()));
             link.finish(Success);
         }
@@ -192,18 +205,6 @@ int runPush(const QStringList &arguments)
                                    RuntimeFailure);
                      });
     QObject::connect(&runTimer, &QTimer::timeout, &client, stopRobot);
-    QObject::connect(&streamTimer, &QTimer::timeout, &client, [&] {
-        // The CPG advances by the time that really passed, so a late tick
-        // does not slow the gait down.
-        const qint64 now = streamClock.nsecsElapsed();
-        const double dt = lastSendNs < 0 ? 1.0 / rate : double(now - lastSendNs) * 1e-9;
-        if (lastSendNs >= 0)
-            jitter.intervals.push_back(dt * 1e3);
-        lastSendNs = now;
-        cpg->step(dt, measured);
-        const auto targets = cpg->targets();
-        client.sendSetpoints(targets);
-    });
     return link.run([&] {
         if (client.hello().organismHash != gait->organismHash)
             std::fprintf(stderr,

@@ -19,5 +19,6 @@ if(NOT LOCO_FUZZ)
     serialtransport.h serialtransport.cpp
     linklistener.h linklistener.cpp
     robotclient.h robotclient.cpp
+    setpointstreamer.h setpointstreamer.cpp
   )
 endif()

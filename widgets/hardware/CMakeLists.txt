@@ -3,6 +3,5 @@
 target_sources(loco_widgets PRIVATE
   hardwarepanel.h hardwarepanel.cpp
   robotinfoview.h robotinfoview.cpp
-  setpointstreamer.h setpointstreamer.cpp
   telemetryplot.h telemetryplot.cpp
 )

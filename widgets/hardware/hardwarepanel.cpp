@@ -2,7 +2,7 @@
 
 #include "failures/signalsjob.h"
 #include "robotinfoview.h"
-#include "setpointstreamer.h"
+#include "hardware/setpointstreamer.h"
 #include "studiodocument.h"
 #include "telemetryplot.h"
 

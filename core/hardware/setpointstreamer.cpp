@@ -1,7 +1,7 @@
 #include "setpointstreamer.h"
 
 #include "cpg/cpg.h"
-#include "hardware/robotclient.h"
+#include "robotclient.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,6 +26,7 @@ bool SetpointStreamer::prepare(RobotClient *client, const Gait &gait, double rat
     m_cpg = makeCpg(gait.kind, gait.moduleCount, gait.parameters);
     m_measured.assign(static_cast<std::size_t>(std::max(0, gait.moduleCount)), 0.0);
     m_sent = 0;
+    m_intervalsMs.clear();
     return m_cpg != nullptr && client != nullptr;
 }
 
@@ -74,6 +75,8 @@ void SetpointStreamer::tick()
     // the gait down.
     const qint64 now = m_clock.nsecsElapsed();
     const double dt = double(now - m_lastNs) * 1e-9;
+    if (m_lastNs > 0)
+        m_intervalsMs.push_back(dt * 1e3);
     m_lastNs = now;
     m_cpg->step(dt, m_measured);
     m_client->sendSetpoints(m_cpg->targets());

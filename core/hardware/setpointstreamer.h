@@ -1,8 +1,8 @@
 #pragma once
 
 #include "gait/gait.h"
-#include "hardware/messages.h"
-#include "hardware/robotclient.h"
+#include "messages.h"
+#include "robotclient.h"
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -19,7 +19,8 @@ class Cpg;
 // Drives a robot whose gait couples its modules (nonlinear and feedback
 // CPGs): the CPG is integrated here on a precise timer, by the time that
 // really passed, and each tick's targets go out as setpoints. The feedback
-// CPG reads the measured angles from telemetry.
+// CPG reads the measured angles from telemetry. Used by the studio's Hardware
+// panel and by `loco push --start`.
 class SetpointStreamer final : public QObject
 {
     Q_OBJECT
@@ -46,6 +47,8 @@ public:
     // The period to ask the robot for in Start, µs.
     int periodUs() const;
     long long setpointsSent() const { return m_sent; }
+    // The time between consecutive timed sends, ms (the primed ones aside).
+    const std::vector<double> &sendIntervalsMs() const { return m_intervalsMs; }
 
 private:
     void tick();
@@ -58,6 +61,7 @@ private:
     qint64 m_lastNs = 0;
     double m_rate = kDefaultRateHz;
     long long m_sent = 0;
+    std::vector<double> m_intervalsMs;
 };
 
 } // namespace loco

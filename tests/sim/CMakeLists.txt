@@ -1,5 +1,5 @@
-foreach(unit robotmodel simulator fitness failures gait fastpath)
-  add_executable(test_${unit} test_${unit}.cpp simtestsupport.h)
+foreach(unit robotmodel simulator heading failures fastpath)
+  add_executable(test_${unit} test_${unit}.cpp ../support/simtestsupport.h)
   target_link_libraries(test_${unit} PRIVATE loco_core GTest::gtest_main)
   target_compile_definitions(test_${unit} PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(test_${unit} TEST_PREFIX "sim.${unit}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

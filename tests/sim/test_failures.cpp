@@ -1,5 +1,5 @@
 // Failure scenarios written as MODULE:STATE[=VALUE],...
-#include "simtestsupport.h"
+#include "../support/simtestsupport.h"
 
 #include "sim/failurescenario.h"
 

@@ -1,6 +1,6 @@
 // The opt-in fast path (QuickStep) and the reference path: determinism of
 // QuickStep's shuffles, the guard on it, and the reference gaits' fitness.
-#include "simtestsupport.h"
+#include "../support/simtestsupport.h"
 
 #include "fitness/evaluation.h"
 #include "gait/gait.h"

@@ -1,5 +1,5 @@
 // The rigid-body layout built from a grid: halves, merged parts, hinges.
-#include "simtestsupport.h"
+#include "../support/simtestsupport.h"
 #include "sim/robotmodel.h"
 
 using namespace loco;

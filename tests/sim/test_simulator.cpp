@@ -1,5 +1,5 @@
 // The simulator: rest, motion, failures, the guard, reproducibility.
-#include "simtestsupport.h"
+#include "../support/simtestsupport.h"
 
 #include "cpg/cpg.h"
 #include "fitness/evaluation.h"

@@ -1,7 +1,6 @@
-// Fitness tasks and the organism heading (docs/simulation.md).
-#include "simtestsupport.h"
+// Fitness tasks: Eq. 4.1 in module lengths, the task signs, motion (docs/simulation.md).
+#include "../support/simtestsupport.h"
 
-#include "sim/heading.h"
 #include "fitness/task.h"
 
 using namespace loco;
@@ -21,25 +20,6 @@ const std::vector<Eigen::Vector3d> kCross{{0.1, 0, 0.05}, {0, -0.1, 0.05}, {0.1,
                                           {0.1, -0.2, 0.05}};
 
 } // namespace
-
-TEST(Heading, CounterClockwiseIsPositiveForAnyShape)
-{
-    for (double angle : {0.3, -0.7, 2.5, -3.0})
-        EXPECT_NEAR(headingBetween(kCross, rotated(kCross, angle, {1.0, -2.0, 0})), angle, 1e-12) << angle;
-    const std::vector<Eigen::Vector3d> snake{{0, 0, 0}, {0.1, 0, 0}, {0.2, 0, 0}};
-    EXPECT_NEAR(headingBetween(snake, rotated(snake, 0.4, {0.5, 0, 0})), 0.4, 1e-12);
-    EXPECT_EQ(headingBetween(snake, snake), 0.0);
-}
-
-TEST(Heading, UnwrapsOverSeveralTurns)
-{
-    double unwrapped = 0;
-    for (int step = 1; step <= 100; ++step) {
-        const double total = 0.2 * step; // 20 rad, over three turns
-        unwrapped = unwrapAngle(unwrapped, headingBetween(kCross, rotated(kCross, total, {0, 0, 0})));
-    }
-    EXPECT_NEAR(unwrapped, 20.0, 1e-9);
-}
 
 TEST(TaskFitness, ForwardIsEquation41InModuleLengths)
 {

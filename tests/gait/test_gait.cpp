@@ -1,5 +1,5 @@
 // Gait files: JSON round trip, located errors, the robot check.
-#include "simtestsupport.h"
+#include "../support/simtestsupport.h"
 
 #include "cpg/cpg.h"
 #include "gait/gait.h"

@@ -46,7 +46,7 @@ int ClipExportJob::expectedFrames() const
 
 bool ClipExportJob::start()
 {
-    if (m_thread.joinable() || m_running.load()) {
+    if (m_worker.busy()) {
         Q_EMIT failed(tr("The export is already running."));
         return false;
     }
@@ -73,21 +73,17 @@ bool ClipExportJob::start()
         Q_EMIT failed(tr("ffmpeg not found: install Debian's ffmpeg to export clips."));
         return false;
     }
-    m_cancel = false;
-    m_running = true;
-    m_thread = std::thread([this] { run(); });
-    return true;
+    return m_worker.start([this] { run(); });
 }
 
 void ClipExportJob::cancel()
 {
-    m_cancel = true;
+    m_worker.cancel();
 }
 
 void ClipExportJob::wait()
 {
-    if (m_thread.joinable() && m_thread.get_id() != std::this_thread::get_id())
-        m_thread.join();
+    m_worker.wait();
 }
 
 void ClipExportJob::run()
@@ -95,13 +91,13 @@ void ClipExportJob::run()
     auto post = [this](auto function) { QMetaObject::invokeMethod(this, std::move(function), Qt::QueuedConnection); };
     auto fail = [&](const QString &message) {
         post([this, message] {
-            m_running = false;
+            m_worker.done();
             Q_EMIT failed(message);
         });
     };
     auto stopped = [&] {
         post([this] {
-            m_running = false;
+            m_worker.done();
             Q_EMIT cancelled();
         });
     };
@@ -134,7 +130,7 @@ void ClipExportJob::run()
         int frames = 0;
         QString problem;
         options.observer = [&](const WorldSnapshot &snapshot) {
-            if (m_cancel.load())
+            if (m_worker.cancelRequested())
                 return false;
             if (s.follow)
                 camera.follow(snapshot);
@@ -151,7 +147,7 @@ void ClipExportJob::run()
             return true;
         };
         simulator.run(*cpg, options);
-        if (m_cancel.load()) {
+        if (m_worker.cancelRequested()) {
             encoder.abort();
             stopped();
             return;
@@ -162,15 +158,15 @@ void ClipExportJob::run()
             return;
         }
         post([this, total] { Q_EMIT progress(total, total); });
-        if (auto error = encoder.finish([this] { return m_cancel.load(); })) {
-            if (m_cancel.load())
+        if (auto error = encoder.finish([this] { return m_worker.cancelRequested(); })) {
+            if (m_worker.cancelRequested())
                 stopped();
             else
                 fail(tr("Cannot export the clip: %1").arg(QString::fromStdString(error->toString())));
             return;
         }
         post([this, frames] {
-            m_running = false;
+            m_worker.done();
             Q_EMIT finished(m_settings.fileName, frames);
         });
     } catch (const std::exception &e) {

@@ -5,12 +5,11 @@
 #include "render/camera.h"
 #include "sim/failurescenario.h"
 #include "sim/simconfig.h"
+#include "jobthread.h"
 
 #include <QObject>
 #include <QString>
 
-#include <atomic>
-#include <thread>
 
 namespace loco {
 
@@ -50,7 +49,7 @@ public:
     // Blocks until the worker thread has ended (for tests and destructors).
     void wait();
     // From start() until finished(), cancelled() or failed() is delivered.
-    bool isRunning() const { return m_running.load(); }
+    bool isRunning() const { return m_worker.isRunning(); }
 
     const ClipSettings &settings() const { return m_settings; }
     // Frames the clip gets when the run is not stopped early.
@@ -74,9 +73,7 @@ private:
     SimConfig m_config;
     Camera m_camera;
     ClipSettings m_settings;
-    std::thread m_thread;
-    std::atomic<bool> m_cancel{false};
-    std::atomic<bool> m_running{false};
+    JobThread m_worker; // last: joined before the members its work uses are destroyed
 };
 
 } // namespace loco

@@ -23,7 +23,7 @@ FailureMatrixJob::~FailureMatrixJob()
 
 bool FailureMatrixJob::start()
 {
-    if (m_thread.joinable() || m_running.load())
+    if (m_worker.busy())
         return false;
     const int m = m_input.organism.moduleCount();
     QString problem;
@@ -48,21 +48,17 @@ bool FailureMatrixJob::start()
     matrix.scenarios = stuckCombinations(m, matrix.maxFailed);
     for (std::size_t g = 0; g < m_input.gaits.size(); ++g)
         matrix.gaitNames.push_back(g < m_input.gaitNames.size() ? m_input.gaitNames[g] : QString::number(g + 1));
-    m_cancel = false;
-    m_running = true;
-    m_thread = std::thread([this, matrix = std::move(matrix)]() mutable { run(std::move(matrix)); });
-    return true;
+    return m_worker.start([this, matrix = std::move(matrix)]() mutable { run(std::move(matrix)); });
 }
 
 void FailureMatrixJob::cancel()
 {
-    m_cancel = true;
+    m_worker.cancel();
 }
 
 void FailureMatrixJob::wait()
 {
-    if (m_thread.joinable() && m_thread.get_id() != std::this_thread::get_id())
-        m_thread.join();
+    m_worker.wait();
 }
 
 void FailureMatrixJob::run(FailureMatrix matrix)
@@ -82,11 +78,11 @@ void FailureMatrixJob::run(FailureMatrix matrix)
             auto row = fitnessUnderFailures(m_input.organism, gait, seconds, matrix.scenarios, evaluator,
                                             [&](int doneInRow, int) {
                                                 post([this, now = done + doneInRow, total] { Q_EMIT progress(now, total); });
-                                                return !m_cancel.load();
+                                                return !m_worker.cancelRequested();
                                             });
             if (!row) {
                 post([this] {
-                    m_running = false;
+                    m_worker.done();
                     Q_EMIT cancelled();
                 });
                 return;
@@ -96,14 +92,14 @@ void FailureMatrixJob::run(FailureMatrix matrix)
         }
     } catch (const std::exception &e) {
         post([this, message = QString::fromLocal8Bit(e.what())] {
-            m_running = false;
+            m_worker.done();
             Q_EMIT failed(message);
         });
         return;
     }
     post([this, matrix = std::move(matrix)] {
         m_result = matrix;
-        m_running = false;
+        m_worker.done();
         Q_EMIT finished();
     });
 }

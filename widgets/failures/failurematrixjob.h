@@ -3,11 +3,10 @@
 #include "failurematrix.h"
 #include "gait/gait.h"
 #include "organism/organism.h"
+#include "jobthread.h"
 
 #include <QObject>
 
-#include <atomic>
-#include <thread>
 
 namespace loco {
 
@@ -42,7 +41,7 @@ public:
     // Blocks until the worker thread has ended (for tests and destructors).
     void wait();
     // From start() until finished(), cancelled() or failed() is delivered.
-    bool isRunning() const { return m_running.load(); }
+    bool isRunning() const { return m_worker.isRunning(); }
 
     const FailureMatrix &result() const { return m_result; } // valid after finished()
 
@@ -57,9 +56,7 @@ private:
 
     Input m_input;
     FailureMatrix m_result;
-    std::thread m_thread;
-    std::atomic<bool> m_cancel{false};
-    std::atomic<bool> m_running{false};
+    JobThread m_worker; // last: joined before the members its work uses are destroyed
 };
 
 } // namespace loco

@@ -24,27 +24,23 @@ SignalsJob::~SignalsJob()
 
 bool SignalsJob::start()
 {
-    if (m_thread.joinable() || m_running.load())
+    if (m_worker.busy())
         return false;
     if (m_gait.parameters.size() != cpgParameterCount(m_gait.kind, m_organism.moduleCount()) || !(m_seconds > 0)) {
         Q_EMIT failed(tr("The gait does not fit this robot."));
         return false;
     }
-    m_cancel = false;
-    m_running = true;
-    m_thread = std::thread([this] { run(); });
-    return true;
+    return m_worker.start([this] { run(); });
 }
 
 void SignalsJob::cancel()
 {
-    m_cancel = true;
+    m_worker.cancel();
 }
 
 void SignalsJob::wait()
 {
-    if (m_thread.joinable() && m_thread.get_id() != std::this_thread::get_id())
-        m_thread.join();
+    m_worker.wait();
 }
 
 void SignalsJob::run()
@@ -70,12 +66,12 @@ void SignalsJob::run()
                 lastPercent = percent;
                 post([this, percent] { Q_EMIT progress(percent / 100.0); });
             }
-            return !m_cancel.load();
+            return !m_worker.cancelRequested();
         };
         SimResult result = simulator.run(*cpg, options);
-        if (m_cancel.load()) {
+        if (m_worker.cancelRequested()) {
             post([this] {
-                m_running = false;
+                m_worker.done();
                 Q_EMIT cancelled();
             });
             return;
@@ -85,12 +81,12 @@ void SignalsJob::run()
               problem = result.unstable ? QString::fromStdString(result.unstableReason) : QString()] {
             m_trajectory = trajectory;
             m_problem = problem;
-            m_running = false;
+            m_worker.done();
             Q_EMIT finished();
         });
     } catch (const std::exception &e) {
         post([this, message = QString::fromLocal8Bit(e.what())] {
-            m_running = false;
+            m_worker.done();
             Q_EMIT failed(message);
         });
     }

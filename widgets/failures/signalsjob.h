@@ -4,12 +4,11 @@
 #include "organism/organism.h"
 #include "sim/failurescenario.h"
 #include "sim/trajectory.h"
+#include "jobthread.h"
 
 #include <QObject>
 #include <QString>
 
-#include <atomic>
-#include <thread>
 
 namespace loco {
 
@@ -29,7 +28,7 @@ public:
     bool start();   // once; false if already started or the gait does not fit
     void cancel();
     void wait();
-    bool isRunning() const { return m_running.load(); }
+    bool isRunning() const { return m_worker.isRunning(); }
 
     const Trajectory &trajectory() const { return m_trajectory; } // after finished()
     const Gait &gait() const { return m_gait; }
@@ -51,9 +50,7 @@ private:
     double m_seconds;
     Trajectory m_trajectory;
     QString m_problem;
-    std::thread m_thread;
-    std::atomic<bool> m_cancel{false};
-    std::atomic<bool> m_running{false};
+    JobThread m_worker; // last: joined before the members its work uses are destroyed
 };
 
 } // namespace loco

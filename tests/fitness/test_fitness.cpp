@@ -5,21 +5,8 @@
 
 using namespace loco;
 
-namespace {
-
-std::vector<Eigen::Vector3d> rotated(const std::vector<Eigen::Vector3d> &points, double angle, Eigen::Vector3d shift)
-{
-    std::vector<Eigen::Vector3d> out;
-    for (const auto &p : points)
-        out.emplace_back(std::cos(angle) * p.x() - std::sin(angle) * p.y() + shift.x(),
-                         std::sin(angle) * p.x() + std::cos(angle) * p.y() + shift.y(), p.z());
-    return out;
-}
-
-const std::vector<Eigen::Vector3d> kCross{{0.1, 0, 0.05}, {0, -0.1, 0.05}, {0.1, -0.1, 0.05}, {0.2, -0.1, 0.05},
-                                          {0.1, -0.2, 0.05}};
-
-} // namespace
+using loco::test::kCrossCentres;
+using loco::test::rotated;
 
 TEST(TaskFitness, ForwardIsEquation41InModuleLengths)
 {
@@ -45,7 +32,7 @@ TEST(TaskFitness, RotateTasksHaveTheDocumentedSign)
 
 TEST(TaskFitness, MeasureMotionAveragesModules)
 {
-    const Motion m = measureMotion(kCross, rotated(kCross, 0, {0.2, -0.1, 0}), 0.1);
+    const Motion m = measureMotion(kCrossCentres, rotated(kCrossCentres, 0, {0.2, -0.1, 0}), 0.1);
     EXPECT_NEAR(m.dx, 0.2, 1e-15);
     EXPECT_NEAR(m.dy, -0.1, 1e-15);
     EXPECT_EQ(m.dheading, 0.1);

@@ -5,26 +5,13 @@
 
 using namespace loco;
 
-namespace {
-
-std::vector<Eigen::Vector3d> rotated(const std::vector<Eigen::Vector3d> &points, double angle, Eigen::Vector3d shift)
-{
-    std::vector<Eigen::Vector3d> out;
-    for (const auto &p : points)
-        out.emplace_back(std::cos(angle) * p.x() - std::sin(angle) * p.y() + shift.x(),
-                         std::sin(angle) * p.x() + std::cos(angle) * p.y() + shift.y(), p.z());
-    return out;
-}
-
-const std::vector<Eigen::Vector3d> kCross{{0.1, 0, 0.05}, {0, -0.1, 0.05}, {0.1, -0.1, 0.05}, {0.2, -0.1, 0.05},
-                                          {0.1, -0.2, 0.05}};
-
-} // namespace
+using loco::test::kCrossCentres;
+using loco::test::rotated;
 
 TEST(Heading, CounterClockwiseIsPositiveForAnyShape)
 {
     for (double angle : {0.3, -0.7, 2.5, -3.0})
-        EXPECT_NEAR(headingBetween(kCross, rotated(kCross, angle, {1.0, -2.0, 0})), angle, 1e-12) << angle;
+        EXPECT_NEAR(headingBetween(kCrossCentres, rotated(kCrossCentres, angle, {1.0, -2.0, 0})), angle, 1e-12) << angle;
     const std::vector<Eigen::Vector3d> snake{{0, 0, 0}, {0.1, 0, 0}, {0.2, 0, 0}};
     EXPECT_NEAR(headingBetween(snake, rotated(snake, 0.4, {0.5, 0, 0})), 0.4, 1e-12);
     EXPECT_EQ(headingBetween(snake, snake), 0.0);
@@ -35,7 +22,7 @@ TEST(Heading, UnwrapsOverSeveralTurns)
     double unwrapped = 0;
     for (int step = 1; step <= 100; ++step) {
         const double total = 0.2 * step; // 20 rad, over three turns
-        unwrapped = unwrapAngle(unwrapped, headingBetween(kCross, rotated(kCross, total, {0, 0, 0})));
+        unwrapped = unwrapAngle(unwrapped, headingBetween(kCrossCentres, rotated(kCrossCentres, total, {0, 0, 0})));
     }
     EXPECT_NEAR(unwrapped, 20.0, 1e-9);
 }

@@ -1,7 +1,6 @@
 add_library(loco_widgets STATIC
   modulepalette.h modulepalette.cpp
   studiodocument.h studiodocument.cpp
-  jobthread.h
 )
 target_include_directories(loco_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(loco_widgets
@@ -11,6 +10,7 @@ add_subdirectory(plot)
 add_subdirectory(report)
 target_link_libraries(loco_widgets PUBLIC loco_plot loco_report)
 add_subdirectory(project)
+add_subdirectory(jobs)
 add_subdirectory(editor)
 add_subdirectory(view3d)
 add_subdirectory(optimizer)

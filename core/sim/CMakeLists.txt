@@ -7,9 +7,14 @@ target_sources(loco_core PRIVATE
   plausibilityguard.h plausibilityguard.cpp
   failurescenario.h failurescenario.cpp
   trajectory.h trajectory.cpp
+  spectrum.h spectrum.cpp
   motorcommand.h motorcommand.cpp
   simulator.h simulator.cpp
   barereplay.h barereplay.cpp
   steppingsession.h steppingsession.cpp
   worldsnapshot.h
 )
+# The amplitude spectrum of recorded signals (FFTW).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET GLOBAL fftw3)
+target_link_libraries(loco_core PRIVATE PkgConfig::FFTW3)

@@ -4,7 +4,7 @@
 #include "failures/gaittablemodel.h"
 #include "failures/parametereditor.h"
 #include "failures/signalsplot.h"
-#include "failures/spectrum.h"
+#include "sim/spectrum.h"
 #include "failures/wavegait.h"
 #include "modulepalette.h"
 #include "studiodocument.h"

@@ -5,7 +5,7 @@
 #include "render/camera.h"
 #include "sim/failurescenario.h"
 #include "sim/simconfig.h"
-#include "jobthread.h"
+#include "jobs/jobthread.h"
 
 #include <QObject>
 #include <QString>

@@ -3,7 +3,7 @@
 #include "failurematrix.h"
 #include "gait/gait.h"
 #include "organism/organism.h"
-#include "jobthread.h"
+#include "jobs/jobthread.h"
 
 #include <QObject>
 

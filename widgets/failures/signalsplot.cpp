@@ -2,8 +2,8 @@
 
 #include "modulepalette.h"
 #include "plot/plotexport.h"
-#include "signalsjob.h"
-#include "spectrum.h"
+#include "jobs/signalsjob.h"
+#include "sim/spectrum.h"
 #include "studiodocument.h"
 #include "wavegait.h"
 

@@ -1,6 +1,6 @@
 #include "hardwarepanel.h"
 
-#include "failures/signalsjob.h"
+#include "jobs/signalsjob.h"
 #include "robotinfoview.h"
 #include "hardware/setpointstreamer.h"
 #include "studiodocument.h"

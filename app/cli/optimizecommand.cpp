@@ -136,18 +136,10 @@ std::string historyCsv(const OptimizationRun &run)
     return csv;
 }
 
-} // namespace
-
-int runOptimize(const QStringList &arguments)
+// Every option of `loco optimize` but the physics ones.
+QList<QCommandLineOption> optimizeOptions()
 {
-    const QString verb = QStringLiteral("optimize");
-    QCommandLineParser parser;
-    parser.setApplicationDescription(QStringLiteral(
-        "Optimize a CPG for a robot. Progress shows on a terminal; with --checkpoint the state is saved after\n"
-        "every iteration and on Ctrl-C, and --resume continues it to the same result as an uninterrupted run.\n"
-        "Under mpirun or srun every rank simulates a share of each batch; rank 0 writes (docs/experiments.md)."));
-    parser.addPositionalArgument(QStringLiteral("robot"), QStringLiteral("Robot file (.grid)."), QStringLiteral("ROBOT"));
-    parser.addOptions({
+    return {
         {QStringLiteral("cpg"), QString::fromStdString(cpgKindChoices()) + QLatin1Char('.'), QStringLiteral("KIND"), QStringLiteral("sine")},
         {QStringLiteral("method"), QStringLiteral("pso, fe-pso, ga, fe-ga, cmaes or hybrid (default %1, docs/gaits.md).")
                                        .arg(QLatin1String(kDefaultMethod.data(), kDefaultMethod.size())),
@@ -182,7 +174,69 @@ int runOptimize(const QStringList &arguments)
          QStringLiteral("FILE")},
         {QStringLiteral("progress"), QStringLiteral("Append one JSON line per iteration to FILE."), QStringLiteral("FILE")},
         {QStringLiteral("json"), QStringLiteral("Print a JSON summary.")},
-    });
+    };
+}
+
+// Writes --out and --history; prints the problem and returns false on failure.
+bool writeOutputs(const QCommandLineParser &parser, const OptimizationRun &run)
+{
+    if (parser.isSet(QStringLiteral("out"))) {
+        if (auto e = saveGaitFile(bestGait(run), parser.value(QStringLiteral("out")).toStdString())) {
+            printError(*e);
+            return false;
+        }
+    }
+    if (parser.isSet(QStringLiteral("history")) && !writeTextFile(parser.value(QStringLiteral("history")), historyCsv(run))) {
+        std::fprintf(stderr, "%s: cannot write the history\n", qPrintable(parser.value(QStringLiteral("history"))));
+        return false;
+    }
+    return true;
+}
+
+// The run's summary: a JSON object with --json, else one line.
+void printSummary(const OptimizationRun &run, const OptimizationRequest &asked, bool finished, bool json)
+{
+    const OptimizerStats stats = run.optimizer().stats();
+    const double elapsed = run.history().empty() ? 0 : run.history().back().elapsedSeconds;
+    if (json) {
+        const QJsonObject out{
+            {QStringLiteral("robot"), QString::fromStdString(run.problem().organism().name())},
+            {QStringLiteral("cpg"), QString::fromUtf8(cpgKindName(run.problem().kind()).data())},
+            {QStringLiteral("method"), QString::fromStdString(run.method())},
+            {QStringLiteral("seed"), QString::number(run.seed())},
+            {QStringLiteral("best_fitness"), stats.bestFitness},
+            {QStringLiteral("fitness_unit"), QStringLiteral("module-lengths")},
+            {QStringLiteral("request"), asked.toJson()},
+            {QStringLiteral("true_evaluations"), static_cast<double>(run.trueEvaluations())},
+            {QStringLiteral("estimated_evaluations"), static_cast<double>(stats.estimatedEvaluations)},
+            {QStringLiteral("iterations"), run.iteration()},
+            {QStringLiteral("elapsed_seconds"), elapsed},
+            {QStringLiteral("finished"), finished},
+            {QStringLiteral("settings"), QString::fromStdString(run.settingsText())},
+            {QStringLiteral("best_parameters"),
+             toJson(stats.best.size() > 0 ? run.problem().cpgParameters(stats.best) : stats.best)},
+        };
+        std::fputs(QJsonDocument(out).toJson(QJsonDocument::Indented).constData(), stdout);
+    } else {
+        std::printf("%s %s on %s: best fitness %.6f after %d iterations, %lld true evaluations (%lld estimated), %.1f s\n",
+                    run.method().c_str(), std::string(cpgKindName(run.problem().kind())).c_str(),
+                    run.problem().organism().name().c_str(), stats.bestFitness, run.iteration(), run.trueEvaluations(),
+                    stats.estimatedEvaluations, elapsed);
+    }
+}
+
+} // namespace
+
+int runOptimize(const QStringList &arguments)
+{
+    const QString verb = QStringLiteral("optimize");
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral(
+        "Optimize a CPG for a robot. Progress shows on a terminal; with --checkpoint the state is saved after\n"
+        "every iteration and on Ctrl-C, and --resume continues it to the same result as an uninterrupted run.\n"
+        "Under mpirun or srun every rank simulates a share of each batch; rank 0 writes (docs/experiments.md)."));
+    parser.addPositionalArgument(QStringLiteral("robot"), QStringLiteral("Robot file (.grid)."), QStringLiteral("ROBOT"));
+    parser.addOptions(optimizeOptions());
     parser.addOptions(physicsOptions());
     if (auto stop = parseVerbArguments(parser, arguments, verb))
         return *stop;
@@ -278,44 +332,9 @@ int runOptimize(const QStringList &arguments)
         return RuntimeFailure;
     }
 
-    const Gait best = bestGait(run);
-    if (parser.isSet(QStringLiteral("out"))) {
-        if (auto e = saveGaitFile(best, parser.value(QStringLiteral("out")).toStdString())) {
-            printError(*e);
-            return RuntimeFailure;
-        }
-    }
-    if (parser.isSet(QStringLiteral("history")) && !writeTextFile(parser.value(QStringLiteral("history")), historyCsv(run))) {
-        std::fprintf(stderr, "%s: cannot write the history\n", qPrintable(parser.value(QStringLiteral("history"))));
+    if (!writeOutputs(parser, run))
         return RuntimeFailure;
-    }
-    const OptimizerStats stats = run.optimizer().stats();
-    const double elapsed = run.history().empty() ? 0 : run.history().back().elapsedSeconds;
-    if (parser.isSet(QStringLiteral("json"))) {
-        const QJsonObject out{
-            {QStringLiteral("robot"), QString::fromStdString(run.problem().organism().name())},
-            {QStringLiteral("cpg"), QString::fromUtf8(cpgKindName(run.problem().kind()).data())},
-            {QStringLiteral("method"), QString::fromStdString(run.method())},
-            {QStringLiteral("seed"), QString::number(run.seed())},
-            {QStringLiteral("best_fitness"), stats.bestFitness},
-            {QStringLiteral("fitness_unit"), QStringLiteral("module-lengths")},
-            {QStringLiteral("request"), asked.toJson()},
-            {QStringLiteral("true_evaluations"), static_cast<double>(run.trueEvaluations())},
-            {QStringLiteral("estimated_evaluations"), static_cast<double>(stats.estimatedEvaluations)},
-            {QStringLiteral("iterations"), run.iteration()},
-            {QStringLiteral("elapsed_seconds"), elapsed},
-            {QStringLiteral("finished"), finished},
-            {QStringLiteral("settings"), QString::fromStdString(run.settingsText())},
-            {QStringLiteral("best_parameters"),
-             toJson(stats.best.size() > 0 ? run.problem().cpgParameters(stats.best) : stats.best)},
-        };
-        std::fputs(QJsonDocument(out).toJson(QJsonDocument::Indented).constData(), stdout);
-    } else {
-        std::printf("%s %s on %s: best fitness %.6f after %d iterations, %lld true evaluations (%lld estimated), %.1f s\n",
-                    run.method().c_str(), std::string(cpgKindName(run.problem().kind())).c_str(),
-                    run.problem().organism().name().c_str(), stats.bestFitness, run.iteration(), run.trueEvaluations(),
-                    stats.estimatedEvaluations, elapsed);
-    }
+    printSummary(run, asked, finished, parser.isSet(QStringLiteral("json")));
     if (!finished) {
         std::fprintf(stderr, "interrupted after iteration %d%s\n", run.iteration(),
                      checkpointPath.isEmpty() ? "" : qPrintable(QStringLiteral("; continue with --resume ") + checkpointPath));

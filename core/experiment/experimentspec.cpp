@@ -154,6 +154,246 @@ std::optional<std::vector<std::string>> stringList(const QJsonValue &v)
     return out;
 }
 
+// The spec's identity: name, kind, description, base seed and repeats.
+std::optional<Error> readIdentity(const QJsonObject &o, const SpecReader &reader, ExperimentSpec &spec)
+{
+    spec.name = o.value(QStringLiteral("name")).toString().toStdString();
+    if (!o.value(QStringLiteral("name")).isString() || spec.name.empty())
+        return reader.at(QStringLiteral("name"), "\"name\" must be a non-empty string");
+    spec.description = o.value(QStringLiteral("description")).toString().toStdString();
+    const QString kind = o.value(QStringLiteral("kind")).toString();
+    if (kind == QLatin1String("sweep"))
+        spec.kind = ExperimentSpec::Kind::Sweep;
+    else if (kind == QLatin1String("comparison"))
+        spec.kind = ExperimentSpec::Kind::Comparison;
+    else if (kind == QLatin1String("failures"))
+        spec.kind = ExperimentSpec::Kind::Failures;
+    else
+        return reader.at(QStringLiteral("kind"), "\"kind\" must be \"sweep\", \"comparison\" or \"failures\"");
+
+    if (o.contains(QStringLiteral("base_seed"))) {
+        const QJsonValue v = o.value(QStringLiteral("base_seed"));
+        const double d = v.toDouble(-1);
+        if (!v.isDouble() || d < 0 || d > 9007199254740991.0 || d != std::floor(d))
+            return reader.at(QStringLiteral("base_seed"), "\"base_seed\" must be an integer in [0, 2^53)");
+        spec.baseSeed = static_cast<std::uint64_t>(d);
+    }
+    if (o.contains(QStringLiteral("repeats"))) {
+        const double d = o.value(QStringLiteral("repeats")).toDouble(-1);
+        if (!(d >= 1 && d <= 10000 && d == std::floor(d)))
+            return reader.at(QStringLiteral("repeats"), "\"repeats\" must be an integer in [1, 10000]");
+        spec.repeats = static_cast<int>(d);
+    }
+    return std::nullopt;
+}
+
+// What the study crosses: robots, CPG kinds and methods.
+std::optional<Error> readLists(const QJsonObject &o, const SpecReader &reader, ExperimentSpec &spec)
+{
+    const auto robots = stringList(o.value(QStringLiteral("robots")));
+    if (!robots)
+        return reader.at(QStringLiteral("robots"), "\"robots\" must be a non-empty list of robot files or names");
+    spec.robots = *robots;
+    const auto cpgs = stringList(o.value(QStringLiteral("cpgs")));
+    if (!cpgs)
+        return reader.at(QStringLiteral("cpgs"), "\"cpgs\" must be a non-empty list of CPG kinds");
+    for (const std::string &c : *cpgs) {
+        if (!cpgKindFromName(c))
+            return reader.at(QStringLiteral("cpgs"), "unknown CPG kind \"" + c + "\"; use " + cpgKindChoices());
+    }
+    spec.cpgs = *cpgs;
+    const auto methods = stringList(o.value(QStringLiteral("methods")));
+    if (!methods)
+        return reader.at(QStringLiteral("methods"), "\"methods\" must be a non-empty list of methods");
+    for (const std::string &m : *methods) {
+        if (!isMethod(m))
+            return reader.at(QStringLiteral("methods"),
+                        "unknown method \"" + m + "\"; use pso, fe-pso, ga, fe-ga, cmaes or hybrid");
+    }
+    spec.methods = *methods;
+    for (const auto *list : {&spec.robots, &spec.cpgs, &spec.methods}) {
+        if (std::set<std::string>(list->begin(), list->end()).size() != list->size())
+            return reader.at({}, "a robot, CPG kind or method is listed twice");
+    }
+    return std::nullopt;
+}
+
+// Each run's budget, gait length and threads.
+std::optional<Error> readBudget(const QJsonObject &o, const SpecReader &reader, ExperimentSpec &spec)
+{
+    const QJsonValue budget = o.value(QStringLiteral("budget"));
+    const QJsonObject b = budget.toObject();
+    if (!budget.isObject() || b.size() != 1
+        || !(b.contains(QStringLiteral("iterations")) || b.contains(QStringLiteral("evaluations"))))
+        return reader.at(QStringLiteral("budget"), "\"budget\" must be {\"iterations\": N} or {\"evaluations\": N}");
+    const double n = b.begin().value().toDouble(-1);
+    if (!(n >= 1 && n <= 1e9 && n == std::floor(n)))
+        return reader.at(QStringLiteral("budget"), "the budget must be a positive integer");
+    if (b.contains(QStringLiteral("iterations")))
+        spec.iterations = static_cast<int>(std::min(n, 1e6));
+    else
+        spec.evaluations = static_cast<long long>(n);
+
+    if (o.contains(QStringLiteral("seconds"))) {
+        spec.seconds = o.value(QStringLiteral("seconds")).toDouble(-1);
+        if (!(spec.seconds > 0 && spec.seconds <= 600))
+            return reader.at(QStringLiteral("seconds"), "\"seconds\" must be a number in (0, 600]");
+    }
+    if (o.contains(QStringLiteral("threads"))) {
+        const double t = o.value(QStringLiteral("threads")).toDouble(-1);
+        if (!(t >= 0 && t <= 256 && t == std::floor(t)))
+            return reader.at(QStringLiteral("threads"), "\"threads\" must be an integer in [0, 256] (0: all cores)");
+        spec.threads = static_cast<int>(t);
+    }
+    return std::nullopt;
+}
+
+// The physics and Eq. 4.1's weights every run uses unless a setting sweeps them.
+std::optional<Error> readPhysics(const QJsonObject &o, const SpecReader &reader, ExperimentSpec &spec)
+{
+    if (o.contains(QStringLiteral("sim"))) {
+        const QJsonValue sv = o.value(QStringLiteral("sim"));
+        if (!sv.isObject())
+            return reader.at(QStringLiteral("sim"), "\"sim\" must be an object of physics settings, as gaits record them");
+        const QJsonObject so = sv.toObject();
+        for (auto it = so.begin(); it != so.end(); ++it) {
+            if (it.key() == QLatin1String("solver")) {
+                const QString solver = it.value().toString();
+                if (solver != QLatin1String("step") && solver != QLatin1String("quickstep"))
+                    return reader.at(it.key(), "sim.solver must be \"step\" or \"quickstep\"");
+                spec.sim.solver = solver == QLatin1String("step") ? StepSolver::Step : StepSolver::QuickStep;
+                continue;
+            }
+            const SimConfigField *field = simConfigField(it.key().toStdString());
+            if (!field)
+                return reader.at(it.key(), "\"" + it.key().toStdString() + "\" is not a physics setting");
+            if (!it.value().isDouble())
+                return reader.at(it.key(), "sim." + it.key().toStdString() + " must be a number");
+            if (auto why = checkFieldValue(*field, it.value().toDouble()))
+                return reader.at(it.key(), "sim." + it.key().toStdString() + " " + *why);
+            setFieldValue(spec.sim, *field, it.value().toDouble());
+        }
+        if (auto why = validateSimConfig(spec.sim))
+            return reader.at(QStringLiteral("sim"), "sim: " + *why);
+    }
+    if (o.contains(QStringLiteral("weights"))) {
+        const QJsonValue wv = o.value(QStringLiteral("weights"));
+        const QJsonObject wo = wv.toObject();
+        if (!wv.isObject() || wo.isEmpty())
+            return reader.at(QStringLiteral("weights"), "\"weights\" must be {\"a\": A, \"b\": B}");
+        for (auto it = wo.begin(); it != wo.end(); ++it) {
+            if (it.key() != QLatin1String("a") && it.key() != QLatin1String("b"))
+                return reader.at(QStringLiteral("weights"), "\"weights\" has only \"a\" and \"b\", not \""
+                                                           + it.key().toStdString() + "\"");
+            if (const std::string why = checkWeight(it.value()); !why.empty())
+                return reader.at(QStringLiteral("weights"), "weights." + it.key().toStdString() + " " + why);
+        }
+        spec.weights.a = wo.value(QStringLiteral("a")).toDouble(spec.weights.a);
+        spec.weights.b = wo.value(QStringLiteral("b")).toDouble(spec.weights.b);
+    }
+    return std::nullopt;
+}
+
+// The swept settings, in the order the file lists them.
+std::optional<Error> readSettings(const QJsonObject &o, const QByteArray &bytes, const SpecReader &reader,
+                                  ExperimentSpec &spec)
+{
+    if (o.contains(QStringLiteral("settings"))) {
+        const QJsonValue sv = o.value(QStringLiteral("settings"));
+        if (!sv.isObject())
+            return reader.at(QStringLiteral("settings"), "\"settings\" must be an object of setting name: [values...]");
+        // Qt sorts object keys; keep the order the file lists them in.
+        std::vector<std::pair<qsizetype, QString>> order;
+        const QJsonObject so = sv.toObject();
+        const QString text = QString::fromUtf8(bytes);
+        const qsizetype from = std::max<qsizetype>(0, text.indexOf(QStringLiteral("\"settings\"")));
+        for (auto it = so.begin(); it != so.end(); ++it)
+            order.emplace_back(text.indexOf(QLatin1Char('"') + it.key() + QLatin1Char('"'), from), it.key());
+        std::sort(order.begin(), order.end());
+        for (const auto &[pos, key] : order) {
+            if (!isKnownSetting(key))
+                return reader.at(key, "unknown setting \"" + key.toStdString()
+                                     + "\"; a spec may sweep r_min, vmax, failures, aggregate, task, "
+                                       "sim.<physics key> (e.g. sim.friction) and weights.a, weights.b");
+            const QJsonValue values = so.value(key);
+            if (!values.isArray() || values.toArray().isEmpty())
+                return reader.at(key, "setting \"" + key.toStdString() + "\" must be a non-empty list of values");
+            SettingAxis axis{key.toStdString(), {}};
+            for (const QJsonValue &v : values.toArray()) {
+                if (const std::string problem = checkSettingValue(axis.name, v); !problem.empty())
+                    return reader.at(key, problem);
+                SettingValue value{v, settingText(v)};
+                if (std::find(axis.values.begin(), axis.values.end(), value) != axis.values.end())
+                    return reader.at(key, "setting \"" + axis.name + "\" lists the value " + value.text + " twice");
+                axis.values.push_back(value);
+            }
+            if (const auto applies = methodsOf(axis.name); !applies.empty()) {
+                for (const std::string &m : spec.methods) {
+                    if (std::find(applies.begin(), applies.end(), m) == applies.end())
+                        return reader.at(key, "setting \"" + axis.name + "\" applies to " + applies[0]
+                                             + (applies.size() > 1 ? " and " + applies[1] : std::string())
+                                             + " only, but the spec also lists method " + m);
+                }
+            }
+            spec.settings.push_back(std::move(axis));
+        }
+    }
+    return std::nullopt;
+}
+
+// The baseline of a sweep, the failure study's largest scenario, the targets.
+std::optional<Error> readAnalysisKeys(const QJsonObject &o, const SpecReader &reader, ExperimentSpec &spec)
+{
+    if (o.contains(QStringLiteral("baseline"))) {
+        const QJsonValue bv = o.value(QStringLiteral("baseline"));
+        if (!bv.isObject())
+            return reader.at(QStringLiteral("baseline"), "\"baseline\" must be an object of setting name: value");
+        const QJsonObject bo = bv.toObject();
+        for (auto it = bo.begin(); it != bo.end(); ++it) {
+            const auto axis = std::find_if(spec.settings.begin(), spec.settings.end(),
+                                           [&](const SettingAxis &a) { return it.key().toStdString() == a.name; });
+            if (axis == spec.settings.end())
+                return reader.at(QStringLiteral("baseline"),
+                            "baseline setting \"" + it.key().toStdString() + "\" is not one of the swept settings");
+            const SettingValue value{it.value(), settingText(it.value())};
+            if (std::find(axis->values.begin(), axis->values.end(), value) == axis->values.end())
+                return reader.at(QStringLiteral("baseline"), "baseline value " + value.text + " of \"" + axis->name
+                                                            + "\" is not among its swept values");
+            spec.baseline.emplace_back(axis->name, value);
+        }
+    }
+
+    if (o.contains(QStringLiteral("max_failed"))) {
+        const double k = o.value(QStringLiteral("max_failed")).toDouble(-1);
+        if (!(k >= 0 && k <= 10 && k == std::floor(k)))
+            return reader.at(QStringLiteral("max_failed"), "\"max_failed\" must be an integer in [0, 10]");
+        spec.maxFailed = static_cast<int>(k);
+    } else if (spec.kind == ExperimentSpec::Kind::Failures) {
+        spec.maxFailed = 1;
+        for (const SettingAxis &a : spec.settings) {
+            if (a.name != "failures")
+                continue;
+            for (const SettingValue &v : a.values) {
+                Error e;
+                if (const auto t = FailureTraining::parse(v.text, 1000, e); t && t->mode != FailureTraining::Mode::None)
+                    spec.maxFailed = std::max(spec.maxFailed, t->maxFailed);
+            }
+        }
+    }
+
+    if (o.contains(QStringLiteral("targets"))) {
+        const QJsonValue tv = o.value(QStringLiteral("targets"));
+        if (!tv.isArray())
+            return reader.at(QStringLiteral("targets"), "\"targets\" must be a list of fitness values");
+        for (const QJsonValue &t : tv.toArray()) {
+            if (!t.isDouble())
+                return reader.at(QStringLiteral("targets"), "\"targets\" must be a list of fitness values");
+            spec.targets.push_back(t.toDouble());
+        }
+    }
+    return std::nullopt;
+}
+
 } // namespace
 
 std::string_view experimentKindName(ExperimentSpec::Kind kind)
@@ -210,205 +450,20 @@ std::optional<ExperimentSpec> parseExperimentSpec(const QByteArray &bytes, const
 
     ExperimentSpec spec;
     spec.json = o;
-    spec.name = o.value(QStringLiteral("name")).toString().toStdString();
-    if (!o.value(QStringLiteral("name")).isString() || spec.name.empty())
-        return fail(QStringLiteral("name"), "\"name\" must be a non-empty string");
-    spec.description = o.value(QStringLiteral("description")).toString().toStdString();
-    const QString kind = o.value(QStringLiteral("kind")).toString();
-    if (kind == QLatin1String("sweep"))
-        spec.kind = ExperimentSpec::Kind::Sweep;
-    else if (kind == QLatin1String("comparison"))
-        spec.kind = ExperimentSpec::Kind::Comparison;
-    else if (kind == QLatin1String("failures"))
-        spec.kind = ExperimentSpec::Kind::Failures;
-    else
-        return fail(QStringLiteral("kind"), "\"kind\" must be \"sweep\", \"comparison\" or \"failures\"");
-
-    if (o.contains(QStringLiteral("base_seed"))) {
-        const QJsonValue v = o.value(QStringLiteral("base_seed"));
-        const double d = v.toDouble(-1);
-        if (!v.isDouble() || d < 0 || d > 9007199254740991.0 || d != std::floor(d))
-            return fail(QStringLiteral("base_seed"), "\"base_seed\" must be an integer in [0, 2^53)");
-        spec.baseSeed = static_cast<std::uint64_t>(d);
-    }
-    if (o.contains(QStringLiteral("repeats"))) {
-        const double d = o.value(QStringLiteral("repeats")).toDouble(-1);
-        if (!(d >= 1 && d <= 10000 && d == std::floor(d)))
-            return fail(QStringLiteral("repeats"), "\"repeats\" must be an integer in [1, 10000]");
-        spec.repeats = static_cast<int>(d);
-    }
-
-    const auto robots = stringList(o.value(QStringLiteral("robots")));
-    if (!robots)
-        return fail(QStringLiteral("robots"), "\"robots\" must be a non-empty list of robot files or names");
-    spec.robots = *robots;
-    const auto cpgs = stringList(o.value(QStringLiteral("cpgs")));
-    if (!cpgs)
-        return fail(QStringLiteral("cpgs"), "\"cpgs\" must be a non-empty list of CPG kinds");
-    for (const std::string &c : *cpgs) {
-        if (!cpgKindFromName(c))
-            return fail(QStringLiteral("cpgs"), "unknown CPG kind \"" + c + "\"; use " + cpgKindChoices());
-    }
-    spec.cpgs = *cpgs;
-    const auto methods = stringList(o.value(QStringLiteral("methods")));
-    if (!methods)
-        return fail(QStringLiteral("methods"), "\"methods\" must be a non-empty list of methods");
-    for (const std::string &m : *methods) {
-        if (!isMethod(m))
-            return fail(QStringLiteral("methods"),
-                        "unknown method \"" + m + "\"; use pso, fe-pso, ga, fe-ga, cmaes or hybrid");
-    }
-    spec.methods = *methods;
-    for (const auto *list : {&spec.robots, &spec.cpgs, &spec.methods}) {
-        if (std::set<std::string>(list->begin(), list->end()).size() != list->size())
-            return fail({}, "a robot, CPG kind or method is listed twice");
-    }
-
-    const QJsonValue budget = o.value(QStringLiteral("budget"));
-    const QJsonObject b = budget.toObject();
-    if (!budget.isObject() || b.size() != 1
-        || !(b.contains(QStringLiteral("iterations")) || b.contains(QStringLiteral("evaluations"))))
-        return fail(QStringLiteral("budget"), "\"budget\" must be {\"iterations\": N} or {\"evaluations\": N}");
-    const double n = b.begin().value().toDouble(-1);
-    if (!(n >= 1 && n <= 1e9 && n == std::floor(n)))
-        return fail(QStringLiteral("budget"), "the budget must be a positive integer");
-    if (b.contains(QStringLiteral("iterations")))
-        spec.iterations = static_cast<int>(std::min(n, 1e6));
-    else
-        spec.evaluations = static_cast<long long>(n);
-
-    if (o.contains(QStringLiteral("seconds"))) {
-        spec.seconds = o.value(QStringLiteral("seconds")).toDouble(-1);
-        if (!(spec.seconds > 0 && spec.seconds <= 600))
-            return fail(QStringLiteral("seconds"), "\"seconds\" must be a number in (0, 600]");
-    }
-    if (o.contains(QStringLiteral("sim"))) {
-        const QJsonValue sv = o.value(QStringLiteral("sim"));
-        if (!sv.isObject())
-            return fail(QStringLiteral("sim"), "\"sim\" must be an object of physics settings, as gaits record them");
-        const QJsonObject so = sv.toObject();
-        for (auto it = so.begin(); it != so.end(); ++it) {
-            const SimConfigField *field = simConfigField(it.key().toStdString());
-            if (!field)
-                return fail(it.key(), "\"" + it.key().toStdString() + "\" is not a physics setting");
-            if (!it.value().isDouble())
-                return fail(it.key(), "sim." + it.key().toStdString() + " must be a number");
-            if (auto why = checkFieldValue(*field, it.value().toDouble()))
-                return fail(it.key(), "sim." + it.key().toStdString() + " " + *why);
-            setFieldValue(spec.sim, *field, it.value().toDouble());
-        }
-        if (auto why = validateSimConfig(spec.sim))
-            return fail(QStringLiteral("sim"), "sim: " + *why);
-    }
-    if (o.contains(QStringLiteral("weights"))) {
-        const QJsonValue wv = o.value(QStringLiteral("weights"));
-        const QJsonObject wo = wv.toObject();
-        if (!wv.isObject() || wo.isEmpty())
-            return fail(QStringLiteral("weights"), "\"weights\" must be {\"a\": A, \"b\": B}");
-        for (auto it = wo.begin(); it != wo.end(); ++it) {
-            if (it.key() != QLatin1String("a") && it.key() != QLatin1String("b"))
-                return fail(QStringLiteral("weights"), "\"weights\" has only \"a\" and \"b\", not \""
-                                                           + it.key().toStdString() + "\"");
-            if (const std::string why = checkWeight(it.value()); !why.empty())
-                return fail(QStringLiteral("weights"), "weights." + it.key().toStdString() + " " + why);
-        }
-        spec.weights.a = wo.value(QStringLiteral("a")).toDouble(spec.weights.a);
-        spec.weights.b = wo.value(QStringLiteral("b")).toDouble(spec.weights.b);
-    }
-    if (o.contains(QStringLiteral("threads"))) {
-        const double t = o.value(QStringLiteral("threads")).toDouble(-1);
-        if (!(t >= 0 && t <= 256 && t == std::floor(t)))
-            return fail(QStringLiteral("threads"), "\"threads\" must be an integer in [0, 256] (0: all cores)");
-        spec.threads = static_cast<int>(t);
-    }
-
-    if (o.contains(QStringLiteral("settings"))) {
-        const QJsonValue sv = o.value(QStringLiteral("settings"));
-        if (!sv.isObject())
-            return fail(QStringLiteral("settings"), "\"settings\" must be an object of setting name: [values...]");
-        // Qt sorts object keys; keep the order the file lists them in.
-        std::vector<std::pair<qsizetype, QString>> order;
-        const QJsonObject so = sv.toObject();
-        const QString text = QString::fromUtf8(bytes);
-        const qsizetype from = std::max<qsizetype>(0, text.indexOf(QStringLiteral("\"settings\"")));
-        for (auto it = so.begin(); it != so.end(); ++it)
-            order.emplace_back(text.indexOf(QLatin1Char('"') + it.key() + QLatin1Char('"'), from), it.key());
-        std::sort(order.begin(), order.end());
-        for (const auto &[pos, key] : order) {
-            if (!isKnownSetting(key))
-                return fail(key, "unknown setting \"" + key.toStdString()
-                                     + "\"; a spec may sweep r_min, vmax, failures, aggregate, task, "
-                                       "sim.<physics key> (e.g. sim.friction) and weights.a, weights.b");
-            const QJsonValue values = so.value(key);
-            if (!values.isArray() || values.toArray().isEmpty())
-                return fail(key, "setting \"" + key.toStdString() + "\" must be a non-empty list of values");
-            SettingAxis axis{key.toStdString(), {}};
-            for (const QJsonValue &v : values.toArray()) {
-                if (const std::string problem = checkSettingValue(axis.name, v); !problem.empty())
-                    return fail(key, problem);
-                SettingValue value{v, settingText(v)};
-                if (std::find(axis.values.begin(), axis.values.end(), value) != axis.values.end())
-                    return fail(key, "setting \"" + axis.name + "\" lists the value " + value.text + " twice");
-                axis.values.push_back(value);
-            }
-            if (const auto applies = methodsOf(axis.name); !applies.empty()) {
-                for (const std::string &m : spec.methods) {
-                    if (std::find(applies.begin(), applies.end(), m) == applies.end())
-                        return fail(key, "setting \"" + axis.name + "\" applies to " + applies[0]
-                                             + (applies.size() > 1 ? " and " + applies[1] : std::string())
-                                             + " only, but the spec also lists method " + m);
-                }
-            }
-            spec.settings.push_back(std::move(axis));
-        }
-    }
-
-    if (o.contains(QStringLiteral("baseline"))) {
-        const QJsonValue bv = o.value(QStringLiteral("baseline"));
-        if (!bv.isObject())
-            return fail(QStringLiteral("baseline"), "\"baseline\" must be an object of setting name: value");
-        const QJsonObject bo = bv.toObject();
-        for (auto it = bo.begin(); it != bo.end(); ++it) {
-            const auto axis = std::find_if(spec.settings.begin(), spec.settings.end(),
-                                           [&](const SettingAxis &a) { return it.key().toStdString() == a.name; });
-            if (axis == spec.settings.end())
-                return fail(QStringLiteral("baseline"),
-                            "baseline setting \"" + it.key().toStdString() + "\" is not one of the swept settings");
-            const SettingValue value{it.value(), settingText(it.value())};
-            if (std::find(axis->values.begin(), axis->values.end(), value) == axis->values.end())
-                return fail(QStringLiteral("baseline"), "baseline value " + value.text + " of \"" + axis->name
-                                                            + "\" is not among its swept values");
-            spec.baseline.emplace_back(axis->name, value);
-        }
-    }
-
-    if (o.contains(QStringLiteral("max_failed"))) {
-        const double k = o.value(QStringLiteral("max_failed")).toDouble(-1);
-        if (!(k >= 0 && k <= 10 && k == std::floor(k)))
-            return fail(QStringLiteral("max_failed"), "\"max_failed\" must be an integer in [0, 10]");
-        spec.maxFailed = static_cast<int>(k);
-    } else if (spec.kind == ExperimentSpec::Kind::Failures) {
-        spec.maxFailed = 1;
-        for (const SettingAxis &a : spec.settings) {
-            if (a.name != "failures")
-                continue;
-            for (const SettingValue &v : a.values) {
-                Error e;
-                if (const auto t = FailureTraining::parse(v.text, 1000, e); t && t->mode != FailureTraining::Mode::None)
-                    spec.maxFailed = std::max(spec.maxFailed, t->maxFailed);
-            }
-        }
-    }
-
-    if (o.contains(QStringLiteral("targets"))) {
-        const QJsonValue tv = o.value(QStringLiteral("targets"));
-        if (!tv.isArray())
-            return fail(QStringLiteral("targets"), "\"targets\" must be a list of fitness values");
-        for (const QJsonValue &t : tv.toArray()) {
-            if (!t.isDouble())
-                return fail(QStringLiteral("targets"), "\"targets\" must be a list of fitness values");
-            spec.targets.push_back(t.toDouble());
-        }
+    std::optional<Error> problem = readIdentity(o, reader, spec);
+    if (!problem)
+        problem = readLists(o, reader, spec);
+    if (!problem)
+        problem = readBudget(o, reader, spec);
+    if (!problem)
+        problem = readPhysics(o, reader, spec);
+    if (!problem)
+        problem = readSettings(o, bytes, reader, spec);
+    if (!problem)
+        problem = readAnalysisKeys(o, reader, spec);
+    if (problem) {
+        error = *problem;
+        return std::nullopt;
     }
     return spec;
 }

@@ -156,6 +156,20 @@ TEST(Plan, RobotsResolveByNameAndFailuresMustFit)
     EXPECT_NE(errors.front().message.find("robot \"snake9\" not found"), std::string::npos);
 }
 
+// The opt-in fast solver is a physics setting like any other in a spec.
+TEST(Spec, SimChoosesTheSolver)
+{
+    Error error;
+    const auto spec = parseExperimentSpec(QByteArray::fromStdString(minimal(R"(, "sim": {"solver": "quickstep", "friction": 0.5})")),
+                                          "spec.json", error);
+    ASSERT_TRUE(spec) << error.toString();
+    EXPECT_EQ(spec->sim.solver, StepSolver::QuickStep);
+    EXPECT_EQ(spec->sim.friction, 0.5);
+    const Error bad = specError(minimal(R"(, "sim": {"solver": "fast"})"));
+    EXPECT_NE(bad.message.find("sim.solver must be \"step\" or \"quickstep\""), std::string::npos) << bad.message;
+    EXPECT_EQ(bad.line, 2);
+}
+
 // A run no optimizer could start is refused when the study loads, naming the
 // run, instead of failing after the runs before it have spent their time.
 TEST(Plan, ARunThatCannotStartIsRefusedBeforeAnyRuns)

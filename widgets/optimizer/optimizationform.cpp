@@ -52,6 +52,24 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
     m_robotLabel->setObjectName(QStringLiteral("robotLabel"));
     form->addRow(m_labels.robot, m_robotLabel);
 
+    addSearchRows(form);
+    addRunRows(form);
+    addTrainingRows(form);
+    addCheckpointRow(form);
+    m_physics = new PhysicsForm(this);
+    form->addRow(m_physics);
+    connect(m_physics, &PhysicsForm::changed, this, [this] { Q_EMIT physicsChanged(m_physics->config()); });
+
+    connectFields();
+    m_method->setCurrentIndex(comboIndexOf(m_method, qs(kDefaultMethod)));
+    retranslate();
+    updateMethodDependentFields();
+    refreshDefaultRMin();
+}
+
+// CPG, method, starting points, mirror sharing, task.
+void OptimizationForm::addSearchRows(QFormLayout *form)
+{
     m_cpg = new QComboBox(this);
     m_cpg->setObjectName(QStringLiteral("cpgCombo"));
     for (const CpgKind k : kCpgKinds)
@@ -80,7 +98,11 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
     for (const Task t : {Task::Forward, Task::Backward, Task::RotateLeft, Task::RotateRight})
         m_task->addItem(QString(), qs(taskName(t)));
     form->addRow(m_labels.task, m_task);
+}
 
+// Budget, evaluation time, seed, threads.
+void OptimizationForm::addRunRows(QFormLayout *form)
+{
     m_budgetKind = new QComboBox(this);
     m_budgetKind->setObjectName(QStringLiteral("budgetKindCombo"));
     m_budgetKind->addItem(QString(), QStringLiteral("iterations"));
@@ -113,7 +135,11 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
     m_threads->setRange(0, 256);
     m_threads->setValue(0);
     form->addRow(m_labels.threads, m_threads);
+}
 
+// Fitness estimation's r_min and P'_E, failure training and its aggregate.
+void OptimizationForm::addTrainingRows(QFormLayout *form)
+{
     m_rMin = new QDoubleSpinBox(this);
     m_rMin->setObjectName(QStringLiteral("rMinSpin"));
     m_rMin->setRange(0, 1);
@@ -151,7 +177,10 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
     for (const auto a : {FailureTraining::Aggregate::Sum, FailureTraining::Aggregate::Mean, FailureTraining::Aggregate::Min})
         m_aggregate->addItem(QString(), qs(aggregateName(a)));
     form->addRow(m_labels.aggregate, m_aggregate);
+}
 
+void OptimizationForm::addCheckpointRow(QFormLayout *form)
+{
     m_checkpoint = new QLineEdit(this);
     m_checkpoint->setObjectName(QStringLiteral("checkpointEdit"));
     m_checkpoint->setClearButtonEnabled(true);
@@ -161,11 +190,11 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
     checkpointRow->addWidget(m_checkpoint, 1);
     checkpointRow->addWidget(m_browseCheckpoint);
     form->addRow(m_labels.checkpoint, checkpointRow);
+}
 
-    m_physics = new PhysicsForm(this);
-    form->addRow(m_physics);
-    connect(m_physics, &PhysicsForm::changed, this, [this] { Q_EMIT physicsChanged(m_physics->config()); });
-
+// What follows a change of one field in the others.
+void OptimizationForm::connectFields()
+{
     connect(m_browseCheckpoint, &QToolButton::clicked, this, &OptimizationForm::browseCheckpoint);
     connect(m_clearScenarios, &QToolButton::clicked, this, &OptimizationForm::clearTrainingScenarios);
     connect(m_method, &QComboBox::currentIndexChanged, this, [this] {
@@ -191,10 +220,6 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
         if (!m_updatingForm)
             m_floorEdited = true;
     });
-    m_method->setCurrentIndex(comboIndexOf(m_method, qs(kDefaultMethod)));
-    retranslate();
-    updateMethodDependentFields();
-    refreshDefaultRMin();
 }
 
 void OptimizationForm::retranslate()

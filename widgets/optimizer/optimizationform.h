@@ -11,6 +11,7 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QFormLayout;
 class QLabel;
 class QLineEdit;
 class QSpinBox;
@@ -50,6 +51,11 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
+    void addSearchRows(QFormLayout *form);
+    void addRunRows(QFormLayout *form);
+    void addTrainingRows(QFormLayout *form);
+    void addCheckpointRow(QFormLayout *form);
+    void connectFields();
     void retranslate();
     void updateMethodDependentFields();
     void showBudget(int kind, int value);

@@ -35,7 +35,7 @@ QList<QCommandLineOption> physicsOptions()
     for (const PhysicsOption &p : kPhysics)
         options.append({QLatin1String(p.option), QString::fromUtf8(p.help), QStringLiteral("X")});
     options.append({QStringLiteral("solver"),
-                    QStringLiteral("ODE stepper: step (exact, the default) or quickstep (opt-in, 4-13x faster on "
+                    QStringLiteral("ODE stepper: step (exact, the default) or quickstep (opt-in, 2-5x faster on "
                                    "contact-rich robots, less accurate: docs/performance.md)."),
                     QStringLiteral("NAME")});
     options.append({QStringLiteral("weights"), QStringLiteral("Fitness weights A,B of Eq. 4.1 (default 1,2)."),

@@ -50,7 +50,7 @@ SimConfig referenceSimConfig();
 
 // The opt-in fast path: dWorldQuickStep (20 iterations), with each world's
 // own constraint shuffles so results stay bit-identical across threads
-// (steprandom.h). 4-13x faster on contact-rich robots but not accurate
+// (steprandom.h). 2-5x faster on contact-rich robots but not accurate
 // enough to be the default (docs/performance.md, "Contact-rich robots").
 SimConfig fastSimConfig();
 

@@ -343,7 +343,27 @@ bool Cmaes::restoreState(const QJsonObject &o, std::string &error)
         return fail("lambda " + std::to_string(o.value(QStringLiteral("lambda")).toInt(-1)) + ", optimizer has "
                     + std::to_string(m_lambda));
 
+    // Read into a fresh state: on any error this optimizer is unchanged.
     State s;
+    for (const auto step : {&Cmaes::restoreDistribution, &Cmaes::restoreCounters, &Cmaes::restoreSamples,
+                            &Cmaes::restoreStatistics}) {
+        const std::string problem = (this->*step)(o, s);
+        if (!problem.empty())
+            return fail(problem);
+    }
+    Random random;
+    if (!random.setState(o.value(QStringLiteral("random")).toString().toStdString()))
+        return fail("malformed random generator state");
+
+    m_s = std::move(s);
+    m_random = random;
+    return true;
+}
+
+// The search distribution: mean, step size, covariance and its eigen
+// decomposition, the evolution paths.
+std::string Cmaes::restoreDistribution(const QJsonObject &o, State &s) const
+{
     const auto vec = [&](const char *key, Eigen::VectorXd &out) {
         auto v = vectorFromJson(o.value(QLatin1String(key)), m_n);
         if (!v || !v->allFinite())
@@ -360,63 +380,71 @@ bool Cmaes::restoreState(const QJsonObject &o, std::string &error)
     };
     if (!vec("mean", s.mean) || !mat("C", s.C) || !mat("B", s.B) || !vec("D", s.D) || !vec("pathSigma", s.pathSigma)
         || !vec("pathC", s.pathC) || !vec("gamma", s.gamma))
-        return fail("missing or malformed mean, C, B, D, paths or gamma");
+        return "missing or malformed mean, C, B, D, paths or gamma";
     if (!(s.D.minCoeff() > 0))
-        return fail("D must be positive");
+        return "D must be positive";
     const QJsonValue sigma = o.value(QStringLiteral("sigma"));
     s.sigma = sigma.toDouble(-1);
     if (!sigma.isDouble() || !(s.sigma > 0) || !std::isfinite(s.sigma))
-        return fail("sigma must be a positive number");
+        return "sigma must be a positive number";
+    return {};
+}
+
+std::string Cmaes::restoreCounters(const QJsonObject &o, State &s) const
+{
     const auto evaluations = integerFromJson(o.value(QStringLiteral("evaluations")));
     const auto eigenAt = integerFromJson(o.value(QStringLiteral("eigenAt")));
     const auto generation = integerFromJson(o.value(QStringLiteral("generation")));
     if (!evaluations || !eigenAt || !generation || *eigenAt > *evaluations || *generation > 2000000000)
-        return fail("malformed evaluation or generation counters");
+        return "malformed evaluation or generation counters";
     s.evaluations = *evaluations;
     s.eigenAt = *eigenAt;
     s.generation = static_cast<int>(*generation);
+    return {};
+}
 
+// The generation's samples still waiting for fitness, and the step-size
+// history the stall test looks at.
+std::string Cmaes::restoreSamples(const QJsonObject &o, State &s) const
+{
     const QJsonArray pending = o.value(QStringLiteral("pending")).toArray();
     if (!o.value(QStringLiteral("pending")).isArray() || (!pending.isEmpty() && pending.size() != m_lambda))
-        return fail("pending samples must be empty or " + std::to_string(m_lambda));
+        return "pending samples must be empty or " + std::to_string(m_lambda);
     for (const QJsonValue &p : pending) {
         auto y = vectorFromJson(p, m_n);
         if (!y || !y->allFinite())
-            return fail("malformed pending sample");
+            return "malformed pending sample";
         s.pending.push_back(*y);
     }
     s.gammaSet = o.value(QStringLiteral("gammaSet")).toBool();
     if (!o.value(QStringLiteral("spreadHistory")).isArray())
-        return fail("missing spreadHistory");
+        return "missing spreadHistory";
     for (const QJsonValue &v : o.value(QStringLiteral("spreadHistory")).toArray()) {
         if (!v.isDouble() || !(v.toDouble() > 0) || !std::isfinite(v.toDouble()))
-            return fail("malformed spreadHistory");
+            return "malformed spreadHistory";
         s.spreadHistory.push_back(v.toDouble());
     }
+    return {};
+}
 
+std::string Cmaes::restoreStatistics(const QJsonObject &o, State &s) const
+{
     s.hasBest = o.value(QStringLiteral("hasBest")).toBool();
     const auto bestFitness = numberFromJson(o.value(QStringLiteral("bestFitness")));
     const auto meanFitness = numberFromJson(o.value(QStringLiteral("meanFitness")));
     const auto stdFitness = numberFromJson(o.value(QStringLiteral("stdFitness")));
     if (!bestFitness || !meanFitness || !stdFitness)
-        return fail("malformed fitness statistics");
+        return "malformed fitness statistics";
     s.bestFitness = *bestFitness;
     s.meanFitness = *meanFitness;
     s.stdFitness = *stdFitness;
     if (s.hasBest) {
         auto best = vectorFromJson(o.value(QStringLiteral("best")), m_n);
         if (!best)
-            return fail("malformed best position");
+            return "malformed best position";
         s.best = *best;
     }
-
-    Random random;
-    if (!random.setState(o.value(QStringLiteral("random")).toString().toStdString()))
-        return fail("malformed random generator state");
-
-    m_s = std::move(s);
-    m_random = random;
-    return true;
+    return {};
 }
 
 } // namespace loco

@@ -79,6 +79,11 @@ private:
     Eigen::VectorXd toBox(const Eigen::VectorXd &normalized) const;
     void updateBoundaryWeights(const std::vector<double> &objective);
     void decompose();
+    // restoreState's steps: each returns what was wrong, or "".
+    std::string restoreDistribution(const QJsonObject &o, State &s) const;
+    std::string restoreCounters(const QJsonObject &o, State &s) const;
+    std::string restoreSamples(const QJsonObject &o, State &s) const;
+    std::string restoreStatistics(const QJsonObject &o, State &s) const;
 
     Bounds m_bounds;
     Eigen::VectorXd m_scale;   // box range per parameter (1 for a zero-width one)

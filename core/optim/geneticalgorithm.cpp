@@ -397,80 +397,97 @@ bool GeneticAlgorithm::restoreState(const QJsonObject &state, std::string &error
     if (!lower || !upper || *lower != m_bounds.lower || *upper != m_bounds.upper)
         return fail("bounds differ");
 
-    // Everything goes into temporaries first: on any error, nothing changes.
+    // Everything goes into a copy first: on any error, nothing changes. The
+    // steps run in order; later ones rely on what earlier ones read.
+    GeneticAlgorithm next = *this;
+    for (const auto step : {&GeneticAlgorithm::restoreSettings, &GeneticAlgorithm::restoreCounters,
+                            &GeneticAlgorithm::restoreIndividuals, &GeneticAlgorithm::restoreBest}) {
+        std::string problem = (next.*step)(state);
+        if (!problem.empty())
+            return fail(std::move(problem));
+    }
+    *this = std::move(next);
+    return true;
+}
+
+std::string GeneticAlgorithm::restoreSettings(const QJsonObject &state)
+{
     const QJsonObject so = state.value("settings").toObject();
     GaSettings s;
     s.fitnessEstimation = m_settings.fitnessEstimation;
     const QJsonValue population = so.value("population");
     if (!population.isDouble() || population.toDouble() != std::floor(population.toDouble()))
-        return fail("bad settings");
+        return "bad settings";
     s.population = population.toInt();
     const std::pair<const char *, double *> fields[] = {
         {"keepFraction", &s.keepFraction}, {"mutationRate", &s.mutationRate}, {"sigmaXi2", &s.sigmaXi2},
         {"sigmaEta2Factor", &s.sigmaEta2Factor}, {"rMin", &s.rMin}, {"trueEvaluationFloor", &s.trueEvaluationFloor}};
     for (auto [key, field] : fields) {
         if (!so.value(key).isDouble())
-            return fail(std::string("settings.") + key + " missing");
+            return std::string("settings.") + key + " missing";
         *field = so.value(key).toDouble();
     }
-    int keep = 0;
     try {
-        validate(m_bounds, s, keep);
+        validate(m_bounds, s, m_keep);
     } catch (const std::invalid_argument &e) {
-        return fail(e.what());
+        return e.what();
     }
+    m_settings = s;
+    return {};
+}
 
-    Random random;
-    if (!random.setState(state.value("random").toString().toStdString()))
-        return fail("bad random generator state");
-    long long iteration = 0, trueEvaluations = 0, estimated = 0;
+std::string GeneticAlgorithm::restoreCounters(const QJsonObject &state)
+{
+    if (!m_random.setState(state.value("random").toString().toStdString()))
+        return "bad random generator state";
+    long long iteration = 0;
     if (!readCount(state, "iteration", iteration) || iteration > std::numeric_limits<int>::max()
-        || !readCount(state, "trueEvaluations", trueEvaluations) || !readCount(state, "estimatedEvaluations", estimated))
-        return fail("bad counters");
-    const bool pending = state.value("pending").toBool();
-    const bool seeded = state.value("seeded").toBool();
+        || !readCount(state, "trueEvaluations", m_trueEvaluations)
+        || !readCount(state, "estimatedEvaluations", m_estimatedEvaluations))
+        return "bad counters";
+    m_iteration = int(iteration);
+    m_pending = state.value("pending").toBool();
+    m_seeded = state.value("seeded").toBool();
+    return {};
+}
+
+// A population exists after the first tell() (or when seeded); children
+// while an ask() is pending: the whole population before the first tell(),
+// else the gap.
+std::string GeneticAlgorithm::restoreIndividuals(const QJsonObject &state)
+{
+    const int n = m_bounds.dimension();
     // A seeded population exists before the first tell(), of any size >= keep.
     const int seededCount = static_cast<int>(state.value("population").toArray().size());
-    if (seeded && iteration == 0 && (seededCount < keep || seededCount > 1000000))
-        return fail("bad seeded population");
-    const bool hasPopulation = iteration > 0 || seeded;
-
-    // A population exists after the first tell(); children while an ask() is
-    // pending: the whole population before the first tell(), else the gap.
-    std::vector<Individual> pop, children;
-    if (!individualsFromJson(state.value("population"), iteration > 0 ? s.population : seeded ? seededCount : 0, n, pop))
-        return fail("bad population");
-    const int childCount = !pending ? 0 : hasPopulation ? s.population - keep : s.population;
-    if (!individualsFromJson(state.value("children"), childCount, n, children))
-        return fail("bad pending children");
-    std::vector<int> asked;
-    const QJsonArray askedJson = state.value("asked").toArray();
-    for (const QJsonValue &v : askedJson) {
+    if (m_seeded && m_iteration == 0 && (seededCount < m_keep || seededCount > 1000000))
+        return "bad seeded population";
+    const bool hasPopulation = m_iteration > 0 || m_seeded;
+    const int populationCount = m_iteration > 0 ? m_settings.population : m_seeded ? seededCount : 0;
+    if (!individualsFromJson(state.value("population"), populationCount, n, m_population))
+        return "bad population";
+    const int childCount = !m_pending ? 0 : hasPopulation ? m_settings.population - m_keep : m_settings.population;
+    if (!individualsFromJson(state.value("children"), childCount, n, m_children))
+        return "bad pending children";
+    m_asked.clear();
+    for (const QJsonValue &v : state.value("asked").toArray()) {
         const int i = v.toInt(-1);
-        if (!v.isDouble() || i < 0 || i >= childCount || (!asked.empty() && i <= asked.back()))
-            return fail("bad asked indices");
-        asked.push_back(i);
+        if (!v.isDouble() || i < 0 || i >= childCount || (!m_asked.empty() && i <= m_asked.back()))
+            return "bad asked indices";
+        m_asked.push_back(i);
     }
+    return {};
+}
 
+std::string GeneticAlgorithm::restoreBest(const QJsonObject &state)
+{
+    const bool hasPopulation = m_iteration > 0 || m_seeded;
     const QJsonValue bestFitness = state.value("bestFitness");
-    std::optional<Eigen::VectorXd> best = vectorFromJson(state.value("best"), hasPopulation ? n : 0);
+    std::optional<Eigen::VectorXd> best = vectorFromJson(state.value("best"), hasPopulation ? m_bounds.dimension() : 0);
     if (!bestFitness.isDouble() || !std::isfinite(bestFitness.toDouble()) || !best)
-        return fail("bad best");
-
-    m_settings = s;
-    m_keep = keep;
-    m_random = random;
-    m_population = std::move(pop);
-    m_children = std::move(children);
-    m_asked = std::move(asked);
-    m_pending = pending;
-    m_seeded = seeded;
-    m_iteration = int(iteration);
-    m_trueEvaluations = trueEvaluations;
-    m_estimatedEvaluations = estimated;
+        return "bad best";
     m_bestFitness = bestFitness.toDouble();
     m_best = std::move(*best);
-    return true;
+    return {};
 }
 
 } // namespace loco

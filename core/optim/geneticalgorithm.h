@@ -78,6 +78,11 @@ public:
 
 private:
     void makeChildren();
+    // restoreState's steps, in order: each returns what was wrong, or "".
+    std::string restoreSettings(const QJsonObject &state);
+    std::string restoreCounters(const QJsonObject &state);
+    std::string restoreIndividuals(const QJsonObject &state);
+    std::string restoreBest(const QJsonObject &state);
 
     Bounds m_bounds;
     GaSettings m_settings;

@@ -364,25 +364,42 @@ bool ParticleSwarm::restoreState(const QJsonObject &state, std::string &error)
     }
 
     // Everything is parsed into a copy first, so a bad checkpoint leaves
-    // this optimizer unchanged.
+    // this optimizer unchanged. Each step names the field it failed on.
     ParticleSwarm next = *this;
-    const auto fail = [&error](const char *what) {
-        error = std::string("checkpoint field '") + what + "' is missing or malformed";
-        return false;
-    };
+    for (const auto step : {&ParticleSwarm::restoreCounters, &ParticleSwarm::restoreSwarm,
+                            &ParticleSwarm::restoreNeighbourhoods, &ParticleSwarm::restoreStatistics}) {
+        if (const char *field = (next.*step)(state)) {
+            error = std::string("checkpoint field '") + field + "' is missing or malformed";
+            return false;
+        }
+    }
+    *this = std::move(next);
+    return true;
+}
+
+const char *ParticleSwarm::restoreCounters(const QJsonObject &state)
+{
+    const int p = m_settings.particles;
     const auto iteration = integerFromJson(state.value("iteration"));
     if (!iteration || *iteration < 0 || *iteration > std::numeric_limits<int>::max())
-        return fail("iteration");
-    next.m_iteration = int(*iteration);
+        return "iteration";
+    m_iteration = int(*iteration);
     const auto estimated = integerFromJson(state.value("estimatedEvaluations"));
     if (!estimated || *estimated < 0)
-        return fail("estimatedEvaluations");
-    next.m_estimated = *estimated;
+        return "estimatedEvaluations";
+    m_estimated = *estimated;
     const auto estimatedPending = integerFromJson(state.value("estimatedPending"));
     if (!estimatedPending || *estimatedPending < 0 || *estimatedPending > p)
-        return fail("estimatedPending");
-    next.m_estimatedPending = int(*estimatedPending);
+        return "estimatedPending";
+    m_estimatedPending = int(*estimatedPending);
+    return nullptr;
+}
 
+// Positions, velocities and the personal and neighbourhood bests.
+const char *ParticleSwarm::restoreSwarm(const QJsonObject &state)
+{
+    const int n = m_bounds.dimension();
+    const int p = m_settings.particles;
     const auto readVectors = [&](const char *key, std::vector<Eigen::VectorXd> &into) {
         auto v = vectorsFromJson(state.value(key), p, n);
         if (!v)
@@ -397,68 +414,76 @@ bool ParticleSwarm::restoreState(const QJsonObject &state, std::string &error)
         into = std::move(*r);
         return true;
     };
-    if (!readVectors("x", next.m_x))
-        return fail("x");
-    if (!readVectors("v", next.m_v))
-        return fail("v");
-    if (!readRated("xFitness", next.m_xFitness))
-        return fail("xFitness");
+    if (!readVectors("x", m_x))
+        return "x";
+    if (!readVectors("v", m_v))
+        return "v";
+    if (!readRated("xFitness", m_xFitness))
+        return "xFitness";
     if (!state.value("hasPrevious").isBool())
-        return fail("hasPrevious");
-    next.m_hasPrevious = state.value("hasPrevious").toBool();
-    if (!readVectors("previous", next.m_previous))
-        return fail("previous");
-    if (!readRated("previousFitness", next.m_previousFitness))
-        return fail("previousFitness");
-    if (!readVectors("pbest", next.m_pbest))
-        return fail("pbest");
-    if (!readRated("pbestFitness", next.m_pbestFitness))
-        return fail("pbestFitness");
-    if (!readVectors("gbest", next.m_gbest))
-        return fail("gbest");
-    if (!readRated("gbestFitness", next.m_gbestFitness))
-        return fail("gbestFitness");
+        return "hasPrevious";
+    m_hasPrevious = state.value("hasPrevious").toBool();
+    if (!readVectors("previous", m_previous))
+        return "previous";
+    if (!readRated("previousFitness", m_previousFitness))
+        return "previousFitness";
+    if (!readVectors("pbest", m_pbest))
+        return "pbest";
+    if (!readRated("pbestFitness", m_pbestFitness))
+        return "pbestFitness";
+    if (!readVectors("gbest", m_gbest))
+        return "gbest";
+    if (!readRated("gbestFitness", m_gbestFitness))
+        return "gbestFitness";
+    return nullptr;
+}
 
+const char *ParticleSwarm::restoreNeighbourhoods(const QJsonObject &state)
+{
+    const int p = m_settings.particles;
     const QJsonArray neighbours = state.value("neighbourhoods").toArray();
     if (!state.value("neighbourhoods").isArray() || neighbours.size() != p)
-        return fail("neighbourhoods");
+        return "neighbourhoods";
     for (int i = 0; i < p; ++i) {
         auto list = indicesFromJson(neighbours.at(i), p, i);
         if (!list)
-            return fail("neighbourhoods");
-        next.m_neighbours[std::size_t(i)] = std::move(*list);
+            return "neighbourhoods";
+        m_neighbours[std::size_t(i)] = std::move(*list);
     }
     auto pending = indicesFromJson(state.value("pending"), p);
     if (!pending)
-        return fail("pending");
-    next.m_pending = std::move(*pending);
+        return "pending";
+    m_pending = std::move(*pending);
+    return nullptr;
+}
 
+// The best so far, the generation's statistics and the generator.
+const char *ParticleSwarm::restoreStatistics(const QJsonObject &state)
+{
     if (!state.value("hasBest").isBool())
-        return fail("hasBest");
-    next.m_hasBest = state.value("hasBest").toBool();
-    if (next.m_hasBest) {
+        return "hasBest";
+    m_hasBest = state.value("hasBest").toBool();
+    if (m_hasBest) {
         if (!state.value("bestFitness").isDouble())
-            return fail("bestFitness");
-        next.m_bestFitness = state.value("bestFitness").toDouble();
-        auto best = vectorFromJson(state.value("best"), n);
+            return "bestFitness";
+        m_bestFitness = state.value("bestFitness").toDouble();
+        auto best = vectorFromJson(state.value("best"), m_bounds.dimension());
         if (!best)
-            return fail("best");
-        next.m_best = std::move(*best);
+            return "best";
+        m_best = std::move(*best);
     } else {
-        next.m_bestFitness = 0;
-        next.m_best = Eigen::VectorXd();
+        m_bestFitness = 0;
+        m_best = Eigen::VectorXd();
     }
     if (!state.value("meanFitness").isDouble())
-        return fail("meanFitness");
-    next.m_meanFitness = state.value("meanFitness").toDouble();
+        return "meanFitness";
+    m_meanFitness = state.value("meanFitness").toDouble();
     if (!state.value("stdFitness").isDouble())
-        return fail("stdFitness");
-    next.m_stdFitness = state.value("stdFitness").toDouble();
-    if (!state.value("random").isString() || !next.m_random.setState(state.value("random").toString().toStdString()))
-        return fail("random");
-
-    *this = std::move(next);
-    return true;
+        return "stdFitness";
+    m_stdFitness = state.value("stdFitness").toDouble();
+    if (!state.value("random").isString() || !m_random.setState(state.value("random").toString().toStdString()))
+        return "random";
+    return nullptr;
 }
 
 } // namespace loco

@@ -101,6 +101,11 @@ public:
 private:
     void generateNeighbourhoods();
     void runPass();
+    // restoreState's steps: each returns the field it failed on, or null.
+    const char *restoreCounters(const QJsonObject &state);
+    const char *restoreSwarm(const QJsonObject &state);
+    const char *restoreNeighbourhoods(const QJsonObject &state);
+    const char *restoreStatistics(const QJsonObject &state);
 
     Bounds m_bounds;
     PsoSettings m_settings;

@@ -451,97 +451,106 @@ void OffscreenRenderer::drawSky(const Camera &camera)
     gl.End();
 }
 
-void OffscreenRenderer::drawGround(const WorldSnapshot &snapshot, const Camera &camera)
+// The ground's layers, painted in order: the square (with depth), then
+// shadows and grid lines in its plane without depth testing: no
+// z-fighting, and the boxes drawn later still cover them.
+struct OffscreenRenderer::GroundPainter
 {
-    const Gl &gl = *m_gl;
-    const double cx = camera.target[0], cy = camera.target[1];
-    // The ground is the plane z = 0. Seen from below it would hide nothing
-    // useful and the overlay trick below would be wrong, so skip it then.
-    if (camera.eye()[2] <= 0.0)
-        return;
-    const FrontClipper clip(camera);
-    Vec3 polygon[8];
-    const auto fan = [&](const Vec3 *in, int n) {
+    const Gl &gl;
+    const Camera &camera;
+    const FrontClipper clip;
+    const double cx, cy;
+    const double pixelsPerMetre;
+
+    GroundPainter(const Gl &gl, const Camera &camera, int viewHeight)
+        : gl(gl), camera(camera), clip(camera), cx(camera.target[0]), cy(camera.target[1]),
+          pixelsPerMetre(viewHeight * 0.5
+                         / std::tan(std::clamp(camera.fovY, Camera::minFov, Camera::maxFov) / 2.0)
+                         / camera.distance)
+    {
+    }
+
+    // A convex polygon in front of the camera, as a triangle fan.
+    void fan(const Vec3 *in, int n) const
+    {
+        Vec3 polygon[8];
         const int count = clip.polygon(in, n, polygon);
         for (int i = 1; i + 1 < count; ++i) {
             gl.Vertex3d(polygon[0][0], polygon[0][1], polygon[0][2]);
             gl.Vertex3d(polygon[i][0], polygon[i][1], polygon[i][2]);
             gl.Vertex3d(polygon[i + 1][0], polygon[i + 1][1], polygon[i + 1][2]);
         }
-    };
-
-    // Ground square. It writes depth so boxes sinking into the ground are
-    // cut off.
-    const double half = groundHalf(camera);
-    gl.Enable(GL_DEPTH_TEST);
-    gl.DepthFunc(GL_LESS);
-    gl.DepthMask(GL_TRUE);
-    gl.Begin(GL_TRIANGLES);
-    gl.Color3f(groundColour[0], groundColour[1], groundColour[2]);
-    const Vec3 square[4]{{cx - half, cy - half, 0.0},
-                         {cx + half, cy - half, 0.0},
-                         {cx + half, cy + half, 0.0},
-                         {cx - half, cy + half, 0.0}};
-    fan(square, 4);
-    gl.End();
-
-    // Shadows and grid lie in the ground plane and are painted over it in
-    // order without depth testing: no z-fighting, and the boxes drawn later
-    // still cover them.
-    gl.Disable(GL_DEPTH_TEST);
-    gl.DepthMask(GL_FALSE);
-
-    // Hard shadows: every box projected along the light onto z = 0. Opaque,
-    // so overlapping faces do not darken twice.
-    gl.Begin(GL_TRIANGLES);
-    gl.Color3f(shadowColour[0], shadowColour[1], shadowColour[2]);
-    for (const BoxSnapshot &box : snapshot.boxes) {
-        if (!drawable(box))
-            continue;
-        auto corners = boxCorners(box);
-        for (Vec3 &p : corners) {
-            const double s = p[2] / toLight[2];
-            p = {p[0] - toLight[0] * s, p[1] - toLight[1] * s, 0.0};
-        }
-        for (const Face &face : faces) {
-            const Vec3 quad[4]{corners[face.corners[0]], corners[face.corners[1]],
-                               corners[face.corners[2]], corners[face.corners[3]]};
-            fan(quad, 4);
-        }
     }
-    gl.End();
 
-    gl.Enable(GL_BLEND);
-    gl.Enable(GL_LINE_SMOOTH);
-    const auto line = [&](Vec3 a, Vec3 b, const Rgb &c, float alphaA, float alphaB) {
+    void line(Vec3 a, Vec3 b, const Rgb &c, float alphaA, float alphaB) const
+    {
         if ((alphaA <= 0.0f && alphaB <= 0.0f) || !clip.segment(a, b, alphaA, alphaB))
             return;
         gl.Color4f(c[0], c[1], c[2], alphaA);
         gl.Vertex3d(a[0], a[1], a[2]);
         gl.Color4f(c[0], c[1], c[2], alphaB);
         gl.Vertex3d(b[0], b[1], b[2]);
-    };
+    }
 
     // Lines closer than a few pixels on screen blur into a grey smudge, so
     // each grid level fades out as the camera zooms away (measured at the
     // target's distance).
-    const double pixelsPerMetre = m_height * 0.5
-                                  / std::tan(std::clamp(camera.fovY, Camera::minFov, Camera::maxFov) / 2.0)
-                                  / camera.distance;
-    const auto density = [&](double spacing) {
+    float density(double spacing) const
+    {
         return static_cast<float>(std::clamp((spacing * pixelsPerMetre - 4.0) / 8.0, 0.0, 1.0));
-    };
+    }
+
+    // It writes depth so boxes sinking into the ground are cut off.
+    void square(double half) const
+    {
+        gl.Enable(GL_DEPTH_TEST);
+        gl.DepthFunc(GL_LESS);
+        gl.DepthMask(GL_TRUE);
+        gl.Begin(GL_TRIANGLES);
+        gl.Color3f(groundColour[0], groundColour[1], groundColour[2]);
+        const Vec3 corners[4]{{cx - half, cy - half, 0.0},
+                              {cx + half, cy - half, 0.0},
+                              {cx + half, cy + half, 0.0},
+                              {cx - half, cy + half, 0.0}};
+        fan(corners, 4);
+        gl.End();
+    }
+
+    // Hard shadows: every box projected along the light onto z = 0. Opaque,
+    // so overlapping faces do not darken twice.
+    void shadows(const WorldSnapshot &snapshot) const
+    {
+        gl.Begin(GL_TRIANGLES);
+        gl.Color3f(shadowColour[0], shadowColour[1], shadowColour[2]);
+        for (const BoxSnapshot &box : snapshot.boxes) {
+            if (!drawable(box))
+                continue;
+            auto corners = boxCorners(box);
+            for (Vec3 &p : corners) {
+                const double s = p[2] / toLight[2];
+                p = {p[0] - toLight[0] * s, p[1] - toLight[1] * s, 0.0};
+            }
+            for (const Face &face : faces) {
+                const Vec3 quad[4]{corners[face.corners[0]], corners[face.corners[1]],
+                                   corners[face.corners[2]], corners[face.corners[3]]};
+                fan(quad, 4);
+            }
+        }
+        gl.End();
+    }
 
     // Fine 10 cm lines near the target, fading out radially before they
     // crowd into a moire pattern in the distance. Each line is split into
     // segments so the fade follows the circle.
-    const float fineLod = density(fineCell);
-    if (fineLod > 0.0f) {
-        const double fineRadius = std::clamp(camera.distance * 2.5, 0.5, 4.0);
+    void fineGrid() const
+    {
+        const float lod = density(fineCell);
+        if (lod <= 0.0f)
+            return;
+        const double radius = std::clamp(camera.distance * 2.5, 0.5, 4.0);
         const auto fade = [&](const Vec3 &p) {
-            const double r2 = ((p[0] - cx) * (p[0] - cx) + (p[1] - cy) * (p[1] - cy))
-                              / (fineRadius * fineRadius);
-            return fineLod * static_cast<float>(0.9 * std::max(0.0, 1.0 - r2));
+            const double r2 = ((p[0] - cx) * (p[0] - cx) + (p[1] - cy) * (p[1] - cy)) / (radius * radius);
+            return lod * static_cast<float>(0.9 * std::max(0.0, 1.0 - r2));
         };
         gl.LineWidth(1.0f);
         gl.Begin(GL_LINES);
@@ -549,14 +558,13 @@ void OffscreenRenderer::drawGround(const WorldSnapshot &snapshot, const Camera &
             // axis 0: lines x = const running along y; axis 1: y = const.
             const double along = axis == 0 ? cx : cy;  // centre across the lines
             const double across = axis == 0 ? cy : cx; // centre along each line
-            const long first = static_cast<long>(std::ceil((along - fineRadius) / fineCell));
-            const long last = static_cast<long>(std::floor((along + fineRadius) / fineCell));
+            const long first = static_cast<long>(std::ceil((along - radius) / fineCell));
+            const long last = static_cast<long>(std::floor((along + radius) / fineCell));
             for (long i = first; i <= last; ++i) {
                 if (i % 10 == 0)
-                    continue; // drawn below as a metre line
+                    continue; // drawn as a metre line
                 const double u = static_cast<double>(i) * fineCell;
-                const double extent =
-                    std::sqrt(std::max(0.0, fineRadius * fineRadius - (u - along) * (u - along)));
+                const double extent = std::sqrt(std::max(0.0, radius * radius - (u - along) * (u - along)));
                 const auto point = [&](int s) {
                     const double v = across - extent + 2.0 * extent * s / fineSegments;
                     return axis == 0 ? Vec3{u, v, 0.0} : Vec3{v, u, 0.0};
@@ -572,31 +580,53 @@ void OffscreenRenderer::drawGround(const WorldSnapshot &snapshot, const Camera &
         gl.End();
     }
 
-    // Metre lines, and 10 m lines for far views, over the ground; the fog
-    // fades them with distance. Where both coincide the line is darker.
-    gl.LineWidth(1.5f);
-    gl.Begin(GL_LINES);
-    for (const double spacing : {1.0, 10.0}) {
-        const float lod = density(spacing);
-        if (lod <= 0.0f)
-            continue;
-        // Beyond ~100 lines per side they are fogged or sub-pixel anyway.
-        const double reach = std::min(half, spacing * 100.0);
-        for (int axis = 0; axis < 2; ++axis) {
-            const double along = axis == 0 ? cx : cy;
-            const double across = axis == 0 ? cy : cx;
-            const long first = static_cast<long>(std::ceil((along - reach) / spacing));
-            const long last = static_cast<long>(std::floor((along + reach) / spacing));
-            for (long i = first; i <= last; ++i) {
-                const double u = static_cast<double>(i) * spacing;
-                const Vec3 a = axis == 0 ? Vec3{u, across - reach, 0.0} : Vec3{across - reach, u, 0.0};
-                const Vec3 b = axis == 0 ? Vec3{u, across + reach, 0.0} : Vec3{across + reach, u, 0.0};
-                line(a, b, metreLineColour, 0.9f * lod, 0.9f * lod);
+    // Metre lines, and 10 m lines for far views; the fog fades them with
+    // distance. Where both coincide the line is darker.
+    void metreGrid(double half) const
+    {
+        gl.LineWidth(1.5f);
+        gl.Begin(GL_LINES);
+        for (const double spacing : {1.0, 10.0}) {
+            const float lod = density(spacing);
+            if (lod <= 0.0f)
+                continue;
+            // Beyond ~100 lines per side they are fogged or sub-pixel anyway.
+            const double reach = std::min(half, spacing * 100.0);
+            for (int axis = 0; axis < 2; ++axis) {
+                const double along = axis == 0 ? cx : cy;
+                const double across = axis == 0 ? cy : cx;
+                const long first = static_cast<long>(std::ceil((along - reach) / spacing));
+                const long last = static_cast<long>(std::floor((along + reach) / spacing));
+                for (long i = first; i <= last; ++i) {
+                    const double u = static_cast<double>(i) * spacing;
+                    const Vec3 a = axis == 0 ? Vec3{u, across - reach, 0.0} : Vec3{across - reach, u, 0.0};
+                    const Vec3 b = axis == 0 ? Vec3{u, across + reach, 0.0} : Vec3{across + reach, u, 0.0};
+                    line(a, b, metreLineColour, 0.9f * lod, 0.9f * lod);
+                }
             }
         }
+        gl.End();
     }
-    gl.End();
+};
 
+void OffscreenRenderer::drawGround(const WorldSnapshot &snapshot, const Camera &camera)
+{
+    // The ground is the plane z = 0. Seen from below it would hide nothing
+    // useful and painting in its plane would be wrong, so skip it then.
+    if (camera.eye()[2] <= 0.0)
+        return;
+    const Gl &gl = *m_gl;
+    const GroundPainter ground(gl, camera, m_height);
+    const double half = groundHalf(camera);
+    ground.square(half);
+
+    gl.Disable(GL_DEPTH_TEST);
+    gl.DepthMask(GL_FALSE);
+    ground.shadows(snapshot);
+    gl.Enable(GL_BLEND);
+    gl.Enable(GL_LINE_SMOOTH);
+    ground.fineGrid();
+    ground.metreGrid(half);
     gl.Disable(GL_LINE_SMOOTH);
     gl.Disable(GL_BLEND);
 }

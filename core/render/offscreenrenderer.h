@@ -61,6 +61,7 @@ public:
 
 private:
     struct Gl;
+    struct GroundPainter;
 
     bool makeCurrent();
     void drawSky(const Camera &camera);

@@ -358,6 +358,61 @@
     </message>
 </context>
 <context>
+    <name>loco::FailureMapPlot</name>
+    <message>
+        <source>Gait: %1</source>
+        <translation>Chůze: %1</translation>
+    </message>
+    <message>
+        <source>Fitness: %1 module lengths</source>
+        <translation>Fitness: %1 délek modulu</translation>
+    </message>
+    <message>
+        <source>%1 % of the healthy robot&apos;s</source>
+        <translation>%1 % fitness zdravého robota</translation>
+    </message>
+    <message>
+        <source>The worst case of this gait.</source>
+        <translation>Nejhorší případ této chůze.</translation>
+    </message>
+    <message>
+        <source>Click to play it in the 3D view.</source>
+        <translation>Kliknutím ji přehrajete ve 3D pohledu.</translation>
+    </message>
+    <message>
+        <source>healthy</source>
+        <translation>zdravý</translation>
+    </message>
+    <message>
+        <source>No module failed</source>
+        <translation>Žádný modul neselhal</translation>
+    </message>
+    <message>
+        <source>module %1 stuck at %2 rad</source>
+        <translation>modul %1 zaseknutý na %2 rad</translation>
+    </message>
+    <message>
+        <source>module %1 limp</source>
+        <translation>modul %1 bez síly</translation>
+    </message>
+    <message>
+        <source>module %1 weak (%2 % torque)</source>
+        <translation>modul %1 slabý (%2 % momentu)</translation>
+    </message>
+    <message>
+        <source>Failed: %1</source>
+        <translation>Selhání: %1</translation>
+    </message>
+    <message>
+        <source>fitness (Eq. 4.1, module lengths)</source>
+        <translation>fitness (rov. 4.1, délky modulu)</translation>
+    </message>
+    <message>
+        <source>failed modules (stuck at 0)</source>
+        <translation>selhané moduly (zaseknuté na 0)</translation>
+    </message>
+</context>
+<context>
     <name>loco::FailureMatrixJob</name>
     <message>
         <source>The robot has no modules.</source>
@@ -370,33 +425,6 @@
     <message>
         <source>Gait %1 was made for another robot.</source>
         <translation>Chůze %1 byla vytvořena pro jiného robota.</translation>
-    </message>
-</context>
-<context>
-    <name>loco::FailureMatrixPlot</name>
-    <message>
-        <source>healthy</source>
-        <translation>zdravý</translation>
-    </message>
-    <message>
-        <source>1 failed module</source>
-        <translation>1 porouchaný modul</translation>
-    </message>
-    <message>
-        <source>2 failed modules</source>
-        <translation>2 porouchané moduly</translation>
-    </message>
-    <message>
-        <source>3 or more failed modules</source>
-        <translation>3 a více porouchaných modulů</translation>
-    </message>
-    <message>
-        <source>gait</source>
-        <translation>chůze</translation>
-    </message>
-    <message>
-        <source>fitness (Eq. 4.1)</source>
-        <translation>fitness (rov. 4.1)</translation>
     </message>
 </context>
 <context>
@@ -418,10 +446,6 @@
         <translation>postupná vlna</translation>
     </message>
     <message>
-        <source>Scenarios per gait: %1.</source>
-        <translation>Scénářů na chůzi: %1.</translation>
-    </message>
-    <message>
         <source>Cancelled.</source>
         <translation>Zrušeno.</translation>
     </message>
@@ -440,18 +464,6 @@
     <message>
         <source>Evaluate all combinations up to K</source>
         <translation>Vyhodnotit všechny kombinace až do K</translation>
-    </message>
-    <message>
-        <source>Export failure matrix</source>
-        <translation>Exportovat matici poruch</translation>
-    </message>
-    <message>
-        <source>PNG image (*.png);;PDF document (*.pdf);;SVG image (*.svg)</source>
-        <translation>Obrázek PNG (*.png);;Dokument PDF (*.pdf);;Obrázek SVG (*.svg)</translation>
-    </message>
-    <message>
-        <source>Could not write %1.</source>
-        <translation>Soubor %1 nelze zapsat.</translation>
     </message>
     <message>
         <source>Module</source>
@@ -542,6 +554,30 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>What the connected robot says is wrong with the module</source>
         <translation>Co připojený robot hlásí jako závadu modulu</translation>
+    </message>
+    <message>
+        <source>Scenarios per gait: %1. Framed: each gait&apos;s worst case. Click a cell to play it.</source>
+        <translation>Scénářů na chůzi: %1. V rámečku: nejhorší případ každé chůze. Kliknutím na buňku ji přehrajete.</translation>
+    </message>
+    <message>
+        <source>Export failure map</source>
+        <translation>Export mapy selhání</translation>
+    </message>
+    <message>
+        <source>PNG image (*.png);;SVG image (*.svg);;PDF document (*.pdf);;CSV table (*.csv)</source>
+        <translation>Obrázek PNG (*.png);;Obrázek SVG (*.svg);;Dokument PDF (*.pdf);;Tabulka CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>Nelze zapsat %1: %2</translation>
+    </message>
+    <message>
+        <source>Could not write %1 (PNG, SVG, PDF or CSV by its suffix).</source>
+        <translation>Nelze zapsat %1 (PNG, SVG, PDF nebo CSV podle přípony).</translation>
+    </message>
+    <message>
+        <source>Playing %1 — %2.</source>
+        <translation>Přehrává se %1 — %2.</translation>
     </message>
 </context>
 <context>
@@ -2130,6 +2166,10 @@ Organismus: %4 (%5)</translation>
         <source>Export…</source>
         <translation>Exportovat…</translation>
     </message>
+    <message>
+        <source>module %1 (%2)</source>
+        <translation>modul %1 (%2)</translation>
+    </message>
 </context>
 <context>
     <name>loco::SimView</name>
@@ -2240,6 +2280,26 @@ Organismus: %4 (%5)</translation>
     <message>
         <source>%1× real time · %2 fps</source>
         <translation>%1× reálného času · %2 fps</translation>
+    </message>
+    <message>
+        <source>Module %1</source>
+        <translation>Modul %1</translation>
+    </message>
+    <message>
+        <source>Healthy</source>
+        <translation>Zdravý</translation>
+    </message>
+    <message>
+        <source>Stuck at 0 rad</source>
+        <translation>Zaseknutý na 0 rad</translation>
+    </message>
+    <message>
+        <source>Limp (no torque)</source>
+        <translation>Bez síly (žádný moment)</translation>
+    </message>
+    <message>
+        <source>Weak (half torque)</source>
+        <translation>Slabý (poloviční moment)</translation>
     </message>
 </context>
 <context>

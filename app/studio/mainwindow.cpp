@@ -269,7 +269,8 @@ void MainWindow::connectPanels()
     connect(m_library, &ShapeLibrary::shapeChosen, this, [this](const QString &path) { openFile(path); });
     connect(m_editor, &OrganismEditor::moduleFailureToggleRequested, m_failures, &FailurePanel::cycleFailure);
     connect(m_editor, &OrganismEditor::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, 4000); });
-    connect(m_view, &SimView::moduleClicked, m_failures, &FailurePanel::cycleFailure);
+    connect(m_view, &SimView::moduleFailureToggleRequested, m_failures, &FailurePanel::cycleFailure);
+    connect(m_view, &SimView::moduleFailureChosen, m_failures, &FailurePanel::setModuleFailure);
     // The travelling wave plays with the physics the optimizer will use.
     connect(m_optimizer, &OptimizerPanel::physicsChanged, m_view, &SimView::setWaveConfig);
     m_view->setWaveConfig(m_optimizer->settings().sim);

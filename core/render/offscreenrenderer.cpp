@@ -131,21 +131,19 @@ Rgb mix(const Rgb &a, const Rgb &b, float t)
     return {a[0] + (b[0] - a[0]) * t, a[1] + (b[1] - a[1]) * t, a[2] + (b[2] - a[2]) * t};
 }
 
-// Failed modules must stand out at a glance, and the three failures must be
-// told apart: stuck turns red, limp loses its colour, weak turns amber.
+// Failed modules must stand out at a glance and never look like a healthy
+// module's colour (module 1 is red): they lose their colour, and the
+// outline pass crosses every face. The three failures are told apart:
+// stuck light grey, limp dark grey (dashed), weak amber-grey.
 Rgb boxColour(const BoxSnapshot &box, ModuleHealth health)
 {
     const auto m = moduleRgb(box.moduleId);
     Rgb c{static_cast<float>(m[0]), static_cast<float>(m[1]), static_cast<float>(m[2])};
     switch (health) {
     case ModuleHealth::Healthy: break;
-    case ModuleHealth::Stuck: c = mix(c, {0.85f, 0.10f, 0.08f}, 0.70f); break;
-    case ModuleHealth::Limp: {
-        const float grey = 0.6f * (0.30f * c[0] + 0.59f * c[1] + 0.11f * c[2]);
-        c = mix(c, {grey, grey, grey}, 0.85f);
-        break;
-    }
-    case ModuleHealth::Weak: c = mix(c, {0.98f, 0.66f, 0.10f}, 0.60f); break;
+    case ModuleHealth::Stuck: c = {0.66f, 0.66f, 0.68f}; break;
+    case ModuleHealth::Limp: c = {0.34f, 0.34f, 0.36f}; break;
+    case ModuleHealth::Weak: c = {0.80f, 0.64f, 0.36f}; break;
     }
     if (box.headHalf)
         c = {c[0] * headShade, c[1] * headShade, c[2] * headShade};
@@ -687,16 +685,20 @@ void OffscreenRenderer::drawBoxes(const WorldSnapshot &snapshot)
             else
                 gl.Color3f(0.10f, 0.05f, 0.05f);
             const auto corners = boxCorners(box);
-            for (int k = 0; k < 8; ++k) {
-                for (int bit = 1; bit < 8; bit <<= 1) {
-                    if (k & bit)
-                        continue;
-                    const auto &a = corners[k];
-                    const auto &b = corners[k | bit];
-                    gl.Vertex3d(a[0], a[1], a[2]);
-                    gl.Vertex3d(b[0], b[1], b[2]);
+            const auto edge = [&](int from, int to) {
+                gl.Vertex3d(corners[from][0], corners[from][1], corners[from][2]);
+                gl.Vertex3d(corners[to][0], corners[to][1], corners[to][2]);
+            };
+            for (int k = 0; k < 8; ++k)
+                for (int bit = 1; bit < 8; bit <<= 1)
+                    if (!(k & bit))
+                        edge(k, k | bit);
+            // A failed module is crossed out on every face.
+            if (health != ModuleHealth::Healthy)
+                for (const Face &face : faces) {
+                    edge(face.corners[0], face.corners[2]);
+                    edge(face.corners[1], face.corners[3]);
                 }
-            }
         }
         gl.End();
         if (style == Style::Dashed)

@@ -47,9 +47,9 @@ public:
     int height() const { return m_height; }
 
     // Draws sky, the ground plane z = 0 with its grid, box shadows and the
-    // boxes (module colours, head halves darker; stuck modules red, limp
-    // grey with a dashed outline, weak amber, all failed ones outlined in
-    // black). Boxes with non-finite poses are skipped. Returns false (and
+    // boxes (module colours, head halves darker; failed modules lose their
+    // colour and are outlined and crossed out in black: stuck light grey,
+    // limp dark grey dashed, weak amber-grey). Boxes with non-finite poses are skipped. Returns false (and
     // sets lastError()) when the renderer is invalid, the camera has
     // non-finite values or GL failed; the image is then unspecified. On
     // success lastError() is empty.

@@ -249,6 +249,38 @@ TEST(OffscreenRenderer, FailedModulesAreMarked)
     EXPECT_GT(differing(failed[1], failed[2]), area / 4);
 }
 
+// Module 1 is red; stuck it must not look like itself (nor like any other
+// module's colour): its pixels lose their saturation.
+TEST(OffscreenRenderer, FailedModuleLosesItsColour)
+{
+    OffscreenRenderer renderer(W, H);
+    ASSERT_TRUE(renderer.isValid()) << renderer.lastError();
+    WorldSnapshot robot = snake(5);
+    const Camera camera = Camera::framing(robot, double(W) / H);
+    // Module 1's tail half, its top face away from edges and the cross.
+    const auto [x, y] = projected(camera, {-0.025, 0.03, 0.1});
+    const auto saturation = [&](const std::vector<std::uint8_t> &rgba) {
+        double sum = 0;
+        int n = 0;
+        for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx) {
+                const std::size_t i = (std::size_t(y + dy) * W + std::size_t(x + dx)) * 4;
+                const int hi = std::max({rgba[i], rgba[i + 1], rgba[i + 2]});
+                const int lo = std::min({rgba[i], rgba[i + 1], rgba[i + 2]});
+                sum += hi > 0 ? double(hi - lo) / hi : 0.0;
+                ++n;
+            }
+        return sum / n;
+    };
+    ASSERT_TRUE(renderer.render(robot, camera));
+    const double healthy = saturation(renderer.rgba());
+    robot.health[0] = ModuleHealth::Stuck;
+    ASSERT_TRUE(renderer.render(robot, camera));
+    const double stuck = saturation(renderer.rgba());
+    EXPECT_GT(healthy, 0.3);
+    EXPECT_LT(stuck, 0.12);
+}
+
 TEST(OffscreenRenderer, TwoRenderersRenderIndependently)
 {
     const WorldSnapshot robot = snake(5);

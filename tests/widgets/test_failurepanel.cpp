@@ -2,7 +2,7 @@
 // request to train for the current failures. Set LOCO_GRAB_DIR to also
 // write a PNG of a bigger failure matrix there.
 #include "failures/failurematrixjob.h"
-#include "failures/failurematrixplot.h"
+#include "failures/failuremapplot.h"
 #include "failures/failurepanel.h"
 #include "failures/wavegait.h"
 #include "studiodocument.h"
@@ -15,6 +15,8 @@
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
+#include <QTemporaryDir>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
@@ -247,12 +249,12 @@ private Q_SLOTS:
         QCOMPARE(panel.matrix().scenarios.size(), std::size_t(5)); // snake4: healthy + 4
     }
 
-    void panelPlotsTheMatrixColouredByFailures()
+    void failureMapLabelsCellsAndPlaysAClickedScenario()
     {
         StudioDocument doc;
         doc.setOrganism(robot("snake5"));
         FailurePanel panel(&doc);
-        panel.resize(700, 800);
+        panel.resize(700, 900);
         panel.setMaxFailed(1);
         panel.setEvaluationSeconds(2);
         QSignalSpy done(&panel, &FailurePanel::evaluationFinished);
@@ -266,33 +268,86 @@ private Q_SLOTS:
         QCOMPARE(m.scenarios.size(), std::size_t(6));
         QVERIFY(m.scenarios.front().isHealthy());
 
-        FailureMatrixPlot *plot = panel.matrixPlot();
-        QCOMPARE(plot->graphForFailed(0)->dataCount(), 1);
-        QCOMPARE(plot->graphForFailed(1)->dataCount(), 5);
-        QCOMPARE(plot->graphForFailed(2)->dataCount(), 0);
-        int points = 0;
-        for (int i = 0; i < plot->graphCount(); ++i)
-            points += plot->graph(i)->dataCount();
-        QCOMPARE(points, 6);
-        QCOMPARE(plot->graphForFailed(0)->data()->at(0)->value, m.fitness[0][0]);
-        QCOMPARE(plot->graphForFailed(0)->data()->at(0)->key, 0.0);
-        // Green for healthy, yellow-orange for one failure, red for two.
-        const QColor healthy = plot->graphForFailed(0)->scatterStyle().brush().color();
-        const QColor one = plot->graphForFailed(1)->scatterStyle().brush().color();
-        const QColor two = FailureMatrixPlot::colorForFailed(2);
-        QCOMPARE(healthy, FailureMatrixPlot::colorForFailed(0));
-        QCOMPARE(one, FailureMatrixPlot::colorForFailed(1));
-        QVERIFY(healthy.green() > healthy.red() && healthy.green() > healthy.blue());
-        QVERIFY(one.red() > 200 && one.green() > 100 && one.blue() < 80);
-        QVERIFY(two.red() > 150 && two.green() < 80);
-        QVERIFY(FailureMatrixPlot::colorForFailed(3).red() < two.red());
-        // The legend lists the counts that occur; the column is named.
-        QCOMPARE(plot->legend->itemCount(), 2);
-        auto ticker = qSharedPointerCast<QCPAxisTickerText>(plot->xAxis->ticker());
-        QCOMPARE(ticker->ticks().value(0.0), QStringLiteral("travelling wave"));
-        // Every dot is inside the visible range.
-        for (double f : m.fitness[0])
-            QVERIFY(plot->yAxis->range().contains(f));
+        FailureMapPlot *map = panel.matrixPlot();
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        map->replot();
+        // Columns named by gait, rows by the failed modules, healthy on top.
+        auto columns = qSharedPointerCast<QCPAxisTickerText>(map->xAxis2->ticker());
+        QCOMPARE(columns->ticks().value(0.0), QStringLiteral("travelling wave"));
+        auto rows = qSharedPointerCast<QCPAxisTickerText>(map->yAxis->ticker());
+        QCOMPARE(rows->ticks().value(0.0), QStringLiteral("healthy"));
+        QCOMPARE(rows->ticks().value(3.0), QStringLiteral("3"));
+        QVERIFY(map->cellCentre(0, 0).y() < map->cellCentre(0, 5).y());
+        QVERIFY(map->showsCellValues()); // six rows at this size: every fitness is written
+
+        // The worst case is the lowest fitness of the column.
+        const auto lowest = std::min_element(m.fitness[0].begin(), m.fitness[0].end()) - m.fitness[0].begin();
+        QCOMPARE(map->worstScenarios(), std::vector<int>{static_cast<int>(lowest)});
+
+        // A cell's tooltip names its gait, failed module and fitness.
+        int gait = -1, scenario = -1;
+        QVERIFY(map->cellAt(map->cellCentre(0, 3), gait, scenario));
+        QCOMPARE(gait, 0);
+        QCOMPARE(scenario, 3);
+        const QString tip = map->cellToolTip(0, 3);
+        QVERIFY2(tip.contains(QStringLiteral("module 3 stuck at 0 rad")), qPrintable(tip));
+        QVERIFY2(tip.contains(QStringLiteral("travelling wave")), qPrintable(tip));
+        QVERIFY2(tip.contains(QString::number(m.fitness[0][3], 'f', 4)), qPrintable(tip));
+        QVERIFY(!map->cellAt(QPoint(1, 1), gait, scenario)); // outside the cells
+
+        // A click plays that scenario: the document's failures become it.
+        QVERIFY(doc.failures().isHealthy());
+        QTest::mouseClick(map, Qt::LeftButton, {}, map->cellCentre(0, 3));
+        QCOMPARE(doc.failures(), m.scenarios[3]);
+        QCOMPARE(doc.failures().failure(3).health, ModuleHealth::Stuck);
+        QTest::mouseClick(map, Qt::LeftButton, {}, map->cellCentre(0, 0));
+        QVERIFY(doc.failures().isHealthy());
+
+        // CSV: one row per scenario in the --fail text form, then fitness.
+        QTemporaryDir dir;
+        QVERIFY(panel.exportMatrixTo(dir.filePath(QStringLiteral("map.csv"))).isEmpty());
+        QFile csv(dir.filePath(QStringLiteral("map.csv")));
+        QVERIFY(csv.open(QIODevice::ReadOnly));
+        const QStringList lines = QString::fromUtf8(csv.readAll()).split(QLatin1Char('\n'), Qt::SkipEmptyParts);
+        QCOMPARE(lines.size(), 7);
+        QCOMPARE(lines[0], QStringLiteral("scenario,failed,\"travelling wave\""));
+        QCOMPARE(lines[1], QStringLiteral("\"none\",0,") + QString::number(m.fitness[0][0], 'g', 10));
+        QVERIFY(lines[4].startsWith(QStringLiteral("\"3:stuck=0\",1,")));
+        for (const char *suffix : {"png", "svg"}) {
+            const QString path = dir.filePath(QStringLiteral("map.") + QLatin1String(suffix));
+            QVERIFY(panel.exportMatrixTo(path).isEmpty());
+            QVERIFY(QFileInfo(path).size() > 1000);
+        }
+        QVERIFY(!panel.exportMatrixTo(dir.filePath(QStringLiteral("map.txt"))).isEmpty());
+    }
+
+    void failureMapHidesNumbersWhenCellsAreTooSmall()
+    {
+        FailureMatrix m;
+        m.gaitNames = {QStringLiteral("a")};
+        for (int s = 0; s < 200; ++s) {
+            FailureScenario scenario;
+            if (s > 0)
+                scenario.set(s, {ModuleHealth::Stuck, 0});
+            m.scenarios.push_back(scenario);
+        }
+        m.fitness = {std::vector<double>(200, 0.5)};
+        m.fitness[0][17] = 0.1;
+        FailureMapPlot map;
+        map.resize(500, 400);
+        map.setMatrix(m);
+        map.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&map));
+        map.replot();
+        QVERIFY(!map.showsCellValues());
+        QCOMPARE(map.worstScenarios(), std::vector<int>{17});
+        // Not every row is labelled, but labelled rows keep their names.
+        auto rows = qSharedPointerCast<QCPAxisTickerText>(map.yAxis->ticker());
+        QVERIFY(rows->ticks().size() <= 30);
+        QCOMPARE(rows->ticks().value(0.0), QStringLiteral("healthy"));
+        QVERIFY(map.cellToolTip(0, 17).contains(QStringLiteral("module 17 stuck")));
+        QVERIFY(map.cellToolTip(0, 17).contains(QStringLiteral("worst")));
     }
 
     void panelEvaluatesAllFittingGaits()
@@ -320,14 +375,14 @@ private Q_SLOTS:
         QVERIFY(done.wait(120000));
         QCOMPARE(panel.matrix().gaitNames, (std::vector<QString>{QStringLiteral("slow"), QStringLiteral("wave")}));
         QCOMPARE(panel.matrix().fitness.size(), std::size_t(2));
-        QCOMPARE(panel.matrixPlot()->graphForFailed(1)->dataCount(), 10);
-        auto ticker = qSharedPointerCast<QCPAxisTickerText>(panel.matrixPlot()->xAxis->ticker());
+        QCOMPARE(panel.matrixPlot()->worstScenarios().size(), std::size_t(2));
+        auto ticker = qSharedPointerCast<QCPAxisTickerText>(panel.matrixPlot()->xAxis2->ticker());
         QCOMPARE(ticker->ticks().value(1.0), QStringLiteral("wave"));
 
         // A new shape clears the stale matrix.
         doc.setOrganism(robot("snake3"));
         QVERIFY(panel.matrix().isEmpty());
-        QCOMPARE(panel.matrixPlot()->graphForFailed(1)->dataCount(), 0);
+        QVERIFY(panel.matrixPlot()->worstScenarios().empty());
     }
 
     void trainButtonEmitsHealthyAndCurrentScenario()
@@ -374,19 +429,10 @@ private Q_SLOTS:
         QVERIFY(panel.evaluateCombinations());
         QVERIFY(done.wait(240000));
         // The numbers behind the picture.
-        QFile csv(QString::fromLocal8Bit(dir) + QStringLiteral("/failurematrix.csv"));
-        QVERIFY(csv.open(QIODevice::WriteOnly));
-        const FailureMatrix &m = panel.matrix();
-        for (std::size_t s = 0; s < m.scenarios.size(); ++s) {
-            QByteArray line = QByteArray::fromStdString(m.scenarios[s].toString());
-            for (const auto &column : m.fitness)
-                line += ';' + QByteArray::number(column[s], 'g', 17);
-            csv.write(line + '\n');
-        }
-        csv.close();
+        QVERIFY(panel.exportMatrixTo(QString::fromLocal8Bit(dir) + QStringLiteral("/failuremap.csv")).isEmpty());
         panel.show();
         QVERIFY(QTest::qWaitForWindowExposed(&panel));
-        QVERIFY(panel.matrixPlot()->savePng(QString::fromLocal8Bit(dir) + QStringLiteral("/failurematrix.png"), 640, 420));
+        QVERIFY(panel.matrixPlot()->savePng(QString::fromLocal8Bit(dir) + QStringLiteral("/failuremap.png"), 640, 420));
         QVERIFY(panel.grab().save(QString::fromLocal8Bit(dir) + QStringLiteral("/failurepanel.png")));
     }
 };

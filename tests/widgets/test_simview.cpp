@@ -12,6 +12,7 @@
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QPointer>
+#include <QMenu>
 #include <QSignalSpy>
 #include <QTimer>
 #include <QToolButton>
@@ -242,14 +243,33 @@ void TestSimView::clickPicksModuleDragOrbits()
     const auto centre = s.view->moduleScreenPosition(3);
     QVERIFY(centre);
     QCOMPARE(s.view->moduleAt(*centre), std::optional<int>(3));
-    QSignalSpy clicked(s.view.get(), &SimView::moduleClicked);
+    QSignalSpy clicked(s.view.get(), &SimView::moduleFailureToggleRequested);
+    // A plain click fails nothing.
     QTest::mouseClick(s.view.get(), Qt::LeftButton, {}, centre->toPoint());
+    QCOMPARE(clicked.count(), 0);
+    QVERIFY(s.document.failures().isHealthy());
+    // Ctrl+click asks to toggle the module's failure, as in the editor.
+    QTest::mouseClick(s.view.get(), Qt::LeftButton, Qt::ControlModifier, centre->toPoint());
     QCOMPARE(clicked.count(), 1);
     QCOMPARE(clicked.at(0).at(0).toInt(), 3);
 
     // The sky holds no module.
-    QTest::mouseClick(s.view.get(), Qt::LeftButton, {}, QPoint(5, 5));
+    QTest::mouseClick(s.view.get(), Qt::LeftButton, Qt::ControlModifier, QPoint(5, 5));
     QCOMPARE(clicked.count(), 1);
+
+    // The context menu offers the failure states, the current one checked.
+    QSignalSpy chosen(s.view.get(), &SimView::moduleFailureChosen);
+    std::unique_ptr<QMenu> menu(s.view->createModuleMenu(3, nullptr));
+    QList<QAction *> states;
+    for (QAction *a : menu->actions())
+        if (a->isCheckable())
+            states << a;
+    QCOMPARE(states.size(), 4);
+    QVERIFY(states[0]->isChecked()); // healthy
+    states[2]->trigger();            // limp
+    QCOMPARE(chosen.count(), 1);
+    QCOMPARE(chosen.at(0).at(0).toInt(), 3);
+    QCOMPARE(chosen.at(0).at(1).value<ModuleFailure>().health, ModuleHealth::Limp);
 
     // A drag orbits and is not a click.
     const double yaw = s.view->camera().yaw;

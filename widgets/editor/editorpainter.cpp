@@ -63,12 +63,18 @@ void paintModules(QPainter &painter, const GridLayout &layout, const EditorScene
             painter.drawRoundedRect(rect.adjusted(-inset / 2, -inset / 2, inset / 2, inset / 2), 4, 4);
         }
         if (scene.failures && scene.failures->failures().count(id)) {
-            // Only shows what the failure panel set.
-            const double s = rect.width() * 0.22;
-            const QRectF badge(rect.right() - s * 1.2, rect.top() + s * 0.2, s, s);
-            painter.setPen(QPen(QColor(40, 40, 40), std::max(1.5, s * 0.2), Qt::SolidLine, Qt::RoundCap));
-            painter.drawLine(badge.topLeft(), badge.bottomRight());
-            painter.drawLine(badge.topRight(), badge.bottomLeft());
+            // As in the 3D view: the colour goes grey and the module is
+            // crossed out, so no failed module passes for a healthy red one.
+            painter.setPen(Qt::NoPen);
+            painter.setBrush(QColor(150, 150, 155, 220));
+            painter.drawRoundedRect(rect, 4, 4);
+            painter.setBrush(QBrush(QColor(60, 60, 60, 140), Qt::BDiagPattern));
+            painter.drawRoundedRect(rect, 4, 4);
+            const QRectF cross = rect.adjusted(rect.width() * 0.18, rect.height() * 0.18, -rect.width() * 0.18,
+                                               -rect.height() * 0.18);
+            painter.setPen(QPen(QColor(35, 35, 35), std::max(1.5, rect.width() * 0.07), Qt::SolidLine, Qt::RoundCap));
+            painter.drawLine(cross.topLeft(), cross.bottomRight());
+            painter.drawLine(cross.topRight(), cross.bottomLeft());
         }
     }
     if (!scene.fileProblems)

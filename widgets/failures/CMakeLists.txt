@@ -2,7 +2,8 @@
 target_sources(loco_widgets PRIVATE
   failurematrix.h
   failurematrixjob.h failurematrixjob.cpp
-  failurematrixplot.h failurematrixplot.cpp
+  failuremapplot.h failuremapplot.cpp
+  failurematrixcsv.h failurematrixcsv.cpp
   failurepanel.h failurepanel.cpp
   gaittablemodel.h gaittablemodel.cpp
   gaittable.h gaittable.cpp

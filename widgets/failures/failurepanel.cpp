@@ -1,7 +1,9 @@
 #include "failurepanel.h"
 
 #include "failurematrixjob.h"
-#include "failurematrixplot.h"
+#include "failuremapplot.h"
+#include "failurematrixcsv.h"
+#include "atomicfile.h"
 #include "modulepalette.h"
 #include "plot/plotexport.h"
 #include "studiodocument.h"
@@ -94,7 +96,8 @@ FailurePanel::FailurePanel(StudioDocument *document, QWidget *parent) : QWidget(
     m_progress->setValue(0);
     m_status = new QLabel(this);
     m_status->setWordWrap(true);
-    m_plot = new FailureMatrixPlot(this);
+    m_plot = new FailureMapPlot(this);
+    connect(m_plot, &FailureMapPlot::cellActivated, this, &FailurePanel::playScenario);
     m_export = new QPushButton(this);
     connect(m_export, &QPushButton::clicked, this, &FailurePanel::exportMatrix);
 
@@ -122,6 +125,7 @@ FailurePanel::FailurePanel(StudioDocument *document, QWidget *parent) : QWidget(
         // A matrix of another shape means nothing for this one.
         abandonJob();
         m_matrix = {};
+        m_matrixGaits.clear();
         m_plot->clearMatrix();
         rebuildRows();
     });
@@ -305,18 +309,21 @@ bool FailurePanel::evaluateCombinations()
         return false;
     }
     FailureMatrixJob::Input input{*organism, {}, {}, m_k->value(), m_seconds->value(), m_threads};
+    std::vector<int> gaitIndices;
     const int count = static_cast<int>(m_document->gaits().size());
     for (int i = 0; i < count; ++i) {
         const bool selected = m_allGaits->isChecked() || i == m_document->currentGait();
         if (selected && m_document->gaitFits(i)) {
             input.gaitNames.push_back(m_document->gaits()[static_cast<std::size_t>(i)].name);
             input.gaits.push_back(m_document->gaits()[static_cast<std::size_t>(i)].gait);
+            gaitIndices.push_back(i);
         }
     }
     if (input.gaits.empty()) {
         // What the 3D view plays without a fitting gait.
         input.gaitNames.push_back(tr("travelling wave"));
         input.gaits.push_back(travellingWaveGait(*organism));
+        gaitIndices.push_back(-1);
     }
 
     m_job = std::make_unique<FailureMatrixJob>(std::move(input));
@@ -325,10 +332,12 @@ bool FailurePanel::evaluateCombinations()
         m_progress->setValue(done);
         Q_EMIT evaluationProgress(done, total);
     });
-    connect(m_job.get(), &FailureMatrixJob::finished, this, [this] {
+    connect(m_job.get(), &FailureMatrixJob::finished, this, [this, gaitIndices] {
         m_matrix = m_job->result();
+        m_matrixGaits = gaitIndices;
         m_plot->setMatrix(m_matrix);
-        m_status->setText(tr("Scenarios per gait: %1.").arg(m_matrix.scenarios.size()));
+        m_status->setText(tr("Scenarios per gait: %1. Framed: each gait's worst case. Click a cell to play it.")
+                              .arg(m_matrix.scenarios.size()));
         jobEnded();
         Q_EMIT evaluationFinished();
     });
@@ -424,10 +433,44 @@ void FailurePanel::updateButtons()
 
 void FailurePanel::exportMatrix()
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export failure matrix"), QString(),
-                                                      tr("PNG image (*.png);;PDF document (*.pdf);;SVG image (*.svg)"));
-    if (!path.isEmpty() && !exportPlot(m_plot, path))
-        QMessageBox::warning(this, tr("Export failure matrix"), tr("Could not write %1.").arg(path));
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export failure map"), QString(),
+        tr("PNG image (*.png);;SVG image (*.svg);;PDF document (*.pdf);;CSV table (*.csv)"));
+    if (path.isEmpty())
+        return;
+    const QString error = exportMatrixTo(path);
+    if (!error.isEmpty())
+        QMessageBox::warning(this, tr("Export failure map"), error);
+}
+
+QString FailurePanel::exportMatrixTo(const QString &path) const
+{
+    if (path.endsWith(QLatin1String(".csv"), Qt::CaseInsensitive)) {
+        if (const auto error = writeFileAtomically(path, failureMatrixCsv(m_matrix).toUtf8()))
+            return tr("Could not write %1: %2").arg(path, QString::fromStdString(*error));
+        return {};
+    }
+    if (!exportPlot(m_plot, path))
+        return tr("Could not write %1 (PNG, SVG, PDF or CSV by its suffix).").arg(path);
+    return {};
+}
+
+// A click on a map cell: that gait plays under that scenario in every view.
+void FailurePanel::playScenario(int gait, int scenario)
+{
+    if (gait < 0 || gait >= static_cast<int>(m_matrixGaits.size()) || scenario < 0
+        || scenario >= static_cast<int>(m_matrix.scenarios.size()))
+        return;
+    const int index = m_matrixGaits[static_cast<std::size_t>(gait)];
+    const auto &gaits = m_document->gaits();
+    // The gait list may have changed since the evaluation: match by name.
+    if (index >= 0 && index < static_cast<int>(gaits.size())
+        && gaits[static_cast<std::size_t>(index)].name == m_matrix.gaitNames[static_cast<std::size_t>(gait)])
+        m_document->setCurrentGait(index);
+    m_document->setFailures(m_matrix.scenarios[static_cast<std::size_t>(scenario)]);
+    m_status->setText(tr("Playing %1 — %2.")
+                          .arg(m_matrix.gaitNames[static_cast<std::size_t>(gait)],
+                               FailureMapPlot::scenarioDescription(m_matrix.scenarios[static_cast<std::size_t>(scenario)])));
 }
 
 void FailurePanel::retranslate()

@@ -22,7 +22,7 @@ class QTableWidget;
 namespace loco {
 
 class FailureMatrixJob;
-class FailureMatrixPlot;
+class FailureMapPlot;
 class StudioDocument;
 
 // Marks modules of the document's organism as healthy, stuck, limp or weak
@@ -50,7 +50,12 @@ public:
     bool isEvaluating() const;
     // The last complete failure matrix (empty before the first).
     const FailureMatrix &matrix() const { return m_matrix; }
-    FailureMatrixPlot *matrixPlot() const { return m_plot; }
+    FailureMapPlot *matrixPlot() const { return m_plot; }
+    // Writes the map as PNG, SVG or PDF, or the matrix as CSV, by the
+    // suffix; the message of what went wrong, or empty.
+    QString exportMatrixTo(const QString &path) const;
+    // Makes gait column `gait` current and plays it under row `scenario`.
+    void playScenario(int gait, int scenario);
     // Editors of one module's row (1-based id), nullptr if there is none.
     QComboBox *stateEditor(int moduleId) const;
     QDoubleSpinBox *valueEditor(int moduleId) const;
@@ -58,6 +63,7 @@ public:
 public Q_SLOTS:
     // healthy → stuck at 0 → limp → weak at 0.5 → healthy.
     void cycleFailure(int moduleId);
+    void setModuleFailure(int moduleId, loco::ModuleFailure failure);
     void resetAll();
     // Scores the selected gaits (the current one, or all fitting gaits, or
     // the travelling wave when none fits); false if it cannot start.
@@ -82,7 +88,6 @@ protected:
 private:
     void rebuildRows();
     void refreshRows();
-    void setModuleFailure(int moduleId, ModuleFailure failure);
     void stateEdited(int moduleId, int comboIndex);
     void valueEdited(int moduleId, double value);
     void updateButtons();
@@ -103,11 +108,12 @@ private:
     QPushButton *m_evaluate = nullptr;
     QProgressBar *m_progress = nullptr;
     QLabel *m_status = nullptr;
-    FailureMatrixPlot *m_plot = nullptr;
+    FailureMapPlot *m_plot = nullptr;
     QPushButton *m_export = nullptr;
     QPushButton *m_train = nullptr;
     int m_threads = 0;
     FailureMatrix m_matrix;
+    std::vector<int> m_matrixGaits; // document gait index per column, -1: travelling wave
     std::unique_ptr<FailureMatrixJob> m_job;
     std::map<int, QString> m_robotFaults;
 };

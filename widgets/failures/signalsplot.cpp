@@ -7,6 +7,7 @@
 #include "studiodocument.h"
 #include "wavegait.h"
 
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFileDialog>
@@ -140,12 +141,29 @@ QCPGraph *SignalsPlot::spectrumGraph(int moduleId) const
     return graphForModule(m_spectra, moduleId);
 }
 
+namespace {
+
+// The state names of the failure panel, in its words.
+QString healthText(ModuleHealth health)
+{
+    switch (health) {
+    case ModuleHealth::Stuck: return QCoreApplication::translate("loco::FailurePanel", "stuck");
+    case ModuleHealth::Limp: return QCoreApplication::translate("loco::FailurePanel", "limp");
+    case ModuleHealth::Weak: return QCoreApplication::translate("loco::FailurePanel", "weak");
+    case ModuleHealth::Healthy: break;
+    }
+    return QCoreApplication::translate("loco::FailurePanel", "healthy");
+}
+
+} // namespace
+
 void SignalsPlot::clear()
 {
     setTrajectory({}, SimConfig());
 }
 
-void SignalsPlot::setTrajectory(const Trajectory &trajectory, const SimConfig &config, const QString &title)
+void SignalsPlot::setTrajectory(const Trajectory &trajectory, const SimConfig &config, const QString &title,
+                                const FailureScenario &failures)
 {
     for (QCPGraph *g : m_targets)
         m_timePlot->removeGraph(g);
@@ -185,13 +203,15 @@ void SignalsPlot::setTrajectory(const Trajectory &trajectory, const SimConfig &c
         }
         m_amplitude = std::max(m_amplitude, (high - low) / 2);
 
-        const QColor colour = moduleLineColor(id);
+        const ModuleHealth health = failures.failure(id).health;
+        const bool failed = health != ModuleHealth::Healthy;
+        const QColor colour = failed ? QColor(110, 110, 115) : moduleLineColor(id);
         QCPGraph *t = m_timePlot->addGraph();
-        t->setPen(QPen(colour, 2));
-        t->setName(tr("module %1").arg(id));
+        t->setPen(QPen(colour, 2, failed ? Qt::DotLine : Qt::SolidLine));
+        t->setName(failed ? tr("module %1 (%2)").arg(id).arg(healthText(health)) : tr("module %1").arg(id));
         t->setData(time, target, true);
         QCPGraph *a = m_timePlot->addGraph();
-        a->setPen(QPen(moduleColor(id), 2, Qt::DashLine));
+        a->setPen(QPen(failed ? colour : moduleColor(id), 2, Qt::DashLine));
         a->setName(tr("module %1 actual").arg(id));
         a->setData(time, actual, true);
         a->removeFromLegend();
@@ -291,7 +311,7 @@ bool SignalsPlot::simulate(const StudioDocument &document, double seconds)
     m_job = std::make_unique<SignalsJob>(*organism, gait, document.failures(), seconds);
     connect(m_job.get(), &SignalsJob::finished, this, [this, name] {
         m_job->wait();
-        setTrajectory(m_job->trajectory(), m_job->gait().config, name);
+        setTrajectory(m_job->trajectory(), m_job->gait().config, name, m_job->failures());
         m_problem = m_job->problem();
         retranslate();
         Q_EMIT simulationFinished();

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "sim/failurescenario.h"
+
 #include "sim/simconfig.h"
 #include "sim/trajectory.h"
 
@@ -42,7 +44,10 @@ public:
 
     // Shows a recorded trajectory (SimOptions::record); `config` gives the
     // hinge's speed limit. `title` names what was simulated.
-    void setTrajectory(const Trajectory &trajectory, const SimConfig &config, const QString &title = {});
+    // `failures`: what was wrong while it was recorded; failed modules are
+    // drawn grey and dotted and named with their state.
+    void setTrajectory(const Trajectory &trajectory, const SimConfig &config, const QString &title = {},
+                       const FailureScenario &failures = {});
     void clear();
 
     int moduleCount() const { return m_modules; }

@@ -32,6 +32,7 @@ public:
 
     const Trajectory &trajectory() const { return m_trajectory; } // after finished()
     const Gait &gait() const { return m_gait; }
+    const FailureScenario &failures() const { return m_failures; }
     // Why the plausibility guard stopped the run early; empty if it did not.
     const QString &problem() const { return m_problem; }
 

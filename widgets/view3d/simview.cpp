@@ -10,6 +10,9 @@
 #include "sim/robotmodel.h"
 
 #include <QAction>
+#include <QActionGroup>
+#include <QContextMenuEvent>
+#include <QMenu>
 #include <QApplication>
 #include <QEvent>
 #include <QLocale>
@@ -430,11 +433,52 @@ void SimView::pan(QPointF delta)
 
 void SimView::mouseReleaseEvent(QMouseEvent *event)
 {
-    if (event->button() == Qt::LeftButton && !m_dragging) {
+    if (event->button() == Qt::LeftButton && !m_dragging && (event->modifiers() & Qt::ControlModifier)) {
         if (const auto id = moduleAt(event->position()))
-            Q_EMIT moduleClicked(*id);
+            Q_EMIT moduleFailureToggleRequested(*id);
     }
     m_dragging = false;
+}
+
+void SimView::contextMenuEvent(QContextMenuEvent *event)
+{
+    const auto id = moduleAt(event->pos());
+    if (!id) {
+        event->ignore();
+        return;
+    }
+    QMenu *menu = createModuleMenu(*id, this);
+    menu->setAttribute(Qt::WA_DeleteOnClose);
+    menu->popup(event->globalPos());
+}
+
+QMenu *SimView::createModuleMenu(int moduleId, QWidget *parent)
+{
+    auto *menu = new QMenu(parent);
+    menu->addSection(tr("Module %1").arg(moduleId));
+    const ModuleHealth current =
+        m_document ? m_document->failures().failure(moduleId).health : ModuleHealth::Healthy;
+    const struct
+    {
+        QString text;
+        ModuleFailure failure;
+    } choices[] = {
+        {tr("Healthy"), {ModuleHealth::Healthy, 0}},
+        {tr("Stuck at 0 rad"), {ModuleHealth::Stuck, 0}},
+        {tr("Limp (no torque)"), {ModuleHealth::Limp, 0}},
+        {tr("Weak (half torque)"), {ModuleHealth::Weak, 0.5}},
+    };
+    auto *group = new QActionGroup(menu);
+    for (const auto &choice : choices) {
+        QAction *action = menu->addAction(choice.text);
+        action->setCheckable(true);
+        action->setChecked(choice.failure.health == current);
+        group->addAction(action);
+        const ModuleFailure failure = choice.failure;
+        connect(action, &QAction::triggered, this,
+                [this, moduleId, failure] { Q_EMIT moduleFailureChosen(moduleId, failure); });
+    }
+    return menu;
 }
 
 void SimView::wheelEvent(QWheelEvent *event)

@@ -3,6 +3,7 @@
 #include "fitness/task.h"
 #include "gait/gait.h"
 #include "render/camera.h"
+#include "sim/failurescenario.h"
 #include "simscene.h"
 
 #include <QImage>
@@ -18,6 +19,7 @@
 #include <span>
 
 class QAction;
+class QMenu;
 
 namespace loco {
 
@@ -101,6 +103,10 @@ public:
     void setTask(Task task);
     void setCamera(const Camera &camera);
 
+    // The context menu of a module: its failure states, the current one
+    // checked (the caller owns the menu).
+    QMenu *createModuleMenu(int moduleId, QWidget *parent);
+
     QSize sizeHint() const override;
     QSize minimumSizeHint() const override;
 
@@ -116,7 +122,11 @@ public Q_SLOTS:
     void resetCamera();
 
 Q_SIGNALS:
-    void moduleClicked(int moduleId);
+    // Ctrl+click on a module: cycle its failure (as in the grid editor). A
+    // plain click fails nothing, so orbiting the camera is always safe.
+    void moduleFailureToggleRequested(int moduleId);
+    // A failure chosen from a module's context menu.
+    void moduleFailureChosen(int moduleId, loco::ModuleFailure failure);
     // About once a second while the view is shown.
     void statsChanged(double realtimeFactor, double framesPerSecond);
     void playingChanged(bool playing);
@@ -133,6 +143,7 @@ protected:
     void mouseMoveEvent(QMouseEvent *event) override;
     void mouseReleaseEvent(QMouseEvent *event) override;
     void wheelEvent(QWheelEvent *event) override;
+    void contextMenuEvent(QContextMenuEvent *event) override;
     void changeEvent(QEvent *event) override;
 
 private:

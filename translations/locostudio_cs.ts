@@ -1651,6 +1651,14 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Left click: place · right click: erase · drag: paint · R: rotate · Shift+R: pitch/yaw · 1–8: brush, 0: eraser · Ctrl+click: failure · Ctrl+wheel: zoom</source>
         <translation>Levé tlačítko: umístit · pravé tlačítko: smazat · tažení: kreslit · R: otočit · Shift+R: klopení/zatáčení · 1–8: štětec, 0: guma · Ctrl+klik: porucha · Ctrl+kolečko: přiblížení</translation>
     </message>
+    <message>
+        <source>Modules renumbered (they count in reading order): %1. Failures moved with their modules.</source>
+        <translation>Moduly přečíslovány (číslují se v pořadí čtení): %1. Poruchy se přesunuly se svými moduly.</translation>
+    </message>
+    <message>
+        <source>Modules renumbered (they count in reading order): %1.</source>
+        <translation>Moduly přečíslovány (číslují se v pořadí čtení): %1.</translation>
+    </message>
 </context>
 <context>
     <name>loco::OrientationPalette</name>

@@ -304,7 +304,7 @@ void MainWindow::connectPanels()
     connect(m_files, &DocumentFiles::aboutToSaveProject, this,
             [this] { m_document->setOptimizerSettings(m_optimizer->settings().toJson()); });
     connect(m_files, &DocumentFiles::projectLoaded, this, &MainWindow::reloadFromProject);
-    connect(m_files, &DocumentFiles::documentReset, m_progress, &ProgressPlot::clear);
+    connect(m_files, &DocumentFiles::documentReset, this, &MainWindow::resetDocks);
     connect(m_files, &DocumentFiles::recentFilesChanged, this, &MainWindow::updateRecentMenu);
     connect(m_files, &DocumentFiles::titleChanged, this, &MainWindow::updateTitle);
     connect(m_files, &DocumentFiles::statusMessage, statusBar(), &QStatusBar::showMessage);
@@ -440,9 +440,18 @@ void MainWindow::offerRecovery()
     m_files->offerRecovery();
 }
 
-void MainWindow::reloadFromProject()
+// Nothing of the previous project stays on screen.
+void MainWindow::resetDocks()
 {
     m_progress->clear();
+    m_signals->clear();
+    m_optimizer->resetForNewDocument();
+    m_failures->clearMatrix();
+}
+
+void MainWindow::reloadFromProject()
+{
+    resetDocks();
     for (const RunRecord &run : m_document->runs())
         m_progress->addHistory(run.name, run.settings, run.history);
     if (auto settings = OptimizationRequest::fromJson(m_document->optimizerSettings()))

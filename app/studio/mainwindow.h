@@ -55,6 +55,7 @@ public:
     OptimizerPanel *optimizerPanel() const { return m_optimizer; }
     ProgressPlot *progressPlot() const { return m_progress; }
     FailurePanel *failurePanel() const { return m_failures; }
+    SignalsPlot *signalsPlot() const { return m_signals; }
     HardwarePanel *hardwarePanel() const { return m_hardware; }
     DocumentFiles *files() const { return m_files; }
     QString currentFile() const;
@@ -78,6 +79,7 @@ private:
     void retranslateUi();
     void updateRecentMenu();
     void updateTitle();
+    void resetDocks();
     void reloadFromProject();
     void exportClip();
     void showAbout();

@@ -12,6 +12,9 @@
 
 #include "optimizer/optimizerpanel.h"
 #include "optimizer/progressplot.h"
+#include "failures/failurepanel.h"
+#include "failures/signalsplot.h"
+#include "plot/qcustomplotheader.h"
 
 #include <QApplication>
 #include <QComboBox>
@@ -20,6 +23,7 @@
 #include <QAbstractButton>
 #include <QMessageBox>
 #include <QSettings>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
@@ -51,6 +55,16 @@ void acceptNextMessageBox(QObject *context)
         for (QAbstractButton *b : box->buttons())
             if (box->buttonRole(b) == QMessageBox::AcceptRole)
                 b->click();
+    });
+}
+
+// Answers "Discard" to the next "save changes?" question.
+void discardNextQuestion(QObject *context)
+{
+    QTimer::singleShot(0, context, [] {
+        if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget()))
+            if (QAbstractButton *discard = box->button(QMessageBox::Discard))
+                discard->click();
     });
 }
 
@@ -215,6 +229,46 @@ private Q_SLOTS:
         QCOMPARE(reopened.simView()->waveConfig().friction, 0.3);
         QCOMPARE(reopened.findChild<QDoubleSpinBox *>(QStringLiteral("torqueSpin"))->value(), 9.5);
         QVERIFY(reopened.optimizerPanel()->settings().sim.solver == StepSolver::QuickStep);
+    }
+
+    void openingAnotherRobotResetsEveryDock()
+    {
+        LanguageSwitcher languages;
+        MainWindow window(*m_settings, languages);
+        QVERIFY(window.openFile(robot("snake5.grid")));
+        // Signals of the snake, a run in the progress plot, a status line.
+        QSignalSpy simulated(window.signalsPlot(), &SignalsPlot::simulationFinished);
+        QVERIFY(window.signalsPlot()->simulate(*window.document(), 1.0));
+        QVERIFY(simulated.wait(30000));
+        QCOMPARE(window.signalsPlot()->moduleCount(), 5);
+        std::vector<ProgressRecord> history(3);
+        for (int i = 0; i < 3; ++i) {
+            history[static_cast<std::size_t>(i)].iteration = i + 1;
+            history[static_cast<std::size_t>(i)].trueEvaluations = 100 * (i + 1);
+            history[static_cast<std::size_t>(i)].bestFitness = 40.0 + i;
+        }
+        window.progressPlot()->addHistory(QStringLiteral("old run"), QString(), history);
+        window.progressPlot()->replotNow();
+        QCPAxis *fitness = window.progressPlot()->customPlot()->axisRect(0)->axis(QCPAxis::atLeft);
+        QVERIFY(fitness->range().upper > 40);
+        // A run still going when the next robot opens.
+        QVERIFY(window.optimizerPanel()->start());
+        QVERIFY(window.optimizerPanel()->isRunning());
+        QVERIFY(!window.optimizerPanel()->statusText().isEmpty());
+
+        for (const char *next : {"cross.grid", "snake5.grid"}) { // another robot, and the same one again
+            discardNextQuestion(this);
+            QVERIFY(window.openFile(robot(next)));
+            // The old run stops and its gait does not land in the new project.
+            QTRY_VERIFY_WITH_TIMEOUT(!window.optimizerPanel()->isRunning(), 60000);
+            QVERIFY(window.document()->gaits().empty());
+            QCOMPARE(window.signalsPlot()->moduleCount(), 0);
+            QCOMPARE(window.progressPlot()->runCount(), 0);
+            QVERIFY(fitness->range().upper < 40); // no axes left from the old run
+            QVERIFY(!window.optimizerPanel()->isRunning());
+            QVERIFY(window.optimizerPanel()->statusText().isEmpty());
+            QVERIFY(window.failurePanel()->matrix().isEmpty());
+        }
     }
 
     void invalidGridOpensAsDraftWhenAsked()

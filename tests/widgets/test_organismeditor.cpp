@@ -317,6 +317,58 @@ private Q_SLOTS:
         QCOMPARE(s.editor->cellAt(s.editor->cellCenter(0, 0)), std::optional(GridCell{0, 0}));
     }
 
+    void clicksInARowPlaceOneModuleEach()
+    {
+        // The user aims at fixed screen points, one cell apart: the drawing
+        // must not move under the cursor between clicks, in any direction,
+        // while there is room for the margin to grow into.
+        for (const QPoint step : {QPoint(1, 0), QPoint(-1, 0), QPoint(0, 1), QPoint(0, -1)}) {
+            Studio s(QSize(760, 900));
+            QVERIFY(s.exposed());
+            s.editor->setBrush(step.x() != 0 ? o('>') : o('^'));
+            const QPoint start = s.editor->cellCenter(0, 0);
+            const double cell = s.editor->cellCenter(0, 1).x() - start.x();
+            for (int i = 0; i < 4; ++i)
+                QTest::mouseClick(s.editor.get(), Qt::LeftButton, {}, start + step * (cell * i));
+            QCOMPARE(s.doc.cells().size(), std::size_t(4));
+            QCOMPARE(s.steps(), 4);
+            // A resize lets the grid fit its cells again.
+            s.editor->resize(s.editor->size() + QSize(40, 40));
+            QCOMPARE(s.editor->cellAt(s.editor->cellCenter(0, 0)), std::optional(GridCell{0, 0}));
+        }
+    }
+
+    void failuresFollowRenumberedModules()
+    {
+        Studio s;
+        QVERIFY(s.exposed());
+        QVERIFY(loadGridIntoDocument(s.doc, robot("snake3.grid"), nullptr));
+        Error error;
+        s.doc.setFailures(*FailureScenario::parse("3:limp", 3, error)); // the last module
+        QSignalSpy notes(s.editor.get(), &OrganismEditor::statusMessage);
+        // A module above the first becomes #1: every other number moves on.
+        s.editor->setBrush(o('^'));
+        s.click(-1, 0);
+        QCOMPARE(shape(s.doc), QStringLiteral("^\n>>>"));
+        QCOMPARE(s.doc.failures().toString(), std::string("4:limp"));
+        QVERIFY(!notes.isEmpty());
+        const QString note = notes.last().at(0).toString();
+        QVERIFY2(note.contains(QStringLiteral("1\u21922")) && note.contains(QStringLiteral("3\u21924")),
+                 qPrintable(note));
+        QVERIFY2(note.contains(QStringLiteral("Failures moved")), qPrintable(note));
+        // Undo brings the numbers and the failure back.
+        s.doc.undoStack()->undo();
+        QCOMPARE(shape(s.doc), QStringLiteral(">>>"));
+        QCOMPARE(s.doc.failures().toString(), std::string("3:limp"));
+        s.doc.undoStack()->redo();
+        QCOMPARE(s.doc.failures().toString(), std::string("4:limp"));
+        // Removing a failed module removes its failure.
+        s.editor->setBrush(std::nullopt);
+        s.click(1, 2);
+        QCOMPARE(shape(s.doc), QStringLiteral("^\n>>"));
+        QVERIFY(s.doc.failures().isHealthy());
+    }
+
     void disconnectedIsMarked()
     {
         Studio s;

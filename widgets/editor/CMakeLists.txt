@@ -9,4 +9,5 @@ target_sources(loco_widgets PRIVATE
   editorpainter.h editorpainter.cpp
   gridlayout.h gridlayout.cpp
   griddraft.h griddraft.cpp
+  modulenumbering.h modulenumbering.cpp
 )

@@ -4,6 +4,7 @@
 #include "griddraft.h"
 #include "modulepainter.h"
 #include "orientationpalette.h"
+#include "modulenumbering.h"
 #include "setcellscommand.h"
 
 #include "organism/gridlimits.h"
@@ -142,6 +143,7 @@ void OrganismEditor::setZoom(double zoom)
     if (zoom == m_zoom)
         return;
     m_zoom = zoom;
+    m_pinned.reset();
     clampScroll();
     update();
 }
@@ -165,6 +167,18 @@ GridLayout OrganismEditor::computeLayout() const
         GridLayout layout = m_stroke.layout;
         layout.growTo(frame);
         return layout;
+    }
+    if (m_pinned && m_document) {
+        // Still after an edit, as long as the modules themselves stay in the
+        // widget (the margin around them may be cut at the edge).
+        GridLayout layout = *m_pinned;
+        layout.growTo(frame);
+        const GridFrame cells = boundsOf(m_document->cells());
+        const QRectF drawn = cells.isEmpty() ? QRectF()
+                                             : QRectF(layout.cellRect({cells.top, cells.left}).topLeft(),
+                                                      QSizeF(cells.cols * layout.cell(), cells.rows * layout.cell()));
+        if (gridArea().adjusted(-0.5, -0.5, 0.5, 0.5).contains(drawn))
+            return layout;
     }
     return GridLayout::fit(frame, gridArea(), m_zoom, m_scroll);
 }
@@ -225,6 +239,8 @@ QSize OrganismEditor::minimumSizeHint() const
 
 void OrganismEditor::onOrganismChanged()
 {
+    if (!m_editing && m_stroke.mode == StrokeMode::None)
+        m_pinned.reset(); // opened, undone or replaced: fit the new cells
     // A file's problem marks describe the file as loaded: any change ends them.
     m_fileProblems.clear();
     m_fileProblemCells.clear();
@@ -333,7 +349,11 @@ void OrganismEditor::changeEvent(QEvent *event)
 
 void OrganismEditor::pushCells(GridCells after, const QString &text, int stroke, const QString &strokeText)
 {
+    if (m_stroke.mode == StrokeMode::None)
+        m_pinned = computeLayout();
     const GridCell shift = moveToOrigin(after);
+    if (m_pinned)
+        m_pinned->shift(shift);
     // Everything that names cells moves with them, so the cursor stays on
     // its module and a drag keeps painting under the mouse.
     if (m_current)
@@ -342,9 +362,29 @@ void OrganismEditor::pushCells(GridCells after, const QString &text, int stroke,
         m_stroke.last = {m_stroke.last.row + shift.row, m_stroke.last.col + shift.col};
         m_stroke.layout.shift(shift);
     }
-    setStatus(QString());
-    m_document->undoStack()->push(new SetCellsCommand(m_document, m_document->cells(), std::move(after), text,
-                                                      stroke, strokeText));
+    // Failures follow their modules, whatever numbers the edit gives them.
+    const std::map<int, int> renumbering = moduleRenumbering(m_document->cells(), after, shift);
+    const FailureScenario failures = renumberFailures(m_document->failures(), renumbering);
+    setStatus(renumbers(renumbering) ? renumberingNote(renumbering, !m_document->failures().isHealthy()) : QString());
+    m_editing = true;
+    m_document->undoStack()->push(new SetCellsCommand(m_document, m_document->cells(), std::move(after), failures,
+                                                      text, stroke, strokeText));
+    m_editing = false;
+}
+
+// Modules count in reading order, so an edit may renumber others: say so.
+QString OrganismEditor::renumberingNote(const std::map<int, int> &renumbering, bool failuresMoved) const
+{
+    QStringList moves;
+    for (const auto &[from, to] : renumbering)
+        if (from != to)
+            moves << QStringLiteral("%1→%2").arg(from).arg(to);
+    constexpr qsizetype kShown = 6;
+    const QString list = moves.size() > kShown ? QStringList(moves.mid(0, kShown)).join(QStringLiteral(", ")) + QStringLiteral(", …")
+                                               : moves.join(QStringLiteral(", "));
+    return failuresMoved ? tr("Modules renumbered (they count in reading order): %1. Failures moved with their modules.")
+                               .arg(list)
+                         : tr("Modules renumbered (they count in reading order): %1.").arg(list);
 }
 
 bool OrganismEditor::applyAt(GridCell cell, StrokeMode mode, int stroke)
@@ -534,8 +574,11 @@ void OrganismEditor::mouseReleaseEvent(QMouseEvent *event)
         QWidget::mouseReleaseEvent(event);
         return;
     }
+    // The drawing stays where the stroke left it (see m_pinned).
+    GridLayout last = m_stroke.layout;
+    last.growTo(editingFrame(m_document ? m_document->cells() : GridCells(), m_fileProblemCells));
+    m_pinned = last;
     m_stroke = {};
-    // Now the layout may follow the new shape.
     clampScroll();
     updateGeometry();
     m_current = cellAt(event->position());
@@ -564,10 +607,17 @@ void OrganismEditor::wheelEvent(QWheelEvent *event)
     const double step = computeLayout().cell();
     const bool sideways = event->modifiers() & Qt::ShiftModifier;
     const double dx = sideways ? delta.y() : delta.x(), dy = sideways ? 0 : delta.y();
+    m_pinned.reset();
     m_scroll -= QPointF(dx, dy) / 120.0 * step;
     clampScroll();
     update();
     event->accept();
+}
+
+void OrganismEditor::resizeEvent(QResizeEvent *event)
+{
+    m_pinned.reset();
+    QWidget::resizeEvent(event);
 }
 
 void OrganismEditor::keyPressEvent(QKeyEvent *event)

@@ -7,6 +7,7 @@
 #include <QPointer>
 #include <QWidget>
 
+#include <map>
 #include <optional>
 #include <set>
 #include <vector>
@@ -78,6 +79,7 @@ protected:
     void mouseReleaseEvent(QMouseEvent *event) override;
     void leaveEvent(QEvent *event) override;
     void wheelEvent(QWheelEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
     void keyPressEvent(QKeyEvent *event) override;
     void changeEvent(QEvent *event) override;
 
@@ -106,6 +108,7 @@ private:
     bool applyAt(GridCell cell, StrokeMode mode, int stroke);
     void rotateAt(std::optional<GridCell> cell, bool toggleKind);
     void pushCells(GridCells after, const QString &text, int stroke, const QString &strokeText);
+    QString renumberingNote(const std::map<int, int> &renumbering, bool failuresMoved) const;
     void moveCurrent(int dRow, int dCol);
     int moduleNumber(GridCell cell) const; // 0: no module
     QString cellToolTip(GridCell cell) const;
@@ -125,6 +128,11 @@ private:
     QPointF m_scroll; // pixels scrolled when the zoomed grid overflows
     std::optional<GridCell> m_current;
     Stroke m_stroke;
+    // The layout of the last edit, kept so the drawing stays still under the
+    // cursor from one click to the next; it only grows, and a resize, a zoom,
+    // a scroll or a change from elsewhere (open, undo) lets the grid fit again.
+    std::optional<GridLayout> m_pinned;
+    bool m_editing = false; // inside pushCells: the change is the editor's own
     int m_strokeCount = 0;
     QString m_statusMessage;
 };

@@ -9,8 +9,16 @@ constexpr int kCommandId = 0x10c0ed17; // any constant unique among the studio's
 SetCellsCommand::SetCellsCommand(StudioDocument *document, GridCells before, GridCells after, const QString &text,
                                  int stroke, const QString &strokeText)
     : QUndoCommand(text), m_document(document), m_before(std::move(before)), m_after(std::move(after)),
-      m_stroke(stroke), m_strokeText(strokeText.isEmpty() ? text : strokeText)
+      m_failuresBefore(document->failures()), m_stroke(stroke), m_strokeText(strokeText.isEmpty() ? text : strokeText)
 {
+}
+
+SetCellsCommand::SetCellsCommand(StudioDocument *document, GridCells before, GridCells after,
+                                 FailureScenario failuresAfter, const QString &text, int stroke,
+                                 const QString &strokeText)
+    : SetCellsCommand(document, std::move(before), std::move(after), text, stroke, strokeText)
+{
+    m_failuresAfter = std::move(failuresAfter);
 }
 
 // Name and description are left as they are now: another command may have
@@ -18,11 +26,15 @@ SetCellsCommand::SetCellsCommand(StudioDocument *document, GridCells before, Gri
 void SetCellsCommand::undo()
 {
     m_document->setGrid(m_before, m_document->name(), m_document->description());
+    if (m_failuresAfter)
+        m_document->setFailures(m_failuresBefore);
 }
 
 void SetCellsCommand::redo()
 {
     m_document->setGrid(m_after, m_document->name(), m_document->description());
+    if (m_failuresAfter)
+        m_document->setFailures(*m_failuresAfter);
 }
 
 int SetCellsCommand::id() const
@@ -36,6 +48,8 @@ bool SetCellsCommand::mergeWith(const QUndoCommand *other)
     if (!next || next->m_stroke != m_stroke || next->m_document != m_document || next->m_before != m_after)
         return false;
     m_after = next->m_after;
+    if (next->m_failuresAfter)
+        m_failuresAfter = next->m_failuresAfter;
     setText(m_strokeText);
     // A stroke that ends where it began (drawn, then erased) leaves no step.
     setObsolete(m_after == m_before);

@@ -4,16 +4,23 @@
 
 #include <QUndoCommand>
 
+#include <optional>
+
 namespace loco {
 
 // One edit of the organism's cells: stores the cells before and after, so
-// undo and redo restore them exactly. Commands pushed with the same non-zero
-// stroke number merge, which makes one mouse drag one undo step.
+// undo and redo restore them exactly, and the failures before and after, which
+// follow their modules when the edit renumbers them. Commands pushed with the
+// same non-zero stroke number merge, which makes one mouse drag one undo step.
 class SetCellsCommand final : public QUndoCommand
 {
 public:
     SetCellsCommand(StudioDocument *document, GridCells before, GridCells after, const QString &text,
                     int stroke = 0, const QString &strokeText = QString());
+    // With the failures to set after the edit (the document's are restored
+    // on undo).
+    SetCellsCommand(StudioDocument *document, GridCells before, GridCells after, FailureScenario failuresAfter,
+                    const QString &text, int stroke = 0, const QString &strokeText = QString());
     Q_DISABLE_COPY_MOVE(SetCellsCommand)
 
     void undo() override;
@@ -28,6 +35,8 @@ private:
     StudioDocument *m_document; // owns the undo stack, so it outlives every command
     GridCells m_before;
     GridCells m_after;
+    FailureScenario m_failuresBefore;
+    std::optional<FailureScenario> m_failuresAfter;
     int m_stroke;
     QString m_strokeText;
 };

@@ -123,10 +123,7 @@ FailurePanel::FailurePanel(StudioDocument *document, QWidget *parent) : QWidget(
 
     connect(m_document, &StudioDocument::organismChanged, this, [this] {
         // A matrix of another shape means nothing for this one.
-        abandonJob();
-        m_matrix = {};
-        m_matrixGaits.clear();
-        m_plot->clearMatrix();
+        clearMatrix();
         rebuildRows();
     });
     connect(m_document, &StudioDocument::failuresChanged, this, &FailurePanel::refreshRows);
@@ -358,6 +355,18 @@ bool FailurePanel::evaluateCombinations()
         return false; // failed() has said why
     updateButtons();
     return true;
+}
+
+void FailurePanel::clearMatrix()
+{
+    abandonJob();
+    m_matrix = {};
+    m_matrixGaits.clear();
+    m_plot->clearMatrix();
+    m_status->clear();
+    m_progress->setRange(0, 1);
+    m_progress->setValue(0);
+    updateButtons();
 }
 
 void FailurePanel::cancelEvaluation()

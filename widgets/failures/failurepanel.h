@@ -69,6 +69,8 @@ public Q_SLOTS:
     // the travelling wave when none fits); false if it cannot start.
     bool evaluateCombinations();
     void cancelEvaluation();
+    // Drops the matrix (and a running evaluation): another project is open.
+    void clearMatrix();
     // Emits trainForScenariosRequested with the healthy robot and the
     // current scenario.
     void requestTraining();

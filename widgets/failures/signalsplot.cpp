@@ -159,6 +159,7 @@ QString healthText(ModuleHealth health)
 
 void SignalsPlot::clear()
 {
+    cancelSimulation(); // a result still coming is of what was shown before
     setTrajectory({}, SimConfig());
 }
 

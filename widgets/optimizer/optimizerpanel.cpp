@@ -135,6 +135,24 @@ void OptimizerPanel::clearTrainingScenarios()
     m_form->clearTrainingScenarios();
 }
 
+QString OptimizerPanel::statusText() const
+{
+    return m_status->text();
+}
+
+void OptimizerPanel::resetForNewDocument()
+{
+    if (isRunning()) {
+        m_dropResult = true;
+        stop();
+    }
+    m_status->clear();
+    m_progress->setRange(0, 1);
+    m_progress->setValue(0);
+    m_progress->resetFormat();
+    clearTrainingScenarios();
+}
+
 void OptimizerPanel::setCheckpointPath(const QString &path)
 {
     m_form->setCheckpointPath(path);
@@ -338,6 +356,8 @@ QString duration(double seconds)
 
 void OptimizerPanel::onProgress(const ProgressRecord &record)
 {
+    if (m_dropResult)
+        return; // a run of the project that was closed, winding down
     const RunBudget budget = m_job->settings().budget();
     QString text;
     if (budget.iterations > 0) {
@@ -363,6 +383,12 @@ void OptimizerPanel::onProgress(const ProgressRecord &record)
 
 void OptimizerPanel::onFinished(bool completed)
 {
+    if (m_dropResult) {
+        m_dropResult = false;
+        updateControls();
+        Q_EMIT runFinished(false, -1);
+        return;
+    }
     int index = -1;
     const auto &best = m_job->bestGait();
     if (best && m_document)

@@ -63,6 +63,11 @@ public Q_SLOTS:
     void pause();
     void resume();
     void stop();
+    // Another project was opened or created: a running optimization stops
+    // (its result belongs to the old robot and is dropped), and the status,
+    // progress and training scenarios start empty.
+    void resetForNewDocument();
+    QString statusText() const; // what the status line says now
 
 Q_SIGNALS:
     // Before the job's thread starts: connections made here see every record.
@@ -94,6 +99,7 @@ private:
     int m_plotRun = -1;
     QString m_runName;
     bool m_runFailed = false;
+    bool m_dropResult = false; // the run was of a document that is gone
 
     OptimizationForm *m_form = nullptr;
     QPushButton *m_start = nullptr;

@@ -37,8 +37,10 @@ void fit(QCPAxis *axis, bool fromZero, double margin)
         range = found ? QCPRange(std::min(range.lower, r.lower), std::max(range.upper, r.upper)) : r;
         found = true;
     }
-    if (!found)
+    if (!found) {
+        axis->setRange(0, 1); // nothing plotted: no ranges left over from earlier runs
         return;
+    }
     if (fromZero)
         range.lower = std::min(range.lower, 0.0);
     double size = range.size();

@@ -349,12 +349,12 @@
         <translation>Obnovit neuloženou práci</translation>
     </message>
     <message>
-        <source>LocoStudio did not close normally. Restore the unsaved project from %1?</source>
-        <translation>LocoStudio nebylo řádně ukončeno. Obnovit neuložený projekt z %1?</translation>
-    </message>
-    <message>
         <source>%1 is an older gait: its recorded fitness counts metres, not module lengths.</source>
         <translation>%1 je starší chůze: její zaznamenaná fitness počítá metry, ne délky modulů.</translation>
+    </message>
+    <message>
+        <source>A LocoStudio window did not close normally. Restore the project it had not saved, last written %1?</source>
+        <translation>Okno LocoStudia nebylo řádně ukončeno. Obnovit projekt, který neuložilo (naposledy zapsán %1)?</translation>
     </message>
 </context>
 <context>
@@ -2054,6 +2054,10 @@ Organismus: %4 (%5)</translation>
     <message>
         <source>unknown (%1)</source>
         <translation>neznámý (%1)</translation>
+    </message>
+    <message>
+        <source>untitled</source>
+        <translation>bez názvu</translation>
     </message>
 </context>
 <context>

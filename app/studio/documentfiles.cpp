@@ -5,6 +5,7 @@
 #include "organism/gridfile.h"
 #include "project/projectfile.h"
 #include "recentfiles.h"
+#include "recoverystore.h"
 #include "studiodocument.h"
 #include "atomicfile.h"
 
@@ -12,6 +13,7 @@
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QLocale>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QUndoStack>
@@ -142,8 +144,17 @@ void DocumentFiles::chooseAndOpen(const QString &robotsDirectory)
         open(path);
 }
 
+// An unnamed robot takes the name of the file it is first saved as, so the
+// title, the file and the robot link all call it the same.
+void DocumentFiles::nameAfter(const QString &path)
+{
+    if (m_document->name().isEmpty())
+        m_document->setGrid(m_document->cells(), QFileInfo(path).completeBaseName(), m_document->description());
+}
+
 bool DocumentFiles::saveProject(const QString &path)
 {
+    nameAfter(path);
     Q_EMIT aboutToSaveProject();
     if (auto error = ProjectFile::save(*m_document, path)) {
         QMessageBox::warning(m_window, tr("Cannot save"), QString::fromStdString(error->toString()));
@@ -160,6 +171,7 @@ bool DocumentFiles::saveProject(const QString &path)
 
 bool DocumentFiles::saveGrid(const QString &path)
 {
+    nameAfter(path);
     if (auto why = writeFileAtomically(path, gridTextOf(*m_document).toUtf8())) {
         QMessageBox::warning(m_window, tr("Cannot save"), tr("%1: %2").arg(path, QString::fromStdString(*why)));
         return false;
@@ -253,22 +265,42 @@ void DocumentFiles::discardRecoveryCopy()
         QFile::remove(m_recoveryPath);
 }
 
-void DocumentFiles::offerRecovery()
+void DocumentFiles::setRecoveryStore(RecoveryStore *store)
 {
-    if (m_recoveryPath.isEmpty() || !QFileInfo::exists(m_recoveryPath))
-        return;
-    const auto answer = QMessageBox::question(
-        m_window, tr("Recover unsaved work"),
-        tr("LocoStudio did not close normally. Restore the unsaved project from %1?")
-            .arg(QFileInfo(m_recoveryPath).lastModified().toString(Qt::ISODate)),
-        QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
-    if (answer == QMessageBox::Yes && !ProjectFile::load(m_recoveryPath, *m_document)) {
+    m_recoveryStore = store;
+    m_recoveryPath = store ? store->ownCopyPath() : QString();
+}
+
+bool DocumentFiles::offerRecovery()
+{
+    if (!m_recoveryStore)
+        return false;
+    // Newest first; each copy is offered once: No discards it.
+    for (const RecoveryStore::Orphan &orphan : m_recoveryStore->orphans()) {
+        const auto answer = QMessageBox::question(
+            m_window, tr("Recover unsaved work"),
+            tr("A LocoStudio window did not close normally. Restore the project it had not saved, last written %1?")
+                .arg(QLocale().toString(orphan.modified, QLocale::LongFormat)),
+            QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
+        if (answer != QMessageBox::Yes) {
+            RecoveryStore::discard(orphan);
+            continue;
+        }
+        if (!maybeSave())
+            return false; // kept for the next start
+        if (const auto error = ProjectFile::load(orphan.path, *m_document)) {
+            QMessageBox::warning(m_window, tr("Recover unsaved work"), QString::fromStdString(error->toString()));
+            return false;
+        }
+        RecoveryStore::discard(orphan);
         m_projectPath.clear();      // save it under a name of the user's choice
         m_document->markModified(); // it is unsaved work
         Q_EMIT projectLoaded();
         Q_EMIT titleChanged();
+        writeRecoveryCopy();        // now it is this instance's to keep
+        return true;
     }
-    discardRecoveryCopy();
+    return false;
 }
 
 } // namespace loco

@@ -8,6 +8,7 @@ class QWidget;
 namespace loco {
 
 class RecentFiles;
+class RecoveryStore;
 class StudioDocument;
 
 // The studio's file handling: opening robots, projects and gaits, saving a
@@ -44,10 +45,15 @@ public:
     QString projectPath() const { return m_projectPath; }
     QString currentFile() const;
 
+    // This instance's own recovery copy (writeRecoveryCopy, discardRecoveryCopy).
     void setRecoveryPath(const QString &path) { m_recoveryPath = path; }
     QString recoveryPath() const { return m_recoveryPath; }
+    // The copy comes from the store, and offerRecovery offers the copies
+    // other instances left behind when they ended without saving.
+    void setRecoveryStore(RecoveryStore *store);
     void writeRecoveryCopy();
-    void offerRecovery();
+    // Returns whether a copy was restored.
+    bool offerRecovery();
     void discardRecoveryCopy();
 
 Q_SIGNALS:
@@ -64,6 +70,7 @@ Q_SIGNALS:
 private:
     bool openRobot(const QString &path);
     void startOver();
+    void nameAfter(const QString &path);
     void remember(const QString &path);
 
     StudioDocument *m_document;
@@ -71,6 +78,7 @@ private:
     QWidget *m_window;
     QString m_projectPath; // "" until saved as or opened from a project
     QString m_recoveryPath;
+    RecoveryStore *m_recoveryStore = nullptr; // not owned
 };
 
 } // namespace loco

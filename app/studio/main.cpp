@@ -6,6 +6,7 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QTimer>
 #include <QSettings>
 
 int main(int argc, char **argv)
@@ -44,9 +45,12 @@ int main(int argc, char **argv)
         probe.start();
         return app.exec();
     }
+    window.useRecoveryFolder(loco::MainWindow::defaultRecoveryFolder());
     window.show();
-    window.offerRecovery();
+    // The file asked for opens first; the question about another window's
+    // lost work comes once the window is up.
     if (!files.isEmpty())
         window.openFile(files.front());
+    QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
     return app.exec();
 }

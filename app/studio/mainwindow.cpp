@@ -86,8 +86,6 @@ MainWindow::MainWindow(QSettings &settings, LanguageSwitcher &languages, QWidget
     statusBar()->addPermanentWidget(m_speedLabel);
     statusBar()->addPermanentWidget(m_fpsLabel);
 
-    m_files->setRecoveryPath(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)
-                             + QStringLiteral("/recovery.locoproj"));
     m_recoveryTimer = new QTimer(this);
     m_recoveryTimer->setInterval(60 * 1000);
     connect(m_recoveryTimer, &QTimer::timeout, m_files, &DocumentFiles::writeRecoveryCopy);
@@ -425,6 +423,23 @@ void MainWindow::setRecoveryPath(const QString &path)
     m_files->setRecoveryPath(path);
 }
 
+QString MainWindow::defaultRecoveryFolder()
+{
+    return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/recovery");
+}
+
+bool MainWindow::useRecoveryFolder(const QString &folder)
+{
+    m_files->setRecoveryStore(nullptr);
+    m_recovery = std::make_unique<RecoveryStore>(folder);
+    if (!m_recovery->claim()) {
+        m_recovery.reset();
+        return false;
+    }
+    m_files->setRecoveryStore(m_recovery.get());
+    return true;
+}
+
 QString MainWindow::recoveryPath() const
 {
     return m_files->recoveryPath();
@@ -435,9 +450,9 @@ void MainWindow::writeRecoveryCopy()
     m_files->writeRecoveryCopy();
 }
 
-void MainWindow::offerRecovery()
+bool MainWindow::offerRecovery()
 {
-    m_files->offerRecovery();
+    return m_files->offerRecovery();
 }
 
 // Nothing of the previous project stays on screen.

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "recoverystore.h"
+
 #include <QMainWindow>
 
 class QAction;
@@ -60,12 +62,17 @@ public:
     DocumentFiles *files() const { return m_files; }
     QString currentFile() const;
 
-    // Where the crash-recovery copy goes (default: the app data folder).
+    // Where this window's crash-recovery copy goes, with no store (tests).
     void setRecoveryPath(const QString &path);
     QString recoveryPath() const;
+    // Keeps this window's copy in `folder` under its own lock (RecoveryStore);
+    // false if the folder cannot be written (then no copy is kept).
+    bool useRecoveryFolder(const QString &folder);
+    static QString defaultRecoveryFolder();
     void writeRecoveryCopy();
-    // After a crash: offers the recovery copy left behind, if there is one.
-    void offerRecovery();
+    // Offers the copies of windows that ended without saving (never those
+    // of a studio still running); true when one was restored.
+    bool offerRecovery();
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -116,6 +123,7 @@ private:
     QLabel *m_fpsLabel = nullptr;
     QLabel *m_robotLabel = nullptr;
     QTimer *m_recoveryTimer = nullptr;
+    std::unique_ptr<RecoveryStore> m_recovery;
 
     QMenu *m_fileMenu = nullptr;
     QMenu *m_recentMenu = nullptr;

@@ -27,6 +27,11 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+#include <QLockFile>
+#include <QLocale>
+
+#include <cerrno>
+#include <csignal>
 
 using namespace loco;
 
@@ -56,6 +61,36 @@ void acceptNextMessageBox(QObject *context)
             if (box->buttonRole(b) == QMessageBox::AcceptRole)
                 b->click();
     });
+}
+
+// A process id no process has now (for a lock whose owner is gone).
+qint64 deadPid()
+{
+    for (qint64 pid = 4000000; pid > 1000; --pid)
+        if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+            return pid;
+    return -1;
+}
+
+// A recovery copy at `copy` whose lock names a process that has ended, as a
+// crashed studio leaves it: the lock's own format, another pid.
+bool leaveOrphan(const QString &source, const QString &copy)
+{
+    const QString lockPath = copy.left(copy.size() - 9) + QStringLiteral(".lock");
+    QByteArray content;
+    {
+        QLockFile lock(lockPath);
+        if (!lock.tryLock(0))
+            return false;
+        QFile written(lockPath);
+        if (!written.open(QIODevice::ReadOnly))
+            return false;
+        content = written.readAll();
+    } // unlocked: the file is gone
+    QList<QByteArray> lines = content.split('\n');
+    lines[0] = QByteArray::number(deadPid());
+    QFile lockFile(lockPath);
+    return QFile::copy(source, copy) && lockFile.open(QIODevice::WriteOnly) && lockFile.write(lines.join('\n')) > 0;
 }
 
 // Answers "Discard" to the next "save changes?" question.
@@ -301,6 +336,80 @@ private Q_SLOTS:
         StudioDocument recovered;
         QVERIFY(!ProjectFile::load(window.recoveryPath(), recovered));
         QCOMPARE(recovered.organism()->name(), std::string("cross"));
+    }
+
+    void recoveryNeverTouchesALiveWindowsCopy()
+    {
+        LanguageSwitcher languages;
+        const QString folder = m_dir.filePath(QStringLiteral("recovery"));
+        MainWindow first(*m_settings, languages);
+        QVERIFY(first.useRecoveryFolder(folder));
+        QVERIFY(first.openFile(robot("cross.grid")));
+        first.document()->markModified();
+        first.writeRecoveryCopy();
+        QVERIFY(QFile::exists(first.recoveryPath()));
+
+        // A second window while the first runs: its own copy, no question.
+        int questions = 0;
+        QTimer watcher;
+        connect(&watcher, &QTimer::timeout, this, [&questions] {
+            if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget())) {
+                ++questions;
+                box->button(QMessageBox::No)->click();
+            }
+        });
+        watcher.start(20);
+        MainWindow second(*m_settings, languages);
+        QVERIFY(second.useRecoveryFolder(folder));
+        QVERIFY(second.recoveryPath() != first.recoveryPath());
+        QVERIFY(!second.offerRecovery());
+        QCOMPARE(questions, 0);
+        QVERIFY(second.openFile(robot("snake3.grid")));
+        second.document()->markModified();
+        second.writeRecoveryCopy();
+        StudioDocument kept;
+        QVERIFY(!ProjectFile::load(first.recoveryPath(), kept));
+        QCOMPARE(kept.organism()->name(), std::string("cross")); // not overwritten
+        watcher.stop();
+
+        // A copy whose window is gone is offered, dated in the user's locale.
+        const QString orphan = folder + QStringLiteral("/instance-crashed-0.locoproj");
+        QVERIFY(leaveOrphan(first.recoveryPath(), orphan));
+        const QDateTime written = QFileInfo(orphan).lastModified();
+        QString asked;
+        QTimer::singleShot(0, this, [&asked] {
+            if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget())) {
+                asked = box->text();
+                box->button(QMessageBox::Yes)->click();
+            }
+        });
+        MainWindow third(*m_settings, languages);
+        QVERIFY(third.useRecoveryFolder(folder));
+        QVERIFY(third.offerRecovery());
+        QVERIFY2(asked.contains(QLocale().toString(written, QLocale::LongFormat)), qPrintable(asked));
+        QCOMPARE(third.document()->organism()->name(), std::string("cross"));
+        QVERIFY(!QFile::exists(orphan));                // adopted: no longer offered
+        QVERIFY(QFile::exists(first.recoveryPath()));  // the live windows' copies stay
+        QVERIFY(QFile::exists(second.recoveryPath()));
+    }
+
+    void saveAsNamesAnUntitledRobot()
+    {
+        LanguageSwitcher languages;
+        MainWindow window(*m_settings, languages);
+        window.files()->newProject();
+        QVERIFY(window.windowTitle().startsWith(QStringLiteral("Untitled")));
+        // Drawn by hand: no name yet.
+        const GridCells snake = StudioDocument::cellsOf(loadGridFile(robot("snake3.grid").toStdString()).organism);
+        window.document()->setGrid(snake, QString(), QString());
+        window.document()->markModified();
+        QVERIFY(window.saveProjectAs(m_dir.filePath(QStringLiteral("walker.locoproj"))));
+        QCOMPARE(window.document()->name(), QStringLiteral("walker"));
+        QVERIFY2(window.windowTitle().startsWith(QStringLiteral("walker")), qPrintable(window.windowTitle()));
+        // A named robot keeps its name under any file name.
+        QVERIFY(window.openFile(robot("cross.grid")));
+        QVERIFY(window.saveProjectAs(m_dir.filePath(QStringLiteral("other.locoproj"))));
+        QCOMPARE(window.document()->name(), QStringLiteral("cross"));
     }
 
     void opensAGaitFileIntoTheProject()

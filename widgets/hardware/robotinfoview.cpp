@@ -87,15 +87,15 @@ void RobotInfoView::refresh()
         m_info->setToolTip(tr("Organism hash %1").arg(QString::fromStdString(h.organismHash)));
         if (!m_document) {
             m_check->setText(tr("⚠ The document's robot is not valid; it cannot be compared."));
-        } else if (m_document->contentHash() == h.organismHash) {
+        } else if (const QString name = m_document->name().empty() ? tr("untitled")
+                                                                  : QString::fromStdString(m_document->name());
+                   m_document->contentHash() == h.organismHash) {
             m_matches = true;
-            m_check->setText(tr("✔ The robot matches the document's organism %1.")
-                                 .arg(QString::fromStdString(m_document->name())));
+            m_check->setText(tr("✔ The robot matches the document's organism %1.").arg(name));
         } else {
             m_check->setText(tr("⚠ Another organism: the robot is %1 (%2), the document is %3 (%4). Its gaits "
                                 "will not fit this robot.")
-                                 .arg(QString::fromStdString(h.organismName), shortHash(h.organismHash),
-                                      QString::fromStdString(m_document->name()),
+                                 .arg(QString::fromStdString(h.organismName), shortHash(h.organismHash), name,
                                       shortHash(m_document->contentHash())));
         }
         m_check->setStyleSheet(m_matches ? QStringLiteral("color: #1b5e20;") : QStringLiteral("color: #b71c1c;"));

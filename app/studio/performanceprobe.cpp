@@ -3,6 +3,7 @@
 #include "mainwindow.h"
 #include "studioapplication.h"
 #include "optimizer/optimizationjob.h"
+#include "optim/threadpriority.h"
 #include "optimizer/optimizerpanel.h"
 #include "optimizer/progressplot.h"
 #include "studiodocument.h"
@@ -25,6 +26,15 @@
 namespace loco {
 
 namespace {
+
+// Before and after, in one run: the evaluators as the command line runs
+// them, then as the studio does.
+struct Phase
+{
+    const char *name;
+    ThreadPriority priority;
+};
+constexpr Phase kPhases[] = {{"normal", ThreadPriority::Normal}, {"background", ThreadPriority::Background}};
 
 // Seconds since this process was created (exec and dynamic linking count:
 // that is what a user waits for). Linux /proc; 10 ms resolution.
@@ -78,7 +88,37 @@ void PerformanceProbe::windowUsable()
 {
     m_startupSeconds = processAgeSeconds();
     m_window.simView()->setPlaying(true);
+    // Frame-rate samples once a second, after each phase has warmed up.
+    auto *sampler = new QTimer(this);
+    sampler->setInterval(1000);
+    connect(sampler, &QTimer::timeout, this, [this] {
+        if (!m_ticker.isActive() || m_clock.elapsed() < 2000 || m_lastFps <= 0)
+            return;
+        m_fpsSum += m_lastFps;
+        m_maxFps = std::max(m_maxFps, m_lastFps);
+        ++m_fpsSamples;
+    });
+    sampler->start();
+    if (auto *app = qobject_cast<StudioApplication *>(QCoreApplication::instance()))
+        app->startTimingEvents();
+    startPhase();
+}
 
+void PerformanceProbe::resetCounters()
+{
+    m_lastTick = 0;
+    m_worstGapMs = 0;
+    m_worstGapAtMs = 0;
+    m_gapsOver20Ms = 0;
+    m_lastFps = 0;
+    m_maxFps = 0;
+    m_fpsSum = 0;
+    m_fpsSamples = 0;
+    m_evaluations = 0;
+}
+
+void PerformanceProbe::startPhase()
+{
     OptimizerPanel *panel = m_window.optimizerPanel();
     OptimizationRequest settings = panel->settings();
     settings.method = "pso";
@@ -87,28 +127,16 @@ void PerformanceProbe::windowUsable()
     settings.threads = 2;
     settings.seed = 1;
     panel->setSettings(settings);
+    panel->setThreadPriority(kPhases[m_phase].priority);
     if (!panel->start()) {
         std::fprintf(stderr, "locostudio: the optimization did not start\n");
         QCoreApplication::exit(1);
         return;
     }
+    resetCounters();
     m_clock.start();
-    m_lastTick = 0;
     m_ticker.start();
-    if (auto *app = qobject_cast<StudioApplication *>(QCoreApplication::instance()))
-        app->startTimingEvents();
-    // Frame-rate samples once a second, after the view has warmed up.
-    auto *sampler = new QTimer(this);
-    sampler->setInterval(1000);
-    connect(sampler, &QTimer::timeout, this, [this] {
-        if (m_clock.elapsed() < 2000 || m_lastFps <= 0)
-            return;
-        m_fpsSum += m_lastFps;
-        m_maxFps = std::max(m_maxFps, m_lastFps);
-        ++m_fpsSamples;
-    });
-    sampler->start();
-    QTimer::singleShot(int(m_optimizationSeconds * 1000), this, &PerformanceProbe::finish);
+    QTimer::singleShot(int(m_optimizationSeconds * 1000), this, &PerformanceProbe::finishPhase);
 }
 
 void PerformanceProbe::tick()
@@ -124,24 +152,48 @@ void PerformanceProbe::tick()
     m_lastTick = now;
 }
 
-void PerformanceProbe::finish()
+void PerformanceProbe::finishPhase()
 {
     m_ticker.stop();
     OptimizerPanel *panel = m_window.optimizerPanel();
     if (const OptimizationJob *job = panel->job(); job && !job->history().empty())
         m_evaluations = job->history().back().trueEvaluations;
+    const double seconds = double(m_clock.elapsed()) / 1000.0;
+    QJsonObject phase;
+    phase[QStringLiteral("evaluator_priority")] = QLatin1String(kPhases[m_phase].name);
+    phase[QStringLiteral("view_fps_mean")] = m_fpsSamples > 0 ? m_fpsSum / m_fpsSamples : 0.0;
+    phase[QStringLiteral("view_fps_max")] = m_maxFps;
+    phase[QStringLiteral("optimization_seconds")] = seconds;
+    phase[QStringLiteral("true_evaluations")] = double(m_evaluations);
+    phase[QStringLiteral("evaluations_per_second")] = seconds > 0 ? double(m_evaluations) / seconds : 0.0;
+    phase[QStringLiteral("worst_gui_gap_ms")] = double(m_worstGapMs);
+    phase[QStringLiteral("worst_gui_gap_at_seconds")] = double(m_worstGapAtMs) / 1000.0;
+    phase[QStringLiteral("gui_gaps_over_20_ms")] = m_gapsOver20Ms;
+    m_phases.append(phase);
+    panel->stop();
+    // The next phase starts once this run has wound down.
+    auto *wait = new QTimer(this);
+    wait->setInterval(50);
+    connect(wait, &QTimer::timeout, this, [this, wait, panel] {
+        if (panel->isRunning())
+            return;
+        wait->deleteLater();
+        if (++m_phase < std::size(kPhases))
+            startPhase();
+        else
+            finish();
+    });
+    wait->start();
+}
+
+void PerformanceProbe::finish()
+{
     QJsonObject result;
     result[QStringLiteral("startup_seconds")] = m_startupSeconds;
     result[QStringLiteral("view_width")] = m_window.simView()->width();
     result[QStringLiteral("view_height")] = m_window.simView()->height();
-    result[QStringLiteral("view_fps_mean")] = m_fpsSamples > 0 ? m_fpsSum / m_fpsSamples : 0.0;
-    result[QStringLiteral("view_fps_max")] = m_maxFps;
-    result[QStringLiteral("optimization_seconds")] = double(m_clock.elapsed()) / 1000.0;
     result[QStringLiteral("optimization_threads")] = 2;
-    result[QStringLiteral("true_evaluations")] = double(m_evaluations);
-    result[QStringLiteral("worst_gui_gap_ms")] = double(m_worstGapMs);
-    result[QStringLiteral("worst_gui_gap_at_seconds")] = double(m_worstGapAtMs) / 1000.0;
-    result[QStringLiteral("gui_gaps_over_20_ms")] = m_gapsOver20Ms;
+    result[QStringLiteral("phases")] = m_phases;
     result[QStringLiteral("peak_memory_mb")] = peakMegabytes();
     if (const auto *app = qobject_cast<StudioApplication *>(QCoreApplication::instance())) {
         QJsonArray slowest;
@@ -154,7 +206,6 @@ void PerformanceProbe::finish()
     }
     std::printf("%s\n", QJsonDocument(result).toJson(QJsonDocument::Indented).constData());
     std::fflush(stdout);
-    panel->stop();
     m_window.document()->undoStack()->setClean(); // quit without the save question
     QCoreApplication::quit();
 }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QElapsedTimer>
+#include <QJsonArray>
 #include <QObject>
 #include <QTimer>
 
@@ -8,10 +9,12 @@ namespace loco {
 
 class MainWindow;
 
-// `locostudio --measure-performance`: the studio's own figures measured by
-// hand (docs/performance.md) — start-up time to a usable window, the view's
-// frame rate, the GUI thread's worst event-loop gap and the peak memory while
-// a snake5 PSO run uses two threads. Prints one JSON object and quits.
+// `locostudio --measure-performance S`: the studio's own figures measured by
+// hand (docs/performance.md) — start-up time to a usable window, then, while
+// a PSO run on two threads lasts S seconds, the view's frame rate, the GUI
+// thread's worst event-loop gap and the true evaluations per second. Two
+// phases in one run: the evaluators at normal priority (as before), then in
+// the background (the studio's setting). Prints one JSON object and quits.
 class PerformanceProbe final : public QObject
 {
     Q_OBJECT
@@ -26,8 +29,11 @@ public:
 
 private:
     void windowUsable();
+    void startPhase();
     void tick();
+    void finishPhase();
     void finish();
+    void resetCounters();
 
     MainWindow &m_window;
     double m_optimizationSeconds;
@@ -43,6 +49,8 @@ private:
     double m_fpsSum = 0;
     int m_fpsSamples = 0;
     long long m_evaluations = 0;
+    std::size_t m_phase = 0;
+    QJsonArray m_phases; // one result object per finished phase
 };
 
 } // namespace loco

@@ -6,6 +6,7 @@ target_sources(loco_core PRIVATE
   fitnessestimation.h fitnessestimation.cpp
   batchspreader.h
   evaluator.h evaluator.cpp
+  threadpriority.h threadpriority.cpp
   failuretraining.h failuretraining.cpp
   failurematrix.h failurematrix.cpp
   locomotionproblem.h locomotionproblem.cpp

@@ -4,12 +4,16 @@
 
 namespace loco {
 
-Evaluator::Evaluator(int threads)
+Evaluator::Evaluator(int threads, ThreadPriority priority)
 {
     if (threads <= 0)
         threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     for (int i = 1; i < threads; ++i)
-        m_workers.emplace_back([this] { workerLoop(); });
+        m_workers.emplace_back([this, priority] {
+            if (priority == ThreadPriority::Background)
+                lowerThisThreadPriority();
+            workerLoop();
+        });
 }
 
 Evaluator::~Evaluator()

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "threadpriority.h"
+
 #include <condition_variable>
 #include <cstddef>
 #include <functional>
@@ -18,8 +20,10 @@ class BatchSpreader;
 class Evaluator final
 {
 public:
-    // threads <= 0: one per hardware core.
-    explicit Evaluator(int threads = 0);
+    // threads <= 0: one per hardware core. With Background, the pool's
+    // threads run at the lowest priority (the calling thread is the caller's
+    // to lower; see lowerThisThreadPriority).
+    explicit Evaluator(int threads = 0, ThreadPriority priority = ThreadPriority::Normal);
     ~Evaluator();
     Evaluator(const Evaluator &) = delete;
     Evaluator &operator=(const Evaluator &) = delete;

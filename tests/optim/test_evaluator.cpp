@@ -3,9 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
 
 using namespace loco;
 
@@ -67,4 +72,40 @@ TEST(Evaluator, RethrowsAJobsExceptionAfterTheBatch)
     std::atomic<int> again{0};
     evaluator.run(10, [&](std::size_t) { ++again; });
     EXPECT_EQ(again.load(), 10);
+}
+
+// The studio's evaluators run in the background: the pool's threads at the
+// lowest priority, the caller's thread as it was, and the same results.
+TEST(Evaluator, BackgroundPoolThreadsRunAtTheLowestPriority)
+{
+    const auto niceOfThisThread = [] { return getpriority(PRIO_PROCESS, static_cast<id_t>(gettid())); };
+    const int callerNice = niceOfThisThread();
+    std::vector<int> nice(64, -100);
+    std::vector<pid_t> tid(64, 0);
+    {
+        Evaluator evaluator(3, ThreadPriority::Background);
+        evaluator.run(nice.size(), [&](std::size_t i) {
+            nice[i] = niceOfThisThread();
+            tid[i] = gettid();
+            std::this_thread::sleep_for(std::chrono::milliseconds(1)); // let every thread take some
+        });
+    }
+    bool poolRan = false;
+    for (std::size_t i = 0; i < nice.size(); ++i) {
+        if (tid[i] == gettid()) {
+            EXPECT_EQ(nice[i], callerNice); // the caller lowers itself if it wants to
+        } else {
+            poolRan = true;
+            EXPECT_EQ(nice[i], 19);
+        }
+    }
+    EXPECT_TRUE(poolRan);
+    EXPECT_EQ(niceOfThisThread(), callerNice);
+
+    // Normal leaves the pool at the caller's priority.
+    Evaluator normal(2);
+    std::vector<int> plain(16, -100);
+    normal.run(plain.size(), [&](std::size_t i) { plain[i] = niceOfThisThread(); });
+    for (int n : plain)
+        EXPECT_EQ(n, callerNice);
 }

@@ -69,7 +69,8 @@ void FailureMatrixJob::run(FailureMatrix matrix)
     const std::size_t scenarioCount = matrix.scenarios.size();
     const int total = static_cast<int>(m_input.gaits.size() * scenarioCount);
     try {
-        Evaluator evaluator(m_input.threads);
+        lowerThisThreadPriority(); // the GUI and the live view come first
+        Evaluator evaluator(m_input.threads, ThreadPriority::Background);
         int done = 0;
         for (const Gait &gait : m_input.gaits) {
             const double seconds = m_input.seconds > 0 ? m_input.seconds : gait.duration;

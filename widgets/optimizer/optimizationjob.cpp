@@ -154,7 +154,9 @@ void OptimizationJob::work()
     QString failure;
     std::optional<Gait> finalBest;
     try {
-        Evaluator evaluator(m_settings.threads);
+        if (m_priority == ThreadPriority::Background)
+            lowerThisThreadPriority(); // this job's own thread evaluates too
+        Evaluator evaluator(m_settings.threads, m_priority);
         double previousBest = m_run->iteration() > 0 ? m_run->optimizer().stats().bestFitness
                                                      : -std::numeric_limits<double>::infinity();
         if (holdOrContinue()) {

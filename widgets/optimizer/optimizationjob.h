@@ -4,6 +4,7 @@
 #include "optim/optimizationrun.h"
 #include "optim/progressrecord.h"
 #include "optim/optimizationrequest.h"
+#include "optim/threadpriority.h"
 
 #include <QObject>
 #include <QString>
@@ -46,6 +47,10 @@ public:
     // Before start(): save the whole state here after every iteration (so a
     // pause, a stop or a crash leaves a file to resume from).
     void setCheckpointPath(const QString &path);
+    // Before start(): how the evaluating threads are scheduled (default
+    // Background, so the GUI and the live view stay smooth).
+    void setThreadPriority(ThreadPriority priority) { m_priority = priority; }
+    ThreadPriority threadPriority() const { return m_priority; }
     QString checkpointPath() const { return m_checkpointPath; }
     // Before start(): continue a run saved by a checkpoint of the same
     // problem; false with a message (and nothing changed) otherwise.
@@ -81,6 +86,7 @@ private:
     QString m_error;
     QString m_settingsText;
     QString m_checkpointPath;
+    ThreadPriority m_priority = ThreadPriority::Background;
     State m_state = State::Ready;
     std::vector<ProgressRecord> m_history;
     std::optional<Gait> m_best;

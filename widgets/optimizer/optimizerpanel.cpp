@@ -273,6 +273,7 @@ bool OptimizerPanel::startJob(const OptimizationRequest &settings, const QString
         return false;
     }
     job->setCheckpointPath(checkpointPath());
+    job->setThreadPriority(m_priority);
     QString error;
     if (!restorePath.isEmpty() && !job->restoreCheckpoint(restorePath, &error)) {
         showStatus(error, true);

@@ -2,6 +2,7 @@
 
 #include "gait/gait.h"
 #include "optim/optimizationrequest.h"
+#include "optim/threadpriority.h"
 #include "sim/failurescenario.h"
 
 #include <QPointer>
@@ -68,6 +69,8 @@ public Q_SLOTS:
     // progress and training scenarios start empty.
     void resetForNewDocument();
     QString statusText() const; // what the status line says now
+    // How the next runs' evaluating threads are scheduled (default Background).
+    void setThreadPriority(ThreadPriority priority) { m_priority = priority; }
 
 Q_SIGNALS:
     // Before the job's thread starts: connections made here see every record.
@@ -99,6 +102,7 @@ private:
     int m_plotRun = -1;
     QString m_runName;
     bool m_runFailed = false;
+    ThreadPriority m_priority = ThreadPriority::Background;
     bool m_dropResult = false; // the run was of a document that is gone
 
     OptimizationForm *m_form = nullptr;

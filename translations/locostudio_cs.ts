@@ -1103,6 +1103,22 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Saved the clip %1</source>
         <translation>Klip uložen: %1</translation>
     </message>
+    <message>
+        <source>&amp;Undo %1</source>
+        <translation>&amp;Zpět %1</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>&amp;Zpět</translation>
+    </message>
+    <message>
+        <source>&amp;Redo %1</source>
+        <translation>Z&amp;novu %1</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>Z&amp;novu</translation>
+    </message>
 </context>
 <context>
     <name>loco::OptimizationForm</name>

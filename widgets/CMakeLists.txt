@@ -1,6 +1,7 @@
 add_library(loco_widgets STATIC
   modulepalette.h modulepalette.cpp
   studiodocument.h studiodocument.cpp
+  verticalscrollarea.h verticalscrollarea.cpp
 )
 target_include_directories(loco_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(loco_widgets

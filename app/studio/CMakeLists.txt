@@ -5,7 +5,6 @@ add_library(locostudio_ui STATIC
   recoverystore.h recoverystore.cpp
   recentfiles.h recentfiles.cpp
   languageswitcher.h languageswitcher.cpp
-  verticalscrollarea.h verticalscrollarea.cpp
 )
 target_include_directories(locostudio_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(locostudio_ui PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,7 @@
 #include "mainwindow.h"
 
 #include "editor/organismeditor.h"
+#include "editor/setcellscommand.h"
 #include "editor/shapelibrary.h"
 #include "failures/failurepanel.h"
 #include "failures/gaittable.h"
@@ -38,6 +39,7 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QToolBar>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -107,11 +109,12 @@ MainWindow::~MainWindow()
     delete m_recent;
 }
 
-QDockWidget *MainWindow::addDock(QWidget *content, const QString &objectName, Qt::DockWidgetArea area)
+QDockWidget *MainWindow::addDock(QWidget *content, const QString &objectName, Qt::DockWidgetArea area,
+                                 bool ownScrolling)
 {
     auto *dock = new QDockWidget(this);
     dock->setObjectName(objectName); // saveState() keys the layout by it
-    if (area == Qt::BottomDockWidgetArea) {
+    if (area == Qt::BottomDockWidgetArea || ownScrolling) {
         dock->setWidget(content); // plots shrink to fit themselves
     } else {
         dock->setWidget(new VerticalScrollArea(content, dock));
@@ -136,7 +139,7 @@ void MainWindow::createDocks()
 
     m_optimizer = new OptimizerPanel(this);
     m_optimizer->setDocument(m_document);
-    m_optimizerDock = addDock(m_optimizer, QStringLiteral("OptimizerDock"), Qt::RightDockWidgetArea);
+    m_optimizerDock = addDock(m_optimizer, QStringLiteral("OptimizerDock"), Qt::RightDockWidgetArea, true);
     m_failures = new FailurePanel(m_document, this);
     m_failuresDock = addDock(m_failures, QStringLiteral("FailuresDock"), Qt::RightDockWidgetArea);
     tabifyDockWidget(m_optimizerDock, m_failuresDock);
@@ -189,12 +192,19 @@ void MainWindow::createActions()
     m_quitAction = action("application-exit", QKeySequence::Quit, [this] { close(); });
     m_quitAction->setMenuRole(QAction::QuitRole);
 
-    m_undoAction = m_document->undoStack()->createUndoAction(this);
-    m_undoAction->setShortcut(QKeySequence::Undo);
-    m_undoAction->setIcon(QIcon::fromTheme(QStringLiteral("edit-undo")));
-    m_redoAction = m_document->undoStack()->createRedoAction(this);
-    m_redoAction->setShortcut(QKeySequence::Redo);
-    m_redoAction->setIcon(QIcon::fromTheme(QStringLiteral("edit-redo")));
+    // Not QUndoStack's own actions: they keep the prefix of the language they
+    // were made in; these say "Undo …" in the current one.
+    QUndoStack *stack = m_document->undoStack();
+    m_undoAction = action("edit-undo", QKeySequence::Undo, [stack] { stack->undo(); });
+    m_redoAction = action("edit-redo", QKeySequence::Redo, [stack] { stack->redo(); });
+    m_undoAction->setObjectName(QStringLiteral("undoAction"));
+    m_redoAction->setObjectName(QStringLiteral("redoAction"));
+    connect(stack, &QUndoStack::canUndoChanged, m_undoAction, &QAction::setEnabled);
+    connect(stack, &QUndoStack::canRedoChanged, m_redoAction, &QAction::setEnabled);
+    connect(stack, &QUndoStack::undoTextChanged, this, &MainWindow::updateUndoTexts);
+    connect(stack, &QUndoStack::redoTextChanged, this, &MainWindow::updateUndoTexts);
+    m_undoAction->setEnabled(stack->canUndo());
+    m_redoAction->setEnabled(stack->canRedo());
 
     m_playAction = action("media-playback-start", QKeySequence(Qt::CTRL | Qt::Key_Space), [this] { m_view->togglePlaying(); });
     m_playAction->setCheckable(true);
@@ -312,8 +322,21 @@ void MainWindow::connectPanels()
     connect(m_document, &StudioDocument::gaitsChanged, this, &MainWindow::updateTitle);
 }
 
+void MainWindow::updateUndoTexts()
+{
+    const QUndoStack *stack = m_document->undoStack();
+    m_undoAction->setText(stack->canUndo() ? tr("&Undo %1").arg(stack->undoText()) : tr("&Undo"));
+    m_redoAction->setText(stack->canRedo() ? tr("&Redo %1").arg(stack->redoText()) : tr("&Redo"));
+}
+
 void MainWindow::retranslateUi()
 {
+    // Edits already on the stack are named again in the new language.
+    QUndoStack *stack = m_document->undoStack();
+    for (int i = 0; i < stack->count(); ++i)
+        if (auto *cells = dynamic_cast<SetCellsCommand *>(const_cast<QUndoCommand *>(stack->command(i))))
+            cells->retranslate();
+    updateUndoTexts();
     m_fileMenu->setTitle(tr("&File"));
     m_newAction->setText(tr("&New Project"));
     m_newAction->setToolTip(tr("Start a new, empty project (Ctrl+N)"));

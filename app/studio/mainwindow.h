@@ -87,13 +87,17 @@ private:
     void updateRecentMenu();
     void updateTitle();
     void resetDocks();
+    void updateUndoTexts();
     void reloadFromProject();
     void exportClip();
     void showAbout();
     void selectLanguage(const QString &code);
     void restoreLayout();
     void saveLayout();
-    QDockWidget *addDock(QWidget *content, const QString &objectName, Qt::DockWidgetArea area);
+    // Side docks scroll their form unless `ownScrolling` (the dock keeps its
+    // controls in view itself).
+    QDockWidget *addDock(QWidget *content, const QString &objectName, Qt::DockWidgetArea area,
+                         bool ownScrolling = false);
 
     QSettings &m_settings;
     LanguageSwitcher &m_languages;

@@ -192,13 +192,24 @@ private Q_SLOTS:
         MainWindow window(*m_settings, languages);
         QVERIFY(window.openFile(robot("snake4.grid")));
         QCOMPARE(menuTitles(window).value(0), QStringLiteral("&File"));
+        // An edit made in English, undone later in Czech.
+        GridCells longer = window.document()->cells();
+        longer[{0, 4}] = longer.begin()->second;
+        auto *edit = new SetCellsCommand(window.document(), window.document()->cells(), longer, QString());
+        edit->setTextSources(QT_TRANSLATE_NOOP("loco::OrganismEditor", "Place module"), nullptr);
+        window.document()->undoStack()->push(edit);
+        auto *undo = window.findChild<QAction *>(QStringLiteral("undoAction"));
+        QVERIFY(undo);
+        QCOMPARE(undo->text(), QStringLiteral("&Undo Place module"));
         QVERIFY(languages.setLanguage(QStringLiteral("cs")));
         // Qt posts LanguageChange to every top-level window.
         QTRY_COMPARE(menuTitles(window).value(0), QStringLiteral("&Soubor"));
         QCOMPARE(menuTitles(window).value(1), QStringLiteral("Úpr&avy"));
+        QCOMPARE(undo->text(), QStringLiteral("&Zpět Umístit modul"));
         QVERIFY(window.windowTitle().startsWith(QStringLiteral("snake4")));
         QVERIFY(languages.setLanguage(QStringLiteral("en")));
         QTRY_COMPARE(menuTitles(window).value(0), QStringLiteral("&File"));
+        QCOMPARE(undo->text(), QStringLiteral("&Undo Place module"));
         QVERIFY(!languages.setLanguage(QStringLiteral("xx")));
     }
 

@@ -347,7 +347,7 @@ void OrganismEditor::changeEvent(QEvent *event)
 // ---------------------------------------------------------------------------
 // Editing
 
-void OrganismEditor::pushCells(GridCells after, const QString &text, int stroke, const QString &strokeText)
+void OrganismEditor::pushCells(GridCells after, const char *text, int stroke, const char *strokeText)
 {
     if (m_stroke.mode == StrokeMode::None)
         m_pinned = computeLayout();
@@ -367,8 +367,10 @@ void OrganismEditor::pushCells(GridCells after, const QString &text, int stroke,
     const FailureScenario failures = renumberFailures(m_document->failures(), renumbering);
     setStatus(renumbers(renumbering) ? renumberingNote(renumbering, !m_document->failures().isHealthy()) : QString());
     m_editing = true;
-    m_document->undoStack()->push(new SetCellsCommand(m_document, m_document->cells(), std::move(after), failures,
-                                                      text, stroke, strokeText));
+    auto *command = new SetCellsCommand(m_document, m_document->cells(), std::move(after), failures, QString(),
+                                        stroke, QString());
+    command->setTextSources(text, strokeText);
+    m_document->undoStack()->push(command);
     m_editing = false;
 }
 
@@ -411,14 +413,14 @@ bool OrganismEditor::applyAt(GridCell cell, StrokeMode mode, int stroke)
                           .arg(grid::kMaxColumns));
             return false;
         }
-        pushCells(std::move(after), existing == before.end() ? tr("Place module") : tr("Change module"), stroke,
-                  tr("Draw modules"));
+        pushCells(std::move(after), existing == before.end() ? QT_TR_NOOP("Place module") : QT_TR_NOOP("Change module"),
+                  stroke, QT_TR_NOOP("Draw modules"));
         return true;
     }
     if (existing == before.end())
         return false;
     after.erase(cell);
-    pushCells(std::move(after), tr("Remove module"), stroke, tr("Erase modules"));
+    pushCells(std::move(after), QT_TR_NOOP("Remove module"), stroke, QT_TR_NOOP("Erase modules"));
     return true;
 }
 
@@ -439,7 +441,7 @@ void OrganismEditor::rotateAt(std::optional<GridCell> cell, bool toggleKind)
     }
     GridCells after = m_document->cells();
     after[*cell] = turned(after[*cell]);
-    pushCells(std::move(after), toggleKind ? tr("Swap pitch and yaw") : tr("Rotate module"), 0, QString());
+    pushCells(std::move(after), toggleKind ? QT_TR_NOOP("Swap pitch and yaw") : QT_TR_NOOP("Rotate module"), 0, nullptr);
 }
 
 int OrganismEditor::moduleNumber(GridCell cell) const

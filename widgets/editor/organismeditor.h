@@ -107,7 +107,9 @@ private:
 
     bool applyAt(GridCell cell, StrokeMode mode, int stroke);
     void rotateAt(std::optional<GridCell> cell, bool toggleKind);
-    void pushCells(GridCells after, const QString &text, int stroke, const QString &strokeText);
+    // `text` and `strokeText` are translation sources (QT_TR_NOOP), so the
+    // undo stack can name the edit in the current language.
+    void pushCells(GridCells after, const char *text, int stroke, const char *strokeText);
     QString renumberingNote(const std::map<int, int> &renumbering, bool failuresMoved) const;
     void moveCurrent(int dRow, int dCol);
     int moduleNumber(GridCell cell) const; // 0: no module

@@ -1,5 +1,7 @@
 #include "setcellscommand.h"
 
+#include <QCoreApplication>
+
 namespace loco {
 
 namespace {
@@ -37,6 +39,21 @@ void SetCellsCommand::redo()
         m_document->setFailures(*m_failuresAfter);
 }
 
+void SetCellsCommand::setTextSources(const char *text, const char *strokeText)
+{
+    m_textSource = text;
+    m_strokeTextSource = strokeText ? strokeText : text;
+    retranslate();
+}
+
+void SetCellsCommand::retranslate()
+{
+    if (!m_textSource)
+        return;
+    m_strokeText = QCoreApplication::translate("loco::OrganismEditor", m_strokeTextSource);
+    setText(m_merged ? m_strokeText : QCoreApplication::translate("loco::OrganismEditor", m_textSource));
+}
+
 int SetCellsCommand::id() const
 {
     return m_stroke != 0 ? kCommandId : -1;
@@ -48,6 +65,7 @@ bool SetCellsCommand::mergeWith(const QUndoCommand *other)
     if (!next || next->m_stroke != m_stroke || next->m_document != m_document || next->m_before != m_after)
         return false;
     m_after = next->m_after;
+    m_merged = true;
     if (next->m_failuresAfter)
         m_failuresAfter = next->m_failuresAfter;
     setText(m_strokeText);

@@ -28,6 +28,11 @@ public:
     int id() const override;
     bool mergeWith(const QUndoCommand *other) override;
 
+    // Names the edit by translation sources (context "loco::OrganismEditor"),
+    // so retranslate() can say it in the language switched to later.
+    void setTextSources(const char *text, const char *strokeText);
+    void retranslate();
+
     const GridCells &before() const { return m_before; }
     const GridCells &after() const { return m_after; }
 
@@ -39,6 +44,9 @@ private:
     std::optional<FailureScenario> m_failuresAfter;
     int m_stroke;
     QString m_strokeText;
+    const char *m_textSource = nullptr;
+    const char *m_strokeTextSource = nullptr;
+    bool m_merged = false; // shows the stroke's text
 };
 
 } // namespace loco

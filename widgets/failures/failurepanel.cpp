@@ -62,6 +62,9 @@ FailurePanel::FailurePanel(StudioDocument *document, QWidget *parent) : QWidget(
     m_table->verticalHeader()->hide();
     m_table->setSelectionMode(QAbstractItemView::NoSelection);
     m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    // Five modules' rows at least, on a short screen too (the dock scrolls).
+    m_table->setMinimumHeight(m_table->horizontalHeader()->sizeHint().height()
+                              + 5 * m_table->verticalHeader()->defaultSectionSize() + 2 * m_table->frameWidth());
     m_reset = new QPushButton(this);
     connect(m_reset, &QPushButton::clicked, this, &FailurePanel::resetAll);
     m_train = new QPushButton(this);

@@ -1,5 +1,6 @@
 #include "optimizerpanel.h"
 
+#include "verticalscrollarea.h"
 #include "optimizationform.h"
 #include "optimizationjob.h"
 #include "progressplot.h"
@@ -59,13 +60,14 @@ void OptimizerPanel::buildControls()
     m_status->setTextFormat(Qt::RichText); // messages are escaped; errors are coloured
     m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
+    // The form scrolls on a short screen; Start, the progress bar and the
+    // status stay in view under it.
     auto *layout = new QVBoxLayout(this);
-    layout->addWidget(m_form);
+    layout->addWidget(new VerticalScrollArea(m_form, this), 1);
     layout->addLayout(buttons);
     layout->addWidget(m_continue, 0, Qt::AlignLeft);
     layout->addWidget(m_progress);
     layout->addWidget(m_status);
-    layout->addStretch(1);
 
     connect(m_start, &QPushButton::clicked, this, &OptimizerPanel::start);
     connect(m_pause, &QPushButton::clicked, this, &OptimizerPanel::pause);

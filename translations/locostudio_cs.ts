@@ -853,6 +853,46 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Freeze every module where it is now (Esc)</source>
         <translation>Zastavit každý modul v jeho aktuální poloze (Esc)</translation>
     </message>
+    <message>
+        <source>The link to the robot was lost at %1 while “%2” was running; the robot was last told: %3. Its watchdog stops it when the studio falls silent. </source>
+        <translation>Spojení s robotem se ztratilo v %1, když běžela chůze „%2“; robot naposledy dostal: %3. Jeho watchdog ho zastaví, když studio zmlkne. </translation>
+    </message>
+    <message>
+        <source>nothing yet</source>
+        <translation>zatím nic</translation>
+    </message>
+    <message>
+        <source>emergency stop</source>
+        <translation>nouzové zastavení</translation>
+    </message>
+    <message>
+        <source>The link is back: emergency stop sent to %1.</source>
+        <translation>Spojení je zpět: nouzové zastavení odesláno na %1.</translation>
+    </message>
+    <message>
+        <source>The link is back.</source>
+        <translation>Spojení je zpět.</translation>
+    </message>
+    <message>
+        <source>upload “%1”</source>
+        <translation>nahrání „%1“</translation>
+    </message>
+    <message>
+        <source>start “%1”</source>
+        <translation>spuštění „%1“</translation>
+    </message>
+    <message>
+        <source>start “%1”, then its streamed setpoints</source>
+        <translation>spuštění „%1“ a pak jeho streamované žádané hodnoty</translation>
+    </message>
+    <message>
+        <source>stop</source>
+        <translation>zastavení</translation>
+    </message>
+    <message>
+        <source>Emergency stop: the link is down; it is sent the moment the link is back.</source>
+        <translation>Nouzové zastavení: spojení je přerušené; odešle se, jakmile se spojení obnoví.</translation>
+    </message>
 </context>
 <context>
     <name>loco::HistoryFile</name>

@@ -290,8 +290,12 @@ private Q_SLOTS:
             worstGapMs = std::max(worstGapMs, sinceTick.restart());
         });
         QStringList statuses;
-        QObject::connect(f.panel.get(), &HardwarePanel::statusChanged, f.panel.get(),
-                         [&](const QString &s) { statuses << s; });
+        bool stopReachableWhileReconnecting = false;
+        QObject::connect(f.panel.get(), &HardwarePanel::statusChanged, f.panel.get(), [&](const QString &s) {
+            statuses << s;
+            if (s.contains(QLatin1String("Reconnecting")) && f.panel->emergencyStopAction()->isEnabled())
+                stopReachableWhileReconnecting = true;
+        });
         QSignalSpy connection(f.panel.get(), &HardwarePanel::connectionChanged);
         sinceTick.start();
         ticker.start(10);
@@ -301,9 +305,14 @@ private Q_SLOTS:
         ticker.stop();
         QCOMPARE(connection.at(0).at(0).toBool(), false);
         QVERIFY(!f.panel->isConnected());
+        // It says the link dropped mid-gait, and what the robot was last told.
         const QString status = f.panel->statusText();
-        QVERIFY2(status.startsWith(QLatin1String("Error")) && status.contains(url), qPrintable(status));
+        QVERIFY2(status.startsWith(QLatin1String("The link to the robot was lost at")) && status.contains(url)
+                     && status.contains(QStringLiteral("while “wave” was running"))
+                     && status.contains(QStringLiteral("last told: start “wave”")),
+                 qPrintable(status));
         QVERIFY2(statuses.filter(QStringLiteral("Reconnecting")).size() >= 1, qPrintable(statuses.join('\n')));
+        QVERIFY(stopReachableWhileReconnecting);
         QVERIFY2(worstGapMs < 500, qPrintable(QString::number(worstGapMs)));
         QVERIFY(!f.panel->emergencyStopAction()->isEnabled());
         QVERIFY(f.panel->connectButton()->isEnabled());

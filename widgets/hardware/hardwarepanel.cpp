@@ -16,6 +16,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
@@ -249,10 +250,14 @@ void HardwarePanel::connectToRobot()
     RobotClient *c = m_client;
     connect(c, &RobotClient::helloReceived, this, &HardwarePanel::onHello);
     connect(c, &RobotClient::reconnecting, this, [this](const QString &reason, int attempt) {
+        if (m_lostAt.isNull() && (moving(m_telemetry.state) || m_startPending || m_streamer->isStreaming())) {
+            m_lostAt = QDateTime::currentDateTime();
+            m_lostGait = m_robotGaitName;
+        }
         m_linkUp = false;
         m_streamer->stop();
         m_startPending = false;
-        setStatus(tr("Reconnecting, attempt %1 (%2)…").arg(attempt).arg(reason), Tone::Warning);
+        setStatus(lostNote() + tr("Reconnecting, attempt %1 (%2)…").arg(attempt).arg(reason), Tone::Warning);
         updateControls();
     });
     connect(c, &RobotClient::uploadProgress, this, [this](qint64 done, qint64 total) {
@@ -285,7 +290,7 @@ void HardwarePanel::connectToRobot()
     });
     connect(c, &RobotClient::telemetryReceived, this, &HardwarePanel::onTelemetry);
     connect(c, &RobotClient::errorOccurred, this,
-            [this](const QString &message) { setStatus(tr("Error: %1").arg(message), Tone::Error); });
+            [this](const QString &message) { setStatus(lostNote() + tr("Error: %1").arg(message), Tone::Error); });
     connect(c, &RobotClient::disconnected, this, &HardwarePanel::linkEnded);
     m_wanted = true;
     setStatus(tr("Connecting to %1…").arg(url->toString()));
@@ -317,9 +322,22 @@ void HardwarePanel::dropClient()
     c->deleteLater();
 }
 
+// Said first while the link is down after it dropped mid-gait.
+QString HardwarePanel::lostNote() const
+{
+    if (m_lostAt.isNull())
+        return {};
+    return tr("The link to the robot was lost at %1 while “%2” was running; the robot was last told: %3. "
+              "Its watchdog stops it when the studio falls silent. ")
+        .arg(QLocale().toString(m_lostAt.time(), QLocale::LongFormat), m_lostGait,
+             m_lastTold.isEmpty() ? tr("nothing yet") : m_lastTold);
+}
+
 void HardwarePanel::linkEnded()
 {
     const bool was = m_linkUp || m_wanted;
+    m_lostAt = {};
+    m_estopPending = false;
     m_wanted = false;
     m_linkUp = false;
     m_hello.reset();
@@ -342,6 +360,15 @@ void HardwarePanel::onHello(const Hello &hello)
     const bool first = !m_hello.has_value();
     m_hello = hello;
     m_linkUp = true;
+    if (m_estopPending) {
+        m_estopPending = false;
+        m_client->emergencyStop();
+        m_lastTold = tr("emergency stop");
+        setStatus(tr("The link is back: emergency stop sent to %1.").arg(m_client->peerName()), Tone::Warning);
+    } else if (!m_lostAt.isNull()) {
+        setStatus(lostNote() + tr("The link is back."), Tone::Warning);
+    }
+    m_lostAt = {};
     // Telemetry subscriptions do not survive a new link.
     const bool feedback = m_robotGait && m_robotGait->kind == CpgKind::FbNonlinear;
     m_client->requestTelemetry(feedback ? kFeedbackTelemetryHz : kTelemetryHz);
@@ -380,6 +407,7 @@ void HardwarePanel::pushCurrentGait()
     m_progress->setValue(0);
     setStatus(tr("Pushing “%1” (%2 bytes) to %3…").arg(named.name).arg(bytes.size()).arg(m_client->peerName()));
     m_client->uploadGait(bytes);
+    m_lastTold = tr("upload “%1”").arg(named.name);
     // The simulator's run of the same gait is what the telemetry is compared with.
     if (m_document->gaitFits(index))
         simulate(named.gait, named.name);
@@ -410,6 +438,7 @@ void HardwarePanel::startGait()
     m_startPending = true;
     if (m_robotGait->kind == CpgKind::Sine) {
         m_client->start(StartMode::Oscillators, kOscillatorStartDelayMs);
+        m_lastTold = tr("start “%1”").arg(m_robotGaitName);
         setStatus(tr("Starting “%1” on the modules' oscillators…").arg(m_robotGaitName));
     } else {
         if (!m_streamer->prepare(m_client, *m_robotGait)) {
@@ -420,6 +449,7 @@ void HardwarePanel::startGait()
         if (m_robotGait->kind == CpgKind::FbNonlinear)
             m_client->requestTelemetry(kFeedbackTelemetryHz);
         m_client->start(StartMode::Streaming, 0, m_streamer->periodUs());
+        m_lastTold = tr("start “%1”, then its streamed setpoints").arg(m_robotGaitName);
         setStatus(tr("Starting “%1”, streamed at %2 Hz…").arg(m_robotGaitName).arg(m_streamer->rateHz()));
     }
     updateControls();
@@ -432,17 +462,26 @@ void HardwarePanel::stopGait()
     m_streamer->stop();
     m_startPending = false;
     m_client->stop();
+    m_lastTold = tr("stop");
     setStatus(tr("Stopping…"));
     updateControls();
 }
 
 void HardwarePanel::emergencyStop()
 {
+    if (m_client && m_wanted && !m_linkUp) {
+        // Reconnecting: it goes out first thing when the link is back.
+        m_estopPending = true;
+        setStatus(lostNote() + tr("Emergency stop: the link is down; it is sent the moment the link is back."),
+                  Tone::Warning);
+        return;
+    }
     if (!m_client || !m_linkUp)
         return;
     m_streamer->stop();
     m_startPending = false;
     m_client->emergencyStop();
+    m_lastTold = tr("emergency stop");
     setStatus(tr("Emergency stop sent to %1.").arg(m_client->peerName()), Tone::Warning);
     updateControls();
 }
@@ -568,8 +607,8 @@ void HardwarePanel::updateControls()
                             : startWhy);
     m_stop->setEnabled(m_linkUp);
     m_stop->setToolTip(tr("Stop the gait: the modules return to 0; also clears an emergency stop"));
-    // Never grey while a robot is connected, whatever else is going on.
-    m_estopAction->setEnabled(m_linkUp);
+    // Never grey while a robot is connected or being reconnected to.
+    m_estopAction->setEnabled(m_linkUp || (m_client && m_wanted));
 }
 
 void HardwarePanel::retranslate()

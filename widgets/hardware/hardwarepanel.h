@@ -3,6 +3,7 @@
 #include "gait/gait.h"
 #include "hardware/messages.h"
 
+#include <QDateTime>
 #include <QWidget>
 
 #include <map>
@@ -101,6 +102,7 @@ private:
     void setStatus(const QString &text, Tone tone = Tone::Normal);
     void dropClient();
     void linkEnded();
+    QString lostNote() const;
     void onHello(const Hello &hello);
     void onTelemetry(const Telemetry &telemetry);
     void onAcked(MessageType type);
@@ -141,6 +143,12 @@ private:
     bool m_matches = false;
     bool m_uploading = false;
     bool m_startPending = false;
+    // What the robot was last told, and when the link went down while a
+    // gait was running (null otherwise): the user must learn both.
+    QString m_lastTold;
+    QDateTime m_lostAt;
+    QString m_lostGait;
+    bool m_estopPending = false; // pressed while the link was down: sent on reconnect
     std::optional<Gait> m_pushing;  // the gait being uploaded
     QString m_pushingName;
     std::optional<Gait> m_robotGait;

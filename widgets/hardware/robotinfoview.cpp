@@ -25,6 +25,7 @@ RobotInfoView::RobotInfoView(QWidget *parent) : QGroupBox(parent)
 {
     m_info = new QLabel(this);
     m_info->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_info->setWordWrap(true); // a long organism name wraps instead of being cut
     m_check = new QLabel(this);
     m_check->setWordWrap(true);
     m_state = new QLabel(this);

@@ -226,6 +226,14 @@
         <source>Cancelled: no file was written or changed.</source>
         <translation>Zrušeno: žádný soubor nebyl zapsán ani změněn.</translation>
     </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Zrušit</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Zavřít</translation>
+    </message>
 </context>
 <context>
     <name>loco::ClipExportJob</name>
@@ -1159,6 +1167,10 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>&amp;Redo</source>
         <translation>Z&amp;novu</translation>
     </message>
+    <message>
+        <source>%1 (in %2)</source>
+        <translation>%1 (v %2)</translation>
+    </message>
 </context>
 <context>
     <name>loco::OptimizationForm</name>
@@ -1354,14 +1366,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Choose the checkpoint file</source>
         <translation>Vybrat soubor kontrolního bodu</translation>
     </message>
-    <message numerus="yes">
-        <source>Training on %n scenario(s) from the failure panel</source>
-        <translation>
-            <numerusform>Trénink na %n scénáři z panelu poruch</numerusform>
-            <numerusform>Trénink na %n scénářích z panelu poruch</numerusform>
-            <numerusform>Trénink na %n scénářích z panelu poruch</numerusform>
-        </translation>
-    </message>
     <message>
         <source>Checkpoint file</source>
         <translation>Soubor kontrolního bodu</translation>
@@ -1409,6 +1413,18 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Mirrored modules share f and A</source>
         <translation>Zrcadlové moduly sdílejí f a A</translation>
+    </message>
+    <message>
+        <source>healthy</source>
+        <translation>zdravý</translation>
+    </message>
+    <message numerus="yes">
+        <source>Training on %n scenario(s) from the failure panel: %1</source>
+        <translation>
+            <numerusform>Trénink na %n scénáři z panelu poruch: %1</numerusform>
+            <numerusform>Trénink na %n scénářích z panelu poruch: %1</numerusform>
+            <numerusform>Trénink na %n scénářích z panelu poruch: %1</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -30,6 +30,7 @@
 #include <QDockWidget>
 #include <QFileInfo>
 #include <QLabel>
+#include <QMap>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QScreen>
@@ -407,9 +408,17 @@ void MainWindow::updateRecentMenu()
         return;
     m_recentMenu->clear();
     const QStringList files = m_recent->files();
+    QMap<QString, int> sameName;
+    for (const QString &path : files)
+        ++sameName[QFileInfo(path).fileName()];
     for (int i = 0; i < files.size(); ++i) {
         const QString path = files.at(i);
-        QAction *a = m_recentMenu->addAction(tr("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()));
+        const QFileInfo info(path);
+        // Files of the same name are told apart by their folder.
+        const QString shown = sameName.value(info.fileName()) > 1
+                                  ? tr("%1 (in %2)").arg(info.fileName(), QDir::toNativeSeparators(info.absolutePath()))
+                                  : info.fileName();
+        QAction *a = m_recentMenu->addAction(tr("&%1 %2").arg(i + 1).arg(shown));
         a->setToolTip(path);
         a->setStatusTip(path);
         connect(a, &QAction::triggered, this, [this, path] { openFile(path); });

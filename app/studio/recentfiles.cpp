@@ -15,9 +15,14 @@ QStringList RecentFiles::files() const
 
 void RecentFiles::add(const QString &path)
 {
-    const QString absolute = QFileInfo(path).absoluteFilePath();
+    // One entry per file, however it was reached (a symlink, "..").
+    const QFileInfo info(path);
+    const QString absolute = info.exists() ? info.canonicalFilePath() : info.absoluteFilePath();
     QStringList list = files();
-    list.removeAll(absolute);
+    list.removeIf([&absolute](const QString &p) {
+        const QFileInfo other(p);
+        return (other.exists() ? other.canonicalFilePath() : other.absoluteFilePath()) == absolute;
+    });
     list.prepend(absolute);
     while (list.size() > kMaxEntries)
         list.removeLast();

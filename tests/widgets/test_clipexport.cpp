@@ -257,6 +257,11 @@ void TestClipExport::dialogFollowsExtensionAndExportsMp4()
     QCOMPARE(exported.first().first().toString(), mp4);
     QCOMPARE(head(mp4, 8).mid(4), QByteArray("ftyp"));
     QCOMPARE(probe(mp4), QStringLiteral("10,162,120"));
+    // It stays open to say where the clip went; Close ends it.
+    QVERIFY(dialog.isVisible());
+    QVERIFY2(dialog.statusLabel()->text().contains(QStringLiteral("Saved 10 frame")), qPrintable(dialog.statusLabel()->text()));
+    QTest::mouseClick(dialog.cancelButton(), Qt::LeftButton);
+    QVERIFY(!dialog.isVisible());
     QCOMPARE(dialog.result(), int(QDialog::Accepted));
 }
 

@@ -18,6 +18,7 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QMenuBar>
 #include <QAbstractButton>
@@ -184,6 +185,20 @@ private Q_SLOTS:
         QVERIFY(actions.at(1)->text().endsWith(QStringLiteral("snake3.grid")));
         actions.at(1)->trigger();
         QCOMPARE(reopened.document()->organism()->name(), std::string("snake3"));
+
+        // The same file reached another way is one entry; another file of
+        // the same name is told apart by its folder.
+        QVERIFY(reopened.openFile(robot("../robots/snake3.grid")));
+        const QString copy = m_dir.filePath(QStringLiteral("snake3.grid"));
+        QVERIFY(QFile::copy(robot("snake3.grid"), copy));
+        QVERIFY(reopened.openFile(copy));
+        QStringList shown;
+        for (QAction *a : recent->actions())
+            if (a->text().contains(QStringLiteral(".grid")))
+                shown << a->text();
+        QCOMPARE(shown.size(), 3); // the copy, snake3, lizard
+        QVERIFY2(shown.at(0).contains(QDir::toNativeSeparators(m_dir.path())), qPrintable(shown.join('|')));
+        QVERIFY2(shown.at(1).contains(QStringLiteral("snake3.grid (in ")), qPrintable(shown.join('|')));
     }
 
     void switchesLanguageLive()

@@ -15,6 +15,7 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QLabel>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
@@ -184,9 +185,17 @@ private Q_SLOTS:
         Error e;
         panel.setTrainingScenarios({*FailureScenario::parse("1:stuck=0", 3, e)});
         QVERIFY(panel.settings().scenarios);
-        QVERIFY(!panel.findChild<QComboBox *>(QStringLiteral("failuresCombo"))->isEnabled());
+        // The combo ("none") would contradict them: it gives way to a line
+        // naming them.
+        auto *combo = panel.findChild<QComboBox *>(QStringLiteral("failuresCombo"));
+        QVERIFY(combo->isHidden());
+        bool named = false;
+        for (QLabel *label : panel.findChildren<QLabel *>())
+            named = named || (!label->isHidden() && label->text().contains(QStringLiteral("1:stuck=0")));
+        QVERIFY(named);
         panel.clearTrainingScenarios();
         QVERIFY(!panel.settings().scenarios);
+        QVERIFY(!combo->isHidden());
     }
 
     void runPauseResumeFinishFromThePanel()

@@ -93,12 +93,19 @@ ClipExportDialog::ClipExportDialog(Organism organism, Gait gait, FailureScenario
     m_follow = new QCheckBox(tr("Camera follows the robot"), this);
     m_follow->setChecked(true);
 
+    // Rows holding a layout get no buddy from QFormLayout: give them one, so
+    // their mnemonic works instead of showing a literal "&".
+    const auto label = [this](const QString &text, QWidget *buddy) {
+        auto *l = new QLabel(text, this);
+        l->setBuddy(buddy);
+        return l;
+    };
     auto *form = new QFormLayout;
-    form->addRow(tr("&File:"), fileRow);
+    form->addRow(label(tr("&File:"), m_file), fileRow);
     form->addRow(tr("F&ormat:"), m_format);
     form->addRow(tr("&Length:"), m_seconds);
     form->addRow(tr("Frames per &second:"), m_fps);
-    form->addRow(tr("Si&ze:"), sizeRow);
+    form->addRow(label(tr("Si&ze:"), m_width), sizeRow);
     form->addRow(QString(), m_follow);
 
     m_progress = new QProgressBar(this);
@@ -222,6 +229,8 @@ void ClipExportDialog::startExport()
         m_status->setText(tr("The file name must end in .gif or .mp4."));
         return;
     }
+    m_done = false;
+    m_cancelButton->setText(tr("Cancel"));
     // The previous job has delivered its last signal; replacing it joins
     // its (finished) thread.
     m_job = std::make_unique<ClipExportJob>(m_organism, m_gait, m_failures, m_config, m_camera, s);
@@ -239,6 +248,10 @@ void ClipExportDialog::startExport()
 
 void ClipExportDialog::cancelOrClose()
 {
+    if (m_done) {
+        accept();
+        return;
+    }
     if (isExporting()) {
         m_status->setText(tr("Cancelling…"));
         m_job->cancel();
@@ -271,9 +284,11 @@ void ClipExportDialog::onFinished(const QString &fileName, int frames)
 {
     setExporting(false);
     m_progress->setValue(m_progress->maximum());
+    // The dialog stays open to say where the clip went; Close ends it.
     m_status->setText(tr("Saved %n frame(s) to %1.", nullptr, frames).arg(QDir::toNativeSeparators(fileName)));
+    m_done = true;
+    m_cancelButton->setText(tr("Close"));
     Q_EMIT exported(fileName);
-    accept();
 }
 
 void ClipExportDialog::onCancelled()

@@ -107,6 +107,7 @@ private:
     QDialogButtonBox *m_buttons = nullptr;
     QPushButton *m_exportButton = nullptr;
     QPushButton *m_cancelButton = nullptr;
+    bool m_done = false; // a clip was saved: the button closes with Accepted
 };
 
 } // namespace loco

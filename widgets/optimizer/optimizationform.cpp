@@ -445,12 +445,18 @@ void OptimizationForm::updateMethodDependentFields()
     m_rMin->setEnabled(fe);
     m_floor->setEnabled(fe);
     const bool explicitScenarios = m_scenarios.has_value();
-    m_failures->setEnabled(!explicitScenarios);
+    // The panel's scenarios replace the spec: the combo would contradict them.
+    m_failures->setVisible(!explicitScenarios);
     m_scenarioLabel->setVisible(explicitScenarios);
     m_clearScenarios->setVisible(explicitScenarios);
-    if (explicitScenarios)
-        m_scenarioLabel->setText(tr("Training on %n scenario(s) from the failure panel", nullptr,
-                                    static_cast<int>(m_scenarios->size())));
+    if (explicitScenarios) {
+        QStringList names;
+        for (const FailureScenario &s : *m_scenarios)
+            names << (s.isHealthy() ? tr("healthy") : QString::fromStdString(s.toString()));
+        m_scenarioLabel->setText(tr("Training on %n scenario(s) from the failure panel: %1", nullptr,
+                                    static_cast<int>(m_scenarios->size()))
+                                     .arg(names.join(QStringLiteral("; "))));
+    }
     m_aggregate->setEnabled(explicitScenarios || m_failures->currentText().trimmed() != QLatin1String("none"));
 }
 

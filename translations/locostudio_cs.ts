@@ -2385,6 +2385,30 @@ Organismus: %4 (%5)</translation>
         <source>Weak (half torque)</source>
         <translation>Slabý (poloviční moment)</translation>
     </message>
+    <message>
+        <source>Measure</source>
+        <translation>Měření</translation>
+    </message>
+    <message>
+        <source>Show the centre&apos;s trail and the distance, heading and Eq. 4.1 read-outs (M)</source>
+        <translation>Zobrazit stopu středu a údaje o vzdálenosti, směru a rov. 4.1 (M)</translation>
+    </message>
+    <message>
+        <source>Δx %1 m = %2 module lengths · Δy %3 m</source>
+        <translation>Δx %1 m = %2 délek modulu · Δy %3 m</translation>
+    </message>
+    <message>
+        <source>heading change %1 rad (%2°)</source>
+        <translation>změna směru %1 rad (%2°)</translation>
+    </message>
+    <message>
+        <source>Eq. 4.1 so far: %1 (a = 1, b = 2, module lengths)</source>
+        <translation>Rov. 4.1 zatím: %1 (a = 1, b = 2, délky modulu)</translation>
+    </message>
+    <message>
+        <source>grid: fine lines 1 module length (%1 m), bold lines 1 m</source>
+        <translation>mřížka: tenké čáry 1 délka modulu (%1 m), silné čáry 1 m</translation>
+    </message>
 </context>
 <context>
     <name>loco::SimulationWorker</name>

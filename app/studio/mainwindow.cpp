@@ -245,7 +245,7 @@ void MainWindow::createMenusAndToolbar()
     m_editMenu->addActions({m_undoAction, m_redoAction});
 
     m_viewMenu = menuBar()->addMenu(QString());
-    m_viewMenu->addActions({m_playAction, m_restartAction, m_resetCameraAction});
+    m_viewMenu->addActions({m_playAction, m_restartAction, m_resetCameraAction, m_view->measureAction()});
     m_viewMenu->addSeparator();
     m_viewMenu->addAction(m_exportClipAction);
     m_viewMenu->addSeparator();

@@ -125,6 +125,7 @@ private Q_SLOTS:
     void invalidOrganismShowsMessage();
     void clickPicksModuleDragOrbits();
     void keyboardShortcuts();
+    void measuresTheGaitAsItPlays();
     void playsDocumentGaitAndOverride();
     void taskArrowIsDrawn();
     void playbackBarDrivesTheView();
@@ -304,6 +305,37 @@ void TestSimView::clickPicksModuleDragOrbits()
     QCOMPARE(s.view->camera().yaw, Camera().yaw);
 }
 
+// The read-outs follow the robot: the wave moves snake5 forward, the trail
+// grows, a restart begins a new measurement, and M hides it all.
+void TestSimView::measuresTheGaitAsItPlays()
+{
+    Studio s;
+    QVERIFY(s.waitForFrames());
+    QVERIFY(s.view->showsMeasurements());
+    QTRY_VERIFY_WITH_TIMEOUT(s.view->measurement().seconds() > 3.0, 20000);
+    const LiveMeasurement &m = s.view->measurement();
+    QVERIFY2(m.motion().dx > 0.02, qPrintable(QString::number(m.motion().dx)));
+    QVERIFY(std::abs(m.motion().dheading) < 0.5);
+    QVERIFY(m.trail().size() >= 2);
+    // The trail starts where the robot's centre started and ends near it now.
+    const std::vector<Eigen::Vector3d> now = moduleCentres(s.view->snapshot());
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const Eigen::Vector3d &c : now)
+        mean += c;
+    mean /= double(now.size());
+    QVERIFY((m.trail().back() - mean).head<2>().norm() < 0.05);
+    // Drawn over the frame: the picture differs with and without it.
+    const QImage with = s.view->grab().toImage();
+    s.view->measureAction()->trigger();
+    QVERIFY(!s.view->showsMeasurements());
+    const QImage without = s.view->grab().toImage();
+    QVERIFY(with != without);
+    s.view->measureAction()->trigger();
+    // A restart measures from the start pose again.
+    s.view->restart();
+    QTRY_VERIFY_WITH_TIMEOUT(s.view->measurement().seconds() < 1.0, 10000);
+}
+
 void TestSimView::keyboardShortcuts()
 {
     Studio s;
@@ -403,7 +435,7 @@ void TestSimView::playbackBarDrivesTheView()
           view->framesPerSecond());
 
     const auto buttons = bar->findChildren<QToolButton *>();
-    QCOMPARE(buttons.size(), 5);
+    QCOMPARE(buttons.size(), 6); // play, step, restart, follow, reset camera, measure
     for (QToolButton *b : buttons)
         QVERIFY(!b->toolTip().isEmpty());
     view->playAction()->trigger();

@@ -3,6 +3,7 @@ target_sources(loco_widgets PRIVATE
   simscene.h
   simulationworker.h simulationworker.cpp
   simview.h simview.cpp
+  livemeasurement.h livemeasurement.cpp
   taskarrow.h taskarrow.cpp
   modulepicker.h modulepicker.cpp
   playbackbar.h playbackbar.cpp

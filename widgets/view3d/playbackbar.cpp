@@ -39,6 +39,7 @@ PlaybackBar::PlaybackBar(SimView *view, QWidget *parent) : QWidget(parent), m_vi
     layout->addStretch(1);
     button(view->followAction(), Qt::ToolButtonTextOnly);
     button(view->resetCameraAction(), Qt::ToolButtonTextOnly);
+    button(view->measureAction(), Qt::ToolButtonTextOnly);
 
     connect(m_speed, &QComboBox::activated, this, [this](int index) {
         m_view->setSpeed(m_speed->itemData(index).toDouble());

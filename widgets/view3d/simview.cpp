@@ -219,6 +219,7 @@ void SimView::showFrame(const SimFrame &frame)
     if (frame.scene != m_generation || m_invalid)
         return; // drawn before the last change
     m_frame = frame;
+    m_measurement.add(frame.snapshot);
     m_needsFraming = false;
     if (m_follow)
         m_camera.target = frame.camera.target; // so turning follow off keeps the view
@@ -355,6 +356,13 @@ void SimView::createActions()
     connect(m_followAction, &QAction::toggled, this, &SimView::setFollow);
     m_resetCameraAction = make({QKeySequence(Qt::Key_R)});
     connect(m_resetCameraAction, &QAction::triggered, this, &SimView::resetCamera);
+    m_measureAction = make({QKeySequence(Qt::Key_M)});
+    m_measureAction->setCheckable(true);
+    m_measureAction->setChecked(m_showMeasurements);
+    connect(m_measureAction, &QAction::toggled, this, [this](bool on) {
+        m_showMeasurements = on;
+        update();
+    });
 }
 
 void SimView::retranslateUi()
@@ -371,6 +379,8 @@ void SimView::retranslateUi()
     m_followAction->setToolTip(tr("Keep the camera on the robot (F)"));
     m_resetCameraAction->setText(tr("Reset camera"));
     m_resetCameraAction->setToolTip(tr("Look at the whole robot from the default angle (R)"));
+    m_measureAction->setText(tr("Measure"));
+    m_measureAction->setToolTip(tr("Show the centre's trail and the distance, heading and Eq. 4.1 read-outs (M)"));
 }
 
 // --- picking -------------------------------------------------------------------
@@ -570,9 +580,34 @@ void SimView::paintEvent(QPaintEvent *)
         painter.setPen(QColor(10, 45, 110));
         painter.drawText(QPointF(x, tip.y() + fm.ascent() / 2.0), label);
     }
+    if (m_showMeasurements)
+        paintTrail(painter);
     paintHud(painter);
     if (!m_problem.isEmpty())
         paintMessage(painter, m_problem, false);
+}
+
+// The centre's path on the ground since the loop started, and where it began.
+void SimView::paintTrail(QPainter &painter) const
+{
+    const std::vector<Eigen::Vector3d> &trail = m_measurement.trail();
+    if (trail.size() < 2)
+        return;
+    const ModulePicker picker(m_frame, size());
+    const int w = m_frame.image.width(), h = m_frame.image.height();
+    QPolygonF line;
+    for (const Eigen::Vector3d &p : trail)
+        if (const auto q = m_frame.camera.project({p.x(), p.y(), 0.002}, w, h))
+            line << picker.toWidget((*q)[0], (*q)[1]);
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setPen(QPen(QColor(230, 110, 0), 2.5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    painter.drawPolyline(line);
+    if (!line.isEmpty()) {
+        painter.setBrush(QColor(230, 110, 0));
+        painter.drawEllipse(line.front(), 4, 4);
+    }
+    painter.restore();
 }
 
 void SimView::paintHud(QPainter &painter) const
@@ -585,12 +620,25 @@ void SimView::paintHud(QPainter &painter) const
         status = tr("As fast as possible");
     else
         status = tr("%1× speed").arg(locale.toString(m_speed));
-    const QStringList lines{
+    QStringList lines{
         m_playingName,
         tr("t = %1 s · %2").arg(locale.toString(m_frame.snapshot.time, 'f', 2), status),
         tr("%1× real time · %2 fps").arg(locale.toString(m_realtimeFactor, 'f', 2),
                                          locale.toString(m_framesPerSecond, 'f', 0)),
     };
+    if (m_showMeasurements && !m_measurement.isEmpty()) {
+        // What Eq. 4.1 scores, with the thesis's weights, since the loop began.
+        const Motion &m = m_measurement.motion();
+        const double module = m_waveConfig.moduleSize;
+        lines << tr("Δx %1 m = %2 module lengths · Δy %3 m")
+                     .arg(locale.toString(m.dx, 'f', 3), locale.toString(m.dx / module, 'f', 2),
+                          locale.toString(m.dy, 'f', 3))
+              << tr("heading change %1 rad (%2°)")
+                     .arg(locale.toString(m.dheading, 'f', 3), locale.toString(m.dheading * 180.0 / std::numbers::pi, 'f', 1))
+              << tr("Eq. 4.1 so far: %1 (a = 1, b = 2, module lengths)")
+                     .arg(locale.toString(taskFitness(m_task, m, FitnessWeights{}, module), 'f', 3))
+              << tr("grid: fine lines 1 module length (%1 m), bold lines 1 m").arg(locale.toString(module));
+    }
     const QFontMetrics fm(font());
     int textWidth = 0;
     for (const QString &line : lines)

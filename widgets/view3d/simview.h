@@ -4,6 +4,7 @@
 #include "gait/gait.h"
 #include "render/camera.h"
 #include "sim/failurescenario.h"
+#include "livemeasurement.h"
 #include "simscene.h"
 
 #include <QImage>
@@ -92,6 +93,11 @@ public:
     QAction *stepAction() const { return m_stepAction; }
     QAction *restartAction() const { return m_restartAction; }
     QAction *followAction() const { return m_followAction; }
+    // The centre's trail and the read-outs of distance, heading and Eq. 4.1
+    // as the gait plays (M toggles them).
+    QAction *measureAction() const { return m_measureAction; }
+    const LiveMeasurement &measurement() const { return m_measurement; }
+    bool showsMeasurements() const { return m_showMeasurements; }
     QAction *resetCameraAction() const { return m_resetCameraAction; }
 
     // Best-so-far gait of a running optimization; nullopt returns to the
@@ -158,6 +164,7 @@ private:
     void frameRobot(const WorldSnapshot &pose);
     void pan(QPointF delta);
     void paintHud(QPainter &painter) const;
+    void paintTrail(QPainter &painter) const;
     void paintMessage(QPainter &painter, const QString &text, bool cover) const;
 
     QPointer<StudioDocument> m_document;
@@ -197,6 +204,9 @@ private:
     QAction *m_restartAction = nullptr;
     QAction *m_followAction = nullptr;
     QAction *m_resetCameraAction = nullptr;
+    QAction *m_measureAction = nullptr;
+    LiveMeasurement m_measurement;
+    bool m_showMeasurements = true;
 };
 
 } // namespace loco

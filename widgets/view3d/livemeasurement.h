@@ -1,0 +1,41 @@
+#pragma once
+
+#include "fitness/task.h"
+#include "sim/worldsnapshot.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace loco {
+
+// What the live view measures as the gait plays, from the frames it shows:
+// the trail of the organism's centre (mean of the module centres, as
+// Eq. 4.1 measures displacement), the displacement and the unwrapped
+// heading change since the loop started. A frame earlier than the last one
+// (the loop restarted, a new scene) starts again.
+class LiveMeasurement final
+{
+public:
+    void reset();
+    void add(const WorldSnapshot &snapshot);
+
+    bool isEmpty() const { return m_start.empty(); }
+    const std::vector<Eigen::Vector3d> &trail() const { return m_trail; }
+    // Since the first frame of this loop, in metres and radians.
+    const Motion &motion() const { return m_motion; }
+    double seconds() const { return m_lastTime - m_startTime; }
+
+private:
+    std::vector<Eigen::Vector3d> m_start; // module centres at the loop's first frame
+    std::vector<Eigen::Vector3d> m_trail;
+    Motion m_motion;
+    double m_heading = 0; // unwrapped
+    double m_startTime = 0;
+    double m_lastTime = 0;
+};
+
+// Module centres (the mean of each module's boxes), by module id.
+std::vector<Eigen::Vector3d> moduleCentres(const WorldSnapshot &snapshot);
+
+} // namespace loco

@@ -435,7 +435,7 @@ void TestSimView::playbackBarDrivesTheView()
           view->framesPerSecond());
 
     const auto buttons = bar->findChildren<QToolButton *>();
-    QCOMPARE(buttons.size(), 6); // play, step, restart, follow, reset camera, measure
+    QCOMPARE(buttons.size(), 5); // play, step, restart, follow, measure (reset camera: the main toolbar)
     for (QToolButton *b : buttons)
         QVERIFY(!b->toolTip().isEmpty());
     view->playAction()->trigger();

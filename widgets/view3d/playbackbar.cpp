@@ -33,13 +33,19 @@ PlaybackBar::PlaybackBar(SimView *view, QWidget *parent) : QWidget(parent), m_vi
     button(view->restartAction(), Qt::ToolButtonIconOnly);
     m_speed = new QComboBox(this);
     m_speed->setFocusPolicy(Qt::ClickFocus); // arrows keep stepping the view
+    // As narrow as "10×": the longest entry ("As fast as possible") shows in
+    // the popup, and the bar leaves room for the docks at 1366 pixels.
+    m_speed->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_speed->setMinimumContentsLength(5);
     for (const double speed : SimView::speeds())
         m_speed->addItem(QString(), speed);
     layout->addWidget(m_speed);
     layout->addStretch(1);
+    // Reset camera lives in the main toolbar (and on R): the bar stays
+    // narrow enough for the docks beside the view at 1366 pixels.
     button(view->followAction(), Qt::ToolButtonTextOnly);
-    button(view->resetCameraAction(), Qt::ToolButtonTextOnly);
     button(view->measureAction(), Qt::ToolButtonTextOnly);
+    addAction(view->resetCameraAction());
 
     connect(m_speed, &QComboBox::activated, this, [this](int index) {
         m_view->setSpeed(m_speed->itemData(index).toDouble());

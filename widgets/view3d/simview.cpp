@@ -628,7 +628,12 @@ void SimView::paintHud(QPainter &painter) const
     };
     if (m_showMeasurements && !m_measurement.isEmpty()) {
         // What Eq. 4.1 scores, with the thesis's weights, since the loop began.
-        const Motion &m = m_measurement.motion();
+        // No "-0.000": what rounds to zero reads as zero.
+        const auto shown = [](double v) { return std::abs(v) < 5e-4 ? 0.0 : v; };
+        Motion m = m_measurement.motion();
+        m.dx = shown(m.dx);
+        m.dy = shown(m.dy);
+        m.dheading = shown(m.dheading);
         const double module = m_waveConfig.moduleSize;
         lines << tr("Δx %1 m = %2 module lengths · Δy %3 m")
                      .arg(locale.toString(m.dx, 'f', 3), locale.toString(m.dx / module, 'f', 2),

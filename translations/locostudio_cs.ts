@@ -271,6 +271,49 @@
     </message>
 </context>
 <context>
+    <name>loco::DocumentExports</name>
+    <message>
+        <source>The robot is not valid yet.</source>
+        <translation>Robot zatím není platný.</translation>
+    </message>
+    <message>
+        <source>Choose a gait in the Gaits dock first.</source>
+        <translation>Nejprve vyberte chůzi v panelu Chůze.</translation>
+    </message>
+    <message>
+        <source>The current gait was made for another robot.</source>
+        <translation>Aktuální chůze byla vytvořena pro jiného robota.</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>Exportováno: %1</translation>
+    </message>
+    <message>
+        <source>Export robot as URDF</source>
+        <translation>Exportovat robota jako URDF</translation>
+    </message>
+    <message>
+        <source>URDF robots (*.urdf);;All files (*)</source>
+        <translation>Roboti URDF (*.urdf);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <source>Export gait as firmware C</source>
+        <translation>Exportovat chůzi jako firmware v C</translation>
+    </message>
+    <message>
+        <source>C sources (*.c);;All files (*)</source>
+        <translation>Zdrojové soubory C (*.c);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <source>Export gait file</source>
+        <translation>Exportovat soubor chůze</translation>
+    </message>
+    <message>
+        <source>Gaits (*.json);;All files (*)</source>
+        <translation>Chůze (*.json);;Všechny soubory (*)</translation>
+    </message>
+</context>
+<context>
     <name>loco::DocumentFiles</name>
     <message>
         <source>Cannot open project</source>
@@ -586,6 +629,22 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Playing %1 — %2.</source>
         <translation>Přehrává se %1 — %2.</translation>
+    </message>
+    <message>
+        <source>Make module %1 healthy</source>
+        <translation>Uzdravit modul %1</translation>
+    </message>
+    <message>
+        <source>Mark module %1 %2</source>
+        <translation>Označit modul %1: %2</translation>
+    </message>
+    <message>
+        <source>Make every module healthy</source>
+        <translation>Uzdravit všechny moduly</translation>
+    </message>
+    <message>
+        <source>Play failure scenario %1</source>
+        <translation>Přehrát scénář poruch %1</translation>
     </message>
 </context>
 <context>
@@ -1170,6 +1229,34 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>%1 (in %2)</source>
         <translation>%1 (v %2)</translation>
+    </message>
+    <message>
+        <source>The robot for ROS and MuJoCo, as loco export urdf writes it</source>
+        <translation>Robot pro ROS a MuJoCo, jak jej zapisuje loco export urdf</translation>
+    </message>
+    <message>
+        <source>The gait&apos;s CPG as one C99 file for module firmware, as loco export c writes it</source>
+        <translation>CPG chůze jako jeden soubor C99 pro firmware modulů, jak jej zapisuje loco export c</translation>
+    </message>
+    <message>
+        <source>The gait as a JSON file for loco and other projects</source>
+        <translation>Chůze jako soubor JSON pro loco a jiné projekty</translation>
+    </message>
+    <message>
+        <source>&amp;Export</source>
+        <translation>&amp;Export</translation>
+    </message>
+    <message>
+        <source>Robot as &amp;URDF…</source>
+        <translation>Robot jako &amp;URDF…</translation>
+    </message>
+    <message>
+        <source>Current Gait as &amp;Firmware C…</source>
+        <translation>Aktuální chůze jako &amp;firmware v C…</translation>
+    </message>
+    <message>
+        <source>Current &amp;Gait File…</source>
+        <translation>Soubor aktuální &amp;chůze…</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,7 @@
 add_library(locostudio_ui STATIC
   mainwindow.h mainwindow.cpp
   documentfiles.h documentfiles.cpp
+  documentexports.h documentexports.cpp
   recoverystore.h recoverystore.cpp
   recentfiles.h recentfiles.cpp
   languageswitcher.h languageswitcher.cpp

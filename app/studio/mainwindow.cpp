@@ -10,6 +10,7 @@
 #include "hardware/hardwarepanel.h"
 #include "clip/clipexportdialog.h"
 #include "render/clipencoder.h"
+#include "documentexports.h"
 #include "documentfiles.h"
 #include "languageswitcher.h"
 #include "optimizer/optimizationjob.h"
@@ -212,6 +213,13 @@ void MainWindow::createActions()
     m_restartAction = action("media-skip-backward", QKeySequence(Qt::CTRL | Qt::Key_Home), [this] { m_view->restart(); });
     m_resetCameraAction = action("zoom-original", QKeySequence(Qt::CTRL | Qt::Key_0), [this] { m_view->resetCamera(); });
     m_exportClipAction = action("video-x-generic", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E), [this] { exportClip(); });
+    m_exports = new DocumentExports(m_document, this);
+    m_exportUrdfAction = action("document-export", QKeySequence(), [this] { m_exports->chooseAndExportUrdf(); });
+    m_exportFirmwareAction = action("text-x-csrc", QKeySequence(), [this] { m_exports->chooseAndExportFirmware(); });
+    m_exportGaitAction = action("document-save-as", QKeySequence(), [this] { m_exports->chooseAndExportGait(); });
+    m_exportUrdfAction->setObjectName(QStringLiteral("exportUrdfAction"));
+    m_exportFirmwareAction->setObjectName(QStringLiteral("exportFirmwareAction"));
+    m_exportGaitAction->setObjectName(QStringLiteral("exportGaitAction"));
 
     m_aboutAction = action("help-about", QKeySequence::HelpContents, [this] { showAbout(); });
     m_aboutAction->setMenuRole(QAction::AboutRole);
@@ -238,6 +246,8 @@ void MainWindow::createMenusAndToolbar()
     m_recentMenu = m_fileMenu->addMenu(QString());
     m_fileMenu->addSeparator();
     m_fileMenu->addActions({m_saveAction, m_saveAsAction});
+    m_exportMenu = m_fileMenu->addMenu(QString());
+    m_exportMenu->addActions({m_exportUrdfAction, m_exportFirmwareAction, m_exportGaitAction});
     m_fileMenu->addSeparator();
     m_fileMenu->addAction(m_quitAction);
 
@@ -319,8 +329,24 @@ void MainWindow::connectPanels()
     connect(m_files, &DocumentFiles::statusMessage, statusBar(), &QStatusBar::showMessage);
     connect(m_document->undoStack(), &QUndoStack::cleanChanged, this, [this](bool clean) { setWindowModified(!clean); });
     connect(m_document, &StudioDocument::organismChanged, this, &MainWindow::updateTitle);
-    connect(m_document, &StudioDocument::failuresChanged, m_document, &StudioDocument::markModified);
+    for (auto changed : {&StudioDocument::organismChanged, &StudioDocument::gaitsChanged})
+        connect(m_document, changed, this, &MainWindow::updateExportActions);
+    connect(m_document, &StudioDocument::currentGaitChanged, this, &MainWindow::updateExportActions);
+    connect(m_exports, &DocumentExports::statusMessage, statusBar(), &QStatusBar::showMessage);
+    // Failure edits go through the undo stack, which keeps the dirty flag.
     connect(m_document, &StudioDocument::gaitsChanged, this, &MainWindow::updateTitle);
+}
+
+// Enabled when there is something to export; the tooltip says why not.
+void MainWindow::updateExportActions()
+{
+    const QString noUrdf = m_exports->whyNoUrdf(), noGait = m_exports->whyNoGait();
+    m_exportUrdfAction->setEnabled(noUrdf.isEmpty());
+    m_exportUrdfAction->setToolTip(noUrdf.isEmpty() ? tr("The robot for ROS and MuJoCo, as loco export urdf writes it") : noUrdf);
+    for (QAction *a : {m_exportFirmwareAction, m_exportGaitAction})
+        a->setEnabled(noGait.isEmpty());
+    m_exportFirmwareAction->setToolTip(noGait.isEmpty() ? tr("The gait's CPG as one C99 file for module firmware, as loco export c writes it") : noGait);
+    m_exportGaitAction->setToolTip(noGait.isEmpty() ? tr("The gait as a JSON file for loco and other projects") : noGait);
 }
 
 void MainWindow::updateUndoTexts()
@@ -361,6 +387,11 @@ void MainWindow::retranslateUi()
     m_resetCameraAction->setText(tr("Reset &Camera"));
     m_resetCameraAction->setToolTip(tr("Frame the robot again (Ctrl+0)"));
     m_exportClipAction->setText(tr("Export &Clip…"));
+    m_exportMenu->setTitle(tr("&Export"));
+    m_exportUrdfAction->setText(tr("Robot as &URDF…"));
+    m_exportFirmwareAction->setText(tr("Current Gait as &Firmware C…"));
+    m_exportGaitAction->setText(tr("Current &Gait File…"));
+    updateExportActions();
     m_exportClipAction->setToolTip(ClipEncoder::isAvailable()
                                        ? tr("Save the gait in the view as an animated GIF or MP4 (Ctrl+Shift+E)")
                                        : tr("Exporting clips needs ffmpeg: install Debian's ffmpeg package"));

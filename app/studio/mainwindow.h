@@ -22,6 +22,7 @@ class LanguageSwitcher;
 class OptimizerPanel;
 class OrganismEditor;
 class ParameterEditor;
+class DocumentExports;
 class DocumentFiles;
 class ProgressPlot;
 class RecentFiles;
@@ -60,6 +61,7 @@ public:
     SignalsPlot *signalsPlot() const { return m_signals; }
     HardwarePanel *hardwarePanel() const { return m_hardware; }
     DocumentFiles *files() const { return m_files; }
+    DocumentExports *exports() const { return m_exports; }
     QString currentFile() const;
 
     // Where this window's crash-recovery copy goes, with no store (tests).
@@ -88,6 +90,7 @@ private:
     void updateTitle();
     void resetDocks();
     void updateUndoTexts();
+    void updateExportActions();
     void reloadFromProject();
     void exportClip();
     void showAbout();
@@ -149,6 +152,11 @@ private:
     QAction *m_restartAction = nullptr;
     QAction *m_resetCameraAction = nullptr;
     QAction *m_exportClipAction = nullptr;
+    QMenu *m_exportMenu = nullptr;
+    QAction *m_exportUrdfAction = nullptr;
+    QAction *m_exportFirmwareAction = nullptr;
+    QAction *m_exportGaitAction = nullptr;
+    DocumentExports *m_exports = nullptr;
     QAction *m_aboutAction = nullptr;
     QAction *m_aboutQtAction = nullptr;
     QAction *m_englishAction = nullptr;

@@ -20,6 +20,7 @@
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QTest>
+#include <QUndoStack>
 
 #include <cmath>
 #include <numbers>
@@ -90,6 +91,37 @@ private Q_SLOTS:
         QVERIFY(reset);
         reset->click();
         QVERIFY(doc.failures().isHealthy());
+    }
+
+    void failureEditsAreUndoable()
+    {
+        StudioDocument doc;
+        doc.setOrganism(robot("snake5"));
+        FailurePanel panel(&doc);
+        QUndoStack *stack = doc.undoStack();
+        panel.cycleFailure(2);
+        QCOMPARE(doc.failures().toString(), std::string("2:stuck=0"));
+        QCOMPARE(stack->count(), 1);
+        QCOMPARE(stack->undoText(), QStringLiteral("Mark module 2 stuck"));
+        QVERIFY(!stack->isClean());
+        // Turning the angle is one step, however many values it passes.
+        for (const double angle : {0.1, 0.2, 0.3})
+            panel.valueEditor(2)->setValue(angle);
+        QCOMPARE(stack->count(), 2);
+        QCOMPARE(doc.failures().failure(2).value, 0.3);
+        stack->undo();
+        QCOMPARE(doc.failures().failure(2).value, 0.0);
+        stack->undo();
+        QVERIFY(doc.failures().isHealthy());
+        QVERIFY(stack->isClean());
+        stack->redo();
+        QCOMPARE(doc.failures().toString(), std::string("2:stuck=0"));
+        // Reset all is one step too.
+        panel.cycleFailure(4);
+        panel.resetAll();
+        QVERIFY(doc.failures().isHealthy());
+        stack->undo();
+        QCOMPARE(doc.failures().toString(), std::string("2:stuck=0,4:stuck=0"));
     }
 
     void tableEditsSetAngleAndFraction()

@@ -1,6 +1,10 @@
 // The studio's first window, driven offscreen: open a robot, refuse a bad
 // file without losing the robot, recent files, and live language switching.
+#include "documentexports.h"
 #include "documentfiles.h"
+#include "export/cfirmwarewriter.h"
+#include "export/urdfwriter.h"
+#include "failures/wavegait.h"
 #include "languageswitcher.h"
 #include "editor/setcellscommand.h"
 #include "organism/gridfile.h"
@@ -236,9 +240,7 @@ private Q_SLOTS:
             MainWindow window(*m_settings, languages);
             QVERIFY(window.openFile(robot("snake5.grid")));
             QVERIFY(!window.isWindowModified());
-            FailureScenario stuck;
-            stuck.set(3, {ModuleHealth::Stuck, 0.0});
-            window.document()->setFailures(stuck);
+            window.failurePanel()->cycleFailure(3); // healthy → stuck at 0, as Ctrl+click does
             QVERIFY(window.isWindowModified());
             QVERIFY(window.windowTitle().contains(QStringLiteral("[*]")));
             QVERIFY(window.saveProjectAs(project));
@@ -436,6 +438,43 @@ private Q_SLOTS:
         QVERIFY(window.openFile(robot("cross.grid")));
         QVERIFY(window.saveProjectAs(m_dir.filePath(QStringLiteral("other.locoproj"))));
         QCOMPARE(window.document()->name(), QStringLiteral("cross"));
+    }
+
+    void exportsFromTheFileMenuMatchTheCommandLine()
+    {
+        LanguageSwitcher languages;
+        MainWindow window(*m_settings, languages);
+        QVERIFY(window.openFile(robot("snake5.grid")));
+        auto *urdf = window.findChild<QAction *>(QStringLiteral("exportUrdfAction"));
+        auto *firmware = window.findChild<QAction *>(QStringLiteral("exportFirmwareAction"));
+        auto *gaitFile = window.findChild<QAction *>(QStringLiteral("exportGaitAction"));
+        QVERIFY(urdf && firmware && gaitFile);
+        QVERIFY(urdf->isEnabled());
+        QVERIFY(!firmware->isEnabled() && !gaitFile->isEnabled()); // no gait yet
+        QVERIFY(firmware->toolTip().contains(QStringLiteral("Gaits dock")));
+
+        const auto read = [](const QString &path) {
+            QFile f(path);
+            return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+        };
+        const QString urdfPath = m_dir.filePath(QStringLiteral("snake5.urdf"));
+        QVERIFY(window.exports()->exportUrdf(urdfPath).isEmpty());
+        QCOMPARE(read(urdfPath), QByteArray::fromStdString(organismToUrdf(*window.document()->organism())));
+        QVERIFY(!window.exports()->exportGait(m_dir.filePath(QStringLiteral("none.json"))).isEmpty());
+
+        const Gait wave = travellingWaveGait(*window.document()->organism());
+        window.document()->setCurrentGait(window.document()->addGait({QStringLiteral("wave"), wave}));
+        QVERIFY(firmware->isEnabled() && gaitFile->isEnabled());
+        const QString cPath = m_dir.filePath(QStringLiteral("wave.c"));
+        QVERIFY(window.exports()->exportFirmware(cPath).isEmpty());
+        Error error;
+        QCOMPARE(read(cPath), QByteArray::fromStdString(*gaitToC(wave, "wave", error)));
+        const QString gaitPath = m_dir.filePath(QStringLiteral("wave.json"));
+        QVERIFY(window.exports()->exportGait(gaitPath).isEmpty());
+        const auto loaded = loadGaitFile(gaitPath.toStdString(), error);
+        QVERIFY(loaded);
+        QCOMPARE(loaded->parameters, wave.parameters);
+        QCOMPARE(loaded->organismHash, wave.organismHash);
     }
 
     void opensAGaitFileIntoTheProject()

@@ -5,6 +5,7 @@ target_sources(loco_widgets PRIVATE
   failuremapplot.h failuremapplot.cpp
   failurematrixcsv.h failurematrixcsv.cpp
   failurepanel.h failurepanel.cpp
+  setfailurescommand.h setfailurescommand.cpp
   gaittablemodel.h gaittablemodel.cpp
   gaittable.h gaittable.cpp
   parametereditor.h parametereditor.cpp

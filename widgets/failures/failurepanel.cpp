@@ -3,6 +3,7 @@
 #include "failurematrixjob.h"
 #include "failuremapplot.h"
 #include "failurematrixcsv.h"
+#include "setfailurescommand.h"
 #include "atomicfile.h"
 #include "modulepalette.h"
 #include "plot/plotexport.h"
@@ -262,9 +263,28 @@ void FailurePanel::setModuleFailure(int moduleId, ModuleFailure failure)
         failure.value = std::clamp(failure.value, 0.0, 1.0);
     else
         failure.value = 0;
+    const ModuleFailure before = m_document->failures().failure(moduleId);
+    if (before == failure)
+        return;
     FailureScenario scenario = m_document->failures();
     scenario.set(moduleId, failure);
-    m_document->setFailures(scenario);
+    // Turning a value is one step per module; a new state is a step of its own.
+    const bool valueOnly = before.health == failure.health && failure.health != ModuleHealth::Healthy;
+    const QString text = failure.health == ModuleHealth::Healthy
+                             ? tr("Make module %1 healthy").arg(moduleId)
+                             : tr("Mark module %1 %2").arg(moduleId).arg(stateName(failure.health));
+    m_document->undoStack()->push(new SetFailuresCommand(m_document, scenario, text, valueOnly ? moduleId : 0));
+}
+
+QString FailurePanel::stateName(ModuleHealth health)
+{
+    switch (health) {
+    case ModuleHealth::Stuck: return tr("stuck");
+    case ModuleHealth::Limp: return tr("limp");
+    case ModuleHealth::Weak: return tr("weak");
+    case ModuleHealth::Healthy: break;
+    }
+    return tr("healthy");
 }
 
 void FailurePanel::stateEdited(int moduleId, int comboIndex)
@@ -296,7 +316,8 @@ void FailurePanel::cycleFailure(int moduleId)
 
 void FailurePanel::resetAll()
 {
-    m_document->setFailures({});
+    if (!m_document->failures().isHealthy())
+        m_document->undoStack()->push(new SetFailuresCommand(m_document, {}, tr("Make every module healthy")));
 }
 
 bool FailurePanel::evaluateCombinations()
@@ -479,7 +500,10 @@ void FailurePanel::playScenario(int gait, int scenario)
     if (index >= 0 && index < static_cast<int>(gaits.size())
         && gaits[static_cast<std::size_t>(index)].name == m_matrix.gaitNames[static_cast<std::size_t>(gait)])
         m_document->setCurrentGait(index);
-    m_document->setFailures(m_matrix.scenarios[static_cast<std::size_t>(scenario)]);
+    const FailureScenario &chosen = m_matrix.scenarios[static_cast<std::size_t>(scenario)];
+    if (chosen != m_document->failures())
+        m_document->undoStack()->push(new SetFailuresCommand(
+            m_document, chosen, tr("Play failure scenario %1").arg(FailureMapPlot::scenarioLabel(chosen))));
     m_status->setText(tr("Playing %1 — %2.")
                           .arg(m_matrix.gaitNames[static_cast<std::size_t>(gait)],
                                FailureMapPlot::scenarioDescription(m_matrix.scenarios[static_cast<std::size_t>(scenario)])));

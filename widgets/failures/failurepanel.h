@@ -97,6 +97,7 @@ private:
     void abandonJob();
     void exportMatrix();
     void retranslate();
+    static QString stateName(ModuleHealth health);
     void showRobotFaults();
 
     StudioDocument *m_document;

@@ -1,0 +1,41 @@
+#include "setfailurescommand.h"
+
+namespace loco {
+
+namespace {
+constexpr int kCommandId = 0x0fa11ed; // any constant unique among the studio's commands
+} // namespace
+
+SetFailuresCommand::SetFailuresCommand(StudioDocument *document, FailureScenario after, const QString &text,
+                                       int mergeModule)
+    : QUndoCommand(text), m_document(document), m_before(document->failures()), m_after(std::move(after)),
+      m_mergeModule(mergeModule)
+{
+}
+
+void SetFailuresCommand::undo()
+{
+    m_document->setFailures(m_before);
+}
+
+void SetFailuresCommand::redo()
+{
+    m_document->setFailures(m_after);
+}
+
+int SetFailuresCommand::id() const
+{
+    return m_mergeModule > 0 ? kCommandId : -1;
+}
+
+bool SetFailuresCommand::mergeWith(const QUndoCommand *other)
+{
+    const auto *next = dynamic_cast<const SetFailuresCommand *>(other);
+    if (!next || next->m_mergeModule != m_mergeModule || next->m_document != m_document)
+        return false;
+    m_after = next->m_after;
+    setObsolete(m_after == m_before);
+    return true;
+}
+
+} // namespace loco

@@ -1258,6 +1258,46 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Current &amp;Gait File…</source>
         <translation>Soubor aktuální &amp;chůze…</translation>
     </message>
+    <message>
+        <source>LocoStudio &amp;User Guide</source>
+        <translation>&amp;Uživatelská příručka LocoStudia</translation>
+    </message>
+    <message>
+        <source>A short guide to the studio (F1)</source>
+        <translation>Krátký průvodce studiem (F1)</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Organism&lt;/b&gt;: draw the robot on the grid (left click places, right click erases, R rotates) or pick a shape from the library below.</source>
+        <translation>&lt;b&gt;Organismus&lt;/b&gt;: nakreslete robota na mřížku (levé tlačítko umisťuje, pravé maže, R otáčí) nebo vyberte tvar z knihovny níže.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Optimizer&lt;/b&gt;: tune the CPG&apos;s parameters with PSO, GA, their fitness-estimation variants, CMA-ES or the hybrid. The best gait lands in the Gaits dock.</source>
+        <translation>&lt;b&gt;Optimalizátor&lt;/b&gt;: laďte parametry CPG metodami PSO, GA, jejich variantami s odhadem fitness, CMA-ES nebo hybridem. Nejlepší chůze přibude v panelu Chůze.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Failures&lt;/b&gt;: mark modules stuck, limp or weak; evaluate every combination of at most K stuck modules into the failure map; train for the current failures.</source>
+        <translation>&lt;b&gt;Poruchy&lt;/b&gt;: označte moduly jako zaseknuté, bez síly nebo slabé; vyhodnoťte každou kombinaci nejvýše K zaseknutých modulů do mapy poruch; trénujte pro aktuální poruchy.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Gaits&lt;/b&gt;: the project&apos;s gaits and their parameters; the selected one plays in the 3D view and is the one pushed to a robot.</source>
+        <translation>&lt;b&gt;Chůze&lt;/b&gt;: chůze projektu a jejich parametry; vybraná se přehrává ve 3D pohledu a nahrává se do robota.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Hardware&lt;/b&gt;: connect to a robot, push the selected gait, start, stop, emergency-stop (Esc) and compare its telemetry with the simulation.</source>
+        <translation>&lt;b&gt;Hardware&lt;/b&gt;: připojte robota, nahrajte vybranou chůzi, spusťte, zastavte, nouzově zastavte (Esc) a porovnejte jeho telemetrii se simulací.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Progress&lt;/b&gt;: best and mean fitness of every run by true evaluations.</source>
+        <translation>&lt;b&gt;Průběh&lt;/b&gt;: nejlepší a průměrná fitness každého běhu podle skutečných vyhodnocení.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Signals&lt;/b&gt;: each module&apos;s target and actual hinge angle over time, with their spectra and the highest frequency the hinge can follow.</source>
+        <translation>&lt;b&gt;Signály&lt;/b&gt;: cílový a skutečný úhel kloubu každého modulu v čase, s jejich spektry a nejvyšší frekvencí, kterou kloub zvládne sledovat.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;3D view&lt;/b&gt;: the robot in the physics simulation. Drag to orbit, wheel to zoom, Space to play; M shows its trail and the distance, heading and fitness read-outs; Ctrl+click or right-click a module to fail it.</source>
+        <translation>&lt;b&gt;3D pohled&lt;/b&gt;: robot ve fyzikální simulaci. Tažením otáčíte, kolečkem přibližujete, mezerníkem spouštíte; M zobrazí stopu a údaje o vzdálenosti, směru a fitness; Ctrl+klik nebo pravé tlačítko na modulu ho porouchá.</translation>
+    </message>
 </context>
 <context>
     <name>loco::OptimizationForm</name>
@@ -2585,6 +2625,13 @@ Organismus: %4 (%5)</translation>
     <message>
         <source>Could not write %1.</source>
         <translation>Soubor %1 nelze zapsat.</translation>
+    </message>
+</context>
+<context>
+    <name>loco::UserGuide</name>
+    <message>
+        <source>LocoStudio User Guide</source>
+        <translation>Uživatelská příručka LocoStudia</translation>
     </message>
 </context>
 <context>

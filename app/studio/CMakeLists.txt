@@ -6,6 +6,7 @@ add_library(locostudio_ui STATIC
   recoverystore.h recoverystore.cpp
   recentfiles.h recentfiles.cpp
   languageswitcher.h languageswitcher.cpp
+  userguide.h userguide.cpp
 )
 target_include_directories(locostudio_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(locostudio_ui PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -15,6 +16,11 @@ qt_add_resources(locostudio_ui "studio_icons"
   PREFIX "/icons"
   BASE "${PROJECT_SOURCE_DIR}/resources/icons"
   FILES "${PROJECT_SOURCE_DIR}/resources/icons/locostudio.svg")
+# The user guide (F1), in each language, from docs/guide/.
+qt_add_resources(locostudio_ui "studio_help"
+  PREFIX "/help"
+  BASE "${PROJECT_SOURCE_DIR}/docs/guide"
+  FILES "${PROJECT_SOURCE_DIR}/docs/guide/user-guide.en.md" "${PROJECT_SOURCE_DIR}/docs/guide/user-guide.cs.md")
 
 # Czech is complete; lupdate scans core, widgets and the studio. The .qm files
 # are embedded under :/i18n.

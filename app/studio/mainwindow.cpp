@@ -13,6 +13,7 @@
 #include "documentexports.h"
 #include "documentfiles.h"
 #include "languageswitcher.h"
+#include "userguide.h"
 #include "optimizer/optimizationjob.h"
 #include "optim/optimizationrequest.h"
 #include "optimizer/optimizerpanel.h"
@@ -43,6 +44,7 @@
 #include <QToolBar>
 #include <QUndoStack>
 #include <QVBoxLayout>
+#include <QWhatsThis>
 
 #include <algorithm>
 
@@ -221,7 +223,10 @@ void MainWindow::createActions()
     m_exportFirmwareAction->setObjectName(QStringLiteral("exportFirmwareAction"));
     m_exportGaitAction->setObjectName(QStringLiteral("exportGaitAction"));
 
-    m_aboutAction = action("help-about", QKeySequence::HelpContents, [this] { showAbout(); });
+    m_guideAction = action("help-contents", QKeySequence::HelpContents, [this] { showUserGuide(); });
+    m_guideAction->setObjectName(QStringLiteral("userGuideAction"));
+    m_whatsThisAction = QWhatsThis::createAction(this);
+    m_aboutAction = action("help-about", QKeySequence(), [this] { showAbout(); });
     m_aboutAction->setMenuRole(QAction::AboutRole);
     m_aboutQtAction = new QAction(this);
     m_aboutQtAction->setMenuRole(QAction::AboutQtRole);
@@ -268,6 +273,8 @@ void MainWindow::createMenusAndToolbar()
     m_languageMenu->addActions(m_languageGroup->actions());
 
     m_helpMenu = menuBar()->addMenu(QString());
+    m_helpMenu->addActions({m_guideAction, m_whatsThisAction});
+    m_helpMenu->addSeparator();
     m_helpMenu->addActions({m_aboutAction, m_aboutQtAction});
 
     m_toolbar = addToolBar(QString());
@@ -400,6 +407,31 @@ void MainWindow::retranslateUi()
     m_englishAction->setText(tr("English"));
     m_czechAction->setText(tr("Čeština"));
     m_helpMenu->setTitle(tr("&Help"));
+    m_guideAction->setText(tr("LocoStudio &User Guide"));
+    m_guideAction->setToolTip(tr("A short guide to the studio (F1)"));
+    if (m_guide)
+        m_guide->showLanguage(m_languages.language());
+    // Shift+F1, then a click on a dock: what it is for.
+    const std::pair<QDockWidget *, QString> whatsThis[] = {
+        {m_organismDock, tr("<b>Organism</b>: draw the robot on the grid (left click places, right click "
+                            "erases, R rotates) or pick a shape from the library below.")},
+        {m_optimizerDock, tr("<b>Optimizer</b>: tune the CPG's parameters with PSO, GA, their fitness-estimation "
+                             "variants, CMA-ES or the hybrid. The best gait lands in the Gaits dock.")},
+        {m_failuresDock, tr("<b>Failures</b>: mark modules stuck, limp or weak; evaluate every combination of at "
+                            "most K stuck modules into the failure map; train for the current failures.")},
+        {m_gaitsDock, tr("<b>Gaits</b>: the project's gaits and their parameters; the selected one plays "
+                         "in the 3D view and is the one pushed to a robot.")},
+        {m_hardwareDock, tr("<b>Hardware</b>: connect to a robot, push the selected gait, start, stop, "
+                            "emergency-stop (Esc) and compare its telemetry with the simulation.")},
+        {m_progressDock, tr("<b>Progress</b>: best and mean fitness of every run by true evaluations.")},
+        {m_signalsDock, tr("<b>Signals</b>: each module's target and actual hinge angle over time, with "
+                           "their spectra and the highest frequency the hinge can follow.")},
+    };
+    for (const auto &[dock, text] : whatsThis)
+        dock->widget()->setWhatsThis(text);
+    m_view->setWhatsThis(tr("<b>3D view</b>: the robot in the physics simulation. Drag to orbit, wheel to zoom, "
+                            "Space to play; M shows its trail and the distance, heading and fitness read-outs; "
+                            "Ctrl+click or right-click a module to fail it."));
     m_aboutAction->setText(tr("&About LocoStudio"));
     m_aboutQtAction->setText(tr("About &Qt"));
     m_toolbar->setWindowTitle(tr("Main Toolbar"));
@@ -580,6 +612,15 @@ void MainWindow::exportClip()
     connect(&dialog, &ClipExportDialog::exported, this,
             [this](const QString &file) { statusBar()->showMessage(tr("Saved the clip %1").arg(file), 6000); });
     dialog.exec();
+}
+
+void MainWindow::showUserGuide()
+{
+    if (!m_guide)
+        m_guide = new UserGuide(this);
+    m_guide->showLanguage(m_languages.language());
+    m_guide->show();
+    m_guide->raise();
 }
 
 void MainWindow::showAbout()

@@ -23,6 +23,7 @@ class OptimizerPanel;
 class OrganismEditor;
 class ParameterEditor;
 class DocumentExports;
+class UserGuide;
 class DocumentFiles;
 class ProgressPlot;
 class RecentFiles;
@@ -91,6 +92,7 @@ private:
     void resetDocks();
     void updateUndoTexts();
     void updateExportActions();
+    void showUserGuide();
     void reloadFromProject();
     void exportClip();
     void showAbout();
@@ -157,6 +159,9 @@ private:
     QAction *m_exportFirmwareAction = nullptr;
     QAction *m_exportGaitAction = nullptr;
     DocumentExports *m_exports = nullptr;
+    QAction *m_guideAction = nullptr;
+    QAction *m_whatsThisAction = nullptr;
+    UserGuide *m_guide = nullptr;
     QAction *m_aboutAction = nullptr;
     QAction *m_aboutQtAction = nullptr;
     QAction *m_englishAction = nullptr;

@@ -2,6 +2,7 @@
 // file without losing the robot, recent files, and live language switching.
 #include "documentexports.h"
 #include "documentfiles.h"
+#include "userguide.h"
 #include "export/cfirmwarewriter.h"
 #include "export/urdfwriter.h"
 #include "failures/wavegait.h"
@@ -22,6 +23,7 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QMenuBar>
@@ -203,6 +205,28 @@ private Q_SLOTS:
         QCOMPARE(shown.size(), 3); // the copy, snake3, lizard
         QVERIFY2(shown.at(0).contains(QDir::toNativeSeparators(m_dir.path())), qPrintable(shown.join('|')));
         QVERIFY2(shown.at(1).contains(QStringLiteral("snake3.grid (in ")), qPrintable(shown.join('|')));
+    }
+
+    void f1OpensTheUserGuideInTheStudiosLanguage()
+    {
+        LanguageSwitcher languages;
+        MainWindow window(*m_settings, languages);
+        auto *guideAction = window.findChild<QAction *>(QStringLiteral("userGuideAction"));
+        QVERIFY(guideAction);
+        QCOMPARE(guideAction->shortcut(), QKeySequence(QKeySequence::HelpContents));
+        guideAction->trigger();
+        auto *guide = window.findChild<UserGuide *>();
+        QVERIFY(guide && guide->isVisible());
+        QVERIFY(guide->markdown().startsWith(QStringLiteral("# LocoStudio user guide")));
+        QVERIFY(guide->markdown().contains(QStringLiteral("failure map")));
+        QVERIFY(languages.setLanguage(QStringLiteral("cs")));
+        QTRY_VERIFY(guide->markdown().startsWith(QStringLiteral("# Uživatelská příručka")));
+        QVERIFY(languages.setLanguage(QStringLiteral("en")));
+        QTRY_VERIFY(guide->markdown().startsWith(QStringLiteral("# LocoStudio user guide")));
+        // Every dock says what it is for (Shift+F1, then a click).
+        for (QDockWidget *dock : window.findChildren<QDockWidget *>())
+            QVERIFY2(!dock->widget()->whatsThis().isEmpty(), qPrintable(dock->objectName()));
+        QVERIFY(!window.simView()->whatsThis().isEmpty());
     }
 
     void switchesLanguageLive()

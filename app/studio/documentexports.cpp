@@ -101,14 +101,18 @@ void DocumentExports::chooseAndExportUrdf()
         finish(exportUrdf(path), path, tr("Export robot as URDF"));
 }
 
-void DocumentExports::chooseAndExportFirmware()
+QString DocumentExports::currentGaitName() const
 {
     const int index = m_document->currentGait();
-    const QString name = index >= 0 && index < static_cast<int>(m_document->gaits().size())
-                             ? m_document->gaits()[static_cast<std::size_t>(index)].name
-                             : QString();
+    return index >= 0 && index < static_cast<int>(m_document->gaits().size())
+               ? m_document->gaits()[static_cast<std::size_t>(index)].name
+               : QString();
+}
+
+void DocumentExports::chooseAndExportFirmware()
+{
     const QString path = QFileDialog::getSaveFileName(m_window, tr("Export gait as firmware C"),
-                                                      suggested(name, QStringLiteral(".c")),
+                                                      suggested(currentGaitName(), QStringLiteral(".c")),
                                                       tr("C sources (*.c);;All files (*)"));
     if (!path.isEmpty())
         finish(exportFirmware(path), path, tr("Export gait as firmware C"));
@@ -116,12 +120,8 @@ void DocumentExports::chooseAndExportFirmware()
 
 void DocumentExports::chooseAndExportGait()
 {
-    const int index = m_document->currentGait();
-    const QString name = index >= 0 && index < static_cast<int>(m_document->gaits().size())
-                             ? m_document->gaits()[static_cast<std::size_t>(index)].name
-                             : QString();
     const QString path = QFileDialog::getSaveFileName(m_window, tr("Export gait file"),
-                                                      suggested(name, QStringLiteral(".json")),
+                                                      suggested(currentGaitName(), QStringLiteral(".json")),
                                                       tr("Gaits (*.json);;All files (*)"));
     if (!path.isEmpty())
         finish(exportGait(path), path, tr("Export gait file"));

@@ -40,6 +40,7 @@ Q_SIGNALS:
 
 private:
     void finish(const QString &error, const QString &path, const QString &title);
+    QString currentGaitName() const;
 
     StudioDocument *m_document;
     QWidget *m_window;

@@ -23,12 +23,12 @@ std::string id(std::size_t index)
 
 // Appends "<prefix><i>_<j>" for all i, j != i, row-major.
 void appendPairs(std::vector<ParameterSpec> &specs, std::size_t m, const char *prefix,
-                 double lower, double upper)
+                 double lower, double upper, const char *unit)
 {
     for (std::size_t i = 0; i < m; ++i) {
         for (std::size_t j = 0; j < m; ++j) {
             if (j != i)
-                specs.push_back({prefix + id(i) + "_" + id(j), lower, upper});
+                specs.push_back({prefix + id(i) + "_" + id(j), lower, upper, unit});
         }
     }
 }
@@ -62,20 +62,20 @@ std::vector<ParameterSpec> cpgParameterSpecs(CpgKind kind, int moduleCount)
     specs.reserve(count);
     if (kind == CpgKind::Sine) {
         for (std::size_t i = 0; i < m; ++i) {
-            specs.push_back({"f" + id(i), 0.0, kSineMaxFrequency});
-            specs.push_back({"A" + id(i), 0.0, kMaxAngle});
-            specs.push_back({"phi" + id(i), 0.0, kTwoPi});
+            specs.push_back({"f" + id(i), 0.0, kSineMaxFrequency, "Hz"});
+            specs.push_back({"A" + id(i), 0.0, kMaxAngle, "rad"});
+            specs.push_back({"phi" + id(i), 0.0, kTwoPi, "rad"});
         }
         return specs;
     }
     for (std::size_t i = 0; i < m; ++i) {
-        specs.push_back({"f" + id(i), 0.0, kNonlinearMaxFrequency});
-        specs.push_back({"R" + id(i), 0.0, kMaxAngle});
-        specs.push_back({"theta0_" + id(i), 0.0, kTwoPi});
+        specs.push_back({"f" + id(i), 0.0, kNonlinearMaxFrequency, "Hz"});
+        specs.push_back({"R" + id(i), 0.0, kMaxAngle, "rad"});
+        specs.push_back({"theta0_" + id(i), 0.0, kTwoPi, "rad"});
     }
-    appendPairs(specs, m, "w", -1.0, 1.0);
+    appendPairs(specs, m, "w", -1.0, 1.0, "");
     if (kind != CpgKind::FbNonlinear)
-        appendPairs(specs, m, "phi", 0.0, kTwoPi);
+        appendPairs(specs, m, "phi", 0.0, kTwoPi, "rad");
     return specs;
 }
 

@@ -10,13 +10,15 @@
 
 namespace loco {
 
-// One optimizable parameter: its name as users see it ("f3", "w2_4", ...)
-// and its box bound from the thesis (4.2.3, 4.2.4).
+// One optimizable parameter: its name as users see it ("f3", "w2_4", ...),
+// its box bound from the thesis (4.2.3, 4.2.4) and its unit ("Hz", "rad";
+// empty for the dimensionless coupling weights).
 struct ParameterSpec
 {
     std::string name;
     double lower = 0;
     double upper = 0;
+    std::string unit;
 };
 
 // A CPG for m modules: produces one target hinge angle per module. Plain C++,

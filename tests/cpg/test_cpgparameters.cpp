@@ -52,6 +52,18 @@ TEST(CpgParameterSpecs, CountsMatchThesisFormulas)
     }
 }
 
+// Frequencies in Hz, angles and phases in radians, coupling weights without
+// a unit: what the studio writes next to each parameter.
+TEST(CpgParameterSpecs, EveryParameterHasItsUnit)
+{
+    for (CpgKind kind : kAllKinds)
+        for (const ParameterSpec &s : cpgParameterSpecs(kind, 3)) {
+            const char first = s.name.front();
+            const std::string expected = first == 'f' ? "Hz" : first == 'w' ? "" : "rad";
+            EXPECT_EQ(s.unit, expected) << s.name;
+        }
+}
+
 TEST(CpgParameterSpecs, EmptyForNoModules)
 {
     for (CpgKind kind : kAllKinds) {

@@ -147,8 +147,9 @@ private Q_SLOTS:
         QCOMPARE(editor.parameterCount(), 15);
         QTableWidget *table = editor.table();
         QCOMPARE(table->rowCount(), 15);
-        QCOMPARE(table->item(0, ParameterEditor::NameColumn)->text(), QStringLiteral("f1"));
-        QCOMPARE(table->item(1, ParameterEditor::NameColumn)->text(), QStringLiteral("A1"));
+        QCOMPARE(table->item(0, ParameterEditor::NameColumn)->text(), QStringLiteral("f1 (Hz)"));
+        QCOMPARE(table->item(1, ParameterEditor::NameColumn)->text(), QStringLiteral("A1 (rad)"));
+        QCOMPARE(table->item(2, ParameterEditor::NameColumn)->text(), QStringLiteral("phi1 (rad)"));
         QCOMPARE(table->item(1, ParameterEditor::UpperColumn)->text().toDouble(), 0.628319);
         QCOMPARE(editor.spec(1).upper, std::numbers::pi / 5);
         const double a1 = doc.gaits()[0].gait.parameters[1];

@@ -98,7 +98,10 @@ void ParameterEditor::loadCurrentGait()
             item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable);
             return item;
         };
-        m_table->setItem(row, NameColumn, readOnly(QString::fromStdString(s.name)));
+        // The unit next to the name: the value, lower and upper columns share it.
+        const QString name = QString::fromStdString(s.name);
+        m_table->setItem(row, NameColumn,
+                         readOnly(s.unit.empty() ? name : QStringLiteral("%1 (%2)").arg(name, QString::fromStdString(s.unit))));
         m_table->setItem(row, LowerColumn, readOnly(formatNumber(s.lower)));
         m_table->setItem(row, UpperColumn, readOnly(formatNumber(s.upper)));
         auto *value = new QTableWidgetItem;

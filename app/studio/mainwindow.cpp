@@ -110,6 +110,9 @@ MainWindow::MainWindow(QSettings &settings, LanguageSwitcher &languages, QWidget
 
 MainWindow::~MainWindow()
 {
+    // The document (a child) goes later with QWidget's children; its undo
+    // stack's last signals must not reach this half-destroyed window.
+    disconnect(m_document->undoStack(), nullptr, this, nullptr);
     delete m_recent;
 }
 

@@ -84,21 +84,18 @@ QString DocumentExports::exportGait(const QString &path) const
     return {};
 }
 
-void DocumentExports::finish(const QString &error, const QString &path, const QString &title)
+// Asks for a file (named after `name`), writes it with `write`, and says
+// what happened: every export of the menu goes this way.
+void DocumentExports::chooseAndExport(const QString &title, const QString &name, const QString &suffix,
+                                      const QString &filter, QString (DocumentExports::*write)(const QString &) const)
 {
-    if (!error.isEmpty())
+    const QString path = QFileDialog::getSaveFileName(m_window, title, suggested(name, suffix), filter);
+    if (path.isEmpty())
+        return;
+    if (const QString error = (this->*write)(path); !error.isEmpty())
         QMessageBox::warning(m_window, title, error);
     else
         Q_EMIT statusMessage(tr("Exported %1").arg(QDir::toNativeSeparators(path)), 6000);
-}
-
-void DocumentExports::chooseAndExportUrdf()
-{
-    const QString path = QFileDialog::getSaveFileName(m_window, tr("Export robot as URDF"),
-                                                      suggested(m_document->name(), QStringLiteral(".urdf")),
-                                                      tr("URDF robots (*.urdf);;All files (*)"));
-    if (!path.isEmpty())
-        finish(exportUrdf(path), path, tr("Export robot as URDF"));
 }
 
 QString DocumentExports::currentGaitName() const
@@ -109,22 +106,22 @@ QString DocumentExports::currentGaitName() const
                : QString();
 }
 
+void DocumentExports::chooseAndExportUrdf()
+{
+    chooseAndExport(tr("Export robot as URDF"), m_document->name(), QStringLiteral(".urdf"),
+                    tr("URDF robots (*.urdf);;All files (*)"), &DocumentExports::exportUrdf);
+}
+
 void DocumentExports::chooseAndExportFirmware()
 {
-    const QString path = QFileDialog::getSaveFileName(m_window, tr("Export gait as firmware C"),
-                                                      suggested(currentGaitName(), QStringLiteral(".c")),
-                                                      tr("C sources (*.c);;All files (*)"));
-    if (!path.isEmpty())
-        finish(exportFirmware(path), path, tr("Export gait as firmware C"));
+    chooseAndExport(tr("Export gait as firmware C"), currentGaitName(), QStringLiteral(".c"),
+                    tr("C sources (*.c);;All files (*)"), &DocumentExports::exportFirmware);
 }
 
 void DocumentExports::chooseAndExportGait()
 {
-    const QString path = QFileDialog::getSaveFileName(m_window, tr("Export gait file"),
-                                                      suggested(currentGaitName(), QStringLiteral(".json")),
-                                                      tr("Gaits (*.json);;All files (*)"));
-    if (!path.isEmpty())
-        finish(exportGait(path), path, tr("Export gait file"));
+    chooseAndExport(tr("Export gait file"), currentGaitName(), QStringLiteral(".json"),
+                    tr("Gaits (*.json);;All files (*)"), &DocumentExports::exportGait);
 }
 
 } // namespace loco

@@ -39,7 +39,8 @@ Q_SIGNALS:
     void statusMessage(const QString &message, int timeoutMs);
 
 private:
-    void finish(const QString &error, const QString &path, const QString &title);
+    void chooseAndExport(const QString &title, const QString &name, const QString &suffix, const QString &filter,
+                         QString (DocumentExports::*write)(const QString &) const);
     QString currentGaitName() const;
 
     StudioDocument *m_document;

@@ -210,10 +210,24 @@ std::optional<Error> saveGaitFile(const Gait &gait, const std::string &path)
     return std::nullopt;
 }
 
+bool gaitFitsOrganism(const Gait &gait, const Organism &organism)
+{
+    return !gait.organismHash.empty() && gait.organismHash == organism.contentHash()
+           && gait.parameters.size() == cpgParameterCount(gait.kind, organism.moduleCount());
+}
+
 std::optional<Error> checkGaitMatches(const Gait &gait, const Organism &organism, const std::string &gaitFile)
 {
-    if (gait.organismHash == organism.contentHash())
+    if (gaitFitsOrganism(gait, organism))
         return std::nullopt;
+    if (gait.organismHash.empty())
+        return Error{gaitFile, 0, 0, "this gait does not say which robot it was made for (no organism hash)"};
+    if (gait.organismHash == organism.contentHash())
+        return Error{gaitFile, 0, 0,
+                     "this gait has " + std::to_string(gait.parameters.size()) + " parameters; a "
+                         + std::string(cpgKindName(gait.kind)) + " CPG for '" + organism.name() + "' ("
+                         + std::to_string(organism.moduleCount()) + " modules) has "
+                         + std::to_string(cpgParameterCount(gait.kind, organism.moduleCount()))};
     return Error{gaitFile, 0, 0,
                  "this gait was made for robot '" + gait.organismName + "' (" + std::to_string(gait.moduleCount)
                      + " modules, hash " + gait.organismHash.substr(0, 12) + "), not for '" + organism.name()

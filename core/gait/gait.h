@@ -59,7 +59,16 @@ std::optional<Gait> gaitFromJson(std::string_view json, const std::string &fileN
 std::optional<Gait> loadGaitFile(const std::string &path, Error &error);
 std::optional<Error> saveGaitFile(const Gait &gait, const std::string &path); // atomic
 
-// Refuses a gait made for another organism, naming both.
+// The one rule for "this gait fits this organism", used by the CLI, the
+// robot and every view of the studio: the gait names the organism's content
+// hash and holds exactly the parameters its CPG has for the organism's
+// module count. A gait with an empty hash fits nothing: it does not say
+// which robot it was made for, and a parameter count that happens to match
+// is no evidence (gait files always carry a hash; only code builds gaits
+// without one).
+bool gaitFitsOrganism(const Gait &gait, const Organism &organism);
+
+// Refuses a gait that does not fit (gaitFitsOrganism), naming both robots.
 std::optional<Error> checkGaitMatches(const Gait &gait, const Organism &organism, const std::string &gaitFile);
 
 } // namespace loco

@@ -144,3 +144,28 @@ TEST(GaitFile, GaitForAnotherRobotIsRefusedNamingBoth)
     EXPECT_NE(error->message.find("'cross'"), std::string::npos) << error->message;
     EXPECT_NE(error->message.find("'s-shape'"), std::string::npos) << error->message;
 }
+
+// One rule for "fits": the CLI, the robot and the studio all ask
+// gaitFitsOrganism. The hash must name the organism and the parameter
+// count must be the CPG's for its module count; an empty hash fits nothing.
+TEST(GaitFile, FitsOnlyItsOwnOrganismWithItsOwnParameterCount)
+{
+    const Organism cross = robot("cross");
+    Gait gait = sampleGait();
+    EXPECT_TRUE(gaitFitsOrganism(gait, cross));
+    EXPECT_FALSE(gaitFitsOrganism(gait, robot("s-shape")));
+
+    Gait noHash = gait;
+    noHash.organismHash.clear();
+    EXPECT_FALSE(gaitFitsOrganism(noHash, cross));
+    const auto unnamed = checkGaitMatches(noHash, cross, "g.json");
+    ASSERT_TRUE(unnamed);
+    EXPECT_NE(unnamed->message.find("no organism hash"), std::string::npos) << unnamed->message;
+
+    Gait shortOne = gait;
+    shortOne.parameters.pop_back();
+    EXPECT_FALSE(gaitFitsOrganism(shortOne, cross));
+    const auto counted = checkGaitMatches(shortOne, cross, "g.json");
+    ASSERT_TRUE(counted);
+    EXPECT_NE(counted->message.find("parameters"), std::string::npos) << counted->message;
+}

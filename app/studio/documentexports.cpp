@@ -3,10 +3,9 @@
 #include "atomicfile.h"
 #include "export/cfirmwarewriter.h"
 #include "export/mjcfwriter.h"
-#include "failures/wavegait.h"
 #include "export/urdfwriter.h"
 #include "gait/gait.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 
 #include <QDir>
 #include <QFileDialog>
@@ -49,35 +48,38 @@ QString DocumentExports::whyNoUrdf() const
 QString DocumentExports::whyNoGait() const
 {
     // No gait chosen: the built-in travelling wave, as the view plays it.
-    const int index = m_document->currentGait();
-    if (!playedGait(*m_document))
+    const auto scene = m_document->playedScene();
+    if (!scene)
         return tr("The robot is not valid yet.");
-    if (index >= 0 && !m_document->gaitFits(index))
+    if (scene->refused)
         return tr("The current gait was made for another robot.");
     return {};
 }
 
+// The robot models take the played scene's physics (masses, limits, gains),
+// so the model behaves like what the view plays.
 QString DocumentExports::exportUrdf(const QString &path) const
 {
     if (const QString why = whyNoUrdf(); !why.isEmpty())
         return why;
-    return writeText(path, organismToUrdf(*m_document->organism()));
+    return writeText(path, organismToUrdf(*m_document->organism(), m_document->playedScene()->config));
 }
 
 QString DocumentExports::exportMjcf(const QString &path) const
 {
     if (const QString why = whyNoUrdf(); !why.isEmpty())
         return why;
-    return writeText(path, organismToMjcf(*m_document->organism()));
+    return writeText(path, organismToMjcf(*m_document->organism(), m_document->playedScene()->config));
 }
 
 QString DocumentExports::exportFirmware(const QString &path) const
 {
     if (const QString why = whyNoGait(); !why.isEmpty())
         return why;
-    const NamedGait named = *playedGait(*m_document);
+    const NamedGait named = m_document->playedScene()->gait;
     Error error;
-    // The gait's name records where it came from, as the file name does for the CLI.
+    // The gait's name records where it came from, as the file name does for
+    // the CLI; its config (LOCO_GAIT_DT) is the played scene's physics.
     const auto source = gaitToC(named.gait, named.name.toStdString(), error);
     if (!source)
         return QString::fromStdString(error.message);
@@ -88,7 +90,7 @@ QString DocumentExports::exportGait(const QString &path) const
 {
     if (const QString why = whyNoGait(); !why.isEmpty())
         return why;
-    const NamedGait named = *playedGait(*m_document);
+    const NamedGait named = m_document->playedScene()->gait;
     if (const auto error = saveGaitFile(named.gait, path.toStdString()))
         return QString::fromStdString(error->toString());
     return {};
@@ -110,8 +112,8 @@ void DocumentExports::chooseAndExport(const QString &title, const QString &name,
 
 QString DocumentExports::currentGaitName() const
 {
-    const auto played = playedGait(*m_document);
-    return played ? played->name : QString();
+    const auto scene = m_document->playedScene();
+    return scene ? scene->chosen().name : QString();
 }
 
 void DocumentExports::chooseAndExportUrdf()

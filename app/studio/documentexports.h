@@ -9,9 +9,11 @@ namespace loco {
 
 class StudioDocument;
 
-// File ▸ Export: the document's robot as URDF, its current gait as C99
-// firmware or as a gait file, with the same code the command line uses
-// (`loco export urdf`, `loco export c`, `loco optimize --out`).
+// File ▸ Export: the document's robot as URDF or MJCF, the gait that plays
+// as C99 firmware or as a gait file, with the same code the command line
+// uses (`loco export urdf`, `loco export c`, `loco optimize --out`). All of
+// it is the played scene (StudioDocument::playedScene): its gait, and its
+// physics in the models and in the firmware's LOCO_GAIT_DT.
 class DocumentExports final : public QObject
 {
     Q_OBJECT

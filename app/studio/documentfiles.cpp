@@ -1,13 +1,13 @@
 #include "documentfiles.h"
 
-#include "editor/griddraft.h"
-#include "failures/gaitcommands.h"
+#include "document/griddraft.h"
+#include "document/gaitcommands.h"
 #include "gait/gait.h"
 #include "organism/gridfile.h"
-#include "project/projectfile.h"
+#include "document/projectfile.h"
 #include "recentfiles.h"
 #include "recoverystore.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 #include "atomicfile.h"
 
 #include <QDateTime>
@@ -66,7 +66,6 @@ bool DocumentFiles::open(const QString &path)
             return false;
         }
         m_projectPath = QFileInfo(path).absoluteFilePath();
-        Q_EMIT projectLoaded();
     } else if (!openRobot(path)) {
         return false;
     }
@@ -93,24 +92,28 @@ bool DocumentFiles::openRobot(const QString &path)
         box.exec();
         if (!asDraft || box.clickedButton() != static_cast<QAbstractButton *>(asDraft))
             return false;
-        applyGridDraft(*m_document, draft, path);
+        startOver(draft.cells, draft.name, draft.description, path);
     } else {
-        m_document->setOrganism(strict.organism);
-        m_document->setFileName(QFileInfo(path).absoluteFilePath());
+        startOver(StudioDocument::cellsOf(strict.organism), QString::fromStdString(strict.organism.name()),
+                  QString::fromStdString(strict.organism.description()), QFileInfo(path).absoluteFilePath());
     }
-    startOver();
     return true;
 }
 
-void DocumentFiles::startOver()
+// A new robot (or none, for New) starts without the old one's gaits, runs,
+// failures and history; the optimizer settings carry over, but for the
+// training scenarios, which name the old robot's modules.
+void DocumentFiles::startOver(const GridCells &cells, const QString &name, const QString &description,
+                              const QString &fileName)
 {
-    // A new robot starts without the old one's gaits, runs, failures and history.
-    m_document->replaceGaits({});
-    m_document->replaceRuns({});
-    m_document->setFailures({});
-    m_document->undoStack()->clear();
+    StudioDocument::Content content;
+    content.cells = cells;
+    content.name = name;
+    content.description = description;
+    content.fileName = fileName;
+    content.settings = m_document->settings().forAnotherRobot();
     m_projectPath.clear();
-    Q_EMIT documentReset();
+    m_document->replace(std::move(content));
 }
 
 bool DocumentFiles::openGait(const QString &path)
@@ -158,7 +161,6 @@ void DocumentFiles::nameAfter(const QString &path)
 bool DocumentFiles::saveProject(const QString &path)
 {
     nameAfter(path);
-    Q_EMIT aboutToSaveProject();
     if (auto error = ProjectFile::save(*m_document, path)) {
         QMessageBox::warning(m_window, tr("Cannot save"), QString::fromStdString(error->toString()));
         return false;
@@ -201,8 +203,10 @@ bool DocumentFiles::saveGrid(const QString &path)
 
 bool DocumentFiles::save()
 {
+    // A project file that is gone (moved, deleted, or never written for a
+    // recovered copy) is not silently made again: Save As proposes it.
     if (!m_projectPath.isEmpty())
-        return saveProject(m_projectPath);
+        return QFileInfo::exists(m_projectPath) ? saveProject(m_projectPath) : saveAs();
     if (isGridFile(m_document->fileName()) && m_document->gaits().empty() && m_document->runs().empty())
         return saveGrid(m_document->fileName());
     return saveAs();
@@ -235,9 +239,7 @@ void DocumentFiles::newProject()
 {
     if (!maybeSave())
         return;
-    m_document->setGrid({}, QString(), QString());
-    m_document->setFileName(QString());
-    startOver();
+    startOver({}, QString(), QString(), QString());
     Q_EMIT titleChanged();
 }
 
@@ -259,7 +261,7 @@ void DocumentFiles::writeRecoveryCopy()
     if (m_document->undoStack()->isClean() || m_recoveryPath.isEmpty())
         return;
     QDir().mkpath(QFileInfo(m_recoveryPath).absolutePath());
-    ProjectFile::save(*m_document, m_recoveryPath);
+    ProjectFile::saveRecoveryCopy(*m_document, m_recoveryPath, currentFile());
 }
 
 void DocumentFiles::discardRecoveryCopy()
@@ -280,10 +282,15 @@ bool DocumentFiles::offerRecovery()
         return false;
     // Newest first; each copy is offered once: No discards it.
     for (const RecoveryStore::Orphan &orphan : m_recoveryStore->orphans()) {
+        const auto copy = ProjectFile::readRecoveryCopy(orphan.path);
+        const QString robot = copy && !copy->robotName.isEmpty() ? copy->robotName : tr("Untitled");
+        const QString file = copy && !copy->workFile.isEmpty()
+                                 ? QDir::toNativeSeparators(copy->workFile)
+                                 : tr("never saved");
         const auto answer = QMessageBox::question(
             m_window, tr("Recover unsaved work"),
-            tr("A LocoStudio window did not close normally. Restore the project it had not saved, last written %1?")
-                .arg(QLocale().toString(orphan.modified, QLocale::LongFormat)),
+            tr("A LocoStudio window did not close normally. Restore its unsaved work on “%1” (%2), last written %3?")
+                .arg(robot, file, QLocale().toString(orphan.modified, QLocale::LongFormat)),
             QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes);
         if (answer != QMessageBox::Yes) {
             RecoveryStore::discard(orphan);
@@ -291,14 +298,19 @@ bool DocumentFiles::offerRecovery()
         }
         if (!maybeSave())
             return false; // kept for the next start
-        if (const auto error = ProjectFile::load(orphan.path, *m_document)) {
-            QMessageBox::warning(m_window, tr("Recover unsaved work"), QString::fromStdString(error->toString()));
+        Error error;
+        const auto restored = ProjectFile::readRecoveryCopy(orphan.path, m_document, &error);
+        if (!restored) {
+            QMessageBox::warning(m_window, tr("Recover unsaved work"), QString::fromStdString(error.toString()));
             return false;
         }
         RecoveryStore::discard(orphan);
-        m_projectPath.clear();      // save it under a name of the user's choice
+        // The work is saved where it belongs: its project (Save proposes it
+        // again if it is gone), or the robot file it was opened from.
+        const QString workFile = restored->workFile;
+        m_projectPath = isProjectFile(workFile) ? QFileInfo(workFile).absoluteFilePath() : QString();
+        m_document->setFileName(workFile);
         m_document->markModified(); // it is unsaved work
-        Q_EMIT projectLoaded();
         Q_EMIT titleChanged();
         writeRecoveryCopy();        // now it is this instance's to keep
         return true;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "document/studiodocument.h"
+
 #include <QObject>
 #include <QString>
 
@@ -9,12 +11,12 @@ namespace loco {
 
 class RecentFiles;
 class RecoveryStore;
-class StudioDocument;
 
 // The studio's file handling: opening robots, projects and gaits, saving a
 // project or a .grid, New, the unsaved-changes question and the crash
-// recovery copy. Dialogs are parented to the given window; the window
-// reacts to the signals (plots, optimizer settings, title).
+// recovery copy. Dialogs are parented to the given window. Opening and New
+// replace the document (StudioDocument::replace), and every dock resets
+// itself on documentReplaced(); the window only follows the title.
 class DocumentFiles final : public QObject
 {
     Q_OBJECT
@@ -30,8 +32,9 @@ public:
     bool openGait(const QString &path);
     void chooseAndOpen(const QString &robotsDirectory);
 
-    // Save writes back where the work came from: the project, or the .grid
-    // it was opened from; otherwise it asks like Save As.
+    // Save writes back where the work came from: the project (if it is
+    // still there), or the .grid it was opened from; otherwise it asks like
+    // Save As, proposing the project's own name.
     bool save();
     bool saveAs();
     bool saveProject(const QString &path);
@@ -52,24 +55,19 @@ public:
     // other instances left behind when they ended without saving.
     void setRecoveryStore(RecoveryStore *store);
     void writeRecoveryCopy();
-    // Returns whether a copy was restored.
+    // Names each copy's robot and file in the question. A restored copy
+    // keeps the file its work belongs to. Returns whether one was restored.
     bool offerRecovery();
     void discardRecoveryCopy();
 
 Q_SIGNALS:
-    // Before a project is written: the window stores its settings in the document.
-    void aboutToSaveProject();
-    // A project was opened or recovered: plots and settings reload from the document.
-    void projectLoaded();
-    // The document was emptied or replaced by a robot file: plots clear.
-    void documentReset();
     void recentFilesChanged();
     void titleChanged();
     void statusMessage(const QString &message, int timeoutMs);
 
 private:
     bool openRobot(const QString &path);
-    void startOver();
+    void startOver(const GridCells &cells, const QString &name, const QString &description, const QString &fileName);
     void nameAfter(const QString &path);
     void remember(const QString &path);
 

@@ -1,11 +1,11 @@
 #include "mainwindow.h"
 
 #include "editor/organismeditor.h"
-#include "editor/setcellscommand.h"
+#include "document/describedcommand.h"
 #include "editor/shapelibrary.h"
 #include "failures/failurepanel.h"
-#include "failures/gaittable.h"
-#include "failures/parametereditor.h"
+#include "gaits/gaittable.h"
+#include "gaits/parametereditor.h"
 #include "failures/signalsplot.h"
 #include "hardware/hardwarepanel.h"
 #include "clip/clipexportdialog.h"
@@ -14,12 +14,10 @@
 #include "documentfiles.h"
 #include "languageswitcher.h"
 #include "userguide.h"
-#include "optimizer/optimizationjob.h"
-#include "optim/optimizationrequest.h"
 #include "optimizer/optimizerpanel.h"
 #include "optimizer/progressplot.h"
 #include "recentfiles.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 #include "verticalscrollarea.h"
 #include "view3d/playbackbar.h"
 #include "view3d/simview.h"
@@ -162,6 +160,7 @@ void MainWindow::createDocks()
     m_optimizerDock->raise(); // the first tab a new user needs
 
     m_progress = new ProgressPlot(this);
+    m_progress->setDocument(m_document);
     m_optimizer->setProgressPlot(m_progress);
     m_progressDock = addDock(m_progress, QStringLiteral("ProgressDock"), Qt::BottomDockWidgetArea);
     m_signals = new SignalsPlot(m_document, this);
@@ -299,9 +298,6 @@ void MainWindow::connectPanels()
     connect(m_editor, &OrganismEditor::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, 4000); });
     connect(m_view, &SimView::moduleFailureToggleRequested, m_failures, &FailurePanel::cycleFailure);
     connect(m_view, &SimView::moduleFailureChosen, m_failures, &FailurePanel::setModuleFailure);
-    // The travelling wave plays with the physics the optimizer will use.
-    connect(m_optimizer, &OptimizerPanel::physicsChanged, m_view, &SimView::setWaveConfig);
-    m_view->setWaveConfig(m_optimizer->settings().sim);
     connect(m_hardware, &HardwarePanel::robotFaultsChanged, m_failures, &FailurePanel::setRobotFaults);
     connect(m_hardware, &HardwarePanel::statusChanged, this, [this](const QString &m) { statusBar()->showMessage(m, 6000); });
     connect(m_view, &SimView::statsChanged, this, [this](double realtime, double fps) {
@@ -311,17 +307,8 @@ void MainWindow::connectPanels()
     connect(m_view, &SimView::playingChanged, m_playAction, &QAction::setChecked);
     m_playAction->setChecked(m_view->isPlaying());
     connect(m_optimizer, &OptimizerPanel::bestGaitChanged, this, [this](const Gait &gait) { m_view->setOverrideGait(gait); });
-    connect(m_optimizer, &OptimizerPanel::runFinished, this, [this](bool, int gaitIndex) {
-        m_view->setOverrideGait(std::nullopt);
-        if (const OptimizationJob *job = m_optimizer->job(); job && !job->history().empty()) {
-            const QString name = gaitIndex >= 0 ? m_document->gaits()[static_cast<std::size_t>(gaitIndex)].name
-                                                : m_optimizer->settings().shortName();
-            m_document->addRun({name, job->settingsText(), job->history()});
-        }
-        if (gaitIndex >= 0)
-            m_document->setCurrentGait(gaitIndex);
-        m_document->markModified();
-    });
+    // The run's gait and record reach the document as an undo step (the panel's).
+    connect(m_optimizer, &OptimizerPanel::runFinished, this, [this] { m_view->setOverrideGait(std::nullopt); });
     connect(m_optimizer, &OptimizerPanel::errorOccurred, this,
             [this](const QString &message) { QMessageBox::warning(this, tr("Optimization"), message); });
     connect(m_failures, &FailurePanel::trainForScenariosRequested, this, [this](const std::vector<FailureScenario> &s) {
@@ -329,10 +316,6 @@ void MainWindow::connectPanels()
         m_optimizerDock->raise();
         statusBar()->showMessage(tr("The optimizer will train on %n scenario(s).", nullptr, static_cast<int>(s.size())), 5000);
     });
-    connect(m_files, &DocumentFiles::aboutToSaveProject, this,
-            [this] { m_document->setOptimizerSettings(m_optimizer->settings().toJson()); });
-    connect(m_files, &DocumentFiles::projectLoaded, this, &MainWindow::reloadFromProject);
-    connect(m_files, &DocumentFiles::documentReset, this, &MainWindow::resetDocks);
     connect(m_files, &DocumentFiles::recentFilesChanged, this, &MainWindow::updateRecentMenu);
     connect(m_files, &DocumentFiles::titleChanged, this, &MainWindow::updateTitle);
     connect(m_files, &DocumentFiles::statusMessage, statusBar(), &QStatusBar::showMessage);
@@ -557,24 +540,6 @@ bool MainWindow::offerRecovery()
     return m_files->offerRecovery();
 }
 
-// Nothing of the previous project stays on screen.
-void MainWindow::resetDocks()
-{
-    m_progress->clear();
-    m_signals->clear();
-    m_optimizer->resetForNewDocument();
-    m_failures->clearMatrix();
-}
-
-void MainWindow::reloadFromProject()
-{
-    resetDocks();
-    for (const RunRecord &run : m_document->runs())
-        m_progress->addHistory(run.name, run.settings, run.history);
-    if (auto settings = OptimizationRequest::fromJson(m_document->optimizerSettings()))
-        m_optimizer->setSettings(*settings);
-}
-
 void MainWindow::closeEvent(QCloseEvent *event)
 {
     if (!m_files->maybeSave()) {
@@ -608,12 +573,12 @@ void MainWindow::saveLayout()
 
 void MainWindow::exportClip()
 {
-    const auto &scene = m_view->scene();
+    const auto scene = m_document->playedScene();
     if (!scene) {
         statusBar()->showMessage(tr("Nothing is playing: the robot is not valid yet."), 5000);
         return;
     }
-    Gait gait = gaitFor(scene->organism, scene->kind, scene->parameters);
+    Gait gait = scene->gait.gait;
     gait.duration = scene->duration;
     ClipExportDialog dialog(scene->organism, gait, scene->failures, scene->config, m_view->camera(), m_view->size(), this);
     connect(&dialog, &ClipExportDialog::exported, this,

@@ -91,11 +91,9 @@ private:
     void retranslateUi();
     void updateRecentMenu();
     void updateTitle();
-    void resetDocks();
     void updateUndoTexts();
     void updateExportActions();
     void showUserGuide();
-    void reloadFromProject();
     void exportClip();
     void showAbout();
     void selectLanguage(const QString &code);

@@ -6,7 +6,7 @@
 #include "optim/threadpriority.h"
 #include "optimizer/optimizerpanel.h"
 #include "optimizer/progressplot.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 #include "view3d/simview.h"
 
 #include <QCoreApplication>

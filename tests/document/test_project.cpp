@@ -1,7 +1,7 @@
 // Project files: round trip, and bad files refused without touching the
 // open project.
-#include "project/projectfile.h"
-#include "studiodocument.h"
+#include "document/projectfile.h"
+#include "document/studiodocument.h"
 
 #include "cpg/travellingwave.h"
 #include "organism/gridfile.h"
@@ -35,7 +35,11 @@ void fill(StudioDocument &doc)
     r.trueEvaluations = 20;
     r.bestFitness = 0.1;
     doc.addRun({QStringLiteral("pso #1"), QStringLiteral("method=pso seed=1"), {r}});
-    doc.setOptimizerSettings(QJsonObject{{QStringLiteral("method"), QStringLiteral("pso")}});
+    OptimizerSettings settings;
+    settings.request.method = "pso";
+    settings.request.structuredStarts = false;
+    settings.repeats = 3;
+    doc.setSettings(settings);
 }
 
 } // namespace
@@ -68,7 +72,8 @@ private Q_SLOTS:
         QCOMPARE(back.failures().toString(), doc.failures().toString());
         QCOMPARE(back.runs().size(), std::size_t(1));
         QCOMPARE(back.runs()[0].history[0].trueEvaluations, 20ll);
-        QCOMPARE(back.optimizerSettings(), doc.optimizerSettings());
+        QVERIFY(back.settings() == doc.settings());
+        QCOMPARE(back.settings().repeats, 3);
         QVERIFY(back.undoStack()->isClean());
         QCOMPARE(ProjectFile::toJson(back), ProjectFile::toJson(doc));
     }
@@ -112,6 +117,18 @@ private Q_SLOTS:
         QVERIFY(QString::fromStdString(error->message).startsWith(QStringLiteral("corrupt project")));
         QCOMPARE(ProjectFile::toJson(doc), before);
 
+        // Settings a run would refuse are refused here too, naming the key.
+        QByteArray badPhysics = before;
+        const qsizetype friction = badPhysics.indexOf("\"friction\": 1", badPhysics.indexOf("\"optimizer_settings\""));
+        QVERIFY(friction > 0);
+        badPhysics.replace(friction, qsizetype(sizeof("\"friction\": 1") - 1), "\"friction\": -3");
+        error = ProjectFile::fromJson(badPhysics, QStringLiteral("slippery.locoproj"), doc);
+        QVERIFY(error);
+        QCOMPARE(error->file, std::string("slippery.locoproj"));
+        QVERIFY2(QString::fromStdString(error->message).startsWith(QStringLiteral("optimizer_settings: sim.friction")),
+                 error->message.c_str());
+        QCOMPARE(ProjectFile::toJson(doc), before);
+
         QByteArray badGait = before;
         badGait.replace("\"kind\": \"sine\"", "\"kind\": \"square\"");
         QVERIFY(ProjectFile::fromJson(badGait, QStringLiteral("g.locoproj"), doc));
@@ -135,5 +152,5 @@ private:
     QTemporaryDir m_dir;
 };
 
-QTEST_MAIN(TestProject)
+QTEST_GUILESS_MAIN(TestProject)
 #include "test_project.moc"

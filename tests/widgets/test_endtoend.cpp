@@ -8,7 +8,7 @@
 #include "optim/optimizationrequest.h"
 #include "optimizer/optimizerpanel.h"
 #include "optimizer/progressplot.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 #include "view3d/simview.h"
 
 #include <QSettings>

@@ -4,8 +4,8 @@
 #include "failures/failurematrixjob.h"
 #include "failures/failuremapplot.h"
 #include "failures/failurepanel.h"
-#include "failures/wavegait.h"
-#include "studiodocument.h"
+#include "document/wavegait.h"
+#include "document/studiodocument.h"
 
 #include "cpg/travellingwave.h"
 #include "fitness/evaluation.h"

@@ -1,13 +1,13 @@
 // Gait table, parameter editor, amplitude spectrum and signals plot. Set
 // LOCO_GRAB_DIR to also write a PNG of the signals plot there.
-#include "failures/gaittable.h"
-#include "failures/gaittablemodel.h"
-#include "failures/parametereditor.h"
+#include "gaits/gaittable.h"
+#include "gaits/gaittablemodel.h"
+#include "gaits/parametereditor.h"
 #include "failures/signalsplot.h"
 #include "sim/spectrum.h"
-#include "failures/wavegait.h"
+#include "document/wavegait.h"
 #include "modulepalette.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 
 #include "cpg/travellingwave.h"
 #include "organism/gridfile.h"
@@ -141,8 +141,8 @@ private Q_SLOTS:
         // The wave's row chooses no gait: the view plays the wave.
         table.selectRow(0);
         QCOMPARE(doc.currentGait(), -1);
-        QCOMPARE(playedGait(doc)->name, QStringLiteral("Travelling wave (built in)"));
-        QCOMPARE(playedGait(doc)->gait.parameters, travellingWaveGait(*doc.organism()).parameters);
+        QCOMPARE(doc.playedScene()->gait.name, QStringLiteral("Travelling wave (built in)"));
+        QCOMPARE(doc.playedScene()->gait.gait.parameters, travellingWaveGait(*doc.organism()).parameters);
 
         // The document's choice shows in the table.
         doc.setCurrentGait(0);

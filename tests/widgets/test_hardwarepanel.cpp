@@ -4,11 +4,11 @@
 // mid-session, a streamed nonlinear gait, and faults in the failure panel.
 // Set LOCO_GRAB_DIR to also write a PNG of the panel with live curves there.
 #include "failures/failurepanel.h"
-#include "failures/wavegait.h"
+#include "document/wavegait.h"
 #include "hardware/hardwarepanel.h"
 #include "hardware/setpointstreamer.h"
 #include "hardware/telemetryplot.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 
 #include "cpg/cpg.h"
 #include "hardware/pairingstore.h"

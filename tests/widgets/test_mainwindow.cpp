@@ -6,14 +6,14 @@
 #include "export/cfirmwarewriter.h"
 #include "export/mjcfwriter.h"
 #include "export/urdfwriter.h"
-#include "failures/wavegait.h"
+#include "document/wavegait.h"
 #include "languageswitcher.h"
-#include "editor/setcellscommand.h"
+#include "document/setcellscommand.h"
 #include "organism/gridfile.h"
 #include "mainwindow.h"
 #include "editor/organismeditor.h"
-#include "project/projectfile.h"
-#include "studiodocument.h"
+#include "document/projectfile.h"
+#include "document/studiodocument.h"
 #include "view3d/simview.h"
 
 #include "optimizer/optimizerpanel.h"
@@ -313,16 +313,16 @@ private Q_SLOTS:
             QCOMPARE(request.sim.torqueLimit, 9.5);
             QCOMPARE(request.weights.b, 1.0);
             QVERIFY(request.sim.solver == StepSolver::QuickStep);
-            QCOMPARE(window.simView()->waveConfig().friction, 0.3);
-            QVERIFY(window.simView()->waveConfig().solver == StepSolver::QuickStep);
-            QCOMPARE(window.simView()->waveConfig().torqueLimit, 9.5);
+            QCOMPARE(window.simView()->scene()->config.friction, 0.3);
+            QVERIFY(window.simView()->scene()->config.solver == StepSolver::QuickStep);
+            QCOMPARE(window.simView()->scene()->config.torqueLimit, 9.5);
             QVERIFY(window.saveProjectAs(project));
         }
         MainWindow reopened(*m_settings, languages);
         QVERIFY(reopened.openFile(project));
         QCOMPARE(reopened.optimizerPanel()->settings().sim.friction, 0.3);
         QCOMPARE(reopened.optimizerPanel()->settings().weights.b, 1.0);
-        QCOMPARE(reopened.simView()->waveConfig().friction, 0.3);
+        QCOMPARE(reopened.simView()->scene()->config.friction, 0.3);
         QCOMPARE(reopened.findChild<QDoubleSpinBox *>(QStringLiteral("torqueSpin"))->value(), 9.5);
         QVERIFY(reopened.optimizerPanel()->settings().sim.solver == StepSolver::QuickStep);
     }

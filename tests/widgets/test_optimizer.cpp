@@ -10,7 +10,7 @@
 #include "optimizer/optimizerpanel.h"
 #include "optimizer/progressplot.h"
 #include "organism/gridfile.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 
 #include <QApplication>
 #include <QCheckBox>

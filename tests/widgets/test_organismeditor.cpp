@@ -2,11 +2,11 @@
 // through the undo stack, drags as one step, validation marks, limits, the
 // failure request, lenient loading of broken files, writing drafts, and the
 // shape library.
-#include "editor/griddraft.h"
+#include "document/griddraft.h"
 #include "editor/organismeditor.h"
 #include "editor/orientationpalette.h"
 #include "editor/shapelibrary.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 
 #include "organism/gridfile.h"
 #include "organism/gridwriter.h"

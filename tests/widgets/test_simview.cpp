@@ -1,4 +1,4 @@
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 #include "view3d/playbackbar.h"
 #include "view3d/simview.h"
 

@@ -56,4 +56,32 @@ void RenameGaitCommand::undo()
     m_document->renameGait(m_index, m_before);
 }
 
+AddRunCommand::AddRunCommand(StudioDocument *document, std::optional<NamedGait> gait, std::optional<RunRecord> run,
+                             Describe describe)
+    : DescribedCommand(std::move(describe)), m_document(document), m_gait(std::move(gait)), m_run(std::move(run)),
+      m_gaitIndex(static_cast<int>(document->gaits().size())), m_runIndex(static_cast<int>(document->runs().size())),
+      m_currentBefore(document->currentGait())
+{
+}
+
+void AddRunCommand::redo()
+{
+    if (m_run)
+        m_document->addRun(*m_run);
+    if (m_gait) {
+        m_document->insertGait(m_gaitIndex, *m_gait);
+        m_document->setCurrentGait(m_gaitIndex);
+    }
+}
+
+void AddRunCommand::undo()
+{
+    if (m_gait) {
+        m_document->removeGait(m_gaitIndex);
+        m_document->setCurrentGait(m_currentBefore);
+    }
+    if (m_run)
+        m_document->removeRun(m_runIndex);
+}
+
 } // namespace loco

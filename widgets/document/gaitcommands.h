@@ -3,11 +3,14 @@
 #include "describedcommand.h"
 #include "studiodocument.h"
 
+#include <optional>
+
 namespace loco {
 
 // The user's edits of the gait list as undo steps: a gait added (an edited
-// copy, an opened file), one deleted, one renamed. Each stores the gait and
-// where it stood, so undo puts the list and the current gait back exactly.
+// copy, an opened file), one deleted, one renamed, an optimization run's
+// result. Each stores the gait and where it stood, so undo puts the list and
+// the current gait back exactly.
 
 class AddGaitCommand final : public DescribedCommand
 {
@@ -57,6 +60,31 @@ private:
     int m_index;
     QString m_before;
     QString m_after;
+};
+
+// A finished optimization run: its best gait (appended and made current)
+// and its progress record, as one step. Undo takes both out of the project;
+// the Progress dock keeps drawing the run until another document is opened,
+// as a record of what ran in this session.
+class AddRunCommand final : public DescribedCommand
+{
+public:
+    AddRunCommand(StudioDocument *document, std::optional<NamedGait> gait, std::optional<RunRecord> run,
+                  Describe describe);
+    Q_DISABLE_COPY_MOVE(AddRunCommand)
+
+    void undo() override;
+    void redo() override;
+    // Where the gait lands, -1 without one.
+    int gaitIndex() const { return m_gait ? m_gaitIndex : -1; }
+
+private:
+    StudioDocument *m_document;
+    std::optional<NamedGait> m_gait;
+    std::optional<RunRecord> m_run;
+    int m_gaitIndex;
+    int m_runIndex;
+    int m_currentBefore;
 };
 
 } // namespace loco

@@ -41,6 +41,11 @@ QJsonObject runToJson(const RunRecord &run)
 
 QByteArray ProjectFile::toJson(const StudioDocument &document)
 {
+    return QJsonDocument(toObject(document)).toJson(QJsonDocument::Indented);
+}
+
+QJsonObject ProjectFile::toObject(const StudioDocument &document)
+{
     QJsonArray cells;
     for (const auto &[cell, orientation] : document.cells())
         cells.append(QJsonArray{cell.row, cell.col, QString(QLatin1Char(orientationChar(orientation)))});
@@ -62,10 +67,10 @@ QByteArray ProjectFile::toJson(const StudioDocument &document)
         {QStringLiteral("failures"), QString::fromStdString(document.failures().toString())},
         {QStringLiteral("gaits"), gaits},
         {QStringLiteral("current_gait"), document.currentGait()},
-        {QStringLiteral("optimizer_settings"), document.optimizerSettings()},
+        {QStringLiteral("optimizer_settings"), document.settings().toJson()},
         {QStringLiteral("runs"), runs},
     };
-    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+    return root;
 }
 
 std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString &fileName, StudioDocument &document)
@@ -116,6 +121,11 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
                                                  scenarioError);
     if (!failures)
         return fail("failures: " + scenarioError.message);
+    QString settingsError;
+    const auto settings = OptimizerSettings::fromJson(root.value(QStringLiteral("optimizer_settings")).toObject(),
+                                                      &settingsError);
+    if (!settings)
+        return fail("optimizer_settings: " + settingsError.toStdString());
     std::vector<RunRecord> runs;
     for (const QJsonValue &v : root.value(QStringLiteral("runs")).toArray()) {
         const QJsonObject r = v.toObject();
@@ -126,16 +136,17 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
     }
 
     // Everything read: only now change the document.
-    document.setFileName(fileName);
-    document.setGrid(cells, organism.value(QStringLiteral("name")).toString(),
-                     organism.value(QStringLiteral("description")).toString());
-    document.setFailures(*failures);
-    document.replaceGaits(std::move(gaits));
-    document.setCurrentGait(root.value(QStringLiteral("current_gait")).toInt(-1));
-    document.setOptimizerSettings(root.value(QStringLiteral("optimizer_settings")).toObject());
-    document.replaceRuns(std::move(runs));
-    document.undoStack()->clear();
-    document.undoStack()->setClean();
+    StudioDocument::Content content;
+    content.fileName = fileName;
+    content.cells = std::move(cells);
+    content.name = organism.value(QStringLiteral("name")).toString();
+    content.description = organism.value(QStringLiteral("description")).toString();
+    content.failures = *failures;
+    content.gaits = std::move(gaits);
+    content.currentGait = root.value(QStringLiteral("current_gait")).toInt(-1);
+    content.settings = *settings;
+    content.runs = std::move(runs);
+    document.replace(std::move(content));
     return std::nullopt;
 }
 
@@ -146,15 +157,55 @@ std::optional<Error> ProjectFile::save(const StudioDocument &document, const QSt
     return std::nullopt;
 }
 
-std::optional<Error> ProjectFile::load(const QString &path, StudioDocument &document)
+std::optional<Error> ProjectFile::readFile(const QString &path, QByteArray &bytes)
 {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
         return Error{path.toStdString(), 0, 0, "cannot open: " + file.errorString().toStdString()};
-    const QByteArray bytes = file.read(kMaxProjectBytes + 1);
+    bytes = file.read(kMaxProjectBytes + 1);
     if (bytes.size() > kMaxProjectBytes)
         return Error{path.toStdString(), 0, 0, "file is larger than the 64 MiB limit for projects"};
+    return std::nullopt;
+}
+
+std::optional<Error> ProjectFile::load(const QString &path, StudioDocument &document)
+{
+    QByteArray bytes;
+    if (auto error = readFile(path, bytes))
+        return error;
     return fromJson(bytes, path, document);
+}
+
+std::optional<Error> ProjectFile::saveRecoveryCopy(const StudioDocument &document, const QString &copyPath,
+                                                   const QString &workFile)
+{
+    QJsonObject root = toObject(document);
+    root.insert(QLatin1String(kRecoveryOfKey), workFile);
+    if (auto why = writeFileAtomically(copyPath, QJsonDocument(root).toJson(QJsonDocument::Indented)))
+        return Error{copyPath.toStdString(), 0, 0, *why};
+    return std::nullopt;
+}
+
+std::optional<ProjectFile::RecoveryCopy> ProjectFile::readRecoveryCopy(const QString &copyPath, StudioDocument *document,
+                                                                       Error *error)
+{
+    QByteArray bytes;
+    if (auto why = readFile(copyPath, bytes)) {
+        if (error)
+            *error = *why;
+        return std::nullopt;
+    }
+    const QJsonObject root = QJsonDocument::fromJson(bytes).object();
+    RecoveryCopy copy{root.value(QStringLiteral("organism")).toObject().value(QStringLiteral("name")).toString(),
+                      root.value(QLatin1String(kRecoveryOfKey)).toString()};
+    if (document) {
+        if (auto why = fromJson(bytes, copyPath, *document)) {
+            if (error)
+                *error = *why;
+            return std::nullopt;
+        }
+    }
+    return copy;
 }
 
 } // namespace loco

@@ -1,9 +1,19 @@
 #include "studiodocument.h"
 
+#include "cpg/cpg.h"
 #include "organism/gridvalidator.h"
+#include "wavegait.h"
+
 #include <algorithm>
+#include <cmath>
 
 namespace loco {
+
+namespace {
+
+constexpr double kDefaultLoopSeconds = 10.0;
+
+} // namespace
 
 StudioDocument::StudioDocument(QObject *parent) : QObject(parent)
 {
@@ -16,6 +26,32 @@ GridCells StudioDocument::cellsOf(const Organism &organism)
     for (const Module &m : organism.modules())
         cells[{m.row, m.col}] = m.orientation;
     return cells;
+}
+
+void StudioDocument::replace(Content content)
+{
+    m_undo.clear();
+    m_fileName = std::move(content.fileName);
+    m_cells = std::move(content.cells);
+    m_name = std::move(content.name);
+    m_description = std::move(content.description);
+    m_failures = std::move(content.failures);
+    revalidate(); // drops failures of modules the robot does not have
+    m_gaits = std::move(content.gaits);
+    m_currentGait = content.currentGait >= -1 && content.currentGait < static_cast<int>(m_gaits.size())
+                        ? content.currentGait
+                        : -1;
+    m_settings = std::move(content.settings);
+    m_runs = std::move(content.runs);
+    m_undo.setClean();
+    Q_EMIT fileNameChanged(m_fileName);
+    Q_EMIT organismChanged();
+    Q_EMIT failuresChanged();
+    Q_EMIT gaitsChanged();
+    Q_EMIT currentGaitChanged(m_currentGait);
+    Q_EMIT settingsChanged();
+    Q_EMIT runsChanged();
+    Q_EMIT documentReplaced();
 }
 
 void StudioDocument::setGrid(const GridCells &cells, const QString &name, const QString &description)
@@ -121,17 +157,65 @@ bool StudioDocument::gaitFits(int index) const
 {
     if (!m_organism || index < 0 || index >= static_cast<int>(m_gaits.size()))
         return false;
-    return m_gaits[static_cast<std::size_t>(index)].gait.organismHash == m_organism->contentHash();
+    return gaitFitsOrganism(m_gaits[static_cast<std::size_t>(index)].gait, *m_organism);
 }
 
-void StudioDocument::setOptimizerSettings(const QJsonObject &settings)
+std::optional<NamedGait> StudioDocument::builtInWave() const
 {
-    m_optimizerSettings = settings;
+    if (!m_organism || m_organism->isEmpty())
+        return std::nullopt;
+    Gait wave = travellingWaveGait(*m_organism);
+    wave.config = physics();
+    wave.weights = m_settings.request.weights;
+    wave.duration = kDefaultLoopSeconds;
+    return NamedGait{builtInWaveName(), std::move(wave)};
+}
+
+std::optional<PlayedScene> StudioDocument::playedScene() const
+{
+    auto wave = builtInWave();
+    if (!wave)
+        return std::nullopt;
+    PlayedScene scene;
+    scene.organism = *m_organism;
+    scene.failures = m_failures;
+    scene.builtInWave = true;
+    if (m_currentGait >= 0 && m_currentGait < static_cast<int>(m_gaits.size())) {
+        const NamedGait &current = m_gaits[static_cast<std::size_t>(m_currentGait)];
+        scene.builtInWave = !gaitFitsOrganism(current.gait, *m_organism);
+        if (scene.builtInWave)
+            scene.refused = current;
+        else
+            scene.gait = current;
+    }
+    if (scene.builtInWave)
+        scene.gait = std::move(*wave);
+    scene.config = scene.gait.gait.config;
+    // A loop shorter than half a second would restart faster than it shows.
+    const double duration = scene.gait.gait.duration;
+    scene.duration = std::isfinite(duration) ? std::clamp(duration, 0.5, 3600.0) : kDefaultLoopSeconds;
+    return scene;
+}
+
+void StudioDocument::setSettings(const OptimizerSettings &settings)
+{
+    if (settings == m_settings)
+        return;
+    m_settings = settings;
+    Q_EMIT settingsChanged();
 }
 
 void StudioDocument::addRun(const RunRecord &run)
 {
     m_runs.push_back(run);
+    Q_EMIT runsChanged();
+}
+
+void StudioDocument::removeRun(int index)
+{
+    if (index < 0 || index >= static_cast<int>(m_runs.size()))
+        return;
+    m_runs.erase(m_runs.begin() + index);
     Q_EMIT runsChanged();
 }
 

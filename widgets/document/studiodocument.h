@@ -1,12 +1,13 @@
 #pragma once
 
-#include "gait/gait.h"
+#include "namedgait.h"
+#include "optimizersettings.h"
 #include "optim/progressrecord.h"
 #include "organism/organism.h"
 #include "organism/orientation.h"
+#include "playedscene.h"
 #include "sim/failurescenario.h"
 
-#include <QJsonObject>
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
@@ -27,13 +28,6 @@ struct GridCell
 };
 using GridCells = std::map<GridCell, Orientation>;
 
-// A gait of the project with the name it is listed under.
-struct NamedGait
-{
-    QString name;
-    Gait gait;
-};
-
 // One optimization run of the project, for its progress plot.
 struct RunRecord
 {
@@ -44,18 +38,43 @@ struct RunRecord
 
 // The studio's document: the organism being designed (as editable cells plus
 // its validated Organism), the failure scenario the views play, the
-// project's gaits and which one is selected. Every user edit goes through
-// the undo stack, which owns the dirty flag (cleanChanged). Widgets observe
-// the signals; they never keep their own copy of the robot.
+// project's gaits and which one is selected, the optimizer and physics
+// settings, and the runs. Whatever a project saves lives here and nowhere
+// else. Every user edit goes through the undo stack, which owns the dirty
+// flag (cleanChanged). Widgets observe the signals; they never keep their
+// own copy of document state.
 class StudioDocument final : public QObject
 {
     Q_OBJECT
     Q_DISABLE_COPY_MOVE(StudioDocument)
 
 public:
+    // A whole document, for replace(): what a project file, a robot file or
+    // New holds.
+    struct Content
+    {
+        GridCells cells;
+        QString name;
+        QString description;
+        QString fileName;
+        FailureScenario failures;
+        std::vector<NamedGait> gaits;
+        int currentGait = -1;
+        OptimizerSettings settings;
+        std::vector<RunRecord> runs;
+    };
+
     explicit StudioDocument(QObject *parent = nullptr);
 
     QUndoStack *undoStack() { return &m_undo; }
+    const QUndoStack *undoStack() const { return &m_undo; }
+
+    // Puts another document in place of this one (a project opened or
+    // recovered, a robot file opened, New): every part is replaced, the undo
+    // stack is emptied and clean, the change signals follow, and last
+    // documentReplaced() tells every view to drop what it showed of the
+    // old document (plots, maps, status lines).
+    void replace(Content content);
 
     // --- organism -------------------------------------------------------
     const GridCells &cells() const { return m_cells; }
@@ -85,18 +104,31 @@ public:
     void replaceGaits(std::vector<NamedGait> gaits);
     int currentGait() const { return m_currentGait; } // -1: none
     void setCurrentGait(int index);
-    // True when the gait was made for the current (valid) organism.
+    // True when gait `index` fits the current (valid) organism (gaitFitsOrganism).
     bool gaitFits(int index) const;
 
-    // --- optimizer settings and run histories ---------------------------
-    QJsonObject optimizerSettings() const { return m_optimizerSettings; }
-    void setOptimizerSettings(const QJsonObject &settings);
+    // --- what is played ---------------------------------------------------
+    // The built-in travelling wave for the valid robot, with the document's
+    // physics and fitness weights; nullopt without a valid robot.
+    std::optional<NamedGait> builtInWave() const;
+    // What plays: see PlayedScene. Nullopt without a valid robot.
+    std::optional<PlayedScene> playedScene() const;
+
+    // --- optimizer and physics settings ---------------------------------
+    const OptimizerSettings &settings() const { return m_settings; }
+    // The physics the built-in wave plays with and the next run simulates.
+    const SimConfig &physics() const { return m_settings.request.sim; }
+    // Without an undo command (for loading and for SetSettingsCommand).
+    void setSettings(const OptimizerSettings &settings);
+
+    // --- run histories ----------------------------------------------------
     const std::vector<RunRecord> &runs() const { return m_runs; }
     void addRun(const RunRecord &run);
+    void removeRun(int index);
     void replaceRuns(std::vector<RunRecord> runs);
 
-    // Marks a change that is not an undoable edit (new gait, run, failure
-    // edit) as unsaved: the undo stack still owns the flag.
+    // Marks unsaved work that no command made (a recovered copy): no clean
+    // state can be reached again until the next save.
     void markModified();
 
     // --- file -----------------------------------------------------------
@@ -108,8 +140,12 @@ Q_SIGNALS:
     void failuresChanged();
     void gaitsChanged();
     void currentGaitChanged(int index);
+    void settingsChanged();
     void fileNameChanged(const QString &fileName);
     void runsChanged();
+    // After replace(): the document is another one; views drop whatever
+    // they keep of the old one.
+    void documentReplaced();
 
 private:
     void revalidate();
@@ -123,7 +159,7 @@ private:
     FailureScenario m_failures;
     std::vector<NamedGait> m_gaits;
     int m_currentGait = -1;
-    QJsonObject m_optimizerSettings;
+    OptimizerSettings m_settings;
     std::vector<RunRecord> m_runs;
     QString m_fileName;
 };

@@ -19,14 +19,4 @@ QString builtInWaveName()
     return QCoreApplication::translate("loco::GaitTableModel", "Travelling wave (built in)");
 }
 
-std::optional<NamedGait> playedGait(const StudioDocument &document)
-{
-    const int index = document.currentGait();
-    if (index >= 0 && index < static_cast<int>(document.gaits().size()))
-        return document.gaits()[static_cast<std::size_t>(index)];
-    if (!document.organism())
-        return std::nullopt;
-    return NamedGait{builtInWaveName(), travellingWaveGait(*document.organism())};
-}
-
 } // namespace loco

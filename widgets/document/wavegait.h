@@ -2,20 +2,17 @@
 
 #include "gait/gait.h"
 #include "organism/organism.h"
-#include "studiodocument.h"
 
-#include <optional>
+#include <QString>
 
 namespace loco {
 
 // The thesis's hand-set travelling wave (c = −3, A = π/5, f = 0.2 Hz, as
-// `loco gait wave` writes it): what the studio plays when no gait fits.
+// `loco gait wave` writes it) with the default physics. What the studio
+// plays when no gait is chosen is StudioDocument::builtInWave(): this wave
+// with the document's physics.
 Gait travellingWaveGait(const Organism &organism);
 
-// What the view plays and the robot would be sent: the document's current
-// gait, else (no gait chosen) the built-in travelling wave for a valid
-// robot; none for an invalid robot.
-std::optional<NamedGait> playedGait(const StudioDocument &document);
 QString builtInWaveName(); // "Travelling wave (built in)", in the user's language
 
 } // namespace loco

@@ -3,7 +3,7 @@
 #include "gridlayout.h"
 #include "organism/orientation.h"
 #include "sim/failurescenario.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 
 #include <optional>
 #include <set>

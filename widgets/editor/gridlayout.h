@@ -1,6 +1,6 @@
 #pragma once
 
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 
 #include <QPointF>
 #include <QRectF>

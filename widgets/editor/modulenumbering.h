@@ -1,7 +1,7 @@
 #pragma once
 
 #include "sim/failurescenario.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 
 #include <map>
 

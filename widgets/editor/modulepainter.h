@@ -1,7 +1,7 @@
 #pragma once
 
 #include "organism/orientation.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 
 #include <QIcon>
 #include <QPixmap>

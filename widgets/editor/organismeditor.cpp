@@ -1,11 +1,11 @@
 #include "organismeditor.h"
 
 #include "editorpainter.h"
-#include "griddraft.h"
+#include "document/griddraft.h"
 #include "modulepainter.h"
 #include "orientationpalette.h"
 #include "modulenumbering.h"
-#include "setcellscommand.h"
+#include "document/setcellscommand.h"
 
 #include "organism/gridlimits.h"
 #include "organism/gridvalidator.h"

@@ -2,7 +2,7 @@
 
 #include "gridlayout.h"
 #include "organism/orientation.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 
 #include <QPointer>
 #include <QWidget>

@@ -1,6 +1,6 @@
 #include "shapelibrary.h"
 
-#include "griddraft.h"
+#include "document/griddraft.h"
 #include "modulepainter.h"
 
 #include <QDir>

@@ -3,12 +3,11 @@
 #include "failurematrixjob.h"
 #include "failuremapplot.h"
 #include "failurematrixcsv.h"
-#include "setfailurescommand.h"
+#include "document/setfailurescommand.h"
 #include "atomicfile.h"
 #include "modulepalette.h"
 #include "plot/plotexport.h"
-#include "studiodocument.h"
-#include "wavegait.h"
+#include "document/studiodocument.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -130,6 +129,7 @@ FailurePanel::FailurePanel(StudioDocument *document, QWidget *parent) : QWidget(
         clearMatrix();
         rebuildRows();
     });
+    connect(m_document, &StudioDocument::documentReplaced, this, &FailurePanel::clearMatrix);
     connect(m_document, &StudioDocument::failuresChanged, this, &FailurePanel::refreshRows);
     connect(m_document, &StudioDocument::gaitsChanged, this, &FailurePanel::updateButtons);
     connect(m_document, &StudioDocument::currentGaitChanged, this, &FailurePanel::updateButtons);
@@ -345,7 +345,7 @@ bool FailurePanel::evaluateCombinations()
     if (input.gaits.empty()) {
         // What the 3D view plays without a fitting gait.
         input.gaitNames.push_back(tr("travelling wave"));
-        input.gaits.push_back(travellingWaveGait(*organism));
+        input.gaits.push_back(m_document->builtInWave()->gait); // with the document's physics
         gaitIndices.push_back(-1);
     }
 

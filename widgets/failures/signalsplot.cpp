@@ -4,8 +4,7 @@
 #include "plot/plotexport.h"
 #include "jobs/signalsjob.h"
 #include "sim/spectrum.h"
-#include "studiodocument.h"
-#include "wavegait.h"
+#include "document/studiodocument.h"
 
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
@@ -113,6 +112,8 @@ SignalsPlot::SignalsPlot(StudioDocument *document, QWidget *parent) : QWidget(pa
         bar->addWidget(m_secondsLabel);
         bar->addWidget(m_seconds);
         bar->addWidget(m_simulate);
+        // Another document: the old one's signals go.
+        connect(m_document, &StudioDocument::documentReplaced, this, &SignalsPlot::clear);
     }
     m_export = new QPushButton(this);
     connect(m_export, &QPushButton::clicked, this, &SignalsPlot::exportPlots);
@@ -297,16 +298,10 @@ bool SignalsPlot::simulate(const StudioDocument &document, double seconds)
     const std::optional<Organism> &organism = document.organism();
     if (!organism || organism->isEmpty())
         return false;
-    Gait gait;
-    QString name;
-    const int current = document.currentGait();
-    if (current >= 0 && document.gaitFits(current)) {
-        gait = document.gaits()[static_cast<std::size_t>(current)].gait;
-        name = document.gaits()[static_cast<std::size_t>(current)].name;
-    } else {
-        gait = travellingWaveGait(*organism);
-        name = tr("travelling wave");
-    }
+    // What the 3D view plays, with the physics it plays with.
+    const auto scene = document.playedScene();
+    const Gait gait = scene->gait.gait;
+    QString name = scene->builtInWave ? tr("travelling wave") : scene->gait.name;
     if (!document.failures().isHealthy())
         name = tr("%1, failures %2").arg(name, QString::fromStdString(document.failures().toString()));
     m_job = std::make_unique<SignalsJob>(*organism, gait, document.failures(), seconds);

@@ -1,8 +1,8 @@
 #include "gaittable.h"
 
-#include "gaitcommands.h"
+#include "document/gaitcommands.h"
 #include "gaittablemodel.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 
 #include <QAction>
 #include <QContextMenuEvent>

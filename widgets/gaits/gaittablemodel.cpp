@@ -1,8 +1,8 @@
 #include "gaittablemodel.h"
 
-#include "gaitcommands.h"
-#include "studiodocument.h"
-#include "wavegait.h"
+#include "document/gaitcommands.h"
+#include "document/studiodocument.h"
+#include "document/wavegait.h"
 
 #include "cpg/travellingwave.h"
 

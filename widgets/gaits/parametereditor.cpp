@@ -1,8 +1,7 @@
 #include "parametereditor.h"
 
-#include "gaitcommands.h"
-#include "wavegait.h"
-#include "studiodocument.h"
+#include "document/gaitcommands.h"
+#include "document/studiodocument.h"
 
 #include <QEvent>
 #include <QHBoxLayout>
@@ -65,20 +64,39 @@ ParameterEditor::ParameterEditor(StudioDocument *document, QWidget *parent) : QW
     connect(m_document, &StudioDocument::currentGaitChanged, this, &ParameterEditor::loadCurrentGait);
     const auto reloadIfChanged = [this] {
         // Keep the user's edits when only other gaits changed.
-        const auto played = playedGait(*m_document);
-        if (played && m_source && played->name == m_source->name && played->gait.parameters == m_original)
+        const auto shown = shownGait();
+        if (shown && m_source && shown->name == m_source->name && shown->gait.parameters == m_original)
             return;
         loadCurrentGait();
     };
     connect(m_document, &StudioDocument::gaitsChanged, this, reloadIfChanged);
     connect(m_document, &StudioDocument::organismChanged, this, reloadIfChanged); // the wave follows the shape
+    // The built-in wave carries the document's physics: an edited copy keeps
+    // the physics it played with, and the user's edits stay.
+    connect(m_document, &StudioDocument::settingsChanged, this, [this] {
+        if (auto shown = shownGait(); shown && m_source && shown->name == m_source->name
+                                      && shown->gait.parameters == m_original)
+            m_source = std::move(shown);
+    });
+    // Edits of another document's gait mean nothing for this one.
+    connect(m_document, &StudioDocument::documentReplaced, this, &ParameterEditor::loadCurrentGait);
     retranslate();
     loadCurrentGait();
 }
 
+// The gait the user chose (a gait for another robot too), else the
+// built-in wave: what the played scene offers as the choice.
+std::optional<NamedGait> ParameterEditor::shownGait() const
+{
+    const auto scene = m_document->playedScene();
+    if (!scene)
+        return std::nullopt;
+    return scene->chosen();
+}
+
 void ParameterEditor::loadCurrentGait()
 {
-    m_source = playedGait(*m_document);
+    m_source = shownGait();
     m_specs.clear();
     m_original.clear();
     if (m_source) {

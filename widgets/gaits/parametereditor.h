@@ -1,7 +1,7 @@
 #pragma once
 
 #include "cpg/cpg.h"
-#include "studiodocument.h"
+#include "document/namedgait.h"
 
 #include <QWidget>
 
@@ -52,6 +52,7 @@ protected:
 
 private:
     void loadCurrentGait();
+    std::optional<NamedGait> shownGait() const;
     void itemEdited(QTableWidgetItem *item);
     bool accept(int row, double value, QString *reason) const;
     void showValue(int row);

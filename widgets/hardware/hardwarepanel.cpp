@@ -1,10 +1,9 @@
 #include "hardwarepanel.h"
 
-#include "failures/wavegait.h"
 #include "jobs/signalsjob.h"
 #include "robotinfoview.h"
 #include "hardware/setpointstreamer.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 #include "telemetryplot.h"
 
 #include "hardware/linkurl.h"
@@ -160,6 +159,7 @@ HardwarePanel::HardwarePanel(StudioDocument *document, QSettings &settings, QWid
     connect(m_document, &StudioDocument::organismChanged, this, &HardwarePanel::checkOrganism);
     connect(m_document, &StudioDocument::gaitsChanged, this, &HardwarePanel::updateControls);
     connect(m_document, &StudioDocument::currentGaitChanged, this, &HardwarePanel::updateControls);
+    connect(m_document, &StudioDocument::documentReplaced, this, &HardwarePanel::forgetDocumentRuns);
     retranslate();
     setStatus(tr("Not connected."));
     checkOrganism();
@@ -385,9 +385,10 @@ void HardwarePanel::onHello(const Hello &hello)
     m_client->requestTelemetry(feedback ? kFeedbackTelemetryHz : kTelemetryHz);
     // The robot may already hold the document's gait (pushed in an earlier session).
     if (!m_robotGait && !hello.gaitHash.empty()) {
-        if (const auto played = playedGait(*m_document); played && gaitSha(gaitBytes(played->gait)) == hello.gaitHash) {
-            m_robotGait = played->gait;
-            m_robotGaitName = played->name;
+        if (const auto scene = m_document->playedScene();
+            scene && gaitSha(gaitBytes(scene->chosen().gait)) == hello.gaitHash) {
+            m_robotGait = scene->chosen().gait;
+            m_robotGaitName = scene->chosen().name;
         }
     }
     m_plot->setModuleCount(static_cast<int>(hello.moduleIds.size()));
@@ -406,10 +407,12 @@ void HardwarePanel::checkOrganism()
 
 void HardwarePanel::pushCurrentGait()
 {
-    const auto played = playedGait(*m_document);
-    if (!m_client || !m_linkUp || m_uploading || !played)
+    const auto scene = m_document->playedScene();
+    if (!m_client || !m_linkUp || m_uploading || !scene)
         return;
-    const NamedGait &named = *played;
+    // The user's choice goes to the robot, also a gait made for another one:
+    // the robot's own check refuses it and says why.
+    const NamedGait &named = scene->chosen();
     m_pushing = named.gait;
     m_pushingName = named.name;
     m_uploading = true;
@@ -420,26 +423,36 @@ void HardwarePanel::pushCurrentGait()
     m_client->uploadGait(bytes);
     m_lastTold = tr("upload “%1”").arg(named.name);
     // The simulator's run of the same gait is what the telemetry is compared with.
-    const int index = m_document->currentGait();
-    if (index < 0 || m_document->gaitFits(index)) // the built-in wave is made for this robot
-        simulate(named.gait, named.name);
+    if (!scene->refused)
+        simulate(*scene);
     else
         m_plot->clearSimulation();
     updateControls();
 }
 
-void HardwarePanel::simulate(const Gait &gait, const QString &name)
+void HardwarePanel::simulate(const PlayedScene &scene)
 {
     m_simJob.reset(); // a stale run: cancelled and joined (it checks often)
-    const double seconds = std::max(kMinSimulationSeconds, gait.duration);
-    m_simJob = std::make_unique<SignalsJob>(*m_document->organism(), gait, m_document->failures(), seconds);
+    const double seconds = std::max(kMinSimulationSeconds, scene.gait.gait.duration);
+    m_simJob = std::make_unique<SignalsJob>(scene.organism, scene.gait.gait, scene.failures, seconds);
     SignalsJob *job = m_simJob.get();
+    const QString name = scene.gait.name;
     connect(job, &SignalsJob::finished, this, [this, job, name] { m_plot->setSimulation(job->trajectory(), name); });
     connect(job, &SignalsJob::failed, this, [this](const QString &message) {
         m_plot->clearSimulation();
         setStatus(tr("Could not simulate the gait for comparison: %1").arg(message), Tone::Warning);
     });
     job->start();
+}
+
+// Another document: its robot has not run yet, nothing of the old one's
+// telemetry or comparison stays. The link and what the robot holds stay.
+void HardwarePanel::forgetDocumentRuns()
+{
+    m_simJob.reset();
+    m_plot->clearRobot();
+    m_plot->clearSimulation();
+    updateControls();
 }
 
 void HardwarePanel::startGait()
@@ -584,11 +597,12 @@ void HardwarePanel::updateControls()
                                                              "may move it"))
                                 : tr("Connect to a robot that requires pairing first"));
 
-    const auto played = playedGait(*m_document);
-    const bool hasGait = played.has_value();
-    const Gait *gait = hasGait ? &played->gait : nullptr;
+    const auto scene = m_document->playedScene();
+    const bool hasGait = scene.has_value();
+    const NamedGait *chosen = hasGait ? &scene->chosen() : nullptr;
+    const Gait *gait = hasGait ? &chosen->gait : nullptr;
     QString gaitText = hasGait ? tr("Current gait: %1 (%2)")
-                                     .arg(played->name, QString::fromStdString(std::string(cpgKindName(gait->kind))))
+                                     .arg(chosen->name, QString::fromStdString(std::string(cpgKindName(gait->kind))))
                                : tr("Current gait: none");
     if (m_robotGait)
         gaitText += QLatin1Char('\n') + tr("On the robot: %1").arg(m_robotGaitName);

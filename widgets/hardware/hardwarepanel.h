@@ -1,5 +1,6 @@
 #pragma once
 
+#include "document/playedscene.h"
 #include "gait/gait.h"
 #include "hardware/linkkey.h"
 #include "hardware/messages.h"
@@ -31,10 +32,10 @@ class TelemetryPlot;
 
 // The studio's end of a real robot (or loco-robotd): connects to a link URL
 // (remembered in the settings), shows the robot's hello and whether it is
-// the document's organism, pushes the current gait with progress, starts
+// the document's organism, pushes the played scene's gait with progress, starts
 // and stops it (sine gaits on the modules' own oscillators, coupled CPGs
 // streamed from here), and plots telemetry against the simulation of the
-// same gait. Nothing here waits on the link: RobotClient reports through
+// same scene (gait, physics, failures). Another document clears the plot. Nothing here waits on the link: RobotClient reports through
 // signals. The emergency stop is enabled whenever a robot is connected.
 class HardwarePanel final : public QWidget
 {
@@ -117,7 +118,8 @@ private:
     void onAcked(MessageType type);
     void onNacked(MessageType type, NackReason reason, const QString &message);
     void checkOrganism();
-    void simulate(const Gait &gait, const QString &name);
+    void simulate(const PlayedScene &scene);
+    void forgetDocumentRuns();
     void setFaults(std::map<int, QString> faults);
     void rememberUrl(const QString &url);
     void updateControls();

@@ -7,5 +7,6 @@ target_sources(loco_widgets PRIVATE
   physicsform.h physicsform.cpp
   methodform.h methodform.cpp
   repeatseries.h repeatseries.cpp
+  settingfieldname.h settingfieldname.cpp
   optimizerpanel.h optimizerpanel.cpp
 )

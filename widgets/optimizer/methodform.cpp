@@ -24,13 +24,15 @@ MethodForm::MethodForm(QWidget *parent) : QGroupBox(parent)
     struct Spec
     {
         const char *objectName;
+        const char *key; // as the request's JSON names it
         double lower, upper, step;
         int decimals;
     };
     static constexpr Spec kSpecs[FieldCount] = {
-        {"populationSpin", 0, 10000, 1, 0}, {"c1Spin", 0, 4, 0.1, 2},       {"c2Spin", 0, 4, 0.1, 2},
-        {"inertiaSpin", 0, 2, 0.05, 2},     {"vmaxSpin", 0.01, 1, 0.05, 2}, {"mutationSpin", 0, 1, 0.01, 3},
-        {"keepSpin", 0.01, 0.99, 0.05, 2},  {"sigma0Spin", 0.01, 1, 0.05, 2},
+        {"populationSpin", "population", 0, 10000, 1, 0}, {"c1Spin", "c1", 0, 4, 0.1, 2},
+        {"c2Spin", "c2", 0, 4, 0.1, 2},                   {"inertiaSpin", "inertia", 0, 2, 0.05, 2},
+        {"vmaxSpin", "vmax", 0.01, 1, 0.05, 2},           {"mutationSpin", "mutation_rate", 0, 1, 0.01, 3},
+        {"keepSpin", "keep_fraction", 0.01, 0.99, 0.05, 2}, {"sigma0Spin", "sigma0", 0.01, 1, 0.05, 2},
     };
     for (int f = 0; f < FieldCount; ++f) {
         Row &row = m_rows[static_cast<std::size_t>(f)];
@@ -42,9 +44,12 @@ MethodForm::MethodForm(QWidget *parent) : QGroupBox(parent)
         row.spin->setDecimals(kSpecs[f].decimals);
         row.label->setBuddy(row.spin);
         form->addRow(row.label, row.spin);
-        connect(row.spin, &QDoubleSpinBox::valueChanged, this, [this, f] {
-            if (!m_updating)
-                m_rows[static_cast<std::size_t>(f)].edited = true;
+        const QString key = QLatin1String(kSpecs[f].key);
+        connect(row.spin, &QDoubleSpinBox::valueChanged, this, [this, f, key] {
+            if (m_updating)
+                return;
+            m_rows[static_cast<std::size_t>(f)].edited = true;
+            Q_EMIT edited(key);
         });
     }
     m_hybridNote = new QLabel(this);
@@ -57,6 +62,7 @@ MethodForm::MethodForm(QWidget *parent) : QGroupBox(parent)
         for (Row &row : m_rows)
             row.edited = false;
         showDefaults();
+        Q_EMIT edited(QStringLiteral("coefficients"));
     });
     retranslate();
     showDefaults();

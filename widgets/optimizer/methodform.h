@@ -36,6 +36,11 @@ public:
     // A request's values: the given ones count as edited, the others follow the defaults.
     void setValues(const MethodCoefficients &coefficients, std::optional<double> vmax);
 
+Q_SIGNALS:
+    // The user changed a coefficient ("c1", "sigma0", ...) or pressed
+    // "Thesis values" ("coefficients"); not emitted by setValues or setMethod.
+    void edited(const QString &field);
+
 protected:
     void changeEvent(QEvent *event) override;
 

@@ -61,7 +61,8 @@ OptimizationForm::OptimizationForm(QWidget *parent) : QWidget(parent)
     form->addRow(m_methodForm);
     m_physics = new PhysicsForm(this);
     form->addRow(m_physics);
-    connect(m_physics, &PhysicsForm::changed, this, [this] { Q_EMIT physicsChanged(m_physics->config()); });
+    connect(m_physics, &PhysicsForm::changed, this, &OptimizationForm::notify);
+    connect(m_methodForm, &MethodForm::edited, this, &OptimizationForm::notify);
 
     connectFields();
     m_method->setCurrentIndex(comboIndexOf(m_method, qs(kDefaultMethod)));
@@ -201,35 +202,67 @@ void OptimizationForm::addCheckpointRow(QFormLayout *form)
     form->addRow(m_labels.checkpoint, checkpointRow);
 }
 
-// What follows a change of one field in the others.
+void OptimizationForm::notify(const QString &field)
+{
+    if (!m_applying)
+        Q_EMIT edited(field);
+}
+
+// What follows a change of one field in the others, and which field a
+// user's change edited.
 void OptimizationForm::connectFields()
 {
     connect(m_browseCheckpoint, &QToolButton::clicked, this, &OptimizationForm::browseCheckpoint);
-    connect(m_clearScenarios, &QToolButton::clicked, this, &OptimizationForm::clearTrainingScenarios);
-    connect(m_starts, &QComboBox::currentIndexChanged, this, &OptimizationForm::updateMethodDependentFields);
+    connect(m_clearScenarios, &QToolButton::clicked, this, [this] {
+        clearTrainingScenarios();
+        notify(QStringLiteral("scenarios"));
+    });
+    connect(m_starts, &QComboBox::currentIndexChanged, this, [this] {
+        updateMethodDependentFields();
+        notify(QStringLiteral("starts"));
+    });
     connect(m_method, &QComboBox::currentIndexChanged, this, [this] {
         updateMethodDependentFields();
         refreshDefaultRMin();
+        notify(QStringLiteral("method"));
     });
     connect(m_cpg, &QComboBox::currentIndexChanged, this, [this] {
         refreshDefaultRMin();
         updateMethodDependentFields();
+        notify(QStringLiteral("cpg"));
     });
-    connect(m_failures, &QComboBox::currentTextChanged, this, &OptimizationForm::updateMethodDependentFields);
+    connect(m_mirror, &QCheckBox::toggled, this, [this] { notify(QStringLiteral("sharing")); });
+    connect(m_task, &QComboBox::currentIndexChanged, this, [this] { notify(QStringLiteral("task")); });
+    connect(m_failures, &QComboBox::currentTextChanged, this, [this] {
+        updateMethodDependentFields();
+        notify(QStringLiteral("failures"));
+    });
+    connect(m_aggregate, &QComboBox::currentIndexChanged, this, [this] { notify(QStringLiteral("aggregate")); });
     connect(m_budgetKind, &QComboBox::currentIndexChanged, this, [this](int index) {
         // Each kind keeps its own value and range.
         m_budgetValues[m_budgetShown] = m_budget->value();
         showBudget(index, m_budgetValues[index]);
         retranslate();
+        notify(QStringLiteral("budget"));
     });
+    connect(m_budget, &QSpinBox::valueChanged, this, [this] { notify(QStringLiteral("budget")); });
+    connect(m_seconds, &QDoubleSpinBox::valueChanged, this, [this] { notify(QStringLiteral("seconds")); });
+    connect(m_seed, &QSpinBox::valueChanged, this, [this] { notify(QStringLiteral("seed")); });
+    connect(m_repeats, &QSpinBox::valueChanged, this, [this] { notify(QStringLiteral("repeats")); });
+    connect(m_threads, &QSpinBox::valueChanged, this, [this] { notify(QStringLiteral("threads")); });
     connect(m_rMin, &QDoubleSpinBox::valueChanged, this, [this] {
-        if (!m_updatingForm)
-            m_rMinEdited = true; // from now on the user's value, not Table 4.1's
+        if (m_updatingForm)
+            return; // Table 4.1's value shown, not an edit
+        m_rMinEdited = true; // from now on the user's value, not Table 4.1's
+        notify(QStringLiteral("r_min"));
     });
     connect(m_floor, &QDoubleSpinBox::valueChanged, this, [this] {
-        if (!m_updatingForm)
-            m_floorEdited = true;
+        if (m_updatingForm)
+            return;
+        m_floorEdited = true;
+        notify(QStringLiteral("true_evaluation_floor"));
     });
+    connect(m_checkpoint, &QLineEdit::textChanged, this, [this] { notify(QStringLiteral("checkpoint")); });
 }
 
 void OptimizationForm::retranslate()
@@ -357,6 +390,8 @@ OptimizationRequest OptimizationForm::settings() const
     s.failures = m_failures->currentText().trimmed().toStdString();
     s.aggregate = aggregateFromName(m_aggregate->currentData().toString().toStdString()).value_or(FailureTraining::Aggregate::Sum);
     s.scenarios = m_scenarios;
+    if (m_scenarios)
+        s.scenarioSource = m_scenarioSource;
     s.structuredStarts = s.method == "cmaes" && m_starts->currentData().toString() == QLatin1String("structured");
     s.mirrorSharing = s.kind == CpgKind::Sine && m_mirror->isChecked();
     s.sim = m_physics->config();
@@ -366,8 +401,25 @@ OptimizationRequest OptimizationForm::settings() const
     return s;
 }
 
+OptimizerSettings OptimizationForm::values() const
+{
+    return {settings(), repeats(), checkpointPath()};
+}
+
+void OptimizationForm::setValues(const OptimizerSettings &values)
+{
+    const bool wasApplying = m_applying;
+    m_applying = true;
+    setSettings(values.request);
+    m_repeats->setValue(values.repeats);
+    m_checkpoint->setText(values.checkpointPath);
+    m_applying = wasApplying;
+}
+
 void OptimizationForm::setSettings(const OptimizationRequest &s)
 {
+    const bool wasApplying = m_applying;
+    m_applying = true;
     m_updatingForm = true;
     m_cpg->setCurrentIndex(comboIndexOf(m_cpg, qs(cpgKindName(s.kind))));
     m_method->setCurrentIndex(comboIndexOf(m_method, QString::fromStdString(s.method)));
@@ -396,6 +448,7 @@ void OptimizationForm::setSettings(const OptimizationRequest &s)
     m_failures->setCurrentText(QString::fromStdString(s.failures));
     m_aggregate->setCurrentIndex(comboIndexOf(m_aggregate, qs(aggregateName(s.aggregate))));
     m_scenarios = s.scenarios;
+    m_scenarioSource = s.scenarioSource;
     m_physics->setValues(s.sim, s.weights);
     m_methodForm->setValues(s.coefficients, s.vmax);
     m_mirror->setChecked(s.mirrorSharing);
@@ -403,9 +456,9 @@ void OptimizationForm::setSettings(const OptimizationRequest &s)
     if (s.method == "cmaes")
         m_starts->setCurrentIndex(s.structuredStarts ? 0 : 1);
     m_updatingForm = false;
-    Q_EMIT physicsChanged(s.sim);
     refreshDefaultRMin();
     updateMethodDependentFields();
+    m_applying = wasApplying;
 }
 
 void OptimizationForm::showBudget(int kind, int value)
@@ -420,6 +473,7 @@ void OptimizationForm::showBudget(int kind, int value)
 void OptimizationForm::setTrainingScenarios(const std::vector<FailureScenario> &scenarios)
 {
     m_scenarios = scenarios;
+    m_scenarioSource = OptimizationRequest().scenarioSource;
     updateMethodDependentFields();
 }
 

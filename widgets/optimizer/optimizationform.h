@@ -1,5 +1,6 @@
 #pragma once
 
+#include "document/optimizersettings.h"
 #include "optim/optimizationrequest.h"
 #include "sim/failurescenario.h"
 
@@ -26,7 +27,10 @@ class PhysicsForm;
 // method and its coefficients, task, budget, evaluation time, seed and
 // repeats, threads, r_min (Table 4.1 for
 // the robot and CPG until the user changes it), P'_E, failure training and
-// aggregate, the physics and fitness weights, and the checkpoint file.
+// aggregate, the physics and fitness weights, and the checkpoint file. It
+// holds no state of its own that a project keeps: it shows values
+// (setValues) and says which field the user edited (edited), and the
+// Optimizer dock turns that into the document's settings.
 class OptimizationForm final : public QWidget
 {
     Q_OBJECT
@@ -37,6 +41,10 @@ public:
 
     OptimizationRequest settings() const;
     void setSettings(const OptimizationRequest &settings);
+    // Everything the form shows: the request, the repeats, the checkpoint.
+    OptimizerSettings values() const;
+    // Shows `values` without emitting edited().
+    void setValues(const OptimizerSettings &values);
     // The failure panel's scenarios replace the mode text until cleared.
     void setTrainingScenarios(const std::vector<FailureScenario> &scenarios);
     void clearTrainingScenarios();
@@ -49,8 +57,10 @@ public:
     void setRobot(const QString &name, const QString &description);
 
 Q_SIGNALS:
-    // The physics the optimizer will use changed (by the user or setSettings).
-    void physicsChanged(const SimConfig &config);
+    // The user changed a field; `field` is its key in the request's JSON
+    // ("seed", "sim.friction", "c1", ...; "budget" for its value and kind,
+    // "scenarios" for "Use mode"). Never emitted while values are set.
+    void edited(const QString &field);
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -61,6 +71,7 @@ private:
     void addTrainingRows(QFormLayout *form);
     void addCheckpointRow(QFormLayout *form);
     void connectFields();
+    void notify(const QString &field);
     void retranslate();
     void updateMethodDependentFields();
     void showBudget(int kind, int value);
@@ -76,7 +87,9 @@ private:
     Labels m_labels{};
     QString m_robotName;
     std::optional<std::vector<FailureScenario>> m_scenarios;
+    std::string m_scenarioSource; // where m_scenarios came from (a checkpoint may name a file)
     bool m_updatingForm = false;
+    bool m_applying = false;        // setValues / setSettings at work: no edited()
     bool m_rMinEdited = false;      // then the user's r_min, not Table 4.1's
     bool m_floorEdited = false;
     // The budget spin box keeps one value per kind: iterations, true

@@ -1,10 +1,13 @@
 #include "optimizerpanel.h"
 
-#include "verticalscrollarea.h"
+#include "document/gaitcommands.h"
+#include "document/setsettingscommand.h"
+#include "document/studiodocument.h"
 #include "optimizationform.h"
 #include "optimizationjob.h"
 #include "progressplot.h"
-#include "studiodocument.h"
+#include "settingfieldname.h"
+#include "verticalscrollarea.h"
 
 #include <QDir>
 #include <QEvent>
@@ -36,7 +39,7 @@ OptimizerPanel::~OptimizerPanel()
 void OptimizerPanel::buildControls()
 {
     m_form = new OptimizationForm(this);
-    connect(m_form, &OptimizationForm::physicsChanged, this, &OptimizerPanel::physicsChanged);
+    connect(m_form, &OptimizationForm::edited, this, &OptimizerPanel::commitEdit);
     m_start = new QPushButton(this);
     m_start->setObjectName(QStringLiteral("startButton"));
     m_pause = new QPushButton(this);
@@ -107,7 +110,10 @@ void OptimizerPanel::setDocument(StudioDocument *document)
     m_document = document;
     if (m_document) {
         connect(m_document, &StudioDocument::organismChanged, this, &OptimizerPanel::updateControls);
+        connect(m_document, &StudioDocument::settingsChanged, this, &OptimizerPanel::showDocumentSettings);
+        connect(m_document, &StudioDocument::documentReplaced, this, &OptimizerPanel::resetForNewDocument);
         connect(m_document, &QObject::destroyed, this, &OptimizerPanel::updateControls);
+        showDocumentSettings();
     }
     updateControls();
 }
@@ -118,24 +124,82 @@ void OptimizerPanel::setProgressPlot(ProgressPlot *plot)
     m_plotRun = -1;
 }
 
+// The form follows the document; when it already shows these values (the
+// user's own edit coming back), it is left alone, so no edit echoes.
+void OptimizerPanel::showDocumentSettings()
+{
+    if (m_document && m_form->values() != m_document->settings())
+        m_form->setValues(m_document->settings());
+}
+
+void OptimizerPanel::commitEdit(const QString &field)
+{
+    if (!m_document)
+        return;
+    pushSettings(m_form->values(), field, nullptr);
+}
+
+// `describeSource`: the undo text's source (context OptimizerPanel); null
+// names the field: "Change “Seed”".
+void OptimizerPanel::pushSettings(const OptimizerSettings &settings, const QString &field, const char *describeSource)
+{
+    if (settings == m_document->settings())
+        return;
+    SetSettingsCommand::Describe describe;
+    if (describeSource)
+        describe = [describeSource] { return tr(describeSource); };
+    else
+        describe = [field] { return tr("Change “%1”").arg(settingFieldName(field)); };
+    m_document->undoStack()->push(new SetSettingsCommand(m_document, settings, field, std::move(describe)));
+}
+
+// A request given whole (a script, a checkpoint) is what the form makes of
+// it, as if typed in: choices that do not apply to its method or CPG (CMA-ES's
+// starts for PSO, say) fall away, so the document never holds settings the
+// form could not show.
+OptimizerSettings OptimizerPanel::throughForm(const OptimizationRequest &request)
+{
+    OptimizerSettings shown = m_document->settings();
+    shown.request = request;
+    m_form->setValues(shown);
+    return m_form->values();
+}
+
 OptimizationRequest OptimizerPanel::settings() const
 {
-    return m_form->settings();
+    return m_document ? m_document->settings().request : m_form->settings();
 }
 
 void OptimizerPanel::setSettings(const OptimizationRequest &settings)
 {
-    m_form->setSettings(settings);
+    if (!m_document) {
+        m_form->setSettings(settings);
+        return;
+    }
+    pushSettings(throughForm(settings), QString(), QT_TR_NOOP("Change the optimizer settings"));
 }
 
 void OptimizerPanel::setTrainingScenarios(const std::vector<FailureScenario> &scenarios)
 {
-    m_form->setTrainingScenarios(scenarios);
+    if (!m_document) {
+        m_form->setTrainingScenarios(scenarios);
+        return;
+    }
+    OptimizerSettings next = m_document->settings();
+    next.request.scenarios = scenarios;
+    next.request.scenarioSource = OptimizationRequest().scenarioSource;
+    pushSettings(next, QString(), QT_TR_NOOP("Train for the failure scenarios"));
 }
 
 void OptimizerPanel::clearTrainingScenarios()
 {
-    m_form->clearTrainingScenarios();
+    if (!m_document) {
+        m_form->clearTrainingScenarios();
+        return;
+    }
+    OptimizerSettings next = m_document->settings();
+    next.request.scenarios.reset();
+    pushSettings(next, QStringLiteral("scenarios"), nullptr);
 }
 
 QString OptimizerPanel::statusText() const
@@ -154,17 +218,23 @@ void OptimizerPanel::resetForNewDocument()
     m_progress->setRange(0, 1);
     m_progress->setValue(0);
     m_progress->resetFormat();
-    clearTrainingScenarios();
+    updateControls();
 }
 
 void OptimizerPanel::setCheckpointPath(const QString &path)
 {
-    m_form->setCheckpointPath(path);
+    if (!m_document) {
+        m_form->setCheckpointPath(path);
+        return;
+    }
+    OptimizerSettings next = m_document->settings();
+    next.checkpointPath = path;
+    pushSettings(next, QStringLiteral("checkpoint"), nullptr);
 }
 
 QString OptimizerPanel::checkpointPath() const
 {
-    return m_form->checkpointPath();
+    return m_document ? m_document->settings().checkpointPath : m_form->checkpointPath();
 }
 
 bool OptimizerPanel::isRunning() const
@@ -247,9 +317,10 @@ bool OptimizerPanel::start()
     if (isRunning())
         return false;
     const OptimizationRequest s = settings();
+    const int repeats = m_document ? m_document->settings().repeats : m_form->repeats();
     m_series.reset();
-    if (m_form->repeats() > 1) {
-        m_series.emplace(s, m_form->repeats());
+    if (repeats > 1) {
+        m_series.emplace(s, repeats);
         m_seriesName = nextRunName(s);
         m_plotSpread = -1; // made with the first repeat's job, once the settings proved valid
     }
@@ -287,7 +358,11 @@ bool OptimizerPanel::startFromCheckpoint(const QString &path)
         showStatus(QStringLiteral("%1: %2").arg(QDir::toNativeSeparators(path), error.text()), true);
         return false;
     }
-    setSettings(*s);
+    if (m_document) {
+        pushSettings(throughForm(*s), QString(), QT_TR_NOOP("Continue from checkpoint"));
+    } else {
+        m_form->setSettings(*s);
+    }
     return startJob(*s, path);
 }
 
@@ -451,8 +526,7 @@ void OptimizerPanel::onFinished(bool completed)
     }
     int index = -1;
     const auto &best = m_job->bestGait();
-    if (best && m_document)
-        index = m_document->addGait({m_runName, *best});
+    addRunToDocument(best, m_runName, index);
     if (m_plot)
         m_plot->replotNow();
     const int iterations = m_job->history().empty() ? 0 : m_job->history().back().iteration;
@@ -475,6 +549,27 @@ void OptimizerPanel::onFinished(bool completed)
     Q_EMIT runFinished(completed, index);
 }
 
+// The run's best gait (named `name`, made current) and the record of its
+// last job, as one undo step.
+void OptimizerPanel::addRunToDocument(std::optional<Gait> best, const QString &name, int &gaitIndex)
+{
+    gaitIndex = -1;
+    if (!m_document)
+        return;
+    std::optional<NamedGait> gait;
+    if (best)
+        gait = NamedGait{name, std::move(*best)};
+    std::optional<RunRecord> record;
+    if (m_job && !m_job->history().empty())
+        record = RunRecord{name, m_job->settingsText(), m_job->history()};
+    if (!gait && !record)
+        return;
+    auto *command = new AddRunCommand(m_document, std::move(gait), std::move(record),
+                                      [name] { return tr("Add run “%1”").arg(name); });
+    gaitIndex = command->gaitIndex();
+    m_document->undoStack()->push(command);
+}
+
 void OptimizerPanel::startNextRepeat()
 {
     if (m_series && !startJob(m_series->next(), QString()))
@@ -487,8 +582,7 @@ void OptimizerPanel::finishSeries(bool completed)
     m_series.reset();
     int index = -1;
     const auto best = series.bestGait();
-    if (best && m_document)
-        index = m_document->addGait({m_seriesName, *best});
+    addRunToDocument(best, m_seriesName, index);
     if (m_plot)
         m_plot->replotNow();
     if (!m_runFailed) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "gait/gait.h"
+#include "document/optimizersettings.h"
 #include "optim/optimizationrequest.h"
 #include "optim/threadpriority.h"
 #include "repeatseries.h"
@@ -26,11 +27,17 @@ class StudioDocument;
 struct ProgressRecord;
 
 // The optimizer's form (all settings, thesis defaults), Start / Pause /
-// Resume / Stop and a progress bar, bound to the studio document. It owns
-// the running job; a ProgressPlot given with setProgressPlot() gets one
-// series per run. A finished run's best gait is added to the document.
-// With repeats, the runs follow one another with seeds S, S+1, …, the plot
-// draws their spread, and the best of them is added.
+// Resume / Stop and a progress bar, bound to the studio document. The
+// settings are the document's: every edit of the form is an undo step
+// (SetSettingsCommand, edits of one field in a row merged) and the form
+// shows whatever the document holds (undo, a project opened). It owns the
+// running job; a ProgressPlot given with setProgressPlot() gets one series
+// per run. A finished run's best gait and its record are added to the
+// document as one undo step. With repeats, the runs follow one another with
+// seeds S, S+1, …, the plot draws their spread, and the best of them is
+// added. When the document is replaced, a running optimization stops (its
+// result belongs to the old robot and is dropped) and the status and
+// progress start empty.
 class OptimizerPanel final : public QWidget
 {
     Q_OBJECT
@@ -45,15 +52,17 @@ public:
     void setProgressPlot(ProgressPlot *plot);
     ProgressPlot *progressPlot() const { return m_plot; }
 
-    // The form as settings, and back (projects keep them).
+    // The document's request (the form's without a document).
     OptimizationRequest settings() const;
+    // These as the document's request (as the form shows them), one undo step.
     void setSettings(const OptimizationRequest &settings);
     // "Train for these failures": the failure panel's scenarios replace the
-    // mode text until cleared.
+    // mode text until cleared. Undo steps, like every settings change.
     void setTrainingScenarios(const std::vector<FailureScenario> &scenarios);
     void clearTrainingScenarios();
     void setCheckpointPath(const QString &path);
     QString checkpointPath() const;
+    OptimizationForm *form() const { return m_form; }
 
     // The current or last run's job (nullptr before the first run).
     OptimizationJob *job() const { return m_job.get(); }
@@ -67,10 +76,6 @@ public Q_SLOTS:
     void pause();
     void resume();
     void stop();
-    // Another project was opened or created: a running optimization stops
-    // (its result belongs to the old robot and is dropped), and the status,
-    // progress and training scenarios start empty.
-    void resetForNewDocument();
     QString statusText() const; // what the status line says now
     // How the next runs' evaluating threads are scheduled (default Background).
     void setThreadPriority(ThreadPriority priority) { m_priority = priority; }
@@ -81,15 +86,19 @@ Q_SIGNALS:
     void bestGaitChanged(const loco::Gait &gait);        // on every improvement
     void runFinished(bool completed, int gaitIndex);      // gaitIndex: in the document, -1 when none was added
     void errorOccurred(const QString &message);
-    // The physics in the form: what the next run, and the live view's
-    // travelling wave, simulate with.
-    void physicsChanged(const loco::SimConfig &config);
 
 protected:
     void changeEvent(QEvent *event) override;
 
 private:
     void buildControls();
+    // The document was replaced: see the class comment.
+    void resetForNewDocument();
+    void commitEdit(const QString &field);
+    void pushSettings(const OptimizerSettings &settings, const QString &field, const char *describeSource);
+    void showDocumentSettings();
+    OptimizerSettings throughForm(const OptimizationRequest &request);
+    void addRunToDocument(std::optional<Gait> best, const QString &name, int &gaitIndex);
     void retranslate();
     bool startJob(const OptimizationRequest &settings, const QString &restorePath);
     bool jobActive() const; // the current job is running, pausing, paused or stopping

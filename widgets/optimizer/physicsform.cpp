@@ -40,12 +40,9 @@ PhysicsForm::PhysicsForm(QWidget *parent) : QGroupBox(parent)
     m_solver->addItem(QString(), static_cast<int>(StepSolver::QuickStep));
     m_solverLabel->setBuddy(m_solver);
     form->addRow(m_solverLabel, m_solver);
-    connect(m_solver, &QComboBox::currentIndexChanged, this, [this] {
-        if (!m_updating)
-            Q_EMIT changed();
-    });
-    for (auto [spin, label, name] : {std::tuple{&m_weightA, &m_weightALabel, "weightASpin"},
-                                     std::tuple{&m_weightB, &m_weightBLabel, "weightBSpin"}}) {
+    connect(m_solver, &QComboBox::currentIndexChanged, this, [this] { notify(QStringLiteral("sim.solver")); });
+    for (auto [spin, label, name, key] : {std::tuple{&m_weightA, &m_weightALabel, "weightASpin", "weights.a"},
+                                          std::tuple{&m_weightB, &m_weightBLabel, "weightBSpin", "weights.b"}}) {
         *label = new QLabel(this);
         *spin = new QDoubleSpinBox(this);
         (*spin)->setObjectName(QLatin1String(name));
@@ -54,10 +51,8 @@ PhysicsForm::PhysicsForm(QWidget *parent) : QGroupBox(parent)
         (*spin)->setSingleStep(0.1);
         (*label)->setBuddy(*spin);
         form->addRow(*label, *spin);
-        connect(*spin, &QDoubleSpinBox::valueChanged, this, [this] {
-            if (!m_updating)
-                Q_EMIT changed();
-        });
+        const QString field = QLatin1String(key);
+        connect(*spin, &QDoubleSpinBox::valueChanged, this, [this, field] { notify(field); });
     }
     setValues(SimConfig(), FitnessWeights());
     retranslate();
@@ -74,11 +69,15 @@ QDoubleSpinBox *PhysicsForm::addField(QFormLayout *form, QLabel *&label, const c
     spin->setSingleStep(step);
     label->setBuddy(spin);
     form->addRow(label, spin);
-    connect(spin, &QDoubleSpinBox::valueChanged, this, [this] {
-        if (!m_updating)
-            Q_EMIT changed();
-    });
+    const QString key = QStringLiteral("sim.") + QLatin1String(field->name);
+    connect(spin, &QDoubleSpinBox::valueChanged, this, [this, key] { notify(key); });
     return spin;
+}
+
+void PhysicsForm::notify(const QString &field)
+{
+    if (!m_updating)
+        Q_EMIT changed(field);
 }
 
 SimConfig PhysicsForm::config() const

@@ -29,8 +29,9 @@ public:
     void setValues(const SimConfig &config, const FitnessWeights &weights);
 
 Q_SIGNALS:
-    // The user changed a value (not emitted by setValues).
-    void changed();
+    // The user changed a value (not emitted by setValues); `field` is its
+    // key in the request's JSON: "sim.friction", "weights.b", ...
+    void changed(const QString &field);
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -38,6 +39,7 @@ protected:
 private:
     QDoubleSpinBox *addField(QFormLayout *form, QLabel *&label, const char *objectName, const SimConfigField *field,
                              int decimals, double step);
+    void notify(const QString &field);
     void retranslate();
 
     SimConfig m_config; // the values this form does not show

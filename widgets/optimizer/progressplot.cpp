@@ -1,5 +1,7 @@
 #include "progressplot.h"
 
+#include "document/studiodocument.h"
+
 #include "historyfile.h"
 #include "experiment/bestsofarspread.h"
 #include "plot/plotexport.h"
@@ -282,6 +284,15 @@ int ProgressPlot::addHistory(const QString &name, const QString &settingsText, c
     for (const ProgressRecord &r : records)
         appendRecord(id, r);
     return id;
+}
+
+void ProgressPlot::setDocument(StudioDocument *document)
+{
+    connect(document, &StudioDocument::documentReplaced, this, [this, document] {
+        clear();
+        for (const RunRecord &run : document->runs())
+            addHistory(run.name, run.settings, run.history);
+    });
 }
 
 void ProgressPlot::clear()

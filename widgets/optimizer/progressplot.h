@@ -17,6 +17,8 @@ class QToolButton;
 
 namespace loco {
 
+class StudioDocument;
+
 // Live plot of optimization runs, several overlaid: best (solid) and mean
 // (dashed) fitness against true evaluations on top; true (solid) and
 // estimated (dashed) evaluations per iteration below. Appending is cheap;
@@ -32,6 +34,10 @@ class ProgressPlot final : public QWidget
 public:
     explicit ProgressPlot(QWidget *parent = nullptr);
     ~ProgressPlot() override;
+
+    // When `document` is replaced (a project opened, a robot, New), the
+    // plot shows that document's runs and nothing else.
+    void setDocument(StudioDocument *document);
 
     // A new, empty series; returns its id (ids are never reused). With
     // `spreadId` (from addSpread) it is one of that spread's repeats.

@@ -1,12 +1,9 @@
 #include "simview.h"
 
-#include "failures/wavegait.h"
+#include "document/studiodocument.h"
 #include "modulepicker.h"
 #include "simulationworker.h"
-#include "studiodocument.h"
 
-#include "cpg/cpg.h"
-#include "cpg/travellingwave.h"
 #include "sim/robotmodel.h"
 
 #include <QAction>
@@ -92,6 +89,12 @@ SimView::SimView(StudioDocument *document, QWidget *parent)
         connect(m_document, &StudioDocument::failuresChanged, this, [this] { rebuild(false); });
         connect(m_document, &StudioDocument::currentGaitChanged, this, [this] { rebuild(false); });
         connect(m_document, &StudioDocument::gaitsChanged, this, [this] { rebuild(false); });
+        // Only the built-in wave plays with the document's physics; other
+        // settings (seed, budget, ...) never restart the loop.
+        connect(m_document, &StudioDocument::settingsChanged, this, [this] {
+            if (m_playingWave && m_scene && m_scene->config != m_document->physics())
+                rebuild(false);
+        });
     }
     rebuild(true);
     m_thread.start();
@@ -123,11 +126,12 @@ void SimView::rebuild(bool organismChanged)
         m_frame = SimFrame{};
         m_problem.clear();
         m_playingName.clear();
+        m_playingWave = false;
         update();
         return;
     }
     QString name;
-    SimScene scene = sceneFor(*organism, name);
+    SimScene scene = sceneFor(*m_document->playedScene(), name, m_playingWave);
     m_playingName = name;
     if (m_scene && sameScene(*m_scene, scene)) {
         update();
@@ -146,57 +150,30 @@ void SimView::rebuild(bool organismChanged)
     update();
 }
 
-SimScene SimView::sceneFor(const Organism &organism, QString &name) const
+SimScene SimView::sceneFor(const PlayedScene &played, QString &name, bool &wave) const
 {
     SimScene scene;
-    scene.organism = organism;
-    scene.failures = m_document->failures();
-    const int m = organism.moduleCount();
-    const auto fits = [&](const Gait &g) {
-        return g.parameters.size() == cpgParameterCount(g.kind, m)
-               && (g.organismHash.empty() || g.organismHash == organism.contentHash());
-    };
-    const Gait *gait = nullptr;
-    if (m_override && fits(*m_override)) {
+    scene.organism = played.organism;
+    scene.failures = played.failures;
+    const Gait *gait = &played.gait.gait;
+    name = played.gait.name;
+    wave = played.builtInWave;
+    scene.duration = played.duration;
+    if (m_override && gaitFitsOrganism(*m_override, played.organism)) {
         gait = &*m_override;
         name = tr("Best gait so far");
-    } else {
-        const int index = m_document->currentGait();
-        if (m_document->gaitFits(index)) {
-            const NamedGait &named = m_document->gaits()[static_cast<std::size_t>(index)];
-            if (fits(named.gait)) {
-                gait = &named.gait;
-                name = named.name;
-            }
-        }
-    }
-    if (gait) {
-        scene.kind = gait->kind;
-        scene.parameters = gait->parameters;
-        scene.config = gait->config;
-        // A loop shorter than half a second would restart faster than it shows.
+        wave = false;
         scene.duration = std::isfinite(gait->duration) ? std::clamp(gait->duration, 0.5, 3600.0) : kDefaultDuration;
-    } else {
-        scene.kind = CpgKind::Sine;
-        scene.parameters = forwardWave(m);
-        scene.config = m_waveConfig;
-        scene.duration = kDefaultDuration;
-        name = builtInWaveName(); // as the Gaits dock lists it
     }
+    scene.kind = gait->kind;
+    scene.parameters = gait->parameters;
+    scene.config = gait->config;
     return scene;
 }
 
 void SimView::setOverrideGait(std::optional<Gait> gait)
 {
     m_override = std::move(gait);
-    rebuild(false);
-}
-
-void SimView::setWaveConfig(const SimConfig &config)
-{
-    if (config == m_waveConfig)
-        return;
-    m_waveConfig = config;
     rebuild(false);
 }
 

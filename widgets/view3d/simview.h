@@ -1,5 +1,6 @@
 #pragma once
 
+#include "document/playedscene.h"
 #include "fitness/task.h"
 #include "gait/gait.h"
 #include "render/camera.h"
@@ -36,12 +37,14 @@ class StudioDocument;
 // frames and stats as queued signals, so neither simulation nor rendering
 // ever blocks it. The destructor stops and joins the thread.
 //
-// It plays the document's current gait when that gait fits the organism,
-// else the thesis's travelling wave (c = -3, A = pi/5, f = 0.2 Hz, sine CPG)
-// with the optimizer's physics (setWaveConfig), under the document's failure
-// scenario, looped; a gait plays with the physics it records; setOverrideGait() takes
-// precedence (the optimizer shows its best gait so far). Any change of what
-// is played restarts the loop. A hidden view pauses simulation and drawing.
+// It plays the document's played scene (StudioDocument::playedScene): the
+// current gait when it fits the organism, with the physics it records, else
+// the thesis's travelling wave (c = -3, A = pi/5, f = 0.2 Hz, sine CPG) with
+// the document's physics, under the document's failure scenario, looped;
+// setOverrideGait() takes precedence (the optimizer shows its best gait so
+// far). Any change of what is played restarts the loop; a settings change
+// that does not change it (the seed, the physics while a stored gait plays)
+// leaves the loop alone. A hidden view pauses simulation and drawing.
 class SimView final : public QWidget
 {
     Q_OBJECT
@@ -103,9 +106,8 @@ public:
     // Best-so-far gait of a running optimization; nullopt returns to the
     // document's gait. Restarts only when the gait differs from the one played.
     void setOverrideGait(std::optional<Gait> gait);
-    // The physics the travelling wave plays with (a gait brings its own).
-    void setWaveConfig(const SimConfig &config);
-    const SimConfig &waveConfig() const { return m_waveConfig; }
+    // Counts the scenes handed to the simulation: a new value is a restart.
+    std::uint64_t sceneGeneration() const { return m_generation; }
     void setTask(Task task);
     void setCamera(const Camera &camera);
 
@@ -160,7 +162,7 @@ private:
     void createActions();
     void retranslateUi();
     void rebuild(bool organismChanged);
-    SimScene sceneFor(const Organism &organism, QString &name) const;
+    SimScene sceneFor(const PlayedScene &played, QString &name, bool &wave) const;
     double aspect() const;
     void showFrame(const SimFrame &frame);
     void showStats(double simulatedTime, double realtimeFactor, double framesPerSecond);
@@ -179,8 +181,8 @@ private:
     std::uint64_t m_generation = 0;     // of the scene frames must carry
     std::optional<SimScene> m_scene;    // what plays now
     std::optional<Gait> m_override;
-    SimConfig m_waveConfig;
     QString m_playingName;
+    bool m_playingWave = false;         // the built-in wave plays, with the document's physics
     bool m_invalid = false;             // the organism is not valid
     QString m_invalidReason;
     QString m_problem;                  // from the worker: unstable, ...

@@ -117,7 +117,7 @@ void SimView::paintHud(QPainter &painter) const
         m.dx = shown(m.dx);
         m.dy = shown(m.dy);
         m.dheading = shown(m.dheading);
-        const double module = m_waveConfig.moduleSize;
+        const double module = m_scene ? m_scene->config.moduleSize : SimConfig().moduleSize;
         lines << tr("Δx %1 m = %2 module lengths · Δy %3 m")
                      .arg(locale.toString(m.dx, 'f', 3), locale.toString(m.dx / module, 'f', 2),
                           locale.toString(m.dy, 'f', 3))

@@ -1,0 +1,16 @@
+#pragma once
+
+#include "gait/gait.h"
+
+#include <QString>
+
+namespace loco {
+
+// A gait of the project with the name it is listed under.
+struct NamedGait
+{
+    QString name;
+    Gait gait;
+};
+
+} // namespace loco

@@ -2,6 +2,7 @@ add_subdirectory(document)
 add_library(loco_widgets STATIC
   modulepalette.h modulepalette.cpp
   verticalscrollarea.h verticalscrollarea.cpp
+  wheelguard.h wheelguard.cpp
 )
 target_include_directories(loco_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(loco_widgets

@@ -1,5 +1,7 @@
 #include "verticalscrollarea.h"
 
+#include "wheelguard.h"
+
 #include <QStyle>
 
 #include <algorithm>
@@ -18,6 +20,7 @@ VerticalScrollArea::VerticalScrollArea(QWidget *content, QWidget *parent) : QScr
     setWidgetResizable(true);
     setFrameShape(QFrame::NoFrame);
     setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    new WheelGuard(content); // the wheel scrolls the form, it does not turn unfocused fields
 }
 
 int VerticalScrollArea::scrollBarWidth() const

@@ -6,7 +6,8 @@ namespace loco {
 
 // Holds a dock's form: as wide as the form needs, scrolling vertically when
 // the screen is shorter than the form (a laptop), so the window never grows
-// past the screen's bottom edge.
+// past the screen's bottom edge. The wheel scrolls it even over the form's
+// spin boxes and combo boxes until one is clicked (WheelGuard).
 class VerticalScrollArea : public QScrollArea
 {
 public:

@@ -8,6 +8,7 @@
 #include "hardware/hardwarepanel.h"
 #include "hardware/setpointstreamer.h"
 #include "hardware/telemetryplot.h"
+#include "document/projectfile.h"
 #include "document/studiodocument.h"
 
 #include "cpg/cpg.h"
@@ -291,6 +292,51 @@ private Q_SLOTS:
         QCOMPARE(f.panel->robotGait()->parameters, travellingWaveGait(*f.document.organism()).parameters);
         QVERIFY2(f.panel->gaitText().contains(QStringLiteral("On the robot: Travelling wave (built in)")),
                  qPrintable(f.panel->gaitText()));
+    }
+
+    // The built-in wave goes to the robot, and into the comparison run, with
+    // the document's physics (the firmware's dt is the same); and another
+    // project opened afterwards starts with an empty telemetry plot, not
+    // with the last robot run and its heading (issue 24).
+    void theWaveCarriesTheDocumentsPhysicsAndAnotherProjectClearsThePlot()
+    {
+        Robotd robotd("snake5");
+        QVERIFY(!robotd.url().isEmpty());
+        Fixture f;
+        f.document.setCurrentGait(-1);
+        OptimizerSettings physics = f.document.settings();
+        physics.request.sim.dt = 0.005;
+        physics.request.sim.gain = 7.5;
+        f.document.setSettings(physics);
+        f.connectTo(robotd.url());
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->isConnected(), kWaitMs);
+        f.panel->pushCurrentGait();
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->robotGait().has_value(), kWaitMs);
+        QCOMPARE(f.panel->robotGait()->config.dt, 0.005);
+        QCOMPARE(f.panel->robotGait()->config.gain, 7.5);
+        QVERIFY(f.panel->robotGait()->config == f.document.playedScene()->config);
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->telemetryPlot()->simulationSampleCount() > 100, kWaitMs);
+        QVERIFY2(f.panel->telemetryPlot()->title().contains(QStringLiteral("Travelling wave (built in)")),
+                 qPrintable(f.panel->telemetryPlot()->title()));
+        f.panel->startGait();
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->telemetryPlot()->robotSampleCount() >= 10, kWaitMs);
+        f.panel->stopGait();
+        QTRY_COMPARE_WITH_TIMEOUT(f.panel->lastTelemetry().state, std::uint8_t(RobotState::Idle), kWaitMs);
+
+        // T6: another project, opened while the snake is still connected.
+        StudioDocument other;
+        other.setOrganism(robot("cross"));
+        const QString t6 = f.dir.filePath(QStringLiteral("T6.locoproj"));
+        QVERIFY(!ProjectFile::save(other, t6));
+        QVERIFY(!ProjectFile::load(t6, f.document));
+        QCOMPARE(f.panel->telemetryPlot()->robotSampleCount(), 0);
+        QCOMPARE(f.panel->telemetryPlot()->simulationSampleCount(), 0);
+        QCOMPARE(f.panel->telemetryPlot()->title(), QStringLiteral("Telemetry"));
+        for (int id = 1; id <= 5; ++id)
+            QVERIFY(!anyVisibleData(f.panel->telemetryPlot(), id) && f.panel->telemetryPlot()->simulatedGraph(id)->dataCount() == 0);
+        QVERIFY(f.panel->isConnected()); // the link stays
+        QTest::qWait(300);
+        QCOMPARE(f.panel->telemetryPlot()->simulationSampleCount(), 0); // no stale comparison arrives later
     }
 
     void anotherOrganismIsRefused()

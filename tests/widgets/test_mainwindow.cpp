@@ -16,6 +16,7 @@
 #include "document/studiodocument.h"
 #include "view3d/simview.h"
 
+#include "optimizer/optimizationform.h"
 #include "optimizer/optimizerpanel.h"
 #include "optimizer/progressplot.h"
 #include "failures/failurepanel.h"
@@ -27,6 +28,10 @@
 #include <QDockWidget>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QLineEdit>
+#include <QScrollArea>
+#include <QSpinBox>
 #include <QMenuBar>
 #include <QAbstractButton>
 #include <QMessageBox>
@@ -109,6 +114,25 @@ void discardNextQuestion(QObject *context)
             if (QAbstractButton *discard = box->button(QMessageBox::Discard))
                 discard->click();
     });
+}
+
+// Answers the next modal question with `button`, keeping its text in `asked`.
+void answerNextQuestion(QObject *context, QMessageBox::StandardButton button, QString *asked)
+{
+    QTimer::singleShot(0, context, [button, asked] {
+        if (auto *box = qobject_cast<QMessageBox *>(QApplication::activeModalWidget())) {
+            if (asked)
+                *asked = box->text();
+            if (QAbstractButton *b = box->button(button))
+                b->click();
+        }
+    });
+}
+
+QByteArray readAll(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
 } // namespace
@@ -588,6 +612,217 @@ private Q_SLOTS:
         acceptNextMessageBox(this);
         QVERIFY(window.openFile(path));
         QCOMPARE(window.document()->cells().size(), std::size_t(2));
+    }
+
+
+    // Issue 24: a physics change was lost without a word. Typed or turned
+    // with the arrows, it marks the project, closing asks, undo brings the
+    // old value back, and the project keeps the new one exactly.
+    void aPhysicsChangeIsAnUnsavedChangeThatTheProjectKeeps()
+    {
+        LanguageSwitcher languages;
+        const QString project = m_dir.filePath(QStringLiteral("T6.locoproj"));
+        {
+            MainWindow window(*m_settings, languages);
+            window.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&window));
+            QVERIFY(window.openFile(robot("cross.grid")));
+            QVERIFY(window.saveProjectAs(project));
+            QVERIFY(!window.isWindowModified());
+            auto *friction = window.findChild<QDoubleSpinBox *>(QStringLiteral("frictionSpin"));
+            QVERIFY(friction);
+            QCOMPARE(friction->value(), 1.0);
+
+            // Typed: 1.00 → 0.80.
+            friction->setFocus();
+            friction->selectAll();
+            QTest::keyClicks(friction, QStringLiteral("0.8"));
+            QCOMPARE(friction->value(), 0.8);
+            QCOMPARE(window.document()->physics().friction, 0.8);
+            QVERIFY(window.isWindowModified());
+            QVERIFY(window.windowTitle().contains(QStringLiteral("[*]")));
+            // Closing asks (Cancel keeps the window).
+            QString asked;
+            answerNextQuestion(this, QMessageBox::Cancel, &asked);
+            QVERIFY(!window.close());
+            QVERIFY2(asked.contains(QStringLiteral("unsaved changes")), qPrintable(asked));
+            // The keystrokes are one step, and undo restores 1.00.
+            auto *undo = window.findChild<QAction *>(QStringLiteral("undoAction"));
+            QCOMPARE(undo->text(), QStringLiteral("&Undo Change “Friction”"));
+            undo->trigger();
+            QCOMPARE(friction->value(), 1.0);
+            QCOMPARE(window.document()->physics().friction, 1.0);
+            QVERIFY(!window.isWindowModified());
+
+            // With the arrows: two presses, one step.
+            QTest::keyClick(friction, Qt::Key_Down);
+            QTest::keyClick(friction, Qt::Key_Down);
+            QCOMPARE(friction->value(), 0.8);
+            QVERIFY(window.isWindowModified());
+            QCOMPARE(window.document()->undoStack()->count(), 1);
+            // The built-in wave plays with it.
+            QTRY_VERIFY(window.simView()->scene() && window.simView()->scene()->config.friction == 0.8);
+            QVERIFY(window.files()->save()); // Ctrl+S: back into T6.locoproj
+            QVERIFY(!window.isWindowModified());
+        }
+        MainWindow reopened(*m_settings, languages);
+        QVERIFY(reopened.openFile(project));
+        QCOMPARE(reopened.document()->physics().friction, 0.8);
+        QCOMPARE(reopened.findChild<QDoubleSpinBox *>(QStringLiteral("frictionSpin"))->value(), 0.8);
+        QCOMPARE(reopened.simView()->scene()->config.friction, 0.8);
+        QVERIFY(!reopened.isWindowModified());
+    }
+
+    // The rest of the Optimizer dock is document state too: repeats and
+    // the checkpoint file (once forgotten on save) come back with the seed.
+    void theWholeOptimizerDockIsKeptByTheProject()
+    {
+        LanguageSwitcher languages;
+        const QString project = m_dir.filePath(QStringLiteral("settings.locoproj"));
+        const QString checkpoint = m_dir.filePath(QStringLiteral("run.ckpt"));
+        {
+            MainWindow window(*m_settings, languages);
+            QVERIFY(window.openFile(robot("snake5.grid")));
+            window.findChild<QSpinBox *>(QStringLiteral("seedSpin"))->setValue(17);
+            window.findChild<QSpinBox *>(QStringLiteral("repeatsSpin"))->setValue(4);
+            window.findChild<QLineEdit *>(QStringLiteral("checkpointEdit"))->setText(checkpoint);
+            auto *method = window.findChild<QComboBox *>(QStringLiteral("methodCombo"));
+            method->setCurrentIndex(method->findData(QStringLiteral("fe-pso")));
+            window.findChild<QDoubleSpinBox *>(QStringLiteral("rMinSpin"))->setValue(0.45);
+            window.findChild<QDoubleSpinBox *>(QStringLiteral("c1Spin"))->setValue(1.75);
+            QVERIFY(window.isWindowModified());
+            QVERIFY(window.saveProjectAs(project));
+        }
+        MainWindow reopened(*m_settings, languages);
+        QVERIFY(reopened.openFile(project));
+        const OptimizerSettings &back = reopened.document()->settings();
+        QCOMPARE(back.request.seed, std::uint64_t(17));
+        QCOMPARE(back.repeats, 4);
+        QCOMPARE(back.checkpointPath, checkpoint);
+        QCOMPARE(back.request.method, std::string("fe-pso"));
+        QCOMPARE(back.request.rMin, std::optional<double>(0.45));
+        QCOMPARE(back.request.coefficients.c1, std::optional<double>(1.75));
+        QCOMPARE(reopened.findChild<QSpinBox *>(QStringLiteral("repeatsSpin"))->value(), 4);
+        QCOMPARE(reopened.findChild<QLineEdit *>(QStringLiteral("checkpointEdit"))->text(), checkpoint);
+        QCOMPARE(reopened.findChild<QDoubleSpinBox *>(QStringLiteral("rMinSpin"))->value(), 0.45);
+        QVERIFY(reopened.optimizerPanel()->form()->values() == back);
+        QVERIFY(!reopened.isWindowModified());
+    }
+
+    // The firmware C of the built-in wave steps with the document's dt:
+    // what the view plays is what is exported.
+    void theExportedWaveCarriesTheDocumentsPhysics()
+    {
+        LanguageSwitcher languages;
+        MainWindow window(*m_settings, languages);
+        QVERIFY(window.openFile(robot("snake5.grid")));
+        window.findChild<QDoubleSpinBox *>(QStringLiteral("dtSpin"))->setValue(0.005);
+        window.findChild<QDoubleSpinBox *>(QStringLiteral("gainSpin"))->setValue(7.5);
+        const QString cPath = m_dir.filePath(QStringLiteral("wave-dt.c"));
+        QVERIFY(window.exports()->exportFirmware(cPath).isEmpty());
+        QVERIFY2(readAll(cPath).contains("#define LOCO_GAIT_DT 0.005 "), readAll(cPath).left(2000).constData());
+        const QString gaitPath = m_dir.filePath(QStringLiteral("wave-dt.json"));
+        QVERIFY(window.exports()->exportGait(gaitPath).isEmpty());
+        Error error;
+        const auto gait = loadGaitFile(gaitPath.toStdString(), error);
+        QVERIFY(gait);
+        QCOMPARE(gait->config.dt, 0.005);
+        QCOMPARE(gait->config.gain, 7.5);
+        QTRY_VERIFY(window.simView()->scene() && window.simView()->scene()->config == gait->config);
+        // The robot models take the same physics.
+        const QString mjcfPath = m_dir.filePath(QStringLiteral("dt.xml"));
+        QVERIFY(window.exports()->exportMjcf(mjcfPath).isEmpty());
+        QCOMPARE(readAll(mjcfPath), QByteArray::fromStdString(organismToMjcf(*window.document()->organism(), gait->config)));
+    }
+
+    // Issue 24: a recovered project forgot its file, and Save proposed
+    // another project's. The prompt names the project; Ctrl+S saves back to
+    // it; if it is gone, Save As proposes its name.
+    void aRecoveredProjectKeepsItsFile()
+    {
+        LanguageSwitcher languages;
+        const QString folder = m_dir.filePath(QStringLiteral("recovery-files"));
+        const QString t6 = m_dir.filePath(QStringLiteral("T6.locoproj"));
+        const QString t6b = m_dir.filePath(QStringLiteral("T6b.locoproj"));
+        QString orphanCopy;
+        {
+            MainWindow other(*m_settings, languages);
+            QVERIFY(other.openFile(robot("cross.grid")));
+            QVERIFY(other.saveProjectAs(t6));
+            QVERIFY(other.saveProjectAs(t6b)); // the same robot, named "cross", in two projects
+        }
+        const QByteArray t6Before = readAll(t6);
+        {
+            MainWindow crashed(*m_settings, languages);
+            QVERIFY(crashed.useRecoveryFolder(folder));
+            QVERIFY(crashed.openFile(t6b));
+            crashed.findChild<QDoubleSpinBox *>(QStringLiteral("frictionSpin"))->setValue(0.8);
+            crashed.writeRecoveryCopy();
+            orphanCopy = folder + QStringLiteral("/instance-crashed-1.locoproj");
+            // As a crash leaves it: the copy, its lock naming a process that is gone.
+            QVERIFY(leaveOrphan(crashed.recoveryPath(), orphanCopy));
+            crashed.files()->discardRecoveryCopy();
+        }
+        QString asked;
+        answerNextQuestion(this, QMessageBox::Yes, &asked);
+        MainWindow restarted(*m_settings, languages);
+        QVERIFY(restarted.useRecoveryFolder(folder));
+        QVERIFY(restarted.offerRecovery());
+        QVERIFY2(asked.contains(QStringLiteral("“cross”")) && asked.contains(QDir::toNativeSeparators(t6b)),
+                 qPrintable(asked));
+        QCOMPARE(restarted.document()->physics().friction, 0.8);
+        QVERIFY(restarted.isWindowModified());
+        QCOMPARE(restarted.currentFile(), QFileInfo(t6b).absoluteFilePath());
+        // Ctrl+S: back into T6b, no dialog; T6 is untouched.
+        QVERIFY(restarted.files()->save());
+        QVERIFY(!restarted.isWindowModified());
+        QCOMPARE(readAll(t6), t6Before);
+        StudioDocument saved;
+        QVERIFY(!ProjectFile::load(t6b, saved));
+        QCOMPARE(saved.physics().friction, 0.8);
+
+        // Its file gone: Save As proposes T6b, not a name made from the robot's.
+        QVERIFY(QFile::remove(t6b));
+        restarted.findChild<QDoubleSpinBox *>(QStringLiteral("frictionSpin"))->setValue(0.7);
+        QString proposed;
+        QTimer::singleShot(0, this, [&proposed] {
+            if (auto *dialog = qobject_cast<QFileDialog *>(QApplication::activeModalWidget())) {
+                proposed = dialog->selectedFiles().value(0);
+                dialog->reject();
+            }
+        });
+        QVERIFY(!restarted.files()->save());
+        QCOMPARE(QFileInfo(proposed).fileName(), QStringLiteral("T6b.locoproj"));
+    }
+
+    // Every dock's form keeps the wheel for scrolling: no spin box or combo
+    // box in a scrolled dock takes focus, or turns, by the wheel alone,
+    // including the failure table's rows built after a robot opens.
+    void everyScrolledDockGuardsItsFieldsFromTheWheel()
+    {
+        LanguageSwitcher languages;
+        MainWindow window(*m_settings, languages);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QVERIFY(window.openFile(robot("snake5.grid")));
+        int guarded = 0;
+        for (QDockWidget *dock : window.findChildren<QDockWidget *>()) {
+            dock->raise();
+            QCoreApplication::processEvents();
+            for (QScrollArea *area : dock->findChildren<QScrollArea *>()) {
+                for (QWidget *field : area->widget()->findChildren<QWidget *>()) {
+                    if (!qobject_cast<QAbstractSpinBox *>(field) && !qobject_cast<QComboBox *>(field))
+                        continue;
+                    if (!field->isVisible())
+                        continue;
+                    QVERIFY2(field->focusPolicy() != Qt::WheelFocus,
+                             qPrintable(dock->objectName() + QLatin1Char(' ') + field->metaObject()->className()));
+                    ++guarded;
+                }
+            }
+        }
+        QVERIFY(guarded > 20);
+        QVERIFY(window.failurePanel()->findChildren<QComboBox *>().size() >= 5); // a state per module
     }
 
 private:

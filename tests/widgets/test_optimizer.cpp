@@ -25,8 +25,12 @@
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QTemporaryDir>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QTest>
 #include <QTimer>
+#include <QWheelEvent>
+#include <QtTest/qtestspontaneevent.h>
 #include "plot/qcustomplotheader.h"
 
 #include <algorithm>
@@ -84,6 +88,18 @@ QPushButton *button(QWidget &panel, const char *name)
     if (!b)
         qFatal("no button %s", name);
     return b;
+}
+
+// Notches of the mouse wheel over `widget`'s centre, as the window system
+// delivers them: spontaneous and through notify(), as QTest sends mouse
+// clicks, so an ignored event goes on to the parents.
+void wheelNotch(QWidget *widget, int notches = 1)
+{
+    const QPointF local = QRectF(widget->rect()).center();
+    QWheelEvent event(local, widget->mapToGlobal(local), QPoint(), QPoint(0, 120 * notches), Qt::NoButton,
+                      Qt::NoModifier, Qt::NoScrollPhase, false);
+    QSpontaneKeyEvent::setSpontaneous(&event);
+    qApp->notify(widget, &event);
 }
 
 } // namespace
@@ -573,6 +589,53 @@ private Q_SLOTS:
         QCOMPARE(errors.size(), 1);
         QVERIFY2(errors.first().first().toString().contains(QLatin1String("another problem")),
                  qPrintable(errors.first().first().toString()));
+    }
+
+
+    // Issue 24: three wheel notches over the Seed field, without a click,
+    // turned seed 1 into 4 and left the title clean. Over an unfocused
+    // field the wheel scrolls the dock; a clicked field turns as before.
+    void theWheelScrollsTheFormUntilAFieldIsClicked()
+    {
+        StudioDocument doc;
+        doc.setOrganism(snake3());
+        QWidget host;
+        auto *layout = new QHBoxLayout(&host);
+        auto *panel = new OptimizerPanel(&host);
+        layout->addWidget(panel);
+        panel->setDocument(&doc);
+        host.resize(420, 300); // the form scrolls
+        host.show();
+        QApplication::setActiveWindow(&host);
+        QVERIFY(QTest::qWaitForWindowActive(&host));
+        auto *seed = panel->findChild<QSpinBox *>(QStringLiteral("seedSpin"));
+        auto *scroll = panel->findChild<QScrollArea *>();
+        QVERIFY(seed && scroll);
+        QVERIFY(scroll->verticalScrollBar()->maximum() > 0);
+        scroll->ensureWidgetVisible(seed);
+        const int scrolled = scroll->verticalScrollBar()->value();
+        QVERIFY(scrolled > 0); // there is room to scroll up
+        QVERIFY(!seed->hasFocus());
+
+        // The wheel lands on what is under the pointer: the spin box's editor.
+        QWidget *underPointer = seed->childAt(seed->rect().center());
+        QVERIFY(underPointer);
+        for (int i = 0; i < 3; ++i)
+            wheelNotch(underPointer);
+        QCOMPARE(seed->value(), 1);
+        QCOMPARE(doc.settings().request.seed, std::uint64_t(1));
+        QVERIFY(doc.undoStack()->isClean());
+        QVERIFY(scroll->verticalScrollBar()->value() < scrolled); // the dock scrolled instead
+        QVERIFY(!seed->hasFocus()); // and the wheel gave it no focus
+
+        // Clicked, it has the focus: now the wheel is for it.
+        scroll->ensureWidgetVisible(seed);
+        QTest::mouseClick(seed->childAt(seed->rect().center()), Qt::LeftButton);
+        QVERIFY(seed->hasFocus());
+        wheelNotch(seed->childAt(seed->rect().center()));
+        QCOMPARE(seed->value(), 2);
+        QCOMPARE(doc.settings().request.seed, std::uint64_t(2));
+        QVERIFY(!doc.undoStack()->isClean());
     }
 
 private:

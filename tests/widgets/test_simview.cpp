@@ -128,6 +128,7 @@ private Q_SLOTS:
     void measuresTheGaitAsItPlays();
     void drawsTheTrailsOfChosenModules();
     void playsDocumentGaitAndOverride();
+    void settingsRestartOnlyWhatTheyChange();
     void taskArrowIsDrawn();
     void playbackBarDrivesTheView();
     void guiThreadStaysResponsive();
@@ -428,6 +429,36 @@ void TestSimView::playsDocumentGaitAndOverride()
     QCOMPARE(s.view->playingName(), QStringLiteral("Travelling wave (built in)"));
     QVERIFY(s.waitForFrames());
     QVERIFY(s.view->message().isEmpty());
+}
+
+// The built-in wave plays with the document's physics; a settings change
+// that does not change what plays (the seed, or the physics while a stored
+// gait plays with its own) does not restart the loop.
+void TestSimView::settingsRestartOnlyWhatTheyChange()
+{
+    Studio s;
+    QVERIFY(s.waitForFrames());
+    QCOMPARE(s.view->playingName(), QStringLiteral("Travelling wave (built in)"));
+    const std::uint64_t first = s.view->sceneGeneration();
+    OptimizerSettings settings = s.document.settings();
+    settings.request.seed = 99;
+    settings.request.iterations = 5;
+    s.document.setSettings(settings);
+    QCOMPARE(s.view->sceneGeneration(), first);
+
+    settings.request.sim.friction = 0.6;
+    s.document.setSettings(settings);
+    QCOMPARE(s.view->sceneGeneration(), first + 1);
+    QCOMPARE(s.view->scene()->config.friction, 0.6);
+
+    Gait own = gaitFor(*s.document.organism(), CpgKind::Sine, travellingWave(5, 3.0, std::numbers::pi / 5, 0.2));
+    s.document.setCurrentGait(s.document.addGait({QStringLiteral("own"), own}));
+    const std::uint64_t stored = s.view->sceneGeneration();
+    QCOMPARE(s.view->scene()->config.friction, 1.0); // its own physics
+    settings.request.sim.friction = 0.4;
+    s.document.setSettings(settings);
+    QCOMPARE(s.view->sceneGeneration(), stored);
+    QVERIFY(s.waitForFrames());
 }
 
 void TestSimView::taskArrowIsDrawn()

@@ -207,6 +207,11 @@ void TelemetryPlot::clearSimulation()
     scheduleReplot();
 }
 
+QString TelemetryPlot::title() const
+{
+    return m_title->text();
+}
+
 void TelemetryPlot::setVisibleModule(int id)
 {
     m_selector->setCurrentIndex(std::clamp(id, 0, moduleCount()));

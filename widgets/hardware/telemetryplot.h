@@ -48,6 +48,8 @@ public:
     void setWindowSeconds(double seconds);
     double windowSeconds() const { return m_window; }
 
+    // The heading: "Telemetry", or "Telemetry against the simulation of …".
+    QString title() const;
     // Telemetry frames plotted since the last clear.
     int robotSampleCount() const { return m_samples; }
     int simulationSampleCount() const { return m_simSamples; }

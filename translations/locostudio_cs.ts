@@ -474,12 +474,20 @@
         <translation>%1 je starší chůze: její zaznamenaná fitness počítá metry, ne délky modulů.</translation>
     </message>
     <message>
-        <source>A LocoStudio window did not close normally. Restore the project it had not saved, last written %1?</source>
-        <translation>Okno LocoStudia nebylo řádně ukončeno. Obnovit projekt, který neuložilo (naposledy zapsán %1)?</translation>
-    </message>
-    <message>
         <source>Open gait %1</source>
         <translation>Otevřít chůzi %1</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Bez názvu</translation>
+    </message>
+    <message>
+        <source>never saved</source>
+        <translation>nikdy neuloženo</translation>
+    </message>
+    <message>
+        <source>A LocoStudio window did not close normally. Restore its unsaved work on “%1” (%2), last written %3?</source>
+        <translation>Okno LocoStudia nebylo řádně ukončeno. Obnovit jeho neuloženou práci na „%1“ (%2), naposledy zapsanou %3?</translation>
     </message>
 </context>
 <context>
@@ -2066,6 +2074,22 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
             <numerusform>Zastaveno po %n bězích</numerusform>
             <numerusform>Zastaveno po %n bězích</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Change “%1”</source>
+        <translation>Změnit „%1“</translation>
+    </message>
+    <message>
+        <source>Change the optimizer settings</source>
+        <translation>Změnit nastavení optimalizace</translation>
+    </message>
+    <message>
+        <source>Train for the failure scenarios</source>
+        <translation>Trénovat na scénářích poruch</translation>
+    </message>
+    <message>
+        <source>Add run “%1”</source>
+        <translation>Přidat běh „%1“</translation>
     </message>
 </context>
 <context>

@@ -825,6 +825,23 @@ private Q_SLOTS:
         QVERIFY(window.failurePanel()->findChildren<QComboBox *>().size() >= 5); // a state per module
     }
 
+    // A settings edit says in the Undo menu which field it changed, in
+    // the language of the moment.
+    void settingsEditsAreNamedInEitherLanguage()
+    {
+        LanguageSwitcher languages;
+        MainWindow window(*m_settings, languages);
+        QVERIFY(window.openFile(robot("snake4.grid")));
+        window.findChild<QDoubleSpinBox *>(QStringLiteral("torqueSpin"))->setValue(12);
+        auto *undo = window.findChild<QAction *>(QStringLiteral("undoAction"));
+        QCOMPARE(undo->text(), QStringLiteral("&Undo Change “Motor torque limit”"));
+        QVERIFY(languages.setLanguage(QStringLiteral("cs")));
+        QTRY_COMPARE(menuTitles(window).value(0), QStringLiteral("&Soubor"));
+        QCOMPARE(undo->text(), QStringLiteral("&Zpět Změnit „Mez točivého momentu motoru“"));
+        QVERIFY(languages.setLanguage(QStringLiteral("en")));
+        QTRY_COMPARE(menuTitles(window).value(0), QStringLiteral("&File"));
+    }
+
 private:
     QTemporaryDir m_dir;
     std::unique_ptr<QSettings> m_settings;

@@ -2076,10 +2076,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         </translation>
     </message>
     <message>
-        <source>Change “%1”</source>
-        <translation>Změnit „%1“</translation>
-    </message>
-    <message>
         <source>Change the optimizer settings</source>
         <translation>Změnit nastavení optimalizace</translation>
     </message>
@@ -2609,6 +2605,13 @@ Organismus: %4 (%5)</translation>
     <message>
         <source>untitled</source>
         <translation>bez názvu</translation>
+    </message>
+</context>
+<context>
+    <name>loco::SettingsBinding</name>
+    <message>
+        <source>Change “%1”</source>
+        <translation>Změnit „%1“</translation>
     </message>
 </context>
 <context>

@@ -8,5 +8,6 @@ target_sources(loco_widgets PRIVATE
   methodform.h methodform.cpp
   repeatseries.h repeatseries.cpp
   settingfieldname.h settingfieldname.cpp
+  settingsbinding.h settingsbinding.cpp
   optimizerpanel.h optimizerpanel.cpp
 )

@@ -1,12 +1,11 @@
 #include "optimizerpanel.h"
 
 #include "document/gaitcommands.h"
-#include "document/setsettingscommand.h"
 #include "document/studiodocument.h"
 #include "optimizationform.h"
 #include "optimizationjob.h"
 #include "progressplot.h"
-#include "settingfieldname.h"
+#include "settingsbinding.h"
 #include "verticalscrollarea.h"
 
 #include <QDir>
@@ -39,7 +38,7 @@ OptimizerPanel::~OptimizerPanel()
 void OptimizerPanel::buildControls()
 {
     m_form = new OptimizationForm(this);
-    connect(m_form, &OptimizationForm::edited, this, &OptimizerPanel::commitEdit);
+    m_settings = new SettingsBinding(m_form);
     m_start = new QPushButton(this);
     m_start->setObjectName(QStringLiteral("startButton"));
     m_pause = new QPushButton(this);
@@ -110,11 +109,10 @@ void OptimizerPanel::setDocument(StudioDocument *document)
     m_document = document;
     if (m_document) {
         connect(m_document, &StudioDocument::organismChanged, this, &OptimizerPanel::updateControls);
-        connect(m_document, &StudioDocument::settingsChanged, this, &OptimizerPanel::showDocumentSettings);
         connect(m_document, &StudioDocument::documentReplaced, this, &OptimizerPanel::resetForNewDocument);
         connect(m_document, &QObject::destroyed, this, &OptimizerPanel::updateControls);
-        showDocumentSettings();
     }
+    m_settings->setDocument(m_document);
     updateControls();
 }
 
@@ -124,82 +122,24 @@ void OptimizerPanel::setProgressPlot(ProgressPlot *plot)
     m_plotRun = -1;
 }
 
-// The form follows the document; when it already shows these values (the
-// user's own edit coming back), it is left alone, so no edit echoes.
-void OptimizerPanel::showDocumentSettings()
-{
-    if (m_document && m_form->values() != m_document->settings())
-        m_form->setValues(m_document->settings());
-}
-
-void OptimizerPanel::commitEdit(const QString &field)
-{
-    if (!m_document)
-        return;
-    pushSettings(m_form->values(), field, nullptr);
-}
-
-// `describeSource`: the undo text's source (context OptimizerPanel); null
-// names the field: "Change “Seed”".
-void OptimizerPanel::pushSettings(const OptimizerSettings &settings, const QString &field, const char *describeSource)
-{
-    if (settings == m_document->settings())
-        return;
-    SetSettingsCommand::Describe describe;
-    if (describeSource)
-        describe = [describeSource] { return tr(describeSource); };
-    else
-        describe = [field] { return tr("Change “%1”").arg(settingFieldName(field)); };
-    m_document->undoStack()->push(new SetSettingsCommand(m_document, settings, field, std::move(describe)));
-}
-
-// A request given whole (a script, a checkpoint) is what the form makes of
-// it, as if typed in: choices that do not apply to its method or CPG (CMA-ES's
-// starts for PSO, say) fall away, so the document never holds settings the
-// form could not show.
-OptimizerSettings OptimizerPanel::throughForm(const OptimizationRequest &request)
-{
-    OptimizerSettings shown = m_document->settings();
-    shown.request = request;
-    m_form->setValues(shown);
-    return m_form->values();
-}
-
 OptimizationRequest OptimizerPanel::settings() const
 {
-    return m_document ? m_document->settings().request : m_form->settings();
+    return m_settings->values().request;
 }
 
 void OptimizerPanel::setSettings(const OptimizationRequest &settings)
 {
-    if (!m_document) {
-        m_form->setSettings(settings);
-        return;
-    }
-    pushSettings(throughForm(settings), QString(), QT_TR_NOOP("Change the optimizer settings"));
+    m_settings->setRequest(settings, [] { return tr("Change the optimizer settings"); });
 }
 
 void OptimizerPanel::setTrainingScenarios(const std::vector<FailureScenario> &scenarios)
 {
-    if (!m_document) {
-        m_form->setTrainingScenarios(scenarios);
-        return;
-    }
-    OptimizerSettings next = m_document->settings();
-    next.request.scenarios = scenarios;
-    next.request.scenarioSource = OptimizationRequest().scenarioSource;
-    pushSettings(next, QString(), QT_TR_NOOP("Train for the failure scenarios"));
+    m_settings->setTrainingScenarios(scenarios, [] { return tr("Train for the failure scenarios"); });
 }
 
 void OptimizerPanel::clearTrainingScenarios()
 {
-    if (!m_document) {
-        m_form->clearTrainingScenarios();
-        return;
-    }
-    OptimizerSettings next = m_document->settings();
-    next.request.scenarios.reset();
-    pushSettings(next, QStringLiteral("scenarios"), nullptr);
+    m_settings->clearTrainingScenarios();
 }
 
 QString OptimizerPanel::statusText() const
@@ -223,18 +163,12 @@ void OptimizerPanel::resetForNewDocument()
 
 void OptimizerPanel::setCheckpointPath(const QString &path)
 {
-    if (!m_document) {
-        m_form->setCheckpointPath(path);
-        return;
-    }
-    OptimizerSettings next = m_document->settings();
-    next.checkpointPath = path;
-    pushSettings(next, QStringLiteral("checkpoint"), nullptr);
+    m_settings->setCheckpointPath(path);
 }
 
 QString OptimizerPanel::checkpointPath() const
 {
-    return m_document ? m_document->settings().checkpointPath : m_form->checkpointPath();
+    return m_settings->values().checkpointPath;
 }
 
 bool OptimizerPanel::isRunning() const
@@ -317,7 +251,7 @@ bool OptimizerPanel::start()
     if (isRunning())
         return false;
     const OptimizationRequest s = settings();
-    const int repeats = m_document ? m_document->settings().repeats : m_form->repeats();
+    const int repeats = m_settings->values().repeats;
     m_series.reset();
     if (repeats > 1) {
         m_series.emplace(s, repeats);
@@ -358,11 +292,7 @@ bool OptimizerPanel::startFromCheckpoint(const QString &path)
         showStatus(QStringLiteral("%1: %2").arg(QDir::toNativeSeparators(path), error.text()), true);
         return false;
     }
-    if (m_document) {
-        pushSettings(throughForm(*s), QString(), QT_TR_NOOP("Continue from checkpoint"));
-    } else {
-        m_form->setSettings(*s);
-    }
+    m_settings->setRequest(*s, [] { return tr("Continue from checkpoint"); });
     return startJob(*s, path);
 }
 

@@ -22,15 +22,15 @@ namespace loco {
 
 class OptimizationForm;
 class OptimizationJob;
+class SettingsBinding;
 class ProgressPlot;
 class StudioDocument;
 struct ProgressRecord;
 
 // The optimizer's form (all settings, thesis defaults), Start / Pause /
 // Resume / Stop and a progress bar, bound to the studio document. The
-// settings are the document's: every edit of the form is an undo step
-// (SetSettingsCommand, edits of one field in a row merged) and the form
-// shows whatever the document holds (undo, a project opened). It owns the
+// settings are the document's (SettingsBinding: every edit of the form is
+// an undo step, and the form shows whatever the document holds). It owns the
 // running job; a ProgressPlot given with setProgressPlot() gets one series
 // per run. A finished run's best gait and its record are added to the
 // document as one undo step. With repeats, the runs follow one another with
@@ -94,10 +94,6 @@ private:
     void buildControls();
     // The document was replaced: see the class comment.
     void resetForNewDocument();
-    void commitEdit(const QString &field);
-    void pushSettings(const OptimizerSettings &settings, const QString &field, const char *describeSource);
-    void showDocumentSettings();
-    OptimizerSettings throughForm(const OptimizationRequest &request);
     void addRunToDocument(std::optional<Gait> best, const QString &name, int &gaitIndex);
     void retranslate();
     bool startJob(const OptimizationRequest &settings, const QString &restorePath);
@@ -126,6 +122,7 @@ private:
     bool m_dropResult = false; // the run was of a document that is gone
 
     OptimizationForm *m_form = nullptr;
+    SettingsBinding *m_settings = nullptr; // the form ↔ the document's settings
     QPushButton *m_start = nullptr;
     QPushButton *m_pause = nullptr;
     QPushButton *m_resume = nullptr;

@@ -459,6 +459,16 @@ void TestSimView::settingsRestartOnlyWhatTheyChange()
     s.document.setSettings(settings);
     QCOMPARE(s.view->sceneGeneration(), stored);
     QVERIFY(s.waitForFrames());
+
+    // Another document, even of the same robot: the old module trails go.
+    s.view->setModuleTrail(2, true);
+    StudioDocument::Content same;
+    same.cells = s.document.cells();
+    same.name = s.document.name();
+    s.document.replace(same);
+    QVERIFY(!s.view->hasModuleTrail(2));
+    QCOMPARE(s.view->playingName(), QStringLiteral("Travelling wave (built in)"));
+    QVERIFY(s.waitForFrames());
 }
 
 void TestSimView::taskArrowIsDrawn()

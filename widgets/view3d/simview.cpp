@@ -95,6 +95,13 @@ SimView::SimView(StudioDocument *document, QWidget *parent)
             if (m_playingWave && m_scene && m_scene->config != m_document->physics())
                 rebuild(false);
         });
+        // Another document: its gait starts from the start pose, without
+        // the old one's module trails (module numbers may mean others now).
+        connect(m_document, &StudioDocument::documentReplaced, this, [this] {
+            m_measurement.setTrackedModules({});
+            m_measurement.reset();
+            restart();
+        });
     }
     rebuild(true);
     m_thread.start();

@@ -20,6 +20,8 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots/ DESTINATION ${LOCO_DATA_SUBDIR}/
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/experiments/ DESTINATION ${LOCO_DATA_SUBDIR}/experiments
         FILES_MATCHING PATTERN "*.json" PATTERN "*.md")
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${LOCO_DOC_DIR})
+# Debian's machine-readable copyright file, where every package keeps it.
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/copyright DESTINATION ${LOCO_DOC_DIR})
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${LOCO_DOC_DIR}
         FILES_MATCHING PATTERN "*.md" PATTERN "*.png")
 

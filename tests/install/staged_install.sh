@@ -20,7 +20,7 @@ for f in bin/loco bin/locostudio bin/loco-robotd \
          share/icons/hicolor/scalable/apps/$id.svg share/icons/hicolor/48x48/apps/$id.png \
          share/icons/hicolor/256x256/apps/$id.png share/man/man1/loco.1 share/man/man1/locostudio.1 \
          share/man/man1/loco-robotd.1 share/bash-completion/completions/loco share/doc/locostudio/README.md \
-         share/doc/locostudio/guide/user-guide.en.md; do
+         share/doc/locostudio/guide/user-guide.en.md share/doc/locostudio/copyright; do
   [[ -e $stage/$f ]] || fail "not installed: $f"
 done
 
@@ -35,6 +35,12 @@ studio=$("$stage/bin/locostudio" --version 2>/dev/null)
 desktop-file-validate "$share/applications/$id.desktop" || fail "desktop-file-validate"
 appstreamcli validate --no-net --pedantic "$share/metainfo/$id.metainfo.xml" || fail "appstreamcli validate"
 grep -q "version=\"${version#loco }\"" "$share/metainfo/$id.metainfo.xml" || fail "metainfo release is not ${version#loco }"
+grep -q "<project_license>GPL-3.0-or-later</project_license>" "$share/metainfo/$id.metainfo.xml" \
+  || fail "metainfo declares no project licence"
+# The copyright file is Debian's machine-readable format and names the licence.
+head -1 "$share/doc/locostudio/copyright" | grep -q "^Format: https://www.debian.org/doc/packaging-manuals/copyright-format/1.0/" \
+  || fail "copyright is not in Debian's machine-readable format"
+grep -q "^License: GPL-3+" "$share/doc/locostudio/copyright" || fail "copyright names no GPL-3+ licence"
 update-mime-database "$share/mime" || fail "update-mime-database"
 grep -q "application/x-locostudio-robot" "$share/mime/globs2" || fail "no .grid MIME type"
 file_png=$(head -c 8 "$share/icons/hicolor/48x48/apps/$id.png" | od -An -tx1 | tr -d ' \n')

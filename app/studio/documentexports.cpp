@@ -56,20 +56,21 @@ QString DocumentExports::whyNoGait() const
     return {};
 }
 
-// The robot models take the played scene's physics (masses, limits, gains),
-// so the model behaves like what the view plays.
+// The robot models take the project's physics (masses, limits, gains,
+// friction: the Optimizer dock's), whatever gait plays: they describe the
+// robot, not a run. With no gait chosen that is the played scene's too.
 QString DocumentExports::exportUrdf(const QString &path) const
 {
     if (const QString why = whyNoUrdf(); !why.isEmpty())
         return why;
-    return writeText(path, organismToUrdf(*m_document->organism(), m_document->playedScene()->config));
+    return writeText(path, organismToUrdf(*m_document->organism(), m_document->physics()));
 }
 
 QString DocumentExports::exportMjcf(const QString &path) const
 {
     if (const QString why = whyNoUrdf(); !why.isEmpty())
         return why;
-    return writeText(path, organismToMjcf(*m_document->organism(), m_document->playedScene()->config));
+    return writeText(path, organismToMjcf(*m_document->organism(), m_document->physics()));
 }
 
 QString DocumentExports::exportFirmware(const QString &path) const

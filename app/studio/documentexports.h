@@ -12,8 +12,9 @@ class StudioDocument;
 // File ▸ Export: the document's robot as URDF or MJCF, the gait that plays
 // as C99 firmware or as a gait file, with the same code the command line
 // uses (`loco export urdf`, `loco export c`, `loco optimize --out`). All of
-// it is the played scene (StudioDocument::playedScene): its gait, and its
-// physics in the models and in the firmware's LOCO_GAIT_DT.
+// it follows the played scene (StudioDocument::playedScene): its gait, with
+// its physics in the firmware's LOCO_GAIT_DT; the robot models take the
+// project's physics.
 class DocumentExports final : public QObject
 {
     Q_OBJECT

@@ -732,7 +732,8 @@ private Q_SLOTS:
         // The robot models take the same physics.
         const QString mjcfPath = m_dir.filePath(QStringLiteral("dt.xml"));
         QVERIFY(window.exports()->exportMjcf(mjcfPath).isEmpty());
-        QCOMPARE(readAll(mjcfPath), QByteArray::fromStdString(organismToMjcf(*window.document()->organism(), gait->config)));
+        QCOMPARE(readAll(mjcfPath), QByteArray::fromStdString(organismToMjcf(*window.document()->organism(), window.document()->physics())));
+        QVERIFY(readAll(mjcfPath) != QByteArray::fromStdString(organismToMjcf(*window.document()->organism())));
     }
 
     // Issue 24: a recovered project forgot its file, and Save proposed

@@ -12,6 +12,8 @@ add_library(loco_document STATIC
   setfailurescommand.h setfailurescommand.cpp
   setsettingscommand.h setsettingscommand.cpp
   gaitcommands.h gaitcommands.cpp
+  updateruncommand.h updateruncommand.cpp
+  runobjective.h runobjective.cpp
   projectfile.h projectfile.cpp
   griddraft.h griddraft.cpp
   wavegait.h wavegait.cpp

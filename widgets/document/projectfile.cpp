@@ -33,8 +33,11 @@ QJsonObject runToJson(const RunRecord &run)
     QJsonArray history;
     for (const ProgressRecord &r : run.history)
         history.append(r.toJson());
-    return {{QStringLiteral("name"), run.name}, {QStringLiteral("settings"), run.settings},
-            {QStringLiteral("history"), history}};
+    QJsonObject out{{QStringLiteral("name"), run.name}, {QStringLiteral("settings"), run.settings},
+                    {QStringLiteral("history"), history}};
+    if (run.objective.recorded)
+        out.insert(QStringLiteral("objective"), run.objective.toJson());
+    return out;
 }
 
 } // namespace
@@ -132,6 +135,8 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
         RunRecord run{r.value(QStringLiteral("name")).toString(), r.value(QStringLiteral("settings")).toString(), {}};
         for (const QJsonValue &h : r.value(QStringLiteral("history")).toArray())
             run.history.push_back(ProgressRecord::fromJson(h.toObject()));
+        // Older projects do not say what a run measured: its own axis, "not recorded".
+        run.objective = RunObjective::fromJson(r.value(QStringLiteral("objective")).toObject());
         runs.push_back(std::move(run));
     }
 

@@ -6,6 +6,7 @@
 #include "organism/organism.h"
 #include "organism/orientation.h"
 #include "playedscene.h"
+#include "runobjective.h"
 #include "sim/failurescenario.h"
 
 #include <QObject>
@@ -28,12 +29,14 @@ struct GridCell
 };
 using GridCells = std::map<GridCell, Orientation>;
 
-// One optimization run of the project, for its progress plot.
+// One optimization run of the project, for its progress plot: what its
+// fitness measures decides the axis it is drawn on.
 struct RunRecord
 {
     QString name;
     QString settings;
     std::vector<ProgressRecord> history;
+    RunObjective objective = {};
 };
 
 // The studio's document: the organism being designed (as editable cells plus

@@ -367,7 +367,7 @@ private Q_SLOTS:
             history[static_cast<std::size_t>(i)].trueEvaluations = 100 * (i + 1);
             history[static_cast<std::size_t>(i)].bestFitness = 40.0 + i;
         }
-        window.progressPlot()->addHistory(QStringLiteral("old run"), QString(), history);
+        window.progressPlot()->addHistory(QStringLiteral("old run"), QString(), history, RunObjective());
         window.progressPlot()->replotNow();
         QCPAxis *fitness = window.progressPlot()->customPlot()->axisRect(0)->axis(QCPAxis::atLeft);
         QVERIFY(fitness->range().upper > 40);

@@ -2,6 +2,11 @@
 target_sources(loco_widgets PRIVATE
   optimizationjob.h optimizationjob.cpp
   progressplot.h progressplot.cpp
+  fitnessaxes.h fitnessaxes.cpp
+  statusline.h statusline.cpp
+  runcontrols.h runcontrols.cpp
+  stoppedrun.h stoppedrun.cpp
+  runstatustext.h runstatustext.cpp
   historyfile.h historyfile.cpp
   optimizationform.h optimizationform.cpp
   physicsform.h physicsform.cpp

@@ -80,7 +80,7 @@ bool loadHistoryCsv(const QString &path, std::vector<ProgressRecord> &records, Q
 }
 
 bool loadCheckpointHistory(const QString &path, std::vector<ProgressRecord> &records, QString *error,
-                           QString *description)
+                           QString *description, QJsonObject *problemIdentity)
 {
     std::string message;
     const auto checkpoint = loadCheckpointFile(path.toStdString(), message);
@@ -107,6 +107,8 @@ bool loadCheckpointHistory(const QString &path, std::vector<ProgressRecord> &rec
                                 problem.value(QStringLiteral("failures")).toString(),
                                 problem.value(QStringLiteral("aggregate")).toString());
     }
+    if (problemIdentity)
+        *problemIdentity = checkpoint->value(QStringLiteral("problem")).toObject();
     records = std::move(read);
     return true;
 }

@@ -2,6 +2,7 @@
 
 #include "optim/progressrecord.h"
 
+#include <QJsonObject>
 #include <QString>
 
 #include <vector>
@@ -14,8 +15,9 @@ namespace loco {
 bool loadHistoryCsv(const QString &path, std::vector<ProgressRecord> &records, QString *error = nullptr);
 
 // The history a checkpoint file (`--checkpoint`) holds; `description` gets
-// its method, seed and problem, for a legend.
+// its method, seed and problem, for a legend, and `problemIdentity` its
+// "problem" object (what the run optimized: task, weights, training).
 bool loadCheckpointHistory(const QString &path, std::vector<ProgressRecord> &records, QString *error = nullptr,
-                           QString *description = nullptr);
+                           QString *description = nullptr, QJsonObject *problemIdentity = nullptr);
 
 } // namespace loco

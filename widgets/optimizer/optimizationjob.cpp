@@ -27,6 +27,7 @@ OptimizationJob::OptimizationJob(const Organism &organism, const OptimizationReq
         m_run = std::make_unique<OptimizationRun>(std::move(*problem), settings.method, settings.seed,
                                                   settings.methodOptions());
         m_settingsText = QString::fromStdString(m_run->settingsText());
+        m_objective = RunObjective::of(m_run->problem());
     } catch (const std::exception &e) {
         m_error = tr("Cannot set up the optimization: %1").arg(QString::fromUtf8(e.what()));
     }
@@ -64,12 +65,43 @@ bool OptimizationJob::restoreCheckpoint(const QString &path, QString *error)
         return fail(tr("The optimization has already started."));
     std::string message;
     const auto saved = loadCheckpointFile(path.toStdString(), message);
-    if (!saved || !m_run->restore(*saved, message))
+    if (!saved)
         return fail(QStringLiteral("%1: %2").arg(path, QString::fromStdString(message)));
+    QString why;
+    if (!restoreState(*saved, &why))
+        return fail(QStringLiteral("%1: %2").arg(path, why));
+    return true;
+}
+
+bool OptimizationJob::restoreState(const QJsonObject &state, QString *error)
+{
+    auto fail = [&](const QString &message) {
+        if (error)
+            *error = message;
+        return false;
+    };
+    if (!isValid())
+        return fail(m_error);
+    if (m_state != State::Ready)
+        return fail(tr("The optimization has already started."));
+    std::string message;
+    if (!m_run->restore(state, message))
+        return fail(QString::fromStdString(message));
     m_history = m_run->history();
     if (m_run->iteration() > 0)
         m_best = loco::bestGait(*m_run);
     return true;
+}
+
+QJsonObject OptimizationJob::checkpoint()
+{
+    if (!isValid() || m_state != State::Finished)
+        return {};
+    // The worker posted "finished" as its last act; joining makes sure it
+    // has let go of the run before this thread reads it.
+    if (m_thread.joinable())
+        m_thread.join();
+    return m_run->checkpoint();
 }
 
 bool OptimizationJob::start()

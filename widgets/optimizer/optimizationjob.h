@@ -1,5 +1,6 @@
 #pragma once
 
+#include "document/runobjective.h"
 #include "gait/gait.h"
 #include "optim/optimizationrun.h"
 #include "optim/progressrecord.h"
@@ -42,6 +43,8 @@ public:
     QString errorString() const { return m_error; }
     const OptimizationRequest &settings() const { return m_settings; }
     QString settingsText() const { return m_settingsText; }
+    // What the run's fitness measures (for the plot's axes and the run's record).
+    const RunObjective &objective() const { return m_objective; }
     State state() const { return m_state; }
 
     // Before start(): save the whole state here after every iteration (so a
@@ -55,6 +58,11 @@ public:
     // Before start(): continue a run saved by a checkpoint of the same
     // problem; false with a message (and nothing changed) otherwise.
     bool restoreCheckpoint(const QString &path, QString *error = nullptr);
+    // The same from a state in memory (what checkpoint() gave a stopped job).
+    bool restoreState(const QJsonObject &state, QString *error = nullptr);
+    // Once finished: the run's whole state, as a checkpoint file holds it,
+    // from which another job continues it exactly; empty before then.
+    QJsonObject checkpoint();
 
     // What the GUI thread has seen so far (restored history included).
     const std::vector<ProgressRecord> &history() const { return m_history; }
@@ -85,6 +93,7 @@ private:
     std::unique_ptr<OptimizationRun> m_run; // the worker's while it runs
     QString m_error;
     QString m_settingsText;
+    RunObjective m_objective;
     QString m_checkpointPath;
     ThreadPriority m_priority = ThreadPriority::Background;
     State m_state = State::Ready;

@@ -2,25 +2,26 @@
 
 #include "document/gaitcommands.h"
 #include "document/studiodocument.h"
+#include "document/updateruncommand.h"
 #include "optimizationform.h"
 #include "optimizationjob.h"
 #include "progressplot.h"
+#include "runcontrols.h"
+#include "runstatustext.h"
 #include "settingsbinding.h"
+#include "statusline.h"
 #include "verticalscrollarea.h"
 
 #include <QDir>
 #include <QEvent>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QHBoxLayout>
-#include <QJsonArray>
-#include <QLabel>
+#include <QJsonObject>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QVBoxLayout>
 
 #include <algorithm>
-#include <cmath>
 
 namespace loco {
 
@@ -39,58 +40,24 @@ void OptimizerPanel::buildControls()
 {
     m_form = new OptimizationForm(this);
     m_settings = new SettingsBinding(m_form);
-    m_start = new QPushButton(this);
-    m_start->setObjectName(QStringLiteral("startButton"));
-    m_pause = new QPushButton(this);
-    m_pause->setObjectName(QStringLiteral("pauseButton"));
-    m_resume = new QPushButton(this);
-    m_resume->setObjectName(QStringLiteral("resumeButton"));
-    m_stop = new QPushButton(this);
-    m_stop->setObjectName(QStringLiteral("stopButton"));
-    m_continue = new QPushButton(this);
-    m_continue->setObjectName(QStringLiteral("continueButton"));
-    auto *buttons = new QHBoxLayout;
-    for (QPushButton *b : {m_start, m_pause, m_resume, m_stop})
-        buttons->addWidget(b);
-    m_progress = new QProgressBar(this);
-    m_progress->setObjectName(QStringLiteral("progressBar"));
-    m_progress->setRange(0, 1);
-    m_progress->setValue(0);
-    m_progress->setTextVisible(true);
-    m_status = new QLabel(this);
-    m_status->setObjectName(QStringLiteral("statusLabel"));
-    m_status->setWordWrap(true);
-    m_status->setTextFormat(Qt::RichText); // messages are escaped; errors are coloured
-    m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_controls = new RunControls(this);
 
-    // The form scrolls on a short screen; Start, the progress bar and the
-    // status stay in view under it.
+    // The form scrolls on a short screen; the run controls stay in view under it.
     auto *layout = new QVBoxLayout(this);
     layout->addWidget(new VerticalScrollArea(m_form, this), 1);
-    layout->addLayout(buttons);
-    layout->addWidget(m_continue, 0, Qt::AlignLeft);
-    layout->addWidget(m_progress);
-    layout->addWidget(m_status);
+    layout->addWidget(m_controls);
 
-    connect(m_start, &QPushButton::clicked, this, &OptimizerPanel::start);
-    connect(m_pause, &QPushButton::clicked, this, &OptimizerPanel::pause);
-    connect(m_resume, &QPushButton::clicked, this, &OptimizerPanel::resume);
-    connect(m_stop, &QPushButton::clicked, this, &OptimizerPanel::stop);
-    connect(m_continue, &QPushButton::clicked, this, &OptimizerPanel::browseResume);
+    connect(m_controls->startButton(), &QPushButton::clicked, this, &OptimizerPanel::start);
+    connect(m_controls->pauseButton(), &QPushButton::clicked, this, &OptimizerPanel::pause);
+    connect(m_controls->resumeButton(), &QPushButton::clicked, this, &OptimizerPanel::resume);
+    connect(m_controls->stopButton(), &QPushButton::clicked, this, &OptimizerPanel::stop);
+    connect(m_controls->continueButton(), &QPushButton::clicked, this, &OptimizerPanel::continueStopped);
+    connect(m_controls->continueFromFileButton(), &QPushButton::clicked, this, &OptimizerPanel::browseResume);
 }
 
 void OptimizerPanel::retranslate()
 {
-    m_start->setText(tr("&Start"));
-    m_pause->setText(tr("&Pause"));
-    m_pause->setToolTip(tr("Finish the current iteration, then hold; the run stays in memory "
-                           "(and in the checkpoint file, if one is set)"));
-    m_resume->setText(tr("&Resume"));
-    m_resume->setToolTip(tr("Continue the paused run"));
-    m_stop->setText(tr("S&top"));
-    m_stop->setToolTip(tr("End the run after the current iteration and add its best gait to the project"));
-    m_continue->setText(tr("Continue from checkpoint…"));
-    updateControls();
+    updateControls(); // the tooltips that say why a button is off
 }
 
 void OptimizerPanel::changeEvent(QEvent *event)
@@ -144,20 +111,23 @@ void OptimizerPanel::clearTrainingScenarios()
 
 QString OptimizerPanel::statusText() const
 {
-    return m_status->text();
+    return m_controls->status()->message();
 }
 
 void OptimizerPanel::resetForNewDocument()
 {
     m_series.reset(); // no further repeats, and no result for the new project
+    m_stopped.reset(); // nor a run of the old one to continue
+    m_continuing = false;
     if (jobActive()) {
         m_dropResult = true;
         stop();
     }
-    m_status->clear();
-    m_progress->setRange(0, 1);
-    m_progress->setValue(0);
-    m_progress->resetFormat();
+    m_controls->status()->clearMessage();
+    QProgressBar *progress = m_controls->progressBar();
+    progress->setRange(0, 1);
+    progress->setValue(0);
+    progress->resetFormat();
     updateControls();
 }
 
@@ -207,17 +177,45 @@ void OptimizerPanel::updateControls()
     const auto state = m_job ? m_job->state() : OptimizationJob::State::Ready;
     const bool active = isRunning();
     m_form->setEnabled(!active);
-    m_start->setEnabled(!active && organismOk);
-    m_start->setToolTip(!why.isEmpty() ? tr("Cannot start: %1").arg(why)
-                        : active       ? tr("A run is in progress")
-                                       : tr("Optimize the robot's gait with these settings"));
-    m_continue->setEnabled(!active && organismOk);
-    m_continue->setToolTip(!why.isEmpty() ? tr("Cannot continue: %1").arg(why)
-                                          : tr("Continue a run saved in a checkpoint file, for this robot"));
-    m_pause->setEnabled(state == OptimizationJob::State::Running);
-    m_resume->setEnabled(state == OptimizationJob::State::Pausing || state == OptimizationJob::State::Paused);
-    m_stop->setEnabled(state == OptimizationJob::State::Running || state == OptimizationJob::State::Pausing
-                       || state == OptimizationJob::State::Paused);
+    QPushButton *start = m_controls->startButton();
+    start->setEnabled(!active && organismOk);
+    start->setToolTip(!why.isEmpty() ? tr("Cannot start: %1").arg(why)
+                      : active       ? tr("A run is in progress")
+                                     : tr("Optimize the robot's gait with these settings"));
+    const std::optional<QString> noContinue = whyNotContinue();
+    QPushButton *continueRun = m_controls->continueButton();
+    continueRun->setEnabled(!noContinue);
+    continueRun->setToolTip(noContinue ? *noContinue
+                            : m_stopped->series
+                                ? tr("Continue the repeats of “%1” where they were stopped; the best run's gait "
+                                     "takes the place of the one the stop added")
+                                      .arg(m_stopped->name)
+                                : tr("Continue “%1” from iteration %2 with the budget set above; its gait takes the "
+                                     "place of the one the stop added")
+                                      .arg(m_stopped->name)
+                                      .arg(m_stopped->iterations));
+    QPushButton *fromFile = m_controls->continueFromFileButton();
+    fromFile->setEnabled(!active && organismOk);
+    fromFile->setToolTip(!why.isEmpty() ? tr("Cannot continue: %1").arg(why)
+                                        : tr("Continue a run saved in a checkpoint file, for this robot"));
+    m_controls->pauseButton()->setEnabled(state == OptimizationJob::State::Running);
+    m_controls->resumeButton()->setEnabled(state == OptimizationJob::State::Pausing
+                                           || state == OptimizationJob::State::Paused);
+    m_controls->stopButton()->setEnabled(state == OptimizationJob::State::Running
+                                         || state == OptimizationJob::State::Pausing
+                                         || state == OptimizationJob::State::Paused);
+}
+
+std::optional<QString> OptimizerPanel::whyNotContinue() const
+{
+    if (isRunning())
+        return tr("A run is in progress");
+    if (!m_stopped)
+        return tr("Nothing to continue: a stopped run can be continued until another run starts or another "
+                  "project is opened");
+    if (!m_document || !m_document->organism() || m_document->organism()->contentHash() != m_stopped->organismHash)
+        return tr("Cannot continue “%1”: the robot has changed since it was stopped").arg(m_stopped->name);
+    return std::nullopt;
 }
 
 QString OptimizerPanel::nextRunName(const OptimizationRequest &settings) const
@@ -240,8 +238,7 @@ QString OptimizerPanel::nextRunName(const OptimizationRequest &settings) const
 
 void OptimizerPanel::showStatus(const QString &text, bool error)
 {
-    m_status->setText(error ? QStringLiteral("<span style='color:#b00020'>%1</span>").arg(text.toHtmlEscaped())
-                            : text.toHtmlEscaped());
+    m_controls->status()->setMessage(text, error);
     if (error)
         Q_EMIT errorOccurred(text);
 }
@@ -258,10 +255,53 @@ bool OptimizerPanel::start()
         m_seriesName = nextRunName(s);
         m_plotSpread = -1; // made with the first repeat's job, once the settings proved valid
     }
-    const bool started = startJob(s, QString());
+    m_continuing = false;
+    const bool started = startJob(s, QString(), QJsonObject());
     if (!started)
         m_series.reset();
+    else
+        m_stopped.reset(); // a new run: the stopped one is no longer the last
     return started;
+}
+
+bool OptimizerPanel::continueStopped()
+{
+    if (const auto why = whyNotContinue()) {
+        showStatus(*why, true);
+        return false;
+    }
+    const StoppedRun stopped = *m_stopped;
+    std::optional<RepeatSeries> series;
+    QString error;
+    const auto request = stopped.continuation(settings(), series, &error);
+    if (!request) {
+        showStatus(error, true);
+        return false;
+    }
+    // The form shows what runs again (one undo step, if it had changed since).
+    const OptimizationRequest shown = series ? series->base() : *request;
+    m_settings->setRequest(shown, [] { return tr("Continue the stopped run"); });
+
+    m_series = series;
+    if (series) {
+        m_seriesName = stopped.name;
+        m_plotSpread = m_plot && m_plot->hasSpread(stopped.plotSpread) ? stopped.plotSpread : -1;
+    }
+    m_continuing = true;
+    m_continuedName = series ? QString() : stopped.name;
+    m_continuedPlotRun = stopped.plotRun;
+    const bool started = startJob(*request, QString(), stopped.state);
+    m_continuedPlotRun = -1;
+    if (!started) {
+        m_series.reset();
+        m_continuing = false;
+        m_continuedName.clear();
+        updateControls();
+        return false;
+    }
+    m_stopped.reset();
+    updateControls();
+    return true;
 }
 
 // Each repeat keeps its own checkpoint: "run.ckpt" becomes "run-seed3.ckpt".
@@ -293,10 +333,16 @@ bool OptimizerPanel::startFromCheckpoint(const QString &path)
         return false;
     }
     m_settings->setRequest(*s, [] { return tr("Continue from checkpoint"); });
-    return startJob(*s, path);
+    m_series.reset();
+    m_continuing = false;
+    const bool started = startJob(*s, path, QJsonObject());
+    if (started)
+        m_stopped.reset();
+    return started;
 }
 
-bool OptimizerPanel::startJob(const OptimizationRequest &settings, const QString &restorePath)
+bool OptimizerPanel::startJob(const OptimizationRequest &settings, const QString &restorePath,
+                              const QJsonObject &restoreState)
 {
     if (jobActive())
         return false;
@@ -316,7 +362,12 @@ bool OptimizerPanel::startJob(const OptimizationRequest &settings, const QString
         showStatus(error, true);
         return false;
     }
+    if (!restoreState.isEmpty() && !job->restoreState(restoreState, &error)) {
+        showStatus(error, true);
+        return false;
+    }
     m_job = std::move(job); // the previous job has finished; its thread is joined here
+    m_runOrganismHash = m_document->organism()->contentHash();
     OptimizationJob *j = m_job.get();
     connect(j, &OptimizationJob::progress, this, &OptimizerPanel::onProgress);
     connect(j, &OptimizationJob::bestImproved, this, &OptimizerPanel::bestGaitChanged);
@@ -342,17 +393,32 @@ bool OptimizerPanel::startJob(const OptimizationRequest &settings, const QString
     connect(j, &OptimizationJob::finished, this, &OptimizerPanel::onFinished);
 
     m_runFailed = false;
-    if (m_series && m_plot && m_plotSpread < 0)
-        m_plotSpread = m_plot->addSpread(m_seriesName, tr("%1, seeds %2 – %3")
-                                                           .arg(settings.shortName())
-                                                           .arg(settings.seed)
-                                                           .arg(settings.seed + std::uint64_t(m_series->count()) - 1));
-    m_runName = m_series ? tr("%1 seed %2").arg(m_seriesName).arg(settings.seed) : nextRunName(settings);
-    m_plotRun = m_plot ? m_plot->addHistory(m_runName, j->settingsText(), j->history(), m_series ? m_plotSpread : -1) : -1;
+    if (m_series && m_plot && m_plotSpread < 0) {
+        const std::uint64_t first = m_series->base().seed;
+        m_plotSpread = m_plot->addSpread(m_seriesName,
+                                         tr("%1, seeds %2 – %3")
+                                             .arg(settings.shortName())
+                                             .arg(first)
+                                             .arg(first + std::uint64_t(m_series->count()) - 1),
+                                         j->objective());
+    }
+    const bool resumed = !restorePath.isEmpty() || !restoreState.isEmpty();
+    m_runName = m_series                      ? tr("%1 seed %2").arg(m_seriesName).arg(settings.seed)
+                : !m_continuedName.isEmpty() ? m_continuedName
+                                              : nextRunName(settings);
+    m_continuedName.clear();
+    // A continued run goes on drawing where its stop left it.
+    if (m_plot && !restoreState.isEmpty() && m_plot->hasRun(m_continuedPlotRun))
+        m_plotRun = m_continuedPlotRun;
+    else
+        m_plotRun = m_plot ? m_plot->addHistory(m_runName, j->settingsText(), j->history(), j->objective(),
+                                                m_series ? m_plotSpread : -1)
+                           : -1;
     const RunBudget budget = settings.budget();
-    m_progress->setRange(0, budget.iterations > 0 ? budget.iterations : static_cast<int>(budget.evaluations));
-    m_progress->setValue(0);
-    m_progress->setFormat(tr("Starting…"));
+    QProgressBar *progress = m_controls->progressBar();
+    progress->setRange(0, budget.iterations > 0 ? budget.iterations : static_cast<int>(budget.evaluations));
+    progress->setValue(0);
+    progress->setFormat(tr("Starting…"));
     if (m_series)
         showStatus(tr("Running %1: run %2 of %3 (seed %4)…")
                        .arg(m_seriesName)
@@ -360,8 +426,8 @@ bool OptimizerPanel::startJob(const OptimizationRequest &settings, const QString
                        .arg(m_series->count())
                        .arg(settings.seed));
     else
-        showStatus(restorePath.isEmpty() ? tr("Running %1…").arg(m_runName)
-                                         : tr("Continuing %1 from iteration %2…").arg(m_runName).arg(j->history().size()));
+        showStatus(!resumed ? tr("Running %1…").arg(m_runName)
+                            : tr("Continuing %1 from iteration %2…").arg(m_runName).arg(j->history().size()));
     if (j->bestGait())
         Q_EMIT bestGaitChanged(*j->bestGait());
     Q_EMIT jobStarted(j);
@@ -384,53 +450,27 @@ void OptimizerPanel::resume()
 
 void OptimizerPanel::stop()
 {
-    if (m_series && !jobActive())
-        finishSeries(false); // between two repeats: the next one does not start
-    else if (m_job)
+    if (m_series && !jobActive()) {
+        // Between two repeats: the next one does not start, and Continue starts it.
+        m_stopped = StoppedRun{QJsonObject(), m_series->next(), m_seriesName, m_runOrganismHash, 0, -1, *m_series,
+                               m_plotSpread};
+        finishSeries(false);
+    } else if (m_job) {
         m_job->stop();
+    }
 }
-
-namespace {
-
-QString duration(double seconds)
-{
-    const long long s = std::llround(std::max(0.0, seconds));
-    if (s < 1)
-        return OptimizerPanel::tr("< 1 s");
-    if (s < 60)
-        return OptimizerPanel::tr("%1 s").arg(s);
-    if (s < 3600)
-        return OptimizerPanel::tr("%1 min %2 s").arg(s / 60).arg(s % 60);
-    return OptimizerPanel::tr("%1 h %2 min").arg(s / 3600).arg((s % 3600) / 60);
-}
-
-} // namespace
 
 void OptimizerPanel::onProgress(const ProgressRecord &record)
 {
     if (m_dropResult)
         return; // a run of the project that was closed, winding down
     const RunBudget budget = m_job->settings().budget();
-    QString text;
-    if (budget.iterations > 0) {
-        m_progress->setValue(std::min(record.iteration, budget.iterations));
-        text = tr("Iteration %1 of %2").arg(record.iteration).arg(budget.iterations);
-    } else {
-        m_progress->setValue(static_cast<int>(std::min(record.trueEvaluations, budget.evaluations)));
-        text = tr("%1 of %2 true evaluations").arg(record.trueEvaluations).arg(budget.evaluations);
-    }
-    if (record.remainingSeconds > 0)
-        text += tr(" · %1 left").arg(duration(record.remainingSeconds));
-    if (m_series)
-        text = tr("Run %1 of %2 · %3").arg(m_series->finishedCount() + 1).arg(m_series->count()).arg(text);
-    m_progress->setFormat(text);
+    QProgressBar *progress = m_controls->progressBar();
+    progress->setValue(budget.iterations > 0 ? std::min(record.iteration, budget.iterations)
+                                             : static_cast<int>(std::min(record.trueEvaluations, budget.evaluations)));
+    progress->setFormat(RunStatusText::progress(record, budget, m_series ? &*m_series : nullptr));
     if (m_job->state() == OptimizationJob::State::Running)
-        showStatus(tr("Best %1 · mean %2 · %3 true, %4 estimated evaluations · %5")
-                       .arg(record.bestFitness, 0, 'g', 5)
-                       .arg(record.meanFitness, 0, 'g', 5)
-                       .arg(record.trueEvaluations)
-                       .arg(record.estimatedEvaluations)
-                       .arg(duration(record.elapsedSeconds)));
+        showStatus(RunStatusText::running(record));
     if (m_plot && m_plotRun >= 0)
         m_plot->appendRecord(m_plotRun, record);
 }
@@ -440,20 +480,27 @@ void OptimizerPanel::onFinished(bool completed)
     if (m_dropResult) {
         m_dropResult = false;
         m_series.reset();
+        m_continuing = false;
         updateControls();
         Q_EMIT runFinished(false, -1);
         return;
     }
     if (m_series) {
+        const RepeatSeries before = *m_series; // this repeat still to run, for Continue
         m_series->record(m_job->bestGait());
         if (completed && !m_runFailed && m_series->hasNext()) {
             // Not from inside the finished job's signal: starting replaces (destroys) that job.
             QMetaObject::invokeMethod(this, &OptimizerPanel::startNextRepeat, Qt::QueuedConnection);
             return;
         }
+        if (!completed)
+            keepStopped(before);
         finishSeries(completed && !m_runFailed && !m_series->hasNext());
         return;
     }
+    if (!completed)
+        keepStopped(std::nullopt);
+    const bool updated = m_continuing;
     int index = -1;
     const auto &best = m_job->bestGait();
     addRunToDocument(best, m_runName, index);
@@ -461,29 +508,38 @@ void OptimizerPanel::onFinished(bool completed)
         m_plot->replotNow();
     const int iterations = m_job->history().empty() ? 0 : m_job->history().back().iteration;
     const long long evaluations = m_job->history().empty() ? 0 : m_job->history().back().trueEvaluations;
-    if (best && best->fitness) {
-        const QString summary = tr("best fitness %1 after %2 iterations, %3 true evaluations; added as \"%4\"")
-                                    .arg(*best->fitness, 0, 'g', 6)
-                                    .arg(iterations)
-                                    .arg(evaluations)
-                                    .arg(m_runName);
-        if (!m_runFailed) // keep a failure's message
-            showStatus(completed ? tr("Finished: %1.").arg(summary) : tr("Stopped: %1.").arg(summary));
+    if (best && best->fitness && !m_runFailed) { // keep a failure's message
+        showStatus(RunStatusText::runEnded(completed, m_stopped.has_value(), updated, *best->fitness, iterations,
+                                           evaluations, m_runName));
     } else if (!m_runFailed) {
         showStatus(tr("Stopped before the first iteration."));
     }
+    QProgressBar *progress = m_controls->progressBar();
     if (completed)
-        m_progress->setValue(m_progress->maximum());
-    m_progress->setFormat(completed ? tr("Done") : tr("Stopped at iteration %1").arg(iterations));
+        progress->setValue(progress->maximum());
+    progress->setFormat(completed ? tr("Done") : tr("Stopped at iteration %1").arg(iterations));
     updateControls();
     Q_EMIT runFinished(completed, index);
 }
 
+// What Continue needs of the run that just stopped (with repeats: the
+// series as it stood before this repeat, which is the one to go on with).
+void OptimizerPanel::keepStopped(std::optional<RepeatSeries> series)
+{
+    m_stopped.reset();
+    if (m_runFailed || !m_job)
+        return;
+    const QString name = series ? m_seriesName : m_runName;
+    m_stopped = StoppedRun::of(*m_job, std::move(series), name, m_runOrganismHash, m_plotRun, m_plotSpread);
+}
+
 // The run's best gait (named `name`, made current) and the record of its
-// last job, as one undo step.
+// last job, as one undo step. A continued run's replace what its stop added.
 void OptimizerPanel::addRunToDocument(std::optional<Gait> best, const QString &name, int &gaitIndex)
 {
     gaitIndex = -1;
+    const bool update = m_continuing;
+    m_continuing = false;
     if (!m_document)
         return;
     std::optional<NamedGait> gait;
@@ -491,9 +547,16 @@ void OptimizerPanel::addRunToDocument(std::optional<Gait> best, const QString &n
         gait = NamedGait{name, std::move(*best)};
     std::optional<RunRecord> record;
     if (m_job && !m_job->history().empty())
-        record = RunRecord{name, m_job->settingsText(), m_job->history()};
+        record = RunRecord{name, m_job->settingsText(), m_job->history(), m_job->objective()};
     if (!gait && !record)
         return;
+    if (update) {
+        auto *command = new UpdateRunCommand(m_document, std::move(gait), std::move(record),
+                                             [name] { return tr("Update run “%1”").arg(name); });
+        gaitIndex = command->gaitIndex();
+        m_document->undoStack()->push(command);
+        return;
+    }
     auto *command = new AddRunCommand(m_document, std::move(gait), std::move(record),
                                       [name] { return tr("Add run “%1”").arg(name); });
     gaitIndex = command->gaitIndex();
@@ -502,7 +565,7 @@ void OptimizerPanel::addRunToDocument(std::optional<Gait> best, const QString &n
 
 void OptimizerPanel::startNextRepeat()
 {
-    if (m_series && !startJob(m_series->next(), QString()))
+    if (m_series && !startJob(m_series->next(), QString(), QJsonObject()))
         finishSeries(false);
 }
 
@@ -510,21 +573,21 @@ void OptimizerPanel::finishSeries(bool completed)
 {
     const RepeatSeries series = *m_series;
     m_series.reset();
+    const bool updated = m_continuing;
     int index = -1;
     const auto best = series.bestGait();
     addRunToDocument(best, m_seriesName, index);
     if (m_plot)
         m_plot->replotNow();
-    if (!m_runFailed) {
-        const QString summary = series.summary();
-        showStatus(best ? (completed ? tr("Finished %1: %2; the best run's gait was added.").arg(m_seriesName, summary)
-                                     : tr("Stopped %1: %2; the best run's gait was added.").arg(m_seriesName, summary))
+    if (!m_runFailed)
+        showStatus(best ? RunStatusText::seriesEnded(completed, m_stopped.has_value(), updated, m_seriesName,
+                                                     series.summary())
                         : tr("Stopped before the first iteration."));
-    }
+    QProgressBar *progress = m_controls->progressBar();
     if (completed)
-        m_progress->setValue(m_progress->maximum());
-    m_progress->setFormat(completed ? tr("Done: %n run(s)", nullptr, series.finishedCount())
-                                    : tr("Stopped after %n run(s)", nullptr, series.finishedCount()));
+        progress->setValue(progress->maximum());
+    progress->setFormat(completed ? tr("Done: %n run(s)", nullptr, series.finishedCount())
+                                  : tr("Stopped after %n run(s)", nullptr, series.finishedCount()));
     updateControls();
     Q_EMIT runFinished(completed, index);
 }

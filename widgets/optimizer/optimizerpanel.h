@@ -6,6 +6,7 @@
 #include "optim/threadpriority.h"
 #include "repeatseries.h"
 #include "sim/failurescenario.h"
+#include "stoppedrun.h"
 
 #include <QPointer>
 #include <QWidget>
@@ -14,14 +15,13 @@
 #include <optional>
 #include <vector>
 
-class QLabel;
-class QProgressBar;
-class QPushButton;
+class QJsonObject;
 
 namespace loco {
 
 class OptimizationForm;
 class OptimizationJob;
+class RunControls;
 class SettingsBinding;
 class ProgressPlot;
 class StudioDocument;
@@ -35,8 +35,12 @@ struct ProgressRecord;
 // per run. A finished run's best gait and its record are added to the
 // document as one undo step. With repeats, the runs follow one another with
 // seeds S, S+1, …, the plot draws their spread, and the best of them is
-// added. When the document is replaced, a running optimization stops (its
-// result belongs to the old robot and is dropped) and the status and
+// added. A stopped run (or series) is kept in memory: Continue goes on
+// with it exactly where an uninterrupted run would have gone, and when it
+// ends its result takes the place of the gait and record its stop added,
+// so stopping and continuing leaves one gait per run. When the document is
+// replaced, a running optimization stops (its result belongs to the old
+// robot and is dropped), the stopped run is forgotten, and the status and
 // progress start empty.
 class OptimizerPanel final : public QWidget
 {
@@ -73,6 +77,10 @@ public Q_SLOTS:
     // Continues the run saved in a checkpoint (of the document's robot); its
     // method, CPG, task, training and seed replace the form's.
     bool startFromCheckpoint(const QString &path);
+    // Continues the last stopped run of this document (canContinue()): what
+    // it optimizes is its own, budget and threads are the form's.
+    bool continueStopped();
+    bool canContinue() const { return !whyNotContinue().has_value(); }
     void pause();
     void resume();
     void stop();
@@ -92,11 +100,14 @@ protected:
 
 private:
     void buildControls();
+    std::optional<QString> whyNotContinue() const; // nullopt: Continue can go on
     // The document was replaced: see the class comment.
     void resetForNewDocument();
     void addRunToDocument(std::optional<Gait> best, const QString &name, int &gaitIndex);
     void retranslate();
-    bool startJob(const OptimizationRequest &settings, const QString &restorePath);
+    // `restorePath` or `restoreState` (not both): the run to continue.
+    bool startJob(const OptimizationRequest &settings, const QString &restorePath, const QJsonObject &restoreState);
+    void keepStopped(std::optional<RepeatSeries> series);
     bool jobActive() const; // the current job is running, pausing, paused or stopping
     void onProgress(const ProgressRecord &record);
     void onFinished(bool completed);
@@ -120,16 +131,17 @@ private:
     bool m_runFailed = false;
     ThreadPriority m_priority = ThreadPriority::Background;
     bool m_dropResult = false; // the run was of a document that is gone
+    std::optional<StoppedRun> m_stopped; // the last stopped run, for Continue
+    // The run (or series) going on continues a stopped one: its result
+    // replaces what the stop added (UpdateRunCommand) instead of adding more.
+    bool m_continuing = false;
+    QString m_continuedName;    // a continued single run keeps its name…
+    int m_continuedPlotRun = -1; // …and its series in the plot
+    std::string m_runOrganismHash; // the robot the current job optimizes
 
     OptimizationForm *m_form = nullptr;
     SettingsBinding *m_settings = nullptr; // the form ↔ the document's settings
-    QPushButton *m_start = nullptr;
-    QPushButton *m_pause = nullptr;
-    QPushButton *m_resume = nullptr;
-    QPushButton *m_stop = nullptr;
-    QPushButton *m_continue = nullptr;
-    QProgressBar *m_progress = nullptr;
-    QLabel *m_status = nullptr;
+    RunControls *m_controls = nullptr;
 };
 
 } // namespace loco

@@ -2,6 +2,7 @@
 
 #include "document/studiodocument.h"
 
+#include "fitnessaxes.h"
 #include "historyfile.h"
 #include "experiment/bestsofarspread.h"
 #include "plot/plotexport.h"
@@ -10,6 +11,7 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QHelpEvent>
+#include <QJsonObject>
 #include <QToolButton>
 #include <QToolTip>
 #include <QVBoxLayout>
@@ -74,30 +76,29 @@ ProgressPlot::ProgressPlot(QWidget *parent) : QWidget(parent), m_plot(new QCusto
 
     m_plot->setMinimumSize(320, 130); // fits a laptop's bottom dock, where the plots sit side by side
     m_plot->setNoAntialiasingOnDrag(true);
-    m_fitnessRect = m_plot->axisRect();
+    // The fitness axes stack in the layout's first cell, one per objective.
+    QCPAxisRect *firstFitness = m_plot->axisRect();
+    m_plot->plotLayout()->take(firstFitness);
+    m_plot->plotLayout()->simplify();
+    auto *margins = new QCPMarginGroup(m_plot); // keeps the plots' edges aligned, stacked or side by side
+    m_axes = std::make_unique<FitnessAxes>(m_plot, firstFitness, margins);
+    m_plot->plotLayout()->addElement(0, 0, m_axes->column());
     m_countRect = new QCPAxisRect(m_plot);
     m_plot->plotLayout()->addElement(1, 0, m_countRect);
-    auto *margins = new QCPMarginGroup(m_plot); // keeps the two plots' edges aligned, stacked or side by side
-    m_fitnessRect->setMarginGroup(QCP::msAll, margins);
     m_countRect->setMarginGroup(QCP::msAll, margins);
+    m_countRect->setRangeDrag(Qt::Horizontal | Qt::Vertical);
+    m_countRect->setRangeZoom(Qt::Horizontal | Qt::Vertical);
     arrangeRects();
     auto iterationTicker = QSharedPointer<QCPAxisTickerFixed>::create();
     iterationTicker->setTickStep(1.0); // whole iterations only, multiples of them on long runs
     iterationTicker->setScaleStrategy(QCPAxisTickerFixed::ssMultiples);
     m_countRect->axis(QCPAxis::atBottom)->setTicker(iterationTicker);
 
-    m_plot->legend->setVisible(false);
     QFont legendFont = font();
     legendFont.setPointSizeF(legendFont.pointSizeF() * 0.9);
-    m_plot->legend->setFont(legendFont);
-    m_plot->legend->setBrush(QColor(255, 255, 255, 210));
-    m_fitnessRect->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+    m_axes->setLegendFont(legendFont);
 
     m_plot->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-    for (QCPAxisRect *rect : {m_fitnessRect, m_countRect}) {
-        rect->setRangeDrag(Qt::Horizontal | Qt::Vertical);
-        rect->setRangeZoom(Qt::Horizontal | Qt::Vertical);
-    }
     connect(m_plot, &QCustomPlot::mousePress, this, [this] { m_autoFit = false; });
     connect(m_plot, &QCustomPlot::mouseWheel, this, [this] { m_autoFit = false; });
     connect(m_plot, &QCustomPlot::mouseDoubleClick, this, [this] {
@@ -122,9 +123,8 @@ void ProgressPlot::retranslate()
     m_exportButton->setToolTip(tr("Save the plot as PNG, SVG or PDF"));
     m_clearButton->setText(tr("Clear"));
     m_clearButton->setToolTip(tr("Remove every run from the plot"));
-    // The line-style keys sit under the x axes, where a short, wide dock has room.
-    m_fitnessRect->axis(QCPAxis::atBottom)->setLabel(tr("True evaluations · solid: best, dashed: mean"));
-    m_fitnessRect->axis(QCPAxis::atLeft)->setLabel(tr("Fitness (Eq. 4.1)"));
+    m_axes->update(); // each fitness axis says what it measures
+    // The line-style key sits under the x axis, where a short, wide dock has room.
     m_countRect->axis(QCPAxis::atBottom)->setLabel(tr("Iteration · solid: true, dashed: estimated"));
     m_countRect->axis(QCPAxis::atLeft)->setLabel(tr("Evaluations"));
     m_plot->setToolTip(tr("Drag or wheel to zoom; double-click to fit again"));
@@ -159,7 +159,7 @@ void ProgressPlot::changeEvent(QEvent *event)
     QWidget::changeEvent(event);
 }
 
-int ProgressPlot::addRun(const QString &name, const QString &settingsText, int spreadId)
+int ProgressPlot::addRun(const QString &name, const QString &settingsText, const RunObjective &objective, int spreadId)
 {
     const int id = m_nextId++;
     Run run;
@@ -172,23 +172,25 @@ int ProgressPlot::addRun(const QString &name, const QString &settingsText, int s
         run.color.setAlpha(110); // the spread's median is what to read; its repeats stay in the background
         spread->second.members.push_back(id);
     }
+    QCPAxisRect *fitnessRect = repeat ? spread->second.rect : m_axes->rectFor(objective);
     const auto graph = [&](QCPAxisRect *rect, Qt::PenStyle style, double width) {
         QCPGraph *g = m_plot->addGraph(rect->axis(QCPAxis::atBottom), rect->axis(QCPAxis::atLeft));
         g->setPen(QPen(run.color, width, style));
         g->setName(name);
+        g->removeFromLegend(); // the plot's own legend belongs to the first fitness axis alone
         return g;
     };
-    run.best = graph(m_fitnessRect, Qt::SolidLine, repeat ? 1 : 2);
+    run.best = graph(fitnessRect, Qt::SolidLine, repeat ? 1 : 2);
     if (!repeat)
         run.best->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssDisc, 4)); // a lone first point is visible
-    run.mean = graph(m_fitnessRect, Qt::DashLine, 1);
+    run.mean = graph(fitnessRect, Qt::DashLine, 1);
     run.mean->setVisible(!repeat); // five dashed means would hide the band
     run.trueCount = graph(m_countRect, Qt::SolidLine, 1.5);
     run.estimatedCount = graph(m_countRect, Qt::DashLine, 1.5);
-    for (QCPGraph *g : {run.mean, run.trueCount, run.estimatedCount})
-        g->removeFromLegend(); // one legend entry per run; the axis labels explain the line styles
-    if (repeat)
-        run.best->removeFromLegend(); // the spread has the entry
+    // One legend entry per run, in its axis's legend (a spread's repeats have
+    // the spread's); the axis labels explain the line styles.
+    if (!repeat)
+        run.best->addToLegend(m_axes->legendOf(fitnessRect));
     run.trueCount->setLineStyle(QCPGraph::lsStepCenter);
     run.estimatedCount->setLineStyle(QCPGraph::lsStepCenter);
     m_runs.emplace(id, std::move(run));
@@ -196,15 +198,17 @@ int ProgressPlot::addRun(const QString &name, const QString &settingsText, int s
     return id;
 }
 
-int ProgressPlot::addSpread(const QString &name, const QString &settingsText)
+int ProgressPlot::addSpread(const QString &name, const QString &settingsText, const RunObjective &objective)
 {
     const int id = m_nextId++;
     Spread spread;
     spread.name = name;
     spread.settings = settingsText;
+    spread.rect = m_axes->rectFor(objective);
     spread.color = QColor::fromRgb(kPalette[static_cast<std::size_t>(id - 1) % kPalette.size()]);
     const auto graph = [&](double width, Qt::PenStyle style) {
-        QCPGraph *g = m_plot->addGraph(m_fitnessRect->axis(QCPAxis::atBottom), m_fitnessRect->axis(QCPAxis::atLeft));
+        QCPGraph *g = m_plot->addGraph(spread.rect->axis(QCPAxis::atBottom), spread.rect->axis(QCPAxis::atLeft));
+        g->removeFromLegend();
         QColor c = spread.color;
         if (style != Qt::SolidLine)
             c.setAlpha(150);
@@ -220,8 +224,7 @@ int ProgressPlot::addSpread(const QString &name, const QString &settingsText)
     band.setAlpha(55);
     spread.upper->setBrush(band);
     spread.upper->setChannelFillGraph(spread.lower);
-    spread.lower->removeFromLegend();
-    spread.upper->removeFromLegend();
+    spread.median->addToLegend(m_axes->legendOf(spread.rect));
     m_spreads.emplace(id, std::move(spread));
     scheduleReplot();
     return id;
@@ -278,9 +281,9 @@ void ProgressPlot::appendRecord(int id, const ProgressRecord &record)
 }
 
 int ProgressPlot::addHistory(const QString &name, const QString &settingsText, const std::vector<ProgressRecord> &records,
-                             int spreadId)
+                             const RunObjective &objective, int spreadId)
 {
-    const int id = addRun(name, settingsText, spreadId);
+    const int id = addRun(name, settingsText, objective, spreadId);
     for (const ProgressRecord &r : records)
         appendRecord(id, r);
     return id;
@@ -288,10 +291,11 @@ int ProgressPlot::addHistory(const QString &name, const QString &settingsText, c
 
 void ProgressPlot::setDocument(StudioDocument *document)
 {
+    m_document = document;
     connect(document, &StudioDocument::documentReplaced, this, [this, document] {
         clear();
         for (const RunRecord &run : document->runs())
-            addHistory(run.name, run.settings, run.history);
+            addHistory(run.name, run.settings, run.history, run.objective);
     });
 }
 
@@ -300,6 +304,7 @@ void ProgressPlot::clear()
     m_plot->clearGraphs();
     m_runs.clear();
     m_spreads.clear();
+    m_axes->clear();
     m_autoFit = true;
     replotNow();
 }
@@ -370,13 +375,21 @@ int ProgressPlot::openHistoryFile(const QString &path, QString *error)
 {
     std::vector<ProgressRecord> records;
     QString description;
+    QJsonObject problem;
     const bool csv = QFileInfo(path).suffix().compare(QLatin1String("csv"), Qt::CaseInsensitive) == 0;
-    const bool ok = csv ? loadHistoryCsv(path, records, error) : loadCheckpointHistory(path, records, error, &description);
+    const bool ok = csv ? loadHistoryCsv(path, records, error)
+                        : loadCheckpointHistory(path, records, error, &description, &problem);
     if (!ok)
         return -1;
     if (csv)
         description = tr("history file %1").arg(QDir::toNativeSeparators(path));
-    const int id = addHistory(QFileInfo(path).completeBaseName(), description, records);
+    // all:K's scenarios are counted when the checkpoint is of the project's robot.
+    int modules = 0;
+    if (m_document && m_document->organism()
+        && problem.value(QStringLiteral("organism_hash")).toString().toStdString() == m_document->organism()->contentHash())
+        modules = m_document->organism()->moduleCount();
+    const RunObjective objective = csv ? RunObjective() : RunObjective::fromProblemIdentity(problem, modules);
+    const int id = addHistory(QFileInfo(path).completeBaseName(), description, records, objective);
     replotNow();
     return id;
 }
@@ -413,7 +426,7 @@ void ProgressPlot::exportDialog()
 void ProgressPlot::replotNow()
 {
     m_replotTimer.stop();
-    m_plot->legend->setVisible(!m_runs.empty()); // no empty box before the first run
+    m_axes->update();
     updateSpreads();
     fitAxes();
     m_plot->replot(QCustomPlot::rpQueuedRefresh);
@@ -429,8 +442,10 @@ void ProgressPlot::fitAxes()
 {
     if (!m_autoFit)
         return;
-    fit(m_fitnessRect->axis(QCPAxis::atBottom), true, 0.02);
-    fit(m_fitnessRect->axis(QCPAxis::atLeft), false, 0.08);
+    for (int i = 0; i < m_axes->count(); ++i) {
+        fit(m_axes->rect(i)->axis(QCPAxis::atBottom), true, 0.02);
+        fit(m_axes->rect(i)->axis(QCPAxis::atLeft), false, 0.08);
+    }
     fit(m_countRect->axis(QCPAxis::atBottom), false, 0.05);
     fit(m_countRect->axis(QCPAxis::atLeft), true, 0.15);
 }
@@ -452,8 +467,8 @@ bool ProgressPlot::showSpreadTip(const QPoint &pos, const QPoint &globalPos)
     auto *graph = m_plot->plottableAt<QCPGraph>(pos, false, &index);
     for (const auto &entry : m_spreads) {
         const Spread &s = entry.second;
-        const QCPPlottableLegendItem *item = m_plot->legend->itemWithPlottable(s.median);
-        const bool onLegend = item && m_plot->legend->realVisibility() && item->rect().contains(pos);
+        const QCPPlottableLegendItem *item = m_axes->legendItem(s.median);
+        const bool onLegend = item && m_axes->isLegendVisible(s.median) && item->rect().contains(pos);
         const bool onGraph = graph == s.median || graph == s.lower || graph == s.upper;
         if (!onLegend && !onGraph)
             continue;
@@ -492,8 +507,8 @@ bool ProgressPlot::eventFilter(QObject *watched, QEvent *event)
         return true;
     };
     for (const auto &entry : m_runs) {
-        const QCPPlottableLegendItem *item = m_plot->legend->itemWithPlottable(entry.second.best);
-        if (item && m_plot->legend->realVisibility() && item->rect().contains(help->pos()))
+        const QCPPlottableLegendItem *item = m_axes->legendItem(entry.second.best);
+        if (item && m_axes->isLegendVisible(entry.second.best) && item->rect().contains(help->pos()))
             return show(entry.second, QString());
     }
     if (showSpreadTip(help->pos(), help->globalPos()))

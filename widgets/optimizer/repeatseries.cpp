@@ -17,6 +17,14 @@ OptimizationRequest RepeatSeries::next() const
     return r;
 }
 
+void RepeatSeries::setBudgetAndThreads(const OptimizationRequest &from)
+{
+    m_base.iterations = from.iterations;
+    m_base.evaluations = from.evaluations;
+    m_base.minutes = from.minutes;
+    m_base.threads = from.threads;
+}
+
 void RepeatSeries::record(const std::optional<Gait> &best)
 {
     const std::uint64_t seed = next().seed;

@@ -28,6 +28,10 @@ public:
     bool hasNext() const { return finishedCount() < m_count; }
     // The request of the next repeat: the base with the next seed.
     OptimizationRequest next() const;
+    const OptimizationRequest &base() const { return m_base; }
+    // The remaining repeats run with the budget and threads of `from` (a
+    // stopped series continued after the form changed them).
+    void setBudgetAndThreads(const OptimizationRequest &from);
     // The repeat that just ended: its best gait (none when stopped before its first iteration).
     void record(const std::optional<Gait> &best);
 

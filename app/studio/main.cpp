@@ -1,6 +1,7 @@
 // locostudio: the LocoStudio desktop application.
 #include "languageswitcher.h"
 #include "mainwindow.h"
+#include "organism/gridfile.h"
 #include "performanceprobe.h"
 #include "studioapplication.h"
 
@@ -9,6 +10,44 @@
 #include <QFileInfo>
 #include <QTimer>
 #include <QSettings>
+
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+// `--measure-performance S [FILE]`: the seconds and the robot, checked before
+// the window opens it, so that bad input is a message on stderr and exit
+// status 2 rather than a dialog nobody answers. Without FILE the probe
+// measures the robot the studio opens by default (snake5). Empty when the
+// input is bad.
+QString robotToMeasure(const QString &secondsText, const QStringList &files, double &seconds)
+{
+    bool ok = false;
+    seconds = secondsText.toDouble(&ok);
+    if (!ok || !(seconds > 0) || !std::isfinite(seconds)) {
+        std::fprintf(stderr, "locostudio: --measure-performance needs a positive number of seconds, got '%s'\n"
+                             "usage: locostudio --measure-performance S [ROBOT.grid]\n",
+                     qPrintable(secondsText));
+        return QString();
+    }
+    const QString file = files.isEmpty() ? loco::MainWindow::robotsDirectory() + QStringLiteral("/snake5.grid")
+                                         : files.front();
+    if (!file.endsWith(QLatin1String(".grid"), Qt::CaseInsensitive)) {
+        std::fprintf(stderr, "locostudio: --measure-performance measures a robot file (.grid), not '%s'\n",
+                     qPrintable(file));
+        return QString();
+    }
+    const loco::GridParseResult robot = loco::loadGridFile(file.toStdString());
+    if (!robot.ok()) {
+        for (const loco::Error &e : robot.errors)
+            std::fprintf(stderr, "%s\n", e.toString().c_str());
+        return QString();
+    }
+    return file;
+}
+
+} // namespace
 
 int main(int argc, char **argv)
 {
@@ -30,16 +69,20 @@ int main(int argc, char **argv)
     const QCommandLineOption measure(
         QStringLiteral("measure-performance"),
         QApplication::translate("main", "Measure start-up, frame rate, GUI latency and memory during a PSO run of S "
-                                        "seconds on two threads; print JSON and quit."),
+                                        "seconds on two threads with FILE (default: snake5); print JSON and quit."),
         QStringLiteral("S"));
     parser.addOption(measure);
     parser.process(app);
 
-    loco::MainWindow window(settings, languages);
     const QStringList files = parser.positionalArguments();
+    double seconds = 0;
+    const QString measured = parser.isSet(measure) ? robotToMeasure(parser.value(measure), files, seconds) : QString();
+    if (parser.isSet(measure) && measured.isEmpty())
+        return 2;
+
+    loco::MainWindow window(settings, languages);
     if (parser.isSet(measure)) {
-        const double seconds = parser.value(measure).toDouble();
-        if (!(seconds > 0) || files.isEmpty() || !window.openFile(files.front()))
+        if (!window.openFile(measured))
             return 2;
         loco::PerformanceProbe probe(window, seconds);
         window.show();

@@ -210,6 +210,7 @@ void MainWindow::createActions()
     m_redoAction->setEnabled(stack->canRedo());
 
     m_playAction = action("media-playback-start", QKeySequence(Qt::CTRL | Qt::Key_Space), [this] { m_view->togglePlaying(); });
+    m_playAction->setObjectName(QStringLiteral("playAction"));
     m_playAction->setCheckable(true);
     m_restartAction = action("media-skip-backward", QKeySequence(Qt::CTRL | Qt::Key_Home), [this] { m_view->restart(); });
     m_resetCameraAction = action("zoom-original", QKeySequence(Qt::CTRL | Qt::Key_0), [this] { m_view->resetCamera(); });
@@ -345,11 +346,18 @@ void MainWindow::updateExportActions()
     m_exportGaitAction->setToolTip(noGait.isEmpty() ? tr("The gait as a JSON file for loco and other projects") : noGait);
 }
 
+// The Edit menu names the step ("Undo Change “Seed”"); the toolbar keeps
+// its fixed "Undo" and "Redo" (the actions' icon texts) and names the step
+// in the tooltip, so its buttons never move as the texts change.
 void MainWindow::updateUndoTexts()
 {
     const QUndoStack *stack = m_document->undoStack();
     m_undoAction->setText(stack->canUndo() ? tr("&Undo %1").arg(stack->undoText()) : tr("&Undo"));
     m_redoAction->setText(stack->canRedo() ? tr("&Redo %1").arg(stack->redoText()) : tr("&Redo"));
+    m_undoAction->setToolTip(stack->canUndo() ? tr("Undo %1 (Ctrl+Z)").arg(stack->undoText())
+                                              : tr("Undo the last edit (Ctrl+Z)"));
+    m_redoAction->setToolTip(stack->canRedo() ? tr("Redo %1 (Ctrl+Shift+Z)").arg(stack->redoText())
+                                              : tr("Redo (Ctrl+Shift+Z)"));
 }
 
 void MainWindow::retranslateUi()
@@ -373,8 +381,8 @@ void MainWindow::retranslateUi()
     m_saveAsAction->setToolTip(tr("Save as a project (.locoproj) or as a robot file (.grid) (Ctrl+Shift+S)"));
     m_quitAction->setText(tr("&Quit"));
     m_editMenu->setTitle(tr("&Edit"));
-    m_undoAction->setToolTip(tr("Undo the last edit (Ctrl+Z)"));
-    m_redoAction->setToolTip(tr("Redo (Ctrl+Shift+Z)"));
+    m_undoAction->setIconText(tr("Undo"));
+    m_redoAction->setIconText(tr("Redo"));
     m_viewMenu->setTitle(tr("&View"));
     m_playAction->setText(tr("&Play"));
     m_playAction->setToolTip(tr("Play or pause the simulation (Ctrl+Space)"));

@@ -7,6 +7,21 @@ target_compile_definitions(test_mainwindow PRIVATE LOCO_SOURCE_DIR="${PROJECT_SO
 add_test(NAME gui.mainwindow COMMAND test_mainwindow)
 set_tests_properties(gui.mainwindow PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 120)
 
+add_executable(test_studiotoolbar test_studiotoolbar.cpp)
+target_link_libraries(test_studiotoolbar PRIVATE locostudio_ui Qt6::Test)
+target_compile_definitions(test_studiotoolbar PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME gui.studiotoolbar COMMAND test_studiotoolbar)
+set_tests_properties(gui.studiotoolbar PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 120)
+
+# The real locostudio binary's command line.
+add_executable(test_studiocommandline test_studiocommandline.cpp)
+target_link_libraries(test_studiocommandline PRIVATE Qt6::Core Qt6::Test)
+target_compile_definitions(test_studiocommandline PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LOCOSTUDIO_BIN="$<TARGET_FILE:locostudio>")
+add_dependencies(test_studiocommandline locostudio)
+add_test(NAME gui.studiocommandline COMMAND test_studiocommandline)
+set_tests_properties(gui.studiocommandline PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 300)
+
 add_executable(test_translations test_translations.cpp)
 target_link_libraries(test_translations PRIVATE locostudio_ui Qt6::Test)
 target_compile_definitions(test_translations PRIVATE

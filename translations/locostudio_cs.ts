@@ -2,6 +2,101 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="cs_CZ">
 <context>
+    <name>FitnessAxes</name>
+    <message>
+        <source>True evaluations · solid: best, dashed: mean</source>
+        <translation>Skutečná vyhodnocení · plná: nejlepší, čárkovaná: průměr</translation>
+    </message>
+    <message>
+        <source>Fitness</source>
+        <translation>Fitness</translation>
+    </message>
+    <message>
+        <source>Eq. 4.1</source>
+        <translation>rov. 4.1</translation>
+    </message>
+    <message>
+        <source>Eq. 4.1 backwards</source>
+        <translation>rov. 4.1 pozpátku</translation>
+    </message>
+    <message>
+        <source>the turning fitness (left)</source>
+        <translation>fitness otáčení (vlevo)</translation>
+    </message>
+    <message>
+        <source>the turning fitness (right)</source>
+        <translation>fitness otáčení (vpravo)</translation>
+    </message>
+    <message>
+        <source>Fitness (what it measures was not recorded)</source>
+        <translation>Fitness (co měří, nebylo zaznamenáno)</translation>
+    </message>
+    <message>
+        <source>Fitness: %1</source>
+        <translation>Fitness: %1</translation>
+    </message>
+    <message>
+        <source>Sum of %1 over the scenarios of %2</source>
+        <translation>Součet %1 přes scénáře %2</translation>
+    </message>
+    <message>
+        <source>Mean of %1 over the scenarios of %2</source>
+        <translation>Průměr %1 přes scénáře %2</translation>
+    </message>
+    <message>
+        <source>Worst %1 of the scenarios of %2</source>
+        <translation>Minimum %1 přes scénáře %2</translation>
+    </message>
+    <message>
+        <source>Sum of %1 over 1 scenario</source>
+        <translation>Součet %1 přes 1 scénář</translation>
+    </message>
+    <message numerus="yes">
+        <source>Sum of %1 over %n scenarios</source>
+        <translation>
+            <numerusform>Součet %1 přes %n scénář</numerusform>
+            <numerusform>Součet %1 přes %n scénáře</numerusform>
+            <numerusform>Součet %1 přes %n scénářů</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Mean of %1 over 1 scenario</source>
+        <translation>Průměr %1 přes 1 scénář</translation>
+    </message>
+    <message numerus="yes">
+        <source>Mean of %1 over %n scenarios</source>
+        <translation>
+            <numerusform>Průměr %1 přes %n scénář</numerusform>
+            <numerusform>Průměr %1 přes %n scénáře</numerusform>
+            <numerusform>Průměr %1 přes %n scénářů</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Worst %1 of 1 scenario</source>
+        <translation>Minimum %1 přes 1 scénář</translation>
+    </message>
+    <message numerus="yes">
+        <source>Worst %1 of %n scenarios</source>
+        <translation>
+            <numerusform>Minimum %1 přes %n scénář</numerusform>
+            <numerusform>Minimum %1 přes %n scénáře</numerusform>
+            <numerusform>Minimum %1 přes %n scénářů</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>read from a file that does not say</source>
+        <translation>načteno ze souboru, který to neuvádí</translation>
+    </message>
+    <message>
+        <source>%1 · a = %2, b = %3 · %4 s</source>
+        <translation>%1 · a = %2, b = %3 · %4 s</translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <translation>%1 · %2</translation>
+    </message>
+</context>
+<context>
     <name>MethodCoefficients</name>
     <message>
         <source>applies to pso, fe-pso, ga, fe-ga and cmaes</source>
@@ -188,6 +283,89 @@
             <numerusform>nejlepší konečná fitness z %n běhů: medián %1, kvartily %2 – %3; nejlepší %4 (semínko %5)</numerusform>
             <numerusform>nejlepší konečná fitness z %n běhů: medián %1, kvartily %2 – %3; nejlepší %4 (semínko %5)</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>RunStatusText</name>
+    <message>
+        <source>&lt; 1 s</source>
+        <translation>&lt; 1 s</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation>%1 h %2 min</translation>
+    </message>
+    <message>
+        <source>Iteration %1 of %2</source>
+        <translation>Iterace %1 z %2</translation>
+    </message>
+    <message>
+        <source>%1 of %2 true evaluations</source>
+        <translation>%1 z %2 skutečných vyhodnocení</translation>
+    </message>
+    <message>
+        <source> · %1 left</source>
+        <translation> · zbývá %1</translation>
+    </message>
+    <message>
+        <source>Run %1 of %2 · %3</source>
+        <translation>Běh %1 z %2 · %3</translation>
+    </message>
+    <message>
+        <source>Best %1 · mean %2 · %3 true, %4 estimated evaluations · %5</source>
+        <translation>Nejlepší %1 · průměr %2 · vyhodnocení skutečná: %3, odhadnutá: %4 · %5</translation>
+    </message>
+    <message>
+        <source>best fitness %1 after %2 iterations, %3 true evaluations</source>
+        <translation>nejlepší fitness %1 (iterace: %2, skutečná vyhodnocení: %3)</translation>
+    </message>
+    <message>
+        <source>“%1” updated</source>
+        <translation>aktualizováno „%1“</translation>
+    </message>
+    <message>
+        <source>added as “%1”</source>
+        <translation>přidáno jako „%1“</translation>
+    </message>
+    <message>
+        <source>Finished: %1; %2.</source>
+        <translation>Dokončeno: %1; %2.</translation>
+    </message>
+    <message>
+        <source>Stopped: %1; %2. Continue goes on from here.</source>
+        <translation>Zastaveno: %1; %2. Tlačítkem Navázat pokračujete odsud.</translation>
+    </message>
+    <message>
+        <source>Stopped: %1; %2.</source>
+        <translation>Zastaveno: %1; %2.</translation>
+    </message>
+    <message>
+        <source>the best run&apos;s gait was updated</source>
+        <translation>chůze nejlepšího běhu byla aktualizována</translation>
+    </message>
+    <message>
+        <source>the best run&apos;s gait was added</source>
+        <translation>chůze nejlepšího běhu byla přidána</translation>
+    </message>
+    <message>
+        <source>Finished %1: %2; %3.</source>
+        <translation>Dokončeno %1: %2; %3.</translation>
+    </message>
+    <message>
+        <source>Stopped %1: %2; %3. Continue goes on from here.</source>
+        <translation>Zastaveno %1: %2; %3. Tlačítkem Navázat pokračujete odsud.</translation>
+    </message>
+    <message>
+        <source>Stopped %1: %2; %3.</source>
+        <translation>Zastaveno %1: %2; %3.</translation>
     </message>
 </context>
 <context>
@@ -1471,6 +1649,22 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Robot as &amp;MuJoCo Model…</source>
         <translation>Robot jako model &amp;MuJoCo…</translation>
     </message>
+    <message>
+        <source>Undo %1 (Ctrl+Z)</source>
+        <translation>Zpět: %1 (Ctrl+Z)</translation>
+    </message>
+    <message>
+        <source>Redo %1 (Ctrl+Shift+Z)</source>
+        <translation>Znovu: %1 (Ctrl+Shift+Z)</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Zpět</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Znovu</translation>
+    </message>
 </context>
 <context>
     <name>loco::MethodForm</name>
@@ -1856,38 +2050,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
 <context>
     <name>loco::OptimizerPanel</name>
     <message>
-        <source>&amp;Start</source>
-        <translation>&amp;Spustit</translation>
-    </message>
-    <message>
-        <source>&amp;Pause</source>
-        <translation>Po&amp;zastavit</translation>
-    </message>
-    <message>
-        <source>Finish the current iteration, then hold; the run stays in memory (and in the checkpoint file, if one is set)</source>
-        <translation>Dokončit aktuální iteraci a pak čekat; běh zůstane v paměti (a v souboru kontrolního bodu, je-li nastaven)</translation>
-    </message>
-    <message>
-        <source>&amp;Resume</source>
-        <translation>P&amp;okračovat</translation>
-    </message>
-    <message>
-        <source>Continue the paused run</source>
-        <translation>Pokračovat v pozastaveném běhu</translation>
-    </message>
-    <message>
-        <source>S&amp;top</source>
-        <translation>Zastav&amp;it</translation>
-    </message>
-    <message>
-        <source>End the run after the current iteration and add its best gait to the project</source>
-        <translation>Ukončit běh po aktuální iteraci a přidat jeho nejlepší chůzi do projektu</translation>
-    </message>
-    <message>
-        <source>Continue from checkpoint…</source>
-        <translation>Pokračovat z kontrolního bodu…</translation>
-    </message>
-    <message>
         <source>No project</source>
         <translation>Žádný projekt</translation>
     </message>
@@ -1972,50 +2134,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Pokračování %1 od iterace %2…</translation>
     </message>
     <message>
-        <source>&lt; 1 s</source>
-        <translation>&lt; 1 s</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>%1 min %2 s</source>
-        <translation>%1 min %2 s</translation>
-    </message>
-    <message>
-        <source>%1 h %2 min</source>
-        <translation>%1 h %2 min</translation>
-    </message>
-    <message>
-        <source>Iteration %1 of %2</source>
-        <translation>Iterace %1 z %2</translation>
-    </message>
-    <message>
-        <source>%1 of %2 true evaluations</source>
-        <translation>%1 z %2 skutečných vyhodnocení</translation>
-    </message>
-    <message>
-        <source> · %1 left</source>
-        <translation> · zbývá %1</translation>
-    </message>
-    <message>
-        <source>Best %1 · mean %2 · %3 true, %4 estimated evaluations · %5</source>
-        <translation>Nejlepší %1 · průměr %2 · vyhodnocení skutečná: %3, odhadnutá: %4 · %5</translation>
-    </message>
-    <message>
-        <source>best fitness %1 after %2 iterations, %3 true evaluations; added as &quot;%4&quot;</source>
-        <translation>nejlepší fitness %1 (iterace: %2, skutečná vyhodnocení: %3); přidáno jako „%4“</translation>
-    </message>
-    <message>
-        <source>Finished: %1.</source>
-        <translation>Dokončeno: %1.</translation>
-    </message>
-    <message>
-        <source>Stopped: %1.</source>
-        <translation>Zastaveno: %1.</translation>
-    </message>
-    <message>
         <source>Stopped before the first iteration.</source>
         <translation>Zastaveno před první iterací.</translation>
     </message>
@@ -2047,18 +2165,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Running %1: run %2 of %3 (seed %4)…</source>
         <translation>Běží %1: běh %2 z %3 (semínko %4)…</translation>
     </message>
-    <message>
-        <source>Run %1 of %2 · %3</source>
-        <translation>Běh %1 z %2 · %3</translation>
-    </message>
-    <message>
-        <source>Finished %1: %2; the best run&apos;s gait was added.</source>
-        <translation>Dokončeno %1: %2; chůze nejlepšího běhu byla přidána.</translation>
-    </message>
-    <message>
-        <source>Stopped %1: %2; the best run&apos;s gait was added.</source>
-        <translation>Zastaveno %1: %2; chůze nejlepšího běhu byla přidána.</translation>
-    </message>
     <message numerus="yes">
         <source>Done: %n run(s)</source>
         <translation>
@@ -2086,6 +2192,30 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Add run “%1”</source>
         <translation>Přidat běh „%1“</translation>
+    </message>
+    <message>
+        <source>Continue the repeats of “%1” where they were stopped; the best run&apos;s gait takes the place of the one the stop added</source>
+        <translation>Navázat na opakování „%1“ tam, kde byla zastavena; chůze nejlepšího běhu nahradí tu, kterou přidalo zastavení</translation>
+    </message>
+    <message>
+        <source>Continue “%1” from iteration %2 with the budget set above; its gait takes the place of the one the stop added</source>
+        <translation>Navázat na „%1“ od iterace %2 s rozpočtem nastaveným výše; jeho chůze nahradí tu, kterou přidalo zastavení</translation>
+    </message>
+    <message>
+        <source>Nothing to continue: a stopped run can be continued until another run starts or another project is opened</source>
+        <translation>Není na co navázat: na zastavený běh lze navázat, dokud nezačne jiný běh nebo se neotevře jiný projekt</translation>
+    </message>
+    <message>
+        <source>Cannot continue “%1”: the robot has changed since it was stopped</source>
+        <translation>Na „%1“ nelze navázat: robot se od zastavení změnil</translation>
+    </message>
+    <message>
+        <source>Continue the stopped run</source>
+        <translation>Navázat na zastavený běh</translation>
+    </message>
+    <message>
+        <source>Update run “%1”</source>
+        <translation>Aktualizovat běh „%1“</translation>
     </message>
 </context>
 <context>
@@ -2478,20 +2608,12 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>skutečná vyhodnocení %1: %2</translation>
     </message>
     <message>
-        <source>True evaluations · solid: best, dashed: mean</source>
-        <translation>Skutečná vyhodnocení · plná: nejlepší, čárkovaná: průměr</translation>
-    </message>
-    <message>
         <source>Iteration · solid: true, dashed: estimated</source>
         <translation>Iterace · plná: skutečná, čárkovaná: odhadnutá</translation>
     </message>
     <message>
         <source>Evaluations</source>
         <translation>Vyhodnocení</translation>
-    </message>
-    <message>
-        <source>Fitness (Eq. 4.1)</source>
-        <translation>Fitness (rov. 4.1)</translation>
     </message>
     <message>
         <source>%1: median and quartile band (runs: %2)</source>
@@ -2605,6 +2727,45 @@ Organismus: %4 (%5)</translation>
     <message>
         <source>untitled</source>
         <translation>bez názvu</translation>
+    </message>
+</context>
+<context>
+    <name>loco::RunControls</name>
+    <message>
+        <source>&amp;Start</source>
+        <translation>&amp;Spustit</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>Po&amp;zastavit</translation>
+    </message>
+    <message>
+        <source>Finish the current iteration, then hold; the run stays in memory (and in the checkpoint file, if one is set)</source>
+        <translation>Dokončit aktuální iteraci a pak čekat; běh zůstane v paměti (a v souboru kontrolního bodu, je-li nastaven)</translation>
+    </message>
+    <message>
+        <source>&amp;Resume</source>
+        <translation>P&amp;okračovat</translation>
+    </message>
+    <message>
+        <source>Continue the paused run</source>
+        <translation>Pokračovat v pozastaveném běhu</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>Zastav&amp;it</translation>
+    </message>
+    <message>
+        <source>End the run after the current iteration and add its best gait to the project; Continue goes on from there</source>
+        <translation>Ukončit běh po aktuální iteraci a přidat jeho nejlepší chůzi do projektu; tlačítkem Navázat pak pokračujete odtud</translation>
+    </message>
+    <message>
+        <source>Co&amp;ntinue</source>
+        <translation>Na&amp;vázat</translation>
+    </message>
+    <message>
+        <source>Continue from checkpoint…</source>
+        <translation>Pokračovat z kontrolního bodu…</translation>
     </message>
 </context>
 <context>
@@ -3004,8 +3165,8 @@ Organismus: %4 (%5)</translation>
         <translation>Soubor robota (.grid), který se má otevřít.</translation>
     </message>
     <message>
-        <source>Measure start-up, frame rate, GUI latency and memory during a PSO run of S seconds on two threads; print JSON and quit.</source>
-        <translation>Změřit spuštění, snímkovou frekvenci, odezvu GUI a paměť během běhu PSO trvajícího S sekund ve dvou vláknech; vypsat JSON a skončit.</translation>
+        <source>Measure start-up, frame rate, GUI latency and memory during a PSO run of S seconds on two threads with FILE (default: snake5); print JSON and quit.</source>
+        <translation>Změřit spuštění, snímkovou frekvenci, odezvu GUI a paměť během běhu PSO trvajícího S sekund ve dvou vláknech se souborem FILE (výchozí: snake5); vypsat JSON a skončit.</translation>
     </message>
 </context>
 </TS>

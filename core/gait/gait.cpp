@@ -1,6 +1,7 @@
 #include "gait.h"
 
 #include "cpg/cpg.h"
+#include "organism/gridlimits.h"
 #include "simconfigjson.h"
 #include "atomicfile.h"
 #include "qtstring.h"
@@ -131,6 +132,11 @@ std::optional<Gait> gaitFromJson(std::string_view json, const std::string &fileN
     gait.moduleCount = organism.value(QStringLiteral("modules")).toInt(0);
     if (gait.organismHash.size() != 64 || gait.moduleCount < 1)
         return fail("\"organism\" needs \"name\", a 64-digit \"hash\" and \"modules\" >= 1");
+    // No robot has more modules than a grid may hold; a larger count would
+    // only ask for (fb-nonlinear: m² + 2m) parameters no file can carry.
+    if (gait.moduleCount > grid::kMaxModules)
+        return fail("\"organism\".\"modules\" is " + std::to_string(gait.moduleCount) + "; a robot has at most "
+                    + std::to_string(grid::kMaxModules) + " modules");
 
     const QJsonObject cpg = root.value(QStringLiteral("cpg")).toObject();
     const auto kind = cpgKindFromName(cpg.value(QStringLiteral("kind")).toString().toStdString());

@@ -92,6 +92,22 @@ TEST(GaitFile, RefusesAnUnknownFitnessUnitAndNewerFormats)
     EXPECT_EQ(error.message, "unsupported gait format version 3 (this version reads 1 to 2)");
 }
 
+TEST(GaitFile, RefusesMoreModulesThanARobotCanHave)
+{
+    // A fuzzer found that a huge "modules" asked for gigabytes of parameter
+    // names before the parameters were counted.
+    QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(gaitToJson(sampleGait()))).object();
+    QJsonObject organism = o.value(QStringLiteral("organism")).toObject();
+    organism.insert(QStringLiteral("modules"), 2000000000);
+    o.insert(QStringLiteral("organism"), organism);
+    QJsonObject cpg = o.value(QStringLiteral("cpg")).toObject();
+    cpg.insert(QStringLiteral("kind"), QStringLiteral("fb-nonlinear"));
+    o.insert(QStringLiteral("cpg"), cpg);
+    Error error;
+    EXPECT_FALSE(gaitFromJson(QJsonDocument(o).toJson().toStdString(), "g.json", error));
+    EXPECT_EQ(error.message, "\"organism\".\"modules\" is 2000000000; a robot has at most 64 modules");
+}
+
 TEST(GaitFile, SaveAndLoad)
 {
     QTemporaryDir dir;

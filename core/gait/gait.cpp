@@ -10,6 +10,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <charconv>
 #include <cmath>
 
 namespace loco {
@@ -56,6 +57,25 @@ std::optional<std::string> fitnessUnitNote(const Gait &gait, const std::string &
                   "score it again";
 }
 
+std::optional<long long> trueEvaluationsOf(const Gait &gait)
+{
+    if (gait.provenance.trueEvaluations)
+        return gait.provenance.trueEvaluations;
+    // Runs wrote the count only into their settings text before it had a key.
+    static constexpr std::string_view kKey = "true_evaluations=";
+    const std::string &text = gait.provenance.settings;
+    for (std::size_t at = text.find(kKey); at != std::string::npos; at = text.find(kKey, at + 1)) {
+        if (at > 0 && text[at - 1] != ' ')
+            continue;
+        const char *first = text.data() + at + kKey.size();
+        long long count = 0;
+        const auto [end, ec] = std::from_chars(first, text.data() + text.size(), count);
+        if (ec == std::errc() && end != first && (end == text.data() + text.size() || *end == ' ') && count >= 0)
+            return count;
+    }
+    return std::nullopt;
+}
+
 std::string gaitToJson(const Gait &gait)
 {
     QJsonObject parameters;
@@ -69,6 +89,8 @@ std::string gaitToJson(const Gait &gait)
         provenance.insert(QStringLiteral("seed"), QString::number(*gait.provenance.seed));
     if (!gait.provenance.settings.empty())
         provenance.insert(QStringLiteral("settings"), qs(gait.provenance.settings));
+    if (gait.provenance.trueEvaluations)
+        provenance.insert(QStringLiteral("true_evaluations"), static_cast<double>(*gait.provenance.trueEvaluations));
 
     QJsonObject root{
         {QStringLiteral("format"), QStringLiteral("locostudio-gait")},
@@ -91,6 +113,14 @@ std::string gaitToJson(const Gait &gait)
                                                                                  : QStringLiteral("module-lengths")},
         {QStringLiteral("provenance"), provenance},
     };
+    if (gait.training) {
+        QJsonArray scenarios;
+        for (const FailureScenario &scenario : gait.training->scenarios)
+            scenarios.append(qs(scenario.toString()));
+        root.insert(QStringLiteral("training"), QJsonObject{{QStringLiteral("failures"), qs(gait.training->failures)},
+                                                            {QStringLiteral("aggregate"), qs(gait.training->aggregate)},
+                                                            {QStringLiteral("scenarios"), scenarios}});
+    }
     return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
 }
 
@@ -184,6 +214,34 @@ std::optional<Gait> gaitFromJson(std::string_view json, const std::string &fileN
     const qulonglong seed = provenance.value(QStringLiteral("seed")).toString().toULongLong(&seedOk);
     if (seedOk)
         gait.provenance.seed = seed;
+    if (provenance.contains(QStringLiteral("true_evaluations"))) {
+        const double count = provenance.value(QStringLiteral("true_evaluations")).toDouble(-1);
+        if (!(count >= 0 && count <= 9007199254740992.0) || count != std::floor(count))
+            return fail("provenance.true_evaluations must be a whole number >= 0");
+        gait.provenance.trueEvaluations = static_cast<long long>(count);
+    }
+
+    if (root.contains(QStringLiteral("training"))) {
+        const QJsonObject training = root.value(QStringLiteral("training")).toObject();
+        TrainingRecord record;
+        record.failures = training.value(QStringLiteral("failures")).toString().toStdString();
+        record.aggregate = training.value(QStringLiteral("aggregate")).toString(QStringLiteral("sum")).toStdString();
+        if (record.aggregate != "sum" && record.aggregate != "mean" && record.aggregate != "min")
+            return fail("training.aggregate must be sum, mean or min");
+        const QJsonArray scenarios = training.value(QStringLiteral("scenarios")).toArray();
+        for (qsizetype i = 0; i < scenarios.size(); ++i) {
+            Error entryError;
+            const auto scenario = FailureScenario::parse(scenarios.at(i).toString().toStdString(), gait.moduleCount,
+                                                         entryError);
+            if (!scenarios.at(i).isString() || !scenario)
+                return fail("training.scenarios[" + std::to_string(i) + "]: "
+                            + (scenarios.at(i).isString() ? entryError.message : std::string("expected a scenario string")));
+            record.scenarios.push_back(*scenario);
+        }
+        if (record.scenarios.empty())
+            return fail("training.scenarios must list the scenarios the gait was trained on");
+        gait.training = std::move(record);
+    }
     return gait;
 }
 

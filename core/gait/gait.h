@@ -21,6 +21,20 @@ struct Provenance
     std::string method;                  // "wave c=-3", "pso", ...
     std::optional<std::uint64_t> seed;
     std::string settings;                // the method's settings, as the method writes them
+    std::optional<long long> trueEvaluations; // simulations the run spent (its budget), when it was a run
+};
+
+// How a gait was trained to survive failures (thesis 4.3.3): the scenarios
+// its `fitness` aggregates over. A gait trained on the healthy robot alone
+// has none.
+struct TrainingRecord
+{
+    std::string failures;                // as requested: "all:1", "random:1:2", "scenarios:studio"
+    std::string aggregate = "sum";       // how `fitness` combines them: "sum", "mean" or "min"
+    // Every scenario it was trained on, healthy included when it was; for
+    // random and worst training, the pool its scenarios were drawn from.
+    std::vector<FailureScenario> scenarios;
+    bool operator==(const TrainingRecord &) const = default;
 };
 
 // A gait: a CPG with its parameters, for one organism, with how it was
@@ -40,6 +54,7 @@ struct Gait
     double duration = 10.0;              // s of gait the fitness was measured over
     SimConfig config;
     FailureScenario failures;            // the scenario it was scored under
+    std::optional<TrainingRecord> training; // nullopt: trained on the healthy robot, or not recorded
     std::optional<double> fitness;
     FitnessUnit fitnessUnit = FitnessUnit::ModuleLengths; // what `fitness` counts distance in
     Provenance provenance;
@@ -51,6 +66,12 @@ Gait gaitFor(const Organism &organism, CpgKind kind, std::vector<double> paramet
 // For a gait whose recorded fitness is not in this version's unit: a note
 // that says so, naming the file (for people to read; the gait works as is).
 std::optional<std::string> fitnessUnitNote(const Gait &gait, const std::string &fileName);
+
+// The true evaluations the run that made the gait spent: the recorded
+// count, or for gaits written before it was recorded the
+// "true_evaluations=N" their settings text carries; nullopt for gaits no
+// run made (a hand-set wave).
+std::optional<long long> trueEvaluationsOf(const Gait &gait);
 
 std::string gaitToJson(const Gait &gait);
 // Errors carry `fileName` and, for malformed JSON, the line and column.

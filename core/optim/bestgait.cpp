@@ -15,6 +15,19 @@ Gait bestGait(const OptimizationRun &run)
     gait.fitness = stats.bestFitness;
     gait.provenance.method = run.method();
     gait.provenance.seed = run.seed();
+    gait.provenance.trueEvaluations = run.trueEvaluations();
+    // What the fitness aggregates over, so a view can score the gait under
+    // the same scenarios rather than show a sum beside single runs.
+    const FailureTraining &training = p.training();
+    if (training.mode != FailureTraining::Mode::None) {
+        TrainingRecord record;
+        record.failures = training.toString();
+        record.aggregate = std::string(aggregateName(training.aggregate));
+        record.scenarios = training.mode == FailureTraining::Mode::Scenarios
+                               ? training.scenarios
+                               : stuckCombinations(p.organism().moduleCount(), training.maxFailed);
+        gait.training = std::move(record);
+    }
     gait.provenance.settings = run.settingsText() + (p.sharing() ? " sharing=mirror" : "") + " iterations=" + std::to_string(run.iteration())
                                + " true_evaluations=" + std::to_string(run.trueEvaluations())
                                + (p.training().mode == FailureTraining::Mode::None

@@ -29,6 +29,12 @@ Gait sampleGait()
     gait.provenance.method = "pso";
     gait.provenance.seed = 18446744073709551615ull;
     gait.provenance.settings = "swarm=20";
+    gait.provenance.trueEvaluations = 1234567;
+    TrainingRecord training;
+    training.failures = "all:1";
+    training.aggregate = "mean";
+    training.scenarios = {FailureScenario(), *FailureScenario::parse("2:stuck=0", 5, error)};
+    gait.training = training;
     return gait;
 }
 
@@ -52,7 +58,52 @@ TEST(GaitFile, JsonRoundTripsEveryField)
     EXPECT_EQ(back->fitness, gait.fitness);
     EXPECT_EQ(back->provenance.seed, gait.provenance.seed);
     EXPECT_EQ(back->provenance.settings, "swarm=20");
+    EXPECT_EQ(back->provenance.trueEvaluations, 1234567);
+    ASSERT_TRUE(back->training);
+    EXPECT_EQ(*back->training, *gait.training);
     EXPECT_EQ(gaitToJson(*back), gaitToJson(gait));
+}
+
+TEST(GaitFile, TrainingAndBudgetAreOptionalAndChecked)
+{
+    // A gait trained on the healthy robot writes no training member and
+    // reads back without one.
+    Gait healthy = sampleGait();
+    healthy.training.reset();
+    healthy.provenance.trueEvaluations.reset();
+    const std::string json = gaitToJson(healthy);
+    EXPECT_EQ(json.find("\"training\""), std::string::npos);
+    EXPECT_EQ(json.find("true_evaluations"), std::string::npos);
+    Error error;
+    const auto back = gaitFromJson(json, "g.json", error);
+    ASSERT_TRUE(back) << error.toString();
+    EXPECT_FALSE(back->training);
+    EXPECT_FALSE(back->provenance.trueEvaluations);
+
+    auto edited = [](std::string text, const std::string &from, const std::string &to) {
+        text.replace(text.find(from), from.size(), to);
+        return text;
+    };
+    const std::string trained = gaitToJson(sampleGait());
+    EXPECT_FALSE(gaitFromJson(edited(trained, "\"2:stuck=0\"", "\"9:stuck=0\""), "g.json", error));
+    EXPECT_NE(error.message.find("training.scenarios[1]"), std::string::npos) << error.message;
+    EXPECT_FALSE(gaitFromJson(edited(trained, "\"mean\"", "\"median\""), "g.json", error));
+    EXPECT_NE(error.message.find("training.aggregate"), std::string::npos) << error.message;
+    EXPECT_FALSE(gaitFromJson(edited(trained, "\"true_evaluations\": 1234567", "\"true_evaluations\": -3"), "g.json", error));
+    EXPECT_NE(error.message.find("provenance.true_evaluations"), std::string::npos) << error.message;
+}
+
+TEST(GaitFile, TrueEvaluationsOfOlderGaitsComeFromTheirSettingsText)
+{
+    Gait gait = sampleGait();
+    EXPECT_EQ(trueEvaluationsOf(gait), 1234567);
+    gait.provenance.trueEvaluations.reset();
+    gait.provenance.settings = "method=pso swarm=20 iterations=30 true_evaluations=600 (fitness is the sum)";
+    EXPECT_EQ(trueEvaluationsOf(gait), 600);
+    gait.provenance.settings = "method=pso not_true_evaluations=5";
+    EXPECT_FALSE(trueEvaluationsOf(gait));
+    gait.provenance.settings.clear();
+    EXPECT_FALSE(trueEvaluationsOf(gait)); // a hand-set gait spent no budget
 }
 
 TEST(GaitFile, FormatOneGaitsLoadWithTheirFitnessInMetres)

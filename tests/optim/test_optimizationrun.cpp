@@ -1,6 +1,7 @@
 // The optimization driver on the real simulator: counting, thread
 // independence, checkpoints and resume.
 #include "optim/batchspreader.h"
+#include "optim/bestgait.h"
 #include "optim/optimizationrun.h"
 #include "organism/gridfile.h"
 
@@ -47,6 +48,44 @@ TEST(OptimizationRun, CountsOneTrueEvaluationPerCandidateAndScenario)
     OptimizationRun random(quickProblem("snake3", mode("random:1:2", 3)), "pso", 1);
     random.step(evaluator);
     EXPECT_EQ(random.trueEvaluations(), 20 * 2);
+}
+
+// The best gait says what its fitness aggregates over and what it cost, so
+// the studio can score it under its own training scenarios.
+TEST(OptimizationRun, BestGaitRecordsItsTrainingScenariosAndBudget)
+{
+    Evaluator evaluator(2);
+    OptimizationRun healthy(quickProblem(), "pso", 1);
+    healthy.step(evaluator);
+    const Gait plain = bestGait(healthy);
+    EXPECT_FALSE(plain.training);
+    EXPECT_EQ(plain.provenance.trueEvaluations, 20);
+
+    FailureTraining all = mode("all:1", 3);
+    all.aggregate = FailureTraining::Aggregate::Mean;
+    OptimizationRun trained(quickProblem("snake3", all), "pso", 1);
+    trained.step(evaluator);
+    const Gait gait = bestGait(trained);
+    ASSERT_TRUE(gait.training);
+    EXPECT_EQ(gait.training->failures, "all:1");
+    EXPECT_EQ(gait.training->aggregate, "mean");
+    EXPECT_EQ(gait.training->scenarios, stuckCombinations(3, 1));
+    EXPECT_EQ(gait.provenance.trueEvaluations, 80);
+
+    // Random training records the pool it drew from; listed scenarios themselves.
+    OptimizationRun random(quickProblem("snake3", mode("random:1:2", 3)), "pso", 1);
+    random.step(evaluator);
+    EXPECT_EQ(bestGait(random).training->scenarios, stuckCombinations(3, 1));
+    Error error;
+    FailureTraining listed;
+    listed.mode = FailureTraining::Mode::Scenarios;
+    listed.scenarios = {FailureScenario(), *FailureScenario::parse("2:limp", 3, error)};
+    listed.scenarioFile = "studio";
+    OptimizationRun fromList(quickProblem("snake3", listed), "pso", 1);
+    fromList.step(evaluator);
+    const Gait listedGait = bestGait(fromList);
+    EXPECT_EQ(listedGait.training->scenarios, listed.scenarios);
+    EXPECT_EQ(listedGait.training->failures, "scenarios:studio");
 }
 
 TEST(OptimizationRun, WorstModePaysForRankingTheScenarios)

@@ -1,11 +1,15 @@
 // Project files: round trip, and bad files refused without touching the
 // open project.
 #include "document/projectfile.h"
+#include "document/setrobotresultcommand.h"
 #include "document/studiodocument.h"
 
 #include "cpg/travellingwave.h"
 #include "organism/gridfile.h"
 
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -76,6 +80,77 @@ private Q_SLOTS:
         QCOMPARE(back.settings().repeats, 3);
         QVERIFY(back.undoStack()->isClean());
         QCOMPARE(ProjectFile::toJson(back), ProjectFile::toJson(doc));
+    }
+
+    // What the studio measured of each gait comes back with the project: the
+    // simulated values as a cache that no edit made (opening and measuring
+    // leave the project clean), the robot's result as an undo step.
+    void keepsEachGaitsResults()
+    {
+        StudioDocument doc;
+        fill(doc);
+        const Gait &gait = doc.gaits()[0].gait;
+        const QByteArray key = gaitKey(gait);
+        QVERIFY(!doc.results(key));
+        doc.setHealthyRun(key, {0.4125, -0.01, 0.125, 3.9, false});
+        Error error;
+        const std::vector<FailureScenario> scenarios{FailureScenario(), *FailureScenario::parse("2:stuck=0", 5, error)};
+        doc.setScenarioFitness(key, {ScenarioFitness::Source::FailureMap, scenarios, {3.9, 1.0000000000000002}});
+        QVERIFY(doc.undoStack()->isClean()); // a cache, not an edit
+        QCOMPARE(doc.results(key)->tool, resultsTool());
+
+        doc.undoStack()->push(new SetRobotResultCommand(&doc, gait, RobotResult{0.31}, [] { return QStringLiteral("r"); }));
+        QVERIFY(!doc.undoStack()->isClean());
+        QCOMPARE(doc.results(key)->robot->dx, 0.31);
+        doc.undoStack()->undo();
+        QVERIFY(!doc.results(key)->robot);
+        doc.undoStack()->redo();
+        // The wave that plays without a gait keeps its results too.
+        const QByteArray waveKey = gaitKey(doc.builtInWave()->gait);
+        doc.setHealthyRun(waveKey, {0.2, 0, 0, 2.0, false});
+
+        const QString path = m_dir.filePath(QStringLiteral("results.locoproj"));
+        QVERIFY(!ProjectFile::save(doc, path));
+        StudioDocument back;
+        const auto loadError = ProjectFile::load(path, back);
+        QVERIFY2(!loadError, loadError ? loadError->toString().c_str() : "");
+        QVERIFY(back.results(key));
+        QVERIFY(*back.results(key) == *doc.results(key));
+        QCOMPARE(back.results(key)->scenarios->fitness[1], 1.0000000000000002); // every digit
+        QCOMPARE(back.results(waveKey)->healthy->fitness, 2.0);
+        QCOMPARE(ProjectFile::toJson(back), ProjectFile::toJson(doc));
+
+        // Another version's simulations are dropped (computed again), the
+        // robot's measurement stays; another physics' wave takes nothing.
+        QJsonObject root = QJsonDocument::fromJson(ProjectFile::toJson(doc)).object();
+        QJsonArray gaits = root.value(QStringLiteral("gaits")).toArray();
+        QJsonObject first = gaits.at(0).toObject();
+        QJsonObject results = first.value(QStringLiteral("results")).toObject();
+        results.insert(QStringLiteral("tool"), QStringLiteral("locostudio 0.0.1"));
+        first.insert(QStringLiteral("results"), results);
+        gaits.replace(0, first);
+        root.insert(QStringLiteral("gaits"), gaits);
+        QJsonObject settings = root.value(QStringLiteral("optimizer_settings")).toObject();
+        QJsonObject sim = settings.value(QStringLiteral("sim")).toObject();
+        sim.insert(QStringLiteral("friction"), 0.5);
+        settings.insert(QStringLiteral("sim"), sim);
+        root.insert(QStringLiteral("optimizer_settings"), settings);
+        StudioDocument older;
+        QVERIFY(!ProjectFile::fromJson(QJsonDocument(root).toJson(), QStringLiteral("older.locoproj"), older));
+        QVERIFY(older.results(key));
+        QVERIFY(!older.results(key)->healthy);
+        QVERIFY(!older.results(key)->scenarios);
+        QCOMPARE(older.results(key)->robot->dx, 0.31);
+        QVERIFY(!older.results(gaitKey(older.builtInWave()->gait)));
+
+        // A malformed result is refused, naming the gait and the member.
+        results.insert(QStringLiteral("robot"), QJsonObject{{QStringLiteral("dx"), QStringLiteral("far")}});
+        first.insert(QStringLiteral("results"), results);
+        gaits.replace(0, first);
+        root.insert(QStringLiteral("gaits"), gaits);
+        const auto refused = ProjectFile::fromJson(QJsonDocument(root).toJson(), QStringLiteral("bad.locoproj"), older);
+        QVERIFY(refused);
+        QVERIFY2(refused->toString().find("gait 'wave': results.robot.dx") != std::string::npos, refused->toString().c_str());
     }
 
     void keepsADraft()

@@ -5,6 +5,7 @@
 add_library(loco_document STATIC
   studiodocument.h studiodocument.cpp
   namedgait.h
+  gaitresults.h gaitresults.cpp
   playedscene.h
   optimizersettings.h optimizersettings.cpp
   describedcommand.h
@@ -12,6 +13,7 @@ add_library(loco_document STATIC
   setfailurescommand.h setfailurescommand.cpp
   setsettingscommand.h setsettingscommand.cpp
   gaitcommands.h gaitcommands.cpp
+  setrobotresultcommand.h setrobotresultcommand.cpp
   projectfile.h projectfile.cpp
   griddraft.h griddraft.cpp
   wavegait.h wavegait.cpp

@@ -49,14 +49,21 @@ QJsonObject ProjectFile::toObject(const StudioDocument &document)
     QJsonArray cells;
     for (const auto &[cell, orientation] : document.cells())
         cells.append(QJsonArray{cell.row, cell.col, QString(QLatin1Char(orientationChar(orientation)))});
+    // Each gait's results sit beside it (not by key: a key of another
+    // version's gait JSON would not match).
+    auto withResults = [&document](QJsonObject entry, const Gait &gait) {
+        entry.insert(QStringLiteral("gait"), QJsonDocument::fromJson(QByteArray::fromStdString(gaitToJson(gait))).object());
+        if (const GaitResults *results = document.results(gaitKey(gait)); results && !results->isEmpty())
+            entry.insert(QStringLiteral("results"), gaitResultsToJson(*results));
+        return entry;
+    };
     QJsonArray gaits;
     for (const NamedGait &g : document.gaits())
-        gaits.append(QJsonObject{{QStringLiteral("name"), g.name},
-                                 {QStringLiteral("gait"), QJsonDocument::fromJson(QByteArray::fromStdString(gaitToJson(g.gait))).object()}});
+        gaits.append(withResults(QJsonObject{{QStringLiteral("name"), g.name}}, g.gait));
     QJsonArray runs;
     for (const RunRecord &run : document.runs())
         runs.append(runToJson(run));
-    const QJsonObject root{
+    QJsonObject root{
         {QStringLiteral("format"), QStringLiteral("locostudio-project")},
         {QStringLiteral("version"), kFormatVersion},
         {QStringLiteral("tool"), QStringLiteral("locostudio " LOCO_VERSION)},
@@ -70,6 +77,13 @@ QJsonObject ProjectFile::toObject(const StudioDocument &document)
         {QStringLiteral("optimizer_settings"), document.settings().toJson()},
         {QStringLiteral("runs"), runs},
     };
+    // The built-in wave's results, with the wave they belong to: another
+    // version's or another physics' wave does not take them.
+    if (const auto wave = document.builtInWave()) {
+        const QJsonObject entry = withResults({}, wave->gait);
+        if (entry.contains(QStringLiteral("results")))
+            root.insert(QStringLiteral("built_in_wave"), entry);
+    }
     return root;
 }
 
@@ -106,15 +120,44 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
         cells[{cell.at(0).toInt(), cell.at(1).toInt()}] = *o;
     }
     std::vector<NamedGait> gaits;
-    for (const QJsonValue &v : root.value(QStringLiteral("gaits")).toArray()) {
-        const QJsonObject entry = v.toObject();
+    std::map<QByteArray, GaitResults> results;
+    // A gait entry and its results; false (with the error set) when either is bad.
+    auto readGait = [&](const QJsonObject &entry, const std::string &what, std::optional<Gait> &gait,
+                        std::optional<Error> &error) {
         Error gaitError;
         const QByteArray gaitJson = QJsonDocument(entry.value(QStringLiteral("gait")).toObject()).toJson();
-        auto gait = gaitFromJson(std::string_view(gaitJson.constData(), static_cast<std::size_t>(gaitJson.size())), file,
-                                 gaitError);
-        if (!gait)
-            return fail("gait '" + entry.value(QStringLiteral("name")).toString().toStdString() + "': " + gaitError.message);
+        gait = gaitFromJson(std::string_view(gaitJson.constData(), static_cast<std::size_t>(gaitJson.size())), file,
+                            gaitError);
+        if (!gait) {
+            error = fail(what + ": " + gaitError.message);
+            return false;
+        }
+        if (!entry.contains(QStringLiteral("results")))
+            return true;
+        QString resultsError;
+        const auto read = gaitResultsFromJson(entry.value(QStringLiteral("results")).toObject(), gait->moduleCount,
+                                              &resultsError);
+        if (!read) {
+            error = fail(what + ": " + resultsError.toStdString());
+            return false;
+        }
+        if (!read->isEmpty())
+            results[gaitKey(*gait)] = *read;
+        return true;
+    };
+    for (const QJsonValue &v : root.value(QStringLiteral("gaits")).toArray()) {
+        const QJsonObject entry = v.toObject();
+        std::optional<Gait> gait;
+        std::optional<Error> error;
+        if (!readGait(entry, "gait '" + entry.value(QStringLiteral("name")).toString().toStdString() + "'", gait, error))
+            return error;
         gaits.push_back({entry.value(QStringLiteral("name")).toString(), std::move(*gait)});
+    }
+    if (root.contains(QStringLiteral("built_in_wave"))) {
+        std::optional<Gait> wave;
+        std::optional<Error> error;
+        if (!readGait(root.value(QStringLiteral("built_in_wave")).toObject(), "built_in_wave", wave, error))
+            return error;
     }
     Error scenarioError;
     const auto failures = FailureScenario::parse(root.value(QStringLiteral("failures")).toString().toStdString(), 0,
@@ -146,6 +189,7 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
     content.currentGait = root.value(QStringLiteral("current_gait")).toInt(-1);
     content.settings = *settings;
     content.runs = std::move(runs);
+    content.results = std::move(results);
     document.replace(std::move(content));
     return std::nullopt;
 }

@@ -43,6 +43,16 @@ void StudioDocument::replace(Content content)
                         : -1;
     m_settings = std::move(content.settings);
     m_runs = std::move(content.runs);
+    m_results = std::move(content.results);
+    // Simulated by another version: computed again (the robot's stays).
+    for (auto it = m_results.begin(); it != m_results.end();) {
+        if (it->second.tool != resultsTool()) {
+            it->second.healthy.reset();
+            it->second.scenarios.reset();
+            it->second.tool.clear();
+        }
+        it = it->second.isEmpty() ? m_results.erase(it) : std::next(it);
+    }
     m_undo.setClean();
     Q_EMIT fileNameChanged(m_fileName);
     Q_EMIT organismChanged();
@@ -223,6 +233,51 @@ void StudioDocument::replaceRuns(std::vector<RunRecord> runs)
 {
     m_runs = std::move(runs);
     Q_EMIT runsChanged();
+}
+
+const GaitResults *StudioDocument::results(const QByteArray &key) const
+{
+    const auto it = m_results.find(key);
+    return it == m_results.end() ? nullptr : &it->second;
+}
+
+GaitResults &StudioDocument::simulatedResults(const QByteArray &key)
+{
+    GaitResults &results = m_results[key];
+    if (results.tool != resultsTool()) {
+        results.healthy.reset();
+        results.scenarios.reset();
+        results.tool = resultsTool();
+    }
+    return results;
+}
+
+void StudioDocument::setHealthyRun(const QByteArray &key, const HealthyRun &run)
+{
+    simulatedResults(key).healthy = run;
+    Q_EMIT resultsChanged(key);
+}
+
+void StudioDocument::setScenarioFitness(const QByteArray &key, const ScenarioFitness &fitness)
+{
+    simulatedResults(key).scenarios = fitness;
+    Q_EMIT resultsChanged(key);
+}
+
+void StudioDocument::setRobotResult(const QByteArray &key, const std::optional<RobotResult> &result)
+{
+    auto it = m_results.find(key);
+    if (it == m_results.end()) {
+        if (!result)
+            return;
+        it = m_results.emplace(key, GaitResults()).first;
+    }
+    if (it->second.robot == result)
+        return;
+    it->second.robot = result;
+    if (it->second.isEmpty())
+        m_results.erase(it);
+    Q_EMIT resultsChanged(key);
 }
 
 void StudioDocument::markModified()

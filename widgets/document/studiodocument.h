@@ -1,5 +1,6 @@
 #pragma once
 
+#include "gaitresults.h"
 #include "namedgait.h"
 #include "optimizersettings.h"
 #include "optim/progressrecord.h"
@@ -62,6 +63,7 @@ public:
         int currentGait = -1;
         OptimizerSettings settings;
         std::vector<RunRecord> runs;
+        std::map<QByteArray, GaitResults> results; // by gaitKey
     };
 
     explicit StudioDocument(QObject *parent = nullptr);
@@ -121,6 +123,19 @@ public:
     // Without an undo command (for loading and for SetSettingsCommand).
     void setSettings(const OptimizerSettings &settings);
 
+    // --- what is known of each gait -------------------------------------
+    // By gaitKey, so equal gaits share them and they follow a gait through
+    // renames, deletions and undo. Nothing for a gait never measured.
+    const GaitResults *results(const QByteArray &key) const;
+    const std::map<QByteArray, GaitResults> &allResults() const { return m_results; }
+    // The simulated parts are a cache (GaitResults): set without an undo
+    // step and without marking the project modified, stamped with this
+    // build's resultsTool().
+    void setHealthyRun(const QByteArray &key, const HealthyRun &run);
+    void setScenarioFitness(const QByteArray &key, const ScenarioFitness &fitness);
+    // The robot's measured result (for SetRobotResultCommand); nullopt clears it.
+    void setRobotResult(const QByteArray &key, const std::optional<RobotResult> &result);
+
     // --- run histories ----------------------------------------------------
     const std::vector<RunRecord> &runs() const { return m_runs; }
     void addRun(const RunRecord &run);
@@ -143,12 +158,14 @@ Q_SIGNALS:
     void settingsChanged();
     void fileNameChanged(const QString &fileName);
     void runsChanged();
+    void resultsChanged(const QByteArray &key);
     // After replace(): the document is another one; views drop whatever
     // they keep of the old one.
     void documentReplaced();
 
 private:
     void revalidate();
+    GaitResults &simulatedResults(const QByteArray &key);
 
     QUndoStack m_undo;
     GridCells m_cells;
@@ -161,6 +178,7 @@ private:
     int m_currentGait = -1;
     OptimizerSettings m_settings;
     std::vector<RunRecord> m_runs;
+    std::map<QByteArray, GaitResults> m_results;
     QString m_fileName;
 };
 

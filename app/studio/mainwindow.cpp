@@ -150,8 +150,8 @@ void MainWindow::createDocks()
     auto *gaitsLayout = new QVBoxLayout(gaits);
     m_gaits = new GaitTable(m_document, gaits);
     m_parameters = new ParameterEditor(m_document, gaits);
-    gaitsLayout->addWidget(m_gaits, 1);
-    gaitsLayout->addWidget(m_parameters, 2);
+    gaitsLayout->addWidget(m_gaits, 1); // the table compares gaits: as much room as the parameters
+    gaitsLayout->addWidget(m_parameters, 1);
     m_gaitsDock = addDock(gaits, QStringLiteral("GaitsDock"), Qt::RightDockWidgetArea);
     tabifyDockWidget(m_failuresDock, m_gaitsDock);
     m_hardware = new HardwarePanel(m_document, m_settings, this);
@@ -254,6 +254,8 @@ void MainWindow::createMenusAndToolbar()
     m_fileMenu->addActions({m_saveAction, m_saveAsAction});
     m_exportMenu = m_fileMenu->addMenu(QString());
     m_exportMenu->addActions({m_exportUrdfAction, m_exportMjcfAction, m_exportFirmwareAction, m_exportGaitAction});
+    m_exportMenu->addSeparator();
+    m_exportMenu->addAction(m_gaits->exportCsvAction()); // the Gaits dock's, as sorted there
     m_fileMenu->addSeparator();
     m_fileMenu->addAction(m_quitAction);
 

@@ -75,23 +75,25 @@ private Q_SLOTS:
         GaitTable table(&doc);
         const GaitTableModel *model = table.gaitModel();
         QCOMPARE(model->rowCount(), 4); // the built-in wave, then the three gaits
-        QCOMPARE(model->columnCount(), 4);
+        QCOMPARE(model->columnCount(), int(GaitTableModel::ColumnCount));
         auto cell = [&](int row, int column, int role = Qt::DisplayRole) {
             return model->data(model->index(row, column), role);
         };
         // The wave that plays when no gait is chosen is listed first.
         QCOMPARE(cell(0, GaitTableModel::NameColumn).toString(), QStringLiteral("Travelling wave (built in)"));
         QCOMPARE(cell(0, 0, GaitTableModel::GaitIndexRole).toInt(), -1);
-        QVERIFY(cell(0, GaitTableModel::OriginColumn).toString().startsWith(QStringLiteral("wave c=-3")));
+        QVERIFY(cell(0, GaitTableModel::MethodColumn).toString().startsWith(QStringLiteral("wave c=-3")));
         QVERIFY(!(model->flags(model->index(0, GaitTableModel::NameColumn)) & Qt::ItemIsEditable));
         QCOMPARE(cell(1, GaitTableModel::NameColumn).toString(), QStringLiteral("wave"));
         QCOMPARE(cell(1, 0, GaitTableModel::GaitIndexRole).toInt(), 0);
         QCOMPARE(cell(1, GaitTableModel::KindColumn).toString(), QStringLiteral("sine"));
-        QCOMPARE(cell(1, GaitTableModel::FitnessColumn).toString(), QStringLiteral("0.3522"));
-        QCOMPARE(cell(2, GaitTableModel::FitnessColumn).toString(), QStringLiteral("-0.1250"));
-        QVERIFY(cell(1, GaitTableModel::OriginColumn).toString().startsWith(QStringLiteral("wave c=-3")));
-        QCOMPARE(cell(2, GaitTableModel::OriginColumn).toString(), QStringLiteral("pso, seed 7"));
-        QCOMPARE(model->headerData(GaitTableModel::FitnessColumn, Qt::Horizontal).toString(), QStringLiteral("Fitness (Eq. 4.1)"));
+        // The score a run recorded is said in the method's tooltip, not
+        // beside the simulated values (it may aggregate over scenarios).
+        QVERIFY(cell(1, GaitTableModel::MethodColumn, Qt::ToolTipRole).toString().contains(QStringLiteral("Recorded fitness: 0.3522.")));
+        QVERIFY(cell(2, GaitTableModel::MethodColumn, Qt::ToolTipRole).toString().contains(QStringLiteral("Recorded fitness: -0.1250.")));
+        QVERIFY(cell(1, GaitTableModel::MethodColumn).toString().startsWith(QStringLiteral("wave c=-3")));
+        QCOMPARE(cell(2, GaitTableModel::MethodColumn).toString(), QStringLiteral("pso, seed 7"));
+        QCOMPARE(model->headerData(GaitTableModel::HealthyColumn, Qt::Horizontal).toString(), QStringLiteral("Healthy fitness"));
 
         // The snake4 gait: listed, greyed, italic, with an icon and a tooltip.
         QCOMPARE(cell(1, 0, GaitTableModel::FitsRole).toBool(), true);
@@ -113,7 +115,7 @@ private Q_SLOTS:
         // Added gaits appear.
         doc.addGait({QStringLiteral("new"), travellingWaveGait(robot("snake4"))});
         QCOMPARE(model->rowCount(), 5);
-        QCOMPARE(cell(4, GaitTableModel::FitnessColumn).toString(), QStringLiteral("not scored"));
+        QVERIFY(!cell(4, GaitTableModel::MethodColumn, Qt::ToolTipRole).toString().contains(QStringLiteral("Recorded")));
         // No valid robot: no wave to list.
         doc.setGrid({}, QString(), QString());
         QCOMPARE(model->rowCount(), 4);

@@ -348,6 +348,13 @@ bool FailurePanel::evaluateCombinations()
         input.gaits.push_back(m_document->builtInWave()->gait); // with the document's physics
         gaitIndices.push_back(-1);
     }
+    // Which columns give the gait table its worst and mean: gaits trained on
+    // the healthy robot, scored over their own duration (a trained gait is
+    // judged on its training scenarios instead).
+    std::vector<QByteArray> recordFor;
+    for (const Gait &gait : input.gaits)
+        recordFor.push_back(!gait.training && (input.seconds <= 0 || input.seconds == gait.duration) ? gaitKey(gait)
+                                                                                                      : QByteArray());
 
     m_job = std::make_unique<FailureMatrixJob>(std::move(input));
     connect(m_job.get(), &FailureMatrixJob::progress, this, [this](int done, int total) {
@@ -355,9 +362,13 @@ bool FailurePanel::evaluateCombinations()
         m_progress->setValue(done);
         Q_EMIT evaluationProgress(done, total);
     });
-    connect(m_job.get(), &FailureMatrixJob::finished, this, [this, gaitIndices] {
+    connect(m_job.get(), &FailureMatrixJob::finished, this, [this, gaitIndices, recordFor] {
         m_matrix = m_job->result();
         m_matrixGaits = gaitIndices;
+        for (std::size_t g = 0; g < recordFor.size() && g < m_matrix.fitness.size(); ++g)
+            if (!recordFor[g].isEmpty())
+                m_document->setScenarioFitness(recordFor[g], {ScenarioFitness::Source::FailureMap, m_matrix.scenarios,
+                                                              m_matrix.fitness[g]});
         m_plot->setMatrix(m_matrix);
         m_status->setText(tr("Scenarios per gait: %1. Framed: each gait's worst case. Click a cell to play it.")
                               .arg(m_matrix.scenarios.size()));

@@ -3,5 +3,6 @@
 target_sources(loco_widgets PRIVATE
   hardwarepanel.h hardwarepanel.cpp hardwarepairing.cpp
   robotinfoview.h robotinfoview.cpp
+  robotresultbutton.h robotresultbutton.cpp
   telemetryplot.h telemetryplot.cpp
 )

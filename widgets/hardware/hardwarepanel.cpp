@@ -2,6 +2,7 @@
 
 #include "jobs/signalsjob.h"
 #include "robotinfoview.h"
+#include "robotresultbutton.h"
 #include "hardware/setpointstreamer.h"
 #include "document/studiodocument.h"
 #include "telemetryplot.h"
@@ -140,6 +141,8 @@ HardwarePanel::HardwarePanel(StudioDocument *document, QSettings &settings, QWid
     gaitLayout->addWidget(m_gaitLabel);
     gaitLayout->addLayout(pushRow);
     gaitLayout->addLayout(runRow);
+    m_record = new RobotResultButton(m_document, m_gaitBox);
+    gaitLayout->addWidget(m_record);
 
     m_plot = new TelemetryPlot(this);
     auto *controls = new QWidget(this);
@@ -607,6 +610,7 @@ void HardwarePanel::updateControls()
     if (m_robotGait)
         gaitText += QLatin1Char('\n') + tr("On the robot: %1").arg(m_robotGaitName);
     m_gaitLabel->setText(gaitText);
+    m_record->setGait(m_robotGait, m_robotGaitName);
 
     const bool robotMoving = moving(m_telemetry.state);
     QString pushWhy;

@@ -25,6 +25,7 @@ namespace loco {
 
 class RobotClient;
 class RobotInfoView;
+class RobotResultButton;
 class SetpointStreamer;
 class SignalsJob;
 class StudioDocument;
@@ -79,6 +80,7 @@ public:
     QPushButton *startButton() const { return m_start; }
     QPushButton *stopButton() const { return m_stop; }
     QProgressBar *pushProgress() const { return m_progress; }
+    RobotResultButton *recordResultButton() const { return m_record; }
     bool isSimulating() const;
 
 public Q_SLOTS:
@@ -146,6 +148,7 @@ private:
     QPushButton *m_start = nullptr;
     QPushButton *m_stop = nullptr;
     QToolButton *m_estopButton = nullptr;
+    RobotResultButton *m_record = nullptr;
     QAction *m_estopAction = nullptr;
     TelemetryPlot *m_plot = nullptr;
 

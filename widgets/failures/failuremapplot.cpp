@@ -15,6 +15,31 @@ namespace {
 constexpr double kMinLabelledCellHeight = 14;
 // Rows with a tick label at most: beyond it every n-th row is labelled.
 constexpr int kMaxRowLabels = 30;
+// Pixels kept free between two column headers.
+constexpr int kLabelGap = 8;
+// Layout passes after the first that may re-fit the labels (each fit can
+// change the sizes the next one sees; two settle every case seen).
+constexpr int kFitPasses = 3;
+
+// `text` broken at spaces into lines no longer than `length` pixels (a word
+// longer than that keeps a line of its own).
+QString wrapWords(const QString &text, const QFontMetrics &metrics, int length)
+{
+    QStringList lines;
+    QString line;
+    for (const QString &word : text.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
+        const QString longer = line.isEmpty() ? word : line + QLatin1Char(' ') + word;
+        if (!line.isEmpty() && metrics.horizontalAdvance(longer) > length) {
+            lines << line;
+            line = word;
+        } else {
+            line = longer;
+        }
+    }
+    if (!line.isEmpty())
+        lines << line;
+    return lines.join(QLatin1Char('\n'));
+}
 
 // Low fitness red, middling amber, high green: a bad cell stands out.
 QCPColorGradient fitnessGradient()
@@ -83,6 +108,13 @@ FailureMapPlot::FailureMapPlot(QWidget *parent) : QCustomPlot(parent)
     yAxis->grid()->setVisible(false);
     axisRect()->setBackground(palette().color(QPalette::Base));
 
+    // The key of numbered columns, under the cells (in the layout only when needed).
+    m_key = new QCPTextElement(this);
+    m_key->setTextFlags(Qt::AlignLeft | Qt::AlignVCenter);
+    m_key->setFont(xAxis2->tickLabelFont()); // read like the headers it explains
+    m_key->setLayer(QStringLiteral("axes"));
+    m_key->setVisible(false);
+
     connect(this, &QCustomPlot::afterLayout, this, &FailureMapPlot::updateCellTextVisibility);
     setMouseTracking(true);
     setMinimumSize(240, 180);
@@ -143,10 +175,15 @@ void FailureMapPlot::rebuildItems()
         frame->setSelectable(false);
     }
 
+    // The names until the layout says whether they fit (fitColumnLabels).
+    m_columnLabels.clear();
     auto columns = qSharedPointerCast<QCPAxisTickerText>(xAxis2->ticker());
     columns->clear();
-    for (int g = 0; g < gaits && g < static_cast<int>(m_matrix.gaitNames.size()); ++g)
-        columns->addTick(g, m_matrix.gaitNames[static_cast<std::size_t>(g)]);
+    for (int g = 0; g < gaits; ++g) {
+        m_columnLabels << (g < static_cast<int>(m_matrix.gaitNames.size()) ? m_matrix.gaitNames[static_cast<std::size_t>(g)]
+                                                                           : QString::number(g + 1));
+        columns->addTick(g, m_columnLabels.back());
+    }
     auto rows = qSharedPointerCast<QCPAxisTickerText>(yAxis->ticker());
     rows->clear();
     const int every = std::max(1, (scenarios + kMaxRowLabels - 1) / kMaxRowLabels);
@@ -166,6 +203,136 @@ void FailureMapPlot::updateCellTextVisibility()
     m_cellTextsVisible = cellHeight >= kMinLabelledCellHeight && cellWidth >= 40;
     for (QCPItemText *text : m_cellTexts)
         text->setVisible(m_cellTextsVisible);
+}
+
+void FailureMapPlot::updateLayout()
+{
+    QCustomPlot::updateLayout();
+    for (int pass = 0; pass < kFitPasses && fitLabels(); ++pass)
+        QCustomPlot::updateLayout();
+}
+
+bool FailureMapPlot::fitLabels()
+{
+    const bool titles = fitAxisTitles();
+    const bool columns = fitColumnLabels();
+    return titles || columns;
+}
+
+// The scale's title and the rows' title run along their axes: wrapped to
+// the axis's length, they are read whole in a short dock.
+bool FailureMapPlot::fitAxisTitles()
+{
+    bool changed = false;
+    auto fit = [&changed](QCPAxis *axis, const QString &title, int length) {
+        const QString wrapped = length > 0 ? wrapWords(title, QFontMetrics(axis->labelFont()), length) : title;
+        if (wrapped != axis->label()) {
+            axis->setLabel(wrapped);
+            changed = true;
+        }
+    };
+    fit(m_scale->axis(), scaleTitle(), m_scale->rect().height());
+    fit(yAxis, rowsTitle(), axisRect()->height());
+    return changed;
+}
+
+// Names head the columns while each fits its column with a gap to the next;
+// otherwise numbers do (every n-th when even they would touch), and the key
+// under the map, wrapped to its width, names each number.
+bool FailureMapPlot::fitColumnLabels()
+{
+    const int gaits = static_cast<int>(m_matrix.fitness.size());
+    QStringList names;
+    for (int g = 0; g < gaits; ++g)
+        names << (g < static_cast<int>(m_matrix.gaitNames.size()) ? m_matrix.gaitNames[static_cast<std::size_t>(g)]
+                                                                  : QString::number(g + 1));
+    const QFontMetrics metrics(xAxis2->tickLabelFont());
+    const double pitch = gaits > 0 ? std::abs(xAxis->coordToPixel(1) - xAxis->coordToPixel(0)) : 0;
+    auto fits = [&](const QString &text, int columns) {
+        return metrics.boundingRect(text).width() + kLabelGap <= columns * pitch;
+    };
+    bool namesFit = true;
+    for (const QString &name : names)
+        namesFit = namesFit && fits(name, 1);
+    QStringList labels;
+    QStringList entries;
+    if (namesFit || pitch <= 0) {
+        labels = names;
+    } else {
+        int step = 1;
+        while (step < gaits && !fits(QString::number(gaits), step))
+            ++step;
+        for (int g = 0; g < gaits; ++g) {
+            labels << (g % step == 0 ? QString::number(g + 1) : QString());
+            entries << tr("%1: %2").arg(g + 1).arg(names[g]);
+        }
+    }
+    bool changed = false;
+    if (labels != m_columnLabels) {
+        m_columnLabels = labels;
+        auto columns = qSharedPointerCast<QCPAxisTickerText>(xAxis2->ticker());
+        columns->clear();
+        for (int g = 0; g < gaits; ++g)
+            columns->addTick(g, labels[g]);
+        changed = true;
+    }
+
+    QString key;
+    if (!entries.isEmpty()) {
+        const QFontMetrics keyMetrics(m_key->font());
+        const QMargins margins = m_key->margins();
+        const int width = std::max(40, axisRect()->outerRect().width() - margins.left() - margins.right());
+        QStringList lines;
+        QString line;
+        for (QString entry : entries) {
+            entry = keyMetrics.elidedText(entry, Qt::ElideRight, width);
+            const QString longer = line.isEmpty() ? entry : line + QStringLiteral("    ") + entry;
+            if (!line.isEmpty() && keyMetrics.horizontalAdvance(longer) > width) {
+                lines << line;
+                line = entry;
+            } else {
+                line = longer;
+            }
+        }
+        lines << line;
+        key = lines.join(QLatin1Char('\n'));
+    }
+    const bool inLayout = plotLayout()->rowCount() > 1 && plotLayout()->element(1, 0) == m_key;
+    if (!key.isEmpty() && !inLayout) {
+        plotLayout()->addElement(1, 0, m_key);
+        m_key->setVisible(true);
+        changed = true;
+    } else if (key.isEmpty() && inLayout) {
+        plotLayout()->take(m_key);
+        plotLayout()->simplify();
+        m_key->setVisible(false);
+        changed = true;
+    }
+    if (key != m_key->text()) {
+        m_key->setText(key);
+        changed = true;
+    }
+    return changed;
+}
+
+QString FailureMapPlot::columnKey() const
+{
+    return m_key->visible() ? m_key->text() : QString();
+}
+
+QRect FailureMapPlot::columnKeyRect() const
+{
+    return m_key->visible() ? m_key->outerRect() : QRect();
+}
+
+int FailureMapPlot::columnAt(const QPoint &pos) const
+{
+    const QRect cells = axisRect()->rect();
+    if (pos.y() >= cells.top() || pos.y() < axisRect()->outerRect().top() || pos.x() < cells.left()
+        || pos.x() > cells.right())
+        return -1;
+    const long g = std::lround(xAxis->pixelToCoord(pos.x()));
+    return g >= 0 && g < static_cast<long>(m_matrix.gaitNames.size()) ? static_cast<int>(g) : -1;
 }
 
 std::vector<int> FailureMapPlot::worstScenarios() const
@@ -262,6 +429,8 @@ bool FailureMapPlot::event(QEvent *event)
         int g = 0, s = 0;
         if (cellAt(help->pos(), g, s))
             QToolTip::showText(help->globalPos(), cellToolTip(g, s), this);
+        else if (const int column = columnAt(help->pos()); column >= 0)
+            QToolTip::showText(help->globalPos(), m_matrix.gaitNames[static_cast<std::size_t>(column)], this);
         else
             QToolTip::hideText();
         return true;
@@ -286,11 +455,22 @@ void FailureMapPlot::mouseReleaseEvent(QMouseEvent *event)
 
 void FailureMapPlot::retranslate()
 {
-    m_scale->axis()->setLabel(tr("fitness (Eq. 4.1, module lengths)"));
-    yAxis->setLabel(tr("failed modules (stuck at 0)"));
+    // Whole here; the layout wraps them to the space they get.
+    m_scale->axis()->setLabel(scaleTitle());
+    yAxis->setLabel(rowsTitle());
     if (!m_matrix.isEmpty())
         rebuildItems(); // row labels and tooltips speak the language
     replot(QCustomPlot::rpQueuedReplot);
+}
+
+QString FailureMapPlot::scaleTitle()
+{
+    return tr("fitness (Eq. 4.1, module lengths)");
+}
+
+QString FailureMapPlot::rowsTitle()
+{
+    return tr("failed modules (stuck at 0)");
 }
 
 void FailureMapPlot::changeEvent(QEvent *event)

@@ -111,9 +111,11 @@ FailurePanel::FailurePanel(StudioDocument *document, QWidget *parent) : QWidget(
     settings->addWidget(m_seconds);
     settings->addWidget(m_allGaits);
     settings->addStretch();
+    // The progress bar under the buttons: beside them, the row was wider
+    // than the dock in Czech and cut the map's right edge off.
     auto *run = new QHBoxLayout;
     run->addWidget(m_evaluate);
-    run->addWidget(m_progress, 1);
+    run->addStretch();
     run->addWidget(m_export);
 
     auto *layout = new QVBoxLayout(this);
@@ -121,6 +123,7 @@ FailurePanel::FailurePanel(StudioDocument *document, QWidget *parent) : QWidget(
     layout->addLayout(buttons);
     layout->addLayout(settings);
     layout->addLayout(run);
+    layout->addWidget(m_progress);
     layout->addWidget(m_status);
     layout->addWidget(m_plot, 2);
 
@@ -328,7 +331,7 @@ bool FailurePanel::evaluateCombinations()
         return false;
     const std::optional<Organism> &organism = m_document->organism();
     if (!organism || organism->isEmpty()) {
-        m_status->setText(tr("The robot is not valid; there is nothing to evaluate."));
+        showStatus([] { return tr("The robot is not valid; there is nothing to evaluate."); });
         return false;
     }
     FailureMatrixJob::Input input{*organism, {}, {}, m_k->value(), m_seconds->value(), m_threads};
@@ -370,24 +373,25 @@ bool FailurePanel::evaluateCombinations()
                 m_document->setScenarioFitness(recordFor[g], {ScenarioFitness::Source::FailureMap, m_matrix.scenarios,
                                                               m_matrix.fitness[g]});
         m_plot->setMatrix(m_matrix);
-        m_status->setText(tr("Scenarios per gait: %1. Framed: each gait's worst case. Click a cell to play it.")
-                              .arg(m_matrix.scenarios.size()));
+        showStatus([count = m_matrix.scenarios.size()] {
+            return tr("Scenarios per gait: %1. Framed: each gait's worst case. Click a cell to play it.").arg(count);
+        });
         jobEnded();
         Q_EMIT evaluationFinished();
     });
     connect(m_job.get(), &FailureMatrixJob::cancelled, this, [this] {
-        m_status->setText(tr("Cancelled."));
+        showStatus([] { return tr("Cancelled."); });
         jobEnded();
         Q_EMIT evaluationStopped();
     });
     connect(m_job.get(), &FailureMatrixJob::failed, this, [this](const QString &message) {
-        m_status->setText(tr("Evaluation failed: %1").arg(message));
+        showStatus([message] { return tr("Evaluation failed: %1").arg(message); });
         jobEnded();
         Q_EMIT evaluationStopped();
     });
     m_progress->setRange(0, 1);
     m_progress->setValue(0);
-    m_status->setText(tr("Evaluating…"));
+    showStatus([] { return tr("Evaluating…"); });
     if (!m_job->start())
         return false; // failed() has said why
     updateButtons();
@@ -400,7 +404,7 @@ void FailurePanel::clearMatrix()
     m_matrix = {};
     m_matrixGaits.clear();
     m_plot->clearMatrix();
-    m_status->clear();
+    showStatus({});
     m_progress->setRange(0, 1);
     m_progress->setValue(0);
     updateButtons();
@@ -431,7 +435,7 @@ void FailurePanel::abandonJob()
     }
     m_progress->setRange(0, 1);
     m_progress->setValue(0);
-    m_status->clear();
+    showStatus({});
     updateButtons();
 }
 
@@ -518,9 +522,14 @@ void FailurePanel::playScenario(int gait, int scenario)
         m_document->undoStack()->push(new SetFailuresCommand(m_document, chosen, [chosen] {
             return tr("Play failure scenario %1").arg(FailureMapPlot::scenarioLabel(chosen));
         }));
-    m_status->setText(tr("Playing %1 — %2.")
-                          .arg(m_matrix.gaitNames[static_cast<std::size_t>(gait)],
-                               FailureMapPlot::scenarioDescription(m_matrix.scenarios[static_cast<std::size_t>(scenario)])));
+    const QString gaitName = m_matrix.gaitNames[static_cast<std::size_t>(gait)];
+    showStatus([gaitName, chosen] { return tr("Playing %1 — %2.").arg(gaitName, FailureMapPlot::scenarioDescription(chosen)); });
+}
+
+void FailurePanel::showStatus(std::function<QString()> describe)
+{
+    m_describeStatus = std::move(describe);
+    m_status->setText(m_describeStatus ? m_describeStatus() : QString());
 }
 
 void FailurePanel::retranslate()
@@ -552,6 +561,8 @@ void FailurePanel::retranslate()
     m_allGaits->setText(tr("All fitting gaits"));
     m_allGaits->setToolTip(tr("Evaluate every gait made for this robot, not only the current one."));
     m_export->setText(tr("Export…"));
+    if (m_describeStatus)
+        m_status->setText(m_describeStatus()); // said again in the new language
     updateButtons();
 }
 

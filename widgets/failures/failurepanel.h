@@ -6,6 +6,7 @@
 #include <QString>
 #include <QWidget>
 
+#include <functional>
 #include <map>
 #include <memory>
 #include <vector>
@@ -97,6 +98,8 @@ private:
     void abandonJob();
     void exportMatrix();
     void retranslate();
+    // Shows what `describe` says, and says it again after a language switch.
+    void showStatus(std::function<QString()> describe);
     static QString stateName(ModuleHealth health);
     void showRobotFaults();
 
@@ -111,6 +114,7 @@ private:
     QPushButton *m_evaluate = nullptr;
     QProgressBar *m_progress = nullptr;
     QLabel *m_status = nullptr;
+    std::function<QString()> m_describeStatus;
     FailureMapPlot *m_plot = nullptr;
     QPushButton *m_export = nullptr;
     QPushButton *m_train = nullptr;

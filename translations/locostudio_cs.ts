@@ -544,6 +544,10 @@
         <source>failed modules (stuck at 0)</source>
         <translation>selhané moduly (zaseknuté na 0)</translation>
     </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
 </context>
 <context>
     <name>loco::FailureMatrixJob</name>
@@ -751,13 +755,29 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Delete the selected gait; Undo brings it back (Delete)</source>
         <translation>Smazat vybranou chůzi; Zpět ji vrátí (Delete)</translation>
     </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>Nelze zapsat %1: %2</translation>
+    </message>
+    <message>
+        <source>Export gait table</source>
+        <translation>Export tabulky chůzí</translation>
+    </message>
+    <message>
+        <source>CSV table (*.csv)</source>
+        <translation>Tabulka CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Gait Table as &amp;CSV…</source>
+        <translation>Tabulka chůzí jako &amp;CSV…</translation>
+    </message>
+    <message>
+        <source>Write the gait table, as sorted, to a CSV file</source>
+        <translation>Zapsat tabulku chůzí, jak je seřazena, do souboru CSV</translation>
+    </message>
 </context>
 <context>
     <name>loco::GaitTableModel</name>
-    <message>
-        <source>not scored</source>
-        <translation>nehodnoceno</translation>
-    </message>
     <message>
         <source>unknown</source>
         <translation>neznámý</translation>
@@ -771,40 +791,12 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Vytvořena pro jiný tvar: %1 (moduly: %2). Lze ji vybrat, ale ne přehrát.</translation>
     </message>
     <message>
-        <source>, failures %1</source>
-        <translation>, poruchy %1</translation>
-    </message>
-    <message>
         <source>Name</source>
         <translation>Název</translation>
     </message>
     <message>
         <source>CPG</source>
         <translation>CPG</translation>
-    </message>
-    <message>
-        <source>Origin</source>
-        <translation>Původ</translation>
-    </message>
-    <message>
-        <source>%1 (m, old)</source>
-        <translation>%1 (m, stará)</translation>
-    </message>
-    <message>
-        <source>%1 over %2 s%3; distance in %4</source>
-        <translation>%1 za %2 s%3; vzdálenost v %4</translation>
-    </message>
-    <message>
-        <source>metres (a gait from before fitness counted module lengths; simulate it to score it again)</source>
-        <translation>metrech (chůze z doby, kdy fitness nepočítala délky modulů; nasimulujte ji pro nové ohodnocení)</translation>
-    </message>
-    <message>
-        <source>module lengths</source>
-        <translation>délkách modulů</translation>
-    </message>
-    <message>
-        <source>Fitness (Eq. 4.1)</source>
-        <translation>Fitness (rov. 4.1)</translation>
     </message>
     <message>
         <source>Rename gait “%1” to “%2”</source>
@@ -817,6 +809,142 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Travelling wave (built in)</source>
         <translation>Postupná vlna (vestavěná)</translation>
+    </message>
+    <message>
+        <source>training (%1)</source>
+        <translation>trénink (%1)</translation>
+    </message>
+    <message>
+        <source>failure map (%1)</source>
+        <translation>mapa poruch (%1)</translation>
+    </message>
+    <message>
+        <source>Being simulated in the background…</source>
+        <translation>Simuluje se na pozadí…</translation>
+    </message>
+    <message>
+        <source>The healthy robot over %1 s of gait, %2, with the gait&apos;s own physics.</source>
+        <translation>Zdravý robot během %1 s chůze, %2, s vlastní fyzikou chůze.</translation>
+    </message>
+    <message>
+        <source>The plausibility guard stopped the run: the fitness is that of an unstable run.</source>
+        <translation>Kontrola věrohodnosti běh zastavila: fitness je fitness nestabilního běhu.</translation>
+    </message>
+    <message>
+        <source>Trained on the healthy robot: evaluate it on the failure map (Failures dock) to fill these.</source>
+        <translation>Trénována na zdravém robotu: vyhodnoťte ji v mapě poruch (panel Poruchy) a hodnoty se doplní.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Over the %n scenario(s) it was trained on (%1).</source>
+        <translation>
+            <numerusform>Přes %n scénář, na kterém byla trénována (%1).</numerusform>
+            <numerusform>Přes %n scénáře, na kterých byla trénována (%1).</numerusform>
+            <numerusform>Přes %n scénářů, na kterých byla trénována (%1).</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Over the %n scenario(s) of the failure map it was last evaluated on.</source>
+        <translation>
+            <numerusform>Přes %n scénář mapy poruch, na které byla naposledy vyhodnocena.</numerusform>
+            <numerusform>Přes %n scénáře mapy poruch, na které byla naposledy vyhodnocena.</numerusform>
+            <numerusform>Přes %n scénářů mapy poruch, na které byla naposledy vyhodnocena.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Worst: %1 (%2).</source>
+        <translation>Nejhorší: %1 (%2).</translation>
+    </message>
+    <message>
+        <source>%1 m (a format 1 gait: metres)</source>
+        <translation>%1 m (chůze formátu 1: metry)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Recorded fitness: %1, the %2 over its %n training scenario(s).</source>
+        <translation>
+            <numerusform>Zaznamenaná fitness: %1, %2 přes její %n trénovací scénář.</numerusform>
+            <numerusform>Zaznamenaná fitness: %1, %2 přes její %n trénovací scénáře.</numerusform>
+            <numerusform>Zaznamenaná fitness: %1, %2 přes jejích %n trénovacích scénářů.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Recorded fitness: %1.</source>
+        <translation>Zaznamenaná fitness: %1.</translation>
+    </message>
+    <message>
+        <source>Measured on the robot after a run (Hardware dock); the simulation&apos;s Δx is %1 m.</source>
+        <translation>Naměřeno na robotu po běhu (panel Hardware); Δx simulace je %1 m.</translation>
+    </message>
+    <message>
+        <source>not known yet</source>
+        <translation>zatím neznámé</translation>
+    </message>
+    <message>
+        <source>No run on the robot recorded: run it from the Hardware dock and record how far it went.</source>
+        <translation>Žádný běh na robotu není zapsán: spusťte chůzi z panelu Hardware a zapište, jak daleko robot došel.</translation>
+    </message>
+    <message>
+        <source>Δx (m)</source>
+        <translation>Δx (m)</translation>
+    </message>
+    <message>
+        <source>Heading (°)</source>
+        <translation>Změna směru (°)</translation>
+    </message>
+    <message>
+        <source>Healthy fitness</source>
+        <translation>Fitness zdravého</translation>
+    </message>
+    <message>
+        <source>Worst</source>
+        <translation>Nejhorší</translation>
+    </message>
+    <message>
+        <source>Mean</source>
+        <translation>Průměr</translation>
+    </message>
+    <message>
+        <source>Scenarios</source>
+        <translation>Scénáře</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Metoda</translation>
+    </message>
+    <message>
+        <source>Budget</source>
+        <translation>Rozpočet</translation>
+    </message>
+    <message>
+        <source>Robot Δx (m)</source>
+        <translation>Δx robota (m)</translation>
+    </message>
+    <message>
+        <source>How far the healthy robot moved along x over the gait&apos;s duration (mean over its modules), simulated with the gait&apos;s own physics.</source>
+        <translation>Jak daleko se zdravý robot posunul ve směru x za dobu chůze (průměr přes jeho moduly), simulováno s vlastní fyzikou chůze.</translation>
+    </message>
+    <message>
+        <source>The healthy robot&apos;s heading change over the gait (counter-clockwise positive).</source>
+        <translation>Změna směru zdravého robota během chůze (kladná proti směru hodinových ručiček).</translation>
+    </message>
+    <message>
+        <source>Eq. 4.1 on the healthy robot, in module lengths: one simulation of the gait, whatever it was trained on, so every row compares.</source>
+        <translation>Rov. 4.1 na zdravém robotu v délkách modulu: jedna simulace chůze, ať byla trénována na čemkoli, takže lze porovnat každý řádek.</translation>
+    </message>
+    <message>
+        <source>Eq. 4.1 (module lengths) under the gait&apos;s scenarios: the failures it was trained on, or for a gait trained on the healthy robot those of the failure map it was last evaluated on (each over the gait&apos;s own duration). The Scenarios column says which and how many.</source>
+        <translation>Rov. 4.1 (délky modulu) ve scénářích chůze: poruchy, na kterých byla trénována, nebo u chůze trénované na zdravém robotu scénáře mapy poruch, na které byla naposledy vyhodnocena (vždy za vlastní dobu chůze). Sloupec Scénáře říká které a kolik.</translation>
+    </message>
+    <message>
+        <source>What made the gait, with its seed; the tooltip has every setting and the score the run recorded.</source>
+        <translation>Co chůzi vytvořilo, se semínkem; bublina ukáže všechna nastavení a skóre, které zaznamenal běh.</translation>
+    </message>
+    <message>
+        <source>True evaluations (simulations) the run that made the gait spent.</source>
+        <translation>Skutečná vyhodnocení (simulace), která spotřeboval běh, jenž chůzi vytvořil.</translation>
+    </message>
+    <message>
+        <source>How far the real robot went with the gait, as recorded in the Hardware dock after a run.</source>
+        <translation>Jak daleko skutečný robot s chůzí došel, jak to bylo po běhu zapsáno v panelu Hardware.</translation>
     </message>
 </context>
 <context>
@@ -2605,6 +2733,29 @@ Organismus: %4 (%5)</translation>
     <message>
         <source>untitled</source>
         <translation>bez názvu</translation>
+    </message>
+</context>
+<context>
+    <name>loco::RobotResultButton</name>
+    <message>
+        <source>Record the robot&apos;s Δx %1 m for “%2”</source>
+        <translation>Zapsat Δx robota %1 m pro „%2“</translation>
+    </message>
+    <message>
+        <source>Robot&apos;s result</source>
+        <translation>Výsledek robota</translation>
+    </message>
+    <message>
+        <source>How far did the robot go with “%1”, along its forward axis (m)?</source>
+        <translation>Jak daleko robot s „%1“ došel podél své přední osy (m)?</translation>
+    </message>
+    <message>
+        <source>Record robot&apos;s Δx…</source>
+        <translation>Zapsat Δx robota…</translation>
+    </message>
+    <message>
+        <source>After a run: enter how far the robot went; the Gaits dock shows it beside the simulated Δx</source>
+        <translation>Po běhu zadejte, jak daleko robot došel; panel Chůze to ukáže vedle simulovaného Δx</translation>
     </message>
 </context>
 <context>

@@ -14,6 +14,8 @@ add_library(loco_document STATIC
   setsettingscommand.h setsettingscommand.cpp
   gaitcommands.h gaitcommands.cpp
   setrobotresultcommand.h setrobotresultcommand.cpp
+  updateruncommand.h updateruncommand.cpp
+  runobjective.h runobjective.cpp
   projectfile.h projectfile.cpp
   griddraft.h griddraft.cpp
   wavegait.h wavegait.cpp

@@ -5,6 +5,7 @@
 add_library(loco_document STATIC
   studiodocument.h studiodocument.cpp
   namedgait.h
+  gaitresults.h gaitresults.cpp
   playedscene.h
   optimizersettings.h optimizersettings.cpp
   describedcommand.h
@@ -12,6 +13,7 @@ add_library(loco_document STATIC
   setfailurescommand.h setfailurescommand.cpp
   setsettingscommand.h setsettingscommand.cpp
   gaitcommands.h gaitcommands.cpp
+  setrobotresultcommand.h setrobotresultcommand.cpp
   updateruncommand.h updateruncommand.cpp
   runobjective.h runobjective.cpp
   projectfile.h projectfile.cpp

@@ -5,6 +5,7 @@
 // build.
 #include "document/gaitcommands.h"
 #include "document/projectfile.h"
+#include "document/setcellscommand.h"
 #include "document/setsettingscommand.h"
 #include "document/studiodocument.h"
 #include "document/wavegait.h"
@@ -222,6 +223,92 @@ private Q_SLOTS:
             QVERIFY(!doc.gaitFits(index));
             QVERIFY(doc.playedScene()->refused);
         }
+    }
+
+    // A cell edit that renumbers modules (a module above the first makes
+    // every number move on): the failures and the optimizer's training
+    // scenarios follow their modules, a removed module's entries go, undo
+    // brings all back, and views hear of the edit, its shift and the new
+    // numbers in one go. A gait made for the old shape waits for it.
+    void aCellEditCarriesWhatNamesModulesByNumber()
+    {
+        StudioDocument doc;
+        const Organism snake3 = robot("snake3");
+        doc.setOrganism(snake3);
+        Error error;
+        doc.setFailures(*FailureScenario::parse("3:limp", 3, error));
+        OptimizerSettings settings = doc.settings();
+        settings.request.scenarios = std::vector<FailureScenario>{FailureScenario(),
+                                                                  *FailureScenario::parse("1:stuck,3:limp", 3, error)};
+        doc.setSettings(settings);
+        doc.setCurrentGait(doc.addGait({QStringLiteral("snake3 wave"), travellingWaveGait(snake3)}));
+        QVERIFY(doc.gaitFits(0));
+
+        QList<std::pair<QString, std::string>> heard; // signal, failures when it came
+        QList<GridCell> shifts;
+        connect(&doc, &StudioDocument::cellsEdited, this, [&](GridCell shift) {
+            shifts << shift;
+            heard << std::pair(QStringLiteral("cells"), doc.failures().toString());
+        });
+        for (auto [signal, name] : {std::pair(&StudioDocument::organismChanged, "organism"),
+                                    std::pair(&StudioDocument::failuresChanged, "failures"),
+                                    std::pair(&StudioDocument::settingsChanged, "settings")})
+            connect(&doc, signal, this,
+                    [&, name = QString::fromLatin1(name)] { heard << std::pair(name, doc.failures().toString()); });
+        const auto scenarios = [&] {
+            QStringList text;
+            for (const FailureScenario &f : doc.settings().request.scenarios.value_or(std::vector<FailureScenario>{}))
+                text << QString::fromStdString(f.toString());
+            return text.join(QLatin1Char('|'));
+        };
+
+        const GridCells before = doc.cells();
+        GridCells after;
+        after[{0, 0}] = *orientationFromChar('^');
+        for (const auto &[cell, orientation] : before)
+            after[{cell.row + 1, cell.col}] = orientation;
+        doc.undoStack()->push(new SetCellsCommand(&doc, before, after, QStringLiteral("Place module"), 0, QString(),
+                                                  GridCell{1, 0}));
+        QCOMPARE(doc.failures().toString(), std::string("4:limp"));
+        QCOMPARE(scenarios(), QStringLiteral("|2:stuck=0,4:limp"));
+        QCOMPARE(shifts, QList<GridCell>{GridCell({1, 0})});
+        // The new numbers are in place when the first signal comes.
+        const QList<std::pair<QString, std::string>> inOneGo{{QStringLiteral("cells"), "4:limp"},
+                                                             {QStringLiteral("organism"), "4:limp"},
+                                                             {QStringLiteral("failures"), "4:limp"},
+                                                             {QStringLiteral("settings"), "4:limp"}};
+        QCOMPARE(heard, inOneGo);
+        // The gait names snake3 by its hash: it no longer fits and the wave plays.
+        QVERIFY(!doc.gaitFits(0));
+        QVERIFY(doc.playedScene()->builtInWave);
+        QCOMPARE(doc.playedScene()->refused->name, QStringLiteral("snake3 wave"));
+
+        heard.clear();
+        doc.undoStack()->undo();
+        QCOMPARE(doc.cells(), before);
+        QCOMPARE(doc.failures().toString(), std::string("3:limp"));
+        QCOMPARE(scenarios(), QStringLiteral("|1:stuck=0,3:limp"));
+        QCOMPARE(shifts.last(), GridCell({-1, 0}));
+        QCOMPARE(heard.first(), std::pair(QStringLiteral("cells"), std::string("3:limp")));
+        QVERIFY(doc.gaitFits(0));
+        QVERIFY(!doc.playedScene()->builtInWave);
+        doc.undoStack()->redo();
+        QCOMPARE(doc.failures().toString(), std::string("4:limp"));
+        QCOMPARE(scenarios(), QStringLiteral("|2:stuck=0,4:limp"));
+
+        // Removing the failed module removes its failure and its part of a scenario.
+        GridCells shorter = doc.cells();
+        shorter.erase(GridCell{1, 2});
+        doc.undoStack()->push(new SetCellsCommand(&doc, doc.cells(), shorter, QStringLiteral("Remove module")));
+        QVERIFY(doc.failures().isHealthy());
+        QCOMPARE(scenarios(), QStringLiteral("|2:stuck=0"));
+        doc.undoStack()->undo();
+        QCOMPARE(doc.failures().toString(), std::string("4:limp"));
+
+        // Loading is not an edit: no cellsEdited.
+        const qsizetype edits = shifts.size();
+        doc.setOrganism(robot("snake5"));
+        QCOMPARE(shifts.size(), edits);
     }
 
     // Replacing the document: everything new, the undo stack empty and

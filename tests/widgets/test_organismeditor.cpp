@@ -14,6 +14,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QFile>
+#include <QLabel>
 #include <QLayout>
 #include <QMouseEvent>
 #include <QRandomGenerator>
@@ -25,6 +26,7 @@
 #include <algorithm>
 #include <climits>
 #include <memory>
+#include <tuple>
 
 using namespace loco;
 
@@ -101,6 +103,15 @@ void drag(QWidget &w, const QList<QPoint> &points, Qt::MouseButton button = Qt::
     for (qsizetype i = 1; i < points.size(); ++i)
         sendMouse(w, QEvent::MouseMove, points[i], Qt::NoButton, button);
     QTest::mouseRelease(&w, button, Qt::NoModifier, points.back());
+}
+
+// The editor's message lines, by the names a screen reader says.
+QLabel *labelNamed(const QWidget &editor, const QString &accessibleName)
+{
+    for (QLabel *label : editor.findChildren<QLabel *>())
+        if (label->accessibleName() == accessibleName)
+            return label;
+    return nullptr;
 }
 
 bool writeFile(const QString &path, const QByteArray &bytes)
@@ -367,6 +378,48 @@ private Q_SLOTS:
         s.click(1, 2);
         QCOMPARE(shape(s.doc), QStringLiteral("^\n>>"));
         QVERIFY(s.doc.failures().isHealthy());
+    }
+
+    // Issue 8: an insert that renumbers modules, then undo. The grid keeps
+    // its cell size and place, the message lines keep their height, and
+    // the renumbering note describes what the undo did, not the insert.
+    void layoutStaysStillThroughUndo()
+    {
+        Studio s(QSize(340, 560)); // about the Organism dock's default size
+        QVERIFY(s.exposed());
+        QVERIFY(loadGridIntoDocument(s.doc, robot("quadruped.grid"), nullptr));
+        s.editor->layout()->activate();
+        auto *status = labelNamed(*s.editor, QStringLiteral("Editor status"));
+        auto *problems = labelNamed(*s.editor, QStringLiteral("Validation messages"));
+        QVERIFY(status && problems);
+        const auto still = [&] {
+            s.editor->layout()->activate(); // as the event loop would after a change
+            return std::tuple(s.editor->cellCenter(0, 0), s.editor->cellCenter(0, 1).x() - s.editor->cellCenter(0, 0).x(),
+                              status->height(), problems->height());
+        };
+        const auto before = still();
+        // Between the legs of the third row: module 6 becomes 7, and on.
+        s.editor->setBrush(o('^'));
+        s.click(2, 1);
+        QCOMPARE(s.doc.cells().size(), std::size_t(17));
+        QVERIFY2(s.editor->statusText().contains(QStringLiteral("6\u21927")), qPrintable(s.editor->statusText()));
+        const auto inserted = still();
+        QCOMPARE(inserted, before);
+        s.doc.undoStack()->undo();
+        QCOMPARE(s.doc.cells().size(), std::size_t(16));
+        QCOMPARE(still(), inserted);
+        QVERIFY2(!s.editor->statusText().contains(QStringLiteral("6\u21927")), qPrintable(s.editor->statusText()));
+        QVERIFY2(s.editor->statusText().contains(QStringLiteral("7\u21926")), qPrintable(s.editor->statusText()));
+        s.doc.undoStack()->redo();
+        QCOMPARE(still(), inserted);
+        QVERIFY2(s.editor->statusText().contains(QStringLiteral("6\u21927")), qPrintable(s.editor->statusText()));
+        // An undo at the top edge moves every cell: the drawing moves with them.
+        s.click(-1, 0);
+        QCOMPARE(s.editor->cellAt(std::get<0>(inserted)), std::optional(GridCell{1, 0}));
+        const QPoint spine = s.editor->cellCenter(4, 0);
+        s.doc.undoStack()->undo();
+        QCOMPARE(s.editor->cellCenter(3, 0), spine);
+        QCOMPARE(still(), inserted);
     }
 
     void disconnectedIsMarked()

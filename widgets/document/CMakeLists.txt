@@ -9,6 +9,7 @@ add_library(loco_document STATIC
   optimizersettings.h optimizersettings.cpp
   describedcommand.h
   setcellscommand.h setcellscommand.cpp
+  modulenumbering.h modulenumbering.cpp
   setfailurescommand.h setfailurescommand.cpp
   setsettingscommand.h setsettingscommand.cpp
   gaitcommands.h gaitcommands.cpp

@@ -1,5 +1,7 @@
 #include "setcellscommand.h"
 
+#include "modulenumbering.h"
+
 #include <QCoreApplication>
 
 namespace loco {
@@ -9,35 +11,28 @@ constexpr int kCommandId = 0x10c0ed17; // any constant unique among the studio's
 } // namespace
 
 SetCellsCommand::SetCellsCommand(StudioDocument *document, GridCells before, GridCells after, const QString &text,
-                                 int stroke, const QString &strokeText)
-    : m_document(document), m_before(std::move(before)), m_after(std::move(after)),
-      m_failuresBefore(document->failures()), m_stroke(stroke), m_strokeText(strokeText.isEmpty() ? text : strokeText)
+                                 int stroke, const QString &strokeText, GridCell shift)
+    : m_document(document), m_stroke(stroke), m_strokeText(strokeText.isEmpty() ? text : strokeText)
 {
+    const auto &scenarios = document->settings().request.scenarios;
+    const std::map<int, int> renumbering = moduleRenumbering(before, after, shift);
+    m_before = {std::move(before), GridCell{-shift.row, -shift.col}, document->failures(), scenarios};
+    m_after = {std::move(after), shift, renumberFailures(document->failures(), renumbering), std::nullopt};
+    if (scenarios)
+        m_after.trainingScenarios = renumberScenarios(*scenarios, renumbering);
     setText(text);
 }
 
-SetCellsCommand::SetCellsCommand(StudioDocument *document, GridCells before, GridCells after,
-                                 FailureScenario failuresAfter, const QString &text, int stroke,
-                                 const QString &strokeText)
-    : SetCellsCommand(document, std::move(before), std::move(after), text, stroke, strokeText)
-{
-    m_failuresAfter = std::move(failuresAfter);
-}
-
-// Name and description are left as they are now: another command may have
+// Name and description are left as they are: another command may have
 // changed them since, and undoing a cell edit must not revert that.
 void SetCellsCommand::undo()
 {
-    m_document->setGrid(m_before, m_document->name(), m_document->description());
-    if (m_failuresAfter)
-        m_document->setFailures(m_failuresBefore);
+    m_document->applyCellEdit(m_before);
 }
 
 void SetCellsCommand::redo()
 {
-    m_document->setGrid(m_after, m_document->name(), m_document->description());
-    if (m_failuresAfter)
-        m_document->setFailures(*m_failuresAfter);
+    m_document->applyCellEdit(m_after);
 }
 
 void SetCellsCommand::setTextSources(const char *text, const char *strokeText)
@@ -63,15 +58,19 @@ int SetCellsCommand::id() const
 bool SetCellsCommand::mergeWith(const QUndoCommand *other)
 {
     const auto *next = dynamic_cast<const SetCellsCommand *>(other);
-    if (!next || next->m_stroke != m_stroke || next->m_document != m_document || next->m_before != m_after)
+    if (!next || next->m_stroke != m_stroke || next->m_document != m_document || next->m_before.cells != m_after.cells)
         return false;
+    // The next edit started where this one ended: its result, with the
+    // shifts of both (the failures it renumbered are already this one's).
+    const GridCell shift{m_after.shift.row + next->m_after.shift.row, m_after.shift.col + next->m_after.shift.col};
     m_after = next->m_after;
+    m_after.shift = shift;
+    m_before.shift = {-shift.row, -shift.col};
     m_merged = true;
-    if (next->m_failuresAfter)
-        m_failuresAfter = next->m_failuresAfter;
     setText(m_strokeText);
     // A stroke that ends where it began (drawn, then erased) leaves no step.
-    setObsolete(m_after == m_before);
+    setObsolete(m_after.cells == m_before.cells && m_after.failures == m_before.failures
+                && m_after.trainingScenarios == m_before.trainingScenarios);
     return true;
 }
 

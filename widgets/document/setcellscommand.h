@@ -3,23 +3,22 @@
 #include "describedcommand.h"
 #include "studiodocument.h"
 
-#include <optional>
-
 namespace loco {
 
-// One edit of the organism's cells: stores the cells before and after, so
-// undo and redo restore them exactly, and the failures before and after, which
-// follow their modules when the edit renumbers them. Commands pushed with the
-// same non-zero stroke number merge, which makes one mouse drag one undo step.
+// One edit of the organism's cells. Modules are numbered in reading order,
+// so an edit can renumber modules it did not touch; whatever names modules
+// by number (the failures, the optimizer's training scenarios) follows its
+// module to the new number, and a removed module's entries go. Undo and
+// redo restore cells, failures and scenarios exactly. Commands pushed with
+// the same non-zero stroke number merge, which makes one mouse drag one
+// undo step.
 class SetCellsCommand final : public DescribedCommand
 {
 public:
+    // `after` in the document's frame after the edit: a cell c of `before`
+    // that stays is c + shift in `after` (see moveToOrigin in the editor).
     SetCellsCommand(StudioDocument *document, GridCells before, GridCells after, const QString &text,
-                    int stroke = 0, const QString &strokeText = QString());
-    // With the failures to set after the edit (the document's are restored
-    // on undo).
-    SetCellsCommand(StudioDocument *document, GridCells before, GridCells after, FailureScenario failuresAfter,
-                    const QString &text, int stroke = 0, const QString &strokeText = QString());
+                    int stroke = 0, const QString &strokeText = QString(), GridCell shift = {});
     Q_DISABLE_COPY_MOVE(SetCellsCommand)
 
     void undo() override;
@@ -32,15 +31,13 @@ public:
     void setTextSources(const char *text, const char *strokeText);
     void retranslate() override;
 
-    const GridCells &before() const { return m_before; }
-    const GridCells &after() const { return m_after; }
+    const GridCells &before() const { return m_before.cells; }
+    const GridCells &after() const { return m_after.cells; }
 
 private:
     StudioDocument *m_document; // owns the undo stack, so it outlives every command
-    GridCells m_before;
-    GridCells m_after;
-    FailureScenario m_failuresBefore;
-    std::optional<FailureScenario> m_failuresAfter;
+    StudioDocument::CellEdit m_before; // shift: from `after` back to `before`
+    StudioDocument::CellEdit m_after;
     int m_stroke;
     QString m_strokeText;
     const char *m_textSource = nullptr;

@@ -63,6 +63,22 @@ void StudioDocument::setGrid(const GridCells &cells, const QString &name, const 
     Q_EMIT organismChanged();
 }
 
+void StudioDocument::applyCellEdit(const CellEdit &edit)
+{
+    const FailureScenario failuresBefore = m_failures;
+    const OptimizerSettings settingsBefore = m_settings;
+    m_cells = edit.cells;
+    m_failures = edit.failures;
+    m_settings.request.scenarios = edit.trainingScenarios;
+    revalidate();
+    Q_EMIT cellsEdited(edit.shift);
+    Q_EMIT organismChanged();
+    if (m_failures != failuresBefore)
+        Q_EMIT failuresChanged();
+    if (m_settings != settingsBefore)
+        Q_EMIT settingsChanged();
+}
+
 void StudioDocument::setOrganism(const Organism &organism)
 {
     setGrid(cellsOf(organism), QString::fromStdString(organism.name()), QString::fromStdString(organism.description()));

@@ -89,6 +89,23 @@ public:
     void setGrid(const GridCells &cells, const QString &name, const QString &description);
     // Convenience for loading a valid organism.
     void setOrganism(const Organism &organism);
+
+    // One edit of the cells as SetCellsCommand makes it or undoes it: the
+    // new cells, where the cells that stay went (the cell c before is
+    // c + shift after: an edit at the top or left edge moves them all, as
+    // the organism always starts at row 0, column 0), and what names
+    // modules by number, moved along with its modules (modulenumbering.h).
+    struct CellEdit
+    {
+        GridCells cells;
+        GridCell shift;
+        FailureScenario failures;
+        std::optional<std::vector<FailureScenario>> trainingScenarios; // request.scenarios
+    };
+    // Applies it in one go: cellsEdited(), then organismChanged(), then
+    // failuresChanged() and settingsChanged() when those changed, so no view
+    // sees the new cells with the old numbers' failures.
+    void applyCellEdit(const CellEdit &edit);
     static GridCells cellsOf(const Organism &organism);
 
     // --- failures -------------------------------------------------------
@@ -136,6 +153,10 @@ public:
     void setFileName(const QString &fileName);
 
 Q_SIGNALS:
+    // An edit of the cells (or its undo or redo), just before its
+    // organismChanged(); a load or replace() never says it. Views that
+    // draw the grid keep their drawing still and move it by `shift`.
+    void cellsEdited(loco::GridCell shift);
     void organismChanged();       // cells, validity, name or description
     void failuresChanged();
     void gaitsChanged();

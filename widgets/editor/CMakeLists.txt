@@ -6,6 +6,6 @@ target_sources(loco_widgets PRIVATE
   shapelibrary.h shapelibrary.cpp
   modulepainter.h modulepainter.cpp
   editorpainter.h editorpainter.cpp
+  editormessages.h editormessages.cpp
   gridlayout.h gridlayout.cpp
-  modulenumbering.h modulenumbering.cpp
 )

@@ -1,11 +1,13 @@
 #include "organismeditor.h"
 
+#include "editormessages.h"
 #include "editorpainter.h"
 #include "document/griddraft.h"
+#include "document/modulenumbering.h"
+#include "document/setcellscommand.h"
+#include "document/wavegait.h"
 #include "modulepainter.h"
 #include "orientationpalette.h"
-#include "modulenumbering.h"
-#include "document/setcellscommand.h"
 
 #include "organism/gridlimits.h"
 #include "organism/gridvalidator.h"
@@ -22,6 +24,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <utility>
 
 namespace loco {
 
@@ -62,20 +65,8 @@ OrganismEditor::OrganismEditor(StudioDocument *document, QWidget *parent) : QWid
     layout->addWidget(m_palette);
     m_gridSpace = new QSpacerItem(0, 0, QSizePolicy::Expanding, QSizePolicy::Expanding);
     layout->addSpacerItem(m_gridSpace);
-    m_problems = new QLabel(this);
-    m_status = new QLabel(this);
-    for (QLabel *label : {m_problems, m_status}) {
-        label->setTextFormat(Qt::PlainText);
-        label->setWordWrap(true);
-        label->setTextInteractionFlags(Qt::TextSelectableByMouse);
-        layout->addWidget(label);
-    }
-    // Room for a few messages, so the grid does not jump at every edit.
-    m_problems->setMinimumHeight(3 * fontMetrics().lineSpacing());
-    m_problems->setAlignment(Qt::AlignLeft | Qt::AlignTop);
-    QPalette muted = m_status->palette();
-    muted.setColor(QPalette::WindowText, palette().color(QPalette::PlaceholderText));
-    m_status->setPalette(muted);
+    m_messages = new EditorMessages(this); // of a fixed height: the grid never jumps at an edit
+    layout->addWidget(m_messages);
     connect(m_palette, &OrientationPalette::brushChanged, this, qOverload<>(&QWidget::update));
 
     retranslate();
@@ -93,11 +84,16 @@ void OrganismEditor::setDocument(StudioDocument *document)
     m_document = document;
     m_stroke = {};
     m_current.reset();
+    m_editShift.reset();
     m_fileProblems.clear();
     m_fileProblemCells.clear();
     if (m_document) {
+        connect(m_document, &StudioDocument::cellsEdited, this, &OrganismEditor::onCellsEdited);
         connect(m_document, &StudioDocument::organismChanged, this, &OrganismEditor::onOrganismChanged);
         connect(m_document, &StudioDocument::failuresChanged, this, qOverload<>(&QWidget::update));
+        // Whether the selected gait still fits the shape is said under the grid.
+        connect(m_document, &StudioDocument::gaitsChanged, this, &OrganismEditor::updateProblemsLabel);
+        connect(m_document, &StudioDocument::currentGaitChanged, this, &OrganismEditor::updateProblemsLabel);
     }
     onOrganismChanged();
 }
@@ -158,10 +154,21 @@ QRectF OrganismEditor::gridArea() const
     return QRectF(space.isValid() && !space.isEmpty() ? space : rect());
 }
 
+GridFrame OrganismEditor::shownBounds() const
+{
+    GridFrame bounds;
+    for (GridCell c : m_byNumber)
+        bounds = bounds.united({c.row, c.col, 1, 1});
+    return bounds;
+}
+
+// Of the cells the editor shows (m_byNumber): between an edit's
+// cellsEdited() and its organismChanged(), still those before the edit.
 GridLayout OrganismEditor::computeLayout() const
 {
-    const GridCells empty;
-    const GridFrame frame = editingFrame(m_document ? m_document->cells() : empty, m_fileProblemCells);
+    std::vector<GridCell> shown = m_byNumber;
+    shown.insert(shown.end(), m_fileProblemCells.begin(), m_fileProblemCells.end());
+    const GridFrame frame = editingFrame(GridCells(), shown);
     if (m_stroke.mode != StrokeMode::None) {
         // Frozen during a drag; the frame only grows to show the new margin.
         GridLayout layout = m_stroke.layout;
@@ -173,7 +180,7 @@ GridLayout OrganismEditor::computeLayout() const
         // widget (the margin around them may be cut at the edge).
         GridLayout layout = *m_pinned;
         layout.growTo(frame);
-        const GridFrame cells = boundsOf(m_document->cells());
+        const GridFrame cells = shownBounds();
         const QRectF drawn = cells.isEmpty() ? QRectF()
                                              : QRectF(layout.cellRect({cells.top, cells.left}).topLeft(),
                                                       QSizeF(cells.cols * layout.cell(), cells.rows * layout.cell()));
@@ -237,14 +244,32 @@ QSize OrganismEditor::minimumSizeHint() const
 // ---------------------------------------------------------------------------
 // Document state
 
+// An edit, its undo or its redo: the drawing stays where it is and moves
+// with the cells, and so do the cursor and a drag in progress.
+void OrganismEditor::onCellsEdited(GridCell shift)
+{
+    if (m_stroke.mode == StrokeMode::None)
+        m_pinned = computeLayout(); // still of the cells before the edit
+    else
+        m_stroke.layout.shift(shift);
+    if (m_pinned)
+        m_pinned->shift(shift);
+    if (m_current)
+        m_current = GridCell{m_current->row + shift.row, m_current->col + shift.col};
+    if (m_stroke.mode != StrokeMode::None)
+        m_stroke.last = {m_stroke.last.row + shift.row, m_stroke.last.col + shift.col};
+    m_editShift = shift;
+}
+
 void OrganismEditor::onOrganismChanged()
 {
-    if (!m_editing && m_stroke.mode == StrokeMode::None)
-        m_pinned.reset(); // opened, undone or replaced: fit the new cells
+    const std::optional<GridCell> edit = std::exchange(m_editShift, std::nullopt);
+    if (!edit && m_stroke.mode == StrokeMode::None)
+        m_pinned.reset(); // another robot (opened, replaced): fit its cells
     // A file's problem marks describe the file as loaded: any change ends them.
     m_fileProblems.clear();
     m_fileProblemCells.clear();
-    m_byNumber.clear();
+    const std::vector<GridCell> before = std::exchange(m_byNumber, {});
     m_stray.clear();
     if (m_document) {
         // GridCell orders by row, then column: the map iterates in reading order.
@@ -265,6 +290,9 @@ void OrganismEditor::onOrganismChanged()
         }
     }
     updateProblemsLabel();
+    // The note says what the last change did to the numbers: an undo says
+    // the reverse of its edit; another robot says nothing.
+    setStatus(edit ? renumberingNote(before, *edit) : QString());
     if (m_stroke.mode == StrokeMode::None) {
         clampScroll();
         updateGeometry();
@@ -281,7 +309,14 @@ void OrganismEditor::updateProblemsLabel()
     } else if (m_document->organism()) {
         problem = false;
         const Organism &o = *m_document->organism();
-        lines << tr("Valid robot: %1 modules in %2\u00d7%3 cells.").arg(o.moduleCount()).arg(o.rows()).arg(o.columns());
+        lines << tr("Valid robot: %n module(s) in %1\u00d7%2 cells.", nullptr, o.moduleCount()).arg(o.rows()).arg(o.columns());
+        // A gait is made for one shape (its hash): after an edit it waits
+        // for the shape to come back, and the wave plays meanwhile.
+        const int current = m_document->currentGait();
+        if (current >= 0 && !m_document->gaitFits(current))
+            lines << tr("The selected gait \u201c%1\u201d was made for another shape; the 3D view plays the %2 "
+                        "until that shape is back.")
+                         .arg(m_document->gaits()[static_cast<std::size_t>(current)].name, builtInWaveName());
     } else {
         lines << (m_document->cells().empty() ? tr("Empty grid: click a cell to place a module.")
                                               : tr("Not a valid robot yet (it can still be saved as a draft):"));
@@ -295,18 +330,15 @@ void OrganismEditor::updateProblemsLabel()
         for (qsizetype i = 0; i < std::min<qsizetype>(m_fileProblems.size(), kMaxListedFileProblems); ++i)
             lines << QStringLiteral("\u2022 ") + m_fileProblems[i];
         if (m_fileProblems.size() > kMaxListedFileProblems)
-            lines << tr("\u2026 and %1 more").arg(m_fileProblems.size() - kMaxListedFileProblems);
+            lines << tr("\u2026 and %n more", nullptr, static_cast<int>(m_fileProblems.size() - kMaxListedFileProblems));
     }
-    m_problems->setText(lines.join(QLatin1Char('\n')));
-    QPalette pal = m_problems->palette();
-    pal.setColor(QPalette::WindowText, problem ? QColor(190, 30, 30) : palette().color(QPalette::WindowText));
-    m_problems->setPalette(pal);
-    setAccessibleDescription(m_problems->text());
+    m_messages->setProblems(lines, problem);
+    setAccessibleDescription(lines.join(QLatin1Char('\n')));
 }
 
 QString OrganismEditor::problemsText() const
 {
-    return m_problems->text();
+    return m_messages->problemsText();
 }
 
 QString OrganismEditor::statusText() const
@@ -319,11 +351,7 @@ void OrganismEditor::setStatus(const QString &message)
     // A drag over refused cells reports once, not once per cell.
     const bool repeated = message == m_statusMessage && m_stroke.mode != StrokeMode::None;
     m_statusMessage = message;
-    m_status->setText(message.isEmpty()
-                          ? tr("Left click: place \u00b7 right click: erase \u00b7 drag: paint \u00b7 R: rotate "
-                               "\u00b7 Shift+R: pitch/yaw \u00b7 1–8: brush, 0: eraser \u00b7 Ctrl+click: "
-                               "failure \u00b7 Ctrl+wheel: zoom")
-                          : message);
+    m_messages->setStatus(message);
     if (!message.isEmpty() && !repeated)
         Q_EMIT statusMessage(message);
 }
@@ -331,9 +359,8 @@ void OrganismEditor::setStatus(const QString &message)
 void OrganismEditor::retranslate()
 {
     setAccessibleName(tr("Organism editor"));
-    m_problems->setAccessibleName(tr("Validation messages"));
-    m_status->setAccessibleName(tr("Editor status"));
-    setStatus(QString());
+    m_messages->problemsLabel()->setAccessibleName(tr("Validation messages"));
+    m_messages->statusLabel()->setAccessibleName(tr("Editor status"));
     updateProblemsLabel();
 }
 
@@ -347,40 +374,35 @@ void OrganismEditor::changeEvent(QEvent *event)
 // ---------------------------------------------------------------------------
 // Editing
 
+// The cells, the cursor and a drag move with the edit's shift in
+// onCellsEdited(); failures and training scenarios follow their modules in
+// the command.
 void OrganismEditor::pushCells(GridCells after, const char *text, int stroke, const char *strokeText)
 {
-    if (m_stroke.mode == StrokeMode::None)
-        m_pinned = computeLayout();
     const GridCell shift = moveToOrigin(after);
-    if (m_pinned)
-        m_pinned->shift(shift);
-    // Everything that names cells moves with them, so the cursor stays on
-    // its module and a drag keeps painting under the mouse.
-    if (m_current)
-        m_current = GridCell{m_current->row + shift.row, m_current->col + shift.col};
-    if (m_stroke.mode != StrokeMode::None) {
-        m_stroke.last = {m_stroke.last.row + shift.row, m_stroke.last.col + shift.col};
-        m_stroke.layout.shift(shift);
-    }
-    // Failures follow their modules, whatever numbers the edit gives them.
-    const std::map<int, int> renumbering = moduleRenumbering(m_document->cells(), after, shift);
-    const FailureScenario failures = renumberFailures(m_document->failures(), renumbering);
-    setStatus(renumbers(renumbering) ? renumberingNote(renumbering, !m_document->failures().isHealthy()) : QString());
-    m_editing = true;
-    auto *command = new SetCellsCommand(m_document, m_document->cells(), std::move(after), failures, QString(),
-                                        stroke, QString());
+    auto *command = new SetCellsCommand(m_document, m_document->cells(), std::move(after), QString(), stroke,
+                                        QString(), shift);
     command->setTextSources(text, strokeText);
     m_document->undoStack()->push(command);
-    m_editing = false;
 }
 
 // Modules count in reading order, so an edit may renumber others: say so.
-QString OrganismEditor::renumberingNote(const std::map<int, int> &renumbering, bool failuresMoved) const
+QString OrganismEditor::renumberingNote(const std::vector<GridCell> &before, GridCell shift) const
 {
+    GridCells beforeCells; // only where they were counts
+    for (GridCell c : before)
+        beforeCells[c] = Orientation{};
+    const std::map<int, int> renumbering = moduleRenumbering(beforeCells, m_document->cells(), shift);
     QStringList moves;
-    for (const auto &[from, to] : renumbering)
-        if (from != to)
-            moves << QStringLiteral("%1→%2").arg(from).arg(to);
+    bool failuresMoved = false;
+    for (const auto &[from, to] : renumbering) {
+        if (from == to)
+            continue;
+        moves << QStringLiteral("%1→%2").arg(from).arg(to);
+        failuresMoved = failuresMoved || m_document->failures().failures().count(to) > 0;
+    }
+    if (moves.isEmpty())
+        return {};
     constexpr qsizetype kShown = 6;
     const QString list = moves.size() > kShown ? QStringList(moves.mid(0, kShown)).join(QStringLiteral(", ")) + QStringLiteral(", …")
                                                : moves.join(QStringLiteral(", "));
@@ -404,7 +426,7 @@ bool OrganismEditor::applyAt(GridCell cell, StrokeMode mode, int stroke)
             return false;
         after[cell] = *brush;
         if (existing == before.end() && static_cast<int>(before.size()) >= grid::kMaxModules) {
-            setStatus(tr("Cannot place a module: an organism has at most %1 modules.").arg(grid::kMaxModules));
+            setStatus(tr("Cannot place a module: an organism has at most %n module(s).", nullptr, grid::kMaxModules));
             return false;
         }
         if (exceedsLimits(after)) {

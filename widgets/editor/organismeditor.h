@@ -12,11 +12,11 @@
 #include <set>
 #include <vector>
 
-class QLabel;
 class QSpacerItem;
 
 namespace loco {
 
+class EditorMessages;
 class OrientationPalette;
 
 // The organism editor: paints the document's cells on a grid with a margin
@@ -25,6 +25,9 @@ class OrientationPalette;
 // click/drag erases, R rotates the module under the cursor (Shift+R swaps
 // pitch and yaw), Ctrl+click asks to toggle a module's failure. Validation
 // messages are shown under the grid, problem modules are marked on it.
+// The drawing stays still through edits and their undo: the cell size and
+// the grid's place change only with a resize, a zoom, a scroll or another
+// robot opened, and the messages under the grid keep their height.
 class OrganismEditor final : public QWidget
 {
     Q_OBJECT
@@ -96,10 +99,12 @@ private:
     };
 
     QRectF gridArea() const;
+    GridFrame shownBounds() const; // of m_byNumber
     GridLayout computeLayout() const;
     void clampScroll();
     void zoomAround(double zoom, QPointF pos);
 
+    void onCellsEdited(GridCell shift);
     void onOrganismChanged();
     void updateProblemsLabel();
     void setStatus(const QString &message);
@@ -110,15 +115,15 @@ private:
     // `text` and `strokeText` are translation sources (QT_TR_NOOP), so the
     // undo stack can name the edit in the current language.
     void pushCells(GridCells after, const char *text, int stroke, const char *strokeText);
-    QString renumberingNote(const std::map<int, int> &renumbering, bool failuresMoved) const;
+    // What an edit (or its undo) did to the numbers, from the cells before it.
+    QString renumberingNote(const std::vector<GridCell> &before, GridCell shift) const;
     void moveCurrent(int dRow, int dCol);
     int moduleNumber(GridCell cell) const; // 0: no module
     QString cellToolTip(GridCell cell) const;
 
     QPointer<StudioDocument> m_document;
     OrientationPalette *m_palette = nullptr;
-    QLabel *m_problems = nullptr;
-    QLabel *m_status = nullptr;
+    EditorMessages *m_messages = nullptr;
     QSpacerItem *m_gridSpace = nullptr; // the layout's room for the grid
 
     std::vector<GridCell> m_byNumber;    // cell of module n at n-1, reading order
@@ -131,10 +136,13 @@ private:
     std::optional<GridCell> m_current;
     Stroke m_stroke;
     // The layout of the last edit, kept so the drawing stays still under the
-    // cursor from one click to the next; it only grows, and a resize, a zoom,
-    // a scroll or a change from elsewhere (open, undo) lets the grid fit again.
+    // cursor from one click to the next and through undo and redo; it only
+    // grows, and a resize, a zoom, a scroll or another robot (open, replace)
+    // lets the grid fit again.
     std::optional<GridLayout> m_pinned;
-    bool m_editing = false; // inside pushCells: the change is the editor's own
+    // Set by cellsEdited() for the organismChanged() that follows it: the
+    // change is an edit or its undo, not another robot.
+    std::optional<GridCell> m_editShift;
     int m_strokeCount = 0;
     QString m_statusMessage;
 };

@@ -28,6 +28,16 @@ FailureScenario renumberFailures(const FailureScenario &failures, const std::map
     return moved;
 }
 
+std::vector<FailureScenario> renumberScenarios(const std::vector<FailureScenario> &scenarios,
+                                               const std::map<int, int> &renumbering)
+{
+    std::vector<FailureScenario> moved;
+    moved.reserve(scenarios.size());
+    for (const FailureScenario &scenario : scenarios)
+        moved.push_back(renumberFailures(scenario, renumbering));
+    return moved;
+}
+
 bool renumbers(const std::map<int, int> &renumbering)
 {
     for (const auto &[from, to] : renumbering)

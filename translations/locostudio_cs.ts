@@ -491,6 +491,21 @@
     </message>
 </context>
 <context>
+    <name>loco::EditorMessages</name>
+    <message>
+        <source>Left click: place · right click: erase · drag: paint · R: rotate · Shift+R: pitch/yaw · 1–8: brush, 0: eraser · Ctrl+click: failure · Ctrl+wheel: zoom</source>
+        <translation>Levé tlačítko: umístit · pravé tlačítko: smazat · tažení: kreslit · R: otočit · Shift+R: klopení/zatáčení · 1–8: štětec, 0: guma · Ctrl+klik: porucha · Ctrl+kolečko: přiblížení</translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more (in the tooltip)</source>
+        <translation>
+            <numerusform>… a %n další (celé v bublinové nápovědě)</numerusform>
+            <numerusform>… a %n další (celé v bublinové nápovědě)</numerusform>
+            <numerusform>… a %n dalších (celé v bublinové nápovědě)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>loco::FailureMapPlot</name>
     <message>
         <source>Gait: %1</source>
@@ -866,10 +881,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Připojeno k %1.</translation>
     </message>
     <message>
-        <source>Pushing “%1” (%2 bytes) to %3…</source>
-        <translation>Odesílání chůze „%1“ (bajtů: %2) do %3…</translation>
-    </message>
-    <message>
         <source>Could not simulate the gait for comparison: %1</source>
         <translation>Chůzi nelze pro porovnání simulovat: %1</translation>
     </message>
@@ -1125,16 +1136,20 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>P&amp;air…</source>
         <translation>Spá&amp;rovat…</translation>
     </message>
+    <message numerus="yes">
+        <source>Pushing “%1” (%n byte(s)) to %2…</source>
+        <translation>
+            <numerusform>Odesílání chůze „%1“ (%n bajt) do %2…</numerusform>
+            <numerusform>Odesílání chůze „%1“ (%n bajty) do %2…</numerusform>
+            <numerusform>Odesílání chůze „%1“ (%n bajtů) do %2…</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>loco::HistoryFile</name>
     <message>
         <source>not a history CSV: the header has no &quot;%1&quot; column</source>
         <translation>nejde o CSV s historií: hlavička nemá sloupec „%1“</translation>
-    </message>
-    <message>
-        <source>expected %1 values, found %2</source>
-        <translation>očekávaný počet hodnot %1, nalezeno %2</translation>
     </message>
     <message>
         <source>a value is not a number</source>
@@ -1151,6 +1166,14 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>corrupt checkpoint: a history entry is not an object</source>
         <translation>poškozený kontrolní bod: položka historie není objekt</translation>
+    </message>
+    <message numerus="yes">
+        <source>expected %n value(s), found %1</source>
+        <translation>
+            <numerusform>očekávána %n hodnota, nalezeno %1</numerusform>
+            <numerusform>očekávány %n hodnoty, nalezeno %1</numerusform>
+            <numerusform>očekáváno %n hodnot, nalezeno %1</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1992,20 +2015,8 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Iterace %1 z %2</translation>
     </message>
     <message>
-        <source>%1 of %2 true evaluations</source>
-        <translation>%1 z %2 skutečných vyhodnocení</translation>
-    </message>
-    <message>
         <source> · %1 left</source>
         <translation> · zbývá %1</translation>
-    </message>
-    <message>
-        <source>Best %1 · mean %2 · %3 true, %4 estimated evaluations · %5</source>
-        <translation>Nejlepší %1 · průměr %2 · vyhodnocení skutečná: %3, odhadnutá: %4 · %5</translation>
-    </message>
-    <message>
-        <source>best fitness %1 after %2 iterations, %3 true evaluations; added as &quot;%4&quot;</source>
-        <translation>nejlepší fitness %1 (iterace: %2, skutečná vyhodnocení: %3); přidáno jako „%4“</translation>
     </message>
     <message>
         <source>Finished: %1.</source>
@@ -2087,6 +2098,26 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Add run “%1”</source>
         <translation>Přidat běh „%1“</translation>
     </message>
+    <message numerus="yes">
+        <source>%1 of %n true evaluation(s)</source>
+        <translation>
+            <numerusform>%1 z %n skutečného vyhodnocení</numerusform>
+            <numerusform>%1 z %n skutečných vyhodnocení</numerusform>
+            <numerusform>%1 z %n skutečných vyhodnocení</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Best %1 · mean %2 · evaluations: %3 true, %4 estimated · %5</source>
+        <translation>Nejlepší %1 · průměr %2 · vyhodnocení: skutečná %3, odhadnutá %4 · %5</translation>
+    </message>
+    <message numerus="yes">
+        <source>best fitness %1 after %n iteration(s) (true evaluations: %2); added as &quot;%3&quot;</source>
+        <translation>
+            <numerusform>nejlepší fitness %1 po %n iteraci (skutečná vyhodnocení: %2); přidáno jako „%3“</numerusform>
+            <numerusform>nejlepší fitness %1 po %n iteracích (skutečná vyhodnocení: %2); přidáno jako „%3“</numerusform>
+            <numerusform>nejlepší fitness %1 po %n iteracích (skutečná vyhodnocení: %2); přidáno jako „%3“</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>loco::OrganismEditor</name>
@@ -2097,10 +2128,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>No document.</source>
         <translation>Žádný dokument.</translation>
-    </message>
-    <message>
-        <source>Valid robot: %1 modules in %2×%3 cells.</source>
-        <translation>Platný robot: počet modulů %1 na ploše %2×%3 buněk.</translation>
     </message>
     <message>
         <source>Empty grid: click a cell to place a module.</source>
@@ -2115,10 +2142,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Problémy v souboru, načteno jako koncept:</translation>
     </message>
     <message>
-        <source>… and %1 more</source>
-        <translation>… a dalších %1</translation>
-    </message>
-    <message>
         <source>Organism editor</source>
         <translation>Editor organismu</translation>
     </message>
@@ -2129,10 +2152,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Editor status</source>
         <translation>Stav editoru</translation>
-    </message>
-    <message>
-        <source>Cannot place a module: an organism has at most %1 modules.</source>
-        <translation>Modul nelze umístit: organismus může mít nejvýše %1 modulů.</translation>
     </message>
     <message>
         <source>Cannot place a module there: an organism spans at most %1×%2 cells.</source>
@@ -2183,16 +2202,40 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Zde je v souboru problém (viz zprávy pod mřížkou).</translation>
     </message>
     <message>
-        <source>Left click: place · right click: erase · drag: paint · R: rotate · Shift+R: pitch/yaw · 1–8: brush, 0: eraser · Ctrl+click: failure · Ctrl+wheel: zoom</source>
-        <translation>Levé tlačítko: umístit · pravé tlačítko: smazat · tažení: kreslit · R: otočit · Shift+R: klopení/zatáčení · 1–8: štětec, 0: guma · Ctrl+klik: porucha · Ctrl+kolečko: přiblížení</translation>
-    </message>
-    <message>
         <source>Modules renumbered (they count in reading order): %1. Failures moved with their modules.</source>
         <translation>Moduly přečíslovány (číslují se v pořadí čtení): %1. Poruchy se přesunuly se svými moduly.</translation>
     </message>
     <message>
         <source>Modules renumbered (they count in reading order): %1.</source>
         <translation>Moduly přečíslovány (číslují se v pořadí čtení): %1.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Valid robot: %n module(s) in %1×%2 cells.</source>
+        <translation>
+            <numerusform>Platný robot: %n modul na ploše %1×%2 buněk.</numerusform>
+            <numerusform>Platný robot: %n moduly na ploše %1×%2 buněk.</numerusform>
+            <numerusform>Platný robot: %n modulů na ploše %1×%2 buněk.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The selected gait “%1” was made for another shape; the 3D view plays “%2” until that shape is back.</source>
+        <translation>Vybraná chůze „%1“ byla vytvořena pro jiný tvar; 3D pohled přehrává „%2“, dokud se tento tvar nevrátí.</translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… a %n další</numerusform>
+            <numerusform>… a %n další</numerusform>
+            <numerusform>… a %n dalších</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Cannot place a module: an organism has at most %n module(s).</source>
+        <translation>
+            <numerusform>Modul nelze umístit: organismus může mít nejvýše %n modul.</numerusform>
+            <numerusform>Modul nelze umístit: organismus může mít nejvýše %n moduly.</numerusform>
+            <numerusform>Modul nelze umístit: organismus může mít nejvýše %n modulů.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2474,10 +2517,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>iterace %1: %2</translation>
     </message>
     <message>
-        <source>%1 true evaluations: %2</source>
-        <translation>skutečná vyhodnocení %1: %2</translation>
-    </message>
-    <message>
         <source>True evaluations · solid: best, dashed: mean</source>
         <translation>Skutečná vyhodnocení · plná: nejlepší, čárkovaná: průměr</translation>
     </message>
@@ -2498,8 +2537,12 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>%1: medián a pás kvartilů (běhů: %2)</translation>
     </message>
     <message>
-        <source>%1 true evaluations: median %2, quartiles %3 – %4</source>
-        <translation>%1 skutečných hodnocení: medián %2, kvartily %3 – %4</translation>
+        <source>true evaluations %1: median %2, quartiles %3 – %4</source>
+        <translation>skutečná vyhodnocení %1: medián %2, kvartily %3 – %4</translation>
+    </message>
+    <message>
+        <source>true evaluations %1: %2</source>
+        <translation>skutečná vyhodnocení %1: %2</translation>
     </message>
 </context>
 <context>

@@ -32,6 +32,18 @@ qt_add_translations(locostudio_ui
   TS_FILES "${PROJECT_SOURCE_DIR}/translations/locostudio_cs.ts"
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/widgets
   LUPDATE_OPTIONS -no-obsolete -locations none)
+# English is the source language and needs only its plural forms ("1 module",
+# "2 modules" for "%n module(s)"): translations/locostudio_en.ts holds just
+# those (lupdate -pluralonly, docs/building.md), embedded beside Czech.
+add_custom_target(locostudio_plurals)
+qt_add_lrelease(locostudio_plurals
+  TS_FILES "${PROJECT_SOURCE_DIR}/translations/locostudio_en.ts"
+  QM_FILES_OUTPUT_VARIABLE _loco_plural_qm
+  NO_TARGET_DEPENDENCY NO_GLOBAL_TARGET)
+qt_add_resources(locostudio_ui "studio_plurals"
+  PREFIX "/i18n"
+  BASE "${CMAKE_CURRENT_BINARY_DIR}"
+  FILES ${_loco_plural_qm})
 
 add_executable(locostudio main.cpp
   performanceprobe.h performanceprobe.cpp

@@ -33,12 +33,20 @@ bool LanguageSwitcher::setLanguage(const QString &code)
 {
     if (!availableLanguages().contains(code))
         return false;
-    if (code == m_language)
+    if (m_chosen && code == m_language)
         return true;
+    m_chosen = true;
     uninstall();
     m_language = QStringLiteral("en");
-    if (code == QLatin1String("en"))
-        return true; // removing the translators already sent LanguageChange
+    if (code == QLatin1String("en")) {
+        // The source texts, with English plural forms ("%n module(s)" says
+        // "1 module", "2 modules"); without them the texts still read.
+        if (m_appTranslator.load(QStringLiteral(":/i18n/locostudio_en"))) {
+            QCoreApplication::installTranslator(&m_appTranslator);
+            m_installed = true;
+        }
+        return true;
+    }
     if (!m_appTranslator.load(QStringLiteral(":/i18n/locostudio_") + code))
         return false;
     // Qt's own dialogs (file dialog, message box buttons); optional.

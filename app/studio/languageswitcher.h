@@ -30,6 +30,7 @@ private:
     void uninstall();
 
     QString m_language = QStringLiteral("en");
+    bool m_chosen = false; // English's plural forms load on the first setLanguage("en")
     QTranslator m_appTranslator;
     QTranslator m_qtTranslator;
     bool m_installed = false;

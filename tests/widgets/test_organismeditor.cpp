@@ -4,6 +4,7 @@
 // shape library.
 #include "document/griddraft.h"
 #include "editor/organismeditor.h"
+#include "editor/modulepainter.h"
 #include "editor/orientationpalette.h"
 #include "editor/shapelibrary.h"
 #include "document/studiodocument.h"
@@ -420,6 +421,35 @@ private Q_SLOTS:
         s.doc.undoStack()->undo();
         QCOMPARE(s.editor->cellCenter(3, 0), spine);
         QCOMPARE(still(), inserted);
+    }
+
+    // Issue 10: numbers large enough to read at the size the Organism dock
+    // starts with (16 px and more; never under kMinNumberPixels), growing
+    // with the zoom, and drawn dark on the pastel module colours.
+    void moduleNumbersAreReadable()
+    {
+        Studio s(QSize(340, 560));
+        QVERIFY(s.exposed());
+        QVERIFY(loadGridIntoDocument(s.doc, robot("snake5.grid"), nullptr));
+        s.editor->layout()->activate();
+        const int pixels = s.editor->numberPixelSize();
+        QVERIFY2(pixels >= 16, qPrintable(QString::number(pixels)));
+        // The glyph drawn in module 3's body half is about that tall.
+        const QImage picture = s.editor->grab().toImage();
+        const QPoint centre = s.editor->cellCenter(0, 2);
+        const int cell = s.editor->cellCenter(0, 3).x() - centre.x();
+        int top = INT_MAX, bottom = INT_MIN;
+        for (int y = centre.y() - cell / 2; y < centre.y() + cell / 2; ++y)
+            for (int x = centre.x() - cell / 2; x < centre.x(); ++x) // snake5 heads east: the body is west
+                if (QColor(picture.pixel(x, y)).lightnessF() < 0.2) {
+                    top = std::min(top, y);
+                    bottom = std::max(bottom, y);
+                }
+        QVERIFY2(bottom - top + 1 >= pixels * 6 / 10, qPrintable(QStringLiteral("%1 px").arg(bottom - top + 1)));
+        s.editor->setZoom(2);
+        QVERIFY(s.editor->numberPixelSize() > pixels);
+        s.editor->setZoom(kMinNumberPixels / 2.0 / pixels); // cells too small to read a number in
+        QCOMPARE(s.editor->numberPixelSize(), 0);
     }
 
     void disconnectedIsMarked()

@@ -1,6 +1,7 @@
 #include "editorpainter.h"
 
 #include "modulepainter.h"
+#include "modulepalette.h"
 
 #include "organism/gridlimits.h"
 
@@ -15,6 +16,7 @@ namespace {
 
 const QColor kProblemRed(210, 20, 20);
 const QColor kFileProblemOrange(230, 120, 0);
+const QColor kFailedGrey(150, 150, 155, 220);
 
 double insetOf(const GridLayout &layout)
 {
@@ -55,18 +57,19 @@ void paintModules(QPainter &painter, const GridLayout &layout, const EditorScene
     for (const auto &[cell, orientation] : *scene.cells) { // reading order: GridCell sorts by row, then column
         ++id;
         const QRectF rect = layout.cellRect(cell).adjusted(inset, inset, -inset, -inset);
-        paintModule(painter, rect, orientation, id);
+        paintModule(painter, rect, orientation, id, false);
+        const bool failed = scene.failures && scene.failures->failures().count(id);
         if (scene.stray && scene.stray->count(cell)) {
             // Not part of the largest piece: red outline and hatch.
             painter.setPen(QPen(kProblemRed, std::max(2.0, layout.cell() * 0.06)));
             painter.setBrush(QBrush(QColor(210, 20, 20, 170), Qt::BDiagPattern));
             painter.drawRoundedRect(rect.adjusted(-inset / 2, -inset / 2, inset / 2, inset / 2), 4, 4);
         }
-        if (scene.failures && scene.failures->failures().count(id)) {
+        if (failed) {
             // As in the 3D view: the colour goes grey and the module is
             // crossed out, so no failed module passes for a healthy red one.
             painter.setPen(Qt::NoPen);
-            painter.setBrush(QColor(150, 150, 155, 220));
+            painter.setBrush(kFailedGrey);
             painter.drawRoundedRect(rect, 4, 4);
             painter.setBrush(QBrush(QColor(60, 60, 60, 140), Qt::BDiagPattern));
             painter.drawRoundedRect(rect, 4, 4);
@@ -76,6 +79,8 @@ void paintModules(QPainter &painter, const GridLayout &layout, const EditorScene
             painter.drawLine(cross.topLeft(), cross.bottomRight());
             painter.drawLine(cross.topRight(), cross.bottomLeft());
         }
+        // Last, so the marks above never hide which module this is.
+        paintModuleNumber(painter, rect, orientation, id, failed ? kFailedGrey : moduleColor(id));
     }
     if (!scene.fileProblems)
         return;
@@ -131,6 +136,11 @@ void paintLegend(QPainter &painter, const QRectF &area, const QPalette &palette)
 }
 
 } // namespace
+
+double moduleSquareSide(const GridLayout &layout)
+{
+    return layout.cell() - 2 * insetOf(layout);
+}
 
 void paintEditorGrid(QPainter &painter, const QRectF &area, const GridLayout &layout, const EditorScene &scene,
                      const QPalette &palette)

@@ -26,6 +26,9 @@ struct EditorScene
     bool preview = true;                                // show what a click would do
 };
 
+// The side of a module's square in a cell of the layout (a cell less its inset).
+double moduleSquareSide(const GridLayout &layout);
+
 // Paints the grid: the frame's cells (greyed where a module would break the
 // size limit), the modules numbered in reading order, problem marks,
 // failure marks, the cursor with a preview of the brush, and the axes.

@@ -2,6 +2,7 @@
 
 #include "modulepalette.h"
 
+#include <QFontMetricsF>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -10,7 +11,7 @@
 
 namespace loco {
 
-void paintModule(QPainter &painter, const QRectF &rect, Orientation orientation, int id)
+void paintModule(QPainter &painter, const QRectF &rect, Orientation orientation, int id, bool numbered)
 {
     painter.save();
     const QColor fill = id > 0 ? moduleColor(id) : QColor(176, 190, 205);
@@ -57,16 +58,52 @@ void paintModule(QPainter &painter, const QRectF &rect, Orientation orientation,
     painter.setBrush(ink);
     painter.drawPath(arrow);
 
-    if (id > 0 && rect.height() >= 14) {
-        QFont font = painter.font();
-        font.setBold(true);
-        font.setPixelSize(std::max(8, static_cast<int>(rect.height() * 0.3)));
-        painter.setFont(font);
-        painter.setPen(Qt::black);
-        // The number sits in the body half, away from the arrow.
-        painter.drawText(rect.translated(-dx * half * 0.45, -dy * half * 0.45), Qt::AlignCenter,
-                         QString::number(id));
+    if (numbered && id > 0)
+        paintModuleNumber(painter, rect, orientation, id, fill);
+    painter.restore();
+}
+
+int moduleNumberPixelSize(double side)
+{
+    const int size = static_cast<int>(side * 0.42);
+    return size >= kMinNumberPixels ? size : 0;
+}
+
+void paintModuleNumber(QPainter &painter, const QRectF &rect, Orientation orientation, int id, const QColor &background)
+{
+    int pixels = moduleNumberPixelSize(std::min(rect.width(), rect.height()));
+    if (pixels == 0)
+        return;
+    const QString text = QString::number(id);
+    QFont font = painter.font();
+    font.setBold(true);
+    font.setPixelSize(pixels);
+    // Two digits beside a head pointing sideways: narrower, never under the minimum.
+    const double room = (columnStep(orientation.head) != 0 ? 0.5 : 0.9) * rect.width();
+    const double wide = QFontMetricsF(font).horizontalAdvance(text);
+    if (wide > room) {
+        pixels = std::max(kMinNumberPixels, static_cast<int>(pixels * room / wide));
+        font.setPixelSize(pixels);
     }
+    // The body half's centre: the number stays clear of the head's arrow.
+    const double half = rect.width() / 2;
+    const QPointF centre = rect.center()
+                           - QPointF(columnStep(orientation.head), rowStep(orientation.head)) * half * 0.5;
+    const bool light = background.lightnessF() < 0.45;
+    const QColor ink = light ? QColor(255, 255, 255) : QColor(20, 20, 20);
+    const QColor halo = light ? QColor(0, 0, 0, 170) : QColor(255, 255, 255, 200);
+    QPainterPath path;
+    path.addText(0, 0, font, text);
+    const QRectF box = path.boundingRect();
+    path.translate(centre - box.center());
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing);
+    painter.setPen(QPen(halo, std::max(2.0, pixels * 0.16), Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+    painter.setBrush(Qt::NoBrush);
+    painter.drawPath(path);
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(ink);
+    painter.drawPath(path);
     painter.restore();
 }
 

@@ -217,6 +217,11 @@ QPoint OrganismEditor::cellCenter(int row, int col) const
     return computeLayout().cellRect({row, col}).center().toPoint();
 }
 
+int OrganismEditor::numberPixelSize() const
+{
+    return moduleNumberPixelSize(moduleSquareSide(computeLayout()));
+}
+
 std::optional<GridCell> OrganismEditor::cellAt(QPointF pos) const
 {
     if (!gridArea().contains(pos))
@@ -314,8 +319,8 @@ void OrganismEditor::updateProblemsLabel()
         // for the shape to come back, and the wave plays meanwhile.
         const int current = m_document->currentGait();
         if (current >= 0 && !m_document->gaitFits(current))
-            lines << tr("The selected gait \u201c%1\u201d was made for another shape; the 3D view plays the %2 "
-                        "until that shape is back.")
+            lines << tr("The selected gait \u201c%1\u201d was made for another shape; the 3D view plays "
+                        "\u201c%2\u201d until that shape is back.")
                          .arg(m_document->gaits()[static_cast<std::size_t>(current)].name, builtInWaveName());
     } else {
         lines << (m_document->cells().empty() ? tr("Empty grid: click a cell to place a module.")

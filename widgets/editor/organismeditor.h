@@ -56,6 +56,10 @@ public:
     // margin cells have rows and columns -1, rows(), ...). For tests and tools.
     QPoint cellCenter(int row, int col) const;
     std::optional<GridCell> cellAt(QPointF pos) const;
+    // The pixel size module numbers are drawn at now (two digits beside a
+    // sideways head may be narrower); 0 when the cells are too small for a
+    // readable number (kMinNumberPixels).
+    int numberPixelSize() const;
     // The cell R, Delete and Space act on: under the mouse, or moved by arrows.
     std::optional<GridCell> currentCell() const { return m_current; }
 

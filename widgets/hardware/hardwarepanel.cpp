@@ -419,7 +419,7 @@ void HardwarePanel::pushCurrentGait()
     const QByteArray bytes = gaitBytes(named.gait);
     m_progress->setRange(0, static_cast<int>(bytes.size()));
     m_progress->setValue(0);
-    setStatus(tr("Pushing “%1” (%2 bytes) to %3…").arg(named.name).arg(bytes.size()).arg(m_client->peerName()));
+    setStatus(tr("Pushing “%1” (%n byte(s)) to %2…", nullptr, static_cast<int>(bytes.size())).arg(named.name).arg(m_client->peerName()));
     m_client->uploadGait(bytes);
     m_lastTold = tr("upload “%1”").arg(named.name);
     // The simulator's run of the same gait is what the telemetry is compared with.

@@ -48,8 +48,8 @@ bool loadHistoryCsv(const QString &path, std::vector<ProgressRecord> &records, Q
             }
             continue;
         }
-        if (cells.size() != static_cast<qsizetype>(column.size()))
-            return located(lineNumber, QCoreApplication::translate("loco::HistoryFile", "expected %1 values, found %2").arg(column.size()).arg(cells.size()));
+        if (const int expected = static_cast<int>(column.size()); cells.size() != expected)
+            return located(lineNumber, QCoreApplication::translate("loco::HistoryFile", "expected %n value(s), found %1", nullptr, expected).arg(cells.size()));
         bool ok = true;
         const auto value = [&](const char *name) {
             const auto it = column.find(QLatin1String(name));

@@ -20,6 +20,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 namespace loco {
@@ -417,7 +418,8 @@ void OptimizerPanel::onProgress(const ProgressRecord &record)
         text = tr("Iteration %1 of %2").arg(record.iteration).arg(budget.iterations);
     } else {
         m_progress->setValue(static_cast<int>(std::min(record.trueEvaluations, budget.evaluations)));
-        text = tr("%1 of %2 true evaluations").arg(record.trueEvaluations).arg(budget.evaluations);
+        text = tr("%1 of %n true evaluation(s)", nullptr, static_cast<int>(std::min<long long>(budget.evaluations, INT_MAX)))
+                   .arg(record.trueEvaluations);
     }
     if (record.remainingSeconds > 0)
         text += tr(" · %1 left").arg(duration(record.remainingSeconds));
@@ -425,7 +427,7 @@ void OptimizerPanel::onProgress(const ProgressRecord &record)
         text = tr("Run %1 of %2 · %3").arg(m_series->finishedCount() + 1).arg(m_series->count()).arg(text);
     m_progress->setFormat(text);
     if (m_job->state() == OptimizationJob::State::Running)
-        showStatus(tr("Best %1 · mean %2 · %3 true, %4 estimated evaluations · %5")
+        showStatus(tr("Best %1 · mean %2 · evaluations: %3 true, %4 estimated · %5")
                        .arg(record.bestFitness, 0, 'g', 5)
                        .arg(record.meanFitness, 0, 'g', 5)
                        .arg(record.trueEvaluations)
@@ -462,9 +464,9 @@ void OptimizerPanel::onFinished(bool completed)
     const int iterations = m_job->history().empty() ? 0 : m_job->history().back().iteration;
     const long long evaluations = m_job->history().empty() ? 0 : m_job->history().back().trueEvaluations;
     if (best && best->fitness) {
-        const QString summary = tr("best fitness %1 after %2 iterations, %3 true evaluations; added as \"%4\"")
+        const QString summary = tr("best fitness %1 after %n iteration(s) (true evaluations: %2); added as \"%3\"",
+                                   nullptr, iterations)
                                     .arg(*best->fitness, 0, 'g', 6)
-                                    .arg(iterations)
                                     .arg(evaluations)
                                     .arg(m_runName);
         if (!m_runFailed) // keep a failure's message

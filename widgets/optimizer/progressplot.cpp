@@ -460,7 +460,7 @@ bool ProgressPlot::showSpreadTip(const QPoint &pos, const QPoint &globalPos)
         QString html = QStringLiteral("<b>%1</b>").arg(s.median->name().toHtmlEscaped());
         if (onGraph && index >= 0 && index < s.median->dataCount()) {
             html += QStringLiteral("<br>")
-                    + tr("%1 true evaluations: median %2, quartiles %3 – %4")
+                    + tr("true evaluations %1: median %2, quartiles %3 – %4")
                           .arg(s.median->data()->at(index)->key)
                           .arg(s.median->data()->at(index)->value, 0, 'g', 5)
                           .arg(s.lower->data()->at(index)->value, 0, 'g', 5)
@@ -504,7 +504,7 @@ bool ProgressPlot::eventFilter(QObject *watched, QEvent *event)
             const auto point = graph->data()->at(index);
             const bool counts = graph->valueAxis() == m_countRect->axis(QCPAxis::atLeft);
             return show(*run, counts ? tr("iteration %1: %2").arg(point->key).arg(point->value)
-                                     : tr("%1 true evaluations: %2").arg(point->key).arg(point->value, 0, 'g', 6));
+                                     : tr("true evaluations %1: %2").arg(point->key).arg(point->value, 0, 'g', 6));
         }
     }
     return QWidget::eventFilter(watched, event); // the plot's own hint

@@ -20,6 +20,12 @@ namespace loco {
 
 namespace {
 
+// The report is in English only (no tr()): "1 run", "2 runs".
+QString counted(long long n, const char *one, const char *many)
+{
+    return QString::number(n) + QLatin1Char(' ') + QLatin1String(n == 1 ? one : many);
+}
+
 QString q(const std::string &text)
 {
     return QString::fromStdString(text);
@@ -159,7 +165,7 @@ bool comparisonSection(const QString &dir, const AnalysisStudy &study, const Ana
         html.subheading(q(g.name));
         QStringList runs;
         for (std::size_t m = 0; m < g.methods.size(); ++m)
-            runs << q(g.methods[m]) + QStringLiteral(": %1 runs").arg(g.runCounts[m]);
+            runs << q(g.methods[m]) + QStringLiteral(": ") + counted(g.runCounts[m], "run", "runs");
         html.paragraph(runs.join(QStringLiteral(", ")) + QStringLiteral("; most true evaluations %1.").arg(g.maxEvaluations));
         ReportFigure boxes{figureName("comparison", g.name + "-boxes"),
                            q(g.name) + QStringLiteral(": best fitness so far binned by true evaluations"), {}};
@@ -196,11 +202,11 @@ bool failuresSection(const QString &dir, const AnalysisFailures &failures, Repor
 {
     html.heading(QStringLiteral("Locomotion under failures (thesis 4.3.3, Figs. 4.11–4.13)"));
     html.paragraph(QStringLiteral(
-        "Each finished run scored its best gait under every scenario of up to %1 modules stuck at zero (failures.csv). "
+        "Each finished run scored its best gait under every scenario of up to %1 stuck at zero (failures.csv). "
         "A column is one CPG and training mode (the run's \"failures\" setting); each dot is one scenario's fitness, "
         "the mean over the column's runs; green is the healthy robot, yellow one failed module, red two (darker: more). "
         "The worst case of a column is the failure scenario with the lowest mean fitness (ringed).")
-                       .arg(failures.maxFailed));
+                       .arg(counted(failures.maxFailed, "module", "modules")));
     for (const std::string &robot : failures.robots) {
         ReportFigure figure{figureName("failures", robot),
                             q(robot) + QStringLiteral(": mean fitness per failure scenario, coloured by failed modules"), {}};

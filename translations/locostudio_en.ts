@@ -1,0 +1,136 @@
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
+<TS version="2.1" language="en" sourcelanguage="en">
+<context>
+    <name>RepeatSeries</name>
+    <message numerus="yes">
+        <source>final best over %n run(s): median %1, quartiles %2 – %3; best %4 (seed %5)</source>
+        <translation>
+            <numerusform>final best over %n run: median %1, quartiles %2 – %3; best %4 (seed %5)</numerusform>
+            <numerusform>final best over %n runs: median %1, quartiles %2 – %3; best %4 (seed %5)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>loco::ClipExportDialog</name>
+    <message numerus="yes">
+        <source>Saved %n frame(s) to %1.</source>
+        <translation>
+            <numerusform>Saved %n frame to %1.</numerusform>
+            <numerusform>Saved %n frames to %1.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>loco::EditorMessages</name>
+    <message numerus="yes">
+        <source>… and %n more (in the tooltip)</source>
+        <translation>
+            <numerusform>… and %n more (in the tooltip)</numerusform>
+            <numerusform>… and %n more (in the tooltip)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>loco::HardwarePanel</name>
+    <message numerus="yes">
+        <source>Pushing “%1” (%n byte(s)) to %2…</source>
+        <translation>
+            <numerusform>Pushing “%1” (%n byte) to %2…</numerusform>
+            <numerusform>Pushing “%1” (%n bytes) to %2…</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>loco::HistoryFile</name>
+    <message numerus="yes">
+        <source>expected %n value(s), found %1</source>
+        <translation>
+            <numerusform>expected %n value, found %1</numerusform>
+            <numerusform>expected %n values, found %1</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>loco::MainWindow</name>
+    <message numerus="yes">
+        <source>The optimizer will train on %n scenario(s).</source>
+        <translation>
+            <numerusform>The optimizer will train on %n scenario.</numerusform>
+            <numerusform>The optimizer will train on %n scenarios.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>loco::OptimizationForm</name>
+    <message numerus="yes">
+        <source>Training on %n scenario(s) from the failure panel: %1</source>
+        <translation>
+            <numerusform>Training on %n scenario from the failure panel: %1</numerusform>
+            <numerusform>Training on %n scenarios from the failure panel: %1</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>loco::OptimizerPanel</name>
+    <message numerus="yes">
+        <source>%1 — %n module(s)</source>
+        <translation>
+            <numerusform>%1 — %n module</numerusform>
+            <numerusform>%1 — %n modules</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 of %n true evaluation(s)</source>
+        <translation>
+            <numerusform>%1 of %n true evaluation</numerusform>
+            <numerusform>%1 of %n true evaluations</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>best fitness %1 after %n iteration(s) (true evaluations: %2); added as &quot;%3&quot;</source>
+        <translation>
+            <numerusform>best fitness %1 after %n iteration (true evaluations: %2); added as &quot;%3&quot;</numerusform>
+            <numerusform>best fitness %1 after %n iterations (true evaluations: %2); added as &quot;%3&quot;</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Done: %n run(s)</source>
+        <translation>
+            <numerusform>Done: %n run</numerusform>
+            <numerusform>Done: %n runs</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Stopped after %n run(s)</source>
+        <translation>
+            <numerusform>Stopped after %n run</numerusform>
+            <numerusform>Stopped after %n runs</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>loco::OrganismEditor</name>
+    <message numerus="yes">
+        <source>Valid robot: %n module(s) in %1×%2 cells.</source>
+        <translation>
+            <numerusform>Valid robot: %n module in %1×%2 cells.</numerusform>
+            <numerusform>Valid robot: %n modules in %1×%2 cells.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… and %n more</numerusform>
+            <numerusform>… and %n more</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Cannot place a module: an organism has at most %n module(s).</source>
+        <translation>
+            <numerusform>Cannot place a module: an organism has at most %n module.</numerusform>
+            <numerusform>Cannot place a module: an organism has at most %n modules.</numerusform>
+        </translation>
+    </message>
+</context>
+</TS>

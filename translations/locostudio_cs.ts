@@ -2938,6 +2938,14 @@ Organismus: %4 (%5)</translation>
         <source>Draw module %1&apos;s path on the ground in its colour, beside the centre&apos;s</source>
         <translation>Kreslit dráhu modulu %1 po zemi v jeho barvě vedle dráhy středu</translation>
     </message>
+    <message>
+        <source>Module &amp;Numbers</source>
+        <translation>Čísla &amp;modulů</translation>
+    </message>
+    <message>
+        <source>Show each module&apos;s number on its cube, as the editor numbers them (N in the 3D view)</source>
+        <translation>Ukázat na každé krychli číslo modulu, jak je čísluje editor (N ve 3D pohledu)</translation>
+    </message>
 </context>
 <context>
     <name>loco::SimulationWorker</name>

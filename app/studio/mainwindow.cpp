@@ -261,7 +261,13 @@ void MainWindow::createMenusAndToolbar()
     m_editMenu->addActions({m_undoAction, m_redoAction});
 
     m_viewMenu = menuBar()->addMenu(QString());
-    m_viewMenu->addActions({m_playAction, m_restartAction, m_resetCameraAction, m_view->measureAction()});
+    m_viewMenu->addActions({m_playAction, m_restartAction, m_resetCameraAction, m_view->measureAction(),
+                            m_view->numbersAction()});
+    // A view preference like the window layout: kept in the settings, never in the project.
+    const QString numbersKey = QStringLiteral("view/moduleNumbers");
+    m_view->setShowModuleNumbers(m_settings.value(numbersKey, true).toBool());
+    connect(m_view->numbersAction(), &QAction::toggled, this,
+            [this, numbersKey](bool on) { m_settings.setValue(numbersKey, on); });
     m_viewMenu->addSeparator();
     m_viewMenu->addAction(m_exportClipAction);
     m_viewMenu->addSeparator();

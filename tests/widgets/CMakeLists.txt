@@ -15,6 +15,12 @@ target_compile_definitions(test_translations PRIVATE
 add_test(NAME gui.translations COMMAND test_translations)
 set_tests_properties(gui.translations PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 120)
 
+add_executable(test_userguide test_userguide.cpp)
+target_link_libraries(test_userguide PRIVATE locostudio_ui Qt6::Test)
+target_compile_definitions(test_userguide PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME gui.userguide COMMAND test_userguide)
+set_tests_properties(gui.userguide PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 120)
+
 # The end-to-end test uses a real X server when xvfb-run is there.
 add_executable(test_endtoend test_endtoend.cpp)
 target_link_libraries(test_endtoend PRIVATE locostudio_ui Qt6::Test)

@@ -130,6 +130,7 @@ private Q_SLOTS:
     void playsDocumentGaitAndOverride();
     void settingsRestartOnlyWhatTheyChange();
     void taskArrowIsDrawn();
+    void moduleNumbersAreDrawnOnTheCubes();
     void playbackBarDrivesTheView();
     void guiThreadStaysResponsive();
     void framesPerSecondAt800x600();
@@ -487,6 +488,50 @@ void TestSimView::taskArrowIsDrawn()
     for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j)
             QVERIFY2(differingPixels(pictures[i], pictures[j]) > 200, qPrintable(QStringLiteral("%1 %2").arg(i).arg(j)));
+}
+
+// Issue 10: each module's number on its cube, on by default, toggled by
+// the view's action (N): the pixels around every module's projected centre
+// change, the rest of the picture does not.
+void TestSimView::moduleNumbersAreDrawnOnTheCubes()
+{
+    Studio s;
+    QVERIFY(s.waitForFrames());
+    s.view->setPlaying(false);
+    QTest::qWait(300);
+    QVERIFY(s.view->showsModuleNumbers());
+    QVERIFY(s.view->numbersAction()->isChecked());
+    QCOMPARE(s.view->numbersAction()->shortcut(), QKeySequence(Qt::Key_N));
+    const QImage with = s.view->grab().toImage();
+    s.view->numbersAction()->trigger();
+    QVERIFY(!s.view->showsModuleNumbers());
+    const QImage without = s.view->grab().toImage();
+    const double dpr = with.devicePixelRatio();
+    const auto near = [&](QPointF p, double radius) {
+        QImage a = with.copy(QRectF((p - QPointF(radius, radius)) * dpr, QSizeF(2 * radius, 2 * radius) * dpr).toRect());
+        QImage b = without.copy(QRectF((p - QPointF(radius, radius)) * dpr, QSizeF(2 * radius, 2 * radius) * dpr).toRect());
+        return differingPixels(a, b);
+    };
+    QRegion numbered;
+    for (int module = 1; module <= 5; ++module) {
+        const auto centre = s.view->moduleScreenPosition(module);
+        QVERIFY(centre);
+        QVERIFY2(near(*centre, 8) > 40, qPrintable(QStringLiteral("module %1").arg(module)));
+        numbered += QRect((*centre - QPointF(30, 30)).toPoint(), QSize(60, 60));
+    }
+    // Away from the modules nothing changed.
+    int elsewhere = 0;
+    for (int y = 0; y < with.height(); ++y)
+        for (int x = 0; x < with.width(); ++x)
+            if (!numbered.contains(QPoint(qRound(x / dpr), qRound(y / dpr))) && with.pixel(x, y) != without.pixel(x, y))
+                ++elsewhere;
+    QCOMPARE(elsewhere, 0);
+    s.view->activateWindow();
+    s.view->setFocus();
+    QVERIFY(QTest::qWaitForWindowActive(s.view.get()));
+    QTest::keyClick(s.view.get(), Qt::Key_N);
+    QVERIFY(s.view->showsModuleNumbers());
+    QCOMPARE(s.view->grab().toImage(), with);
 }
 
 void TestSimView::playbackBarDrivesTheView()

@@ -65,7 +65,7 @@ void paintModule(QPainter &painter, const QRectF &rect, Orientation orientation,
 
 int moduleNumberPixelSize(double side)
 {
-    const int size = static_cast<int>(side * 0.42);
+    const int size = static_cast<int>(side * 0.45);
     return size >= kMinNumberPixels ? size : 0;
 }
 

@@ -24,7 +24,7 @@ void paintModule(QPainter &painter, const QRectF &rect, Orientation orientation,
 // (the 9 pt interface text at 96 dpi), else not drawn at all.
 constexpr int kMinNumberPixels = 12;
 // The pixel size of a module's number in a module square `side` pixels
-// wide: 42 % of it, so it grows with the zoom; 0 when the square cannot
+// wide: 45 % of it, so it grows with the zoom; 0 when the square cannot
 // hold kMinNumberPixels.
 int moduleNumberPixelSize(double side);
 // Draws module `id`'s number in the body half of its square, dark or light

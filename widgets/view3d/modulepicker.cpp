@@ -50,33 +50,60 @@ std::optional<QPointF> ModulePicker::centre(int moduleId) const
     return w;
 }
 
-std::optional<int> ModulePicker::moduleAt(QPointF pos) const
+namespace {
+
+struct Extent
 {
-    if (m_frame.image.isNull())
-        return std::nullopt;
-    const int w = m_frame.image.width(), h = m_frame.image.height();
-    struct Extent
-    {
-        double minX = std::numeric_limits<double>::infinity(), minY = minX;
-        double maxX = -std::numeric_limits<double>::infinity(), maxY = maxX;
-    };
+    double minX = std::numeric_limits<double>::infinity(), minY = minX;
+    double maxX = -std::numeric_limits<double>::infinity(), maxY = maxX;
+
+    bool isEmpty() const { return minX > maxX; }
+    QRectF rect() const { return QRectF(QPointF(minX, minY), QPointF(maxX, maxY)); }
+};
+
+// The projected outlines of the frame's modules (of one module if `only` > 0).
+std::map<int, Extent> extentsOf(const SimFrame &frame, const ModulePicker &picker, int only)
+{
+    const int w = frame.image.width(), h = frame.image.height();
     std::map<int, Extent> extents;
-    for (const BoxSnapshot &box : m_frame.snapshot.boxes) {
+    for (const BoxSnapshot &box : frame.snapshot.boxes) {
+        if (only > 0 && box.moduleId != only)
+            continue;
         Extent &e = extents[box.moduleId];
         for (const auto &corner : boxCorners(box)) {
-            const auto p = m_frame.camera.project(corner, w, h);
+            const auto p = frame.camera.project(corner, w, h);
             if (!p)
                 continue;
-            const QPointF q = toWidget((*p)[0], (*p)[1]);
+            const QPointF q = picker.toWidget((*p)[0], (*p)[1]);
             e.minX = std::min(e.minX, q.x());
             e.maxX = std::max(e.maxX, q.x());
             e.minY = std::min(e.minY, q.y());
             e.maxY = std::max(e.maxY, q.y());
         }
     }
+    return extents;
+}
+
+} // namespace
+
+std::optional<QRectF> ModulePicker::outline(int moduleId) const
+{
+    if (m_frame.image.isNull())
+        return std::nullopt;
+    const auto extents = extentsOf(m_frame, *this, moduleId);
+    const auto it = extents.find(moduleId);
+    if (it == extents.end() || it->second.isEmpty())
+        return std::nullopt;
+    return it->second.rect();
+}
+
+std::optional<int> ModulePicker::moduleAt(QPointF pos) const
+{
+    if (m_frame.image.isNull())
+        return std::nullopt;
     std::optional<int> best;
     double bestDistance = std::numeric_limits<double>::infinity();
-    for (const auto &[id, e] : extents) {
+    for (const auto &[id, e] : extentsOf(m_frame, *this, 0)) {
         if (pos.x() < e.minX - kSlack || pos.x() > e.maxX + kSlack || pos.y() < e.minY - kSlack
             || pos.y() > e.maxY + kSlack)
             continue;

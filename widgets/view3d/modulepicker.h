@@ -3,6 +3,7 @@
 #include "simscene.h"
 
 #include <QPointF>
+#include <QRectF>
 #include <QSizeF>
 
 #include <optional>
@@ -22,6 +23,9 @@ public:
     // The module's centre (the mean of its boxes' centres) in widget
     // coordinates; nullopt when it is outside the widget or behind the eye.
     std::optional<QPointF> centre(int moduleId) const;
+    // The bounding rectangle of the module's projected boxes in widget
+    // coordinates; nullopt when no corner is in front of the eye.
+    std::optional<QRectF> outline(int moduleId) const;
     // Of the modules whose projected outline (bounding rectangle, with a few
     // pixels' slack) holds `pos`, the one whose centre is nearest.
     std::optional<int> moduleAt(QPointF pos) const;

@@ -45,6 +45,7 @@ PlaybackBar::PlaybackBar(SimView *view, QWidget *parent) : QWidget(parent), m_vi
     // narrow enough for the docks beside the view at 1366 pixels.
     button(view->followAction(), Qt::ToolButtonTextOnly);
     button(view->measureAction(), Qt::ToolButtonTextOnly);
+    button(view->numbersAction(), Qt::ToolButtonTextOnly);
     addAction(view->resetCameraAction());
 
     connect(m_speed, &QComboBox::activated, this, [this](int index) {

@@ -346,6 +346,20 @@ void SimView::createActions()
         m_showMeasurements = on;
         update();
     });
+    m_numbersAction = make({QKeySequence(Qt::Key_N)});
+    m_numbersAction->setObjectName(QStringLiteral("moduleNumbersAction"));
+    m_numbersAction->setCheckable(true);
+    m_numbersAction->setChecked(m_showNumbers);
+    connect(m_numbersAction, &QAction::toggled, this, &SimView::setShowModuleNumbers);
+}
+
+void SimView::setShowModuleNumbers(bool show)
+{
+    if (show == m_showNumbers)
+        return;
+    m_showNumbers = show;
+    m_numbersAction->setChecked(show);
+    update();
 }
 
 void SimView::retranslateUi()
@@ -365,6 +379,8 @@ void SimView::retranslateUi()
     m_measureAction->setText(tr("Measure"));
     m_measureAction->setToolTip(tr("Show the centre's trail, the chosen modules' trails (right-click a module) and "
                                    "the distance, heading and Eq. 4.1 read-outs (M)"));
+    m_numbersAction->setText(tr("Module &Numbers"));
+    m_numbersAction->setToolTip(tr("Show each module's number on its cube, as the editor numbers them (N in the 3D view)"));
 }
 
 // --- picking -------------------------------------------------------------------

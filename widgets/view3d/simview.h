@@ -102,6 +102,12 @@ public:
     const LiveMeasurement &measurement() const { return m_measurement; }
     bool showsMeasurements() const { return m_showMeasurements; }
     QAction *resetCameraAction() const { return m_resetCameraAction; }
+    // Each module's number drawn on its cube, as the editor numbers it (N
+    // toggles them; on unless switched off). A view preference: the main
+    // window keeps it in its settings, never in the project.
+    QAction *numbersAction() const { return m_numbersAction; }
+    bool showsModuleNumbers() const { return m_showNumbers; }
+    void setShowModuleNumbers(bool show);
 
     // Best-so-far gait of a running optimization; nullopt returns to the
     // document's gait. Restarts only when the gait differs from the one played.
@@ -171,6 +177,7 @@ private:
     void pan(QPointF delta);
     void paintHud(QPainter &painter) const;
     void paintTrail(QPainter &painter) const;
+    void paintModuleNumbers(QPainter &painter) const;
     void paintMessage(QPainter &painter, const QString &text, bool cover) const;
 
     QPointer<StudioDocument> m_document;
@@ -211,6 +218,8 @@ private:
     QAction *m_followAction = nullptr;
     QAction *m_resetCameraAction = nullptr;
     QAction *m_measureAction = nullptr;
+    QAction *m_numbersAction = nullptr;
+    bool m_showNumbers = true;
     LiveMeasurement m_measurement;
     bool m_showMeasurements = true;
 };

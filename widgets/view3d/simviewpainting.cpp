@@ -31,6 +31,8 @@ void SimView::paintEvent(QPaintEvent *)
         return;
     }
     painter.drawImage(rect(), m_frame.image);
+    if (m_showNumbers)
+        paintModuleNumbers(painter);
     const auto head = paintTaskArrow(painter, m_task, m_frame.snapshot, m_frame.camera, m_frame.image.size(),
                                     [picker = ModulePicker(m_frame, size())](double x, double y) {
                                         return picker.toWidget(x, y);
@@ -89,6 +91,40 @@ void SimView::paintTrail(QPainter &painter) const
         painter.drawPolyline(centre);
         painter.setBrush(QColor(230, 110, 0));
         painter.drawEllipse(centre.front(), 4, 4);
+    }
+    painter.restore();
+}
+
+// Each module's number on a light disc at its projected centre, ringed in
+// its colour: readable over any cube colour, a failed grey one included,
+// and over the ground. The disc grows with the cube on the screen.
+void SimView::paintModuleNumbers(QPainter &painter) const
+{
+    const ModulePicker picker(m_frame, size());
+    int modules = 0;
+    for (const BoxSnapshot &box : m_frame.snapshot.boxes)
+        modules = std::max(modules, box.moduleId);
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing);
+    QFont font = painter.font();
+    font.setBold(true);
+    for (int id = 1; id <= modules; ++id) {
+        const auto centre = picker.centre(id);
+        const auto outline = picker.outline(id);
+        if (!centre || !outline)
+            continue;
+        const double cube = std::min(outline->width(), outline->height());
+        const int pixels = std::clamp(static_cast<int>(cube * 0.22), 11, 17);
+        font.setPixelSize(pixels);
+        const QString text = QString::number(id);
+        const QFontMetricsF fm(font);
+        const double radius = std::max(fm.horizontalAdvance(text), fm.capHeight()) / 2 + pixels * 0.3;
+        painter.setPen(QPen(moduleLineColor(id), std::max(1.5, pixels * 0.12)));
+        painter.setBrush(QColor(255, 255, 255, 215));
+        painter.drawEllipse(*centre, radius, radius);
+        painter.setFont(font);
+        painter.setPen(QColor(20, 20, 20));
+        painter.drawText(QRectF(centre->x() - radius, centre->y() - radius, 2 * radius, 2 * radius), Qt::AlignCenter, text);
     }
     painter.restore();
 }

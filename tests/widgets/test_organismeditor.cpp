@@ -8,6 +8,7 @@
 #include "editor/orientationpalette.h"
 #include "editor/shapelibrary.h"
 #include "document/studiodocument.h"
+#include "document/wavegait.h"
 
 #include "organism/gridfile.h"
 #include "organism/gridwriter.h"
@@ -450,6 +451,25 @@ private Q_SLOTS:
         QVERIFY(s.editor->numberPixelSize() > pixels);
         s.editor->setZoom(kMinNumberPixels / 2.0 / pixels); // cells too small to read a number in
         QCOMPARE(s.editor->numberPixelSize(), 0);
+    }
+
+    // A gait is made for one shape: after an edit the editor says that the
+    // selected gait waits for its shape, and the undo takes the note away.
+    void aGaitOfTheOldShapeIsSaidToWait()
+    {
+        Studio s;
+        QVERIFY(s.exposed());
+        QVERIFY(loadGridIntoDocument(s.doc, robot("snake3.grid"), nullptr));
+        s.doc.setCurrentGait(s.doc.addGait({QStringLiteral("snake3 wave"), travellingWaveGait(*s.doc.organism())}));
+        QVERIFY(!s.editor->problemsText().contains(QStringLiteral("another shape")));
+        s.editor->setBrush(o('>'));
+        s.click(0, 3);
+        QVERIFY(!s.doc.gaitFits(0));
+        QVERIFY2(s.editor->problemsText().contains(QStringLiteral("\u201csnake3 wave\u201d was made for another shape")),
+                 qPrintable(s.editor->problemsText()));
+        s.doc.undoStack()->undo();
+        QVERIFY(s.doc.gaitFits(0));
+        QVERIFY(!s.editor->problemsText().contains(QStringLiteral("another shape")));
     }
 
     void disconnectedIsMarked()

@@ -12,7 +12,7 @@ namespace loco {
 
 namespace {
 
-constexpr int kProblemLines = 4;   // "valid robot" and a gait note, or a few problems
+constexpr int kProblemLines = 3;   // "valid robot" and a gait note, or a few problems
 constexpr int kMinStatusLines = 2;
 
 int wrappedHeight(const QFontMetrics &fm, int width, const QString &text)

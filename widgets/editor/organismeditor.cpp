@@ -235,15 +235,15 @@ QSize OrganismEditor::sizeHint() const
     const int w = std::clamp(f.cols * 48 + 12, 320, 960);
     const int h = std::clamp(f.rows * 48 + 12, 200, 720);
     return {std::max(w, m_palette->sizeHint().width() + 12),
-            h + m_palette->sizeHint().height() + 3 * fontMetrics().height() + 24};
+            h + m_palette->sizeHint().height() + m_messages->sizeHint().height() + 24};
 }
 
 QSize OrganismEditor::minimumSizeHint() const
 {
-    // The palette, the status and help lines, and a grid still big enough to draw on.
+    // The palette, the message lines, and a grid still big enough to draw on.
     constexpr int kMinimumGridHeight = 140;
     return {std::max(240, m_palette->minimumSizeHint().width() + 12),
-            m_palette->minimumSizeHint().height() + 4 * fontMetrics().height() + 24 + kMinimumGridHeight};
+            m_palette->minimumSizeHint().height() + m_messages->sizeHint().height() + 24 + kMinimumGridHeight};
 }
 
 // ---------------------------------------------------------------------------

@@ -2,12 +2,53 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
 <context>
+    <name>FitnessAxes</name>
+    <message numerus="yes">
+        <source>Sum of %1 over %n scenarios</source>
+        <translation>
+            <numerusform>Sum of %1 over %n scenarios</numerusform>
+            <numerusform>Sum of %1 over %n scenarios</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Mean of %1 over %n scenarios</source>
+        <translation>
+            <numerusform>Mean of %1 over %n scenarios</numerusform>
+            <numerusform>Mean of %1 over %n scenarios</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Worst %1 of %n scenarios</source>
+        <translation>
+            <numerusform>Worst %1 of %n scenarios</numerusform>
+            <numerusform>Worst %1 of %n scenarios</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>RepeatSeries</name>
     <message numerus="yes">
         <source>final best over %n run(s): median %1, quartiles %2 – %3; best %4 (seed %5)</source>
         <translation>
             <numerusform>final best over %n run: median %1, quartiles %2 – %3; best %4 (seed %5)</numerusform>
             <numerusform>final best over %n runs: median %1, quartiles %2 – %3; best %4 (seed %5)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>RunStatusText</name>
+    <message numerus="yes">
+        <source>%1 of %n true evaluation(s)</source>
+        <translation>
+            <numerusform>%1 of %n true evaluation</numerusform>
+            <numerusform>%1 of %n true evaluations</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>best fitness %1 after %n iteration(s) (true evaluations: %2)</source>
+        <translation>
+            <numerusform>best fitness %1 after %n iteration (true evaluations: %2)</numerusform>
+            <numerusform>best fitness %1 after %n iterations (true evaluations: %2)</numerusform>
         </translation>
     </message>
 </context>
@@ -78,20 +119,6 @@
         <translation>
             <numerusform>%1 — %n module</numerusform>
             <numerusform>%1 — %n modules</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>%1 of %n true evaluation(s)</source>
-        <translation>
-            <numerusform>%1 of %n true evaluation</numerusform>
-            <numerusform>%1 of %n true evaluations</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
-        <source>best fitness %1 after %n iteration(s) (true evaluations: %2); added as &quot;%3&quot;</source>
-        <translation>
-            <numerusform>best fitness %1 after %n iteration (true evaluations: %2); added as &quot;%3&quot;</numerusform>
-            <numerusform>best fitness %1 after %n iterations (true evaluations: %2); added as &quot;%3&quot;</numerusform>
         </translation>
     </message>
     <message numerus="yes">

@@ -561,7 +561,7 @@ void TestSimView::playbackBarDrivesTheView()
           view->framesPerSecond());
 
     const auto buttons = bar->findChildren<QToolButton *>();
-    QCOMPARE(buttons.size(), 5); // play, step, restart, follow, measure (reset camera: the main toolbar)
+    QCOMPARE(buttons.size(), 6); // play, step, restart, follow, measure, module numbers (reset camera: the main toolbar)
     for (QToolButton *b : buttons)
         QVERIFY(!b->toolTip().isEmpty());
     view->playAction()->trigger();

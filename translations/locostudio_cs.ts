@@ -194,10 +194,6 @@
         <translation>Seznam trénovacích scénářů je prázdný.</translation>
     </message>
     <message>
-        <source>Training scenario &quot;%1&quot; names module %2, but the robot has %3 modules.</source>
-        <translation>Trénovací scénář „%1“ uvádí modul %2, ale robot má %3 modulů.</translation>
-    </message>
-    <message>
         <source>Failure training &quot;%1&quot;: %2</source>
         <translation>Trénování s poruchami „%1“: %2</translation>
     </message>
@@ -269,6 +265,10 @@
         <source>must be none or mirror</source>
         <translation>musí být none nebo mirror</translation>
     </message>
+    <message>
+        <source>Training scenario &quot;%1&quot; names module %2, but the robot has %3 modules.</source>
+        <translation>Trénovací scénář „%1“ uvádí modul %2, ale robot má %3 modulů.</translation>
+    </message>
 </context>
 <context>
     <name>RepeatSeries</name>
@@ -308,24 +308,12 @@
         <translation>Iterace %1 z %2</translation>
     </message>
     <message>
-        <source>%1 of %2 true evaluations</source>
-        <translation>%1 z %2 skutečných vyhodnocení</translation>
-    </message>
-    <message>
         <source> · %1 left</source>
         <translation> · zbývá %1</translation>
     </message>
     <message>
         <source>Run %1 of %2 · %3</source>
         <translation>Běh %1 z %2 · %3</translation>
-    </message>
-    <message>
-        <source>Best %1 · mean %2 · %3 true, %4 estimated evaluations · %5</source>
-        <translation>Nejlepší %1 · průměr %2 · vyhodnocení skutečná: %3, odhadnutá: %4 · %5</translation>
-    </message>
-    <message>
-        <source>best fitness %1 after %2 iterations, %3 true evaluations</source>
-        <translation>nejlepší fitness %1 (iterace: %2, skutečná vyhodnocení: %3)</translation>
     </message>
     <message>
         <source>“%1” updated</source>
@@ -366,6 +354,26 @@
     <message>
         <source>Stopped %1: %2; %3.</source>
         <translation>Zastaveno %1: %2; %3.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 of %n true evaluation(s)</source>
+        <translation>
+            <numerusform>%1 z %n skutečného vyhodnocení</numerusform>
+            <numerusform>%1 z %n skutečných vyhodnocení</numerusform>
+            <numerusform>%1 z %n skutečných vyhodnocení</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Best %1 · mean %2 · evaluations: %3 true, %4 estimated · %5</source>
+        <translation>Nejlepší %1 · průměr %2 · vyhodnocení: skutečná %3, odhadnutá %4 · %5</translation>
+    </message>
+    <message numerus="yes">
+        <source>best fitness %1 after %n iteration(s) (true evaluations: %2)</source>
+        <translation>
+            <numerusform>nejlepší fitness %1 po %n iteraci (skutečná vyhodnocení: %2)</numerusform>
+            <numerusform>nejlepší fitness %1 po %n iteracích (skutečná vyhodnocení: %2)</numerusform>
+            <numerusform>nejlepší fitness %1 po %n iteracích (skutečná vyhodnocení: %2)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -666,6 +674,21 @@
     <message>
         <source>A LocoStudio window did not close normally. Restore its unsaved work on “%1” (%2), last written %3?</source>
         <translation>Okno LocoStudia nebylo řádně ukončeno. Obnovit jeho neuloženou práci na „%1“ (%2), naposledy zapsanou %3?</translation>
+    </message>
+</context>
+<context>
+    <name>loco::EditorMessages</name>
+    <message>
+        <source>Left click: place · right click: erase · drag: paint · R: rotate · Shift+R: pitch/yaw · 1–8: brush, 0: eraser · Ctrl+click: failure · Ctrl+wheel: zoom</source>
+        <translation>Levé tlačítko: umístit · pravé tlačítko: smazat · tažení: kreslit · R: otočit · Shift+R: klopení/zatáčení · 1–8: štětec, 0: guma · Ctrl+klik: porucha · Ctrl+kolečko: přiblížení</translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more (in the tooltip)</source>
+        <translation>
+            <numerusform>… a %n další (celé v bublinové nápovědě)</numerusform>
+            <numerusform>… a %n další (celé v bublinové nápovědě)</numerusform>
+            <numerusform>… a %n dalších (celé v bublinové nápovědě)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1172,10 +1195,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Připojeno k %1.</translation>
     </message>
     <message>
-        <source>Pushing “%1” (%2 bytes) to %3…</source>
-        <translation>Odesílání chůze „%1“ (bajtů: %2) do %3…</translation>
-    </message>
-    <message>
         <source>Could not simulate the gait for comparison: %1</source>
         <translation>Chůzi nelze pro porovnání simulovat: %1</translation>
     </message>
@@ -1431,16 +1450,20 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>P&amp;air…</source>
         <translation>Spá&amp;rovat…</translation>
     </message>
+    <message numerus="yes">
+        <source>Pushing “%1” (%n byte(s)) to %2…</source>
+        <translation>
+            <numerusform>Odesílání chůze „%1“ (%n bajt) do %2…</numerusform>
+            <numerusform>Odesílání chůze „%1“ (%n bajty) do %2…</numerusform>
+            <numerusform>Odesílání chůze „%1“ (%n bajtů) do %2…</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>loco::HistoryFile</name>
     <message>
         <source>not a history CSV: the header has no &quot;%1&quot; column</source>
         <translation>nejde o CSV s historií: hlavička nemá sloupec „%1“</translation>
-    </message>
-    <message>
-        <source>expected %1 values, found %2</source>
-        <translation>očekávaný počet hodnot %1, nalezeno %2</translation>
     </message>
     <message>
         <source>a value is not a number</source>
@@ -1457,6 +1480,14 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>corrupt checkpoint: a history entry is not an object</source>
         <translation>poškozený kontrolní bod: položka historie není objekt</translation>
+    </message>
+    <message numerus="yes">
+        <source>expected %n value(s), found %1</source>
+        <translation>
+            <numerusform>očekávána %n hodnota, nalezeno %1</numerusform>
+            <numerusform>očekávány %n hodnoty, nalezeno %1</numerusform>
+            <numerusform>očekáváno %n hodnot, nalezeno %1</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2357,10 +2388,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Žádný dokument.</translation>
     </message>
     <message>
-        <source>Valid robot: %1 modules in %2×%3 cells.</source>
-        <translation>Platný robot: počet modulů %1 na ploše %2×%3 buněk.</translation>
-    </message>
-    <message>
         <source>Empty grid: click a cell to place a module.</source>
         <translation>Prázdná mřížka: kliknutím na buňku umístíte modul.</translation>
     </message>
@@ -2373,10 +2400,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Problémy v souboru, načteno jako koncept:</translation>
     </message>
     <message>
-        <source>… and %1 more</source>
-        <translation>… a dalších %1</translation>
-    </message>
-    <message>
         <source>Organism editor</source>
         <translation>Editor organismu</translation>
     </message>
@@ -2387,10 +2410,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Editor status</source>
         <translation>Stav editoru</translation>
-    </message>
-    <message>
-        <source>Cannot place a module: an organism has at most %1 modules.</source>
-        <translation>Modul nelze umístit: organismus může mít nejvýše %1 modulů.</translation>
     </message>
     <message>
         <source>Cannot place a module there: an organism spans at most %1×%2 cells.</source>
@@ -2441,16 +2460,40 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Zde je v souboru problém (viz zprávy pod mřížkou).</translation>
     </message>
     <message>
-        <source>Left click: place · right click: erase · drag: paint · R: rotate · Shift+R: pitch/yaw · 1–8: brush, 0: eraser · Ctrl+click: failure · Ctrl+wheel: zoom</source>
-        <translation>Levé tlačítko: umístit · pravé tlačítko: smazat · tažení: kreslit · R: otočit · Shift+R: klopení/zatáčení · 1–8: štětec, 0: guma · Ctrl+klik: porucha · Ctrl+kolečko: přiblížení</translation>
-    </message>
-    <message>
         <source>Modules renumbered (they count in reading order): %1. Failures moved with their modules.</source>
         <translation>Moduly přečíslovány (číslují se v pořadí čtení): %1. Poruchy se přesunuly se svými moduly.</translation>
     </message>
     <message>
         <source>Modules renumbered (they count in reading order): %1.</source>
         <translation>Moduly přečíslovány (číslují se v pořadí čtení): %1.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Valid robot: %n module(s) in %1×%2 cells.</source>
+        <translation>
+            <numerusform>Platný robot: %n modul na ploše %1×%2 buněk.</numerusform>
+            <numerusform>Platný robot: %n moduly na ploše %1×%2 buněk.</numerusform>
+            <numerusform>Platný robot: %n modulů na ploše %1×%2 buněk.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The selected gait “%1” was made for another shape; the 3D view plays “%2” until that shape is back.</source>
+        <translation>Vybraná chůze „%1“ byla vytvořena pro jiný tvar; 3D pohled přehrává „%2“, dokud se tento tvar nevrátí.</translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… a %n další</numerusform>
+            <numerusform>… a %n další</numerusform>
+            <numerusform>… a %n dalších</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Cannot place a module: an organism has at most %n module(s).</source>
+        <translation>
+            <numerusform>Modul nelze umístit: organismus může mít nejvýše %n modul.</numerusform>
+            <numerusform>Modul nelze umístit: organismus může mít nejvýše %n moduly.</numerusform>
+            <numerusform>Modul nelze umístit: organismus může mít nejvýše %n modulů.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2732,10 +2775,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>iterace %1: %2</translation>
     </message>
     <message>
-        <source>%1 true evaluations: %2</source>
-        <translation>skutečná vyhodnocení %1: %2</translation>
-    </message>
-    <message>
         <source>Iteration · solid: true, dashed: estimated</source>
         <translation>Iterace · plná: skutečná, čárkovaná: odhadnutá</translation>
     </message>
@@ -2748,8 +2787,12 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>%1: medián a pás kvartilů (běhů: %2)</translation>
     </message>
     <message>
-        <source>%1 true evaluations: median %2, quartiles %3 – %4</source>
-        <translation>%1 skutečných hodnocení: medián %2, kvartily %3 – %4</translation>
+        <source>true evaluations %1: median %2, quartiles %3 – %4</source>
+        <translation>skutečná vyhodnocení %1: medián %2, kvartily %3 – %4</translation>
+    </message>
+    <message>
+        <source>true evaluations %1: %2</source>
+        <translation>skutečná vyhodnocení %1: %2</translation>
     </message>
 </context>
 <context>
@@ -3206,6 +3249,14 @@ Organismus: %4 (%5)</translation>
     <message>
         <source>Draw module %1&apos;s path on the ground in its colour, beside the centre&apos;s</source>
         <translation>Kreslit dráhu modulu %1 po zemi v jeho barvě vedle dráhy středu</translation>
+    </message>
+    <message>
+        <source>Module &amp;Numbers</source>
+        <translation>Čísla &amp;modulů</translation>
+    </message>
+    <message>
+        <source>Show each module&apos;s number on its cube, as the editor numbers them (N in the 3D view)</source>
+        <translation>Ukázat na každé krychli číslo modulu, jak je čísluje editor (N ve 3D pohledu)</translation>
     </message>
 </context>
 <context>

@@ -4,9 +4,11 @@
 // shape library.
 #include "document/griddraft.h"
 #include "editor/organismeditor.h"
+#include "editor/modulepainter.h"
 #include "editor/orientationpalette.h"
 #include "editor/shapelibrary.h"
 #include "document/studiodocument.h"
+#include "document/wavegait.h"
 
 #include "organism/gridfile.h"
 #include "organism/gridwriter.h"
@@ -14,6 +16,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QFile>
+#include <QLabel>
 #include <QLayout>
 #include <QMouseEvent>
 #include <QRandomGenerator>
@@ -25,6 +28,7 @@
 #include <algorithm>
 #include <climits>
 #include <memory>
+#include <tuple>
 
 using namespace loco;
 
@@ -101,6 +105,15 @@ void drag(QWidget &w, const QList<QPoint> &points, Qt::MouseButton button = Qt::
     for (qsizetype i = 1; i < points.size(); ++i)
         sendMouse(w, QEvent::MouseMove, points[i], Qt::NoButton, button);
     QTest::mouseRelease(&w, button, Qt::NoModifier, points.back());
+}
+
+// The editor's message lines, by the names a screen reader says.
+QLabel *labelNamed(const QWidget &editor, const QString &accessibleName)
+{
+    for (QLabel *label : editor.findChildren<QLabel *>())
+        if (label->accessibleName() == accessibleName)
+            return label;
+    return nullptr;
 }
 
 bool writeFile(const QString &path, const QByteArray &bytes)
@@ -367,6 +380,96 @@ private Q_SLOTS:
         s.click(1, 2);
         QCOMPARE(shape(s.doc), QStringLiteral("^\n>>"));
         QVERIFY(s.doc.failures().isHealthy());
+    }
+
+    // Issue 8: an insert that renumbers modules, then undo. The grid keeps
+    // its cell size and place, the message lines keep their height, and
+    // the renumbering note describes what the undo did, not the insert.
+    void layoutStaysStillThroughUndo()
+    {
+        Studio s(QSize(340, 560)); // about the Organism dock's default size
+        QVERIFY(s.exposed());
+        QVERIFY(loadGridIntoDocument(s.doc, robot("quadruped.grid"), nullptr));
+        s.editor->layout()->activate();
+        auto *status = labelNamed(*s.editor, QStringLiteral("Editor status"));
+        auto *problems = labelNamed(*s.editor, QStringLiteral("Validation messages"));
+        QVERIFY(status && problems);
+        const auto still = [&] {
+            s.editor->layout()->activate(); // as the event loop would after a change
+            return std::tuple(s.editor->cellCenter(0, 0), s.editor->cellCenter(0, 1).x() - s.editor->cellCenter(0, 0).x(),
+                              status->height(), problems->height());
+        };
+        const auto before = still();
+        // Between the legs of the third row: module 6 becomes 7, and on.
+        s.editor->setBrush(o('^'));
+        s.click(2, 1);
+        QCOMPARE(s.doc.cells().size(), std::size_t(17));
+        QVERIFY2(s.editor->statusText().contains(QStringLiteral("6\u21927")), qPrintable(s.editor->statusText()));
+        const auto inserted = still();
+        QCOMPARE(inserted, before);
+        s.doc.undoStack()->undo();
+        QCOMPARE(s.doc.cells().size(), std::size_t(16));
+        QCOMPARE(still(), inserted);
+        QVERIFY2(!s.editor->statusText().contains(QStringLiteral("6\u21927")), qPrintable(s.editor->statusText()));
+        QVERIFY2(s.editor->statusText().contains(QStringLiteral("7\u21926")), qPrintable(s.editor->statusText()));
+        s.doc.undoStack()->redo();
+        QCOMPARE(still(), inserted);
+        QVERIFY2(s.editor->statusText().contains(QStringLiteral("6\u21927")), qPrintable(s.editor->statusText()));
+        // An undo at the top edge moves every cell: the drawing moves with them.
+        s.click(-1, 0);
+        QCOMPARE(s.editor->cellAt(std::get<0>(inserted)), std::optional(GridCell{1, 0}));
+        const QPoint spine = s.editor->cellCenter(4, 0);
+        s.doc.undoStack()->undo();
+        QCOMPARE(s.editor->cellCenter(3, 0), spine);
+        QCOMPARE(still(), inserted);
+    }
+
+    // Issue 10: numbers large enough to read at the size the Organism dock
+    // starts with (16 px and more; never under kMinNumberPixels), growing
+    // with the zoom, and drawn dark on the pastel module colours.
+    void moduleNumbersAreReadable()
+    {
+        Studio s(QSize(340, 560));
+        QVERIFY(s.exposed());
+        QVERIFY(loadGridIntoDocument(s.doc, robot("snake5.grid"), nullptr));
+        s.editor->layout()->activate();
+        const int pixels = s.editor->numberPixelSize();
+        QVERIFY2(pixels >= 16, qPrintable(QString::number(pixels)));
+        // The glyph drawn in module 3's body half is about that tall.
+        const QImage picture = s.editor->grab().toImage();
+        const QPoint centre = s.editor->cellCenter(0, 2);
+        const int cell = s.editor->cellCenter(0, 3).x() - centre.x();
+        int top = INT_MAX, bottom = INT_MIN;
+        for (int y = centre.y() - cell / 2; y < centre.y() + cell / 2; ++y)
+            for (int x = centre.x() - cell / 2; x < centre.x(); ++x) // snake5 heads east: the body is west
+                if (QColor(picture.pixel(x, y)).lightnessF() < 0.2) {
+                    top = std::min(top, y);
+                    bottom = std::max(bottom, y);
+                }
+        QVERIFY2(bottom - top + 1 >= pixels * 6 / 10, qPrintable(QStringLiteral("%1 px").arg(bottom - top + 1)));
+        s.editor->setZoom(2);
+        QVERIFY(s.editor->numberPixelSize() > pixels);
+        s.editor->setZoom(kMinNumberPixels / 2.0 / pixels); // cells too small to read a number in
+        QCOMPARE(s.editor->numberPixelSize(), 0);
+    }
+
+    // A gait is made for one shape: after an edit the editor says that the
+    // selected gait waits for its shape, and the undo takes the note away.
+    void aGaitOfTheOldShapeIsSaidToWait()
+    {
+        Studio s;
+        QVERIFY(s.exposed());
+        QVERIFY(loadGridIntoDocument(s.doc, robot("snake3.grid"), nullptr));
+        s.doc.setCurrentGait(s.doc.addGait({QStringLiteral("snake3 wave"), travellingWaveGait(*s.doc.organism())}));
+        QVERIFY(!s.editor->problemsText().contains(QStringLiteral("another shape")));
+        s.editor->setBrush(o('>'));
+        s.click(0, 3);
+        QVERIFY(!s.doc.gaitFits(0));
+        QVERIFY2(s.editor->problemsText().contains(QStringLiteral("\u201csnake3 wave\u201d was made for another shape")),
+                 qPrintable(s.editor->problemsText()));
+        s.doc.undoStack()->undo();
+        QVERIFY(s.doc.gaitFits(0));
+        QVERIFY(!s.editor->problemsText().contains(QStringLiteral("another shape")));
     }
 
     void disconnectedIsMarked()

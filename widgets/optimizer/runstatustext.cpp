@@ -3,6 +3,7 @@
 #include "repeatseries.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 namespace loco {
@@ -23,7 +24,8 @@ QString RunStatusText::progress(const ProgressRecord &record, const RunBudget &b
 {
     QString text = budget.iterations > 0
                        ? tr("Iteration %1 of %2").arg(record.iteration).arg(budget.iterations)
-                       : tr("%1 of %2 true evaluations").arg(record.trueEvaluations).arg(budget.evaluations);
+                       : tr("%1 of %n true evaluation(s)", nullptr, static_cast<int>(std::min<long long>(budget.evaluations, INT_MAX)))
+                             .arg(record.trueEvaluations);
     if (record.remainingSeconds > 0)
         text += tr(" · %1 left").arg(duration(record.remainingSeconds));
     if (series)
@@ -33,7 +35,7 @@ QString RunStatusText::progress(const ProgressRecord &record, const RunBudget &b
 
 QString RunStatusText::running(const ProgressRecord &record)
 {
-    return tr("Best %1 · mean %2 · %3 true, %4 estimated evaluations · %5")
+    return tr("Best %1 · mean %2 · evaluations: %3 true, %4 estimated · %5")
         .arg(record.bestFitness, 0, 'g', 5)
         .arg(record.meanFitness, 0, 'g', 5)
         .arg(record.trueEvaluations)
@@ -44,9 +46,8 @@ QString RunStatusText::running(const ProgressRecord &record)
 QString RunStatusText::runEnded(bool completed, bool continuable, bool updated, double bestFitness, int iterations,
                                 long long evaluations, const QString &name)
 {
-    const QString summary = tr("best fitness %1 after %2 iterations, %3 true evaluations")
+    const QString summary = tr("best fitness %1 after %n iteration(s) (true evaluations: %2)", nullptr, iterations)
                                 .arg(bestFitness, 0, 'g', 6)
-                                .arg(iterations)
                                 .arg(evaluations);
     const QString result = updated ? tr("“%1” updated").arg(name) : tr("added as “%1”").arg(name);
     return completed     ? tr("Finished: %1; %2.").arg(summary, result)

@@ -61,8 +61,16 @@ int runPair(const QStringList &arguments)
         link.finish(Success);
     });
     QObject::connect(&link.client(), &RobotClient::commandNacked,
-                     [&](MessageType type, NackReason, const QString &message) {
-                         if (type == MessageType::AuthCheck)
+                     [&](MessageType type, NackReason reason, const QString &message) {
+                         if (type != MessageType::AuthCheck)
+                             return;
+                         // The robot checked the code and it does not hold: say that, not how.
+                         if (reason == NackReason::BadSignature)
+                             link.fail(QStringLiteral("wrong code: %1 did not accept this pairing code; enter the "
+                                                      "code the robot printed when its key was made (nothing stored)")
+                                           .arg(link.client().peerName()),
+                                       BadInput);
+                         else
                              link.fail(QStringLiteral("%1 refused the pairing code: %2")
                                            .arg(link.client().peerName(), message),
                                        BadInput);

@@ -4,5 +4,6 @@ add_executable(loco-robotd
   main.cpp
   robotemulator.h robotemulator.cpp
   faultinjector.h faultinjector.cpp
+  refusallog.h refusallog.cpp
 )
 target_link_libraries(loco-robotd PRIVATE loco_core Qt6::Network Qt6::SerialPort)

@@ -17,7 +17,8 @@ constexpr int kMaxCatchUp = 20;
 RobotEmulator::RobotEmulator(RobotIdentity identity, const SimConfig &config, const FaultSettings &faults,
                              bool verbose, QObject *parent)
     : QObject(parent), m_session(identity), m_sim(identity.organism, config, identity.failuresAtStart),
-      m_faults(faults), m_verbose(verbose)
+      m_faults(faults), m_verbose(verbose),
+      m_refusals([this](const std::string &line) { log(QString::fromStdString(line)); })
 {
     m_session.setFailures(identity.failuresAtStart);
     m_lastFailures = identity.failuresAtStart;
@@ -65,6 +66,7 @@ void RobotEmulator::drop(int id, const QString &reason)
     }
     m_peers.erase(it);
     m_session.peerDisconnected(id, nowUs());
+    m_refusals.peerGone(id, nowUs());
     log(QStringLiteral("peer %1 gone: %2").arg(id).arg(reason));
 }
 
@@ -123,8 +125,8 @@ void RobotEmulator::process(int id, const DecodeEvent &event)
         log(QStringLiteral("peer %1: damaged frame").arg(id));
     for (const Frame &reply : m_session.handle(id, event, nowUs()))
         send(id, reply);
-    for (const std::string &refused : m_session.takeSecurityEvents())
-        log(QStringLiteral("refused: %1").arg(QString::fromStdString(refused)));
+    for (const SecurityEvent &refused : m_session.takeSecurityEvents())
+        m_refusals.refused(refused, nowUs());
     if (m_session.gaitHash() != m_lastGait) {
         m_lastGait = m_session.gaitHash();
         log(QStringLiteral("gait committed %1").arg(QString::fromStdString(m_lastGait)));
@@ -181,6 +183,7 @@ void RobotEmulator::tick()
     }
     for (const auto &[peer, frame] : m_session.telemetryDue(now))
         send(peer, frame);
+    m_refusals.flush(now);
 }
 
 } // namespace loco

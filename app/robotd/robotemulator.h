@@ -1,6 +1,7 @@
 #pragma once
 
 #include "faultinjector.h"
+#include "refusallog.h"
 
 #include "hardware/framedecoder.h"
 #include "hardware/linklistener.h"
@@ -53,6 +54,7 @@ private:
     SteppingSession m_sim;
     FaultInjector m_faults;
     bool m_verbose;
+    RefusalLog m_refusals;
     LinkListener m_listener;
     std::map<int, std::unique_ptr<Peer>> m_peers;
     int m_nextPeer = 1;

@@ -35,15 +35,19 @@ std::optional<LinkGuard::Refusal> LinkGuard::verify(int peer, const Frame &frame
     const char *what = messageTypeName(frame.messageType());
     if (!frame.isSigned)
         return Refusal{NackReason::SignatureRequired,
-                       std::string("unsigned ") + what + ": this robot takes commands only from paired studios (loco pair URL)"};
+                       std::string("unsigned ") + what + ": this robot takes commands only from paired studios"};
     const auto session = m_sessions.find(peer);
     if (session == m_sessions.end())
         return Refusal{NackReason::SignatureRequired, std::string(what) + " before hello: no session to sign for"};
-    if (!m_key->verify(frame, session->second.nonce))
+    if (!m_key->verify(frame, session->second.nonce)) {
+        // An auth-check is a pairing code being tried: say so plainly.
+        if (frame.messageType() == MessageType::AuthCheck)
+            return Refusal{NackReason::BadSignature, "wrong pairing code: the auth-check is not signed with this robot's key"};
         return Refusal{NackReason::BadSignature,
                        std::string("bad signature on ") + what +
                            ": not signed with this robot's key for this session (damaged, replayed from another "
                            "session, or the studio's pairing is stale)"};
+    }
     return std::nullopt;
 }
 

@@ -41,7 +41,7 @@ RobotClient::RobotClient(QObject *parent) : QObject(parent)
     m_commandTimer.setSingleShot(true);
     connect(&m_commandTimer, &QTimer::timeout, this, &RobotClient::onTimeout);
     connect(&m_heartbeatTimer, &QTimer::timeout, this, [this] {
-        if (m_ready && m_heartbeats)
+        if (m_ready && m_heartbeats && robotTakesCommands())
             sendNow(encodeMessage(Heartbeat{std::uint64_t(m_clientClock.nsecsElapsed() / 1000)}, m_seq++));
     });
     m_estopTimer.setSingleShot(true);
@@ -216,6 +216,7 @@ void RobotClient::onFrame(const Frame &frame)
         m_hello = std::move(*h);
         // A new session: its own nonce, counters from the start.
         m_counter = 0;
+        m_leaseRefused = false;
         m_key.reset();
         if (m_hello.signaturesRequired)
             m_key = m_explicitKey ? m_explicitKey : m_store.key(m_hello.robotId);
@@ -256,6 +257,13 @@ void RobotClient::onFrame(const Frame &frame)
     }
     case MessageType::Nack: {
         const auto n = decodeNack(frame);
+        if (n && (!head || n->inReplyTo != head->frame.seq) &&
+            (n->reason == NackReason::BadSignature || n->reason == NackReason::SignatureRequired)) {
+            // A heartbeat refused: the key we hold is not the robot's (a
+            // stale pairing). Sending more would only fill the robot's log.
+            m_leaseRefused = true;
+            return;
+        }
         if (!n || !head || n->inReplyTo != head->frame.seq)
             return;
         if (n->reason == NackReason::CorruptFrame) {
@@ -352,6 +360,8 @@ void RobotClient::finishHead(bool ok, NackReason reason, const QString &message)
     }
     if (type == MessageType::AuthCheck)
         m_keyBeforePairing.reset();
+    if (type == MessageType::AuthCheck && ok)
+        m_leaseRefused = false; // the key holds now
     if (head.upload) {
         if (!ok) {
             const bool timedOut = message.startsWith(QLatin1String("no answer"));
@@ -501,7 +511,7 @@ void RobotClient::sendEmergencyCopies()
 
 void RobotClient::sendSetpoints(std::span<const double> targets)
 {
-    if (!m_ready)
+    if (!m_ready || !robotTakesCommands())
         return;
     Setpoints s;
     s.streamSeq = ++m_streamSeq;
@@ -521,6 +531,17 @@ void RobotClient::sendNow(Frame frame)
     signIfNeeded(frame); // heartbeats and setpoints; requests were signed in transmit()
     if (m_transport && m_transport->isOpen())
         m_transport->write(toBytes(frame));
+}
+
+bool RobotClient::robotTakesCommands() const
+{
+    if (!m_hello.signaturesRequired)
+        return true;
+    if (m_leaseRefused)
+        return false;
+    // A first pairing being checked: its key is only a guess until the robot acks it.
+    const bool guessing = m_keyBeforePairing && !m_keyBeforePairing->key;
+    return m_key.has_value() && !guessing;
 }
 
 void RobotClient::pair(const LinkKey &key)

@@ -22,7 +22,8 @@ class Transport;
 // blocks, reports through signals. Commands queue and go one at a time,
 // each retransmitted until acknowledged; a lost link is reopened with
 // backoff and an interrupted upload starts over (the robot discards partial
-// uploads). Heartbeats go out automatically while connected.
+// uploads). Heartbeats go out automatically while connected, if the robot
+// takes them (robotTakesCommands()).
 class RobotClient final : public QObject
 {
     Q_OBJECT
@@ -53,6 +54,12 @@ public:
     bool robotIsUnpaired() const { return m_ready && !m_hello.signaturesRequired; }
     // The robot wants signed frames and this client has no key for it.
     bool pairingMissing() const { return m_ready && m_hello.signaturesRequired && !m_key; }
+    // Frames that must be signed would be accepted: the robot is unpaired,
+    // or this client holds a key it has not just begun to check and the
+    // robot has not refused (a stale pairing). Heartbeats and setpoints go
+    // only then: a heartbeat is a controller's lease, and an observer
+    // without the key could hold none (the robot would refuse and log each).
+    bool robotTakesCommands() const;
     // Sends a signed auth-check (commandAcked(AuthCheck) when the key is right).
     void checkPairing();
     // Pairs this session: signs from now on with `key` and checks it with an
@@ -149,6 +156,7 @@ private:
     std::optional<LinkKey> m_explicitKey;
     std::optional<LinkKey> m_key;   // the key of this session's robot, when it wants signatures
     std::uint64_t m_counter = 0;    // of this session's signed frames
+    bool m_leaseRefused = false;    // the robot refused a heartbeat's signature this session
     struct KeysBeforePairing
     {
         std::optional<LinkKey> explicitKey, key;

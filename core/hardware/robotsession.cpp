@@ -32,6 +32,11 @@ bool isRequest(MessageType t)
 
 } // namespace
 
+std::string SecurityEvent::toString() const
+{
+    return "peer " + std::to_string(peer) + " (" + (client.empty() ? "no hello" : client) + "): " + message;
+}
+
 RobotSession::RobotSession(RobotIdentity identity)
     : m_identity(std::move(identity)), m_moduleCount(m_identity.organism.moduleCount()),
       m_guard(m_identity.key), m_limiter(m_moduleCount, m_identity.hingeLimit, m_identity.maxSlew),
@@ -170,8 +175,7 @@ std::optional<std::vector<Frame>> RobotSession::refuse(int peer, Peer &p, const 
 {
     if (!why)
         return std::nullopt;
-    m_securityEvents.push_back("peer " + std::to_string(peer) + " (" + (p.client.empty() ? "no hello" : p.client) +
-                               "): " + why->message);
+    m_securityEvents.push_back(SecurityEvent{peer, p.client, frame.messageType(), why->reason, why->message});
     if (frame.messageType() == MessageType::Setpoints)
         return std::vector<Frame>{}; // not a request: dropped, not answered 50 times a second
     return std::vector<Frame>{nack(p, frame.seq, why->reason, why->message)};

@@ -41,6 +41,18 @@ struct RobotIdentity
     std::optional<LinkKey> key;
 };
 
+// A frame the robot refused, for its log: who sent it, what it was, why.
+struct SecurityEvent
+{
+    int peer = 0;
+    std::string client;   // as the peer's hello-request named it; empty before a hello
+    MessageType type = MessageType::Heartbeat;
+    NackReason reason = NackReason::Malformed;
+    std::string message;  // the nack's message
+    // "peer 3 (alice@lab-pc (loco 0.1.0)): bad signature on start ..."
+    std::string toString() const;
+};
+
 // The robot's side of the protocol without sockets or clocks: frames and
 // time go in, reply frames and motor commands come out. Any number of peers
 // (connections) may talk to it; the one that started a motion controls the
@@ -73,8 +85,8 @@ public:
     // Counts for logs and tests.
     std::uint64_t commitsAccepted() const { return m_commits; }
     std::uint64_t nacksSent() const { return m_nacks; }
-    // Refused frames since the last call ("peer 3: bad signature on start ..."), for the robot's log.
-    std::vector<std::string> takeSecurityEvents() { return std::exchange(m_securityEvents, {}); }
+    // Refused frames since the last call, for the robot's log.
+    std::vector<SecurityEvent> takeSecurityEvents() { return std::exchange(m_securityEvents, {}); }
     const RobotIdentity &identity() const { return m_identity; }
 
 private:
@@ -112,7 +124,7 @@ private:
     std::optional<int> m_motionOwner;
     std::uint64_t m_controlSinceUs = 0;
     LinkGuard m_guard;
-    std::vector<std::string> m_securityEvents;
+    std::vector<SecurityEvent> m_securityEvents;
     UploadAssembler m_upload;
     std::optional<int> m_uploadOwner;
     std::optional<Gait> m_gait;

@@ -8,6 +8,7 @@
 #include "hardware/framedecoder.h"
 #include "hardware/linkkey.h"
 #include "hardware/messages.h"
+#include "hardware/pairingstore.h"
 
 #include <QElapsedTimer>
 #include <QCoreApplication>
@@ -166,6 +167,8 @@ TEST(LinkSecurity, AnUnpairedClientCannotMoveTheRobot)
     LocoRun r = runLoco({QStringLiteral("push"), gait, kTo, robotd.url(), QStringLiteral("--start")});
     EXPECT_NE(r.exitCode, 0);
     EXPECT_TRUE(r.err.contains(QLatin1String("unsigned upload-begin"))) << r.err.toStdString();
+    // The command line says what to do in its own words.
+    EXPECT_TRUE(r.err.contains(QStringLiteral("loco pair %1").arg(robotd.url()))) << r.err.toStdString();
     r = runLoco({QStringLiteral("set-failed"), QStringLiteral("2:limp"), kTo, robotd.url()});
     EXPECT_NE(r.exitCode, 0);
     EXPECT_TRUE(r.err.contains(QLatin1String("paired studios"))) << r.err.toStdString();
@@ -305,6 +308,68 @@ TEST(LinkSecurity, OneControllerAtATimeAndAnyoneCanStopIt)
                  QStringLiteral("0.5")});
     EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
     std::cout << "lease expired " << expiredAfter << " ms after the controller's last frame (timeout 400 ms)" << std::endl;
+}
+
+// A wrong pairing code is called that, in plain words, and nothing is stored.
+TEST(LinkSecurity, AWrongPairingCodeIsSaidToBeWrong)
+{
+    Robotd robotd;
+    ASSERT_TRUE(robotd.start({QStringLiteral("--robot"), robotFile(QStringLiteral("snake5")), QStringLiteral("--listen"),
+                              QStringLiteral("tcp://127.0.0.1:0"), QStringLiteral("--key-file"), robotd.keyFile(),
+                              QStringLiteral("--id"), QStringLiteral("wrong-code-robot")}));
+    const LocoRun r = runLoco({QStringLiteral("pair"), robotd.url(), QStringLiteral("--code"), QString(64, QLatin1Char('7'))});
+    EXPECT_EQ(r.exitCode, 2) << r.err.toStdString();
+    EXPECT_TRUE(r.err.startsWith(QStringLiteral("loco pair: wrong code: %1 did not accept this pairing code").arg(robotd.url())))
+        << r.err.toStdString();
+    for (const char *jargon : {"signature", "replayed", "session", "auth-check"})
+        EXPECT_FALSE(r.err.contains(QLatin1String(jargon))) << jargon << ": " << r.err.toStdString();
+    EXPECT_FALSE(PairingStore().key("wrong-code-robot"));
+    // The robot's log says it too.
+    EXPECT_TRUE(robotd.log().contains(QLatin1String("wrong pairing code"))) << robotd.log().toStdString();
+}
+
+// Watching a keyed robot without its key: telemetry works, the robot's
+// log stays clean (no heartbeats it would refuse), and the command line
+// says how to pair.
+TEST(LinkSecurity, AnUnpairedWatcherSendsNothingTheRobotRefuses)
+{
+    Robotd robotd;
+    ASSERT_TRUE(robotd.start({QStringLiteral("--robot"), robotFile(QStringLiteral("snake5")), QStringLiteral("--listen"),
+                              QStringLiteral("tcp://127.0.0.1:0"), QStringLiteral("--key-file"), robotd.keyFile()}));
+    const LocoRun r = runLoco({QStringLiteral("telemetry"), kTo, robotd.url(), QStringLiteral("--seconds"),
+                               QStringLiteral("2")});
+    EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
+    EXPECT_GT(r.out.count(QLatin1Char('\n')), 10) << r.out.toStdString(); // it did watch
+    EXPECT_TRUE(r.err.contains(QStringLiteral("loco pair %1").arg(robotd.url()))) << r.err.toStdString();
+    EXPECT_FALSE(robotd.log().contains(QLatin1String("refused"))) << robotd.log().toStdString();
+}
+
+// A peer that keeps sending what the robot refuses costs its log one line
+// for the first refusal and one that counts the rest, not a line each.
+TEST(LinkSecurity, RepeatedRefusalsAreLoggedOnceThenCounted)
+{
+    Robotd robotd;
+    ASSERT_TRUE(robotd.start({QStringLiteral("--robot"), robotFile(QStringLiteral("snake5")), QStringLiteral("--listen"),
+                              QStringLiteral("tcp://127.0.0.1:0"), QStringLiteral("--key-file"), robotd.keyFile()}));
+    constexpr int kHeartbeats = 100;
+    {
+        RawClient raw(robotd.url());
+        ASSERT_TRUE(raw.hello());
+        for (int i = 0; i < kHeartbeats; ++i)
+            raw.sendBytes(encodeFrame(encodeMessage(Heartbeat{std::uint64_t(i)}, raw.nextSeq() + std::uint32_t(i))));
+        // Answered after every heartbeat before it was handled.
+        const auto last = raw.request(encodeMessage(TelemetryRequest{0}, raw.nextSeq() + kHeartbeats));
+        ASSERT_TRUE(last && decodeAck(*last));
+    } // gone: the robot writes what it counted
+    QElapsedTimer clock;
+    clock.start();
+    while (!robotd.log().contains(QLatin1String(" gone")) && clock.elapsed() < 5000)
+        QThread::msleep(20);
+    const QStringList refused = robotd.log().split(QLatin1Char('\n')).filter(QLatin1String("refused"));
+    ASSERT_EQ(refused.size(), 2) << robotd.log().toStdString();
+    EXPECT_TRUE(refused[0].contains(QLatin1String("unsigned heartbeat"))) << refused[0].toStdString();
+    EXPECT_TRUE(refused[1].contains(QStringLiteral("%1 more heartbeat frames like it").arg(kHeartbeats - 1)))
+        << refused[1].toStdString();
 }
 
 TEST(LinkSecurity, AnUnpairedRobotListensOnlyOnLoopback)

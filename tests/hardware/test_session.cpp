@@ -284,7 +284,7 @@ TEST(RobotSession, AKeyedRobotFollowsOnlySignedFrames)
     EXPECT_NEAR(h.session.control(h.now, 0.01, h.angles())[0], 0.2, 1e-6);
     const auto events = h.session.takeSecurityEvents();
     ASSERT_EQ(events.size(), 2u);
-    EXPECT_NE(events[1].find("unsigned setpoints"), std::string::npos) << events[1];
+    EXPECT_NE(events[1].toString().find("unsigned setpoints"), std::string::npos) << events[1].toString();
 }
 
 TEST(RobotSession, EmergencyStopFreezesAndNeedsAStopToClear)

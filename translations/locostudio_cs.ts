@@ -1125,6 +1125,22 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>P&amp;air…</source>
         <translation>Spá&amp;rovat…</translation>
     </message>
+    <message>
+        <source>%1 takes commands only from paired studios: choose Pair… and enter the pairing code the robot printed.</source>
+        <translation>%1 přijímá příkazy jen od spárovaných studií: zvolte Spárovat… a zadejte párovací kód, který robot vypsal.</translation>
+    </message>
+    <message>
+        <source>Wrong code: %1 did not accept this pairing code. Enter the code the robot printed when its key was made; nothing was stored.</source>
+        <translation>Chybný kód: %1 tento párovací kód nepřijal. Zadejte kód, který robot vypsal, když vznikal jeho klíč; nic nebylo uloženo.</translation>
+    </message>
+    <message>
+        <source>This robot takes commands only from paired studios: choose Pair… first.</source>
+        <translation>Tento robot přijímá příkazy jen od spárovaných studií: nejprve zvolte Spárovat…</translation>
+    </message>
+    <message>
+        <source>The emergency stop works meanwhile.</source>
+        <translation>Nouzové zastavení mezitím funguje.</translation>
+    </message>
 </context>
 <context>
     <name>loco::HistoryFile</name>

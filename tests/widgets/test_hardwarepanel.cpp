@@ -48,21 +48,24 @@ Organism robot(const char *name)
 }
 
 // One loco-robotd on 127.0.0.1, any free port; killed with the object.
+// Quiet, unless given a file for its log (its stderr).
 class Robotd
 {
 public:
-    explicit Robotd(const char *robotName, const QStringList &extra = {})
+    explicit Robotd(const char *robotName, const QStringList &extra = {}, const QString &logFile = {})
     {
         m_process.setProgram(QStringLiteral(LOCO_ROBOTD));
         m_process.setArguments(QStringList{QStringLiteral("--robot"),
                                            QStringLiteral(LOCO_SOURCE_DIR "/robots/%1.grid").arg(robotName),
-                                           QStringLiteral("--listen"), QStringLiteral("tcp://127.0.0.1:0"),
-                                           QStringLiteral("--quiet")} +
-                               extra +
+                                           QStringLiteral("--listen"), QStringLiteral("tcp://127.0.0.1:0")} +
+                               (logFile.isEmpty() ? QStringList{QStringLiteral("--quiet")} : QStringList()) + extra +
                                // Unpaired unless the test gives the robot a key.
                                (extra.contains(QStringLiteral("--key-file")) ? QStringList()
                                                                               : QStringList{QStringLiteral("--no-key")}));
-        m_process.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+        if (logFile.isEmpty())
+            m_process.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+        else
+            m_process.setStandardErrorFile(logFile); // a file: nobody need read a pipe while the test waits
         m_process.start();
         // It prints "listening URL" once it accepts connections.
         QElapsedTimer clock;
@@ -145,8 +148,10 @@ private Q_SLOTS:
         qputenv("XDG_CONFIG_HOME", m_home.filePath(QStringLiteral("config")).toLocal8Bit());
     }
 
-    // An unpaired robot is named as such; a keyed one refuses the unpaired
-    // studio's push, and Pair… with the code it printed makes the push go.
+    // An unpaired robot is named as such. A keyed one: the studio says to
+    // use Pair… and sends nothing the robot would refuse (Push, Start and
+    // Stop wait for the pairing); a wrong code is called a wrong code; Pair…
+    // with the code the robot printed makes the push go.
     void pairingFromThePanel()
     {
         {
@@ -165,13 +170,25 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(f.panel->isConnected(), kWaitMs);
         QVERIFY2(f.panel->statusText().contains(QLatin1String("only from paired studios")), qPrintable(f.panel->statusText()));
         QVERIFY(f.panel->pairButton()->isEnabled());
+        // Push: the studio's Pair… button, not the command line's `loco pair`.
+        QVERIFY(!f.panel->pushButton()->isEnabled());
+        QVERIFY2(f.panel->pushButton()->toolTip().contains(QStringLiteral("Pair…")), qPrintable(f.panel->pushButton()->toolTip()));
+        QVERIFY(!f.panel->stopButton()->isEnabled());
         f.panel->pushCurrentGait();
-        QTRY_VERIFY_WITH_TIMEOUT(f.panel->statusText().contains(QLatin1String("unsigned upload-begin")), kWaitMs);
+        QVERIFY2(f.panel->statusText().contains(QStringLiteral("choose Pair…")), qPrintable(f.panel->statusText()));
+        QVERIFY2(!f.panel->statusText().contains(QLatin1String("loco pair")), qPrintable(f.panel->statusText()));
+        QTest::qWait(300); // an upload, had one gone, would be refused by now
+        QVERIFY2(!f.panel->statusText().contains(QLatin1String("loco pair")), qPrintable(f.panel->statusText()));
         QVERIFY(!f.panel->robotGait());
 
         f.panel->pairWith(QString(64, QLatin1Char('0')));
-        QTRY_VERIFY_WITH_TIMEOUT(f.panel->statusText().contains(QLatin1String("bad signature")), kWaitMs);
+        QTRY_VERIFY_WITH_TIMEOUT(f.panel->statusText().startsWith(QLatin1String("Wrong code:")), kWaitMs);
+        QVERIFY2(f.panel->statusText().contains(QLatin1String("did not accept this pairing code")),
+                 qPrintable(f.panel->statusText()));
+        for (const char *jargon : {"signature", "replayed", "session", "auth-check"})
+            QVERIFY2(!f.panel->statusText().contains(QLatin1String(jargon)), qPrintable(f.panel->statusText()));
         QVERIFY(!PairingStore().key("loco-robotd")); // a refused code is not kept
+        QVERIFY(!f.panel->pushButton()->isEnabled()); // still unpaired
         QFile key(keyFile);
         QVERIFY(key.open(QIODevice::ReadOnly));
         f.panel->pairWith(QString::fromLatin1(key.readLine()).trimmed());
@@ -179,8 +196,49 @@ private Q_SLOTS:
         QVERIFY(PairingStore().key("loco-robotd").has_value());
         QVERIFY(QFile(PairingStore().path()).permissions() ==
                 (QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadUser | QFileDevice::WriteUser));
+        QTRY_VERIFY(f.panel->pushButton()->isEnabled());
         f.panel->pushCurrentGait();
         QTRY_VERIFY_WITH_TIMEOUT(f.panel->robotGait().has_value(), kWaitMs);
+    }
+
+    // A studio connected to a keyed robot it has not paired with watches
+    // it; it holds no lease, so it sends no heartbeats the robot would
+    // refuse and log (once 241 lines in a minute). Nor does one whose stored
+    // pairing is stale, after the robot's first refusal. What the robot logs
+    // of refused frames is a handful of lines, however long the link stays.
+    void anUnpairedStudioDoesNotFillTheRobotsLog()
+    {
+        const QString keyFile = m_home.filePath(QStringLiteral("watched.key"));
+        const QString log = m_home.filePath(QStringLiteral("watched.log"));
+        Robotd robotd("snake5", {QStringLiteral("--key-file"), keyFile, QStringLiteral("--id"), QStringLiteral("watched")},
+                      log);
+        QVERIFY(!robotd.url().isEmpty());
+        constexpr int kSeconds = 3; // fifteen heartbeats' worth
+        const auto refusalsLogged = [&log] {
+            QFile file(log);
+            if (!file.open(QIODevice::ReadOnly))
+                return QStringList{QStringLiteral("no log")};
+            return QString::fromUtf8(file.readAll()).split(QLatin1Char('\n')).filter(QLatin1String("refused"));
+        };
+        for (const bool stale : {false, true}) {
+            if (stale) {
+                QString error;
+                QVERIFY(PairingStore().setKey("watched", LinkKey::generate(), error)); // not the robot's key
+            }
+            Fixture f;
+            f.connectTo(robotd.url());
+            QTRY_VERIFY_WITH_TIMEOUT(f.panel->isConnected(), kWaitMs);
+            QCOMPARE(f.panel->client()->pairingMissing(), !stale);
+            QTest::qWait(kSeconds * 1000);
+            QVERIFY(f.panel->isConnected());
+            QVERIFY(f.panel->lastTelemetry().robotTimeUs > 0); // it did watch meanwhile
+            const QStringList refused = refusalsLogged();
+            QVERIFY2(refused.size() <= (stale ? 2 : 0),
+                     qPrintable(QStringLiteral("%1 refusals logged in %2 s:\n").arg(refused.size()).arg(kSeconds) +
+                                refused.join(QLatin1Char('\n'))));
+            qInfo("%s studio: loco-robotd logged %d refusals in %d s", stale ? "a stale pairing's" : "an unpaired",
+                  int(refused.size()), kSeconds);
+        }
     }
 
     void pushStartTelemetryEmergencyStop()

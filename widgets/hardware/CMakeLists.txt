@@ -1,7 +1,8 @@
 # The Hardware panel: robot link, push / start / stop / emergency stop, and
 # the telemetry plot against the simulation.
 target_sources(loco_widgets PRIVATE
-  hardwarepanel.h hardwarepanel.cpp hardwarepairing.cpp
+  hardwarepanel.h hardwarepanel.cpp hardwarelink.cpp hardwarepairing.cpp
+  statusline.h statusline.cpp
   robotinfoview.h robotinfoview.cpp
   telemetryplot.h telemetryplot.cpp
 )

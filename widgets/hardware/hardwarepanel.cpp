@@ -2,6 +2,7 @@
 
 #include "jobs/signalsjob.h"
 #include "robotinfoview.h"
+#include "statusline.h"
 #include "hardware/setpointstreamer.h"
 #include "document/studiodocument.h"
 #include "telemetryplot.h"
@@ -22,7 +23,6 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
-#include <QSplitter>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -33,32 +33,29 @@ namespace loco {
 
 namespace {
 
-constexpr int kMaxRecentUrls = 8;
-constexpr int kTelemetryHz = 25;          // enough for the plot and the fault column
-constexpr int kFeedbackTelemetryHz = 50;  // the feedback CPG reads the measured angles
 constexpr int kOscillatorStartDelayMs = 200; // every module starts on the same robot tick
 constexpr double kMinSimulationSeconds = 30;
 const char *const kDefaultUrl = "tcp://127.0.0.1:7700";
 
-QByteArray gaitBytes(const Gait &gait)
+} // namespace
+
+QByteArray HardwarePanel::gaitBytes(const Gait &gait)
 {
     const std::string json = gaitToJson(gait);
     return QByteArray(json.data(), static_cast<qsizetype>(json.size()));
 }
 
-std::string gaitSha(const QByteArray &bytes)
+std::string HardwarePanel::gaitSha(const QByteArray &bytes)
 {
     return toHex(sha256Of(
         std::span(reinterpret_cast<const std::uint8_t *>(bytes.constData()), static_cast<std::size_t>(bytes.size()))));
 }
 
-bool moving(std::uint8_t state)
+bool HardwarePanel::moving(std::uint8_t state)
 {
     return state == std::uint8_t(RobotState::Armed) || state == std::uint8_t(RobotState::Running) ||
            state == std::uint8_t(RobotState::Streaming);
 }
-
-} // namespace
 
 HardwarePanel::HardwarePanel(StudioDocument *document, QSettings &settings, QWidget *parent)
     : QWidget(parent), m_document(document), m_settings(settings), m_streamer(new SetpointStreamer(this))
@@ -87,9 +84,9 @@ HardwarePanel::HardwarePanel(StudioDocument *document, QSettings &settings, QWid
     m_pair = new QPushButton(m_linkBox);
     m_pair->setObjectName(QStringLiteral("pairButton"));
     connect(m_pair, &QPushButton::clicked, this, &HardwarePanel::pairDialog);
-    m_status = new QLabel(m_linkBox);
-    m_status->setWordWrap(true);
-    m_status->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_status = new StatusLine(m_linkBox);
+    m_status->setObjectName(QStringLiteral("hardwareStatus"));
+    connect(m_status, &StatusLine::said, this, &HardwarePanel::statusChanged);
     auto *urlRow = new QHBoxLayout;
     urlRow->addWidget(m_urlLabel);
     urlRow->addWidget(m_url, 1);
@@ -142,26 +139,21 @@ HardwarePanel::HardwarePanel(StudioDocument *document, QSettings &settings, QWid
     gaitLayout->addLayout(runRow);
 
     m_plot = new TelemetryPlot(this);
-    auto *controls = new QWidget(this);
-    auto *controlsLayout = new QVBoxLayout(controls);
-    controlsLayout->setContentsMargins(0, 0, 0, 0);
-    controlsLayout->addWidget(m_linkBox);
-    controlsLayout->addWidget(m_robotBox);
-    controlsLayout->addWidget(m_gaitBox);
-    controlsLayout->addStretch(1);
-    auto *splitter = new QSplitter(Qt::Vertical, this);
-    splitter->addWidget(controls);
-    splitter->addWidget(m_plot);
-    splitter->setStretchFactor(1, 1);
+    // One column, every text at its full wrapped height and the plot at
+    // least as tall as its axes and legend need; the dock scrolls the whole
+    // (a laptop's short dock neither cuts a message nor squeezes the plot).
     auto *layout = new QVBoxLayout(this);
-    layout->addWidget(splitter);
+    layout->addWidget(m_linkBox);
+    layout->addWidget(m_robotBox);
+    layout->addWidget(m_gaitBox);
+    layout->addWidget(m_plot, 1);
 
     connect(m_document, &StudioDocument::organismChanged, this, &HardwarePanel::checkOrganism);
     connect(m_document, &StudioDocument::gaitsChanged, this, &HardwarePanel::updateControls);
     connect(m_document, &StudioDocument::currentGaitChanged, this, &HardwarePanel::updateControls);
     connect(m_document, &StudioDocument::documentReplaced, this, &HardwarePanel::forgetDocumentRuns);
     retranslate();
-    setStatus(tr("Not connected."));
+    setStatus([] { return tr("Not connected."); });
     checkOrganism();
 }
 
@@ -169,7 +161,7 @@ HardwarePanel::~HardwarePanel()
 {
     // The robot must not keep walking on a gait nobody streams any more;
     // its heartbeat watchdog would stop it, this is sooner.
-    if (m_client && m_linkUp && moving(m_telemetry.state))
+    if (mayCommand() && moving(m_telemetry.state))
         m_client->stop();
     m_streamer->stop();
     // Before our child widgets go: a closing link still reports, and
@@ -217,186 +209,9 @@ QString HardwarePanel::robotStateText() const
     return m_robotBox->stateText();
 }
 
-void HardwarePanel::setStatus(const QString &text, Tone tone)
+void HardwarePanel::setStatus(StatusLine::Message message, Tone tone)
 {
-    m_tone = tone;
-    m_status->setText(text);
-    static const char *const colours[] = {"", "color: #1b5e20;", "color: #8a5a00;", "color: #b71c1c;"};
-    m_status->setStyleSheet(QLatin1String(colours[static_cast<int>(tone)]));
-    Q_EMIT statusChanged(text);
-}
-
-void HardwarePanel::rememberUrl(const QString &url)
-{
-    QStringList recent = m_settings.value(QLatin1String(kRecentUrlsKey)).toStringList();
-    recent.removeAll(url);
-    recent.prepend(url);
-    while (recent.size() > kMaxRecentUrls)
-        recent.removeLast();
-    m_settings.setValue(QLatin1String(kUrlKey), url);
-    m_settings.setValue(QLatin1String(kRecentUrlsKey), recent);
-    const QSignalBlocker block(m_url);
-    m_url->clear();
-    m_url->addItems(recent);
-    m_url->setCurrentText(url);
-}
-
-void HardwarePanel::connectToRobot()
-{
-    const QString text = m_url->currentText().trimmed();
-    QString error;
-    const auto url = LinkUrl::parse(text, error);
-    if (!url) {
-        setStatus(tr("Not a robot link: %1").arg(error), Tone::Error);
-        return;
-    }
-    if (m_wanted) {
-        dropClient();
-        linkEnded();
-    }
-    rememberUrl(text);
-    // A fresh client per connection: nothing queued for the last robot
-    // (an upload, a start) can reach this one.
-    m_client = new RobotClient(this);
-    RobotClient *c = m_client;
-    connect(c, &RobotClient::helloReceived, this, &HardwarePanel::onHello);
-    connect(c, &RobotClient::reconnecting, this, [this](const QString &reason, int attempt) {
-        if (m_lostAt.isNull() && (moving(m_telemetry.state) || m_startPending || m_streamer->isStreaming())) {
-            m_lostAt = QDateTime::currentDateTime();
-            m_lostGait = m_robotGaitName;
-        }
-        m_linkUp = false;
-        m_streamer->stop();
-        m_startPending = false;
-        setStatus(lostNote() + tr("Reconnecting, attempt %1 (%2)…").arg(attempt).arg(reason), Tone::Warning);
-        updateControls();
-    });
-    connect(c, &RobotClient::uploadProgress, this, [this](qint64 done, qint64 total) {
-        m_progress->setRange(0, static_cast<int>(std::max<qint64>(1, total)));
-        m_progress->setValue(static_cast<int>(done));
-    });
-    connect(c, &RobotClient::uploadFinished, this, [this](const QString &sha) {
-        m_uploading = false;
-        m_robotGait = m_pushing;
-        m_robotGaitName = m_pushingName;
-        m_pushing.reset();
-        m_progress->setValue(m_progress->maximum());
-        setStatus(tr("Pushed “%1” to %2; the robot verified it (SHA-256 %3).")
-                      .arg(m_robotGaitName, m_client->peerName(), sha.left(12)),
-                  Tone::Good);
-        updateControls();
-    });
-    connect(c, &RobotClient::uploadFailed, this, [this](const QString &message, bool refused) {
-        m_uploading = false;
-        m_pushing.reset();
-        m_progress->setValue(0);
-        setStatus(refused ? tr("The robot refused the gait: %1").arg(message) : tr("Push failed: %1").arg(message),
-                  Tone::Error);
-        updateControls();
-    });
-    connect(c, &RobotClient::commandAcked, this, &HardwarePanel::onAcked);
-    connect(c, &RobotClient::commandNacked, this, &HardwarePanel::onNacked);
-    connect(c, &RobotClient::emergencyStopAcked, this, [this] {
-        setStatus(tr("%1 acknowledged the emergency stop. Stop clears it.").arg(m_client->peerName()), Tone::Warning);
-    });
-    connect(c, &RobotClient::telemetryReceived, this, &HardwarePanel::onTelemetry);
-    connect(c, &RobotClient::errorOccurred, this,
-            [this](const QString &message) { setStatus(lostNote() + tr("Error: %1").arg(message), Tone::Error); });
-    connect(c, &RobotClient::disconnected, this, &HardwarePanel::linkEnded);
-    m_wanted = true;
-    setStatus(tr("Connecting to %1…").arg(url->toString()));
-    updateControls();
-    c->connectTo(*url);
-}
-
-void HardwarePanel::disconnectFromRobot()
-{
-    if (!m_wanted)
-        return;
-    const QString peer = m_client ? m_client->peerName() : QString();
-    if (m_client && m_linkUp && moving(m_telemetry.state))
-        m_client->stop(); // best effort; the robot's watchdog stops it anyway
-    dropClient();
-    linkEnded();
-    setStatus(tr("Disconnected from %1.").arg(peer));
-}
-
-void HardwarePanel::dropClient()
-{
-    if (!m_client)
-        return;
-    RobotClient *c = m_client;
-    m_client = nullptr;
-    disconnect(c, nullptr, this, nullptr);
-    c->disconnectFromRobot();
-    // Later: we may be inside one of its signals.
-    c->deleteLater();
-}
-
-// Said first while the link is down after it dropped mid-gait.
-QString HardwarePanel::lostNote() const
-{
-    if (m_lostAt.isNull())
-        return {};
-    return tr("The link to the robot was lost at %1 while “%2” was running; the robot was last told: %3. "
-              "Its watchdog stops it when the studio falls silent. ")
-        .arg(QLocale().toString(m_lostAt.time(), QLocale::LongFormat), m_lostGait,
-             m_lastTold.isEmpty() ? tr("nothing yet") : m_lastTold);
-}
-
-void HardwarePanel::linkEnded()
-{
-    const bool was = m_linkUp || m_wanted;
-    m_lostAt = {};
-    m_estopPending = false;
-    m_wanted = false;
-    m_linkUp = false;
-    m_hello.reset();
-    m_uploading = false;
-    m_startPending = false;
-    m_pushing.reset();
-    m_robotGait.reset();
-    m_telemetry = {};
-    m_streamer->stop();
-    m_progress->setValue(0);
-    setFaults({});
-    checkOrganism();
-    updateRobotState();
-    if (was)
-        Q_EMIT connectionChanged(false);
-}
-
-void HardwarePanel::onHello(const Hello &hello)
-{
-    const bool first = !m_hello.has_value();
-    m_hello = hello;
-    m_linkUp = true;
-    if (m_estopPending) {
-        m_estopPending = false;
-        m_client->emergencyStop();
-        m_lastTold = tr("emergency stop");
-        setStatus(tr("The link is back: emergency stop sent to %1.").arg(m_client->peerName()), Tone::Warning);
-    } else if (!m_lostAt.isNull()) {
-        setStatus(lostNote() + tr("The link is back."), Tone::Warning);
-    }
-    m_lostAt = {};
-    // Telemetry subscriptions do not survive a new link.
-    const bool feedback = m_robotGait && m_robotGait->kind == CpgKind::FbNonlinear;
-    m_client->requestTelemetry(feedback ? kFeedbackTelemetryHz : kTelemetryHz);
-    // The robot may already hold the document's gait (pushed in an earlier session).
-    if (!m_robotGait && !hello.gaitHash.empty()) {
-        if (const auto scene = m_document->playedScene();
-            scene && gaitSha(gaitBytes(scene->chosen().gait)) == hello.gaitHash) {
-            m_robotGait = scene->chosen().gait;
-            m_robotGaitName = scene->chosen().name;
-        }
-    }
-    m_plot->setModuleCount(static_cast<int>(hello.moduleIds.size()));
-    checkOrganism();
-    setStatus(tr("Connected to %1.").arg(m_client->peerName()), Tone::Good);
-    reportPairing();
-    if (first)
-        Q_EMIT connectionChanged(true);
+    m_status->say(std::move(message), tone);
 }
 
 void HardwarePanel::checkOrganism()
@@ -410,6 +225,11 @@ void HardwarePanel::pushCurrentGait()
     const auto scene = m_document->playedScene();
     if (!m_client || !m_linkUp || m_uploading || !scene)
         return;
+    if (!mayCommand()) {
+        // A keyed robot refuses every frame of the upload: say what to do instead of sending them.
+        setStatus(pairFirst(), Tone::Warning);
+        return;
+    }
     // The user's choice goes to the robot, also a gait made for another one:
     // the robot's own check refuses it and says why.
     const NamedGait &named = scene->chosen();
@@ -419,7 +239,9 @@ void HardwarePanel::pushCurrentGait()
     const QByteArray bytes = gaitBytes(named.gait);
     m_progress->setRange(0, static_cast<int>(bytes.size()));
     m_progress->setValue(0);
-    setStatus(tr("Pushing “%1” (%2 bytes) to %3…").arg(named.name).arg(bytes.size()).arg(m_client->peerName()));
+    setStatus([gait = named.name, size = bytes.size(), peer = m_client->peerName()] {
+        return tr("Pushing “%1” (%2 bytes) to %3…").arg(gait).arg(size).arg(peer);
+    });
     m_client->uploadGait(bytes);
     m_lastTold = tr("upload “%1”").arg(named.name);
     // The simulator's run of the same gait is what the telemetry is compared with.
@@ -440,7 +262,7 @@ void HardwarePanel::simulate(const PlayedScene &scene)
     connect(job, &SignalsJob::finished, this, [this, job, name] { m_plot->setSimulation(job->trajectory(), name); });
     connect(job, &SignalsJob::failed, this, [this](const QString &message) {
         m_plot->clearSimulation();
-        setStatus(tr("Could not simulate the gait for comparison: %1").arg(message), Tone::Warning);
+        setStatus([message] { return tr("Could not simulate the gait for comparison: %1").arg(message); }, Tone::Warning);
     });
     job->start();
 }
@@ -459,23 +281,29 @@ void HardwarePanel::startGait()
 {
     if (!m_client || !m_linkUp || !m_robotGait)
         return;
+    if (!mayCommand()) {
+        setStatus(pairFirst(), Tone::Warning);
+        return;
+    }
     m_plot->clearRobot();
     m_startPending = true;
     if (m_robotGait->kind == CpgKind::Sine) {
         m_client->start(StartMode::Oscillators, kOscillatorStartDelayMs);
         m_lastTold = tr("start “%1”").arg(m_robotGaitName);
-        setStatus(tr("Starting “%1” on the modules' oscillators…").arg(m_robotGaitName));
+        setStatus([gait = m_robotGaitName] { return tr("Starting “%1” on the modules' oscillators…").arg(gait); });
     } else {
         if (!m_streamer->prepare(m_client, *m_robotGait)) {
             m_startPending = false;
-            setStatus(tr("The gait's parameters do not make a CPG."), Tone::Error);
+            setStatus([] { return tr("The gait's parameters do not make a CPG."); }, Tone::Error);
             return;
         }
         if (m_robotGait->kind == CpgKind::FbNonlinear)
             m_client->requestTelemetry(kFeedbackTelemetryHz);
         m_client->start(StartMode::Streaming, 0, m_streamer->periodUs());
         m_lastTold = tr("start “%1”, then its streamed setpoints").arg(m_robotGaitName);
-        setStatus(tr("Starting “%1”, streamed at %2 Hz…").arg(m_robotGaitName).arg(m_streamer->rateHz()));
+        setStatus([gait = m_robotGaitName, rate = m_streamer->rateHz()] {
+            return tr("Starting “%1”, streamed at %2 Hz…").arg(gait).arg(rate);
+        });
     }
     updateControls();
 }
@@ -484,11 +312,15 @@ void HardwarePanel::stopGait()
 {
     if (!m_client || !m_linkUp)
         return;
+    if (!mayCommand()) {
+        setStatus(pairFirst(), Tone::Warning);
+        return;
+    }
     m_streamer->stop();
     m_startPending = false;
     m_client->stop();
     m_lastTold = tr("stop");
-    setStatus(tr("Stopping…"));
+    setStatus([] { return tr("Stopping…"); });
     updateControls();
 }
 
@@ -497,7 +329,7 @@ void HardwarePanel::emergencyStop()
     if (m_client && m_wanted && !m_linkUp) {
         // Reconnecting: it goes out first thing when the link is back.
         m_estopPending = true;
-        setStatus(lostNote() + tr("Emergency stop: the link is down; it is sent the moment the link is back."),
+        setStatus(afterLostNote([] { return tr("Emergency stop: the link is down; it is sent the moment the link is back."); }),
                   Tone::Warning);
         return;
     }
@@ -507,7 +339,7 @@ void HardwarePanel::emergencyStop()
     m_startPending = false;
     m_client->emergencyStop();
     m_lastTold = tr("emergency stop");
-    setStatus(tr("Emergency stop sent to %1.").arg(m_client->peerName()), Tone::Warning);
+    setStatus([peer = m_client->peerName()] { return tr("Emergency stop sent to %1.").arg(peer); }, Tone::Warning);
     updateControls();
 }
 
@@ -517,18 +349,21 @@ void HardwarePanel::onAcked(MessageType type)
         QString error;
         const std::string robot = m_client->hello().robotId;
         if (PairingStore().setKey(robot, *m_pairing, error))
-            setStatus(tr("Paired with %1: commands to it are signed from now on.").arg(QString::fromStdString(robot)),
-                      Tone::Good);
+            setStatus([id = QString::fromStdString(robot)] {
+                return tr("Paired with %1: commands to it are signed from now on.").arg(id);
+            }, Tone::Good);
         else
-            setStatus(tr("Paired for this link, but the pairing could not be stored: %1").arg(error), Tone::Error);
+            setStatus([error] { return tr("Paired for this link, but the pairing could not be stored: %1").arg(error); },
+                      Tone::Error);
         m_pairing.reset();
     } else if (type == MessageType::Start) {
         m_startPending = false;
         if (m_robotGait && m_robotGait->kind != CpgKind::Sine)
             m_streamer->start();
-        setStatus(tr("“%1” is running on %2.").arg(m_robotGaitName, m_client->peerName()), Tone::Good);
+        setStatus([gait = m_robotGaitName, peer = m_client->peerName()] { return tr("“%1” is running on %2.").arg(gait, peer); },
+                  Tone::Good);
     } else if (type == MessageType::Stop) {
-        setStatus(tr("%1 stopped.").arg(m_client->peerName()));
+        setStatus([peer = m_client->peerName()] { return tr("%1 stopped.").arg(peer); });
     }
     updateControls();
 }
@@ -541,9 +376,16 @@ void HardwarePanel::onNacked(MessageType type, NackReason reason, const QString 
         m_startPending = false;
         m_streamer->stop();
     }
-    const QString why = message.isEmpty() ? QLatin1String(nackReasonName(reason)) : message;
-    setStatus(tr("%1 refused %2: %3").arg(m_client->peerName(), QLatin1String(messageTypeName(type)), why),
-              Tone::Error);
+    if (type == MessageType::AuthCheck && reason == NackReason::BadSignature) {
+        setStatus(wrongCode(), Tone::Error);
+    } else if (reason == NackReason::SignatureRequired) {
+        setStatus(pairFirst(), Tone::Error);
+    } else {
+        const QString why = message.isEmpty() ? QLatin1String(nackReasonName(reason)) : message;
+        setStatus([peer = m_client->peerName(), what = QLatin1String(messageTypeName(type)), why] {
+            return tr("%1 refused %2: %3").arg(peer, what, why);
+        }, Tone::Error);
+    }
     updateControls();
 }
 
@@ -609,9 +451,12 @@ void HardwarePanel::updateControls()
     m_gaitLabel->setText(gaitText);
 
     const bool robotMoving = moving(m_telemetry.state);
+    const QString pairWhy = tr("This robot takes commands only from paired studios: choose Pair… first.");
     QString pushWhy;
     if (!m_linkUp)
         pushWhy = tr("Connect to a robot first.");
+    else if (!mayCommand())
+        pushWhy = pairWhy;
     else if (!m_matches)
         pushWhy = tr("The robot is not the document's organism: %1").arg(m_robotBox->checkText());
     else if (!hasGait)
@@ -633,6 +478,8 @@ void HardwarePanel::updateControls()
     QString startWhy;
     if (!m_linkUp)
         startWhy = tr("Connect to a robot first.");
+    else if (!mayCommand())
+        startWhy = pairWhy;
     else if (!m_robotGait)
         startWhy = tr("Push a gait first.");
     else if (m_uploading)
@@ -647,8 +494,10 @@ void HardwarePanel::updateControls()
                                    ? tr("Run the pushed gait on the modules' own oscillators")
                                    : tr("Run the pushed gait: its coupled CPG is integrated here and streamed"))
                             : startWhy);
-    m_stop->setEnabled(m_linkUp);
-    m_stop->setToolTip(tr("Stop the gait: the modules return to 0; also clears an emergency stop"));
+    m_stop->setEnabled(mayCommand());
+    m_stop->setToolTip(m_linkUp && !mayCommand()
+                           ? pairWhy + QLatin1Char(' ') + tr("The emergency stop works meanwhile.")
+                           : tr("Stop the gait: the modules return to 0; also clears an emergency stop"));
     // Never grey while a robot is connected or being reconnected to.
     m_estopAction->setEnabled(m_linkUp || (m_client && m_wanted));
 }

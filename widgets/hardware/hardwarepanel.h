@@ -4,6 +4,7 @@
 #include "gait/gait.h"
 #include "hardware/linkkey.h"
 #include "hardware/messages.h"
+#include "statusline.h"
 
 #include <QDateTime>
 #include <QWidget>
@@ -106,13 +107,25 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
-    enum class Tone { Normal, Good, Warning, Error };
+    using Tone = StatusLine::Tone;
+    static constexpr int kTelemetryHz = 25;         // enough for the plot and the fault column
+    static constexpr int kFeedbackTelemetryHz = 50; // the feedback CPG reads the measured angles
 
-    void setStatus(const QString &text, Tone tone = Tone::Normal);
+    static QByteArray gaitBytes(const Gait &gait);  // what is uploaded: the gait file's JSON
+    static std::string gaitSha(const QByteArray &bytes);
+    static bool moving(std::uint8_t state);          // armed, running or streaming
+
+    void setStatus(StatusLine::Message message, Tone tone = Tone::Normal);
     void reportPairing(); // after a hello: unpaired robot, or pairing missing
+    // Connected, and the robot takes this studio's commands (not a keyed
+    // robot this studio has not paired with): only then go push, start and stop.
+    bool mayCommand() const;
+    StatusLine::Message pairFirst() const;  // what a keyed robot wants before it obeys: Pair…
+    StatusLine::Message wrongCode() const;  // the robot did not accept the pairing code
     void dropClient();
     void linkEnded();
-    QString lostNote() const;
+    // `message`, after what the user must know of a link lost mid-gait.
+    StatusLine::Message afterLostNote(StatusLine::Message message) const;
     void onHello(const Hello &hello);
     void onTelemetry(const Telemetry &telemetry);
     void onAcked(MessageType type);
@@ -137,7 +150,7 @@ private:
     QComboBox *m_url = nullptr;
     QPushButton *m_connect = nullptr;
     QPushButton *m_pair = nullptr;
-    QLabel *m_status = nullptr;
+    StatusLine *m_status = nullptr;
     RobotInfoView *m_robotBox = nullptr;
     QGroupBox *m_gaitBox = nullptr;
     QLabel *m_gaitLabel = nullptr;
@@ -168,7 +181,6 @@ private:
     QString m_robotGaitName;
     Telemetry m_telemetry;
     std::map<int, QString> m_faults;
-    Tone m_tone = Tone::Normal;
 };
 
 } // namespace loco

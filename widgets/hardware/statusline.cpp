@@ -1,0 +1,36 @@
+#include "statusline.h"
+
+#include <QEvent>
+
+namespace loco {
+
+StatusLine::StatusLine(QWidget *parent) : QLabel(parent)
+{
+    setWordWrap(true);
+    setTextInteractionFlags(Qt::TextSelectableByMouse);
+    setTextFormat(Qt::PlainText); // peers' and robots' words are shown as they are
+}
+
+void StatusLine::say(Message message, Tone tone)
+{
+    m_message = std::move(message);
+    m_tone = tone;
+    static const char *const colours[] = {"", "color: #1b5e20;", "color: #8a5a00;", "color: #b71c1c;"};
+    setStyleSheet(QLatin1String(colours[static_cast<int>(tone)]));
+    render();
+    Q_EMIT said(text());
+}
+
+void StatusLine::render()
+{
+    setText(m_message ? m_message() : QString());
+}
+
+void StatusLine::changeEvent(QEvent *event)
+{
+    if (event->type() == QEvent::LanguageChange)
+        render();
+    QLabel::changeEvent(event);
+}
+
+} // namespace loco

@@ -2,6 +2,7 @@
 
 #include "wheelguard.h"
 
+#include <QEvent>
 #include <QStyle>
 
 #include <algorithm>
@@ -21,6 +22,16 @@ VerticalScrollArea::VerticalScrollArea(QWidget *content, QWidget *parent) : QScr
     setFrameShape(QFrame::NoFrame);
     setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     new WheelGuard(content); // the wheel scrolls the form, it does not turn unfocused fields
+}
+
+bool VerticalScrollArea::event(QEvent *event)
+{
+    // The form's layout changed: QScrollArea only rearranges its scroll
+    // bars; the layout around it must learn the new minimum width too, or a
+    // wider form (Czech after English) is cut at the dock's right edge.
+    if (event->type() == QEvent::LayoutRequest)
+        updateGeometry();
+    return QScrollArea::event(event);
 }
 
 int VerticalScrollArea::scrollBarWidth() const

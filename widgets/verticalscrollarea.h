@@ -7,7 +7,8 @@ namespace loco {
 // Holds a dock's form: as wide as the form needs, scrolling vertically when
 // the screen is shorter than the form (a laptop), so the window never grows
 // past the screen's bottom edge. The wheel scrolls it even over the form's
-// spin boxes and combo boxes until one is clicked (WheelGuard).
+// spin boxes and combo boxes until one is clicked (WheelGuard). When the
+// form's size changes (a retranslation makes it wider), its dock hears of it.
 class VerticalScrollArea : public QScrollArea
 {
 public:
@@ -15,6 +16,9 @@ public:
 
     QSize minimumSizeHint() const override;
     QSize sizeHint() const override;
+
+protected:
+    bool event(QEvent *event) override;
 
 private:
     int scrollBarWidth() const;

@@ -167,12 +167,15 @@ void MainWindow::createDocks()
     m_signalsDock = addDock(m_signals, QStringLiteral("SignalsDock"), Qt::BottomDockWidgetArea);
     tabifyDockWidget(m_progressDock, m_signalsDock);
     m_progressDock->raise();
-    // Plots and lists can shrink: the window must fit a laptop screen.
-    for (QWidget *w : {static_cast<QWidget *>(m_progress), static_cast<QWidget *>(m_signals),
-                       static_cast<QWidget *>(m_library), static_cast<QWidget *>(m_gaits)}) {
+    // Lists can shrink (they scroll): the window must fit a laptop screen.
+    for (QWidget *w : {static_cast<QWidget *>(m_library), static_cast<QWidget *>(m_gaits)}) {
         w->setMinimumSize(160, 80);
         w->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Ignored);
     }
+    // Plots shrink to the least that still shows their axes and legends
+    // (their own minimum), never below: a shorter dock would cut the x axis off.
+    for (QWidget *w : {static_cast<QWidget *>(m_progress), static_cast<QWidget *>(m_signals)})
+        w->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
 }
 
 void MainWindow::createActions()

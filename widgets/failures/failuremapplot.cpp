@@ -1,5 +1,7 @@
 #include "failuremapplot.h"
 
+#include "plot/axislabelwrapper.h"
+
 #include <QHelpEvent>
 #include <QMouseEvent>
 #include <QToolTip>
@@ -59,6 +61,7 @@ int healthyScenario(const FailureMatrix &matrix)
 
 FailureMapPlot::FailureMapPlot(QWidget *parent) : QCustomPlot(parent)
 {
+    new AxisLabelWrapper(this); // a short dock breaks the long y label into lines
     m_scale = new QCPColorScale(this);
     m_scale->setType(QCPAxis::atRight);
     m_scale->setGradient(fitnessGradient());

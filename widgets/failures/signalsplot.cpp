@@ -1,6 +1,7 @@
 #include "signalsplot.h"
 
 #include "modulepalette.h"
+#include "plot/axislabelwrapper.h"
 #include "plot/plotexport.h"
 #include "jobs/signalsjob.h"
 #include "sim/spectrum.h"
@@ -46,9 +47,13 @@ SignalsPlot::SignalsPlot(StudioDocument *document, QWidget *parent) : QWidget(pa
     m_title->setWordWrap(true);
     m_timePlot = new QCustomPlot(this);
     m_spectrumPlot = new QCustomPlot(this);
-    m_timePlot->setMinimumSize(240, 160);
+    // The least that still shows every axis, tick label and legend entry
+    // (the legend gets columns when short): a laptop's bottom dock.
+    m_timePlot->setMinimumSize(220, 120);
     m_timePlot->installEventFilter(this);
-    m_spectrumPlot->setMinimumSize(240, 120);
+    m_spectrumPlot->setMinimumSize(220, 120);
+    new AxisLabelWrapper(m_timePlot); // at that height the y labels take two lines
+    new AxisLabelWrapper(m_spectrumPlot);
     styleLegend(m_timePlot);
     // The legend sits right of the axes, so it never covers a signal.
     m_timePlot->axisRect()->insetLayout()->take(m_timePlot->legend);
@@ -86,7 +91,7 @@ SignalsPlot::SignalsPlot(StudioDocument *document, QWidget *parent) : QWidget(pa
     m_limitLabel->setColor(QColor(170, 20, 20));
     m_limitLabel->setPadding(QMargins(4, 2, 4, 2));
 
-    m_splitter = new QSplitter(Qt::Vertical, this);
+    m_splitter = new QSplitter(Qt::Horizontal, this); // side by side until there is height for both
     m_splitter->addWidget(m_timePlot);
     m_splitter->addWidget(m_spectrumPlot);
     m_splitter->setStretchFactor(0, 1);
@@ -383,12 +388,36 @@ void SignalsPlot::retranslate()
     m_export->setEnabled(m_modules > 0);
 }
 
+QSize SignalsPlot::minimumSizeHint() const
+{
+    // Side by side, whatever the orientation now: the plots go one above
+    // the other only when there is height for both (resizeEvent), so a dock
+    // may always be made as short as one plot.
+    const QMargins margins = layout()->contentsMargins();
+    const QSize bar = layout()->itemAt(0)->minimumSize();
+    const int width = std::max(bar.width(), m_timePlot->minimumWidth() + m_splitter->handleWidth() +
+                                                m_spectrumPlot->minimumWidth());
+    const int height = bar.height() + layout()->spacing() +
+                       std::max(m_timePlot->minimumHeight(), m_spectrumPlot->minimumHeight());
+    return {width + margins.left() + margins.right(), height + margins.top() + margins.bottom()};
+}
+
 void SignalsPlot::resizeEvent(QResizeEvent *event)
 {
-    // The wide, short bottom dock shows the two plots side by side.
-    const Qt::Orientation wanted = width() > 2 * height() ? Qt::Horizontal : Qt::Vertical;
-    if (m_splitter->orientation() != wanted)
+    // The wide, short bottom dock shows the two plots side by side; a tall
+    // one, one above the other if both fit.
+    const int aboveEachOther = height() - m_splitter->height() + m_timePlot->minimumHeight() +
+                               m_splitter->handleWidth() + m_spectrumPlot->minimumHeight();
+    const Qt::Orientation wanted =
+        width() > 2 * height() || height() < aboveEachOther ? Qt::Horizontal : Qt::Vertical;
+    if (m_splitter->orientation() != wanted || !m_splitShared) {
         m_splitter->setOrientation(wanted);
+        // Side by side the signals and their legend get two thirds, the
+        // spectrum (and its hinge-limit label) the rest; until the user drags.
+        const int room = wanted == Qt::Horizontal ? width() : height();
+        m_splitter->setSizes(wanted == Qt::Horizontal ? QList<int>{2 * room / 3, room / 3} : QList<int>{room / 2, room / 2});
+        m_splitShared = true;
+    }
     QWidget::resizeEvent(event);
 }
 

@@ -67,6 +67,9 @@ public:
     void cancelSimulation();
     bool isSimulating() const;
 
+    // Room for the plots side by side, whatever their orientation now.
+    QSize minimumSizeHint() const override;
+
 Q_SIGNALS:
     void simulationFinished();
     void simulationFailed(const QString &message);
@@ -90,6 +93,7 @@ private:
     QCustomPlot *m_timePlot = nullptr;
     QCustomPlot *m_spectrumPlot = nullptr;
     QSplitter *m_splitter = nullptr; // the two plots, stacked or side by side
+    bool m_splitShared = false;      // the plots' first share of the room is given
     QCPGraph *m_targetKey = nullptr;    // legend entries explaining the line styles
     QCPGraph *m_actualKey = nullptr;
     QCPItemStraightLine *m_limitLine = nullptr;

@@ -22,7 +22,9 @@ GaitTable::GaitTable(StudioDocument *document, QWidget *parent)
     setEditTriggers(QAbstractItemView::EditKeyPressed | QAbstractItemView::DoubleClicked);
     verticalHeader()->hide();
     horizontalHeader()->setStretchLastSection(true);
-    horizontalHeader()->setSectionResizeMode(GaitTableModel::NameColumn, QHeaderView::ResizeToContents);
+    // Each column as wide as its header or cells (Czech headers are longer).
+    for (const int column : {GaitTableModel::NameColumn, GaitTableModel::KindColumn, GaitTableModel::FitnessColumn})
+        horizontalHeader()->setSectionResizeMode(column, QHeaderView::ResizeToContents);
     connect(selectionModel(), &QItemSelectionModel::currentRowChanged, this, [this](const QModelIndex &current) {
         if (current.isValid())
             m_document->setCurrentGait(m_model->gaitIndexOf(current.row()));

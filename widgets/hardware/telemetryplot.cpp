@@ -1,6 +1,7 @@
 #include "telemetryplot.h"
 
 #include "modulepalette.h"
+#include "plot/axislabelwrapper.h"
 #include "plot/plotexport.h"
 
 #include <QComboBox>
@@ -37,6 +38,7 @@ TelemetryPlot::TelemetryPlot(QWidget *parent) : QWidget(parent), m_plot(new QCus
     m_title->setWordWrap(true);
     m_selector = new QComboBox(this);
     m_selector->setObjectName(QStringLiteral("telemetryModuleSelector"));
+    m_selector->setSizeAdjustPolicy(QComboBox::AdjustToContents); // "Všechny moduly" is longer than "All modules"
     connect(m_selector, &QComboBox::currentIndexChanged, this, [this](int index) {
         m_visible = std::max(0, index);
         applyVisibility();
@@ -55,7 +57,9 @@ TelemetryPlot::TelemetryPlot(QWidget *parent) : QWidget(parent), m_plot(new QCus
     layout->addLayout(bar);
     layout->addWidget(m_plot, 1);
 
-    m_plot->setMinimumSize(280, 180);
+    m_plot->setMinimumSize(280, 240); // the axes stay readable above a legend of three rows
+    m_plot->installEventFilter(this); // a new width: as many legend columns as fit
+    new AxisLabelWrapper(m_plot);      // a short plot: the y label in lines
     m_plot->setNoAntialiasingOnDrag(true);
     QFont legendFont = font();
     legendFont.setPointSizeF(legendFont.pointSizeF() * 0.85);
@@ -68,7 +72,6 @@ TelemetryPlot::TelemetryPlot(QWidget *parent) : QWidget(parent), m_plot(new QCus
     m_plot->plotLayout()->addElement(1, 0, m_plot->legend);
     m_plot->plotLayout()->setRowStretchFactor(1, 0.001);
     m_plot->legend->setFillOrder(QCPLegend::foColumnsFirst);
-    m_plot->legend->setWrap(4);
     m_plot->xAxis->setRange(0, m_window);
     m_plot->yAxis->setRange(-1, 1);
 
@@ -105,7 +108,38 @@ void TelemetryPlot::retranslate()
     m_clear->setToolTip(tr("Forget the robot's samples (the simulation stays)"));
     m_title->setText(m_simTitle.isEmpty() ? tr("Telemetry") : tr("Telemetry against the simulation of %1").arg(m_simTitle));
     rebuildSelector();
+    fitLegendColumns();
     m_plot->replot(QCustomPlot::rpQueuedReplot);
+}
+
+bool TelemetryPlot::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == m_plot && event->type() == QEvent::Resize)
+        fitLegendColumns();
+    return QWidget::eventFilter(watched, event);
+}
+
+void TelemetryPlot::fitLegendColumns()
+{
+    // As many columns as the plot is wide, then another row: the legend
+    // under the axes is never wider than the plot (five Czech entries in a
+    // row are wider than a laptop's dock).
+    QCPLegend *legend = m_plot->legend;
+    const int items = legend->itemCount();
+    if (items == 0)
+        return;
+    const int before = legend->wrap();
+    int columns = items;
+    for (; columns > 1; --columns) {
+        legend->setWrap(columns);
+        legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+        if (legend->minimumOuterSizeHint().width() <= m_plot->width())
+            break;
+    }
+    legend->setWrap(columns);
+    legend->setFillOrder(QCPLayoutGrid::foColumnsFirst, true);
+    if (columns != before)
+        m_plot->replot(QCustomPlot::rpQueuedReplot);
 }
 
 void TelemetryPlot::changeEvent(QEvent *event)
@@ -235,6 +269,7 @@ void TelemetryPlot::applyVisibility()
         if (shown)
             actualGraph(id)->addToLegend();
     }
+    fitLegendColumns();
     scheduleReplot();
 }
 

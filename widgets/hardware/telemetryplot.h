@@ -67,9 +67,11 @@ public Q_SLOTS:
 
 protected:
     void changeEvent(QEvent *event) override;
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
     void retranslate();
+    void fitLegendColumns();
     void rebuildSelector();
     void applyVisibility();
     void scheduleReplot();

@@ -3,6 +3,7 @@
 add_library(loco_plot STATIC
   qcustomplotheader.h
   plotexport.h plotexport.cpp
+  axislabelwrapper.h axislabelwrapper.cpp
   modulegraphs.h
 )
 target_include_directories(loco_plot PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

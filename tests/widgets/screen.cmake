@@ -1,0 +1,10 @@
+# The studio on a 1366×768 laptop screen in English and Czech, with the real
+# loco-robotd connected: no text cut, no plot's legend or axes out of view.
+add_executable(test_laptopscreen ${CMAKE_CURRENT_LIST_DIR}/test_laptopscreen.cpp ${CMAKE_CURRENT_LIST_DIR}/clippedtexts.h)
+target_link_libraries(test_laptopscreen PRIVATE locostudio_ui Qt6::Test)
+target_compile_definitions(test_laptopscreen PRIVATE
+  LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LOCO_ROBOTD="$<TARGET_FILE:loco-robotd>")
+add_dependencies(test_laptopscreen loco-robotd)
+add_test(NAME gui.laptopscreen COMMAND test_laptopscreen)
+set_tests_properties(gui.laptopscreen PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 300)

@@ -191,6 +191,37 @@
     </message>
 </context>
 <context>
+    <name>RobotDescriptions</name>
+    <message>
+        <source>Five modules in a plus sign: a pitching row of three along x with one pitching arm on each side (thesis 4.2.6).</source>
+        <translation>Pět modulů do kříže: klopící řada tří modulů podél osy x a po jednom klopícím rameni na každé straně (diplomová práce, 4.2.6).</translation>
+    </message>
+    <message>
+        <source>A six-module yawing spine along x with four short pitching legs.</source>
+        <translation>Zatáčející páteř ze šesti modulů podél osy x se čtyřmi krátkými klopícími nohami.</translation>
+    </message>
+    <message>
+        <source>Sixteen modules: a four-module spine along x with four three-module legs (thesis Fig. 2.1).</source>
+        <translation>Šestnáct modulů: páteř ze čtyř modulů podél osy x a čtyři nohy po třech modulech (diplomová práce, obr. 2.1).</translation>
+    </message>
+    <message>
+        <source>Five modules in an S: two rows of two along x joined by one cross-pitching module (thesis 4.2.6).</source>
+        <translation>Pět modulů do tvaru S: dvě dvojice podél osy x spojené jedním modulem, který klopí napříč (diplomová práce, 4.2.6).</translation>
+    </message>
+    <message>
+        <source>Three modules in a row, every hinge pitching in the x-z plane (thesis 4.2.6).</source>
+        <translation>Tři moduly v řadě, všechny klouby klopí v rovině x-z (diplomová práce, 4.2.6).</translation>
+    </message>
+    <message>
+        <source>Four modules in a row, every hinge pitching in the x-z plane (thesis 4.2.6).</source>
+        <translation>Čtyři moduly v řadě, všechny klouby klopí v rovině x-z (diplomová práce, 4.2.6).</translation>
+    </message>
+    <message>
+        <source>Five modules in a row, every hinge pitching in the x-z plane (thesis 4.2.6).</source>
+        <translation>Pět modulů v řadě, všechny klouby klopí v rovině x-z (diplomová práce, 4.2.6).</translation>
+    </message>
+</context>
+<context>
     <name>loco::ClipExportDialog</name>
     <message>
         <source>Export Clip</source>

@@ -30,7 +30,7 @@ qt_add_resources(locostudio_ui "studio_help"
 # are embedded under :/i18n.
 qt_add_translations(locostudio_ui
   TS_FILES "${PROJECT_SOURCE_DIR}/translations/locostudio_cs.ts"
-  SOURCES ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/widgets
+  SOURCES ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/widgets ${PROJECT_SOURCE_DIR}/core
   LUPDATE_OPTIONS -no-obsolete -locations none)
 
 add_executable(locostudio main.cpp

@@ -230,6 +230,7 @@ void MainWindow::createActions()
     m_guideAction = action("help-contents", QKeySequence::HelpContents, [this] { showUserGuide(); });
     m_guideAction->setObjectName(QStringLiteral("userGuideAction"));
     m_whatsThisAction = QWhatsThis::createAction(this);
+    m_whatsThisAction->setObjectName(QStringLiteral("whatsThisAction"));
     m_aboutAction = action("help-about", QKeySequence(), [this] { showAbout(); });
     m_aboutAction->setMenuRole(QAction::AboutRole);
     m_aboutQtAction = new QAction(this);
@@ -402,6 +403,11 @@ void MainWindow::retranslateUi()
     m_helpMenu->setTitle(tr("&Help"));
     m_guideAction->setText(tr("LocoStudio &User Guide"));
     m_guideAction->setToolTip(tr("A short guide to the studio (F1)"));
+    // Qt names its own action once, when it is made: name it again in this
+    // language from Qt's own catalogue (qtbase_LANG.qm, LanguageSwitcher),
+    // not ours (a context in a variable keeps lupdate from copying it here).
+    static const char *const qtContext = "QWhatsThisAction";
+    m_whatsThisAction->setText(QCoreApplication::translate(qtContext, "What's This?"));
     if (m_guide)
         m_guide->showLanguage(m_languages.language());
     // Shift+F1, then a click on a dock: what it is for.

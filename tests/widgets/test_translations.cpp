@@ -43,6 +43,7 @@ private Q_SLOTS:
         lupdate.start(QStringLiteral(LOCO_LUPDATE),
                       {QStringLiteral("-no-obsolete"), QStringLiteral("-locations"), QStringLiteral("none"),
                        QStringLiteral(LOCO_SOURCE_DIR "/app/studio"), QStringLiteral(LOCO_SOURCE_DIR "/widgets"),
+                       QStringLiteral(LOCO_SOURCE_DIR "/core"), // OptimizationRequest's messages are the studio's too
                        QStringLiteral("-ts"), copy});
         QVERIFY(lupdate.waitForFinished(60000));
         QCOMPARE(lupdate.exitCode(), 0);

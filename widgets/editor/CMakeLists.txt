@@ -4,6 +4,7 @@ target_sources(loco_widgets PRIVATE
   organismeditor.h organismeditor.cpp
   orientationpalette.h orientationpalette.cpp
   shapelibrary.h shapelibrary.cpp
+  robotdescriptions.h robotdescriptions.cpp
   modulepainter.h modulepainter.cpp
   editorpainter.h editorpainter.cpp
   gridlayout.h gridlayout.cpp

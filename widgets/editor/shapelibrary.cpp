@@ -2,6 +2,7 @@
 
 #include "document/griddraft.h"
 #include "modulepainter.h"
+#include "robotdescriptions.h"
 
 #include <QDir>
 #include <QEvent>
@@ -43,7 +44,8 @@ void ShapeLibrary::refresh()
                                                   QDir::Name | QDir::IgnoreCase);
     for (const QFileInfo &file : files) {
         const QString path = file.absoluteFilePath();
-        const GridDraft draft = readGridDraft(path);
+        GridDraft draft = readGridDraft(path);
+        draft.description = RobotDescriptions::translated(path, draft.description); // a shipped robot's, in Czech too
         const QString name = draft.readable && !draft.name.isEmpty() ? draft.name : file.completeBaseName();
         QString text = name;
         QString tip = draft.description;

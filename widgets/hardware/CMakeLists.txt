@@ -2,7 +2,7 @@
 # the telemetry plot against the simulation.
 target_sources(loco_widgets PRIVATE
   hardwarepanel.h hardwarepanel.cpp hardwarelink.cpp hardwarepairing.cpp
-  statusline.h statusline.cpp
+  hardwarestatusline.h hardwarestatusline.cpp
   robotinfoview.h robotinfoview.cpp
   telemetryplot.h telemetryplot.cpp
 )

@@ -141,7 +141,7 @@ void HardwarePanel::dropClient()
 }
 
 // Said first while the link is down after it dropped mid-gait.
-StatusLine::Message HardwarePanel::afterLostNote(StatusLine::Message message) const
+HardwareStatusLine::Message HardwarePanel::afterLostNote(HardwareStatusLine::Message message) const
 {
     if (m_lostAt.isNull())
         return message;

@@ -35,7 +35,7 @@ bool HardwarePanel::mayCommand() const
     return m_client && m_linkUp && !m_client->pairingMissing();
 }
 
-StatusLine::Message HardwarePanel::pairFirst() const
+HardwareStatusLine::Message HardwarePanel::pairFirst() const
 {
     return [peer = m_client ? m_client->peerName() : QString()] {
         return tr("%1 takes commands only from paired studios: choose Pair… and enter the pairing code the robot "
@@ -44,7 +44,7 @@ StatusLine::Message HardwarePanel::pairFirst() const
     };
 }
 
-StatusLine::Message HardwarePanel::wrongCode() const
+HardwareStatusLine::Message HardwarePanel::wrongCode() const
 {
     return [peer = m_client ? m_client->peerName() : QString()] {
         return tr("Wrong code: %1 did not accept this pairing code. Enter the code the robot printed when its key "

@@ -2,7 +2,7 @@
 
 #include "jobs/signalsjob.h"
 #include "robotinfoview.h"
-#include "statusline.h"
+#include "hardwarestatusline.h"
 #include "hardware/setpointstreamer.h"
 #include "document/studiodocument.h"
 #include "telemetryplot.h"
@@ -84,9 +84,9 @@ HardwarePanel::HardwarePanel(StudioDocument *document, QSettings &settings, QWid
     m_pair = new QPushButton(m_linkBox);
     m_pair->setObjectName(QStringLiteral("pairButton"));
     connect(m_pair, &QPushButton::clicked, this, &HardwarePanel::pairDialog);
-    m_status = new StatusLine(m_linkBox);
+    m_status = new HardwareStatusLine(m_linkBox);
     m_status->setObjectName(QStringLiteral("hardwareStatus"));
-    connect(m_status, &StatusLine::said, this, &HardwarePanel::statusChanged);
+    connect(m_status, &HardwareStatusLine::said, this, &HardwarePanel::statusChanged);
     auto *urlRow = new QHBoxLayout;
     urlRow->addWidget(m_urlLabel);
     urlRow->addWidget(m_url, 1);
@@ -209,7 +209,7 @@ QString HardwarePanel::robotStateText() const
     return m_robotBox->stateText();
 }
 
-void HardwarePanel::setStatus(StatusLine::Message message, Tone tone)
+void HardwarePanel::setStatus(HardwareStatusLine::Message message, Tone tone)
 {
     m_status->say(std::move(message), tone);
 }

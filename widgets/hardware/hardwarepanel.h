@@ -4,7 +4,7 @@
 #include "gait/gait.h"
 #include "hardware/linkkey.h"
 #include "hardware/messages.h"
-#include "statusline.h"
+#include "hardwarestatusline.h"
 
 #include <QDateTime>
 #include <QWidget>
@@ -107,7 +107,7 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
-    using Tone = StatusLine::Tone;
+    using Tone = HardwareStatusLine::Tone;
     static constexpr int kTelemetryHz = 25;         // enough for the plot and the fault column
     static constexpr int kFeedbackTelemetryHz = 50; // the feedback CPG reads the measured angles
 
@@ -115,17 +115,17 @@ private:
     static std::string gaitSha(const QByteArray &bytes);
     static bool moving(std::uint8_t state);          // armed, running or streaming
 
-    void setStatus(StatusLine::Message message, Tone tone = Tone::Normal);
+    void setStatus(HardwareStatusLine::Message message, Tone tone = Tone::Normal);
     void reportPairing(); // after a hello: unpaired robot, or pairing missing
     // Connected, and the robot takes this studio's commands (not a keyed
     // robot this studio has not paired with): only then go push, start and stop.
     bool mayCommand() const;
-    StatusLine::Message pairFirst() const;  // what a keyed robot wants before it obeys: Pair…
-    StatusLine::Message wrongCode() const;  // the robot did not accept the pairing code
+    HardwareStatusLine::Message pairFirst() const;  // what a keyed robot wants before it obeys: Pair…
+    HardwareStatusLine::Message wrongCode() const;  // the robot did not accept the pairing code
     void dropClient();
     void linkEnded();
     // `message`, after what the user must know of a link lost mid-gait.
-    StatusLine::Message afterLostNote(StatusLine::Message message) const;
+    HardwareStatusLine::Message afterLostNote(HardwareStatusLine::Message message) const;
     void onHello(const Hello &hello);
     void onTelemetry(const Telemetry &telemetry);
     void onAcked(MessageType type);
@@ -150,7 +150,7 @@ private:
     QComboBox *m_url = nullptr;
     QPushButton *m_connect = nullptr;
     QPushButton *m_pair = nullptr;
-    StatusLine *m_status = nullptr;
+    HardwareStatusLine *m_status = nullptr;
     RobotInfoView *m_robotBox = nullptr;
     QGroupBox *m_gaitBox = nullptr;
     QLabel *m_gaitLabel = nullptr;

@@ -10,10 +10,10 @@ namespace loco {
 // (colour), word-wrapped so a long message is never cut. It keeps how to
 // say the message, not the words, so a language switch retranslates the
 // message on show ("Not connected." becomes "Nepřipojeno.").
-class StatusLine final : public QLabel
+class HardwareStatusLine final : public QLabel
 {
     Q_OBJECT
-    Q_DISABLE_COPY_MOVE(StatusLine)
+    Q_DISABLE_COPY_MOVE(HardwareStatusLine)
 
 public:
     enum class Tone { Normal, Good, Warning, Error };
@@ -21,7 +21,7 @@ public:
     // facts it names captured by value.
     using Message = std::function<QString()>;
 
-    explicit StatusLine(QWidget *parent = nullptr);
+    explicit HardwareStatusLine(QWidget *parent = nullptr);
 
     void say(Message message, Tone tone = Tone::Normal);
     Tone tone() const { return m_tone; }

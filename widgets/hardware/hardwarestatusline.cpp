@@ -1,17 +1,17 @@
-#include "statusline.h"
+#include "hardwarestatusline.h"
 
 #include <QEvent>
 
 namespace loco {
 
-StatusLine::StatusLine(QWidget *parent) : QLabel(parent)
+HardwareStatusLine::HardwareStatusLine(QWidget *parent) : QLabel(parent)
 {
     setWordWrap(true);
     setTextInteractionFlags(Qt::TextSelectableByMouse);
     setTextFormat(Qt::PlainText); // peers' and robots' words are shown as they are
 }
 
-void StatusLine::say(Message message, Tone tone)
+void HardwareStatusLine::say(Message message, Tone tone)
 {
     m_message = std::move(message);
     m_tone = tone;
@@ -21,12 +21,12 @@ void StatusLine::say(Message message, Tone tone)
     Q_EMIT said(text());
 }
 
-void StatusLine::render()
+void HardwareStatusLine::render()
 {
     setText(m_message ? m_message() : QString());
 }
 
-void StatusLine::changeEvent(QEvent *event)
+void HardwareStatusLine::changeEvent(QEvent *event)
 {
     if (event->type() == QEvent::LanguageChange)
         render();

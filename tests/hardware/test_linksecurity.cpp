@@ -12,8 +12,11 @@
 
 #include <QElapsedTimer>
 #include <QCoreApplication>
+#include <QProcess>
 #include <QTcpSocket>
 #include <QUrl>
+
+#include <functional>
 
 using namespace loco;
 using namespace loco::hwtest;
@@ -141,6 +144,32 @@ LinkKey keyOf(const Robotd &robotd)
     const auto key = LinkKey::load(robotd.keyFile(), error);
     EXPECT_TRUE(key) << error.toStdString();
     return key.value_or(LinkKey::generate());
+}
+
+// loco with arguments, calling `meanwhile` every 100 ms until it ends: a
+// controller keeping its lease however long the other program takes to
+// start (a loaded machine took longer than the 400 ms lease).
+LocoRun runLocoWhile(const QStringList &arguments, const std::function<void()> &meanwhile)
+{
+    QProcess process;
+    process.setWorkingDirectory(kSourceDir);
+    process.start(QStringLiteral(LOCO_BIN), arguments);
+    if (!process.waitForStarted(30000)) {
+        ADD_FAILURE() << "cannot start loco";
+        return {};
+    }
+    QElapsedTimer clock;
+    clock.start();
+    while (!process.waitForFinished(100) && clock.elapsed() < 30000)
+        meanwhile();
+    if (process.state() != QProcess::NotRunning) {
+        ADD_FAILURE() << "loco " << arguments.join(QLatin1Char(' ')).toStdString() << " did not finish";
+        process.kill();
+        process.waitForFinished(5000);
+        return {};
+    }
+    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
+            QString::fromUtf8(process.readAllStandardOutput()), QString::fromUtf8(process.readAllStandardError())};
 }
 
 Frame startFrame()
@@ -274,14 +303,13 @@ TEST(LinkSecurity, OneControllerAtATimeAndAnyoneCanStopIt)
     };
     heartbeat();
     // Another paired studio: refused, naming the controller.
-    LocoRun r = runLoco({QStringLiteral("push"), gait, kTo, robotd.url()});
-    heartbeat();
+    LocoRun r = runLocoWhile({QStringLiteral("push"), gait, kTo, robotd.url()}, heartbeat);
     EXPECT_NE(r.exitCode, 0);
     EXPECT_TRUE(r.err.contains(QLatin1String("controlled by raw test client since robot time"))) << r.err.toStdString();
-    heartbeat();
-    EXPECT_TRUE(robotInfo(robotd.url()).value(QStringLiteral("state")).toString() == QLatin1String("running"));
-    heartbeat();
-    r = runLoco({QStringLiteral("stop"), kTo, robotd.url(), QStringLiteral("--emergency")});
+    r = runLocoWhile({QStringLiteral("robot-info"), kTo, robotd.url(), QStringLiteral("--json")}, heartbeat);
+    EXPECT_EQ(QJsonDocument::fromJson(r.out.toUtf8()).object().value(QStringLiteral("state")).toString(),
+              QStringLiteral("running"));
+    r = runLocoWhile({QStringLiteral("stop"), kTo, robotd.url(), QStringLiteral("--emergency")}, heartbeat);
     EXPECT_EQ(r.exitCode, 0) << r.err.toStdString();
     EXPECT_EQ(state(robotd.url()), QStringLiteral("estopped"));
     ASSERT_TRUE(decodeAck(*a.request(a.signedFrame(encodeEmpty(MessageType::Stop, 0))))); // clears the e-stop

@@ -286,6 +286,37 @@
     </message>
 </context>
 <context>
+    <name>RobotDescriptions</name>
+    <message>
+        <source>Five modules in a plus sign: a pitching row of three along x with one pitching arm on each side (thesis 4.2.6).</source>
+        <translation>Pět modulů do kříže: klopící řada tří modulů podél osy x a po jednom klopícím rameni na každé straně (diplomová práce, 4.2.6).</translation>
+    </message>
+    <message>
+        <source>A six-module yawing spine along x with four short pitching legs.</source>
+        <translation>Zatáčející páteř ze šesti modulů podél osy x se čtyřmi krátkými klopícími nohami.</translation>
+    </message>
+    <message>
+        <source>Sixteen modules: a four-module spine along x with four three-module legs (thesis Fig. 2.1).</source>
+        <translation>Šestnáct modulů: páteř ze čtyř modulů podél osy x a čtyři nohy po třech modulech (diplomová práce, obr. 2.1).</translation>
+    </message>
+    <message>
+        <source>Five modules in an S: two rows of two along x joined by one cross-pitching module (thesis 4.2.6).</source>
+        <translation>Pět modulů do tvaru S: dvě dvojice podél osy x spojené jedním modulem, který klopí napříč (diplomová práce, 4.2.6).</translation>
+    </message>
+    <message>
+        <source>Three modules in a row, every hinge pitching in the x-z plane (thesis 4.2.6).</source>
+        <translation>Tři moduly v řadě, všechny klouby klopí v rovině x-z (diplomová práce, 4.2.6).</translation>
+    </message>
+    <message>
+        <source>Four modules in a row, every hinge pitching in the x-z plane (thesis 4.2.6).</source>
+        <translation>Čtyři moduly v řadě, všechny klouby klopí v rovině x-z (diplomová práce, 4.2.6).</translation>
+    </message>
+    <message>
+        <source>Five modules in a row, every hinge pitching in the x-z plane (thesis 4.2.6).</source>
+        <translation>Pět modulů v řadě, všechny klouby klopí v rovině x-z (diplomová práce, 4.2.6).</translation>
+    </message>
+</context>
+<context>
     <name>RunStatusText</name>
     <message>
         <source>&lt; 1 s</source>
@@ -1457,6 +1488,22 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
             <numerusform>Odesílání chůze „%1“ (%n bajty) do %2…</numerusform>
             <numerusform>Odesílání chůze „%1“ (%n bajtů) do %2…</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>%1 takes commands only from paired studios: choose Pair… and enter the pairing code the robot printed.</source>
+        <translation>%1 přijímá příkazy jen od spárovaných studií: zvolte Spárovat… a zadejte párovací kód, který robot vypsal.</translation>
+    </message>
+    <message>
+        <source>Wrong code: %1 did not accept this pairing code. Enter the code the robot printed when its key was made; nothing was stored.</source>
+        <translation>Chybný kód: %1 tento párovací kód nepřijal. Zadejte kód, který robot vypsal, když vznikal jeho klíč; nic nebylo uloženo.</translation>
+    </message>
+    <message>
+        <source>This robot takes commands only from paired studios: choose Pair… first.</source>
+        <translation>Tento robot přijímá příkazy jen od spárovaných studií: nejprve zvolte Spárovat…</translation>
+    </message>
+    <message>
+        <source>The emergency stop works meanwhile.</source>
+        <translation>Nouzové zastavení mezitím funguje.</translation>
     </message>
 </context>
 <context>

@@ -167,12 +167,15 @@ void MainWindow::createDocks()
     m_signalsDock = addDock(m_signals, QStringLiteral("SignalsDock"), Qt::BottomDockWidgetArea);
     tabifyDockWidget(m_progressDock, m_signalsDock);
     m_progressDock->raise();
-    // Plots and lists can shrink: the window must fit a laptop screen.
-    for (QWidget *w : {static_cast<QWidget *>(m_progress), static_cast<QWidget *>(m_signals),
-                       static_cast<QWidget *>(m_library), static_cast<QWidget *>(m_gaits)}) {
+    // Lists can shrink (they scroll): the window must fit a laptop screen.
+    for (QWidget *w : {static_cast<QWidget *>(m_library), static_cast<QWidget *>(m_gaits)}) {
         w->setMinimumSize(160, 80);
         w->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Ignored);
     }
+    // Plots shrink to the least that still shows their axes and legends
+    // (their own minimum), never below: a shorter dock would cut the x axis off.
+    for (QWidget *w : {static_cast<QWidget *>(m_progress), static_cast<QWidget *>(m_signals)})
+        w->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
 }
 
 void MainWindow::createActions()
@@ -228,6 +231,7 @@ void MainWindow::createActions()
     m_guideAction = action("help-contents", QKeySequence::HelpContents, [this] { showUserGuide(); });
     m_guideAction->setObjectName(QStringLiteral("userGuideAction"));
     m_whatsThisAction = QWhatsThis::createAction(this);
+    m_whatsThisAction->setObjectName(QStringLiteral("whatsThisAction"));
     m_aboutAction = action("help-about", QKeySequence(), [this] { showAbout(); });
     m_aboutAction->setMenuRole(QAction::AboutRole);
     m_aboutQtAction = new QAction(this);
@@ -415,6 +419,11 @@ void MainWindow::retranslateUi()
     m_helpMenu->setTitle(tr("&Help"));
     m_guideAction->setText(tr("LocoStudio &User Guide"));
     m_guideAction->setToolTip(tr("A short guide to the studio (F1)"));
+    // Qt names its own action once, when it is made: name it again in this
+    // language from Qt's own catalogue (qtbase_LANG.qm, LanguageSwitcher),
+    // not ours (a context in a variable keeps lupdate from copying it here).
+    static const char *const qtContext = "QWhatsThisAction";
+    m_whatsThisAction->setText(QCoreApplication::translate(qtContext, "What's This?"));
     if (m_guide)
         m_guide->showLanguage(m_languages.language());
     // Shift+F1, then a click on a dock: what it is for.

@@ -10,7 +10,7 @@ PACKAGES=(
   build-essential cmake pkg-config git
   qt6-base-dev qt6-svg-dev qt6-serialport-dev qt6-tools-dev qt6-tools-dev-tools
   qt6-l10n-tools qt6-translations-l10n qt6-qpa-plugins
-  libode-dev libeigen3-dev libosmesa6-dev libqcustomplot-dev libfftw3-dev
+  libode-dev libeigen3-dev libosmesa6-dev libqcustomplot-dev libfftw3-dev zlib1g-dev
   libgtest-dev libgmock-dev libbenchmark-dev libpagmo-dev
   clang libclang-rt-14-dev
   xvfb xauth socat fonts-dejavu-core ffmpeg

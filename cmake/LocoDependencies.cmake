@@ -2,6 +2,7 @@
 # found here, even those no code uses yet, so a fresh machine proves the set.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg Network SerialPort Test LinguistTools)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)

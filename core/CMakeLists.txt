@@ -17,7 +17,7 @@ add_subdirectory(experiment)
 target_include_directories(loco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(loco_core
   PUBLIC loco::flags Qt6::Core Eigen3::Eigen PkgConfig::ODE
-  PRIVATE PkgConfig::OSMESA)
+  PRIVATE PkgConfig::OSMESA ZLIB::ZLIB)
 if(NOT LOCO_FUZZ)
   # Only core/hardware may use these; linked here so the dependency set is proven.
   target_link_libraries(loco_core PRIVATE Qt6::Network Qt6::SerialPort)

@@ -1,34 +1,26 @@
 #include "crc32.h"
 
-#include <array>
+#include <zlib.h>
+
+#include <algorithm>
+#include <limits>
 
 namespace loco {
 
-namespace {
-
-// The byte-wise table, built at compile time so no start-up code races.
-constexpr std::array<std::uint32_t, 256> makeTable()
-{
-    std::array<std::uint32_t, 256> table{};
-    for (std::uint32_t i = 0; i < 256; ++i) {
-        std::uint32_t c = i;
-        for (int k = 0; k < 8; ++k)
-            c = (c & 1u) ? (0xEDB88320u ^ (c >> 1)) : (c >> 1);
-        table[i] = c;
-    }
-    return table;
-}
-
-constexpr std::array<std::uint32_t, 256> kTable = makeTable();
-
-} // namespace
-
 std::uint32_t crc32(std::span<const std::uint8_t> bytes)
 {
-    std::uint32_t c = 0xFFFFFFFFu;
-    for (const std::uint8_t b : bytes)
-        c = kTable[(c ^ b) & 0xFFu] ^ (c >> 8);
-    return c ^ 0xFFFFFFFFu;
+    // zlib's crc32() takes at most a uInt of bytes per call; frames are far
+    // smaller, but the loop keeps any span right.
+    uLong crc = ::crc32(0L, Z_NULL, 0);
+    const std::uint8_t *data = bytes.data();
+    std::size_t left = bytes.size();
+    while (left > 0) {
+        const auto chunk = static_cast<uInt>(std::min<std::size_t>(left, std::numeric_limits<uInt>::max()));
+        crc = ::crc32(crc, data, chunk);
+        data += chunk;
+        left -= chunk;
+    }
+    return static_cast<std::uint32_t>(crc);
 }
 
 } // namespace loco

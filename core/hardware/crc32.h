@@ -6,7 +6,7 @@
 namespace loco {
 
 // CRC-32 (IEEE 802.3, reflected polynomial 0xEDB88320, init and final XOR
-// 0xFFFFFFFF), as zlib and Ethernet compute it: crc32("123456789") = 0xCBF43926.
+// 0xFFFFFFFF), computed by zlib: crc32("123456789") = 0xCBF43926.
 std::uint32_t crc32(std::span<const std::uint8_t> bytes);
 
 } // namespace loco

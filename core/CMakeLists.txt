@@ -2,6 +2,9 @@ add_library(loco_core STATIC
   error.h error.cpp
   qtstring.h
   atomicfile.h atomicfile.cpp
+  result.h
+  contract.h contract.cpp
+  boundedfile.h boundedfile.cpp
 )
 # Each folder lists its own sources (docs/architecture.md: what each may include).
 add_subdirectory(organism)

@@ -4,12 +4,12 @@
 
 namespace loco {
 
-std::optional<std::string> writeFileAtomically(const QString &path, const QByteArray &bytes)
+Result<void> writeFileAtomically(const QString &path, const QByteArray &bytes)
 {
     QSaveFile file(path);
     if (!file.open(QIODevice::WriteOnly) || file.write(bytes) != bytes.size() || !file.commit())
-        return "cannot write: " + file.errorString().toStdString();
-    return std::nullopt;
+        return Error{path.toStdString(), 0, 0, "cannot write: " + file.errorString().toStdString()};
+    return success();
 }
 
 } // namespace loco

@@ -4,6 +4,8 @@ namespace loco {
 
 std::string Error::toString() const
 {
+    if (file.empty() && line <= 0)
+        return message; // a problem of no file: an option's value, a peer's answer
     std::string text = file;
     if (line > 0) {
         text += ':' + std::to_string(line);

@@ -60,11 +60,11 @@ std::optional<double> numberOption(const QCommandLineParser &parser, const QStri
     return value;
 }
 
-std::optional<FailureScenario> parseFailuresArgument(const std::string &text, int moduleCount, Error &error)
+Result<FailureScenario> parseFailuresArgument(const std::string &text, int moduleCount)
 {
     if (text == "none")
         return FailureScenario();
-    return FailureScenario::parse(text, moduleCount, error);
+    return FailureScenario::parse(text, moduleCount);
 }
 
 std::optional<FailureScenario> failOption(const QCommandLineParser &parser, int moduleCount,
@@ -72,16 +72,17 @@ std::optional<FailureScenario> failOption(const QCommandLineParser &parser, int 
 {
     if (!parser.isSet(QStringLiteral("fail")))
         return fallback;
-    Error error;
-    auto parsed = parseFailuresArgument(parser.value(QStringLiteral("fail")).toStdString(), moduleCount, error);
-    if (!parsed)
-        std::fprintf(stderr, "--fail:%d: %s\n", error.column, error.message.c_str());
-    return parsed;
+    auto parsed = parseFailuresArgument(parser.value(QStringLiteral("fail")).toStdString(), moduleCount);
+    if (!parsed) {
+        std::fprintf(stderr, "--fail:%d: %s\n", parsed.error().column, parsed.error().message.c_str());
+        return std::nullopt;
+    }
+    return *parsed;
 }
 
 bool writeTextFile(const QString &path, const std::string &text)
 {
-    return !writeFileAtomically(path, QByteArray::fromStdString(text));
+    return writeFileAtomically(path, QByteArray::fromStdString(text)).ok();
 }
 
 } // namespace loco::cli

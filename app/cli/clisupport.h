@@ -1,6 +1,6 @@
 #pragma once
 
-#include "error.h"
+#include "result.h"
 #include "organism/organism.h"
 #include "sim/failurescenario.h"
 
@@ -32,7 +32,7 @@ std::optional<double> numberOption(const QCommandLineParser &parser, const QStri
 // "none"; nullopt (message printed as --fail:COL: ...) when malformed.
 // Failures as the command line writes them: MODULE:STATE[=VALUE],... or
 // "none" for a healthy robot.
-std::optional<FailureScenario> parseFailuresArgument(const std::string &text, int moduleCount, Error &error);
+Result<FailureScenario> parseFailuresArgument(const std::string &text, int moduleCount);
 std::optional<FailureScenario> failOption(const QCommandLineParser &parser, int moduleCount,
                                           const FailureScenario &fallback);
 

@@ -82,11 +82,10 @@ int runStudy(const ExperimentOptions &options)
 #endif
     const bool writer = rank == 0; // only rank 0 prints and writes
 
-    Errors errors;
-    const auto study = Study::load(options.specPath.toStdString(), errors);
+    const auto study = Study::load(options.specPath.toStdString());
     if (!study) {
         if (writer) {
-            for (const Error &e : errors)
+            for (const Error &e : study.error())
                 printError(e);
         }
         return BadInput; // every rank fails the same way
@@ -95,11 +94,12 @@ int runStudy(const ExperimentOptions &options)
     std::optional<StudyDirectory> directory;
     int setup = Success;
     if (writer) {
-        std::string error;
-        directory = options.resume ? StudyDirectory::resume(options.outDir, *study, error)
-                                   : StudyDirectory::create(options.outDir, *study, error);
-        if (!directory) {
-            std::fprintf(stderr, "loco experiment: %s\n", error.c_str());
+        auto opened = options.resume ? StudyDirectory::resume(options.outDir, *study)
+                                     : StudyDirectory::create(options.outDir, *study);
+        if (opened) {
+            directory = std::move(*opened);
+        } else {
+            std::fprintf(stderr, "loco experiment: %s\n", opened.error().toString().c_str());
             setup = BadInput;
         }
     }
@@ -121,17 +121,17 @@ int runStudy(const ExperimentOptions &options)
     installInterruptionHandlers();
     const int threads = options.threads.value_or(study->spec().threads.value_or(0));
     std::unique_ptr<Evaluator> evaluator; // made lazily: rank 0 of an MPI study runs nothing
-    const RunExecutor execute = [&](std::size_t index, const std::function<bool()> &cancelled, std::string &error) {
+    const RunExecutor execute = [&](std::size_t index, const std::function<bool()> &cancelled) {
         if (!evaluator)
             evaluator = std::make_unique<Evaluator>(threads);
-        return executeRun(*study, runs[index], *evaluator, cancelled, error);
+        return executeRun(*study, runs[index], *evaluator, cancelled);
     };
     RunProgress progress(runs.size() - pending.size(), runs.size());
-    const ResultSink sink = [&](const RunResult &result) -> std::optional<std::string> {
-        if (auto e = directory->write(result))
-            return e;
+    const ResultSink sink = [&](const RunResult &result) -> Result<void> {
+        if (auto written = directory->write(result); !written)
+            return written;
         progress.finished(result);
-        return std::nullopt;
+        return success();
     };
 
     std::unique_ptr<RunScheduler> scheduler;
@@ -141,17 +141,16 @@ int runStudy(const ExperimentOptions &options)
 #endif
     if (!scheduler)
         scheduler = std::make_unique<LocalScheduler>();
-    std::string error;
-    const RunScheduler::Outcome outcome =
-        scheduler->run(pending, execute, sink, [] { return interruptionRequested(); }, error);
+    const Result<RunScheduler::Outcome> outcome =
+        scheduler->run(pending, execute, sink, [] { return interruptionRequested(); });
     if (!writer)
-        return outcome == RunScheduler::Outcome::Failed ? RuntimeFailure : Success;
+        return outcome ? Success : RuntimeFailure;
 
-    if (outcome == RunScheduler::Outcome::Failed) {
-        std::fprintf(stderr, "loco experiment: %s\n", error.c_str());
+    if (!outcome) {
+        std::fprintf(stderr, "loco experiment: %s\n", outcome.error().toString().c_str());
         return RuntimeFailure;
     }
-    if (outcome == RunScheduler::Outcome::Interrupted) {
+    if (*outcome == RunScheduler::Outcome::Interrupted) {
         std::fprintf(stderr,
                      "interrupted: %zu of %zu runs finished (runs in flight were abandoned); continue with\n"
                      "  loco experiment %s --out %s --resume\n",
@@ -161,9 +160,8 @@ int runStudy(const ExperimentOptions &options)
     std::printf("study %s: %zu runs finished in %s\n", study->spec().name.c_str(), runs.size(),
                 qPrintable(options.outDir));
     if (options.onFinished) {
-        QString reportError;
-        if (!options.onFinished(options.outDir, &reportError)) {
-            std::fprintf(stderr, "loco experiment: %s\n", qPrintable(reportError));
+        if (const auto reported = options.onFinished(options.outDir); !reported) {
+            std::fprintf(stderr, "loco experiment: %s\n", reported.error().toString().c_str());
             return RuntimeFailure;
         }
     }

@@ -56,26 +56,26 @@ int exportC(const QCommandLineParser &parser, const QString &verb)
         return BadInput;
     }
     const std::string gaitPath = positional.at(1).toStdString();
-    Error error;
-    const auto gait = loadGaitFile(gaitPath, error);
+    const auto gait = loadGaitFile(gaitPath);
     if (!gait) {
-        printError(error);
+        printError(gait.error());
         return BadInput;
     }
     if (parser.isSet(QStringLiteral("robot"))) {
         const auto organism = loadOrganism(parser.value(QStringLiteral("robot")));
         if (!organism)
             return BadInput;
-        if (auto mismatch = checkGaitMatches(*gait, *organism, gaitPath)) {
-            printError(*mismatch);
+        if (auto matches = checkGaitMatches(*gait, *organism, gaitPath); !matches) {
+            printError(matches.error());
             return BadInput;
         }
     }
     // The file name only: the output records where the gait came from
     // without naming the directories of the machine that made it.
     const std::string origin = QFileInfo(positional.at(1)).fileName().toStdString();
-    auto source = gaitToC(*gait, origin, error);
+    auto source = gaitToC(*gait, origin);
     if (!source) {
+        Error error = source.error();
         error.file = gaitPath;
         printError(error);
         return BadInput;

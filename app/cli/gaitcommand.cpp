@@ -69,8 +69,8 @@ int runGait(const QStringList &arguments)
                                 {gait.task, gait.weights, gait.duration}).fitness;
     }
     if (parser.isSet(QStringLiteral("out"))) {
-        if (auto error = saveGaitFile(gait, parser.value(QStringLiteral("out")).toStdString())) {
-            printError(*error);
+        if (auto saved = saveGaitFile(gait, parser.value(QStringLiteral("out")).toStdString()); !saved) {
+            printError(saved.error());
             return RuntimeFailure;
         }
         return Success;

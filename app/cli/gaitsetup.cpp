@@ -11,14 +11,13 @@ std::optional<RobotAndGait> loadRobotAndGait(const QString &robotPath, const QSt
     auto organism = loadOrganism(robotPath);
     if (!organism)
         return std::nullopt;
-    Error error;
-    auto gait = loadGaitFile(gaitPath.toStdString(), error);
+    auto gait = loadGaitFile(gaitPath.toStdString());
     if (!gait) {
-        printError(error);
+        printError(gait.error());
         return std::nullopt;
     }
-    if (auto mismatch = checkGaitMatches(*gait, *organism, gaitPath.toStdString())) {
-        printError(*mismatch);
+    if (auto matches = checkGaitMatches(*gait, *organism, gaitPath.toStdString()); !matches) {
+        printError(matches.error());
         return std::nullopt;
     }
     if (auto note = fitnessUnitNote(*gait, gaitPath.toStdString()))

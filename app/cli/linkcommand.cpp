@@ -29,10 +29,9 @@ bool LinkCommand::readOptions()
         printUsageError(m_verb, QStringLiteral("--to URL is required"));
         return false;
     }
-    QString error;
-    const auto url = LinkUrl::parse(m_parser.value(QStringLiteral("to")), error);
+    const auto url = LinkUrl::parse(m_parser.value(QStringLiteral("to")));
     if (!url) {
-        printUsageError(m_verb, QStringLiteral("--to %1").arg(error));
+        printUsageError(m_verb, QStringLiteral("--to %1").arg(QString::fromStdString(url.error().toString())));
         return false;
     }
     m_url = *url;

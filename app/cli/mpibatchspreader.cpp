@@ -88,13 +88,13 @@ std::vector<double> MpiBatchSpreader::spread(const LocomotionProblem &problem,
     return gather(share, jobs);
 }
 
-bool MpiBatchSpreader::serve(const LocomotionProblem &problem, Evaluator &local, std::string &error)
+Result<void> MpiBatchSpreader::serve(const LocomotionProblem &problem, Evaluator &local)
 {
     for (;;) {
         Header header{};
         broadcast(header);
         if (header[0] == kDone)
-            return true;
+            return success();
         const std::size_t count = static_cast<std::size_t>(header[1]);
         const Eigen::Index dimension = static_cast<Eigen::Index>(header[2]);
         std::vector<double> packed(count * static_cast<std::size_t>(dimension));
@@ -111,22 +111,18 @@ bool MpiBatchSpreader::serve(const LocomotionProblem &problem, Evaluator &local,
         std::vector<FailureScenario> scenarios;
         for (std::size_t start = 0; start < text.size();) {
             const std::size_t end = text.find('\n', start);
-            Error parseError;
             auto scenario = FailureScenario::parse(std::string_view(text).substr(start, end - start),
-                                                   problem.organism().moduleCount(), parseError);
-            if (!scenario) {
-                error = "rank " + std::to_string(m_rank) + ": a batch's failure scenario does not fit this robot: "
-                        + parseError.message;
-                return false;
-            }
+                                                   problem.organism().moduleCount());
+            if (!scenario)
+                return plainError("rank " + std::to_string(m_rank)
+                                  + ": a batch's failure scenario does not fit this robot: " + scenario.error().message);
             scenarios.push_back(std::move(*scenario));
             start = end + 1;
         }
-        if (static_cast<long long>(scenarios.size()) != header[3]) {
-            error = "rank " + std::to_string(m_rank) + ": a batch arrived with " + std::to_string(scenarios.size())
-                    + " failure scenarios, " + std::to_string(header[3]) + " announced";
-            return false;
-        }
+        if (static_cast<long long>(scenarios.size()) != header[3])
+            return plainError("rank " + std::to_string(m_rank) + ": a batch arrived with "
+                              + std::to_string(scenarios.size()) + " failure scenarios, " + std::to_string(header[3])
+                              + " announced");
         const std::size_t jobs = count * scenarios.size();
         gather(problem.evaluateJobs(candidates, scenarios, shareOfBatch(jobs, m_rank, m_size), local), jobs);
     }

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "optim/batchspreader.h"
+#include "result.h"
 
 namespace loco::cli {
 
@@ -21,8 +22,8 @@ public:
                                const std::vector<FailureScenario> &scenarios, Evaluator &local) override;
 
     // The other ranks: simulate the share of every batch rank 0 sends, until
-    // it is done. Returns false with a message when a batch cannot be read.
-    bool serve(const LocomotionProblem &problem, Evaluator &local, std::string &error);
+    // it is done. An error when a batch cannot be read.
+    Result<void> serve(const LocomotionProblem &problem, Evaluator &local);
 
 private:
     std::vector<double> gather(const std::vector<double> &share, std::size_t jobs) const;

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <deque>
+#include <optional>
 #include <thread>
 
 namespace loco::cli {
@@ -25,16 +26,16 @@ void sendControl(int worker, long long value)
 
 } // namespace
 
-RunScheduler::Outcome MpiScheduler::run(const std::vector<std::size_t> &pending, const RunExecutor &execute,
-                                        const ResultSink &sink, const std::function<bool()> &cancelled,
-                                        std::string &error)
+Result<RunScheduler::Outcome> MpiScheduler::run(const std::vector<std::size_t> &pending, const RunExecutor &execute,
+                                                const ResultSink &sink, const std::function<bool()> &cancelled)
 {
-    return m_rank == 0 ? schedule(pending, sink, cancelled, error) : work(execute, cancelled, error);
+    return m_rank == 0 ? schedule(pending, sink, cancelled) : work(execute, cancelled);
 }
 
-RunScheduler::Outcome MpiScheduler::schedule(const std::vector<std::size_t> &pending, const ResultSink &sink,
-                                             const std::function<bool()> &cancelled, std::string &error)
+Result<RunScheduler::Outcome> MpiScheduler::schedule(const std::vector<std::size_t> &pending, const ResultSink &sink,
+                                                     const std::function<bool()> &cancelled)
 {
+    std::optional<Error> failure; // the first run or write that failed
     std::deque<std::size_t> queue(pending.begin(), pending.end());
     std::vector<bool> busy(static_cast<std::size_t>(m_size), false);
     int active = 0;
@@ -48,7 +49,7 @@ RunScheduler::Outcome MpiScheduler::schedule(const std::vector<std::size_t> &pen
             sendControl(w, kStop);
         }
     }
-    bool stopping = false, interrupted = false, failed = false;
+    bool stopping = false, interrupted = false;
     while (active > 0) {
         if (!stopping && cancelled()) {
             // Workers may not have seen the signal (e.g. only rank 0 got it).
@@ -74,18 +75,18 @@ RunScheduler::Outcome MpiScheduler::schedule(const std::vector<std::size_t> &pen
         const char kind = reply.isEmpty() ? kFailed : reply.front();
         if (kind == kResult) {
             const auto result = RunResult::deserialize(reply.mid(1));
-            const auto problem = result ? sink(*result) : std::optional<std::string>("a corrupt result from rank "
-                                                                                     + std::to_string(worker));
-            if (problem && !failed) {
-                error = *problem;
-                failed = stopping = true;
+            const Result<void> taken =
+                result ? sink(*result) : Result<void>(plainError("a corrupt result from rank " + std::to_string(worker)));
+            if (!taken && !failure) {
+                failure = taken.error();
+                stopping = true;
             }
         } else if (kind == kCancelled) {
             interrupted = true;
             stopping = true;
-        } else if (!failed) {
-            error = "rank " + std::to_string(worker) + ": " + reply.mid(1).toStdString();
-            failed = stopping = true;
+        } else if (!failure) {
+            failure = plainError("rank " + std::to_string(worker) + ": " + reply.mid(1).toStdString());
+            stopping = true;
         }
         if (!stopping && cancelled())
             stopping = interrupted = true;
@@ -98,14 +99,14 @@ RunScheduler::Outcome MpiScheduler::schedule(const std::vector<std::size_t> &pen
             --active;
         }
     }
-    if (failed)
-        return Outcome::Failed;
+    if (failure)
+        return *failure;
     return interrupted || !queue.empty() ? Outcome::Interrupted : Outcome::Finished;
 }
 
-RunScheduler::Outcome MpiScheduler::work(const RunExecutor &execute, const std::function<bool()> &cancelled,
-                                         std::string &error)
+Result<RunScheduler::Outcome> MpiScheduler::work(const RunExecutor &execute, const std::function<bool()> &cancelled)
 {
+    std::optional<Error> failure; // this rank's last failed run
     bool cancelReceived = false;
     const auto stopNow = [&] {
         int flag = 0;
@@ -125,21 +126,21 @@ RunScheduler::Outcome MpiScheduler::work(const RunExecutor &execute, const std::
             break;
         if (value == kCancel)
             continue; // arrived after the run it meant had finished
-        std::string runError;
-        const auto result = execute(static_cast<std::size_t>(value), stopNow, runError);
+        const auto result = execute(static_cast<std::size_t>(value), stopNow);
         QByteArray reply;
-        if (result) {
-            reply = QByteArray(1, kResult) + result->serialize();
-        } else if (runError.empty()) {
+        if (!result) {
+            reply = QByteArray(1, kFailed) + QByteArray::fromStdString(result.error().toString());
+            failure = result.error();
+        } else if (*result) {
+            reply = QByteArray(1, kResult) + (*result)->serialize();
+        } else {
             reply = QByteArray(1, kCancelled);
             outcome = Outcome::Interrupted;
-        } else {
-            reply = QByteArray(1, kFailed) + QByteArray::fromStdString(runError);
-            error = runError;
-            outcome = Outcome::Failed;
         }
         MPI_Send(reply.data(), static_cast<int>(reply.size()), MPI_BYTE, 0, kReplyTag, MPI_COMM_WORLD);
     }
+    if (failure)
+        return *failure;
     return outcome;
 }
 

@@ -12,13 +12,13 @@ class MpiScheduler final : public RunScheduler
 public:
     MpiScheduler(int rank, int size) : m_rank(rank), m_size(size) {}
 
-    Outcome run(const std::vector<std::size_t> &pending, const RunExecutor &execute, const ResultSink &sink,
-                const std::function<bool()> &cancelled, std::string &error) override;
+    Result<Outcome> run(const std::vector<std::size_t> &pending, const RunExecutor &execute, const ResultSink &sink,
+                        const std::function<bool()> &cancelled) override;
 
 private:
-    Outcome schedule(const std::vector<std::size_t> &pending, const ResultSink &sink,
-                     const std::function<bool()> &cancelled, std::string &error);
-    Outcome work(const RunExecutor &execute, const std::function<bool()> &cancelled, std::string &error);
+    Result<Outcome> schedule(const std::vector<std::size_t> &pending, const ResultSink &sink,
+                             const std::function<bool()> &cancelled);
+    Result<Outcome> work(const RunExecutor &execute, const std::function<bool()> &cancelled);
 
     int m_rank;
     int m_size;

@@ -27,11 +27,13 @@ namespace loco::cli {
 
 namespace {
 
-// The request and the robot it is for.
+// The request, the robot it is for and the problem they make (made once:
+// a scenarios:FILE that is a pipe can be read only once).
 struct OptimizeInput
 {
     OptimizationRequest request;
     Organism organism;
+    LocomotionProblem problem;
 };
 
 // Prints a request problem as the option that set it and what it must be.
@@ -123,20 +125,20 @@ std::optional<OptimizeInput> readRequest(const QCommandLineParser &parser, const
         return usage(QStringLiteral("--seed must be a non-negative integer"));
     if (!applyPhysicsOptions(parser, verb, r.sim, r.weights))
         return std::nullopt;
-    if (auto problem = r.validate()) {
-        printRequestError(verb, *problem);
+    if (auto valid = r.validate(); !valid) {
+        printRequestError(verb, valid.error());
         return std::nullopt;
     }
 
     auto organism = loadOrganism(parser.positionalArguments().front());
     if (!organism)
         return std::nullopt;
-    RequestError problemError; // what depends on the robot: failure modules, mirrored pairs
-    if (!r.problem(*organism, &problemError)) {
-        printRequestError(verb, problemError);
+    auto problem = r.problem(*organism); // what depends on the robot: failure modules, mirrored pairs
+    if (!problem) {
+        printRequestError(verb, problem.error());
         return std::nullopt;
     }
-    return OptimizeInput{std::move(r), std::move(*organism)};
+    return OptimizeInput{std::move(r), std::move(*organism), std::move(*problem)};
 }
 
 std::string historyCsv(const OptimizationRun &run)
@@ -208,8 +210,8 @@ QList<QCommandLineOption> optimizeOptions()
 bool writeOutputs(const QCommandLineParser &parser, const OptimizationRun &run)
 {
     if (parser.isSet(QStringLiteral("out"))) {
-        if (auto e = saveGaitFile(bestGait(run), parser.value(QStringLiteral("out")).toStdString())) {
-            printError(*e);
+        if (auto saved = saveGaitFile(bestGait(run), parser.value(QStringLiteral("out")).toStdString()); !saved) {
+            printError(saved.error());
             return false;
         }
     }
@@ -285,7 +287,7 @@ int runOptimize(const QStringList &arguments)
     if (!request)
         return BadInput;
 
-    LocomotionProblem problem = *request->request.problem(request->organism); // checked by readRequest
+    LocomotionProblem problem = std::move(request->problem);
     Evaluator evaluator(request->request.threads);
 #ifdef LOCO_HAVE_MPI
     std::unique_ptr<MpiBatchSpreader> spreader;
@@ -301,9 +303,8 @@ int runOptimize(const QStringList &arguments)
         spreader = std::make_unique<MpiBatchSpreader>(mpi->rank(), mpi->size());
         if (mpi->rank() != 0) {
             installInterruptionHandlers(); // rank 0 decides when to stop
-            std::string error;
-            if (!spreader->serve(problem, evaluator, error)) {
-                std::fprintf(stderr, "loco optimize: %s\n", error.c_str());
+            if (auto served = spreader->serve(problem, evaluator); !served) {
+                std::fprintf(stderr, "loco optimize: %s\n", served.error().toString().c_str());
                 mpi->abort(RuntimeFailure);
             }
             return Success;
@@ -318,10 +319,10 @@ int runOptimize(const QStringList &arguments)
     const QString checkpointPath = parser.isSet(QStringLiteral("checkpoint")) ? parser.value(QStringLiteral("checkpoint"))
                                                                               : resumePath;
     if (!resumePath.isEmpty()) {
-        std::string error;
-        const auto saved = loadCheckpointFile(resumePath.toStdString(), error);
-        if (!saved || !run.restore(*saved, error)) {
-            std::fprintf(stderr, "%s: %s\n", qPrintable(resumePath), error.c_str());
+        const auto saved = loadCheckpointFile(resumePath.toStdString());
+        const auto restored = saved ? run.restore(*saved) : Result<void>(saved.error());
+        if (!restored) {
+            std::fprintf(stderr, "%s: %s\n", qPrintable(resumePath), restored.error().message.c_str());
             return BadInput; // the file is left as it was
         }
     }
@@ -341,8 +342,8 @@ int runOptimize(const QStringList &arguments)
     std::string saveError;
     const bool finished = run.run(evaluator, asked.budget(), [&](const ProgressRecord &record) {
         if (!checkpointPath.isEmpty()) {
-            if (auto e = saveCheckpointFile(run.checkpoint(), checkpointPath.toStdString())) {
-                saveError = checkpointPath.toStdString() + ": " + *e;
+            if (auto saved = saveCheckpointFile(run.checkpoint(), checkpointPath.toStdString()); !saved) {
+                saveError = checkpointPath.toStdString() + ": " + saved.error().message;
                 return false;
             }
         }

@@ -51,9 +51,8 @@ int runPair(const QStringList &arguments)
         if (type != MessageType::AuthCheck)
             return;
         const PairingStore store;
-        QString error;
-        if (!store.setKey(link.client().hello().robotId, *key, error)) {
-            link.fail(error, RuntimeFailure);
+        if (auto stored = store.setKey(link.client().hello().robotId, *key); !stored) {
+            link.fail(QString::fromStdString(stored.error().toString()), RuntimeFailure);
             return;
         }
         std::printf("paired with %s (%s); key stored in %s\n", link.client().hello().robotId.c_str(),

@@ -1,9 +1,9 @@
 #include "physicsoptions.h"
 
+#include "boundedfile.h"
 #include "clisupport.h"
 #include "gait/simconfigjson.h"
 
-#include <QFile>
 #include <QJsonDocument>
 #include <QJsonParseError>
 
@@ -72,12 +72,12 @@ QString optionForKey(const std::string &key)
 
 bool loadSimConfigOption(const QString &path, SimConfig &config)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        printError(Error{path.toStdString(), 0, 0, "cannot open: " + file.errorString().toStdString()});
+    const Result<QByteArray> read = readBoundedFile(path, files::kSimConfig);
+    if (!read) {
+        printError(read.error());
         return false;
     }
-    const QByteArray bytes = file.readAll();
+    const QByteArray &bytes = *read;
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
     if (parseError.error != QJsonParseError::NoError || !doc.isObject()) {
@@ -100,13 +100,12 @@ bool loadSimConfigOption(const QString &path, SimConfig &config)
         }
         merged.insert(it.key(), it.value());
     }
-    std::string why;
-    const auto read = simConfigFromJson(merged, why);
-    if (!read) {
-        printError(Error{path.toStdString(), 0, 0, why});
+    const auto parsed = simConfigFromJson(merged);
+    if (!parsed) {
+        printError(Error{path.toStdString(), 0, 0, parsed.error().message});
         return false;
     }
-    config = *read;
+    config = *parsed;
     return true;
 }
 
@@ -121,8 +120,9 @@ bool applyPhysicsOptions(const QCommandLineParser &parser, const QString &verb, 
         if (!value)
             continue;
         const SimConfigField *field = simConfigField(p.key);
-        if (auto why = checkFieldValue(*field, *value)) {
-            printUsageError(verb, QStringLiteral("--%1 %2").arg(QLatin1String(p.option), QString::fromStdString(*why)));
+        if (auto checked = checkFieldValue(*field, *value); !checked) {
+            printUsageError(verb, QStringLiteral("--%1 %2").arg(QLatin1String(p.option),
+                                                                 QString::fromStdString(checked.error().message)));
             return false;
         }
         setFieldValue(config, *field, *value);
@@ -151,8 +151,8 @@ bool applyPhysicsOptions(const QCommandLineParser &parser, const QString &verb, 
         }
         weights = {a, b};
     }
-    if (auto why = validateSimConfig(config)) {
-        printUsageError(verb, QString::fromStdString(*why));
+    if (auto valid = validateSimConfig(config); !valid) {
+        printUsageError(verb, QString::fromStdString(valid.error().message));
         return false;
     }
     return true;

@@ -4,11 +4,11 @@
 #include "exitcode.h"
 #include "linkcommand.h"
 
+#include "boundedfile.h"
 #include "gait/gait.h"
 #include "hardware/setpointstreamer.h"
 
 #include <QElapsedTimer>
-#include <QFile>
 #include <QTimer>
 
 #include <algorithm>
@@ -74,18 +74,19 @@ struct RunSummary
 // their SHA-256); prints the problem and returns nullopt on bad input.
 std::optional<std::pair<Gait, QByteArray>> loadGaitAndBytes(const QString &path)
 {
-    Error error;
-    auto gait = loadGaitFile(path.toStdString(), error);
+    // Read once: the bytes parsed are the bytes sent, even from a pipe.
+    auto bytes = readBoundedFile(path, files::kGait);
+    if (!bytes) {
+        printError(bytes.error());
+        return std::nullopt;
+    }
+    auto gait = gaitFromJson(std::string_view(bytes->constData(), static_cast<std::size_t>(bytes->size())),
+                             path.toStdString());
     if (!gait) {
-        printError(error);
+        printError(gait.error());
         return std::nullopt;
     }
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        std::fprintf(stderr, "%s: cannot read\n", qPrintable(path));
-        return std::nullopt;
-    }
-    return std::pair{std::move(*gait), file.readAll()};
+    return std::pair{std::move(*gait), std::move(*bytes)};
 }
 
 } // namespace

@@ -90,8 +90,8 @@ int runRender(const QStringList &arguments)
     if (!clipPath.isEmpty()) {
         // The rate the frame spacing really gives, so the clip plays in real time.
         const double clipFps = 1.0 / (options.observeEvery * config.dt);
-        if (auto error = clip.open(clipPath.toStdString(), renderer.width(), renderer.height(), clipFps)) {
-            std::fprintf(stderr, "%s\n", error->toString().c_str());
+        if (auto done = clip.open(clipPath.toStdString(), renderer.width(), renderer.height(), clipFps); !done) {
+            std::fprintf(stderr, "%s\n", done.error().toString().c_str());
             return RuntimeFailure;
         }
     }
@@ -109,8 +109,8 @@ int runRender(const QStringList &arguments)
             return false;
         }
         if (clip.isOpen()) {
-            if (auto error = clip.addFrame(renderer.rgba())) {
-                std::fprintf(stderr, "%s\n", error->toString().c_str());
+            if (auto done = clip.addFrame(renderer.rgba()); !done) {
+                std::fprintf(stderr, "%s\n", done.error().toString().c_str());
                 failed = true;
                 return false;
             }
@@ -134,8 +134,8 @@ int runRender(const QStringList &arguments)
     if (failed)
         return RuntimeFailure; // the encoder's destructor removes a partial clip
     if (clip.isOpen()) {
-        if (auto error = clip.finish()) {
-            std::fprintf(stderr, "%s\n", error->toString().c_str());
+        if (auto done = clip.finish(); !done) {
+            std::fprintf(stderr, "%s\n", done.error().toString().c_str());
             return RuntimeFailure;
         }
     }

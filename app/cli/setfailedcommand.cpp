@@ -58,14 +58,12 @@ int runSetFailed(const QStringList &arguments)
                      });
     return link.run([&] {
         // Checked against the robot's own module count, which hello told.
-        Error error;
-        const auto scenario = parseFailuresArgument(text.toStdString(),
-                                                    static_cast<int>(client.hello().moduleIds.size()), error);
+        const auto scenario = parseFailuresArgument(text.toStdString(), static_cast<int>(client.hello().moduleIds.size()));
         if (!scenario) {
             link.fail(QStringLiteral("%1, column %2: %3; nothing sent to %4")
                           .arg(text)
-                          .arg(error.column)
-                          .arg(QString::fromStdString(error.message), client.peerName()),
+                          .arg(scenario.error().column)
+                          .arg(QString::fromStdString(scenario.error().message), client.peerName()),
                       BadInput);
             return;
         }

@@ -64,17 +64,15 @@ bool isLoopback(const loco::LinkUrl &url)
 // The robot's pairing key: the file given, else one per robot id in the
 // user's data directory; made (owner-only) on first start, when its
 // pairing code is printed once.
-std::optional<loco::LinkKey> robotKey(const QString &path, QString &error)
+loco::Result<loco::LinkKey> robotKey(const QString &path)
 {
     if (QFileInfo::exists(path))
-        return loco::LinkKey::load(path, error);
-    if (!QDir().mkpath(QFileInfo(path).absolutePath())) {
-        error = QStringLiteral("cannot create %1").arg(QFileInfo(path).absolutePath());
-        return std::nullopt;
-    }
+        return loco::LinkKey::load(path);
+    if (!QDir().mkpath(QFileInfo(path).absolutePath()))
+        return loco::plainError("cannot create " + QFileInfo(path).absolutePath().toStdString());
     const loco::LinkKey key = loco::LinkKey::generate();
-    if (!key.save(path, error))
-        return std::nullopt;
+    if (auto saved = key.save(path); !saved)
+        return saved.error();
     std::fprintf(stderr, "loco-robotd: new pairing key in %s; pairing code (shown once):\n  %s\n"
                          "loco-robotd: pair a studio with: loco pair URL --code CODE\n",
                  qPrintable(path), qPrintable(key.pairingCode()));
@@ -132,12 +130,11 @@ int main(int argc, char **argv)
             std::fprintf(stderr, "%s\n", e.toString().c_str());
         return kBadInput;
     }
-    QString error;
     const QString listen = parser.isSet(QStringLiteral("listen")) ? parser.value(QStringLiteral("listen"))
                                                                    : QString::fromLatin1(kDefaultListen);
-    const auto url = loco::LinkUrl::parse(listen, error);
+    const auto url = loco::LinkUrl::parse(listen);
     if (!url) {
-        std::fprintf(stderr, "loco-robotd: --listen %s\n", qPrintable(error));
+        std::fprintf(stderr, "loco-robotd: --listen %s\n", url.error().toString().c_str());
         return kBadInput;
     }
     const bool unpaired = parser.isSet(QStringLiteral("no-key"));
@@ -162,11 +159,12 @@ int main(int argc, char **argv)
                                     : QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation) +
                                           QStringLiteral("/loco-robotd/%1.key")
                                               .arg(QString::fromLatin1(QByteArray::fromStdString(identity.robotId).toHex()));
-        identity.key = robotKey(keyFile, error);
-        if (!identity.key) {
-            std::fprintf(stderr, "loco-robotd: %s\n", qPrintable(error));
+        auto key = robotKey(keyFile);
+        if (!key) {
+            std::fprintf(stderr, "loco-robotd: %s\n", key.error().toString().c_str());
             return kBadInput;
         }
+        identity.key = *key;
     }
     loco::FaultSettings faults;
     long long timeout = identity.heartbeatTimeoutMs, delayMs = faults.delayMs, cut = 0, seed = 1;
@@ -182,19 +180,18 @@ int main(int argc, char **argv)
     faults.disconnectAfter = cut;
     faults.seed = static_cast<std::uint64_t>(seed);
     if (parser.isSet(QStringLiteral("fail"))) {
-        loco::Error e;
         const auto scenario = loco::FailureScenario::parse(parser.value(QStringLiteral("fail")).toStdString(),
-                                                           grid.organism.moduleCount(), e);
+                                                           grid.organism.moduleCount());
         if (!scenario) {
-            std::fprintf(stderr, "--fail:%d: %s\n", e.column, e.message.c_str());
+            std::fprintf(stderr, "--fail:%d: %s\n", scenario.error().column, scenario.error().message.c_str());
             return kBadInput;
         }
         identity.failuresAtStart = *scenario;
     }
 
     loco::RobotEmulator emulator(identity, loco::SimConfig{}, faults, !parser.isSet(QStringLiteral("quiet")));
-    if (!emulator.listen(*url, error)) {
-        std::fprintf(stderr, "loco-robotd: %s\n", qPrintable(error));
+    if (auto listening = emulator.listen(*url); !listening) {
+        std::fprintf(stderr, "loco-robotd: %s\n", listening.error().toString().c_str());
         return kRuntimeFailure;
     }
     std::printf("listening %s\n", qPrintable(emulator.boundUrl()));

@@ -26,13 +26,13 @@ RobotEmulator::RobotEmulator(RobotIdentity identity, const SimConfig &config, co
     connect(&m_timer, &QTimer::timeout, this, &RobotEmulator::tick);
 }
 
-bool RobotEmulator::listen(const LinkUrl &url, QString &error)
+Result<void> RobotEmulator::listen(const LinkUrl &url)
 {
-    if (!m_listener.listen(url, error))
-        return false;
+    if (auto listening = m_listener.listen(url); !listening)
+        return listening;
     m_clock.start();
     m_timer.start(std::max(1, int(m_sim.config().dt * 1000 / 2)));
-    return true;
+    return success();
 }
 
 void RobotEmulator::log(const QString &line) const

@@ -28,7 +28,7 @@ public:
     RobotEmulator(RobotIdentity identity, const SimConfig &config, const FaultSettings &faults, bool verbose,
                   QObject *parent = nullptr);
 
-    bool listen(const LinkUrl &url, QString &error);
+    Result<void> listen(const LinkUrl &url);
     QString boundUrl() const { return m_listener.boundUrl(); }
 
 private:

@@ -19,8 +19,8 @@ namespace {
 
 QString writeText(const QString &path, const std::string &text)
 {
-    if (const auto error = writeFileAtomically(path, QByteArray::fromStdString(text)))
-        return QStringLiteral("%1: %2").arg(QDir::toNativeSeparators(path), QString::fromStdString(*error));
+    if (const auto written = writeFileAtomically(path, QByteArray::fromStdString(text)); !written)
+        return QStringLiteral("%1: %2").arg(QDir::toNativeSeparators(path), QString::fromStdString(written.error().message));
     return {};
 }
 
@@ -76,11 +76,10 @@ QString DocumentExports::exportFirmware(const QString &path) const
     if (const QString why = whyNoGait(); !why.isEmpty())
         return why;
     const NamedGait named = *playedGait(*m_document);
-    Error error;
     // The gait's name records where it came from, as the file name does for the CLI.
-    const auto source = gaitToC(named.gait, named.name.toStdString(), error);
+    const auto source = gaitToC(named.gait, named.name.toStdString());
     if (!source)
-        return QString::fromStdString(error.message);
+        return QString::fromStdString(source.error().message);
     return writeText(path, *source);
 }
 
@@ -89,8 +88,8 @@ QString DocumentExports::exportGait(const QString &path) const
     if (const QString why = whyNoGait(); !why.isEmpty())
         return why;
     const NamedGait named = *playedGait(*m_document);
-    if (const auto error = saveGaitFile(named.gait, path.toStdString()))
-        return QString::fromStdString(error->toString());
+    if (const auto saved = saveGaitFile(named.gait, path.toStdString()); !saved)
+        return QString::fromStdString(saved.error().toString());
     return {};
 }
 

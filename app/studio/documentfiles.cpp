@@ -115,10 +115,9 @@ void DocumentFiles::startOver()
 
 bool DocumentFiles::openGait(const QString &path)
 {
-    Error error;
-    auto gait = loadGaitFile(path.toStdString(), error);
+    auto gait = loadGaitFile(path.toStdString());
     if (!gait) {
-        QMessageBox::warning(m_window, tr("Cannot open gait"), QString::fromStdString(error.toString()));
+        QMessageBox::warning(m_window, tr("Cannot open gait"), QString::fromStdString(gait.error().toString()));
         return false;
     }
     const QString name = QFileInfo(path).completeBaseName();
@@ -175,8 +174,8 @@ bool DocumentFiles::saveProject(const QString &path)
 bool DocumentFiles::saveGrid(const QString &path)
 {
     nameAfter(path);
-    if (auto why = writeFileAtomically(path, gridTextOf(*m_document).toUtf8())) {
-        QMessageBox::warning(m_window, tr("Cannot save"), tr("%1: %2").arg(path, QString::fromStdString(*why)));
+    if (auto written = writeFileAtomically(path, gridTextOf(*m_document).toUtf8()); !written) {
+        QMessageBox::warning(m_window, tr("Cannot save"), tr("%1: %2").arg(path, QString::fromStdString(written.error().message)));
         return false;
     }
     const QString absolute = QFileInfo(path).absoluteFilePath();

@@ -33,7 +33,7 @@ public:
     virtual void reset() = 0;
     // Advances by dt seconds. `measuredAngles` (m values, radians) are the
     // actual hinge angles, used only by the feedback CPG, which needs exactly
-    // m of them (std::invalid_argument otherwise) and holds them constant
+    // m of them (its contract, contract.h) and holds them constant
     // over the step; the other kinds ignore the span, so it may be empty.
     virtual void step(double dt, std::span<const double> measuredAngles) = 0;
     // Target angles for the current time, radians, m values.

@@ -36,8 +36,8 @@ public:
     static double convergence(CpgKind kind);
 
     // `kind` is one of the nonlinear kinds and `parameters` must have the
-    // length cpgParameterCount(kind, moduleCount) (std::invalid_argument
-    // otherwise); makeCpg checks sizes and finiteness before calling this.
+    // length cpgParameterCount(kind, moduleCount) (its contract,
+    // contract.h); makeCpg checks sizes and finiteness before calling this.
     NonlinearCpg(CpgKind kind, int moduleCount, std::span<const double> parameters);
 
     CpgKind kind() const override { return m_kind; }

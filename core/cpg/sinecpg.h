@@ -13,8 +13,8 @@ namespace loco {
 class SineCpg final : public Cpg
 {
 public:
-    // `parameters` must hold 3 * moduleCount values (std::invalid_argument
-    // otherwise); makeCpg checks sizes and finiteness before calling this.
+    // `parameters` must hold 3 * moduleCount values (its contract,
+    // contract.h); makeCpg checks sizes and finiteness before calling this.
     SineCpg(int moduleCount, std::span<const double> parameters);
 
     CpgKind kind() const override { return CpgKind::Sine; }

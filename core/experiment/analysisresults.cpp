@@ -26,17 +26,17 @@ AnalysisResults analyseStudy(const AnalysisStudy &study)
     return results;
 }
 
-std::optional<Error> writeAnalysisTables(const QString &dir, const AnalysisResults &results)
+Result<void> writeAnalysisTables(const QString &dir, const AnalysisResults &results)
 {
     const QString tables = QDir(dir).filePath(QStringLiteral("tables"));
     if (!QDir().mkpath(tables))
         return Error{QDir::toNativeSeparators(tables).toStdString(), 0, 0, "cannot create the folder"};
     for (const auto &[name, text] : results.tables) {
         const QString path = QDir(tables).filePath(QString::fromStdString(name));
-        if (auto why = writeFileAtomically(path, QByteArray::fromStdString(text)))
-            return Error{QDir::toNativeSeparators(path).toStdString(), 0, 0, *why};
+        if (auto written = writeFileAtomically(QDir::toNativeSeparators(path), QByteArray::fromStdString(text)); !written)
+            return written;
     }
-    return std::nullopt;
+    return success();
 }
 
 } // namespace loco

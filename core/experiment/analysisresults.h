@@ -3,7 +3,7 @@
 // Every analysis of one study, picked by the study's kind, and the CSV
 // tables they write into DIR/tables/.
 
-#include "error.h"
+#include "result.h"
 #include "experiment/analysiscomparison.h"
 #include "experiment/analysisfailures.h"
 #include "experiment/analysisstudy.h"
@@ -27,6 +27,6 @@ struct AnalysisResults
 AnalysisResults analyseStudy(const AnalysisStudy &study);
 
 // Writes every table atomically into `dir`/tables/ (created when missing).
-std::optional<Error> writeAnalysisTables(const QString &dir, const AnalysisResults &results);
+Result<void> writeAnalysisTables(const QString &dir, const AnalysisResults &results);
 
 } // namespace loco

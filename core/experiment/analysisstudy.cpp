@@ -1,7 +1,8 @@
 #include "experiment/analysisstudy.h"
 
+#include "boundedfile.h"
+
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -15,8 +16,6 @@
 namespace loco {
 
 namespace {
-
-constexpr qint64 kMaxFileBytes = 256LL * 1024 * 1024;
 
 std::string shortest(double x)
 {
@@ -48,25 +47,19 @@ std::pair<int, int> lineColumn(const QByteArray &bytes, qsizetype offset)
     return {line, column};
 }
 
-std::optional<QJsonObject> readJsonObject(const QString &path, Error &error)
+Result<QJsonObject> readJsonObject(const QString &path)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        error = fileError(path, "cannot open: " + file.errorString().toStdString());
-        return std::nullopt;
-    }
-    const QByteArray bytes = file.read(kMaxFileBytes);
+    const Result<QByteArray> bytes = readBoundedFile(QDir::toNativeSeparators(path), files::kStudyFile);
+    if (!bytes)
+        return bytes.error();
     QJsonParseError parseError;
-    const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
+    const QJsonDocument doc = QJsonDocument::fromJson(*bytes, &parseError);
     if (parseError.error != QJsonParseError::NoError) {
-        const auto [line, column] = lineColumn(bytes, parseError.offset);
-        error = fileError(path, "malformed JSON: " + parseError.errorString().toStdString(), line, column);
-        return std::nullopt;
+        const auto [line, column] = lineColumn(*bytes, parseError.offset);
+        return fileError(path, "malformed JSON: " + parseError.errorString().toStdString(), line, column);
     }
-    if (!doc.isObject()) {
-        error = fileError(path, "expected a JSON object");
-        return std::nullopt;
-    }
+    if (!doc.isObject())
+        return fileError(path, "expected a JSON object");
     return doc.object();
 }
 
@@ -116,14 +109,12 @@ struct CsvTable
     std::vector<std::vector<int>> starts; // 1-based column of each field
 };
 
-std::optional<CsvTable> readCsv(const QString &path, const std::vector<std::string> &required, Error &error)
+Result<CsvTable> readCsv(const QString &path, const std::vector<std::string> &required)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        error = fileError(path, "cannot open: " + file.errorString().toStdString());
-        return std::nullopt;
-    }
-    const std::string text = file.read(kMaxFileBytes).toStdString();
+    const Result<QByteArray> bytes = readBoundedFile(QDir::toNativeSeparators(path), files::kStudyFile);
+    if (!bytes)
+        return bytes.error();
+    const std::string text = bytes->toStdString();
     std::istringstream in(text);
     std::string line;
     CsvTable table;
@@ -141,35 +132,29 @@ std::optional<CsvTable> readCsv(const QString &path, const std::vector<std::stri
             for (std::size_t i = 0; i < fields.size(); ++i)
                 table.columns[fields[i]] = i;
             for (const std::string &name : required) {
-                if (!table.columns.count(name)) {
-                    error = fileError(path, "the header has no column '" + name + "'", lineNumber, 1);
-                    return std::nullopt;
-                }
+                if (!table.columns.count(name))
+                    return fileError(path, "the header has no column '" + name + "'", lineNumber, 1);
             }
             haveHeader = true;
             continue;
         }
-        if (fields.size() < table.columns.size()) {
-            error = fileError(path,
-                              "expected " + std::to_string(table.columns.size()) + " fields, found "
-                                  + std::to_string(fields.size()),
-                              lineNumber, static_cast<int>(line.size()) + 1);
-            return std::nullopt;
-        }
+        if (fields.size() < table.columns.size())
+            return fileError(path,
+                             "expected " + std::to_string(table.columns.size()) + " fields, found "
+                                 + std::to_string(fields.size()),
+                             lineNumber, static_cast<int>(line.size()) + 1);
         table.records.emplace_back(lineNumber, std::move(fields));
         table.starts.push_back(std::move(starts));
     }
-    if (!haveHeader) {
-        error = fileError(path, "empty file: expected a header line");
-        return std::nullopt;
-    }
+    if (!haveHeader)
+        return fileError(path, "empty file: expected a header line");
     return table;
 }
 
-// Reads one numeric field of a CSV record, naming line and column on failure.
+// Reads one numeric field of a CSV record into `value`, naming line and column on failure.
 template<typename T>
-bool csvNumber(const QString &path, const CsvTable &table, std::size_t record, const std::string &column, T &value,
-               Error &error)
+Result<void> csvNumber(const QString &path, const CsvTable &table, std::size_t record, const std::string &column,
+                       T &value)
 {
     const std::size_t index = table.columns.at(column);
     const std::string &field = table.records[record].second[index];
@@ -181,11 +166,10 @@ bool csvNumber(const QString &path, const CsvTable &table, std::size_t record, c
         ok = parseInteger(field, integer);
         value = static_cast<T>(integer);
     }
-    if (!ok) {
-        error = fileError(path, "'" + column + "': not a number: '" + field + "'", table.records[record].first,
-                          table.starts[record][index]);
-    }
-    return ok;
+    if (!ok)
+        return fileError(path, "'" + column + "': not a number: '" + field + "'", table.records[record].first,
+                         table.starts[record][index]);
+    return success();
 }
 
 std::string canonicalModules(const std::string &text)
@@ -215,74 +199,78 @@ std::string canonicalModules(const std::string &text)
     return joined;
 }
 
-std::optional<std::vector<HistoryRow>> readHistory(const QString &path, Error &error)
+Result<std::vector<HistoryRow>> readHistory(const QString &path)
 {
-    const auto table = readCsv(path, {"true_evaluations", "best"}, error);
+    const auto table = readCsv(path, {"true_evaluations", "best"});
     if (!table)
-        return std::nullopt;
+        return table.error();
     std::vector<HistoryRow> rows;
     const bool hasIteration = table->columns.count("iteration") > 0;
     const bool hasEstimated = table->columns.count("estimated_evaluations") > 0;
     const bool hasElapsed = table->columns.count("elapsed_seconds") > 0;
     for (std::size_t i = 0; i < table->records.size(); ++i) {
         HistoryRow row;
-        if ((hasIteration && !csvNumber(path, *table, i, "iteration", row.iteration, error))
-            || !csvNumber(path, *table, i, "true_evaluations", row.trueEvaluations, error)
-            || (hasEstimated && !csvNumber(path, *table, i, "estimated_evaluations", row.estimatedEvaluations, error))
-            || !csvNumber(path, *table, i, "best", row.best, error)
-            || (hasElapsed && !csvNumber(path, *table, i, "elapsed_seconds", row.elapsedSeconds, error)))
-            return std::nullopt;
+        Result<void> read = success();
+        if (read && hasIteration)
+            read = csvNumber(path, *table, i, "iteration", row.iteration);
+        if (read)
+            read = csvNumber(path, *table, i, "true_evaluations", row.trueEvaluations);
+        if (read && hasEstimated)
+            read = csvNumber(path, *table, i, "estimated_evaluations", row.estimatedEvaluations);
+        if (read)
+            read = csvNumber(path, *table, i, "best", row.best);
+        if (read && hasElapsed)
+            read = csvNumber(path, *table, i, "elapsed_seconds", row.elapsedSeconds);
+        if (!read)
+            return read.error();
         if (!rows.empty() && row.trueEvaluations < rows.back().trueEvaluations) {
             const std::size_t column = table->columns.at("true_evaluations");
-            error = fileError(path, "true_evaluations decreases", table->records[i].first, table->starts[i][column]);
-            return std::nullopt;
+            return fileError(path, "true_evaluations decreases", table->records[i].first, table->starts[i][column]);
         }
         rows.push_back(row);
     }
     return rows;
 }
 
-std::optional<std::vector<FailureRow>> readFailures(const QString &path, Error &error)
+Result<std::vector<FailureRow>> readFailures(const QString &path)
 {
-    const auto table = readCsv(path, {"scenario", "failed_count", "failed_modules", "fitness"}, error);
+    const auto table = readCsv(path, {"scenario", "failed_count", "failed_modules", "fitness"});
     if (!table)
-        return std::nullopt;
+        return table.error();
     std::vector<FailureRow> rows;
     for (std::size_t i = 0; i < table->records.size(); ++i) {
         FailureRow row;
         row.scenario = table->records[i].second[table->columns.at("scenario")];
-        if (!csvNumber(path, *table, i, "failed_count", row.failedCount, error)
-            || !csvNumber(path, *table, i, "fitness", row.fitness, error))
-            return std::nullopt;
+        Result<void> read = csvNumber(path, *table, i, "failed_count", row.failedCount);
+        if (read)
+            read = csvNumber(path, *table, i, "fitness", row.fitness);
+        if (!read)
+            return read.error();
         row.failedModules = canonicalModules(table->records[i].second[table->columns.at("failed_modules")]);
         rows.push_back(row);
     }
     return rows;
 }
 
-bool requireKeys(const QJsonObject &object, const QString &path, std::initializer_list<const char *> keys, Error &error)
+Result<void> requireKeys(const QJsonObject &object, const QString &path, std::initializer_list<const char *> keys)
 {
     for (const char *key : keys) {
-        if (!object.contains(QLatin1String(key))) {
-            error = fileError(path, std::string("missing \"") + key + "\"");
-            return false;
-        }
+        if (!object.contains(QLatin1String(key)))
+            return fileError(path, std::string("missing \"") + key + "\"");
     }
-    return true;
+    return success();
 }
 
-std::optional<AnalysisRun> readRun(const QString &folder, bool failureStudy, Error &error)
+Result<AnalysisRun> readRun(const QString &folder, bool failureStudy)
 {
     const QString path = folder + QStringLiteral("/run.json");
-    const auto json = readJsonObject(path, error);
+    const auto json = readJsonObject(path);
     if (!json)
-        return std::nullopt;
-    if (!requireKeys(*json, path, {"robot", "cpg", "method", "best_fitness"}, error))
-        return std::nullopt;
-    if (!(*json)[QLatin1String("best_fitness")].isDouble()) {
-        error = fileError(path, "\"best_fitness\" must be a number");
-        return std::nullopt;
-    }
+        return json.error();
+    if (auto present = requireKeys(*json, path, {"robot", "cpg", "method", "best_fitness"}); !present)
+        return present.error();
+    if (!(*json)[QLatin1String("best_fitness")].isDouble())
+        return fileError(path, "\"best_fitness\" must be a number");
     AnalysisRun run;
     run.id = json->value(QLatin1String("id")).toString(QFileInfo(folder).fileName()).toStdString();
     run.group = json->value(QLatin1String("group")).toString().toStdString();
@@ -306,14 +294,14 @@ std::optional<AnalysisRun> readRun(const QString &folder, bool failureStudy, Err
     run.iterations = json->value(QLatin1String("iterations")).toInt();
     run.wallSeconds = json->value(QLatin1String("wall_seconds")).toDouble(std::nan(""));
 
-    const auto history = readHistory(folder + QStringLiteral("/history.csv"), error);
+    const auto history = readHistory(folder + QStringLiteral("/history.csv"));
     if (!history)
-        return std::nullopt;
+        return history.error();
     run.history = *history;
     if (failureStudy) {
-        const auto failures = readFailures(folder + QStringLiteral("/failures.csv"), error);
+        const auto failures = readFailures(folder + QStringLiteral("/failures.csv"));
         if (!failures)
-            return std::nullopt;
+            return failures.error();
         run.failures = *failures;
     }
     return run;
@@ -427,20 +415,18 @@ std::vector<std::string> splitCsvLine(const std::string &line, std::vector<int> 
     return fields;
 }
 
-std::optional<AnalysisStudy> loadStudy(const QString &dir, Error &error)
+Result<AnalysisStudy> loadStudy(const QString &dir)
 {
     AnalysisStudy study;
     study.dir = dir;
     const QString specPath = QDir(dir).filePath(QStringLiteral("study.json"));
-    const auto spec = readJsonObject(specPath, error);
+    const auto spec = readJsonObject(specPath);
     if (!spec)
-        return std::nullopt;
+        return spec.error();
     study.spec = *spec;
     study.kind = spec->value(QLatin1String("kind")).toString().toStdString();
-    if (study.kind != "sweep" && study.kind != "comparison" && study.kind != "failures") {
-        error = fileError(specPath, "\"kind\" must be \"sweep\", \"comparison\" or \"failures\"");
-        return std::nullopt;
-    }
+    if (study.kind != "sweep" && study.kind != "comparison" && study.kind != "failures")
+        return fileError(specPath, "\"kind\" must be \"sweep\", \"comparison\" or \"failures\"");
     study.name = spec->value(QLatin1String("name")).toString(QFileInfo(dir).fileName()).toStdString();
     const QJsonValue baseSeed = spec->value(QLatin1String("base_seed"));
     study.baseSeed = baseSeed.isString() ? baseSeed.toString().toULongLong()
@@ -465,10 +451,8 @@ std::optional<AnalysisStudy> loadStudy(const QString &dir, Error &error)
         study.baseline[it.key().toStdString()] = sweptValueFromJson(it.value());
     study.maxFailed = spec->value(QLatin1String("max_failed")).toInt();
     for (const QJsonValue &v : spec->value(QLatin1String("targets")).toArray()) {
-        if (!v.isDouble()) {
-            error = fileError(specPath, "\"targets\" must be numbers");
-            return std::nullopt;
-        }
+        if (!v.isDouble())
+            return fileError(specPath, "\"targets\" must be numbers");
         study.targets.push_back(v.toDouble());
     }
     const QJsonObject report = spec->value(QLatin1String("report")).toObject();
@@ -490,9 +474,9 @@ std::optional<AnalysisStudy> loadStudy(const QString &dir, Error &error)
             ++study.unfinishedRuns; // still running, or interrupted before its end
             continue;
         }
-        auto run = readRun(folder, study.kind == "failures", error);
+        auto run = readRun(folder, study.kind == "failures");
         if (!run)
-            return std::nullopt;
+            return run.error();
         study.runs.push_back(std::move(*run));
     }
     std::sort(study.runs.begin(), study.runs.end(),

@@ -3,7 +3,7 @@
 // A study directory (see docs/experiments.md) read into plain values for the
 // report's analyses: the spec, its provenance and every finished run.
 
-#include "error.h"
+#include "result.h"
 
 #include <QJsonObject>
 #include <QString>
@@ -125,7 +125,7 @@ SweptValue sweptValueFromJson(const QJsonValue &value);
 // Reads study.json, runs/*/run.json and each finished run's history.csv
 // (and failures.csv for a failure study). Errors name the file, and for a
 // CSV the line and column, of the first problem.
-std::optional<AnalysisStudy> loadStudy(const QString &dir, Error &error);
+Result<AnalysisStudy> loadStudy(const QString &dir);
 
 // Parses one CSV record (RFC 4180 quotes allowed); used for history.csv and failures.csv.
 std::vector<std::string> splitCsvLine(const std::string &line, std::vector<int> *columns = nullptr);

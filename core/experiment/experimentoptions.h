@@ -1,5 +1,7 @@
 #pragma once
 
+#include "result.h"
+
 #include <QString>
 
 #include <functional>
@@ -15,8 +17,8 @@ struct ExperimentOptions
     bool resume = false;
     std::optional<int> threads;   // overrides the spec's "threads"; 0: all cores
     // Called after the last run (also when --resume completes a study), in the
-    // process that writes the study directory; false (with a message) fails the command.
-    std::function<bool(const QString &dir, QString *error)> onFinished;
+    // process that writes the study directory; an error fails the command.
+    std::function<Result<void>(const QString &dir)> onFinished;
 };
 
 } // namespace loco

@@ -78,55 +78,54 @@ bool isKnownSetting(const QString &name)
                        [&](const char *n) { return name == QLatin1String(n); });
 }
 
-// Why a weight a or b is refused; empty when it is fine.
-std::string checkWeight(const QJsonValue &v)
+// Why a weight a or b is refused (a message of no file).
+Result<void> checkWeight(const QJsonValue &v)
 {
     if (!v.isDouble() || !(v.toDouble() >= 0 && v.toDouble() <= 1000))
-        return "must be a number in [0, 1000]";
-    return {};
+        return plainError("must be a number in [0, 1000]");
+    return success();
 }
 
-// Checks one value of a setting; an empty string when it is fine.
-std::string checkSettingValue(const std::string &name, const QJsonValue &v)
+// Checks one value of a setting (a message of no file).
+Result<void> checkSettingValue(const std::string &name, const QJsonValue &v)
 {
     if (name.starts_with("sim.")) {
         const SimConfigField *field = simConfigField(name.substr(4));
         if (!v.isDouble())
-            return name + " values must be numbers";
-        if (auto why = checkFieldValue(*field, v.toDouble()))
-            return name + " values " + *why;
+            return plainError(name + " values must be numbers");
+        if (auto checked = checkFieldValue(*field, v.toDouble()); !checked)
+            return plainError(name + " values " + checked.error().message);
     } else if (name == "weights.a" || name == "weights.b") {
-        if (const std::string why = checkWeight(v); !why.empty())
-            return name + " values " + why;
+        if (const auto checked = checkWeight(v); !checked)
+            return plainError(name + " values " + checked.error().message);
     } else if (name == "r_min") {
         if (!v.isDouble() || !(v.toDouble() >= 0 && v.toDouble() <= 1))
-            return "r_min values must be numbers in [0, 1]";
+            return plainError("r_min values must be numbers in [0, 1]");
     } else if (name == "vmax") {
         if (!v.isDouble() || !(v.toDouble() > 0 && v.toDouble() <= 1))
-            return "vmax values must be numbers in (0, 1] (a fraction of each parameter's range)";
+            return plainError("vmax values must be numbers in (0, 1] (a fraction of each parameter's range)");
     } else if (name == "failures") {
         if (!v.isString())
-            return "failures values must be strings: none, all:K, random:K:N or worst:K:N";
+            return plainError("failures values must be strings: none, all:K, random:K:N or worst:K:N");
         const std::string s = v.toString().toStdString();
         if (s.rfind("scenarios:", 0) == 0)
-            return "failures \"scenarios:FILE\" is not supported in specs; use none, all:K, random:K:N or worst:K:N";
-        Error e;
-        if (!FailureTraining::parse(s, 1000, e))
-            return "bad failures value \"" + s + "\": " + e.message;
+            return plainError("failures \"scenarios:FILE\" is not supported in specs; use none, all:K, random:K:N or worst:K:N");
+        if (const auto t = FailureTraining::parse(s, 1000); !t)
+            return plainError("bad failures value \"" + s + "\": " + t.error().message);
     } else if (name == "aggregate") {
         if (!v.isString() || !aggregateFromName(v.toString().toStdString()))
-            return "aggregate values must be \"sum\", \"mean\" or \"min\"";
+            return plainError("aggregate values must be \"sum\", \"mean\" or \"min\"");
     } else if (name == "starts") {
         if (!v.isString() || (v.toString() != QLatin1String("random") && v.toString() != QLatin1String("structured")))
-            return "starts values must be \"random\" or \"structured\"";
+            return plainError("starts values must be \"random\" or \"structured\"");
     } else if (name == "sharing") {
         if (!v.isString() || (v.toString() != QLatin1String("none") && v.toString() != QLatin1String("mirror")))
-            return "sharing values must be \"none\" or \"mirror\"";
+            return plainError("sharing values must be \"none\" or \"mirror\"");
     } else if (name == "task") {
         if (!v.isString() || !taskFromName(v.toString().toStdString()))
-            return "task values must be \"forward\", \"backward\", \"rotate-left\" or \"rotate-right\"";
+            return plainError("task values must be \"forward\", \"backward\", \"rotate-left\" or \"rotate-right\"");
     }
-    return {};
+    return success();
 }
 
 // Methods a setting applies to; empty: every method.
@@ -155,7 +154,7 @@ std::optional<std::vector<std::string>> stringList(const QJsonValue &v)
 }
 
 // The spec's identity: name, kind, description, base seed and repeats.
-std::optional<Error> readIdentity(const QJsonObject &o, const SpecReader &reader, ExperimentSpec &spec)
+Result<void> readIdentity(const QJsonObject &o, const SpecReader &reader, ExperimentSpec &spec)
 {
     spec.name = o.value(QStringLiteral("name")).toString().toStdString();
     if (!o.value(QStringLiteral("name")).isString() || spec.name.empty())
@@ -184,11 +183,11 @@ std::optional<Error> readIdentity(const QJsonObject &o, const SpecReader &reader
             return reader.at(QStringLiteral("repeats"), "\"repeats\" must be an integer in [1, 10000]");
         spec.repeats = static_cast<int>(d);
     }
-    return std::nullopt;
+    return success();
 }
 
 // What the study crosses: robots, CPG kinds and methods.
-std::optional<Error> readLists(const QJsonObject &o, const SpecReader &reader, ExperimentSpec &spec)
+Result<void> readLists(const QJsonObject &o, const SpecReader &reader, ExperimentSpec &spec)
 {
     const auto robots = stringList(o.value(QStringLiteral("robots")));
     if (!robots)
@@ -215,11 +214,11 @@ std::optional<Error> readLists(const QJsonObject &o, const SpecReader &reader, E
         if (std::set<std::string>(list->begin(), list->end()).size() != list->size())
             return reader.at({}, "a robot, CPG kind or method is listed twice");
     }
-    return std::nullopt;
+    return success();
 }
 
 // Each run's budget, gait length and threads.
-std::optional<Error> readBudget(const QJsonObject &o, const SpecReader &reader, ExperimentSpec &spec)
+Result<void> readBudget(const QJsonObject &o, const SpecReader &reader, ExperimentSpec &spec)
 {
     const QJsonValue budget = o.value(QStringLiteral("budget"));
     const QJsonObject b = budget.toObject();
@@ -245,11 +244,11 @@ std::optional<Error> readBudget(const QJsonObject &o, const SpecReader &reader, 
             return reader.at(QStringLiteral("threads"), "\"threads\" must be an integer in [0, 256] (0: all cores)");
         spec.threads = static_cast<int>(t);
     }
-    return std::nullopt;
+    return success();
 }
 
 // The physics and Eq. 4.1's weights every run uses unless a setting sweeps them.
-std::optional<Error> readPhysics(const QJsonObject &o, const SpecReader &reader, ExperimentSpec &spec)
+Result<void> readPhysics(const QJsonObject &o, const SpecReader &reader, ExperimentSpec &spec)
 {
     if (o.contains(QStringLiteral("sim"))) {
         const QJsonValue sv = o.value(QStringLiteral("sim"));
@@ -269,12 +268,12 @@ std::optional<Error> readPhysics(const QJsonObject &o, const SpecReader &reader,
                 return reader.at(it.key(), "\"" + it.key().toStdString() + "\" is not a physics setting");
             if (!it.value().isDouble())
                 return reader.at(it.key(), "sim." + it.key().toStdString() + " must be a number");
-            if (auto why = checkFieldValue(*field, it.value().toDouble()))
-                return reader.at(it.key(), "sim." + it.key().toStdString() + " " + *why);
+            if (auto checked = checkFieldValue(*field, it.value().toDouble()); !checked)
+                return reader.at(it.key(), "sim." + it.key().toStdString() + " " + checked.error().message);
             setFieldValue(spec.sim, *field, it.value().toDouble());
         }
-        if (auto why = validateSimConfig(spec.sim))
-            return reader.at(QStringLiteral("sim"), "sim: " + *why);
+        if (auto valid = validateSimConfig(spec.sim); !valid)
+            return reader.at(QStringLiteral("sim"), "sim: " + valid.error().message);
     }
     if (o.contains(QStringLiteral("weights"))) {
         const QJsonValue wv = o.value(QStringLiteral("weights"));
@@ -285,18 +284,18 @@ std::optional<Error> readPhysics(const QJsonObject &o, const SpecReader &reader,
             if (it.key() != QLatin1String("a") && it.key() != QLatin1String("b"))
                 return reader.at(QStringLiteral("weights"), "\"weights\" has only \"a\" and \"b\", not \""
                                                            + it.key().toStdString() + "\"");
-            if (const std::string why = checkWeight(it.value()); !why.empty())
-                return reader.at(QStringLiteral("weights"), "weights." + it.key().toStdString() + " " + why);
+            if (const auto checked = checkWeight(it.value()); !checked)
+                return reader.at(QStringLiteral("weights"), "weights." + it.key().toStdString() + " " + checked.error().message);
         }
         spec.weights.a = wo.value(QStringLiteral("a")).toDouble(spec.weights.a);
         spec.weights.b = wo.value(QStringLiteral("b")).toDouble(spec.weights.b);
     }
-    return std::nullopt;
+    return success();
 }
 
 // The swept settings, in the order the file lists them.
-std::optional<Error> readSettings(const QJsonObject &o, const QByteArray &bytes, const SpecReader &reader,
-                                  ExperimentSpec &spec)
+Result<void> readSettings(const QJsonObject &o, const QByteArray &bytes, const SpecReader &reader,
+                          ExperimentSpec &spec)
 {
     if (o.contains(QStringLiteral("settings"))) {
         const QJsonValue sv = o.value(QStringLiteral("settings"));
@@ -320,8 +319,8 @@ std::optional<Error> readSettings(const QJsonObject &o, const QByteArray &bytes,
                 return reader.at(key, "setting \"" + key.toStdString() + "\" must be a non-empty list of values");
             SettingAxis axis{key.toStdString(), {}};
             for (const QJsonValue &v : values.toArray()) {
-                if (const std::string problem = checkSettingValue(axis.name, v); !problem.empty())
-                    return reader.at(key, problem);
+                if (const auto checked = checkSettingValue(axis.name, v); !checked)
+                    return reader.at(key, checked.error().message);
                 SettingValue value{v, settingText(v)};
                 if (std::find(axis.values.begin(), axis.values.end(), value) != axis.values.end())
                     return reader.at(key, "setting \"" + axis.name + "\" lists the value " + value.text + " twice");
@@ -338,11 +337,11 @@ std::optional<Error> readSettings(const QJsonObject &o, const QByteArray &bytes,
             spec.settings.push_back(std::move(axis));
         }
     }
-    return std::nullopt;
+    return success();
 }
 
 // The baseline of a sweep, the failure study's largest scenario, the targets.
-std::optional<Error> readAnalysisKeys(const QJsonObject &o, const SpecReader &reader, ExperimentSpec &spec)
+Result<void> readAnalysisKeys(const QJsonObject &o, const SpecReader &reader, ExperimentSpec &spec)
 {
     if (o.contains(QStringLiteral("baseline"))) {
         const QJsonValue bv = o.value(QStringLiteral("baseline"));
@@ -374,8 +373,7 @@ std::optional<Error> readAnalysisKeys(const QJsonObject &o, const SpecReader &re
             if (a.name != "failures")
                 continue;
             for (const SettingValue &v : a.values) {
-                Error e;
-                if (const auto t = FailureTraining::parse(v.text, 1000, e); t && t->mode != FailureTraining::Mode::None)
+                if (const auto t = FailureTraining::parse(v.text, 1000); t && t->mode != FailureTraining::Mode::None)
                     spec.maxFailed = std::max(spec.maxFailed, t->maxFailed);
             }
         }
@@ -391,7 +389,7 @@ std::optional<Error> readAnalysisKeys(const QJsonObject &o, const SpecReader &re
             spec.targets.push_back(t.toDouble());
         }
     }
-    return std::nullopt;
+    return success();
 }
 
 } // namespace
@@ -415,25 +413,19 @@ std::string settingText(const QJsonValue &value)
     return value.toString().toStdString();
 }
 
-std::optional<ExperimentSpec> parseExperimentSpec(const QByteArray &bytes, const std::string &file, Error &error)
+Result<ExperimentSpec> parseExperimentSpec(const QByteArray &bytes, const std::string &file)
 {
     const SpecReader reader(bytes, file);
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
     if (parseError.error != QJsonParseError::NoError) {
         const auto [line, column] = lineColumn(bytes, parseError.offset);
-        error = Error{file, line, column, "malformed JSON: " + parseError.errorString().toStdString()};
-        return std::nullopt;
+        return Error{file, line, column, "malformed JSON: " + parseError.errorString().toStdString()};
     }
-    if (!doc.isObject()) {
-        error = Error{file, 1, 1, "a spec is a JSON object"};
-        return std::nullopt;
-    }
+    if (!doc.isObject())
+        return Error{file, 1, 1, "a spec is a JSON object"};
     const QJsonObject o = doc.object();
-    auto fail = [&](const QString &key, const std::string &message) {
-        error = reader.at(key, message);
-        return std::nullopt;
-    };
+    auto fail = [&](const QString &key, const std::string &message) { return reader.at(key, message); };
     static const std::initializer_list<const char *> known{
         "name", "kind", "description", "base_seed", "repeats", "robots", "cpgs", "methods", "budget", "seconds",
         "threads", "settings", "baseline", "max_failed", "targets", "report", "sim", "weights"};
@@ -450,21 +442,20 @@ std::optional<ExperimentSpec> parseExperimentSpec(const QByteArray &bytes, const
 
     ExperimentSpec spec;
     spec.json = o;
-    std::optional<Error> problem = readIdentity(o, reader, spec);
-    if (!problem)
-        problem = readLists(o, reader, spec);
-    if (!problem)
-        problem = readBudget(o, reader, spec);
-    if (!problem)
-        problem = readPhysics(o, reader, spec);
-    if (!problem)
-        problem = readSettings(o, bytes, reader, spec);
-    if (!problem)
-        problem = readAnalysisKeys(o, reader, spec);
-    if (problem) {
-        error = *problem;
-        return std::nullopt;
-    }
+    // The parts in order; a later one relies on what earlier ones read.
+    Result<void> read = readIdentity(o, reader, spec);
+    if (read)
+        read = readLists(o, reader, spec);
+    if (read)
+        read = readBudget(o, reader, spec);
+    if (read)
+        read = readPhysics(o, reader, spec);
+    if (read)
+        read = readSettings(o, bytes, reader, spec);
+    if (read)
+        read = readAnalysisKeys(o, reader, spec);
+    if (!read)
+        return read.error();
     return spec;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "error.h"
+#include "result.h"
 #include "fitness/task.h"
 #include "sim/simconfig.h"
 
@@ -67,7 +67,7 @@ std::string_view experimentKindName(ExperimentSpec::Kind kind);
 
 // Parses and checks a spec; `file` names it in errors, which carry the line
 // and column of the malformed JSON or of the offending key.
-std::optional<ExperimentSpec> parseExperimentSpec(const QByteArray &bytes, const std::string &file, Error &error);
+Result<ExperimentSpec> parseExperimentSpec(const QByteArray &bytes, const std::string &file);
 
 // The canonical text of a setting value: shortest round-trip numbers, strings as they are.
 std::string settingText(const QJsonValue &value);

@@ -2,20 +2,19 @@
 
 namespace loco {
 
-RunScheduler::Outcome LocalScheduler::run(const std::vector<std::size_t> &pending, const RunExecutor &execute,
-                                          const ResultSink &sink, const std::function<bool()> &cancelled,
-                                          std::string &error)
+Result<RunScheduler::Outcome> LocalScheduler::run(const std::vector<std::size_t> &pending, const RunExecutor &execute,
+                                                  const ResultSink &sink, const std::function<bool()> &cancelled)
 {
     for (const std::size_t index : pending) {
         if (cancelled())
             return Outcome::Interrupted;
-        auto result = execute(index, cancelled, error);
+        auto result = execute(index, cancelled);
         if (!result)
-            return error.empty() ? Outcome::Interrupted : Outcome::Failed;
-        if (auto e = sink(*result)) {
-            error = *e;
-            return Outcome::Failed;
-        }
+            return result.error();
+        if (!*result)
+            return Outcome::Interrupted;
+        if (auto taken = sink(**result); !taken)
+            return taken.error();
     }
     return Outcome::Finished;
 }

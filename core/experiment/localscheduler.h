@@ -9,8 +9,8 @@ namespace loco {
 class LocalScheduler final : public RunScheduler
 {
 public:
-    Outcome run(const std::vector<std::size_t> &pending, const RunExecutor &execute, const ResultSink &sink,
-                const std::function<bool()> &cancelled, std::string &error) override;
+    Result<Outcome> run(const std::vector<std::size_t> &pending, const RunExecutor &execute, const ResultSink &sink,
+                        const std::function<bool()> &cancelled) override;
 };
 
 } // namespace loco

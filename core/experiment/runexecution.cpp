@@ -12,7 +12,6 @@
 
 #include <chrono>
 #include <exception>
-#include <stdexcept>
 
 namespace loco {
 
@@ -93,31 +92,35 @@ OptimizationRequest runRequest(const Study &study, const PlannedRun &run)
     return r;
 }
 
-RunSetup runSetup(const Study &study, const PlannedRun &run)
+Result<RunSetup> runSetup(const Study &study, const PlannedRun &run)
 {
     const OptimizationRequest request = runRequest(study, run);
-    RequestError error;
-    auto problem = request.problem(study.organisms()[static_cast<std::size_t>(run.robot)], &error);
+    auto problem = request.problem(study.organisms()[static_cast<std::size_t>(run.robot)]);
     if (!problem)
-        throw std::invalid_argument(run.id + ": " + error.text().toStdString());
+        return plainError(run.id + ": " + problem.error().text().toStdString());
     return RunSetup{std::move(*problem), request.methodOptions()};
 }
 
-std::optional<RunResult> executeRun(const Study &study, const PlannedRun &planned, Evaluator &evaluator,
-                                    const std::function<bool()> &cancelled, std::string &error)
+Result<std::optional<RunResult>> executeRun(const Study &study, const PlannedRun &planned, Evaluator &evaluator,
+                                            const std::function<bool()> &cancelled)
 {
     const ExperimentSpec &spec = study.spec();
     const auto start = std::chrono::steady_clock::now();
+    Result<RunSetup> made = runSetup(study, planned);
+    if (!made)
+        return made.error();
+    RunSetup &setup = *made;
+    const MethodOptions options = setup.options;
+    // What a library throws (std::bad_alloc from Eigen or a container) ends
+    // this run with a message, not the whole study.
     try {
-        RunSetup setup = runSetup(study, planned);
-        const MethodOptions options = setup.options;
         OptimizationRun run(std::move(setup.problem), planned.method, planned.seed, options);
         RunBudget budget;
         budget.iterations = spec.iterations;
         budget.evaluations = spec.evaluations;
         const bool finished = run.run(evaluator, budget, [&](const ProgressRecord &) { return !cancelled(); });
         if (!finished)
-            return std::nullopt;
+            return std::optional<RunResult>(); // cancelled
 
         const LocomotionProblem &p = run.problem();
         const Gait best = bestGait(run);
@@ -178,10 +181,9 @@ std::optional<RunResult> executeRun(const Study &study, const PlannedRun &planne
             {QStringLiteral("tool"), QStringLiteral("loco " LOCO_VERSION)},
         };
         result.runJson = QJsonDocument(runJson).toJson(QJsonDocument::Indented);
-        return result;
+        return std::optional<RunResult>(std::move(result));
     } catch (const std::exception &e) {
-        error = planned.id + ": " + e.what();
-        return std::nullopt;
+        return plainError(planned.id + ": " + e.what());
     }
 }
 

@@ -4,6 +4,7 @@
 #include "optim/locomotionproblem.h"
 #include "optim/optimizationrequest.h"
 #include "optim/optimizerfactory.h"
+#include "result.h"
 #include "runresult.h"
 #include "study.h"
 
@@ -25,12 +26,14 @@ struct RunSetup
     MethodOptions options;
 };
 
-RunSetup runSetup(const Study &study, const PlannedRun &run);
+// The error names the run ("RUN-ID: ..."); Study::load refuses a study
+// with a run that has none, so this fails only for a study made otherwise.
+Result<RunSetup> runSetup(const Study &study, const PlannedRun &run);
 
-// Runs one planned run to its budget and renders its files. Returns nullopt
-// when `cancelled` said stop between two iterations (error left empty: the
-// run is abandoned) or when it failed (error says why).
-std::optional<RunResult> executeRun(const Study &study, const PlannedRun &run, Evaluator &evaluator,
-                                    const std::function<bool()> &cancelled, std::string &error);
+// Runs one planned run to its budget and renders its files: the result, or
+// nullopt when `cancelled` said stop between two iterations (the run is
+// abandoned), or the error of a run that failed.
+Result<std::optional<RunResult>> executeRun(const Study &study, const PlannedRun &run, Evaluator &evaluator,
+                                            const std::function<bool()> &cancelled);
 
 } // namespace loco

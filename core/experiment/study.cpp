@@ -4,9 +4,9 @@
 
 #include "optim/failuretraining.h"
 #include "organism/gridfile.h"
+#include "boundedfile.h"
 
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 
 #include <set>
@@ -45,26 +45,20 @@ std::optional<QString> resolveRobot(const QString &entry, const QString &specDir
 
 } // namespace
 
-std::optional<Study> Study::load(const std::string &specPath, Errors &errors)
+Result<Study, Errors> Study::load(const std::string &specPath)
 {
-    QFile file(QString::fromStdString(specPath));
-    if (!file.open(QIODevice::ReadOnly)) {
-        errors.push_back(Error{specPath, 0, 0, "cannot open: " + file.errorString().toStdString()});
-        return std::nullopt;
-    }
-    const QByteArray bytes = file.read(16 * 1024 * 1024);
-    return fromBytes(bytes, specPath, QFileInfo(file).absolutePath().toStdString(), errors);
+    const Result<QByteArray> bytes = readBoundedFile(specPath, files::kExperimentSpec);
+    if (!bytes)
+        return Errors{bytes.error()};
+    return fromBytes(*bytes, specPath, QFileInfo(QString::fromStdString(specPath)).absolutePath().toStdString());
 }
 
-std::optional<Study> Study::fromBytes(const QByteArray &bytes, const std::string &specFile, const std::string &specDir,
-                                      Errors &errors)
+Result<Study, Errors> Study::fromBytes(const QByteArray &bytes, const std::string &specFile, const std::string &specDir)
 {
-    Error error;
-    auto spec = parseExperimentSpec(bytes, specFile, error);
-    if (!spec) {
-        errors.push_back(error);
-        return std::nullopt;
-    }
+    auto spec = parseExperimentSpec(bytes, specFile);
+    if (!spec)
+        return Errors{spec.error()};
+    Errors errors;
     Study study;
     study.m_spec = std::move(*spec);
     study.m_bytes = bytes;
@@ -85,48 +79,37 @@ std::optional<Study> Study::fromBytes(const QByteArray &bytes, const std::string
         names.push_back(QFileInfo(*path).completeBaseName().toStdString());
     }
     if (!errors.empty())
-        return std::nullopt;
-    if (std::set<std::string>(names.begin(), names.end()).size() != names.size()) {
-        errors.push_back(Error{specFile, 0, 0, "two robots have the same file name; run ids need distinct names"});
-        return std::nullopt;
-    }
+        return errors;
+    if (std::set<std::string>(names.begin(), names.end()).size() != names.size())
+        return Errors{Error{specFile, 0, 0, "two robots have the same file name; run ids need distinct names"}};
     for (const SettingAxis &axis : study.m_spec.settings) {
         if (axis.name != "failures")
             continue;
         for (const SettingValue &v : axis.values) {
             for (std::size_t r = 0; r < names.size(); ++r) {
-                Error e;
-                if (!FailureTraining::parse(v.text, study.m_organisms[r].moduleCount(), e)) {
-                    errors.push_back(Error{specFile, 0, 0, "failures \"" + v.text + "\" does not fit robot " + names[r]
-                                                               + ": " + e.message});
-                    return std::nullopt;
-                }
+                if (const auto t = FailureTraining::parse(v.text, study.m_organisms[r].moduleCount()); !t)
+                    return Errors{Error{specFile, 0, 0, "failures \"" + v.text + "\" does not fit robot " + names[r]
+                                                            + ": " + t.error().message}};
             }
         }
     }
     for (std::size_t r = 0; r < names.size(); ++r) {
-        if (study.m_spec.maxFailed > study.m_organisms[r].moduleCount()) {
-            errors.push_back(Error{specFile, 0, 0, "max_failed " + std::to_string(study.m_spec.maxFailed)
-                                                       + " exceeds the module count of robot " + names[r]});
-            return std::nullopt;
-        }
+        if (study.m_spec.maxFailed > study.m_organisms[r].moduleCount())
+            return Errors{Error{specFile, 0, 0, "max_failed " + std::to_string(study.m_spec.maxFailed)
+                                                    + " exceeds the module count of robot " + names[r]}};
     }
     study.m_runs = enumerateRuns(study.m_spec, names);
     std::set<std::string> ids;
     for (const PlannedRun &run : study.m_runs) {
-        if (!ids.insert(run.id).second) {
-            errors.push_back(Error{specFile, 0, 0, "two runs get the same id " + run.id + "; make the setting values distinct"});
-            return std::nullopt;
-        }
+        if (!ids.insert(run.id).second)
+            return Errors{Error{specFile, 0, 0, "two runs get the same id " + run.id + "; make the setting values distinct"}};
     }
     // A combination no run can make (mirror sharing on a robot without
     // mirrored modules, say) is refused now, not hours into the study.
     for (const PlannedRun &run : study.m_runs) {
-        RequestError why;
-        if (!runRequest(study, run).problem(study.m_organisms[static_cast<std::size_t>(run.robot)], &why)) {
-            errors.push_back(Error{specFile, 0, 0, "run " + run.id + ": " + why.text().toStdString()});
-            return std::nullopt;
-        }
+        if (const auto problem = runRequest(study, run).problem(study.m_organisms[static_cast<std::size_t>(run.robot)]);
+            !problem)
+            return Errors{Error{specFile, 0, 0, "run " + run.id + ": " + problem.error().text().toStdString()}};
     }
     return study;
 }

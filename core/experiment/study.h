@@ -1,6 +1,6 @@
 #pragma once
 
-#include "error.h"
+#include "result.h"
 #include "experimentspec.h"
 #include "organism/organism.h"
 #include "plannedrun.h"
@@ -18,13 +18,14 @@ namespace loco {
 class Study final
 {
 public:
-    // Reads the spec file, finds its robots (relative to the spec's folder, or
-    // as robots/NAME[.grid] in it or a folder above), checks each setting
-    // against each robot and plans the runs. Errors are located.
-    static std::optional<Study> load(const std::string &specPath, Errors &errors);
+    // Reads the spec file (readBoundedFile, files::kExperimentSpec), finds
+    // its robots (relative to the spec's folder, or as robots/NAME[.grid] in
+    // it or a folder above), checks each setting against each robot and
+    // plans the runs. Errors are located; every robot's problems are listed.
+    static Result<Study, Errors> load(const std::string &specPath);
     // The same from bytes; `specDir` is where relative robot paths start.
-    static std::optional<Study> fromBytes(const QByteArray &bytes, const std::string &specFile,
-                                          const std::string &specDir, Errors &errors);
+    static Result<Study, Errors> fromBytes(const QByteArray &bytes, const std::string &specFile,
+                                           const std::string &specDir);
 
     const ExperimentSpec &spec() const { return m_spec; }
     const QByteArray &specBytes() const { return m_bytes; }

@@ -1,11 +1,11 @@
 #include "studydirectory.h"
 
 #include "atomicfile.h"
+#include "boundedfile.h"
 
 #include <QCryptographicHash>
 #include <QDateTime>
 #include <QDir>
-#include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLocale>
@@ -17,20 +17,14 @@ namespace loco {
 
 namespace {
 
-std::optional<std::string> writeAtomically(const QString &path, const QByteArray &bytes)
-{
-    if (auto why = writeFileAtomically(path, bytes))
-        return path.toStdString() + ": " + *why;
-    return std::nullopt;
-}
-
+// A study file's JSON object; nullopt for a missing, unreadable or malformed one.
 std::optional<QJsonObject> readJsonObject(const QString &path)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
+    const Result<QByteArray> bytes = readBoundedFile(path, files::kStudyFile);
+    if (!bytes)
         return std::nullopt;
     QJsonParseError error;
-    const QJsonDocument doc = QJsonDocument::fromJson(file.read(64 * 1024 * 1024), &error);
+    const QJsonDocument doc = QJsonDocument::fromJson(*bytes, &error);
     if (error.error != QJsonParseError::NoError || !doc.isObject())
         return std::nullopt;
     return doc.object();
@@ -101,17 +95,13 @@ std::size_t StudyDirectory::finishedCount() const
     return n;
 }
 
-std::optional<StudyDirectory> StudyDirectory::create(const QString &dir, const Study &study, std::string &error)
+Result<StudyDirectory> StudyDirectory::create(const QString &dir, const Study &study)
 {
     const QDir d(dir);
-    if (d.exists(QStringLiteral("study.json"))) {
-        error = dir.toStdString() + " already holds a study; continue it with --resume or choose another --out";
-        return std::nullopt;
-    }
-    if (!QDir().mkpath(d.filePath(QStringLiteral("runs")))) {
-        error = dir.toStdString() + ": cannot create the study directory";
-        return std::nullopt;
-    }
+    if (d.exists(QStringLiteral("study.json")))
+        return plainError(dir.toStdString() + " already holds a study; continue it with --resume or choose another --out");
+    if (!QDir().mkpath(d.filePath(QStringLiteral("runs"))))
+        return plainError(dir.toStdString() + ": cannot create the study directory");
     QJsonObject json = study.spec().json;
     json.insert(QStringLiteral("provenance"),
                 QJsonObject{
@@ -122,29 +112,25 @@ std::optional<StudyDirectory> StudyDirectory::create(const QString &dir, const S
                     {QStringLiteral("started"), QDateTime::currentDateTimeUtc().toString(Qt::ISODate)},
                     {QStringLiteral("fitness_unit"), QStringLiteral("module-lengths")},
                 });
-    if (auto e = writeAtomically(d.filePath(QStringLiteral("study.json")), QJsonDocument(json).toJson()))
-        return error = *e, std::nullopt;
+    if (auto written = writeFileAtomically(d.filePath(QStringLiteral("study.json")), QJsonDocument(json).toJson()); !written)
+        return written.error();
     StudyDirectory directory(dir, study);
-    if (auto e = directory.writeIndex())
-        return error = *e, std::nullopt;
+    if (auto written = directory.writeIndex(); !written)
+        return written.error();
     return directory;
 }
 
-std::optional<StudyDirectory> StudyDirectory::resume(const QString &dir, const Study &study, std::string &error)
+Result<StudyDirectory> StudyDirectory::resume(const QString &dir, const Study &study)
 {
     const QDir d(dir);
     const auto saved = readJsonObject(d.filePath(QStringLiteral("study.json")));
-    if (!saved) {
-        error = dir.toStdString() + " holds no study to resume (no readable study.json)";
-        return std::nullopt;
-    }
+    if (!saved)
+        return plainError(dir.toStdString() + " holds no study to resume (no readable study.json)");
     if (saved->value(QStringLiteral("provenance")).toObject().value(QStringLiteral("fitness_unit")).toString()
-        != QLatin1String("module-lengths")) {
-        error = "--resume: the study in " + dir.toStdString()
-                + " was made before fitness counted distance in module lengths (its fitness is in metres); "
-                  "resuming would mix the two scales, so start a new study";
-        return std::nullopt;
-    }
+        != QLatin1String("module-lengths"))
+        return plainError("--resume: the study in " + dir.toStdString()
+                          + " was made before fitness counted distance in module lengths (its fitness is in metres); "
+                          "resuming would mix the two scales, so start a new study");
     if (withoutProvenance(*saved) != study.spec().json) {
         QStringList differing;
         const QJsonObject theirs = withoutProvenance(*saved), ours = study.spec().json;
@@ -152,9 +138,9 @@ std::optional<StudyDirectory> StudyDirectory::resume(const QString &dir, const S
             if (theirs.value(key) != ours.value(key) && !differing.contains(key))
                 differing.append(key);
         }
-        error = "--resume: the spec differs from the one the study in " + dir.toStdString()
-                + " was started with (study.json); differing keys: " + differing.join(QStringLiteral(", ")).toStdString();
-        return std::nullopt;
+        return plainError("--resume: the spec differs from the one the study in " + dir.toStdString()
+                          + " was started with (study.json); differing keys: "
+                          + differing.join(QStringLiteral(", ")).toStdString());
     }
     QDir().mkpath(d.filePath(QStringLiteral("runs")));
     StudyDirectory directory(dir, study);
@@ -165,53 +151,51 @@ std::optional<StudyDirectory> StudyDirectory::resume(const QString &dir, const S
             continue; // unfinished (or never started): run again
         const PlannedRun &planned = study.runs()[i];
         const std::string hash = study.organisms()[static_cast<std::size_t>(planned.robot)].contentHash();
-        if (run->value(QStringLiteral("robot_hash")).toString().toStdString() != hash) {
-            error = "--resume: robot " + planned.robotName + " has changed since run " + planned.id
-                    + " was made (its robot_hash differs); start a new study";
-            return std::nullopt;
-        }
+        if (run->value(QStringLiteral("robot_hash")).toString().toStdString() != hash)
+            return plainError("--resume: robot " + planned.robotName + " has changed since run " + planned.id
+                              + " was made (its robot_hash differs); start a new study");
         directory.m_rows[i] = indexRow(*run);
     }
-    if (auto e = directory.writeIndex())
-        return error = *e, std::nullopt;
+    if (auto written = directory.writeIndex(); !written)
+        return written.error();
     return directory;
 }
 
-std::optional<std::string> StudyDirectory::write(const RunResult &result)
+Result<void> StudyDirectory::write(const RunResult &result)
 {
     if (result.index >= m_ids.size())
-        return "a result for run " + std::to_string(result.index) + ", which this study does not have";
+        return plainError("a result for run " + std::to_string(result.index) + ", which this study does not have");
     const QDir d(m_dir);
     const QString runDir = d.filePath(QStringLiteral("runs/") + QString::fromStdString(m_ids[result.index]));
     if (!QDir().mkpath(runDir))
-        return runDir.toStdString() + ": cannot create";
+        return Error{runDir.toStdString(), 0, 0, "cannot create"};
     const QDir r(runDir);
-    if (auto e = writeAtomically(r.filePath(QStringLiteral("history.csv")), result.historyCsv))
-        return e;
-    if (auto e = writeAtomically(r.filePath(QStringLiteral("best.json")), result.bestJson))
-        return e;
+    if (auto written = writeFileAtomically(r.filePath(QStringLiteral("history.csv")), result.historyCsv); !written)
+        return written;
+    if (auto written = writeFileAtomically(r.filePath(QStringLiteral("best.json")), result.bestJson); !written)
+        return written;
     if (!result.failuresCsv.isEmpty()) {
-        if (auto e = writeAtomically(r.filePath(QStringLiteral("failures.csv")), result.failuresCsv))
-            return e;
+        if (auto written = writeFileAtomically(r.filePath(QStringLiteral("failures.csv")), result.failuresCsv); !written)
+            return written;
     }
     QJsonParseError parseError;
     const QJsonDocument run = QJsonDocument::fromJson(result.runJson, &parseError);
     if (parseError.error != QJsonParseError::NoError || !run.isObject())
-        return "run " + m_ids[result.index] + ": corrupt run.json result";
-    if (auto e = writeAtomically(r.filePath(QStringLiteral("run.json")), result.runJson))
-        return e;
+        return plainError("run " + m_ids[result.index] + ": corrupt run.json result");
+    if (auto written = writeFileAtomically(r.filePath(QStringLiteral("run.json")), result.runJson); !written)
+        return written;
     m_rows[result.index] = indexRow(run.object());
     return writeIndex();
 }
 
-std::optional<std::string> StudyDirectory::writeIndex() const
+Result<void> StudyDirectory::writeIndex() const
 {
     std::string csv = indexHeader() + "\n";
     for (const auto &row : m_rows) {
         if (row)
             csv += *row + "\n";
     }
-    return writeAtomically(QDir(m_dir).filePath(QStringLiteral("runs.csv")), QByteArray::fromStdString(csv));
+    return writeFileAtomically(QDir(m_dir).filePath(QStringLiteral("runs.csv")), QByteArray::fromStdString(csv));
 }
 
 } // namespace loco

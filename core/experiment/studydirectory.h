@@ -1,6 +1,7 @@
 #pragma once
 
 #include "runresult.h"
+#include "result.h"
 #include "study.h"
 
 #include <QString>
@@ -18,23 +19,23 @@ class StudyDirectory final
 {
 public:
     // Starts a study in `dir` (made if missing); refuses one that holds a study already.
-    static std::optional<StudyDirectory> create(const QString &dir, const Study &study, std::string &error);
+    static Result<StudyDirectory> create(const QString &dir, const Study &study);
     // Reopens the study in `dir`; refuses when its study.json is another spec
     // or a finished run was made from a robot file that has changed since.
-    static std::optional<StudyDirectory> resume(const QString &dir, const Study &study, std::string &error);
+    static Result<StudyDirectory> resume(const QString &dir, const Study &study);
 
     const QString &path() const { return m_dir; }
     bool isFinished(std::size_t index) const { return m_rows[index].has_value(); }
     std::size_t finishedCount() const;
 
-    // Writes a finished run's files and then rewrites runs.csv; a message when it cannot.
-    std::optional<std::string> write(const RunResult &result);
+    // Writes a finished run's files and then rewrites runs.csv.
+    Result<void> write(const RunResult &result);
 
     static std::string indexHeader();
 
 private:
     StudyDirectory(QString dir, const Study &study);
-    std::optional<std::string> writeIndex() const;
+    Result<void> writeIndex() const;
 
     QString m_dir;
     std::vector<std::string> m_ids;

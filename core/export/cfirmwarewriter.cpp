@@ -237,24 +237,18 @@ void loco_gait_step(loco_gait_state *s, double dt, const double *measured, doubl
 
 } // namespace
 
-std::optional<std::string> gaitToC(const Gait &gait, const std::string &origin, Error &error)
+Result<std::string> gaitToC(const Gait &gait, const std::string &origin)
 {
-    if (gait.moduleCount < 1 || gait.parameters.size() != cpgParameterCount(gait.kind, gait.moduleCount)) {
-        error = Error{origin, 0, 0,
-                      "the gait has " + std::to_string(gait.parameters.size()) + " parameters; a "
-                          + std::string(cpgKindName(gait.kind)) + " CPG for " + std::to_string(gait.moduleCount)
-                          + " modules needs " + std::to_string(cpgParameterCount(gait.kind, gait.moduleCount))};
-        return std::nullopt;
-    }
+    if (gait.moduleCount < 1 || gait.parameters.size() != cpgParameterCount(gait.kind, gait.moduleCount))
+        return Error{origin, 0, 0,
+                     "the gait has " + std::to_string(gait.parameters.size()) + " parameters; a "
+                         + std::string(cpgKindName(gait.kind)) + " CPG for " + std::to_string(gait.moduleCount)
+                         + " modules needs " + std::to_string(cpgParameterCount(gait.kind, gait.moduleCount))};
     for (double value : gait.parameters)
-        if (!std::isfinite(value)) {
-            error = Error{origin, 0, 0, "the gait has a parameter that is not a finite number"};
-            return std::nullopt;
-        }
-    if (!std::isfinite(gait.config.dt) || gait.config.dt <= 0) {
-        error = Error{origin, 0, 0, "the gait's dt must be a positive number"};
-        return std::nullopt;
-    }
+        if (!std::isfinite(value))
+            return Error{origin, 0, 0, "the gait has a parameter that is not a finite number"};
+    if (!std::isfinite(gait.config.dt) || gait.config.dt <= 0)
+        return Error{origin, 0, 0, "the gait's dt must be a positive number"};
 
     const auto m = static_cast<std::size_t>(gait.moduleCount);
     std::ostringstream out;

@@ -1,9 +1,8 @@
 #pragma once
 
-#include "error.h"
+#include "result.h"
 #include "gait/gait.h"
 
-#include <optional>
 #include <string>
 
 namespace loco {
@@ -14,8 +13,8 @@ namespace loco {
 // order as core/cpg (so it agrees with it to rounding of the C library's
 // sin/cos), and with -DLOCO_GAIT_MAIN a main() that prints the targets over
 // a run. `origin` names where the gait came from (its file name) in the
-// provenance comment. nullopt with `error` for a gait whose parameters do
-// not fit its CPG kind and module count, or are not finite.
-std::optional<std::string> gaitToC(const Gait &gait, const std::string &origin, Error &error);
+// provenance comment. An error (its file is `origin`) for a gait whose
+// parameters do not fit its CPG kind and module count, or are not finite.
+Result<std::string> gaitToC(const Gait &gait, const std::string &origin);
 
 } // namespace loco

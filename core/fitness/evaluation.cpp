@@ -1,8 +1,8 @@
 #include "evaluation.h"
 
+#include "contract.h"
 #include "cpg/cpg.h"
 
-#include <stdexcept>
 
 namespace loco {
 
@@ -11,7 +11,7 @@ Evaluation evaluate(const Simulator &simulator, CpgKind kind, std::span<const do
 {
     const auto cpg = makeCpg(kind, simulator.model().moduleCount(), parameters);
     if (!cpg)
-        throw std::invalid_argument("CPG parameters do not fit the robot");
+        contractViolation("CPG parameters do not fit the robot");
     SimOptions runOptions = options;
     runOptions.duration = settings.duration;
     Evaluation result;

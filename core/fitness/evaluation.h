@@ -24,7 +24,8 @@ struct Evaluation
 };
 
 // Simulates one CPG parameter vector on a simulator and scores it.
-// Bad parameter vectors (wrong size, non-finite) throw std::invalid_argument.
+// A parameter vector that does not fit (wrong size, non-finite) breaks its
+// contract (contract.h): makeCpg and gait files check them first.
 Evaluation evaluate(const Simulator &simulator, CpgKind kind, std::span<const double> parameters,
                     const EvaluationSettings &settings, const SimOptions &options = {});
 

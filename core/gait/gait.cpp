@@ -3,9 +3,9 @@
 #include "cpg/cpg.h"
 #include "simconfigjson.h"
 #include "atomicfile.h"
+#include "boundedfile.h"
 #include "qtstring.h"
 
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -94,11 +94,10 @@ std::string gaitToJson(const Gait &gait)
     return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
 }
 
-std::optional<Gait> gaitFromJson(std::string_view json, const std::string &fileName, Error &error)
+Result<Gait> gaitFromJson(std::string_view json, const std::string &fileName)
 {
     auto fail = [&](std::string message, int line = 0, int column = 0) {
-        error = Error{fileName, line, column, std::move(message)};
-        return std::nullopt;
+        return Error{fileName, line, column, std::move(message)};
     };
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(
@@ -160,17 +159,15 @@ std::optional<Gait> gaitFromJson(std::string_view json, const std::string &fileN
     if (!(gait.duration > 0 && gait.duration <= 3600))
         return fail("duration must be in (0, 3600] s");
 
-    std::string configError;
-    const auto config = simConfigFromJson(root.value(QStringLiteral("sim_config")).toObject(), configError);
+    const auto config = simConfigFromJson(root.value(QStringLiteral("sim_config")).toObject());
     if (!config)
-        return fail(configError);
+        return fail(config.error().message);
     gait.config = *config;
 
-    Error scenarioError;
     const auto failures = FailureScenario::parse(root.value(QStringLiteral("failures")).toString().toStdString(),
-                                                 gait.moduleCount, scenarioError);
+                                                 gait.moduleCount);
     if (!failures)
-        return fail("failures: " + scenarioError.message);
+        return fail("failures: " + failures.error().message);
     gait.failures = *failures;
 
     const QJsonValue fitness = root.value(QStringLiteral("fitness"));
@@ -187,33 +184,23 @@ std::optional<Gait> gaitFromJson(std::string_view json, const std::string &fileN
     return gait;
 }
 
-std::optional<Gait> loadGaitFile(const std::string &path, Error &error)
+Result<Gait> loadGaitFile(const std::string &path)
 {
-    QFile file(QString::fromStdString(path));
-    constexpr qint64 kMaxBytes = 16 * 1024 * 1024;
-    if (!file.open(QIODevice::ReadOnly)) {
-        error = Error{path, 0, 0, "cannot open: " + file.errorString().toStdString()};
-        return std::nullopt;
-    }
-    const QByteArray bytes = file.read(kMaxBytes + 1);
-    if (bytes.size() > kMaxBytes) {
-        error = Error{path, 0, 0, "file is larger than the 16 MiB limit for gait files"};
-        return std::nullopt;
-    }
-    return gaitFromJson(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())), path, error);
+    const Result<QByteArray> bytes = readBoundedFile(path, files::kGait);
+    if (!bytes)
+        return bytes.error();
+    return gaitFromJson(std::string_view(bytes->constData(), static_cast<std::size_t>(bytes->size())), path);
 }
 
-std::optional<Error> saveGaitFile(const Gait &gait, const std::string &path)
+Result<void> saveGaitFile(const Gait &gait, const std::string &path)
 {
-    if (auto why = writeFileAtomically(QString::fromStdString(path), QByteArray::fromStdString(gaitToJson(gait))))
-        return Error{path, 0, 0, *why};
-    return std::nullopt;
+    return writeFileAtomically(QString::fromStdString(path), QByteArray::fromStdString(gaitToJson(gait)));
 }
 
-std::optional<Error> checkGaitMatches(const Gait &gait, const Organism &organism, const std::string &gaitFile)
+Result<void> checkGaitMatches(const Gait &gait, const Organism &organism, const std::string &gaitFile)
 {
     if (gait.organismHash == organism.contentHash())
-        return std::nullopt;
+        return success();
     return Error{gaitFile, 0, 0,
                  "this gait was made for robot '" + gait.organismName + "' (" + std::to_string(gait.moduleCount)
                      + " modules, hash " + gait.organismHash.substr(0, 12) + "), not for '" + organism.name()

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "cpg/cpgkind.h"
-#include "error.h"
+#include "result.h"
 #include "fitness/task.h"
 #include "organism/organism.h"
 #include "sim/failurescenario.h"
@@ -54,12 +54,13 @@ std::optional<std::string> fitnessUnitNote(const Gait &gait, const std::string &
 
 std::string gaitToJson(const Gait &gait);
 // Errors carry `fileName` and, for malformed JSON, the line and column.
-std::optional<Gait> gaitFromJson(std::string_view json, const std::string &fileName, Error &error);
+Result<Gait> gaitFromJson(std::string_view json, const std::string &fileName);
 
-std::optional<Gait> loadGaitFile(const std::string &path, Error &error);
-std::optional<Error> saveGaitFile(const Gait &gait, const std::string &path); // atomic
+// Reads with readBoundedFile (files::kGait) and parses.
+Result<Gait> loadGaitFile(const std::string &path);
+Result<void> saveGaitFile(const Gait &gait, const std::string &path); // atomic
 
 // Refuses a gait made for another organism, naming both.
-std::optional<Error> checkGaitMatches(const Gait &gait, const Organism &organism, const std::string &gaitFile);
+Result<void> checkGaitMatches(const Gait &gait, const Organism &organism, const std::string &gaitFile);
 
 } // namespace loco

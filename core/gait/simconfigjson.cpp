@@ -17,21 +17,18 @@ QJsonObject simConfigToJson(const SimConfig &config)
     return object;
 }
 
-std::optional<SimConfig> simConfigFromJson(const QJsonObject &object, std::string &error)
+Result<SimConfig> simConfigFromJson(const QJsonObject &object)
 {
+    const auto failure = [](std::string message) { return Error{{}, 0, 0, std::move(message)}; };
     SimConfig config;
     for (const SimConfigField &f : simConfigFields()) {
         const QJsonValue v = object.value(QLatin1String(f.name));
         if (v.isUndefined())
             continue;
-        if (!v.isDouble()) {
-            error = std::string("sim_config.") + f.name + " must be a number";
-            return std::nullopt;
-        }
-        if (auto problem = checkFieldValue(f, v.toDouble())) {
-            error = std::string("sim_config.") + f.name + " " + *problem;
-            return std::nullopt;
-        }
+        if (!v.isDouble())
+            return failure(std::string("sim_config.") + f.name + " must be a number");
+        if (auto checked = checkFieldValue(f, v.toDouble()); !checked)
+            return failure(std::string("sim_config.") + f.name + " " + checked.error().message);
         setFieldValue(config, f, v.toDouble());
     }
     const QJsonValue solver = object.value(QStringLiteral("solver"));
@@ -40,15 +37,11 @@ std::optional<SimConfig> simConfigFromJson(const QJsonObject &object, std::strin
             config.solver = StepSolver::Step;
         else if (solver.toString() == QLatin1String("quickstep"))
             config.solver = StepSolver::QuickStep;
-        else {
-            error = "sim_config.solver must be \"step\" or \"quickstep\"";
-            return std::nullopt;
-        }
+        else
+            return failure("sim_config.solver must be \"step\" or \"quickstep\"");
     }
-    if (auto problem = validateSimConfig(config)) {
-        error = "sim_config." + *problem;
-        return std::nullopt;
-    }
+    if (auto valid = validateSimConfig(config); !valid)
+        return failure("sim_config." + valid.error().message);
     return config;
 }
 

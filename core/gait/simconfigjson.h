@@ -1,17 +1,17 @@
 #pragma once
 
+#include "result.h"
 #include "sim/simconfig.h"
 
 #include <QJsonObject>
 
-#include <optional>
-#include <string>
 
 namespace loco {
 
 // SimConfig ↔ JSON object with one member per field; missing members keep
-// their defaults, a member of the wrong type is an error.
+// their defaults, a member of the wrong type is an error (of no file:
+// "sim_config.dt must be a number").
 QJsonObject simConfigToJson(const SimConfig &config);
-std::optional<SimConfig> simConfigFromJson(const QJsonObject &object, std::string &error);
+Result<SimConfig> simConfigFromJson(const QJsonObject &object);
 
 } // namespace loco

@@ -7,6 +7,7 @@ target_sources(loco_core PRIVATE
   framedecoder.h framedecoder.cpp
   messages.h messages.cpp
   linkkey.h linkkey.cpp
+  messagetraits.h
   linkguard.h linkguard.cpp
 )
 if(NOT LOCO_FUZZ)

@@ -1,6 +1,7 @@
 #include "frame.h"
 
 #include "crc32.h"
+#include "messagetraits.h"
 
 #include <algorithm>
 
@@ -16,51 +17,24 @@ void put32(std::vector<std::uint8_t> &out, std::uint32_t v)
 
 } // namespace
 
+const MessageTraits *messageTraits(std::uint8_t code)
+{
+    for (const MessageTraits &t : kMessageTraits) {
+        if (static_cast<std::uint8_t>(t.type) == code)
+            return &t;
+    }
+    return nullptr;
+}
+
 bool isKnownMessageType(std::uint8_t code)
 {
-    switch (static_cast<MessageType>(code)) {
-    case MessageType::HelloRequest:
-    case MessageType::Hello:
-    case MessageType::AuthCheck:
-    case MessageType::UploadBegin:
-    case MessageType::UploadChunk:
-    case MessageType::UploadCommit:
-    case MessageType::Start:
-    case MessageType::Stop:
-    case MessageType::EmergencyStop:
-    case MessageType::SetFailed:
-    case MessageType::Heartbeat:
-    case MessageType::Setpoints:
-    case MessageType::TelemetryRequest:
-    case MessageType::Telemetry:
-    case MessageType::Ack:
-    case MessageType::Nack:
-        return true;
-    }
-    return false;
+    return messageTraits(code) != nullptr;
 }
 
 const char *messageTypeName(MessageType type)
 {
-    switch (type) {
-    case MessageType::HelloRequest: return "hello-request";
-    case MessageType::Hello: return "hello";
-    case MessageType::AuthCheck: return "auth-check";
-    case MessageType::UploadBegin: return "upload-begin";
-    case MessageType::UploadChunk: return "upload-chunk";
-    case MessageType::UploadCommit: return "upload-commit";
-    case MessageType::Start: return "start";
-    case MessageType::Stop: return "stop";
-    case MessageType::EmergencyStop: return "emergency-stop";
-    case MessageType::SetFailed: return "set-failed";
-    case MessageType::Heartbeat: return "heartbeat";
-    case MessageType::Setpoints: return "setpoints";
-    case MessageType::TelemetryRequest: return "telemetry-request";
-    case MessageType::Telemetry: return "telemetry";
-    case MessageType::Ack: return "ack";
-    case MessageType::Nack: return "nack";
-    }
-    return "unknown";
+    const MessageTraits *t = messageTraits(static_cast<std::uint8_t>(type));
+    return t ? t->name : "unknown";
 }
 
 std::array<std::uint8_t, 16> frameHeaderBytes(const Frame &frame)

@@ -1,23 +1,13 @@
 #include "linkguard.h"
 
+#include "messagetraits.h"
+
 namespace loco {
 
 bool LinkGuard::needsSignature(MessageType type)
 {
-    switch (type) {
-    case MessageType::AuthCheck:
-    case MessageType::UploadBegin:
-    case MessageType::UploadChunk:
-    case MessageType::UploadCommit:
-    case MessageType::Start:
-    case MessageType::Stop:
-    case MessageType::SetFailed:
-    case MessageType::Heartbeat: // renews the controller's lease
-    case MessageType::Setpoints:
-        return true;
-    default:
-        return false;
-    }
+    const MessageTraits *traits = messageTraits(static_cast<std::uint8_t>(type));
+    return traits && traits->signedWhenPaired;
 }
 
 std::uint64_t LinkGuard::newSession(int peer)
@@ -28,10 +18,10 @@ std::uint64_t LinkGuard::newSession(int peer)
     return s.nonce;
 }
 
-std::optional<LinkGuard::Refusal> LinkGuard::verify(int peer, const Frame &frame) const
+Result<void, LinkGuard::Refusal> LinkGuard::verify(int peer, const Frame &frame) const
 {
     if (!m_key || !needsSignature(frame.messageType()))
-        return std::nullopt;
+        return {};
     const char *what = messageTypeName(frame.messageType());
     if (!frame.isSigned)
         return Refusal{NackReason::SignatureRequired,
@@ -44,20 +34,20 @@ std::optional<LinkGuard::Refusal> LinkGuard::verify(int peer, const Frame &frame
                        std::string("bad signature on ") + what +
                            ": not signed with this robot's key for this session (damaged, replayed from another "
                            "session, or the studio's pairing is stale)"};
-    return std::nullopt;
+    return {};
 }
 
-std::optional<LinkGuard::Refusal> LinkGuard::accept(int peer, const Frame &frame)
+Result<void, LinkGuard::Refusal> LinkGuard::accept(int peer, const Frame &frame)
 {
     if (!m_key || !needsSignature(frame.messageType()))
-        return std::nullopt;
+        return {};
     Session &s = m_sessions[peer];
     if (frame.counter <= s.lastCounter)
         return Refusal{NackReason::Replayed, std::string("replayed ") + messageTypeName(frame.messageType()) +
                                                  ": counter " + std::to_string(frame.counter) + ", last accepted " +
                                                  std::to_string(s.lastCounter)};
     s.lastCounter = frame.counter;
-    return std::nullopt;
+    return {};
 }
 
 } // namespace loco

@@ -3,6 +3,7 @@
 #include "frame.h"
 #include "linkkey.h"
 #include "messages.h"
+#include "result.h"
 
 #include <cstdint>
 #include <map>
@@ -31,6 +32,7 @@ public:
     explicit LinkGuard(std::optional<LinkKey> key) : m_key(std::move(key)) {}
 
     bool signaturesRequired() const { return m_key.has_value(); }
+    // Its traits say so (messagetraits.h); false for an unknown type.
     static bool needsSignature(MessageType type);
 
     // A new session for `peer`: a fresh random nonce, counters from zero.
@@ -39,10 +41,11 @@ public:
 
     // Is the frame signed, for this session, under the robot's key? (A
     // retransmission passes this too; acting on it is the caller's choice.)
-    std::optional<Refusal> verify(int peer, const Frame &frame) const;
+    // A refusal is the nack to answer with.
+    Result<void, Refusal> verify(int peer, const Frame &frame) const;
     // Takes a verified frame's counter as the session's last, or refuses it
     // as a replay.
-    std::optional<Refusal> accept(int peer, const Frame &frame);
+    Result<void, Refusal> accept(int peer, const Frame &frame);
 
 private:
     struct Session

@@ -1,5 +1,7 @@
 #include "linkkey.h"
 
+#include "boundedfile.h"
+
 #include <QFile>
 #include <QMessageAuthenticationCode>
 #include <QRandomGenerator>
@@ -55,34 +57,32 @@ QString LinkKey::pairingCode() const
     return groups.join(QLatin1Char('-'));
 }
 
-std::optional<LinkKey> LinkKey::load(const QString &path, QString &error)
+Result<LinkKey> LinkKey::load(const QString &path)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        error = QStringLiteral("%1: %2").arg(path, file.errorString());
-        return std::nullopt;
-    }
-    auto key = fromText(QString::fromLatin1(file.readLine()).trimmed());
+    const Result<QByteArray> bytes = readBoundedFile(path, files::kLinkKey);
+    if (!bytes)
+        return bytes.error();
+    const QByteArray firstLine = bytes->left(bytes->indexOf('\n'));
+    auto key = fromText(QString::fromLatin1(firstLine).trimmed());
     if (!key)
-        error = QStringLiteral("%1:1:1: expected a key of 64 hex digits").arg(path);
-    return key;
+        return Error{path.toStdString(), 1, 1, "expected a key of 64 hex digits"};
+    return *key;
 }
 
-bool LinkKey::save(const QString &path, QString &error) const
+Result<void> LinkKey::save(const QString &path) const
 {
+    const auto failure = [&](const QString &why) { return Error{path.toStdString(), 0, 0, why.toStdString()}; };
     QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly)) {
-        error = QStringLiteral("%1: %2").arg(path, file.errorString());
-        return false;
-    }
+    if (!file.open(QIODevice::WriteOnly))
+        return failure(file.errorString());
     // Owner-only before the secret is written.
     file.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
     file.write(toHex().toLatin1() + '\n');
-    if (!file.commit()) {
-        error = QStringLiteral("%1: %2").arg(path, file.errorString());
-        return false;
-    }
-    return QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    if (!file.commit())
+        return failure(file.errorString());
+    if (!QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner))
+        return failure(QStringLiteral("cannot make it readable by its owner only"));
+    return success();
 }
 
 std::array<std::uint8_t, protocol::kMacSize> LinkKey::mac(const Frame &frame, std::uint64_t sessionNonce) const

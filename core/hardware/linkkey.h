@@ -1,6 +1,7 @@
 #pragma once
 
 #include "frame.h"
+#include "result.h"
 
 #include <QString>
 
@@ -25,10 +26,11 @@ public:
     QString toHex() const;
     QString pairingCode() const; // 16 groups of 4 hex digits, easy to read out
 
-    // Reads a key file (the hex on its first line); nullopt with `error` set when unreadable.
-    static std::optional<LinkKey> load(const QString &path, QString &error);
-    // Writes it readable and writable by the owner only; false with `error`.
-    bool save(const QString &path, QString &error) const;
+    // Reads a key file (the hex on its first line; readBoundedFile,
+    // files::kLinkKey); the error names the file.
+    static Result<LinkKey> load(const QString &path);
+    // Writes it readable and writable by the owner only.
+    Result<void> save(const QString &path) const;
 
     // The MAC of `frame` (its header, payload and counter) in the session
     // whose nonce is `sessionNonce`.

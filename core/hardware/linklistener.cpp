@@ -12,20 +12,17 @@ namespace loco {
 
 LinkListener::LinkListener(QObject *parent) : QObject(parent) {}
 
-bool LinkListener::listen(const LinkUrl &url, QString &error)
+Result<void> LinkListener::listen(const LinkUrl &url)
 {
     if (url.kind == LinkUrl::Kind::Tcp) {
         m_server = new QTcpServer(this);
         const QHostAddress address = url.host == QLatin1String("localhost") ? QHostAddress(QHostAddress::LocalHost)
                                                                              : QHostAddress(url.host);
-        if (address.isNull()) {
-            error = QStringLiteral("'%1' is not an IP address to listen on").arg(url.host);
-            return false;
-        }
-        if (!m_server->listen(address, url.port)) {
-            error = QStringLiteral("cannot listen on %1: %2").arg(url.toString(), m_server->errorString());
-            return false;
-        }
+        if (address.isNull())
+            return plainError(QStringLiteral("'%1' is not an IP address to listen on").arg(url.host).toStdString());
+        if (!m_server->listen(address, url.port))
+            return plainError(
+                QStringLiteral("cannot listen on %1: %2").arg(url.toString(), m_server->errorString()).toStdString());
         LinkUrl bound = url;
         bound.port = m_server->serverPort();
         m_bound = bound.toString();
@@ -35,19 +32,18 @@ bool LinkListener::listen(const LinkUrl &url, QString &error)
                 Q_EMIT newTransport(new TcpTransport(socket, this));
             }
         });
-        return true;
+        return success();
     }
     auto *serial = new SerialTransport(url.device, url.baud, this);
     serial->open(0);
     // SerialTransport reports through the event loop; check the device now.
     if (!serial->isOpen()) {
-        error = QStringLiteral("cannot open %1").arg(url.device);
         delete serial;
-        return false;
+        return plainError(QStringLiteral("cannot open %1").arg(url.device).toStdString());
     }
     m_bound = url.toString();
     QTimer::singleShot(0, this, [this, serial] { Q_EMIT newTransport(serial); });
-    return true;
+    return success();
 }
 
 } // namespace loco

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "linkurl.h"
+#include "result.h"
 
 #include <QObject>
 
@@ -18,8 +19,8 @@ class LinkListener final : public QObject
 public:
     explicit LinkListener(QObject *parent = nullptr);
 
-    // False with `error` set when it cannot listen or open.
-    bool listen(const LinkUrl &url, QString &error);
+    // An error (of no file) when it cannot listen or open.
+    Result<void> listen(const LinkUrl &url);
     // The URL actually bound (the real port when asked for port 0).
     QString boundUrl() const { return m_bound; }
 

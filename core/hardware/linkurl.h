@@ -1,9 +1,10 @@
 #pragma once
 
+#include "result.h"
+
 #include <QString>
 
 #include <cstdint>
-#include <optional>
 
 namespace loco {
 
@@ -20,8 +21,9 @@ struct LinkUrl
     qint32 baud = 115200;  // serial
 
     QString toString() const;
-    // nullopt with `error` set when the text is not a link URL.
-    static std::optional<LinkUrl> parse(const QString &text, QString &error);
+    // An error (of no file; the message quotes the text) when the text is
+    // not a link URL.
+    static Result<LinkUrl> parse(const QString &text);
 };
 
 } // namespace loco

@@ -1,5 +1,7 @@
 #include "pairingstore.h"
 
+#include "boundedfile.h"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -28,37 +30,46 @@ QString PairingStore::defaultPath()
 
 std::optional<LinkKey> PairingStore::key(const std::string &robotId) const
 {
-    if (!QFileInfo::exists(m_path))
+    // Read as QSettings writes it ([robots], then NAME=VALUE lines, names and
+    // keys in hex), but through the bounded reader: a wrong path cannot hang
+    // or fill memory.
+    const Result<QByteArray> bytes = readBoundedFile(m_path, files::kPairingStore);
+    if (!bytes)
         return std::nullopt;
-    const QSettings settings(m_path, QSettings::IniFormat);
-    return LinkKey::fromText(settings.value(settingsKey(robotId)).toString());
+    const QString wanted = settingsKey(robotId).section(QLatin1Char('/'), 1);
+    bool inRobots = false;
+    for (const QByteArray &raw : bytes->split('\n')) {
+        const QString line = QString::fromUtf8(raw).trimmed();
+        if (line.startsWith(QLatin1Char('['))) {
+            inRobots = line == QLatin1String("[robots]");
+            continue;
+        }
+        const qsizetype equals = line.indexOf(QLatin1Char('='));
+        if (inRobots && equals > 0 && line.left(equals).trimmed() == wanted)
+            return LinkKey::fromText(line.mid(equals + 1).trimmed());
+    }
+    return std::nullopt;
 }
 
-bool PairingStore::setKey(const std::string &robotId, const LinkKey &key, QString &error) const
+Result<void> PairingStore::setKey(const std::string &robotId, const LinkKey &key) const
 {
-    if (!QDir().mkpath(QFileInfo(m_path).absolutePath())) {
-        error = QStringLiteral("cannot create %1").arg(QFileInfo(m_path).absolutePath());
-        return false;
-    }
+    if (!QDir().mkpath(QFileInfo(m_path).absolutePath()))
+        return plainError("cannot create " + QFileInfo(m_path).absolutePath().toStdString());
     // Owner-only from the start: the file holds secrets.
     if (!QFileInfo::exists(m_path)) {
         QFile file(m_path);
-        if (!file.open(QIODevice::WriteOnly)) {
-            error = QStringLiteral("%1: %2").arg(m_path, file.errorString());
-            return false;
-        }
+        if (!file.open(QIODevice::WriteOnly))
+            return Error{m_path.toStdString(), 0, 0, file.errorString().toStdString()};
     }
     QFile::setPermissions(m_path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
     QSettings settings(m_path, QSettings::IniFormat);
     settings.setValue(settingsKey(robotId), key.toHex());
     settings.setValue(settingsKey(robotId) + QStringLiteral("-id"), QString::fromStdString(robotId));
     settings.sync();
-    if (settings.status() != QSettings::NoError) {
-        error = QStringLiteral("%1: cannot write the pairing").arg(m_path);
-        return false;
-    }
+    if (settings.status() != QSettings::NoError)
+        return Error{m_path.toStdString(), 0, 0, "cannot write the pairing"};
     QFile::setPermissions(m_path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
-    return true;
+    return success();
 }
 
 } // namespace loco

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "linkkey.h"
+#include "result.h"
 
 #include <QString>
 
@@ -19,9 +20,12 @@ public:
     static QString defaultPath();
 
     const QString &path() const { return m_path; }
+    // The key stored for `robotId`; nullopt when there is none, or when the
+    // file is missing or cannot be read (readBoundedFile, files::kPairingStore):
+    // an unpaired robot then says that it needs a pairing.
     std::optional<LinkKey> key(const std::string &robotId) const;
-    // Stores (or replaces) the key; false with `error` when the file cannot be written.
-    bool setKey(const std::string &robotId, const LinkKey &key, QString &error) const;
+    // Stores (or replaces) the key; the error names the file.
+    Result<void> setKey(const std::string &robotId, const LinkKey &key) const;
 
 private:
     QString m_path;

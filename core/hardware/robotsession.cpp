@@ -13,23 +13,6 @@ namespace {
 
 constexpr std::size_t kReplyCache = 32; // requests per peer remembered for retransmissions
 
-bool isRequest(MessageType t)
-{
-    switch (t) {
-    case MessageType::AuthCheck:
-    case MessageType::UploadBegin:
-    case MessageType::UploadChunk:
-    case MessageType::UploadCommit:
-    case MessageType::Start:
-    case MessageType::Stop:
-    case MessageType::SetFailed:
-    case MessageType::TelemetryRequest:
-        return true;
-    default:
-        return false;
-    }
-}
-
 } // namespace
 
 RobotSession::RobotSession(RobotIdentity identity)
@@ -137,27 +120,27 @@ std::vector<Frame> RobotSession::handle(int peer, const DecodeEvent &event, std:
         old.version = protocol::kOldVersion;
         return {old};
     }
-    if (!isKnownMessageType(frame.type))
+    const MessageTraits *traits = messageTraits(frame.type);
+    if (!traits)
         return {nack(p, frame.seq, NackReason::UnknownType,
                      "unknown message type 0x" + std::string(1, "0123456789abcdef"[frame.type >> 4]) +
                          std::string(1, "0123456789abcdef"[frame.type & 15]))};
-    const MessageType type = frame.messageType();
     // Signed for this session under the robot's key (a retransmission too),
     // then: a retransmission gets its first answer, anything else must carry
     // a new counter. Refused frames do nothing, not even renew a lease.
     if (auto refused = refuse(peer, p, frame, m_guard.verify(peer, frame)))
         return *refused;
-    if (isRequest(type)) {
+    if (traits->request) {
         if (const auto cached = p.replies.find(frame.seq); cached != p.replies.end())
             return cached->second; // a retransmission: same answer, not done twice
     }
     if (auto refused = refuse(peer, p, frame, m_guard.accept(peer, frame)))
         return *refused;
     p.lastHeardUs = nowUs;
-    if (auto refused = refuse(peer, p, frame, controlledByAnother(peer, type)))
+    if (auto refused = refuse(peer, p, frame, controlledByAnother(peer, *traits)))
         return *refused;
     std::vector<Frame> replies = dispatch(peer, p, frame, nowUs);
-    if (isRequest(type)) {
+    if (traits->request) {
         p.replies[frame.seq] = replies;
         while (p.replies.size() > kReplyCache)
             p.replies.erase(p.replies.begin());
@@ -166,10 +149,11 @@ std::vector<Frame> RobotSession::handle(int peer, const DecodeEvent &event, std:
 }
 
 std::optional<std::vector<Frame>> RobotSession::refuse(int peer, Peer &p, const Frame &frame,
-                                                       const std::optional<LinkGuard::Refusal> &why)
+                                                       const Result<void, LinkGuard::Refusal> &passed)
 {
-    if (!why)
+    if (passed)
         return std::nullopt;
+    const LinkGuard::Refusal *why = &passed.error();
     m_securityEvents.push_back("peer " + std::to_string(peer) + " (" + (p.client.empty() ? "no hello" : p.client) +
                                "): " + why->message);
     if (frame.messageType() == MessageType::Setpoints)
@@ -178,22 +162,10 @@ std::optional<std::vector<Frame>> RobotSession::refuse(int peer, Peer &p, const 
 }
 
 // Only the controller changes a moving robot; the others watch and may emergency-stop it.
-std::optional<LinkGuard::Refusal> RobotSession::controlledByAnother(int peer, MessageType type) const
+Result<void, LinkGuard::Refusal> RobotSession::controlledByAnother(int peer, const MessageTraits &traits) const
 {
-    if (!moving() || !m_motionOwner || *m_motionOwner == peer)
-        return std::nullopt;
-    switch (type) {
-    case MessageType::UploadBegin:
-    case MessageType::UploadChunk:
-    case MessageType::UploadCommit:
-    case MessageType::Start:
-    case MessageType::Stop:
-    case MessageType::SetFailed:
-    case MessageType::Setpoints:
-        break;
-    default:
-        return std::nullopt;
-    }
+    if (!moving() || !m_motionOwner || *m_motionOwner == peer || !traits.controllerOnly)
+        return {};
     const auto owner = m_peers.find(*m_motionOwner);
     char since[32];
     std::snprintf(since, sizeof since, "%.3f", double(m_controlSinceUs) / 1e6);
@@ -204,6 +176,8 @@ std::optional<LinkGuard::Refusal> RobotSession::controlledByAnother(int peer, Me
 
 std::vector<Frame> RobotSession::dispatch(int peer, Peer &p, const Frame &frame, std::uint64_t nowUs)
 {
+    if (messageTraits(frame.type)->sender == MessageSender::Robot)
+        return {nack(p, frame.seq, NackReason::UnknownType, "robot-to-studio message sent to the robot")};
     switch (frame.messageType()) {
     case MessageType::HelloRequest: {
         const auto m = decodeHelloRequest(frame);
@@ -228,8 +202,8 @@ std::vector<Frame> RobotSession::dispatch(int peer, Peer &p, const Frame &frame,
             return {nack(p, frame.seq, NackReason::InMotion, "cannot take a gait while moving; stop first")};
         if (m_uploadOwner && *m_uploadOwner != peer && m_upload.active())
             return {nack(p, frame.seq, NackReason::Busy)};
-        if (const auto bad = m_upload.begin(m->totalSize, m->sha256))
-            return {nack(p, frame.seq, *bad, "gait of " + std::to_string(m->totalSize) + " bytes; limit " +
+        if (const auto begun = m_upload.begin(m->totalSize, m->sha256); !begun)
+            return {nack(p, frame.seq, begun.error(), "gait of " + std::to_string(m->totalSize) + " bytes; limit " +
                                                  std::to_string(protocol::kMaxGaitBytes))};
         m_uploadOwner = peer;
         return {ack(p, frame.seq)};
@@ -240,9 +214,9 @@ std::vector<Frame> RobotSession::dispatch(int peer, Peer &p, const Frame &frame,
             return {nack(p, frame.seq, NackReason::Malformed)};
         if (m_upload.active() && m_uploadOwner != peer)
             return {nack(p, frame.seq, NackReason::Busy)};
-        if (const auto bad = m_upload.chunk(m->offset, m->data))
-            return {nack(p, frame.seq, *bad,
-                         std::string(nackReasonName(*bad)) + ": offset " + std::to_string(m->offset) + ", robot has " +
+        if (const auto taken = m_upload.chunk(m->offset, m->data); !taken)
+            return {nack(p, frame.seq, taken.error(),
+                         std::string(nackReasonName(taken.error())) + ": offset " + std::to_string(m->offset) + ", robot has " +
                              std::to_string(m_upload.received()))};
         return {ack(p, frame.seq)};
     }
@@ -309,7 +283,7 @@ std::vector<Frame> RobotSession::dispatch(int peer, Peer &p, const Frame &frame,
     case MessageType::Telemetry:
     case MessageType::Ack:
     case MessageType::Nack:
-        return {nack(p, frame.seq, NackReason::UnknownType, "robot-to-studio message sent to the robot")};
+        break; // robot-to-studio: refused above by their traits
     }
     return {nack(p, frame.seq, NackReason::UnknownType)};
 }
@@ -325,17 +299,16 @@ std::vector<Frame> RobotSession::commit(int peer, Peer &p, const Frame &frame)
         m_upload.abort();
         return {nack(p, frame.seq, NackReason::InMotion)};
     }
-    std::vector<std::uint8_t> bytes;
-    if (const auto bad = m_upload.commit(m->sha256, bytes))
-        return {nack(p, frame.seq, *bad)};
+    const auto bytes = m_upload.commit(m->sha256);
+    if (!bytes)
+        return {nack(p, frame.seq, bytes.error())};
     m_uploadOwner.reset();
-    Error error;
-    const std::string_view json(reinterpret_cast<const char *>(bytes.data()), bytes.size());
-    auto gait = gaitFromJson(json, "upload", error);
+    const std::string_view json(reinterpret_cast<const char *>(bytes->data()), bytes->size());
+    auto gait = gaitFromJson(json, "upload");
     if (!gait)
-        return {nack(p, frame.seq, NackReason::BadGait, error.toString())};
-    if (auto mismatch = checkGaitMatches(*gait, m_identity.organism, "upload"))
-        return {nack(p, frame.seq, NackReason::OrganismMismatch, mismatch->message)};
+        return {nack(p, frame.seq, NackReason::BadGait, gait.error().toString())};
+    if (auto matches = checkGaitMatches(*gait, m_identity.organism, "upload"); !matches)
+        return {nack(p, frame.seq, NackReason::OrganismMismatch, matches.error().message)};
     if (!makeCpg(gait->kind, gait->moduleCount, gait->parameters))
         return {nack(p, frame.seq, NackReason::BadGait, "the gait's parameters do not make a CPG")};
     m_gait = std::move(*gait);

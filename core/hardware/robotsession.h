@@ -4,6 +4,7 @@
 #include "linkguard.h"
 #include "linkkey.h"
 #include "messages.h"
+#include "messagetraits.h"
 #include "motionlimiter.h"
 #include "setpointbuffer.h"
 #include "uploadassembler.h"
@@ -92,10 +93,10 @@ private:
     };
 
     std::vector<Frame> dispatch(int peer, Peer &p, const Frame &frame, std::uint64_t nowUs);
-    // The answer to a refused frame (a nack; nothing for setpoints), logged; nullopt when `why` is empty.
+    // The answer to a refused frame (a nack; nothing for setpoints), logged; nullopt when it passed.
     std::optional<std::vector<Frame>> refuse(int peer, Peer &p, const Frame &frame,
-                                             const std::optional<LinkGuard::Refusal> &why);
-    std::optional<LinkGuard::Refusal> controlledByAnother(int peer, MessageType type) const;
+                                             const Result<void, LinkGuard::Refusal> &passed);
+    Result<void, LinkGuard::Refusal> controlledByAnother(int peer, const MessageTraits &traits) const;
     Frame ack(Peer &p, std::uint32_t inReplyTo);
     Frame nack(Peer &p, std::uint32_t inReplyTo, NackReason reason, std::string message = {});
     Frame hello(Peer &p, std::uint32_t inReplyTo, std::uint64_t nowUs);

@@ -17,7 +17,7 @@ Sha256 sha256Of(std::span<const std::uint8_t> bytes)
     return out;
 }
 
-std::optional<NackReason> UploadAssembler::begin(std::uint32_t totalSize, const Sha256 &sha256)
+Result<void, NackReason> UploadAssembler::begin(std::uint32_t totalSize, const Sha256 &sha256)
 {
     abort();
     if (totalSize == 0 || totalSize > protocol::kMaxGaitBytes)
@@ -26,10 +26,10 @@ std::optional<NackReason> UploadAssembler::begin(std::uint32_t totalSize, const 
     m_total = totalSize;
     m_sha = sha256;
     m_bytes.reserve(totalSize);
-    return std::nullopt;
+    return {};
 }
 
-std::optional<NackReason> UploadAssembler::chunk(std::uint32_t offset, std::span<const std::uint8_t> data)
+Result<void, NackReason> UploadAssembler::chunk(std::uint32_t offset, std::span<const std::uint8_t> data)
 {
     if (!m_active)
         return NackReason::NotUploading;
@@ -39,14 +39,14 @@ std::optional<NackReason> UploadAssembler::chunk(std::uint32_t offset, std::span
         return NackReason::BadOffset;
     if (offset == have) {
         m_bytes.insert(m_bytes.end(), data.begin(), data.end());
-        return std::nullopt;
+        return {};
     }
     if (end <= have && std::equal(data.begin(), data.end(), m_bytes.begin() + offset))
-        return std::nullopt; // a retransmission of what we hold
+        return {}; // a retransmission of what we hold
     return NackReason::BadOffset;
 }
 
-std::optional<NackReason> UploadAssembler::commit(const Sha256 &sha256, std::vector<std::uint8_t> &bytes)
+Result<std::vector<std::uint8_t>, NackReason> UploadAssembler::commit(const Sha256 &sha256)
 {
     if (!m_active)
         return NackReason::NotUploading;
@@ -60,9 +60,9 @@ std::optional<NackReason> UploadAssembler::commit(const Sha256 &sha256, std::vec
         abort();
         return NackReason::HashMismatch;
     }
-    bytes = std::move(m_bytes);
+    std::vector<std::uint8_t> bytes = std::move(m_bytes);
     abort();
-    return std::nullopt;
+    return bytes;
 }
 
 void UploadAssembler::abort()

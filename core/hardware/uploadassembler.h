@@ -1,9 +1,9 @@
 #pragma once
 
 #include "messages.h"
+#include "result.h"
 
 #include <cstdint>
-#include <optional>
 #include <span>
 #include <vector>
 
@@ -15,13 +15,14 @@ namespace loco {
 class UploadAssembler final
 {
 public:
-    // Starts over; a previous partial upload is forgotten.
-    std::optional<NackReason> begin(std::uint32_t totalSize, const Sha256 &sha256);
+    // Starts over; a previous partial upload is forgotten. A refusal is the
+    // nack reason to answer with.
+    Result<void, NackReason> begin(std::uint32_t totalSize, const Sha256 &sha256);
     // Chunks must arrive in order; a repeated chunk (a retransmission) that
     // matches what is held is accepted again.
-    std::optional<NackReason> chunk(std::uint32_t offset, std::span<const std::uint8_t> data);
-    // On success the verified bytes; on failure the reason, and the upload is gone.
-    std::optional<NackReason> commit(const Sha256 &sha256, std::vector<std::uint8_t> &bytes);
+    Result<void, NackReason> chunk(std::uint32_t offset, std::span<const std::uint8_t> data);
+    // The verified bytes; on a refusal other than Incomplete the upload is gone.
+    Result<std::vector<std::uint8_t>, NackReason> commit(const Sha256 &sha256);
     void abort();
 
     bool active() const { return m_active; }

@@ -12,6 +12,7 @@ target_sources(loco_core PRIVATE
   locomotionproblem.h locomotionproblem.cpp
   progressrecord.h progressrecord.cpp
   optimizerfactory.h optimizerfactory.cpp
+  requesterror.h requesterror.cpp
   methodcoefficients.h methodcoefficients.cpp
   optimizationrun.h optimizationrun.cpp
   optimizationrequest.h optimizationrequest.cpp

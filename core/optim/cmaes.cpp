@@ -1,5 +1,6 @@
 #include "cmaes.h"
 
+#include "contract.h"
 #include "jsonvector.h"
 
 #include <Eigen/Eigenvalues>
@@ -12,7 +13,6 @@
 #include <numeric>
 #include <optional>
 #include <string>
-#include <stdexcept>
 
 namespace loco {
 
@@ -69,24 +69,24 @@ Cmaes::Cmaes(Bounds bounds, CmaesSettings settings, std::uint64_t seed)
 {
     m_n = m_bounds.dimension();
     if (m_n < 1 || m_bounds.upper.size() != m_n)
-        throw std::invalid_argument("cmaes: the box needs matching lower and upper bounds of dimension >= 1");
+        contractViolation("cmaes: the box needs matching lower and upper bounds of dimension >= 1");
     if (!m_bounds.lower.allFinite() || !m_bounds.upper.allFinite() || (m_bounds.upper - m_bounds.lower).minCoeff() < 0)
-        throw std::invalid_argument("cmaes: the box bounds must be finite with lower <= upper");
+        contractViolation("cmaes: the box bounds must be finite with lower <= upper");
     const Eigen::VectorXd range = m_bounds.range();
     m_scale = range.unaryExpr([](double r) { return r > 0 ? r : 1.0; });
 
     m_lambda = settings.lambda == 0 ? 4 + static_cast<int>(std::floor(3 * std::log(double(m_n)))) : settings.lambda;
     if (m_lambda < 2)
-        throw std::invalid_argument("cmaes: lambda must be 0 (default) or at least 2");
+        contractViolation("cmaes: lambda must be 0 (default) or at least 2");
     if (!(settings.sigma0 > 0) || !std::isfinite(settings.sigma0))
-        throw std::invalid_argument("cmaes: sigma0 must be positive");
+        contractViolation("cmaes: sigma0 must be positive");
     m_sigma0 = settings.sigma0;
     m_mu = m_lambda / 2;
 
     Eigen::VectorXd start = Eigen::VectorXd::Constant(m_n, 0.5);
     if (settings.start.size() != 0) {
         if (settings.start.size() != m_n || !settings.start.allFinite())
-            throw std::invalid_argument("cmaes: the start point must be finite and match the box dimension");
+            contractViolation("cmaes: the start point must be finite and match the box dimension");
         m_startGiven = true;
         start = clamp01((m_bounds.clamp(settings.start) - m_bounds.lower).cwiseQuotient(m_scale));
     }
@@ -201,10 +201,10 @@ void Cmaes::decompose()
 void Cmaes::tell(std::span<const double> fitness)
 {
     if (m_s.pending.empty())
-        throw std::logic_error("cmaes: tell() without a preceding ask()");
+        contractViolation("cmaes: tell() without a preceding ask()");
     if (fitness.size() != static_cast<std::size_t>(m_lambda))
-        throw std::invalid_argument("cmaes: tell() needs " + std::to_string(m_lambda) + " fitness values, got "
-                                    + std::to_string(fitness.size()));
+        contractViolation("cmaes: tell() needs " + std::to_string(m_lambda) + " fitness values, got "
+                          + std::to_string(fitness.size()));
     const auto lambda = static_cast<std::size_t>(m_lambda);
     const double n = m_n;
 
@@ -328,12 +328,9 @@ QJsonObject Cmaes::saveState() const
     return o;
 }
 
-bool Cmaes::restoreState(const QJsonObject &o, std::string &error)
+Result<void> Cmaes::restoreState(const QJsonObject &o)
 {
-    const auto fail = [&](const std::string &what) {
-        error = "cmaes checkpoint: " + what;
-        return false;
-    };
+    const auto fail = [&](const std::string &what) { return plainError("cmaes checkpoint: " + what); };
     if (o.value(QStringLiteral("method")).toString() != QLatin1String("cmaes"))
         return fail("method is '" + o.value(QStringLiteral("method")).toString().toStdString() + "', not 'cmaes'");
     if (o.value(QStringLiteral("dimension")).toInt(-1) != m_n)
@@ -357,7 +354,7 @@ bool Cmaes::restoreState(const QJsonObject &o, std::string &error)
 
     m_s = std::move(s);
     m_random = random;
-    return true;
+    return success();
 }
 
 // The search distribution: mean, step size, covariance and its eigen

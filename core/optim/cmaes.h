@@ -34,8 +34,8 @@ struct CmaesSettings
 class Cmaes final : public Optimizer
 {
 public:
-    // Throws std::invalid_argument for an empty or inverted box, lambda
-    // of 1 or negative, sigma0 <= 0, or a start of the wrong size.
+    // An empty or inverted box, lambda of 1 or negative, sigma0 <= 0, or a
+    // start of the wrong size break its contract (contract.h).
     Cmaes(Bounds bounds, CmaesSettings settings, std::uint64_t seed);
 
     std::string_view method() const override { return "cmaes"; }
@@ -44,7 +44,7 @@ public:
     OptimizerStats stats() const override;
     std::string settingsText() const override;
     QJsonObject saveState() const override;
-    bool restoreState(const QJsonObject &state, std::string &error) override;
+    Result<void> restoreState(const QJsonObject &state) override;
 
     int lambda() const { return m_lambda; }
     int mu() const { return m_mu; }

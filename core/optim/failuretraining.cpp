@@ -1,6 +1,7 @@
 #include "failuretraining.h"
 
-#include <QFile>
+#include "boundedfile.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 
@@ -90,44 +91,33 @@ double aggregateFitness(FailureTraining::Aggregate a, const std::vector<double> 
     return sum;
 }
 
-std::optional<FailureTraining> FailureTraining::parse(std::string_view text, int moduleCount, Error &error)
+Result<FailureTraining> FailureTraining::parse(std::string_view text, int moduleCount)
 {
     FailureTraining t;
-    auto fail = [&](std::string message) {
-        error = Error{"--failures", 0, 0, std::move(message)};
-        return std::nullopt;
-    };
+    auto fail = [&](std::string message) { return Error{"--failures", 0, 0, std::move(message)}; };
     if (text == "none")
         return t;
     if (text.starts_with("scenarios:")) {
         t.mode = Mode::Scenarios;
         t.scenarioFile = std::string(text.substr(10));
-        QFile file(QString::fromStdString(t.scenarioFile));
-        if (!file.open(QIODevice::ReadOnly)) {
-            error = Error{t.scenarioFile, 0, 0, "cannot open: " + file.errorString().toStdString()};
-            return std::nullopt;
-        }
+        const auto inFile = [&](std::string message) { return Error{t.scenarioFile, 0, 0, std::move(message)}; };
+        const Result<QByteArray> bytes = readBoundedFile(t.scenarioFile, files::kScenarios);
+        if (!bytes)
+            return bytes.error();
         QJsonParseError parseError;
-        const QJsonDocument doc = QJsonDocument::fromJson(file.read(16 * 1024 * 1024), &parseError);
-        if (parseError.error != QJsonParseError::NoError || !doc.isArray()) {
-            error = Error{t.scenarioFile, 0, 0, "expected a JSON list of scenarios like [\"\", \"2:stuck=0\"]"};
-            return std::nullopt;
-        }
+        const QJsonDocument doc = QJsonDocument::fromJson(*bytes, &parseError);
+        if (parseError.error != QJsonParseError::NoError || !doc.isArray())
+            return inFile("expected a JSON list of scenarios like [\"\", \"2:stuck=0\"]");
         const QJsonArray list = doc.array();
         for (qsizetype i = 0; i < list.size(); ++i) {
-            Error entryError;
-            const auto scenario = FailureScenario::parse(list.at(i).toString().toStdString(), moduleCount, entryError);
-            if (!list.at(i).isString() || !scenario) {
-                error = Error{t.scenarioFile, 0, 0, "scenario " + std::to_string(i + 1) + ": "
-                                                        + (list.at(i).isString() ? entryError.message : "not a string")};
-                return std::nullopt;
-            }
+            const auto scenario = FailureScenario::parse(list.at(i).toString().toStdString(), moduleCount);
+            if (!list.at(i).isString() || !scenario)
+                return inFile("scenario " + std::to_string(i + 1) + ": "
+                              + (list.at(i).isString() ? scenario.error().message : "not a string"));
             t.scenarios.push_back(*scenario);
         }
-        if (t.scenarios.empty()) {
-            error = Error{t.scenarioFile, 0, 0, "the list of scenarios is empty"};
-            return std::nullopt;
-        }
+        if (t.scenarios.empty())
+            return inFile("the list of scenarios is empty");
         return t;
     }
     const auto parts = split(text, ':');

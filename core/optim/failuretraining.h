@@ -1,6 +1,6 @@
 #pragma once
 
-#include "error.h"
+#include "result.h"
 #include "sim/failurescenario.h"
 
 #include <optional>
@@ -25,8 +25,10 @@ struct FailureTraining
     std::string scenarioFile;    // where they came from, for the record
 
     // "none", "all:K", "random:K:N", "worst:K:N", "scenarios:FILE"; a
-    // scenarios file is a JSON list of scenario strings ("2:stuck=0,4:limp").
-    static std::optional<FailureTraining> parse(std::string_view text, int moduleCount, Error &error);
+    // scenarios file is a JSON list of scenario strings ("2:stuck=0,4:limp"),
+    // read here (readBoundedFile, files::kScenarios). Errors name the file,
+    // or "--failures" for the text itself.
+    static Result<FailureTraining> parse(std::string_view text, int moduleCount);
     std::string toString() const;
 };
 

@@ -1,5 +1,6 @@
 #include "geneticalgorithm.h"
 
+#include "contract.h"
 #include "fitnessestimation.h"
 #include "jsonvector.h"
 #include "undx.h"
@@ -11,7 +12,6 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <stdexcept>
 #include <utility>
 
 namespace loco {
@@ -42,28 +42,30 @@ namespace {
 constexpr double kRouletteFloor = 0.1;
 constexpr int kRedraws = 16;
 
-void validate(const Bounds &b, const GaSettings &s, int &keep)
+// How many individuals the settings keep each generation, or why they cannot work.
+Result<int> keepOf(const Bounds &b, const GaSettings &s)
 {
     const Eigen::Index n = b.lower.size();
     if (n < 1 || b.upper.size() != n)
-        throw std::invalid_argument("GA: bounds must have one lower and one upper value per dimension");
+        return plainError("GA: bounds must have one lower and one upper value per dimension");
     if (!b.lower.allFinite() || !b.upper.allFinite() || !(b.lower.array() < b.upper.array()).all())
-        throw std::invalid_argument("GA: every lower bound must be finite and below its upper bound");
+        return plainError("GA: every lower bound must be finite and below its upper bound");
     if (s.population < 3)
-        throw std::invalid_argument("GA: population must be at least 3");
+        return plainError("GA: population must be at least 3");
     if (!(s.keepFraction >= 0 && s.keepFraction < 1))
-        throw std::invalid_argument("GA: keepFraction must be in [0, 1)");
-    keep = int(std::lround(s.population * s.keepFraction));
+        return plainError("GA: keepFraction must be in [0, 1)");
+    const int keep = int(std::lround(s.population * s.keepFraction));
     // UNDX needs three distinct parents from the kept pool, and at least one
     // child must be made.
     if (keep < 3 || keep >= s.population)
-        throw std::invalid_argument("GA: population × keepFraction must keep at least 3 and replace at least 1");
+        return plainError("GA: population × keepFraction must keep at least 3 and replace at least 1");
     if (!(s.mutationRate >= 0 && s.mutationRate <= 1))
-        throw std::invalid_argument("GA: mutationRate must be in [0, 1]");
+        return plainError("GA: mutationRate must be in [0, 1]");
     if (!(s.sigmaXi2 >= 0 && std::isfinite(s.sigmaXi2)) || !(s.sigmaEta2Factor >= 0 && std::isfinite(s.sigmaEta2Factor)))
-        throw std::invalid_argument("GA: UNDX variances must be finite and non-negative");
+        return plainError("GA: UNDX variances must be finite and non-negative");
     if (!(s.rMin >= 0 && s.rMin <= 1) || !(s.trueEvaluationFloor >= 0 && s.trueEvaluationFloor <= 1))
-        throw std::invalid_argument("GA: rMin and trueEvaluationFloor must be in [0, 1]");
+        return plainError("GA: rMin and trueEvaluationFloor must be in [0, 1]");
+    return keep;
 }
 
 std::string number(double v)
@@ -160,7 +162,10 @@ void mutate(Eigen::VectorXd &x, const Bounds &bounds, double rate, Random &rando
 GeneticAlgorithm::GeneticAlgorithm(Bounds bounds, GaSettings settings, std::uint64_t seed)
     : m_bounds(std::move(bounds)), m_settings(settings), m_random(seed)
 {
-    validate(m_bounds, m_settings, m_keep);
+    const Result<int> keep = keepOf(m_bounds, m_settings);
+    if (!keep)
+        contractViolation(keep.error().message); // the request checks the settings a user gives
+    m_keep = *keep;
 }
 
 std::string_view GeneticAlgorithm::method() const
@@ -266,13 +271,13 @@ void GeneticAlgorithm::makeChildren()
 void GeneticAlgorithm::tell(std::span<const double> fitness)
 {
     if (!m_pending)
-        throw std::logic_error("GA: tell() without a pending ask()");
+        contractViolation("GA: tell() without a pending ask()");
     if (fitness.size() != m_asked.size())
-        throw std::invalid_argument("GA: tell() got " + std::to_string(fitness.size()) + " fitness values for "
-                                    + std::to_string(m_asked.size()) + " candidates");
+        contractViolation("GA: tell() got " + std::to_string(fitness.size()) + " fitness values for "
+                          + std::to_string(m_asked.size()) + " candidates");
     for (double f : fitness)
         if (!std::isfinite(f))
-            throw std::invalid_argument("GA: tell() got a non-finite fitness value");
+            contractViolation("GA: tell() got a non-finite fitness value");
 
     for (std::size_t k = 0; k < fitness.size(); ++k) {
         Individual &c = m_children[std::size_t(m_asked[k])];
@@ -300,13 +305,13 @@ void GeneticAlgorithm::tell(std::span<const double> fitness)
 void GeneticAlgorithm::seedPopulation(const std::vector<Eigen::VectorXd> &points, const std::vector<double> &fitness)
 {
     if (m_pending || !m_population.empty())
-        throw std::invalid_argument("GA: seedPopulation() must come before the first ask()");
+        contractViolation("GA: seedPopulation() must come before the first ask()");
     if (points.size() != fitness.size() || static_cast<int>(points.size()) < m_keep)
-        throw std::invalid_argument("GA: seedPopulation() needs at least " + std::to_string(m_keep)
-                                    + " points with one fitness each");
+        contractViolation("GA: seedPopulation() needs at least " + std::to_string(m_keep)
+                          + " points with one fitness each");
     for (std::size_t i = 0; i < points.size(); ++i) {
         if (points[i].size() != m_bounds.dimension() || !std::isfinite(fitness[i]))
-            throw std::invalid_argument("GA: seedPopulation() got a point of the wrong size or a non-finite fitness");
+            contractViolation("GA: seedPopulation() got a point of the wrong size or a non-finite fitness");
         m_population.push_back({m_bounds.clamp(points[i]), fitness[i], 1.0});
         if (m_best.size() == 0 || fitness[i] > m_bestFitness) {
             m_bestFitness = fitness[i];
@@ -381,12 +386,9 @@ QJsonObject GeneticAlgorithm::saveState() const
     };
 }
 
-bool GeneticAlgorithm::restoreState(const QJsonObject &state, std::string &error)
+Result<void> GeneticAlgorithm::restoreState(const QJsonObject &state)
 {
-    const auto fail = [&error](std::string message) {
-        error = "GA state: " + std::move(message);
-        return false;
-    };
+    const auto fail = [](std::string message) { return plainError("GA state: " + std::move(message)); };
     const std::string method = state.value("method").toString().toStdString();
     if (method != this->method())
         return fail("method is \"" + method + "\", expected \"" + std::string(this->method()) + "\"");
@@ -402,92 +404,90 @@ bool GeneticAlgorithm::restoreState(const QJsonObject &state, std::string &error
     GeneticAlgorithm next = *this;
     for (const auto step : {&GeneticAlgorithm::restoreSettings, &GeneticAlgorithm::restoreCounters,
                             &GeneticAlgorithm::restoreIndividuals, &GeneticAlgorithm::restoreBest}) {
-        std::string problem = (next.*step)(state);
-        if (!problem.empty())
-            return fail(std::move(problem));
+        if (auto done = (next.*step)(state); !done)
+            return fail(done.error().message);
     }
     *this = std::move(next);
-    return true;
+    return success();
 }
 
-std::string GeneticAlgorithm::restoreSettings(const QJsonObject &state)
+Result<void> GeneticAlgorithm::restoreSettings(const QJsonObject &state)
 {
     const QJsonObject so = state.value("settings").toObject();
     GaSettings s;
     s.fitnessEstimation = m_settings.fitnessEstimation;
     const QJsonValue population = so.value("population");
     if (!population.isDouble() || population.toDouble() != std::floor(population.toDouble()))
-        return "bad settings";
+        return plainError("bad settings");
     s.population = population.toInt();
     const std::pair<const char *, double *> fields[] = {
         {"keepFraction", &s.keepFraction}, {"mutationRate", &s.mutationRate}, {"sigmaXi2", &s.sigmaXi2},
         {"sigmaEta2Factor", &s.sigmaEta2Factor}, {"rMin", &s.rMin}, {"trueEvaluationFloor", &s.trueEvaluationFloor}};
     for (auto [key, field] : fields) {
         if (!so.value(key).isDouble())
-            return std::string("settings.") + key + " missing";
+            return plainError(std::string("settings.") + key + " missing");
         *field = so.value(key).toDouble();
     }
-    try {
-        validate(m_bounds, s, m_keep);
-    } catch (const std::invalid_argument &e) {
-        return e.what();
-    }
+    const Result<int> keep = keepOf(m_bounds, s);
+    if (!keep)
+        return keep.error();
+    m_keep = *keep;
     m_settings = s;
-    return {};
+    return success();
 }
 
-std::string GeneticAlgorithm::restoreCounters(const QJsonObject &state)
+Result<void> GeneticAlgorithm::restoreCounters(const QJsonObject &state)
 {
     if (!m_random.setState(state.value("random").toString().toStdString()))
-        return "bad random generator state";
+        return plainError("bad random generator state");
     long long iteration = 0;
     if (!readCount(state, "iteration", iteration) || iteration > std::numeric_limits<int>::max()
         || !readCount(state, "trueEvaluations", m_trueEvaluations)
         || !readCount(state, "estimatedEvaluations", m_estimatedEvaluations))
-        return "bad counters";
+        return plainError("bad counters");
     m_iteration = int(iteration);
     m_pending = state.value("pending").toBool();
     m_seeded = state.value("seeded").toBool();
-    return {};
+    return success();
 }
 
 // A population exists after the first tell() (or when seeded); children
 // while an ask() is pending: the whole population before the first tell(),
 // else the gap.
-std::string GeneticAlgorithm::restoreIndividuals(const QJsonObject &state)
+Result<void> GeneticAlgorithm::restoreIndividuals(const QJsonObject &state)
 {
     const int n = m_bounds.dimension();
     // A seeded population exists before the first tell(), of any size >= keep.
     const int seededCount = static_cast<int>(state.value("population").toArray().size());
     if (m_seeded && m_iteration == 0 && (seededCount < m_keep || seededCount > 1000000))
-        return "bad seeded population";
+        return plainError("bad seeded population");
     const bool hasPopulation = m_iteration > 0 || m_seeded;
     const int populationCount = m_iteration > 0 ? m_settings.population : m_seeded ? seededCount : 0;
     if (!individualsFromJson(state.value("population"), populationCount, n, m_population))
-        return "bad population";
+        return plainError("bad population");
     const int childCount = !m_pending ? 0 : hasPopulation ? m_settings.population - m_keep : m_settings.population;
     if (!individualsFromJson(state.value("children"), childCount, n, m_children))
-        return "bad pending children";
+        return plainError("bad pending children");
     m_asked.clear();
     for (const QJsonValue &v : state.value("asked").toArray()) {
         const int i = v.toInt(-1);
         if (!v.isDouble() || i < 0 || i >= childCount || (!m_asked.empty() && i <= m_asked.back()))
-            return "bad asked indices";
+            return plainError("bad asked indices");
         m_asked.push_back(i);
     }
-    return {};
+    return success();
 }
 
-std::string GeneticAlgorithm::restoreBest(const QJsonObject &state)
+Result<void> GeneticAlgorithm::restoreBest(const QJsonObject &state)
 {
     const bool hasPopulation = m_iteration > 0 || m_seeded;
     const QJsonValue bestFitness = state.value("bestFitness");
     std::optional<Eigen::VectorXd> best = vectorFromJson(state.value("best"), hasPopulation ? m_bounds.dimension() : 0);
     if (!bestFitness.isDouble() || !std::isfinite(bestFitness.toDouble()) || !best)
-        return "bad best";
+        return plainError("bad best");
     m_bestFitness = bestFitness.toDouble();
     m_best = std::move(*best);
-    return {};
+    return success();
 }
 
 } // namespace loco

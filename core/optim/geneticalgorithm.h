@@ -36,8 +36,8 @@ struct GaSettings
 class GeneticAlgorithm final : public Optimizer
 {
 public:
-    // Throws std::invalid_argument for an empty or inverted box or settings
-    // out of range (population < 3, no kept or no new individuals, ...).
+    // An empty or inverted box or settings out of range (population < 3, no
+    // kept or no new individuals, ...) break its contract (contract.h).
     GeneticAlgorithm(Bounds bounds, GaSettings settings, std::uint64_t seed);
 
     std::string_view method() const override;
@@ -46,8 +46,7 @@ public:
     // tell({}) completes the generation). Asking again before tell() returns
     // the same batch.
     std::vector<Eigen::VectorXd> ask() override;
-    // Throws std::invalid_argument for a wrong count or a non-finite value and
-    // std::logic_error without a pending ask(); the state is then unchanged.
+    // A wrong count, a non-finite value or no pending ask() break its contract.
     void tell(std::span<const double> fitness) override;
     OptimizerStats stats() const override;
 
@@ -55,12 +54,12 @@ public:
     QJsonObject saveState() const override;
     // Needs the same method, dimension and bounds; adopts the saved settings
     // (they belong to the run) and everything else, random generator included.
-    bool restoreState(const QJsonObject &state, std::string &error) override;
+    Result<void> restoreState(const QJsonObject &state) override;
 
     // Starts from known individuals instead of a random population (the
     // hybrid method's PSO results): they keep their true fitness, and the
     // first ask() already returns children. Needs at least keptCount()
-    // points, before the first ask(); throws std::invalid_argument otherwise.
+    // points, before the first ask() (its contract).
     void seedPopulation(const std::vector<Eigen::VectorXd> &points, const std::vector<double> &fitness);
 
     const GaSettings &settings() const { return m_settings; }
@@ -78,11 +77,11 @@ public:
 
 private:
     void makeChildren();
-    // restoreState's steps, in order: each returns what was wrong, or "".
-    std::string restoreSettings(const QJsonObject &state);
-    std::string restoreCounters(const QJsonObject &state);
-    std::string restoreIndividuals(const QJsonObject &state);
-    std::string restoreBest(const QJsonObject &state);
+    // restoreState's steps, in order: each says what was wrong.
+    Result<void> restoreSettings(const QJsonObject &state);
+    Result<void> restoreCounters(const QJsonObject &state);
+    Result<void> restoreIndividuals(const QJsonObject &state);
+    Result<void> restoreBest(const QJsonObject &state);
 
     Bounds m_bounds;
     GaSettings m_settings;

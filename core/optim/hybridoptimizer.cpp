@@ -1,12 +1,12 @@
 #include "hybridoptimizer.h"
 
+#include "contract.h"
 #include "jsonvector.h"
 
 #include <QJsonArray>
 
 #include <algorithm>
 #include <numeric>
-#include <stdexcept>
 
 namespace loco {
 
@@ -73,7 +73,7 @@ void HybridOptimizer::tell(std::span<const double> fitness)
         return;
     }
     if (fitness.size() != m_pending.size())
-        throw std::invalid_argument("hybrid: tell() needs one fitness per asked candidate");
+        contractViolation("hybrid: tell() needs one fitness per asked candidate");
     m_swarm->tell(fitness);
     archive(m_pending, fitness);
     ++m_iteration;
@@ -147,49 +147,41 @@ QJsonObject HybridOptimizer::saveState() const
     return state;
 }
 
-bool HybridOptimizer::restoreState(const QJsonObject &state, std::string &error)
+Result<void> HybridOptimizer::restoreState(const QJsonObject &state)
 {
     if (state.value(QStringLiteral("method")).toString() != QLatin1String("hybrid")
-        || state.value(QStringLiteral("dimension")).toInt() != m_bounds.dimension()) {
-        error = "hybrid: the state is for another method or dimension";
-        return false;
-    }
+        || state.value(QStringLiteral("dimension")).toInt() != m_bounds.dimension())
+        return plainError("hybrid: the state is for another method or dimension");
     const int n = m_bounds.dimension();
     std::vector<Eigen::VectorXd> archive, pending;
     std::vector<double> archiveFitness;
     for (const QJsonValue &v : state.value(QStringLiteral("archive")).toArray()) {
         auto x = vectorFromJson(v, n);
-        if (!x) {
-            error = "hybrid: bad archive";
-            return false;
-        }
+        if (!x)
+            return plainError("hybrid: bad archive");
         archive.push_back(*x);
     }
     for (const QJsonValue &v : state.value(QStringLiteral("archive_fitness")).toArray())
         archiveFitness.push_back(v.toDouble());
     for (const QJsonValue &v : state.value(QStringLiteral("pending")).toArray()) {
         auto x = vectorFromJson(v, n);
-        if (!x) {
-            error = "hybrid: bad pending candidates";
-            return false;
-        }
+        if (!x)
+            return plainError("hybrid: bad pending candidates");
         pending.push_back(*x);
     }
     const int run = state.value(QStringLiteral("run")).toInt(-1);
-    if (archive.size() != archiveFitness.size() || run < 0 || run > m_settings.psoRuns) {
-        error = "hybrid: inconsistent state";
-        return false;
-    }
+    if (archive.size() != archiveFitness.size() || run < 0 || run > m_settings.psoRuns)
+        return plainError("hybrid: inconsistent state");
     std::unique_ptr<ParticleSwarm> swarm;
     std::unique_ptr<GeneticAlgorithm> ga;
     if (state.contains(QStringLiteral("ga"))) {
         ga = std::make_unique<GeneticAlgorithm>(m_bounds, m_settings.ga, m_seed);
-        if (!ga->restoreState(state.value(QStringLiteral("ga")).toObject(), error))
-            return false;
+        if (auto restored = ga->restoreState(state.value(QStringLiteral("ga")).toObject()); !restored)
+            return restored;
     } else {
         swarm = makeSwarm(run);
-        if (!swarm->restoreState(state.value(QStringLiteral("pso")).toObject(), error))
-            return false;
+        if (auto restored = swarm->restoreState(state.value(QStringLiteral("pso")).toObject()); !restored)
+            return restored;
     }
     OptimizerStats psoBest;
     psoBest.bestFitness = state.value(QStringLiteral("pso_best_fitness")).toDouble();
@@ -206,7 +198,7 @@ bool HybridOptimizer::restoreState(const QJsonObject &state, std::string &error)
     m_archiveFitness = std::move(archiveFitness);
     m_pending = std::move(pending);
     m_psoBest = psoBest;
-    return true;
+    return success();
 }
 
 } // namespace loco

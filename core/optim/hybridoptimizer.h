@@ -34,7 +34,7 @@ public:
     OptimizerStats stats() const override;
     std::string settingsText() const override;
     QJsonObject saveState() const override;
-    bool restoreState(const QJsonObject &state, std::string &error) override;
+    Result<void> restoreState(const QJsonObject &state) override;
 
     bool inGaPhase() const { return m_ga != nullptr; }
 

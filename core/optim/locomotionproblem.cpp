@@ -1,10 +1,10 @@
 #include "locomotionproblem.h"
 
+#include "contract.h"
 #include "batchspreader.h"
 #include "cpg/cpg.h"
 
 #include <numeric>
-#include <stdexcept>
 
 namespace loco {
 
@@ -15,10 +15,10 @@ LocomotionProblem::LocomotionProblem(Organism organism, CpgKind kind, Evaluation
 {
     if (mirrorSharing) {
         if (m_kind != CpgKind::Sine)
-            throw std::invalid_argument("mirror sharing is for the sine CPG only");
+            contractViolation("mirror sharing is for the sine CPG only");
         m_sharing = MirrorSharing::forOrganism(m_organism);
         if (!m_sharing)
-            throw std::invalid_argument("robot '" + m_organism.name() + "' has no modules that mirror each other");
+            contractViolation("robot '" + m_organism.name() + "' has no modules that mirror each other");
         m_bounds = m_sharing->reducedBounds();
         return;
     }

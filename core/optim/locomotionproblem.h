@@ -21,7 +21,7 @@ class LocomotionProblem final
 {
 public:
     // With `mirrorSharing` (sine only, and only for a robot with mirrored
-    // pairs; std::invalid_argument otherwise) candidates are the reduced
+    // pairs, which the request checks; a broken contract otherwise) candidates are the reduced
     // vectors of MirrorSharing, expanded before every simulation.
     LocomotionProblem(Organism organism, CpgKind kind, EvaluationSettings settings, SimConfig config,
                       FailureTraining training, bool mirrorSharing = false);

@@ -17,11 +17,9 @@ namespace {
 bool isPso(std::string_view method) { return method == "pso" || method == "fe-pso"; }
 bool isGa(std::string_view method) { return method == "ga" || method == "fe-ga"; }
 
-using Problem = std::optional<std::pair<std::string, QString>>;
-
-Problem problem(const char *key, const QString &why)
+RequestError problem(const char *key, const QString &why)
 {
-    return std::pair{std::string(key), why};
+    return RequestError{std::string(key), why};
 }
 
 } // namespace
@@ -50,7 +48,7 @@ MethodDefaults methodDefaults(std::string_view method, bool structuredStarts)
     return d;
 }
 
-std::optional<std::pair<std::string, QString>> MethodCoefficients::check(std::string_view method) const
+Result<void, RequestError> MethodCoefficients::check(std::string_view method) const
 {
     const bool pso = isPso(method), ga = isGa(method), cmaes = method == "cmaes";
     if (population) {
@@ -92,7 +90,7 @@ std::optional<std::pair<std::string, QString>> MethodCoefficients::check(std::st
         if (!(*sigma0 > 0 && *sigma0 <= 1))
             return problem("sigma0", tr("must be in (0, 1] (a fraction of each parameter's range)"));
     }
-    return std::nullopt;
+    return {};
 }
 
 void MethodCoefficients::insertInto(QJsonObject &o) const
@@ -107,7 +105,7 @@ void MethodCoefficients::insertInto(QJsonObject &o) const
     }
 }
 
-std::optional<std::pair<std::string, QString>> MethodCoefficients::readFrom(const QJsonObject &o, MethodCoefficients &out)
+Result<void, RequestError> MethodCoefficients::readFrom(const QJsonObject &o, MethodCoefficients &out)
 {
     const QJsonValue size = o.value(QLatin1String("population"));
     if (!size.isUndefined() && !size.isNull()) {
@@ -126,7 +124,7 @@ std::optional<std::pair<std::string, QString>> MethodCoefficients::readFrom(cons
             return problem(key, tr("must be a number"));
         *target = v.toDouble();
     }
-    return std::nullopt;
+    return {};
 }
 
 } // namespace loco

@@ -1,11 +1,13 @@
 #pragma once
 
+#include "requesterror.h"
+#include "result.h"
+
 #include <QCoreApplication>
 #include <QJsonObject>
 #include <QString>
 
 #include <optional>
-#include <utility>
 #include <string>
 #include <string_view>
 
@@ -29,11 +31,11 @@ public:
 
     bool isEmpty() const;
     // The first value out of range or not used by `method`: its JSON key and why.
-    std::optional<std::pair<std::string, QString>> check(std::string_view method) const;
+    Result<void, RequestError> check(std::string_view method) const;
     void insertInto(QJsonObject &object) const;
-    // Reads the keys present in `object`; a key with a non-number value is
-    // returned with the reason.
-    static std::optional<std::pair<std::string, QString>> readFrom(const QJsonObject &object, MethodCoefficients &out);
+    // Reads the keys present in `object` into `out`; a key with a
+    // non-number value is refused with the reason.
+    static Result<void, RequestError> readFrom(const QJsonObject &object, MethodCoefficients &out);
 
     bool operator==(const MethodCoefficients &) const = default;
 };

@@ -23,14 +23,6 @@ bool isWhole(double v, double lower, double upper)
 
 } // namespace
 
-QString RequestError::text() const
-{
-    // Training messages are whole sentences that name what they concern.
-    if (key.empty() || key == "failures" || key == "scenarios")
-        return message;
-    return qs(key) + QLatin1Char(' ') + message;
-}
-
 RunBudget OptimizationRequest::budget() const
 {
     RunBudget b;
@@ -60,7 +52,7 @@ EvaluationSettings OptimizationRequest::evaluationSettings() const
     return s;
 }
 
-std::optional<RequestError> OptimizationRequest::validate() const
+Result<void, RequestError> OptimizationRequest::validate() const
 {
     if (!isMethod(method))
         return problemAt("method", tr("must be pso, fe-pso, ga, fe-ga, cmaes or hybrid, not \"%1\"").arg(qs(method)));
@@ -85,28 +77,24 @@ std::optional<RequestError> OptimizationRequest::validate() const
         return problemAt("true_evaluation_floor", tr("must be in [0, 1]"));
     if (vmax && !(*vmax > 0 && *vmax <= 1))
         return problemAt("vmax", tr("must be in (0, 1]"));
-    if (auto why = coefficients.check(method))
-        return problemAt(why->first.c_str(), why->second);
+    if (auto checked = coefficients.check(method); !checked)
+        return checked.error();
     if (mirrorSharing && kind != CpgKind::Sine)
         return problemAt("sharing", tr("mirror applies to the sine CPG only"));
     if (structuredStarts && method != "cmaes")
         return problemAt("starts", tr("structured applies to cmaes only; use random with %1").arg(qs(method)));
     for (const SimConfigField &f : simConfigFields()) {
-        if (auto why = checkFieldValue(f, fieldValue(sim, f)))
-            return RequestError{std::string("sim.") + f.name, qs(*why)};
+        if (auto checked = checkFieldValue(f, fieldValue(sim, f)); !checked)
+            return RequestError{std::string("sim.") + f.name, qs(checked.error().message)};
     }
-    if (auto why = validateSimConfig(sim))
-        return RequestError{"sim", qs(*why)};
-    return std::nullopt;
+    if (auto valid = validateSimConfig(sim); !valid)
+        return RequestError{"sim", qs(valid.error().message)};
+    return {};
 }
 
-std::optional<FailureTraining> OptimizationRequest::training(int moduleCount, RequestError *error) const
+Result<FailureTraining, RequestError> OptimizationRequest::training(int moduleCount) const
 {
-    auto fail = [&](const QString &message) {
-        if (error)
-            *error = RequestError{scenarios ? "scenarios" : "failures", message};
-        return std::nullopt;
-    };
+    auto fail = [&](const QString &message) { return RequestError{scenarios ? "scenarios" : "failures", message}; };
     FailureTraining t;
     if (scenarios) {
         if (scenarios->empty())
@@ -124,33 +112,25 @@ std::optional<FailureTraining> OptimizationRequest::training(int moduleCount, Re
         t.scenarios = *scenarios;
         t.scenarioFile = scenarioSource; // recorded in results and checkpoints: where the list came from
     } else {
-        Error parseError; // scenarios:FILE reads the file here
-
-        auto parsed = FailureTraining::parse(failures, moduleCount, parseError);
+        auto parsed = FailureTraining::parse(failures, moduleCount); // scenarios:FILE reads the file here
         if (!parsed)
-            return fail(tr("Failure training \"%1\": %2").arg(qs(failures), qs(parseError.message)));
+            return fail(tr("Failure training \"%1\": %2").arg(qs(failures), qs(parsed.error().message)));
         t = *parsed;
     }
     t.aggregate = aggregate;
     return t;
 }
 
-std::optional<LocomotionProblem> OptimizationRequest::problem(const Organism &organism, RequestError *error) const
+Result<LocomotionProblem, RequestError> OptimizationRequest::problem(const Organism &organism) const
 {
-    if (auto problem = validate()) {
-        if (error)
-            *error = *problem;
-        return std::nullopt;
-    }
-    auto t = training(organism.moduleCount(), error);
+    if (auto valid = validate(); !valid)
+        return valid.error();
+    auto t = training(organism.moduleCount());
     if (!t)
-        return std::nullopt;
-    if (mirrorSharing && !MirrorSharing::forOrganism(organism)) {
-        if (error)
-            *error = RequestError{"sharing", tr("robot \"%1\" has no modules that mirror each other across its long axis")
-                                                 .arg(qs(organism.name()))};
-        return std::nullopt;
-    }
+        return t.error();
+    if (mirrorSharing && !MirrorSharing::forOrganism(organism))
+        return RequestError{"sharing", tr("robot \"%1\" has no modules that mirror each other across its long axis")
+                                           .arg(qs(organism.name()))};
     return LocomotionProblem(organism, kind, evaluationSettings(), sim, *t, mirrorSharing);
 }
 
@@ -195,14 +175,10 @@ QJsonObject OptimizationRequest::toJson() const
     return o;
 }
 
-std::optional<OptimizationRequest> OptimizationRequest::fromJson(const QJsonObject &o, RequestError *error)
+Result<OptimizationRequest, RequestError> OptimizationRequest::fromJson(const QJsonObject &o)
 {
     OptimizationRequest s;
-    auto bad = [&](const std::string &key, const QString &why) {
-        if (error)
-            *error = RequestError{key, why};
-        return std::nullopt;
-    };
+    auto bad = [&](const std::string &key, const QString &why) { return RequestError{key, why}; };
     auto text = [&](const char *key, const char *fallback) {
         const QJsonValue v = o.value(QLatin1String(key));
         return v.isUndefined() ? std::string(fallback) : v.toString().toStdString();
@@ -244,14 +220,13 @@ std::optional<OptimizationRequest> OptimizationRequest::fromJson(const QJsonObje
             if (const SimConfigField *f = simConfigField(it.key().toStdString())) {
                 if (!it.value().isDouble())
                     return bad("sim." + it.key().toStdString(), tr("must be a number"));
-                if (auto why = checkFieldValue(*f, it.value().toDouble()))
-                    return bad("sim." + it.key().toStdString(), qs(*why));
+                if (auto checked = checkFieldValue(*f, it.value().toDouble()); !checked)
+                    return bad("sim." + it.key().toStdString(), qs(checked.error().message));
             }
         }
-        std::string why;
-        const auto config = simConfigFromJson(simObject, why);
+        const auto config = simConfigFromJson(simObject);
         if (!config)
-            return bad("sim", qs(why));
+            return bad("sim", qs(config.error().message));
         s.sim = *config;
     }
 
@@ -292,8 +267,8 @@ std::optional<OptimizationRequest> OptimizationRequest::fromJson(const QJsonObje
             return bad(key, tr("must be a number"));
         *target = v.toDouble();
     }
-    if (auto why = MethodCoefficients::readFrom(o, s.coefficients))
-        return bad(why->first, why->second);
+    if (auto read = MethodCoefficients::readFrom(o, s.coefficients); !read)
+        return read.error();
     const std::string starts = text("starts", "random");
     if (starts != "random" && starts != "structured")
         return bad("starts", tr("must be random or structured"));
@@ -313,8 +288,7 @@ std::optional<OptimizationRequest> OptimizationRequest::fromJson(const QJsonObje
             return bad("scenarios", tr("must be a list of scenario strings"));
         std::vector<FailureScenario> list;
         for (const QJsonValue &v : scenarios.toArray()) {
-            Error parseError;
-            const auto scenario = FailureScenario::parse(v.toString().toStdString(), 0, parseError);
+            const auto scenario = FailureScenario::parse(v.toString().toStdString(), 0);
             if (!v.isString() || !scenario)
                 return bad("scenarios", tr("has a bad entry \"%1\"").arg(v.toString()));
             list.push_back(*scenario);
@@ -322,19 +296,16 @@ std::optional<OptimizationRequest> OptimizationRequest::fromJson(const QJsonObje
         s.scenarios = std::move(list);
         s.scenarioSource = text("scenario_source", "studio");
     }
-    if (auto problem = s.validate())
-        return bad(problem->key, problem->message);
+    if (auto valid = s.validate(); !valid)
+        return valid.error();
     return s;
 }
 
-std::optional<OptimizationRequest> OptimizationRequest::fromCheckpoint(const QJsonObject &checkpoint,
-                                                                     const OptimizationRequest &base,
-                                                                     RequestError *error)
+Result<OptimizationRequest, RequestError> OptimizationRequest::fromCheckpoint(const QJsonObject &checkpoint,
+                                                                            const OptimizationRequest &base)
 {
-    auto bad = [&](const char *key, const QString &why) {
-        if (error)
-            *error = RequestError{std::string("checkpoint ") + key, why};
-        return std::nullopt;
+    auto bad = [&](const std::string &key, const QString &why) {
+        return RequestError{"checkpoint " + key, why};
     };
     const QJsonObject problem = checkpoint.value(QStringLiteral("problem")).toObject();
     OptimizationRequest r = base;
@@ -351,10 +322,9 @@ std::optional<OptimizationRequest> OptimizationRequest::fromCheckpoint(const QJs
         return bad("weights", tr("must be [a, b]"));
     r.weights = {weights.at(0).toDouble(), weights.at(1).toDouble()};
     r.seconds = problem.value(QStringLiteral("seconds")).toDouble(r.seconds);
-    std::string why;
-    const auto sim = simConfigFromJson(problem.value(QStringLiteral("sim_config")).toObject(), why);
+    const auto sim = simConfigFromJson(problem.value(QStringLiteral("sim_config")).toObject());
     if (!sim)
-        return bad("sim_config", qs(why));
+        return bad("sim_config", qs(sim.error().message));
     r.sim = *sim;
     r.method = checkpoint.value(QStringLiteral("method")).toString().toStdString();
     bool ok = false;
@@ -364,8 +334,8 @@ std::optional<OptimizationRequest> OptimizationRequest::fromCheckpoint(const QJs
     const QJsonValue rMin = checkpoint.value(QStringLiteral("r_min"));
     r.rMin = rMin.isDouble() ? std::optional<double>(rMin.toDouble()) : std::nullopt;
     r.coefficients = {};
-    if (auto why = MethodCoefficients::readFrom(checkpoint, r.coefficients))
-        return bad(why->first.c_str(), why->second);
+    if (auto read = MethodCoefficients::readFrom(checkpoint, r.coefficients); !read)
+        return bad(read.error().key, read.error().message);
     r.mirrorSharing = problem.value(QStringLiteral("sharing")).toString() == QLatin1String("mirror");
     // A search from structured starts saves its state as "started" (startedoptimizer.h).
     r.structuredStarts = checkpoint.value(QStringLiteral("optimizer")).toObject().value(QStringLiteral("method")).toString()
@@ -379,10 +349,9 @@ std::optional<OptimizationRequest> OptimizationRequest::fromCheckpoint(const QJs
     if (failures.startsWith(QLatin1String("scenarios:"))) {
         std::vector<FailureScenario> list;
         for (const QJsonValue &v : problem.value(QStringLiteral("scenarios")).toArray()) {
-            Error parseError;
-            auto scenario = FailureScenario::parse(v.toString().toStdString(), 0, parseError);
+            auto scenario = FailureScenario::parse(v.toString().toStdString(), 0);
             if (!scenario)
-                return bad("scenarios", tr("has a bad entry \"%1\": %2").arg(v.toString(), qs(parseError.message)));
+                return bad("scenarios", tr("has a bad entry \"%1\": %2").arg(v.toString(), qs(scenario.error().message)));
             list.push_back(*scenario);
         }
         r.scenarios = std::move(list);
@@ -390,11 +359,8 @@ std::optional<OptimizationRequest> OptimizationRequest::fromCheckpoint(const QJs
     } else {
         r.failures = failures.toStdString();
     }
-    if (auto problemFound = r.validate()) {
-        if (error)
-            *error = *problemFound;
-        return std::nullopt;
-    }
+    if (auto valid = r.validate(); !valid)
+        return valid.error();
     return r;
 }
 

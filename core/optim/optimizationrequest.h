@@ -6,6 +6,8 @@
 #include "optim/failuretraining.h"
 #include "optim/optimizationrun.h"
 #include "optim/optimizerfactory.h"
+#include "optim/requesterror.h"
+#include "result.h"
 #include "sim/failurescenario.h"
 #include "sim/simconfig.h"
 
@@ -19,17 +21,6 @@
 #include <vector>
 
 namespace loco {
-
-// What went wrong with a request: the key it concerns, as written in the
-// request's JSON ("sim.friction", "weights", "iterations", ...), and a
-// message that names the allowed values.
-struct RequestError
-{
-    std::string key;
-    QString message;
-    // "sim.friction must be in [0, 10]"; the message alone for whole-request problems.
-    QString text() const;
-};
 
 // One optimization, whoever asks for it (the CLI, the studio, a study): the
 // CPG, the method and its settings, the task and fitness weights, the
@@ -73,28 +64,28 @@ public:
     MethodOptions methodOptions() const;
     EvaluationSettings evaluationSettings() const;
     // The training for an organism of `moduleCount` modules, or the error.
-    std::optional<FailureTraining> training(int moduleCount, RequestError *error = nullptr) const;
+    // scenarios:FILE reads the file each time: callers keep the result.
+    Result<FailureTraining, RequestError> training(int moduleCount) const;
     // The problem for `organism`, or the error (the request's own checks
     // again, and what depends on the organism: failure modules).
-    std::optional<LocomotionProblem> problem(const Organism &organism, RequestError *error = nullptr) const;
+    Result<LocomotionProblem, RequestError> problem(const Organism &organism) const;
     // "pso sine": how runs and gaits made with this request are named.
     QString shortName() const;
 
-    // The request's own checks (everything but the organism), or the error.
-    std::optional<RequestError> validate() const;
+    // The request's own checks (everything but the organism).
+    Result<void, RequestError> validate() const;
 
     QJsonObject toJson() const;
     // Missing keys keep their defaults; a malformed or out-of-range value is
     // an error naming its key. "sim" holds SimConfig keys as gaits record
     // them, "weights" is {"a": A, "b": B}.
-    static std::optional<OptimizationRequest> fromJson(const QJsonObject &object, RequestError *error = nullptr);
+    static Result<OptimizationRequest, RequestError> fromJson(const QJsonObject &object);
     // The request a checkpoint continues: what it optimized (CPG, task,
     // weights, physics, training, method, seed) from the checkpoint, the
     // budget and threads from `base`. A scenario or setting the checkpoint
     // holds but this version cannot read is an error, not dropped.
-    static std::optional<OptimizationRequest> fromCheckpoint(const QJsonObject &checkpoint,
-                                                             const OptimizationRequest &base,
-                                                             RequestError *error = nullptr);
+    static Result<OptimizationRequest, RequestError> fromCheckpoint(const QJsonObject &checkpoint,
+                                                                    const OptimizationRequest &base);
 
     bool operator==(const OptimizationRequest &) const = default;
 };

@@ -1,18 +1,18 @@
 #include "optimizationrun.h"
 
+#include "contract.h"
 #include "structuredstarts.h"
 #include "gait/simconfigjson.h"
 #include "atomicfile.h"
+#include "boundedfile.h"
 #include "qtstring.h"
 
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 
 #include <algorithm>
 #include <chrono>
 #include <numeric>
-#include <stdexcept>
 
 namespace loco {
 
@@ -54,7 +54,7 @@ OptimizationRun::OptimizationRun(LocomotionProblem problem, std::string method, 
     m_optimizer = makeOptimizer(m_method, m_problem.bounds(), seed, m_problem.organism().name(), m_problem.kind(),
                                 m_options);
     if (!m_optimizer)
-        throw std::invalid_argument("unknown optimization method '" + m_method + "'");
+        contractViolation("unknown optimization method '" + m_method + "'");
     const FailureTraining &t = m_problem.training();
     if (t.mode == FailureTraining::Mode::All || t.mode == FailureTraining::Mode::Random
         || t.mode == FailureTraining::Mode::Worst)
@@ -207,105 +207,80 @@ QJsonObject OptimizationRun::checkpoint() const
     return out;
 }
 
-bool OptimizationRun::restore(const QJsonObject &c, std::string &error)
+Result<void> OptimizationRun::restore(const QJsonObject &c)
 {
-    if (c.value(QStringLiteral("format")).toString() != QLatin1String(kCheckpointFormat)) {
-        error = "not a LocoStudio checkpoint";
-        return false;
-    }
+    if (c.value(QStringLiteral("format")).toString() != QLatin1String(kCheckpointFormat))
+        return plainError("not a LocoStudio checkpoint");
     const int version = c.value(QStringLiteral("version")).toInt();
-    if (version == 1) {
-        error = "a format 1 checkpoint: its fitness values count distance in metres, this version counts module "
-                "lengths, so the run cannot be continued; start it again";
-        return false;
-    }
-    if (version != kCheckpointVersion) {
-        error = "unsupported checkpoint format version " + std::to_string(version) + " (this version reads "
-                + std::to_string(kCheckpointVersion) + ")";
-        return false;
-    }
+    if (version == 1)
+        return plainError("a format 1 checkpoint: its fitness values count distance in metres, this version counts module "
+                          "lengths, so the run cannot be continued; start it again");
+    if (version != kCheckpointVersion)
+        return plainError("unsupported checkpoint format version " + std::to_string(version) + " (this version reads "
+                          + std::to_string(kCheckpointVersion) + ")");
     const QJsonObject identity = problemIdentity(m_problem);
     const QJsonObject theirs = c.value(QStringLiteral("problem")).toObject();
     for (auto it = identity.begin(); it != identity.end(); ++it) {
-        if (theirs.value(it.key()) != it.value()) {
-            error = "the checkpoint is for another problem: its " + it.key().toStdString() + " is "
-                    + QJsonDocument(QJsonObject{{it.key(), theirs.value(it.key())}}).toJson(QJsonDocument::Compact).toStdString()
-                    + ", this run's is "
-                    + QJsonDocument(QJsonObject{{it.key(), it.value()}}).toJson(QJsonDocument::Compact).toStdString();
-            return false;
-        }
+        if (theirs.value(it.key()) != it.value())
+            return plainError("the checkpoint is for another problem: its " + it.key().toStdString() + " is "
+                              + QJsonDocument(QJsonObject{{it.key(), theirs.value(it.key())}}).toJson(QJsonDocument::Compact).toStdString()
+                              + ", this run's is "
+                              + QJsonDocument(QJsonObject{{it.key(), it.value()}}).toJson(QJsonDocument::Compact).toStdString());
     }
     if (c.value(QStringLiteral("method")).toString().toStdString() != m_method
-        || c.value(QStringLiteral("seed")).toString() != QString::number(m_seed)) {
-        error = "the checkpoint was made by method " + c.value(QStringLiteral("method")).toString().toStdString()
-                + " with seed " + c.value(QStringLiteral("seed")).toString().toStdString() + ", not " + m_method
-                + " with seed " + std::to_string(m_seed);
-        return false;
-    }
+        || c.value(QStringLiteral("seed")).toString() != QString::number(m_seed))
+        return plainError("the checkpoint was made by method " + c.value(QStringLiteral("method")).toString().toStdString()
+                          + " with seed " + c.value(QStringLiteral("seed")).toString().toStdString() + ", not " + m_method
+                          + " with seed " + std::to_string(m_seed));
     bool evaluationsOk = false;
     const long long evaluations = c.value(QStringLiteral("true_evaluations")).toString().toLongLong(&evaluationsOk);
     Random random;
     std::vector<FailureScenario> worst;
-    Error scenarioError;
     for (const QJsonValue &v : c.value(QStringLiteral("worst")).toArray()) {
-        const auto s = FailureScenario::parse(v.toString().toStdString(), m_problem.organism().moduleCount(), scenarioError);
-        if (!s) {
-            error = "corrupt checkpoint: bad scenario in \"worst\"";
-            return false;
-        }
+        const auto s = FailureScenario::parse(v.toString().toStdString(), m_problem.organism().moduleCount());
+        if (!s)
+            return plainError("corrupt checkpoint: bad scenario in \"worst\"");
         worst.push_back(*s);
     }
-    if (!evaluationsOk || !random.setState(c.value(QStringLiteral("random")).toString().toStdString())) {
-        error = "corrupt checkpoint: bad \"true_evaluations\" or \"random\"";
-        return false;
-    }
+    if (!evaluationsOk || !random.setState(c.value(QStringLiteral("random")).toString().toStdString()))
+        return plainError("corrupt checkpoint: bad \"true_evaluations\" or \"random\"");
     std::vector<ProgressRecord> history;
     for (const QJsonValue &v : c.value(QStringLiteral("history")).toArray())
         history.push_back(ProgressRecord::fromJson(v.toObject()));
     auto optimizer = makeOptimizer(m_method, m_problem.bounds(), m_seed, m_problem.organism().name(), m_problem.kind(),
                                    m_options);
-    std::string optimizerError;
-    if (!optimizer->restoreState(c.value(QStringLiteral("optimizer")).toObject(), optimizerError)) {
-        error = "corrupt checkpoint: " + optimizerError;
-        return false;
-    }
-    if (optimizer->stats().iteration != static_cast<int>(history.size())) {
-        error = "corrupt checkpoint: the optimizer has done " + std::to_string(optimizer->stats().iteration)
-                + " iterations but the history lists " + std::to_string(history.size());
-        return false;
-    }
+    if (auto restored = optimizer->restoreState(c.value(QStringLiteral("optimizer")).toObject()); !restored)
+        return plainError("corrupt checkpoint: " + restored.error().message);
+    if (optimizer->stats().iteration != static_cast<int>(history.size()))
+        return plainError("corrupt checkpoint: the optimizer has done " + std::to_string(optimizer->stats().iteration)
+                          + " iterations but the history lists " + std::to_string(history.size()));
     m_optimizer = std::move(optimizer);
     m_random = random;
     m_worst = std::move(worst);
     m_trueEvaluations = evaluations;
     m_history = std::move(history);
     m_elapsedBefore = m_history.empty() ? 0 : m_history.back().elapsedSeconds;
-    return true;
+    return success();
 }
 
-std::optional<std::string> saveCheckpointFile(const QJsonObject &checkpoint, const std::string &path)
+Result<void> saveCheckpointFile(const QJsonObject &checkpoint, const std::string &path)
 {
     return writeFileAtomically(QString::fromStdString(path), QJsonDocument(checkpoint).toJson(QJsonDocument::Compact));
 }
 
-std::optional<QJsonObject> loadCheckpointFile(const std::string &path, std::string &error)
+Result<QJsonObject> loadCheckpointFile(const std::string &path)
 {
-    QFile file(QString::fromStdString(path));
-    if (!file.open(QIODevice::ReadOnly)) {
-        error = "cannot open: " + file.errorString().toStdString();
-        return std::nullopt;
-    }
+    const Result<QByteArray> bytes = readBoundedFile(path, files::kCheckpoint);
+    if (!bytes)
+        return bytes.error();
+    const auto failure = [&](std::string message) { return Error{path, 0, 0, std::move(message)}; };
     QJsonParseError parseError;
-    const QJsonDocument doc = QJsonDocument::fromJson(file.read(256 * 1024 * 1024), &parseError);
-    if (parseError.error != QJsonParseError::NoError) {
-        error = "corrupt checkpoint: " + parseError.errorString().toStdString() + " at byte "
-                + std::to_string(parseError.offset);
-        return std::nullopt;
-    }
-    if (!doc.isObject()) {
-        error = "corrupt checkpoint: not a JSON object";
-        return std::nullopt;
-    }
+    const QJsonDocument doc = QJsonDocument::fromJson(*bytes, &parseError);
+    if (parseError.error != QJsonParseError::NoError)
+        return failure("corrupt checkpoint: " + parseError.errorString().toStdString() + " at byte "
+                       + std::to_string(parseError.offset));
+    if (!doc.isObject())
+        return failure("corrupt checkpoint: not a JSON object");
     return doc.object();
 }
 

@@ -6,6 +6,7 @@
 #include "optimizerfactory.h"
 #include "progressrecord.h"
 #include "random.h"
+#include "result.h"
 
 #include <QJsonObject>
 
@@ -58,9 +59,10 @@ public:
 
     // The whole state, including the problem's identity.
     QJsonObject checkpoint() const;
-    // Continues from a checkpoint of the same problem; false with a message
-    // (and this run unchanged) for a corrupt one or one of another problem.
-    bool restore(const QJsonObject &checkpoint, std::string &error);
+    // Continues from a checkpoint of the same problem; an error of no file
+    // (the caller names it), and this run unchanged, for a corrupt one or one
+    // of another problem.
+    Result<void> restore(const QJsonObject &checkpoint);
 
     // The problem's identity as written in checkpoints.
     static QJsonObject problemIdentity(const LocomotionProblem &problem);
@@ -82,8 +84,9 @@ private:
     std::vector<ProgressRecord> m_history;
 };
 
-// Checkpoint files: written atomically; read with located errors.
-std::optional<std::string> saveCheckpointFile(const QJsonObject &checkpoint, const std::string &path);
-std::optional<QJsonObject> loadCheckpointFile(const std::string &path, std::string &error);
+// Checkpoint files: written atomically; read with readBoundedFile
+// (files::kCheckpoint). Errors name the file.
+Result<void> saveCheckpointFile(const QJsonObject &checkpoint, const std::string &path);
+Result<QJsonObject> loadCheckpointFile(const std::string &path);
 
 } // namespace loco

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "bounds.h"
+#include "result.h"
 
 #include <Eigen/Core>
 #include <QJsonObject>
@@ -41,9 +42,10 @@ public:
     // The method's settings as one line of text, recorded in results.
     virtual std::string settingsText() const = 0;
     virtual QJsonObject saveState() const = 0;
-    // Restores a saveState() of the same method and dimension; false (with
-    // a message) for anything else, leaving the optimizer unchanged.
-    virtual bool restoreState(const QJsonObject &state, std::string &error) = 0;
+    // Restores a saveState() of the same method and dimension; an error (of
+    // no file: the caller names the checkpoint) for anything else, leaving
+    // the optimizer unchanged.
+    virtual Result<void> restoreState(const QJsonObject &state) = 0;
 };
 
 } // namespace loco

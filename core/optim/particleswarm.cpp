@@ -1,5 +1,6 @@
 #include "particleswarm.h"
 
+#include "contract.h"
 #include "jsonvector.h"
 
 #include <QJsonArray>
@@ -10,7 +11,6 @@
 #include <cmath>
 #include <limits>
 #include <optional>
-#include <stdexcept>
 
 namespace loco {
 
@@ -115,17 +115,17 @@ ParticleSwarm::ParticleSwarm(Bounds bounds, PsoSettings settings, std::uint64_t 
 {
     const int n = m_bounds.dimension();
     if (n < 1 || m_bounds.upper.size() != n)
-        throw std::invalid_argument("ParticleSwarm: bounds must have equal, nonzero dimension");
+        contractViolation("ParticleSwarm: bounds must have equal, nonzero dimension");
     if (!m_bounds.lower.allFinite() || !m_bounds.upper.allFinite()
         || (m_bounds.lower.array() > m_bounds.upper.array()).any())
-        throw std::invalid_argument("ParticleSwarm: bounds must be finite with lower <= upper");
+        contractViolation("ParticleSwarm: bounds must be finite with lower <= upper");
     const PsoSettings &s = m_settings;
     if (s.particles < 1 || s.tkeep < 1)
-        throw std::invalid_argument("ParticleSwarm: particles and tkeep must be at least 1");
+        contractViolation("ParticleSwarm: particles and tkeep must be at least 1");
     if (!std::isfinite(s.c1) || !std::isfinite(s.c2) || !std::isfinite(s.inertia) || !std::isfinite(s.vmax)
         || s.vmax < 0 || !(s.pc >= 0 && s.pc <= 1) || !std::isfinite(s.rMin)
         || !(s.trueEvaluationFloor >= 0 && s.trueEvaluationFloor <= 1))
-        throw std::invalid_argument("ParticleSwarm: settings out of range");
+        contractViolation("ParticleSwarm: settings out of range");
 
     m_vmax = s.vmax * m_bounds.range();
     const std::size_t p = std::size_t(s.particles);
@@ -169,11 +169,11 @@ std::vector<Eigen::VectorXd> ParticleSwarm::ask()
 void ParticleSwarm::tell(std::span<const double> fitness)
 {
     if (fitness.size() != m_pending.size())
-        throw std::invalid_argument("ParticleSwarm::tell: expected " + std::to_string(m_pending.size())
-                                    + " fitness values, got " + std::to_string(fitness.size()));
+        contractViolation("ParticleSwarm::tell: expected " + std::to_string(m_pending.size())
+                          + " fitness values, got " + std::to_string(fitness.size()));
     for (double f : fitness)
         if (!std::isfinite(f))
-            throw std::invalid_argument("ParticleSwarm::tell: fitness must be finite");
+            contractViolation("ParticleSwarm::tell: fitness must be finite");
 
     for (std::size_t k = 0; k < fitness.size(); ++k) {
         const std::size_t i = std::size_t(m_pending[k]);
@@ -345,36 +345,28 @@ QJsonObject ParticleSwarm::saveState() const
     return state;
 }
 
-bool ParticleSwarm::restoreState(const QJsonObject &state, std::string &error)
+Result<void> ParticleSwarm::restoreState(const QJsonObject &state)
 {
     const int n = m_bounds.dimension();
     const int p = m_settings.particles;
-    if (state.value("method").toString().toStdString() != method()) {
-        error = "checkpoint is for method '" + state.value("method").toString().toStdString() + "', not '"
-                + std::string(method()) + "'";
-        return false;
-    }
-    if (integerFromJson(state.value("dimension")) != n) {
-        error = "checkpoint dimension does not match (" + std::to_string(n) + " expected)";
-        return false;
-    }
-    if (integerFromJson(state.value("particles")) != p) {
-        error = "checkpoint particle count does not match (" + std::to_string(p) + " expected)";
-        return false;
-    }
+    if (state.value("method").toString().toStdString() != method())
+        return plainError("checkpoint is for method '" + state.value("method").toString().toStdString() + "', not '"
+                          + std::string(method()) + "'");
+    if (integerFromJson(state.value("dimension")) != n)
+        return plainError("checkpoint dimension does not match (" + std::to_string(n) + " expected)");
+    if (integerFromJson(state.value("particles")) != p)
+        return plainError("checkpoint particle count does not match (" + std::to_string(p) + " expected)");
 
     // Everything is parsed into a copy first, so a bad checkpoint leaves
     // this optimizer unchanged. Each step names the field it failed on.
     ParticleSwarm next = *this;
     for (const auto step : {&ParticleSwarm::restoreCounters, &ParticleSwarm::restoreSwarm,
                             &ParticleSwarm::restoreNeighbourhoods, &ParticleSwarm::restoreStatistics}) {
-        if (const char *field = (next.*step)(state)) {
-            error = std::string("checkpoint field '") + field + "' is missing or malformed";
-            return false;
-        }
+        if (const char *field = (next.*step)(state))
+            return plainError(std::string("checkpoint field '") + field + "' is missing or malformed");
     }
     *this = std::move(next);
-    return true;
+    return success();
 }
 
 const char *ParticleSwarm::restoreCounters(const QJsonObject &state)

@@ -72,24 +72,25 @@ struct PsoSettings
 //   estimated positions are N · particles.
 // - An FE-PSO iteration may need no true evaluation at all; ask() is then
 //   empty and tell({}) advances the swarm.
-// - Fitness must be finite (checkpoints are JSON); tell() throws otherwise.
+// - Fitness must be finite (checkpoints are JSON); tell() aborts otherwise.
 class ParticleSwarm final : public Optimizer
 {
 public:
-    // Throws std::invalid_argument for inconsistent bounds or settings.
+    // Inconsistent bounds or settings break its contract (contract.h); the
+    // request checks what a user gives.
     ParticleSwarm(Bounds bounds, PsoSettings settings, std::uint64_t seed);
 
     std::string_view method() const override;
     // The positions needing a true fitness, in particle order; the same
     // batch until tell().
     std::vector<Eigen::VectorXd> ask() override;
-    // Fitness of ask()'s batch, same order; throws std::invalid_argument on
-    // a wrong count or a non-finite value. Then runs one pass of Alg. 2.
+    // Fitness of ask()'s batch, same order (a wrong count or a non-finite
+    // value breaks the contract). Then runs one pass of Alg. 2.
     void tell(std::span<const double> fitness) override;
     OptimizerStats stats() const override;
     std::string settingsText() const override;
     QJsonObject saveState() const override;
-    bool restoreState(const QJsonObject &state, std::string &error) override;
+    Result<void> restoreState(const QJsonObject &state) override;
 
     const PsoSettings &settings() const { return m_settings; }
     // Indices of particle i's neighbours (not including i), for tests and

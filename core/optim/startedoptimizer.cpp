@@ -1,5 +1,6 @@
 #include "startedoptimizer.h"
 
+#include "contract.h"
 #include "jsonvector.h"
 
 #include <QJsonArray>
@@ -7,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <stdexcept>
 
 namespace loco {
 
@@ -15,10 +15,10 @@ StartedOptimizer::StartedOptimizer(Bounds bounds, std::vector<Eigen::VectorXd> s
     : m_bounds(std::move(bounds)), m_starts(std::move(starts)), m_makeInner(std::move(makeInner))
 {
     if (m_starts.empty())
-        throw std::invalid_argument("StartedOptimizer: no start points");
+        contractViolation("StartedOptimizer: no start points");
     for (const Eigen::VectorXd &x : m_starts) {
         if (x.size() != m_bounds.dimension())
-            throw std::invalid_argument("StartedOptimizer: a start point has the wrong size");
+            contractViolation("StartedOptimizer: a start point has the wrong size");
     }
     const std::unique_ptr<Optimizer> probe = m_makeInner(m_starts.front());
     m_method = std::string(probe->method());
@@ -49,7 +49,7 @@ void StartedOptimizer::tell(std::span<const double> fitness)
         return;
     }
     if (fitness.size() != m_starts.size())
-        throw std::invalid_argument("StartedOptimizer: one fitness value per start point");
+        contractViolation("StartedOptimizer: one fitness value per start point");
     startFrom(std::vector<double>(fitness.begin(), fitness.end()));
 }
 
@@ -101,26 +101,22 @@ QJsonObject StartedOptimizer::saveState() const
     return state;
 }
 
-bool StartedOptimizer::restoreState(const QJsonObject &state, std::string &error)
+Result<void> StartedOptimizer::restoreState(const QJsonObject &state)
 {
     if (state.value(QStringLiteral("method")).toString() != QLatin1String("started")
         || state.value(QStringLiteral("inner_method")).toString().toStdString() != m_method
         || state.value(QStringLiteral("dimension")).toInt() != m_bounds.dimension()
-        || state.value(QStringLiteral("starts")).toInt() != static_cast<int>(m_starts.size())) {
-        error = "the state is not of a " + m_method + " search from " + std::to_string(m_starts.size())
-                + " structured starts of this size";
-        return false;
-    }
+        || state.value(QStringLiteral("starts")).toInt() != static_cast<int>(m_starts.size()))
+        return plainError("the state is not of a " + m_method + " search from " + std::to_string(m_starts.size())
+                          + " structured starts of this size");
     if (!state.contains(QStringLiteral("inner"))) {
         m_inner.reset();
         m_startFitness.clear();
-        return true;
+        return success();
     }
     const QJsonArray fitness = state.value(QStringLiteral("start_fitness")).toArray();
-    if (fitness.size() != static_cast<qsizetype>(m_starts.size())) {
-        error = "corrupt state: one fitness value per start is needed";
-        return false;
-    }
+    if (fitness.size() != static_cast<qsizetype>(m_starts.size()))
+        return plainError("corrupt state: one fitness value per start is needed");
     std::vector<double> values;
     for (const QJsonValue &v : fitness)
         values.push_back(v.toDouble());
@@ -128,13 +124,13 @@ bool StartedOptimizer::restoreState(const QJsonObject &state, std::string &error
     const std::size_t oldChosen = m_chosen;
     std::unique_ptr<Optimizer> oldInner = std::move(m_inner);
     startFrom(values);
-    if (!m_inner->restoreState(state.value(QStringLiteral("inner")).toObject(), error)) {
+    if (auto restored = m_inner->restoreState(state.value(QStringLiteral("inner")).toObject()); !restored) {
         m_startFitness = oldFitness; // unchanged on failure
         m_chosen = oldChosen;
         m_inner = std::move(oldInner);
-        return false;
+        return restored;
     }
-    return true;
+    return success();
 }
 
 } // namespace loco

@@ -22,7 +22,7 @@ public:
     // for the same point: restoring a checkpoint calls it again).
     using Factory = std::function<std::unique_ptr<Optimizer>(const Eigen::VectorXd &start)>;
 
-    // Throws std::invalid_argument without starts or with one of the wrong size.
+    // Needs starts, each of the box's size (its contract, contract.h).
     StartedOptimizer(Bounds bounds, std::vector<Eigen::VectorXd> starts, Factory makeInner);
 
     std::string_view method() const override { return m_method; }
@@ -31,7 +31,7 @@ public:
     OptimizerStats stats() const override;
     std::string settingsText() const override;
     QJsonObject saveState() const override;
-    bool restoreState(const QJsonObject &state, std::string &error) override;
+    Result<void> restoreState(const QJsonObject &state) override;
 
     bool started() const { return m_inner != nullptr; }
 

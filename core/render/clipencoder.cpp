@@ -106,7 +106,7 @@ Error ClipEncoder::error(const std::string &message) const
     return Error{m_path, 0, 0, message};
 }
 
-std::optional<Error> ClipEncoder::open(const std::string &path, int width, int height, double fps)
+Result<void> ClipEncoder::open(const std::string &path, int width, int height, double fps)
 {
     abort();
     m_path = path;
@@ -189,10 +189,10 @@ std::optional<Error> ClipEncoder::open(const std::string &path, int width, int h
         abort();
         return error("cannot start ffmpeg: " + why);
     }
-    return std::nullopt;
+    return success();
 }
 
-std::optional<Error> ClipEncoder::addFrame(std::span<const std::uint8_t> rgba)
+Result<void> ClipEncoder::addFrame(std::span<const std::uint8_t> rgba)
 {
     if (!m_process)
         return error("the clip is not open");
@@ -223,10 +223,10 @@ std::optional<Error> ClipEncoder::addFrame(std::span<const std::uint8_t> rgba)
     }
     drainStderr();
     ++m_frames;
-    return std::nullopt;
+    return success();
 }
 
-std::optional<Error> ClipEncoder::finish(const std::function<bool()> &stop)
+Result<void> ClipEncoder::finish(const std::function<bool()> &stop)
 {
     if (!m_process)
         return error("the clip is not open");
@@ -278,7 +278,7 @@ std::optional<Error> ClipEncoder::finish(const std::function<bool()> &stop)
     }
     m_temporary.clear();
     m_process.reset();
-    return std::nullopt;
+    return success();
 }
 
 void ClipEncoder::abort()

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "error.h"
+#include "result.h"
 
 #include <cstdint>
 #include <functional>
@@ -57,14 +57,14 @@ public:
 
     // Starts ffmpeg for a clip of width x height (1..16384) frames at fps
     // (0 < fps <= 1000) written to `path`. Errors name `path`.
-    std::optional<Error> open(const std::string &path, int width, int height, double fps);
+    Result<void> open(const std::string &path, int width, int height, double fps);
     // One frame of width * height * 4 bytes. After an error the clip is
     // aborted (temporary file removed).
-    std::optional<Error> addFrame(std::span<const std::uint8_t> rgba);
+    Result<void> addFrame(std::span<const std::uint8_t> rgba);
     // Ends the input, waits for ffmpeg and moves the file into place.
     // `stop` is polled while ffmpeg works (a GIF is encoded at the end);
     // returning true aborts. Needs at least one frame.
-    std::optional<Error> finish(const std::function<bool()> &stop = {});
+    Result<void> finish(const std::function<bool()> &stop = {});
     // Kills ffmpeg and removes the temporary file; the target is untouched.
     void abort();
 

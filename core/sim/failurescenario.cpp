@@ -59,13 +59,12 @@ bool parseNumber(std::string_view s, double &out)
 
 } // namespace
 
-std::optional<FailureScenario> FailureScenario::parse(std::string_view text, int moduleCount, Error &error)
+Result<FailureScenario> FailureScenario::parse(std::string_view text, int moduleCount)
 {
     FailureScenario scenario;
     std::size_t pos = 0;
     auto fail = [&](std::size_t column, std::string message) {
-        error = Error{"", 1, static_cast<int>(column + 1), std::move(message)};
-        return std::nullopt;
+        return Error{"", 1, static_cast<int>(column + 1), std::move(message)};
     };
     if (text.empty())
         return scenario;

@@ -1,6 +1,6 @@
 #pragma once
 
-#include "error.h"
+#include "result.h"
 #include "worldsnapshot.h"
 
 #include <map>
@@ -35,9 +35,9 @@ public:
 
     // Canonical text form; "" for a healthy robot.
     std::string toString() const;
-    // Parses the text form; errors name the column of the offending entry.
-    // moduleCount > 0 also checks that every module id exists.
-    static std::optional<FailureScenario> parse(std::string_view text, int moduleCount, Error &error);
+    // Parses the text form; errors (of no file, line 1) name the column of
+    // the offending entry. moduleCount > 0 also checks that every module id exists.
+    static Result<FailureScenario> parse(std::string_view text, int moduleCount);
 
     bool operator==(const FailureScenario &) const = default;
 

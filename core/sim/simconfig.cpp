@@ -89,29 +89,29 @@ void setFieldValue(SimConfig &config, const SimConfigField &field, double value)
         config.*field.intMember = static_cast<int>(value);
 }
 
-std::optional<std::string> checkFieldValue(const SimConfigField &field, double value)
+Result<void> checkFieldValue(const SimConfigField &field, double value)
 {
     const bool integer = field.intMember != nullptr;
     const bool inside = std::isfinite(value) && (field.lowerOpen ? value > field.lower : value >= field.lower)
                         && value <= field.upper && (!integer || value == std::floor(value));
     if (inside)
-        return std::nullopt;
+        return success();
     std::string text = std::string("must be ") + (integer ? "an integer " : "") + "in " + (field.lowerOpen ? "(" : "[")
                        + number(field.lower) + ", " + number(field.upper) + "]";
     if (*field.unit)
         text += std::string(" ") + field.unit;
-    return text;
+    return Error{{}, 0, 0, std::move(text)};
 }
 
-std::optional<std::string> validateSimConfig(const SimConfig &config)
+Result<void> validateSimConfig(const SimConfig &config)
 {
     for (const SimConfigField &f : kFields) {
-        if (auto problem = checkFieldValue(f, fieldValue(config, f)))
-            return std::string(f.name) + " " + *problem;
+        if (auto checked = checkFieldValue(f, fieldValue(config, f)); !checked)
+            return Error{{}, 0, 0, std::string(f.name) + " " + checked.error().message};
     }
     if (config.maxHeight <= config.minHeight)
-        return "max_height must be above min_height";
-    return std::nullopt;
+        return Error{{}, 0, 0, "max_height must be above min_height"};
+    return success();
 }
 
 } // namespace loco

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "result.h"
+
 #include <optional>
 #include <span>
 #include <string>
@@ -72,10 +74,11 @@ std::span<const SimConfigField> simConfigFields();
 const SimConfigField *simConfigField(std::string_view name);
 double fieldValue(const SimConfig &config, const SimConfigField &field);
 void setFieldValue(SimConfig &config, const SimConfigField &field, double value);
-// "must be in (0, 0.1] s" for a value outside the field's range, else nullopt.
-std::optional<std::string> checkFieldValue(const SimConfigField &field, double value);
-// The first field outside its range, as "friction must be in [0, 10]";
-// nullopt for a config a simulation accepts.
-std::optional<std::string> validateSimConfig(const SimConfig &config);
+// For a value outside the field's range, an Error of no file whose message
+// is "must be in (0, 0.1] s".
+Result<void> checkFieldValue(const SimConfigField &field, double value);
+// The first field outside its range, as "friction must be in [0, 10]"; ok
+// for a config a simulation accepts.
+Result<void> validateSimConfig(const SimConfig &config);
 
 } // namespace loco

@@ -1,5 +1,6 @@
 // The report's analyses on small study directories written here by hand,
 // following the study-directory contract (docs/experiments.md).
+#include "../support/resultsupport.h"
 #include "experiment/analysisresults.h"
 #include "experiment/analysisstudy.h"
 
@@ -14,6 +15,9 @@
 #include <vector>
 
 using namespace loco;
+using loco::testsupport::errorOf;
+using loco::testsupport::whyNot;
+using loco::testsupport::succeeded;
 
 namespace {
 
@@ -125,9 +129,8 @@ TEST(Sweep, WelchAgainstBaselineAndTheChosenRmin)
 {
     QTemporaryDir dir;
     writeSweep(dir);
-    Error error;
-    const auto study = loadStudy(dir.path(), error);
-    ASSERT_TRUE(study) << error.toString();
+    const auto study = loadStudy(dir.path());
+    ASSERT_TRUE(study) << whyNot(study);
     EXPECT_EQ(study->runs.size(), 12u);
     EXPECT_FALSE(study->isPartial());
     EXPECT_EQ(study->specSha256, "ab12");
@@ -153,7 +156,7 @@ TEST(Sweep, WelchAgainstBaselineAndTheChosenRmin)
     EXPECT_FALSE(sweep.choices[0].fellBack);
     EXPECT_EQ(sweep.choices[0].robot, "snake3");
 
-    ASSERT_FALSE(writeAnalysisTables(dir.path(), results));
+    ASSERT_TRUE(writeAnalysisTables(dir.path(), results));
     const std::string table = readFile(dir.filePath("tables/sweep.csv"));
     EXPECT_NE(table.find("snake3,sine,fe-pso,,0.9,4,"), std::string::npos) << table;
     const std::string choice = readFile(dir.filePath("tables/sweep_choice.csv"));
@@ -165,8 +168,7 @@ TEST(Sweep, NoSettingQualifiesKeepsTheBaseline)
     QTemporaryDir dir;
     writeSweep(dir);
     // A stricter rule than any row's p-value.
-    Error error;
-    auto study = loadStudy(dir.path(), error);
+    auto study = loadStudy(dir.path());
     ASSERT_TRUE(study);
     study->options.pMin = 0.95;
     const AnalysisSweep sweep = *analyseStudy(*study).sweep;
@@ -180,9 +182,8 @@ TEST(Sweep, PartialStudyCountsFinishedRuns)
     QTemporaryDir dir;
     writeSweep(dir, true);
     QDir().mkpath(dir.filePath("runs/snake3-sine-fe-pso-r_min=0.8-rep03")); // started, no run.json yet
-    Error error;
-    const auto study = loadStudy(dir.path(), error);
-    ASSERT_TRUE(study) << error.toString();
+    const auto study = loadStudy(dir.path());
+    ASSERT_TRUE(study) << whyNot(study);
     EXPECT_EQ(study->runs.size(), 11u);
     EXPECT_EQ(study->expectedRuns(), 12);
     EXPECT_EQ(study->unfinishedRuns, 1);
@@ -217,9 +218,8 @@ TEST(Comparison, BoxesMedianCurveAndTargets)
         b.historyCsv = history({50, 100, 150, 200}, fe[k]);
         writeRun(dir, b);
     }
-    Error error;
-    const auto study = loadStudy(dir.path(), error);
-    ASSERT_TRUE(study) << error.toString();
+    const auto study = loadStudy(dir.path());
+    ASSERT_TRUE(study) << whyNot(study);
     const AnalysisResults results = analyseStudy(*study);
     ASSERT_TRUE(results.comparison);
     ASSERT_EQ(results.comparison->groups.size(), 1u);
@@ -269,7 +269,7 @@ TEST(Comparison, BoxesMedianCurveAndTargets)
     EXPECT_EQ(g.targets[4].evaluations.value_or(-1), 300);
     EXPECT_EQ(g.targets[5].evaluations.value_or(-1), 200);
 
-    ASSERT_FALSE(writeAnalysisTables(dir.path(), results));
+    ASSERT_TRUE(writeAnalysisTables(dir.path(), results));
     const std::string boxes = readFile(dir.filePath("tables/comparison_boxes.csv"));
     EXPECT_NE(boxes.find("snake5 sine,pso,200,3,0.2,0.2,0.3,0.4,0.45,0.5,0.5,0"), std::string::npos) << boxes;
     const std::string targets = readFile(dir.filePath("tables/comparison_targets.csv"));
@@ -302,9 +302,8 @@ TEST(Failures, MeanPerScenarioAndWorstPerColumn)
             writeRun(dir, run);
         }
     }
-    Error error;
-    const auto study = loadStudy(dir.path(), error);
-    ASSERT_TRUE(study) << error.toString();
+    const auto study = loadStudy(dir.path());
+    ASSERT_TRUE(study) << whyNot(study);
     const AnalysisResults results = analyseStudy(*study);
     ASSERT_TRUE(results.failures);
     const AnalysisFailures &f = *results.failures;
@@ -322,7 +321,7 @@ TEST(Failures, MeanPerScenarioAndWorstPerColumn)
     EXPECT_EQ(worst1.modules, "2");
     EXPECT_NEAR(worst1.mean, 0.625, 1e-12);
 
-    ASSERT_FALSE(writeAnalysisTables(dir.path(), results));
+    ASSERT_TRUE(writeAnalysisTables(dir.path(), results));
     const std::string table = readFile(dir.filePath("tables/failures_worst.csv"));
     EXPECT_NE(table.find("snake3,sine,none,,2,0.9,1,1,0.15,0.15"), std::string::npos) << table;
     EXPECT_NE(table.find("snake3,sine,all:1,,2,0.9,1,2,0.625,0.625"), std::string::npos) << table;
@@ -335,37 +334,36 @@ TEST(Errors, MalformedFilesAreNamedWithLine)
     const QString history = dir.filePath("runs/snake3-sine-fe-pso-r_min=0.9-rep01/history.csv");
     writeFile(history, "iteration,true_evaluations,estimated_evaluations,best,mean,std,elapsed_seconds,remaining_seconds\n"
                        "1,20,0,0.5,0,0,1,0\n2,4x0,0,0.6,0,0,2,0\n");
-    Error error;
-    EXPECT_FALSE(loadStudy(dir.path(), error));
+    Error error = errorOf(loadStudy(dir.path()));
     EXPECT_NE(error.file.find("rep01/history.csv"), std::string::npos) << error.toString();
     EXPECT_EQ(error.line, 3);
     EXPECT_EQ(error.column, 3);
     EXPECT_NE(error.message.find("true_evaluations"), std::string::npos);
 
     writeFile(history, "iteration,best\n1,0.5\n");
-    EXPECT_FALSE(loadStudy(dir.path(), error));
+    error = errorOf(loadStudy(dir.path()));
     EXPECT_EQ(error.line, 1);
     EXPECT_NE(error.message.find("true_evaluations"), std::string::npos) << error.toString();
 
     QFile::remove(history);
-    EXPECT_FALSE(loadStudy(dir.path(), error));
+    error = errorOf(loadStudy(dir.path()));
     EXPECT_NE(error.toString().find("history.csv: cannot open"), std::string::npos) << error.toString();
     writeFile(history, ::history({20}, {1.0}));
 
     writeFile(dir.filePath("runs/snake3-sine-fe-pso-r_min=1-rep00/run.json"), "{\"id\": \"x\",\n \"robot\": }");
-    EXPECT_FALSE(loadStudy(dir.path(), error));
+    error = errorOf(loadStudy(dir.path()));
     EXPECT_NE(error.file.find("rep00/run.json"), std::string::npos) << error.toString();
     EXPECT_EQ(error.line, 2);
 
     writeFile(dir.filePath("runs/snake3-sine-fe-pso-r_min=1-rep00/run.json"), "{\"id\": \"x\"}");
-    EXPECT_FALSE(loadStudy(dir.path(), error));
+    error = errorOf(loadStudy(dir.path()));
     EXPECT_NE(error.message.find("missing \"robot\""), std::string::npos) << error.toString();
 
     QTemporaryDir empty;
-    EXPECT_FALSE(loadStudy(empty.path(), error));
+    error = errorOf(loadStudy(empty.path()));
     EXPECT_NE(error.toString().find("study.json: cannot open"), std::string::npos) << error.toString();
     writeFile(empty.filePath("study.json"), "{\"kind\":\"bogus\"}");
-    EXPECT_FALSE(loadStudy(empty.path(), error));
+    error = errorOf(loadStudy(empty.path()));
     EXPECT_NE(error.message.find("\"kind\""), std::string::npos);
 }
 
@@ -377,8 +375,7 @@ TEST(Errors, FailureStudyNeedsFailuresCsv)
     run.id = "r";
     run.best = 1;
     writeRun(dir, run);
-    Error error;
-    EXPECT_FALSE(loadStudy(dir.path(), error));
+    const Error error = errorOf(loadStudy(dir.path()));
     EXPECT_NE(error.toString().find("failures.csv: cannot open"), std::string::npos) << error.toString();
 }
 
@@ -397,9 +394,8 @@ TEST(Failures, ModuleSetsAreCanonical)
         run.failuresCsv = "scenario,failed_count,failed_modules,fitness\n" + rows[static_cast<std::size_t>(k)];
         writeRun(dir, run);
     }
-    Error error;
-    const auto study = loadStudy(dir.path(), error);
-    ASSERT_TRUE(study) << error.toString();
+    const auto study = loadStudy(dir.path());
+    ASSERT_TRUE(study) << whyNot(study);
     const AnalysisFailures f = *analyseStudy(*study).failures;
     ASSERT_EQ(f.columns.size(), 1u);
     ASSERT_EQ(f.columns[0].points.size(), 2u);

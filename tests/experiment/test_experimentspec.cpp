@@ -1,4 +1,5 @@
 // Study specs: located errors, run enumeration and seeding, the shipped specs.
+#include "../support/resultsupport.h"
 #include "experiment/experimentspec.h"
 #include "experiment/plannedrun.h"
 #include "experiment/study.h"
@@ -19,9 +20,9 @@ const std::string kSourceDir = LOCO_SOURCE_DIR;
 
 Error specError(const std::string &text)
 {
-    Error error;
-    EXPECT_FALSE(parseExperimentSpec(QByteArray::fromStdString(text), "spec.json", error)) << text;
-    return error;
+    const auto spec = parseExperimentSpec(QByteArray::fromStdString(text), "spec.json");
+    EXPECT_FALSE(spec) << text;
+    return testsupport::errorOf(spec);
 }
 
 std::string minimal(const std::string &extra = {})
@@ -74,12 +75,11 @@ TEST(Spec, BadValuesAreExplained)
 
 ExperimentSpec grid()
 {
-    Error error;
     auto spec = parseExperimentSpec(R"({"name": "g", "kind": "sweep", "base_seed": 99, "repeats": 3,
         "robots": ["snake3", "snake5"], "cpgs": ["sine", "nonlinear"], "methods": ["fe-pso", "fe-ga"],
         "budget": {"iterations": 30}, "settings": {"r_min": [1, 0.95, 0.8], "failures": ["none", "all:1"]}})",
-                                    "g.json", error);
-    EXPECT_TRUE(spec) << error.toString();
+                                    "g.json");
+    EXPECT_TRUE(spec) << testsupport::whyNot(spec);
     return *spec;
 }
 
@@ -118,12 +118,11 @@ TEST(Plan, SeedsAreStableAndIndependentOfListOrder)
     EXPECT_EQ(seeds.size(), runs.size());
 
     // The same coordinates in a spec listing things in another order get the same seed.
-    Error error;
     const auto reordered = parseExperimentSpec(R"({"name": "g", "kind": "sweep", "base_seed": 99, "repeats": 3,
         "robots": ["snake5", "snake3"], "cpgs": ["nonlinear", "sine"], "methods": ["fe-ga", "fe-pso"],
         "budget": {"iterations": 30}, "settings": {"failures": ["all:1", "none"], "r_min": [0.8, 0.95, 1]}})",
-                                               "r.json", error);
-    ASSERT_TRUE(reordered) << error.toString();
+                                               "r.json");
+    ASSERT_TRUE(reordered) << testsupport::whyNot(reordered);
     std::map<std::string, std::uint64_t> byCoordinates;
     for (const PlannedRun &r : enumerateRuns(*reordered, {"snake5", "snake3"}))
         byCoordinates[canonicalCoordinates(r)] = r.seed;
@@ -133,25 +132,22 @@ TEST(Plan, SeedsAreStableAndIndependentOfListOrder)
 
 TEST(Plan, RobotsResolveByNameAndFailuresMustFit)
 {
-    Errors errors;
     const auto study = Study::fromBytes(R"({"name": "t", "kind": "failures", "robots": ["snake3", "robots/cross.grid"],
         "cpgs": ["sine"], "methods": ["pso"], "budget": {"iterations": 1}, "settings": {"failures": ["none", "all:2"]}})",
-                                        "t.json", kSourceDir, errors);
-    ASSERT_TRUE(study) << (errors.empty() ? "" : errors.front().toString());
+                                        "t.json", kSourceDir);
+    ASSERT_TRUE(study) << testsupport::whyNot(study);
     EXPECT_EQ(study->organisms().size(), 2u);
     EXPECT_EQ(study->spec().maxFailed, 2);
     EXPECT_EQ(study->runs().front().robotName, "snake3");
 
-    errors.clear();
-    EXPECT_FALSE(Study::fromBytes(R"({"name": "t", "kind": "failures", "robots": ["snake3"], "cpgs": ["sine"],
-        "methods": ["pso"], "budget": {"iterations": 1}, "settings": {"failures": ["all:4"]}})",
-                                  "t.json", kSourceDir, errors));
+    Errors errors = testsupport::errorOf(Study::fromBytes(R"({"name": "t", "kind": "failures", "robots": ["snake3"],
+        "cpgs": ["sine"], "methods": ["pso"], "budget": {"iterations": 1}, "settings": {"failures": ["all:4"]}})",
+                                                          "t.json", kSourceDir));
     ASSERT_FALSE(errors.empty());
     EXPECT_NE(errors.front().message.find("does not fit robot snake3"), std::string::npos) << errors.front().message;
 
-    errors.clear();
-    EXPECT_FALSE(Study::fromBytes(minimal().replace(minimal().find("snake3"), 6, "snake9").c_str(), "t.json", kSourceDir,
-                                  errors));
+    errors = testsupport::errorOf(
+        Study::fromBytes(minimal().replace(minimal().find("snake3"), 6, "snake9").c_str(), "t.json", kSourceDir));
     ASSERT_FALSE(errors.empty());
     EXPECT_NE(errors.front().message.find("robot \"snake9\" not found"), std::string::npos);
 }
@@ -159,10 +155,9 @@ TEST(Plan, RobotsResolveByNameAndFailuresMustFit)
 // The opt-in fast solver is a physics setting like any other in a spec.
 TEST(Spec, SimChoosesTheSolver)
 {
-    Error error;
     const auto spec = parseExperimentSpec(QByteArray::fromStdString(minimal(R"(, "sim": {"solver": "quickstep", "friction": 0.5})")),
-                                          "spec.json", error);
-    ASSERT_TRUE(spec) << error.toString();
+                                          "spec.json");
+    ASSERT_TRUE(spec) << testsupport::whyNot(spec);
     EXPECT_EQ(spec->sim.solver, StepSolver::QuickStep);
     EXPECT_EQ(spec->sim.friction, 0.5);
     const Error bad = specError(minimal(R"(, "sim": {"solver": "fast"})"));
@@ -174,10 +169,9 @@ TEST(Spec, SimChoosesTheSolver)
 // run, instead of failing after the runs before it have spent their time.
 TEST(Plan, ARunThatCannotStartIsRefusedBeforeAnyRuns)
 {
-    Errors errors;
     const std::string text = R"({"name": "t", "kind": "comparison", "robots": ["cross", "snake3"], "cpgs": ["sine"],
  "methods": ["cmaes"], "budget": {"iterations": 2}, "settings": {"sharing": ["none", "mirror"]}})";
-    EXPECT_FALSE(Study::fromBytes(QByteArray::fromStdString(text), "t.json", kSourceDir, errors));
+    const Errors errors = testsupport::errorOf(Study::fromBytes(QByteArray::fromStdString(text), "t.json", kSourceDir));
     ASSERT_FALSE(errors.empty());
     EXPECT_NE(errors.front().message.find("run snake3-sine-cmaes-sharing=mirror-rep01"), std::string::npos)
         << errors.front().message;
@@ -192,17 +186,16 @@ TEST(Plan, RobotsResolveFromTheCurrentFolder)
     QTemporaryDir elsewhere;
     ASSERT_TRUE(elsewhere.isValid());
     const QString previous = QDir::currentPath();
-    Errors errors;
     ASSERT_TRUE(QDir::setCurrent(QString::fromStdString(kSourceDir)));
-    const auto found = Study::fromBytes(minimal().c_str(), "t.json", elsewhere.path().toStdString(), errors);
+    const auto found = Study::fromBytes(minimal().c_str(), "t.json", elsewhere.path().toStdString());
     ASSERT_TRUE(QDir::setCurrent(elsewhere.path()));
-    Errors missing;
-    const auto notFound = Study::fromBytes(minimal().c_str(), "t.json", elsewhere.path().toStdString(), missing);
+    const auto notFound = Study::fromBytes(minimal().c_str(), "t.json", elsewhere.path().toStdString());
     QDir::setCurrent(previous);
 
-    ASSERT_TRUE(found) << (errors.empty() ? "" : errors.front().toString());
+    ASSERT_TRUE(found) << testsupport::whyNot(found);
     EXPECT_EQ(found->runs().front().robotName, "snake3");
     EXPECT_FALSE(notFound);
+    const Errors missing = testsupport::errorOf(notFound);
     ASSERT_FALSE(missing.empty());
     EXPECT_NE(missing.front().message.find("robots/ of the current folder"), std::string::npos);
 }
@@ -221,21 +214,19 @@ TEST(ShippedSpecs, FullSizeMatchTheThesis)
     };
     for (const auto &[file, count] : expected) {
         for (const char *folder : {"/experiments/", "/experiments/quick/"}) {
-            Errors errors;
-            const auto study = Study::load(kSourceDir + folder + file, errors);
-            ASSERT_TRUE(study) << file << ": " << (errors.empty() ? "" : errors.front().toString());
+            const auto study = Study::load(kSourceDir + folder + file);
+            ASSERT_TRUE(study) << file << ": " << testsupport::whyNot(study);
             if (std::string(folder) == "/experiments/")
                 EXPECT_EQ(study->runs().size(), count) << file;
             else
                 EXPECT_EQ(study->spec().repeats, 2) << file;
         }
     }
-    Errors errors;
-    const auto comparison = Study::load(kSourceDir + "/experiments/thesis-4.3.2-comparison.json", errors);
+    const auto comparison = Study::load(kSourceDir + "/experiments/thesis-4.3.2-comparison.json");
     ASSERT_TRUE(comparison);
     EXPECT_EQ(comparison->spec().iterations, 200);
     EXPECT_EQ(comparison->spec().seconds, 10.0);
-    const auto failures = Study::load(kSourceDir + "/experiments/thesis-4.3.3-failures-2.json", errors);
+    const auto failures = Study::load(kSourceDir + "/experiments/thesis-4.3.3-failures-2.json");
     ASSERT_TRUE(failures);
     EXPECT_EQ(failures->spec().maxFailed, 2);
     EXPECT_EQ(failures->spec().iterations, 100);
@@ -249,8 +240,7 @@ TEST(ShippedSpecs, EverySpecLoads)
     int count = 0;
     while (it.hasNext()) {
         const std::string path = it.next().toStdString();
-        Errors errors;
-        EXPECT_TRUE(Study::load(path, errors)) << path << ": " << (errors.empty() ? "" : errors.front().toString());
+        EXPECT_TRUE(testsupport::succeeded(Study::load(path))) << path;
         ++count;
     }
     EXPECT_GE(count, 20);
@@ -276,10 +266,9 @@ TEST(ShippedSpecs, SizedVariantsAreSlicesOfTheFullStudies)
     EXPECT_EQ(shipped, mapped) << "every sized spec names its full study here";
 
     for (const auto &[sizedFile, fullFile] : fullOf) {
-        Errors errors;
-        const auto sized = Study::load(kSourceDir + "/experiments/sized/" + sizedFile, errors);
-        ASSERT_TRUE(sized) << sizedFile << ": " << (errors.empty() ? "" : errors.front().toString());
-        const auto full = Study::load(kSourceDir + "/experiments/" + fullFile, errors);
+        const auto sized = Study::load(kSourceDir + "/experiments/sized/" + sizedFile);
+        ASSERT_TRUE(sized) << sizedFile << ": " << testsupport::whyNot(sized);
+        const auto full = Study::load(kSourceDir + "/experiments/" + fullFile);
         ASSERT_TRUE(full) << fullFile;
         EXPECT_LT(sized->runs().size(), full->runs().size()) << sizedFile;
         EXPECT_EQ(sized->spec().seconds, full->spec().seconds) << sizedFile;

@@ -69,9 +69,8 @@ struct Exported
 Exported compileAndRun(const Gait &gait, const QTemporaryDir &dir, const QStringList &extraFlags = {})
 {
     Exported result;
-    Error error;
-    const auto source = gaitToC(gait, "test-gait.json", error);
-    EXPECT_TRUE(source) << error.toString();
+    const auto source = gaitToC(gait, "test-gait.json");
+    EXPECT_TRUE(source) << source.error().toString();
     if (!source)
         return result;
     result.source = *source;
@@ -188,9 +187,8 @@ TEST(CFirmware, IsSelfContainedC99)
         SCOPED_TRACE(std::string(cpgKindName(kind)));
         Gait gait = gaitFor(snake5(), kind, randomParameters(kind, 5, 23));
         gait.provenance.method = "a method */ with /* comment ?? characters";
-        Error error;
-        const auto source = gaitToC(gait, "weird */ name.json", error);
-        ASSERT_TRUE(source) << error.toString();
+        const auto source = gaitToC(gait, "weird */ name.json");
+        ASSERT_TRUE(source) << source.error().toString();
         std::istringstream lines(*source);
         std::vector<std::string> includes;
         bool inMain = false;
@@ -226,9 +224,8 @@ TEST(CFirmware, ApiWorksFromAnotherTranslationUnit)
     QTemporaryDir dir;
     ASSERT_TRUE(dir.isValid());
     Gait gait = gaitFor(snake5(), CpgKind::FbNonlinear, randomParameters(CpgKind::FbNonlinear, 5, 29));
-    Error error;
-    const auto source = gaitToC(gait, "fb.json", error);
-    ASSERT_TRUE(source) << error.toString();
+    const auto source = gaitToC(gait, "fb.json");
+    ASSERT_TRUE(source) << source.error().toString();
     // The declarations a firmware project would put in its header.
     const std::string driver = R"(#include <stddef.h>
 #include <stdio.h>
@@ -286,11 +283,11 @@ int main(void)
 TEST(CFirmware, RefusesAGaitThatDoesNotFitItsKind)
 {
     Gait gait = gaitFor(snake5(), CpgKind::Nonlinear, std::vector<double>(15, 0.1));
-    Error error;
-    EXPECT_FALSE(gaitToC(gait, "g.json", error));
-    EXPECT_NE(error.message.find("needs 55"), std::string::npos) << error.message;
+    const auto unfit = gaitToC(gait, "g.json");
+    ASSERT_FALSE(unfit);
+    EXPECT_NE(unfit.error().message.find("needs 55"), std::string::npos) << unfit.error().message;
     gait = gaitFor(snake5(), CpgKind::Sine, std::vector<double>(15, std::nan("")));
-    EXPECT_FALSE(gaitToC(gait, "g.json", error));
+    EXPECT_FALSE(gaitToC(gait, "g.json"));
 }
 
 } // namespace

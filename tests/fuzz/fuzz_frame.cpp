@@ -80,13 +80,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
         static const loco::LinkKey key = *loco::LinkKey::fromText(QString(64, QLatin1Char('7')));
         loco::LinkGuard guard(key);
         const std::uint64_t nonce = guard.newSession(1);
-        if (!guard.verify(1, e.frame) && loco::LinkGuard::needsSignature(e.frame.messageType())
+        if (guard.verify(1, e.frame).ok() && loco::LinkGuard::needsSignature(e.frame.messageType())
             && key.mac(e.frame, nonce) != e.frame.mac)
             std::abort();
         loco::Frame resigned = e.frame;
         key.sign(resigned, nonce, std::max<std::uint64_t>(1, e.frame.counter / 2));
-        if (guard.verify(1, resigned) || guard.accept(1, resigned) || (resigned.counter > 0 && !guard.accept(1, resigned)
-                                                                         && loco::LinkGuard::needsSignature(resigned.messageType())))
+        if (!guard.verify(1, resigned).ok() || !guard.accept(1, resigned).ok()
+            || (resigned.counter > 0 && guard.accept(1, resigned).ok()
+                && loco::LinkGuard::needsSignature(resigned.messageType())))
             std::abort(); // signed right: accepted once, then refused as a replay
     }
     return 0;

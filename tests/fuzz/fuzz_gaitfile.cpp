@@ -11,17 +11,16 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size)
 {
     const std::string_view text(reinterpret_cast<const char *>(data), size);
-    loco::Error error;
-    if (const auto gait = loco::gaitFromJson(text, "fuzz.json", error)) {
+    if (const auto gait = loco::gaitFromJson(text, "fuzz.json")) {
         const std::string again = loco::gaitToJson(*gait);
-        const auto reread = loco::gaitFromJson(again, "again.json", error);
+        const auto reread = loco::gaitFromJson(again, "again.json");
         if (!reread || loco::gaitToJson(*reread) != again || reread->parameters != gait->parameters)
             std::abort();
-    } else if (error.message.empty() || error.file != "fuzz.json") {
+    } else if (gait.error().message.empty() || gait.error().file != "fuzz.json") {
         std::abort();
     }
-    if (const auto scenario = loco::FailureScenario::parse(text.substr(0, 256), 64, error)) {
-        const auto reread = loco::FailureScenario::parse(scenario->toString(), 64, error);
+    if (const auto scenario = loco::FailureScenario::parse(text.substr(0, 256), 64)) {
+        const auto reread = loco::FailureScenario::parse(scenario->toString(), 64);
         if (!reread || !(*reread == *scenario))
             std::abort();
     }

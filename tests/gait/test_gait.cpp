@@ -1,4 +1,5 @@
 // Gait files: JSON round trip, located errors, the robot check.
+#include "../support/resultsupport.h"
 #include "../support/simtestsupport.h"
 
 #include "cpg/cpg.h"
@@ -9,7 +10,10 @@
 #include <QTemporaryDir>
 
 using namespace loco;
+using loco::testsupport::succeeded;
 using loco::test::robot;
+using loco::testsupport::errorOf;
+using loco::testsupport::whyNot;
 
 namespace {
 
@@ -23,8 +27,7 @@ Gait sampleGait()
     gait.duration = 7.5;
     gait.config.friction = 0.7;
     gait.config.dt = 0.005;
-    Error error;
-    gait.failures = *FailureScenario::parse("3:stuck=0.1,5:weak=0.5", 5, error);
+    gait.failures = *FailureScenario::parse("3:stuck=0.1,5:weak=0.5", 5);
     gait.fitness = 0.123456789012345678;
     gait.provenance.method = "pso";
     gait.provenance.seed = 18446744073709551615ull;
@@ -37,9 +40,8 @@ Gait sampleGait()
 TEST(GaitFile, JsonRoundTripsEveryField)
 {
     const Gait gait = sampleGait();
-    Error error;
-    const auto back = gaitFromJson(gaitToJson(gait), "g.json", error);
-    ASSERT_TRUE(back) << error.toString();
+    const auto back = gaitFromJson(gaitToJson(gait), "g.json");
+    ASSERT_TRUE(back) << whyNot(back);
     EXPECT_EQ(back->kind, gait.kind);
     EXPECT_EQ(back->parameters, gait.parameters);
     EXPECT_EQ(back->organismName, "cross");
@@ -62,9 +64,8 @@ TEST(GaitFile, FormatOneGaitsLoadWithTheirFitnessInMetres)
     old.insert(QStringLiteral("version"), 1);
     old.remove(QStringLiteral("fitness_unit"));
     const std::string json = QJsonDocument(old).toJson().toStdString();
-    Error error;
-    const auto back = gaitFromJson(json, "old.json", error);
-    ASSERT_TRUE(back) << error.toString();
+    const auto back = gaitFromJson(json, "old.json");
+    ASSERT_TRUE(back) << whyNot(back);
     EXPECT_EQ(back->fitnessUnit, FitnessUnit::Metres);
     EXPECT_EQ(back->fitness, sampleGait().fitness);
     const auto note = fitnessUnitNote(*back, "old.json");
@@ -72,8 +73,8 @@ TEST(GaitFile, FormatOneGaitsLoadWithTheirFitnessInMetres)
     EXPECT_EQ(note->rfind("old.json: a format 1 gait", 0), 0u) << *note;
     EXPECT_NE(note->find("metres"), std::string::npos) << *note;
     // Saved again it stays marked as metres; this version's gaits carry no note.
-    const auto again = gaitFromJson(gaitToJson(*back), "again.json", error);
-    ASSERT_TRUE(again) << error.toString();
+    const auto again = gaitFromJson(gaitToJson(*back), "again.json");
+    ASSERT_TRUE(again) << whyNot(again);
     EXPECT_EQ(again->fitnessUnit, FitnessUnit::Metres);
     EXPECT_EQ(sampleGait().fitnessUnit, FitnessUnit::ModuleLengths);
     EXPECT_FALSE(fitnessUnitNote(sampleGait(), "new.json"));
@@ -84,22 +85,20 @@ TEST(GaitFile, RefusesAnUnknownFitnessUnitAndNewerFormats)
 {
     QJsonObject o = QJsonDocument::fromJson(QByteArray::fromStdString(gaitToJson(sampleGait()))).object();
     o.insert(QStringLiteral("fitness_unit"), QStringLiteral("feet"));
-    Error error;
-    EXPECT_FALSE(gaitFromJson(QJsonDocument(o).toJson().toStdString(), "g.json", error));
-    EXPECT_EQ(error.message, "fitness_unit must be \"module-lengths\" or \"metres\"");
+    EXPECT_EQ(errorOf(gaitFromJson(QJsonDocument(o).toJson().toStdString(), "g.json")).message,
+              "fitness_unit must be \"module-lengths\" or \"metres\"");
     o.insert(QStringLiteral("version"), 3);
-    EXPECT_FALSE(gaitFromJson(QJsonDocument(o).toJson().toStdString(), "g.json", error));
-    EXPECT_EQ(error.message, "unsupported gait format version 3 (this version reads 1 to 2)");
+    EXPECT_EQ(errorOf(gaitFromJson(QJsonDocument(o).toJson().toStdString(), "g.json")).message,
+              "unsupported gait format version 3 (this version reads 1 to 2)");
 }
 
 TEST(GaitFile, SaveAndLoad)
 {
     QTemporaryDir dir;
     const std::string path = dir.filePath(QStringLiteral("g.json")).toStdString();
-    ASSERT_FALSE(saveGaitFile(sampleGait(), path));
-    Error error;
-    const auto loaded = loadGaitFile(path, error);
-    ASSERT_TRUE(loaded) << error.toString();
+    ASSERT_TRUE(saveGaitFile(sampleGait(), path));
+    const auto loaded = loadGaitFile(path);
+    ASSERT_TRUE(loaded) << whyNot(loaded);
     EXPECT_EQ(loaded->parameters, sampleGait().parameters);
 }
 
@@ -108,8 +107,7 @@ TEST(GaitFile, MalformedJsonNamesLineAndColumn)
     std::string json = gaitToJson(sampleGait());
     const std::size_t at = json.find("\"task\"");
     json.insert(at, "oops ");
-    Error error;
-    EXPECT_FALSE(gaitFromJson(json, "broken.json", error));
+    const Error error = errorOf(gaitFromJson(json, "broken.json"));
     int line = 1;
     for (std::size_t i = 0; i < at; ++i)
         line += json[i] == '\n' ? 1 : 0;
@@ -121,26 +119,23 @@ TEST(GaitFile, MalformedJsonNamesLineAndColumn)
 
 TEST(GaitFile, RefusesWrongContent)
 {
-    Error error;
-    EXPECT_FALSE(gaitFromJson("[1, 2]", "a.json", error));
-    EXPECT_EQ(error.message, "expected a JSON object (a LocoStudio gait)");
-    EXPECT_FALSE(gaitFromJson("{\"format\": \"other\"}", "a.json", error));
-    EXPECT_EQ(error.message, "not a LocoStudio gait: \"format\" must be \"locostudio-gait\"");
+    EXPECT_EQ(errorOf(gaitFromJson("[1, 2]", "a.json")).message, "expected a JSON object (a LocoStudio gait)");
+    EXPECT_EQ(errorOf(gaitFromJson("{\"format\": \"other\"}", "a.json")).message,
+              "not a LocoStudio gait: \"format\" must be \"locostudio-gait\"");
 
     std::string json = gaitToJson(sampleGait());
     const std::string missing = "\"f2\"";
     json.replace(json.find(missing), missing.size(), "\"g2\"");
-    EXPECT_FALSE(gaitFromJson(json, "a.json", error));
-    EXPECT_EQ(error.message, "cpg.parameters.f2 is missing or not a number");
+    EXPECT_EQ(errorOf(gaitFromJson(json, "a.json")).message, "cpg.parameters.f2 is missing or not a number");
 }
 
 TEST(GaitFile, GaitForAnotherRobotIsRefusedNamingBoth)
 {
     const Gait gait = sampleGait();
-    EXPECT_FALSE(checkGaitMatches(gait, robot("cross"), "g.json"));
-    const auto error = checkGaitMatches(gait, robot("s-shape"), "g.json");
-    ASSERT_TRUE(error);
-    EXPECT_EQ(error->file, "g.json");
-    EXPECT_NE(error->message.find("'cross'"), std::string::npos) << error->message;
-    EXPECT_NE(error->message.find("'s-shape'"), std::string::npos) << error->message;
+    EXPECT_TRUE(checkGaitMatches(gait, robot("cross"), "g.json"));
+    const auto matches = checkGaitMatches(gait, robot("s-shape"), "g.json");
+    ASSERT_FALSE(matches);
+    EXPECT_EQ(matches.error().file, "g.json");
+    EXPECT_NE(matches.error().message.find("'cross'"), std::string::npos) << matches.error().message;
+    EXPECT_NE(matches.error().message.find("'s-shape'"), std::string::npos) << matches.error().message;
 }

@@ -43,7 +43,7 @@ QString sineGait(const QTemporaryDir &dir, const QString &name, double phase = 0
     for (int i = 0; i < snake.moduleCount(); ++i)
         p.insert(p.end(), {0.2, amplitude, phase + 1.2 * i});
     const QString path = dir.filePath(name);
-    EXPECT_FALSE(saveGaitFile(gaitFor(snake, CpgKind::Sine, p), path.toStdString()));
+    EXPECT_TRUE(saveGaitFile(gaitFor(snake, CpgKind::Sine, p), path.toStdString()));
     return path;
 }
 
@@ -55,7 +55,7 @@ QString nonlinearGait(const QTemporaryDir &dir, const QString &name, double shif
     for (const ParameterSpec &s : cpgParameterSpecs(CpgKind::Nonlinear, snake.moduleCount()))
         p.push_back(s.lower + (s.upper - s.lower) * std::fmod(0.37 * ++k + shift, 1.0));
     const QString path = dir.filePath(name);
-    EXPECT_FALSE(saveGaitFile(gaitFor(snake, CpgKind::Nonlinear, p), path.toStdString()));
+    EXPECT_TRUE(saveGaitFile(gaitFor(snake, CpgKind::Nonlinear, p), path.toStdString()));
     return path;
 }
 
@@ -189,9 +189,8 @@ TEST(RobotLink, DisconnectEndsQueuedWorkAndSaysSo)
     Robotd robotd;
     ASSERT_TRUE(robotd.start({QStringLiteral("--robot"), robotFile(QStringLiteral("snake5")), QStringLiteral("--listen"),
                               QStringLiteral("tcp://127.0.0.1:0")}));
-    QString error;
-    const auto url = LinkUrl::parse(robotd.url(), error);
-    ASSERT_TRUE(url) << error.toStdString();
+    const auto url = LinkUrl::parse(robotd.url());
+    ASSERT_TRUE(url) << url.error().toString();
     QFile gait(sineGait(dir, QStringLiteral("g.json")));
     ASSERT_TRUE(gait.open(QIODevice::ReadOnly));
 

@@ -136,10 +136,9 @@ private:
 
 LinkKey keyOf(const Robotd &robotd)
 {
-    QString error;
-    const auto key = LinkKey::load(robotd.keyFile(), error);
-    EXPECT_TRUE(key) << error.toStdString();
-    return key.value_or(LinkKey::generate());
+    const auto key = LinkKey::load(robotd.keyFile());
+    EXPECT_TRUE(key) << key.error().toString();
+    return key.valueOr(LinkKey::generate());
 }
 
 Frame startFrame()

@@ -1,3 +1,4 @@
+#include "../support/resultsupport.h"
 #include "cmaesbenchmarks.h"
 #include "optim/cmaes.h"
 
@@ -8,11 +9,14 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <stdexcept>
 #include <vector>
 
 namespace loco {
 namespace {
+
+using loco::testsupport::errorOf;
+using loco::testsupport::whyNot;
+using loco::testsupport::succeeded;
 
 using Objective = std::function<double(const Eigen::VectorXd &)>;
 
@@ -92,26 +96,30 @@ TEST(Cmaes, DefaultsFollowTheTutorial)
 
 TEST(Cmaes, RejectsBadSettings)
 {
-    EXPECT_THROW(Cmaes(Bounds{}, {}, 1), std::invalid_argument);
-    EXPECT_THROW(Cmaes(bench::box(3, 1, 0), {}, 1), std::invalid_argument);
-    EXPECT_THROW(Cmaes(bench::box(3, 0, 1), settings(1), 1), std::invalid_argument);
-    EXPECT_THROW(Cmaes(bench::box(3, 0, 1), settings(-4), 1), std::invalid_argument);
-    EXPECT_THROW(Cmaes(bench::box(3, 0, 1), settings(0, 0), 1), std::invalid_argument);
-    EXPECT_THROW(Cmaes(bench::box(3, 0, 1), settings(0, 0.3, Eigen::VectorXd::Zero(2)), 1), std::invalid_argument);
+    EXPECT_DEATH(Cmaes(Bounds{}, {}, 1), "broken precondition: .*dimension >= 1");
+    EXPECT_DEATH(Cmaes(bench::box(3, 1, 0), {}, 1), "broken precondition: .*lower <= upper");
+    EXPECT_DEATH(Cmaes(bench::box(3, 0, 1), settings(1), 1), "broken precondition: .*lambda must be");
+    EXPECT_DEATH(Cmaes(bench::box(3, 0, 1), settings(-4), 1), "broken precondition: .*lambda must be");
+    EXPECT_DEATH(Cmaes(bench::box(3, 0, 1), settings(0, 0), 1), "broken precondition: .*sigma0 must be positive");
+    EXPECT_DEATH(Cmaes(bench::box(3, 0, 1), settings(0, 0.3, Eigen::VectorXd::Zero(2)), 1),
+                 "broken precondition: .*start point must be finite");
 }
 
 TEST(Cmaes, AskIsStableUntilTellAndTellChecksTheCount)
 {
     Cmaes cmaes(bench::box(4, -1, 1), {}, 5);
-    EXPECT_THROW(cmaes.tell(std::vector<double>(cmaes.lambda(), 0.0)), std::logic_error);
+    EXPECT_DEATH(cmaes.tell(std::vector<double>(cmaes.lambda(), 0.0)),
+                 "broken precondition: .*without a preceding ask");
     const auto first = cmaes.ask();
     ASSERT_EQ(int(first.size()), cmaes.lambda());
     const auto again = cmaes.ask();
     ASSERT_EQ(first.size(), again.size());
     for (std::size_t k = 0; k < first.size(); ++k)
         EXPECT_EQ(first[k], again[k]);
-    EXPECT_THROW(cmaes.tell(std::vector<double>(first.size() - 1, 0.0)), std::invalid_argument);
-    EXPECT_THROW(cmaes.tell(std::vector<double>(first.size() + 1, 0.0)), std::invalid_argument);
+    EXPECT_DEATH(cmaes.tell(std::vector<double>(first.size() - 1, 0.0)),
+                 "broken precondition: .*fitness values, got");
+    EXPECT_DEATH(cmaes.tell(std::vector<double>(first.size() + 1, 0.0)),
+                 "broken precondition: .*fitness values, got");
     EXPECT_EQ(cmaes.stats().iteration, 0);
 
     std::vector<double> fitness;
@@ -219,9 +227,7 @@ TEST(Cmaes, NonFiniteFitnessRanksLast)
     EXPECT_TRUE(std::isfinite(cmaes.sigma()));
     EXPECT_GT(cmaes.stats().bestFitness, -1e-8);
     Cmaes copy(bench::box(4, -3, 7), {}, 1);
-    std::string error;
-    EXPECT_TRUE(copy.restoreState(QJsonDocument::fromJson(QJsonDocument(cmaes.saveState()).toJson()).object(), error))
-        << error;
+    EXPECT_TRUE(succeeded(copy.restoreState(QJsonDocument::fromJson(QJsonDocument(cmaes.saveState()).toJson()).object())));
     EXPECT_EQ(copy.ask(), cmaes.ask());
 }
 
@@ -260,8 +266,7 @@ Cmaes viaText(const QJsonObject &state, std::uint64_t seed)
 {
     const QByteArray text = QJsonDocument(state).toJson(QJsonDocument::Compact);
     Cmaes fresh(bench::box(8, -2, 2), {}, seed);
-    std::string error;
-    EXPECT_TRUE(fresh.restoreState(QJsonDocument::fromJson(text).object(), error)) << error;
+    EXPECT_TRUE(succeeded(fresh.restoreState(QJsonDocument::fromJson(text).object())));
     return fresh;
 }
 
@@ -305,26 +310,26 @@ TEST(Cmaes, RestoreRejectsOtherMethodsAndDimensions)
 
     QJsonObject other = before;
     other[QStringLiteral("method")] = QStringLiteral("pso");
-    EXPECT_FALSE(cmaes.restoreState(other, error));
+    error = errorOf(cmaes.restoreState(other)).message;
     EXPECT_NE(error.find("method"), std::string::npos);
 
     Cmaes small(bench::box(4, -2, 2), {}, 3);
     step(small, 2);
     error.clear();
-    EXPECT_FALSE(cmaes.restoreState(small.saveState(), error));
+    error = errorOf(cmaes.restoreState(small.saveState())).message;
     EXPECT_NE(error.find("dimension"), std::string::npos);
 
     QJsonObject broken = before;
     broken[QStringLiteral("C")] = QStringLiteral("nonsense");
     error.clear();
-    EXPECT_FALSE(cmaes.restoreState(broken, error));
+    error = errorOf(cmaes.restoreState(broken)).message;
     EXPECT_FALSE(error.empty());
     broken = before;
     broken[QStringLiteral("random")] = QStringLiteral("x");
-    EXPECT_FALSE(cmaes.restoreState(broken, error));
+    EXPECT_FALSE(cmaes.restoreState(broken));
 
     EXPECT_EQ(cmaes.saveState(), before);
-    EXPECT_FALSE(cmaes.restoreState(QJsonObject{}, error));
+    EXPECT_FALSE(cmaes.restoreState(QJsonObject{}));
     EXPECT_EQ(cmaes.saveState(), before);
 }
 

@@ -1,4 +1,5 @@
 // Failure-training modes and the scenario combinations of Eq. 2.2.
+#include "../support/resultsupport.h"
 #include "optim/failuretraining.h"
 
 #include <QTemporaryDir>
@@ -7,6 +8,9 @@
 #include <gtest/gtest.h>
 
 using namespace loco;
+using loco::testsupport::succeeded;
+using loco::testsupport::errorOf;
+using loco::testsupport::whyNot;
 
 TEST(StuckCombinations, CountIsEquation22)
 {
@@ -22,28 +26,24 @@ TEST(StuckCombinations, CountIsEquation22)
 
 TEST(FailureTraining, ParsesEveryMode)
 {
-    Error error;
-    EXPECT_EQ(FailureTraining::parse("none", 5, error)->mode, FailureTraining::Mode::None);
-    const auto all = FailureTraining::parse("all:2", 5, error);
+    EXPECT_EQ(FailureTraining::parse("none", 5)->mode, FailureTraining::Mode::None);
+    const auto all = FailureTraining::parse("all:2", 5);
     ASSERT_TRUE(all);
     EXPECT_EQ(all->mode, FailureTraining::Mode::All);
     EXPECT_EQ(all->maxFailed, 2);
-    const auto random = FailureTraining::parse("random:1:2", 5, error);
+    const auto random = FailureTraining::parse("random:1:2", 5);
     ASSERT_TRUE(random);
     EXPECT_EQ(random->count, 2);
     EXPECT_EQ(random->toString(), "random:1:2");
-    EXPECT_EQ(FailureTraining::parse("worst:2:5", 5, error)->mode, FailureTraining::Mode::Worst);
+    EXPECT_EQ(FailureTraining::parse("worst:2:5", 5)->mode, FailureTraining::Mode::Worst);
 }
 
 TEST(FailureTraining, RejectsBadModes)
 {
-    Error error;
-    EXPECT_FALSE(FailureTraining::parse("all", 5, error));
-    EXPECT_EQ(error.message, "expected none, all:K, random:K:N, worst:K:N or scenarios:FILE, got 'all'");
-    EXPECT_FALSE(FailureTraining::parse("all:6", 5, error));
-    EXPECT_EQ(error.message, "K must be 1..5 failed modules, got '6'");
-    EXPECT_FALSE(FailureTraining::parse("random:1:7", 5, error));
-    EXPECT_EQ(error.message, "N must be 1..6 scenarios, got '7'");
+    EXPECT_EQ(errorOf(FailureTraining::parse("all", 5)).message,
+              "expected none, all:K, random:K:N, worst:K:N or scenarios:FILE, got 'all'");
+    EXPECT_EQ(errorOf(FailureTraining::parse("all:6", 5)).message, "K must be 1..5 failed modules, got '6'");
+    EXPECT_EQ(errorOf(FailureTraining::parse("random:1:7", 5)).message, "N must be 1..6 scenarios, got '7'");
 }
 
 TEST(FailureTraining, ReadsAScenarioFile)
@@ -54,9 +54,8 @@ TEST(FailureTraining, ReadsAScenarioFile)
     ASSERT_TRUE(file.open(QIODevice::WriteOnly));
     file.write(R"(["", "2:stuck=0", "3:limp,5:weak=0.5"])");
     file.close();
-    Error error;
-    const auto t = FailureTraining::parse("scenarios:" + path.toStdString(), 5, error);
-    ASSERT_TRUE(t) << error.toString();
+    const auto t = FailureTraining::parse("scenarios:" + path.toStdString(), 5);
+    ASSERT_TRUE(t) << whyNot(t);
     ASSERT_EQ(t->scenarios.size(), 3u);
     EXPECT_TRUE(t->scenarios[0].isHealthy());
     EXPECT_EQ(t->scenarios[2].failure(5).value, 0.5);
@@ -65,8 +64,8 @@ TEST(FailureTraining, ReadsAScenarioFile)
     ASSERT_TRUE(bad.open(QIODevice::WriteOnly));
     bad.write(R"(["2:stuck=0", "9:limp"])");
     bad.close();
-    EXPECT_FALSE(FailureTraining::parse("scenarios:" + bad.fileName().toStdString(), 5, error));
-    EXPECT_EQ(error.message, "scenario 2: module 9 does not exist (the robot has 5 modules)");
+    EXPECT_EQ(errorOf(FailureTraining::parse("scenarios:" + bad.fileName().toStdString(), 5)).message,
+              "scenario 2: module 9 does not exist (the robot has 5 modules)");
 }
 
 TEST(FailureTraining, Aggregates)

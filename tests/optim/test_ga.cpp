@@ -1,6 +1,7 @@
 // GeneticAlgorithm: the generation cycle (costs, elitism, bounds), roulette
 // and mutation statistics, convergence on test functions, FE-GA, determinism
 // and checkpoints.
+#include "../support/resultsupport.h"
 #include "optim/geneticalgorithm.h"
 
 #include <gtest/gtest.h>
@@ -14,9 +15,11 @@
 #include <numeric>
 #include <numbers>
 #include <set>
-#include <stdexcept>
 
 using namespace loco;
+using loco::testsupport::errorOf;
+using loco::testsupport::whyNot;
+using loco::testsupport::succeeded;
 
 namespace {
 
@@ -73,17 +76,17 @@ GaSettings fe()
 
 TEST(GeneticAlgorithm, RejectsBadSetup)
 {
-    EXPECT_THROW(GeneticAlgorithm(box(0, 0, 1), {}, 1), std::invalid_argument);
-    EXPECT_THROW(GeneticAlgorithm(box(3, 1, 1), {}, 1), std::invalid_argument);
+    EXPECT_DEATH(GeneticAlgorithm(box(0, 0, 1), {}, 1), "broken precondition: .*one lower and one upper value");
+    EXPECT_DEATH(GeneticAlgorithm(box(3, 1, 1), {}, 1), "broken precondition: .*below its upper bound");
     GaSettings s;
     s.population = 2;
-    EXPECT_THROW(GeneticAlgorithm(box(3, 0, 1), s, 1), std::invalid_argument);
+    EXPECT_DEATH(GeneticAlgorithm(box(3, 0, 1), s, 1), "broken precondition: .*population must be at least 3");
     s = {};
     s.keepFraction = 1.0;
-    EXPECT_THROW(GeneticAlgorithm(box(3, 0, 1), s, 1), std::invalid_argument);
+    EXPECT_DEATH(GeneticAlgorithm(box(3, 0, 1), s, 1), "broken precondition: .*keepFraction must be in");
     s = {};
     s.mutationRate = -0.1;
-    EXPECT_THROW(GeneticAlgorithm(box(3, 0, 1), s, 1), std::invalid_argument);
+    EXPECT_DEATH(GeneticAlgorithm(box(3, 0, 1), s, 1), "broken precondition: .*mutationRate must be in");
     EXPECT_NO_THROW(GeneticAlgorithm(box(3, 0, 1), {}, 1));
 }
 
@@ -181,13 +184,13 @@ TEST(GeneticAlgorithm, AllCandidatesStayInTheBox)
 TEST(GeneticAlgorithm, TellChecksItsInput)
 {
     GeneticAlgorithm ga(box(3, 0, 1), {}, 7);
-    EXPECT_THROW(ga.tell(std::vector<double>{}), std::logic_error);
+    EXPECT_DEATH(ga.tell(std::vector<double>{}), "broken precondition: .*without a pending ask");
     const auto batch = ga.ask();
     const QJsonObject before = ga.saveState();
-    EXPECT_THROW(ga.tell(std::vector<double>(149, 0.0)), std::invalid_argument);
+    EXPECT_DEATH(ga.tell(std::vector<double>(149, 0.0)), "broken precondition: .*fitness values for");
     std::vector<double> bad(150, 0.0);
     bad[3] = std::nan("");
-    EXPECT_THROW(ga.tell(bad), std::invalid_argument);
+    EXPECT_DEATH(ga.tell(bad), "broken precondition: .*non-finite fitness");
     EXPECT_EQ(ga.saveState(), before);
     EXPECT_EQ(ga.ask(), batch);
     ga.tell(std::vector<double>(150, 1.0));
@@ -473,8 +476,7 @@ TEST(Checkpoint, ResumesBitIdentically)
         // Through JSON text, into an optimizer with another seed.
         const QByteArray text = QJsonDocument(first.saveState()).toJson();
         GeneticAlgorithm resumed(box(8, -5, 5), s, 12345);
-        std::string error;
-        ASSERT_TRUE(resumed.restoreState(QJsonDocument::fromJson(text).object(), error)) << error;
+        ASSERT_TRUE(succeeded(resumed.restoreState(QJsonDocument::fromJson(text).object())));
         EXPECT_EQ(resumed.saveState(), first.saveState());
         for (int g = 3; g < 6; ++g) {
             const auto batch = resumed.ask();
@@ -504,9 +506,7 @@ TEST(Checkpoint, KeepsAPendingAsk)
     run(a, sphere, 2);
     const auto batch = a.ask();
     GeneticAlgorithm b(box(5, -5, 5), fe(), 6);
-    std::string error;
-    ASSERT_TRUE(b.restoreState(QJsonDocument::fromJson(QJsonDocument(a.saveState()).toJson()).object(), error))
-        << error;
+    ASSERT_TRUE(succeeded(b.restoreState(QJsonDocument::fromJson(QJsonDocument(a.saveState()).toJson()).object())));
     EXPECT_EQ(b.ask(), batch);
     a.tell(evaluate(batch, sphere));
     b.tell(evaluate(batch, sphere));
@@ -514,7 +514,7 @@ TEST(Checkpoint, KeepsAPendingAsk)
     // Before the first tell: the initial population is pending.
     GeneticAlgorithm c(box(5, -5, 5), {}, 7), d(box(5, -5, 5), {}, 8);
     const auto initial = c.ask();
-    ASSERT_TRUE(d.restoreState(c.saveState(), error)) << error;
+    ASSERT_TRUE(succeeded(d.restoreState(c.saveState())));
     EXPECT_EQ(d.ask(), initial);
 }
 
@@ -526,25 +526,25 @@ TEST(Checkpoint, RejectsForeignStatesAndStaysUnchanged)
     run(wide, sphere, 2);
     const QJsonObject before = ga.saveState();
     std::string error;
-    EXPECT_FALSE(ga.restoreState(fega.saveState(), error));
+    error = errorOf(ga.restoreState(fega.saveState())).message;
     EXPECT_NE(error.find("method"), std::string::npos) << error;
     error.clear();
-    EXPECT_FALSE(ga.restoreState(wide.saveState(), error));
+    error = errorOf(ga.restoreState(wide.saveState())).message;
     EXPECT_NE(error.find("dimension"), std::string::npos) << error;
     GeneticAlgorithm shifted(box(5, -4, 5), {}, 1);
-    EXPECT_FALSE(ga.restoreState(shifted.saveState(), error));
+    EXPECT_FALSE(ga.restoreState(shifted.saveState()));
 
     QJsonObject broken = before;
     QJsonArray population = broken["population"].toArray();
     population.removeLast();
     broken["population"] = population;
-    EXPECT_FALSE(ga.restoreState(broken, error));
+    EXPECT_FALSE(ga.restoreState(broken));
     broken = before;
     broken["random"] = "not a generator";
-    EXPECT_FALSE(ga.restoreState(broken, error));
+    EXPECT_FALSE(ga.restoreState(broken));
     broken = before;
     broken["asked"] = QJsonArray{5, 3};
-    EXPECT_FALSE(ga.restoreState(broken, error));
-    EXPECT_FALSE(ga.restoreState(QJsonObject{}, error));
+    EXPECT_FALSE(ga.restoreState(broken));
+    EXPECT_FALSE(ga.restoreState(QJsonObject{}));
     EXPECT_EQ(ga.saveState(), before);
 }

@@ -80,8 +80,8 @@ TEST(MirrorSharing, ARunSearchesTheSmallerSpaceAndItsGaitHasEveryModule)
     const Simulator simulator(problem.organism(), problem.config());
     EXPECT_EQ(evaluate(simulator, CpgKind::Sine, std::span<const double>(best.data(), 15), settings).fitness,
               run.optimizer().stats().bestFitness);
-    EXPECT_THROW(LocomotionProblem(robot("snake5"), CpgKind::Sine, settings, SimConfig(), FailureTraining(), true),
-                 std::invalid_argument);
-    EXPECT_THROW(LocomotionProblem(robot("cross"), CpgKind::Nonlinear, settings, SimConfig(), FailureTraining(), true),
-                 std::invalid_argument);
+    EXPECT_DEATH(LocomotionProblem(robot("snake5"), CpgKind::Sine, settings, SimConfig(), FailureTraining(), true),
+                 "broken precondition: .*no modules that mirror each other");
+    EXPECT_DEATH(LocomotionProblem(robot("cross"), CpgKind::Nonlinear, settings, SimConfig(), FailureTraining(), true),
+                 "broken precondition: .*sine CPG only");
 }

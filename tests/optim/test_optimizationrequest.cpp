@@ -1,5 +1,6 @@
 // One optimization request for the CLI, the studio and studies: JSON round
 // trip, one located message per bad field, physics reaching the problem.
+#include "../support/resultsupport.h"
 #include "optim/optimizationrequest.h"
 #include "organism/gridfile.h"
 
@@ -8,6 +9,9 @@
 #include <gtest/gtest.h>
 
 using namespace loco;
+using loco::testsupport::succeeded;
+using loco::testsupport::errorOf;
+using loco::testsupport::whyNot;
 
 namespace {
 
@@ -41,8 +45,7 @@ OptimizationRequest everyFieldSet()
     s.coefficients.keepFraction = 0.5;
     s.failures = "worst:1:2";
     s.aggregate = FailureTraining::Aggregate::Min;
-    Error e;
-    s.scenarios = std::vector<FailureScenario>{*FailureScenario::parse("", 3, e), *FailureScenario::parse("2:stuck=0", 3, e)};
+    s.scenarios = std::vector<FailureScenario>{*FailureScenario::parse("", 3), *FailureScenario::parse("2:stuck=0", 3)};
     s.scenarioSource = "mine.json";
     return s;
 }
@@ -58,9 +61,9 @@ RequestError errorFor(const QString &key, const QJsonValue &value)
     } else {
         o.insert(key, value);
     }
-    RequestError error;
-    EXPECT_FALSE(OptimizationRequest::fromJson(o, &error)) << key.toStdString();
-    return error;
+    const auto request = OptimizationRequest::fromJson(o);
+    EXPECT_FALSE(request) << key.toStdString();
+    return errorOf(request);
 }
 
 } // namespace
@@ -68,17 +71,16 @@ RequestError errorFor(const QString &key, const QJsonValue &value)
 TEST(OptimizationRequest, JsonRoundTripsEveryField)
 {
     const OptimizationRequest s = everyFieldSet();
-    RequestError error;
-    const auto back = OptimizationRequest::fromJson(s.toJson(), &error);
-    ASSERT_TRUE(back) << error.text().toStdString();
+    const auto back = OptimizationRequest::fromJson(s.toJson());
+    ASSERT_TRUE(back) << whyNot(back);
     EXPECT_TRUE(*back == s);
     // A project saved before physics and weights were settings reads with the defaults.
     QJsonObject old = s.toJson();
     old.remove(QStringLiteral("sim"));
     old.remove(QStringLiteral("weights"));
     old.remove(QStringLiteral("minutes"));
-    const auto older = OptimizationRequest::fromJson(old, &error);
-    ASSERT_TRUE(older) << error.text().toStdString();
+    const auto older = OptimizationRequest::fromJson(old);
+    ASSERT_TRUE(older) << whyNot(older);
     EXPECT_EQ(older->sim, SimConfig());
     EXPECT_EQ(older->weights, FitnessWeights());
 }
@@ -125,15 +127,13 @@ TEST(OptimizationRequest, EveryBadFieldIsNamedWithItsRange)
     QJsonObject pso = OptimizationRequest().toJson();
     pso.insert(QStringLiteral("method"), QStringLiteral("pso"));
     pso.insert(QStringLiteral("starts"), QStringLiteral("structured"));
-    RequestError startsError;
-    EXPECT_FALSE(OptimizationRequest::fromJson(pso, &startsError));
+    const RequestError startsError = errorOf(OptimizationRequest::fromJson(pso));
     EXPECT_EQ(startsError.key, "starts");
     EXPECT_EQ(startsError.message.toStdString(), "structured applies to cmaes only; use random with pso");
     // No budget at all.
     QJsonObject none = OptimizationRequest().toJson();
     none.insert(QStringLiteral("iterations"), 0);
-    RequestError e;
-    EXPECT_FALSE(OptimizationRequest::fromJson(none, &e));
+    const RequestError e = errorOf(OptimizationRequest::fromJson(none));
     EXPECT_EQ(e.key, "iterations");
     EXPECT_EQ(e.text().toStdString(), "iterations give a budget: iterations, true evaluations or minutes");
 }
@@ -145,8 +145,8 @@ TEST(OptimizationRequest, MethodCoefficientsAreCheckedForTheirMethod)
         r.method = method;
         r.structuredStarts = false;
         set(r.coefficients);
-        const auto e = r.validate();
-        return e ? e->key + ": " + e->message.toStdString() : std::string();
+        const auto valid = r.validate();
+        return valid ? std::string() : valid.error().key + ": " + valid.error().message.toStdString();
     };
     EXPECT_EQ(problemWith("pso", [](MethodCoefficients &c) { c.population = 1; }),
               "population: must be a whole number 2..10000 for pso");
@@ -210,7 +210,7 @@ TEST(OptimizationRequest, MethodCoefficientsReachTheRunAndItsCheckpoint)
         r.method = c.method;
         r.seconds = 0.2;
         r.coefficients = c.coefficients;
-        ASSERT_FALSE(r.validate()) << c.method;
+        ASSERT_TRUE(r.validate()) << c.method;
         const auto problem = r.problem(robot("snake3"));
         ASSERT_TRUE(problem);
         OptimizationRun run(*problem, r.method, r.seed, r.methodOptions());
@@ -219,9 +219,8 @@ TEST(OptimizationRequest, MethodCoefficientsReachTheRunAndItsCheckpoint)
         const auto optimizer = makeOptimizer(r.method, problem->bounds(), r.seed, "snake3", r.kind, r.methodOptions());
         EXPECT_EQ(static_cast<int>(optimizer->ask().size()), c.candidatesPerIteration) << c.method;
 
-        RequestError error;
-        const auto back = OptimizationRequest::fromCheckpoint(run.checkpoint(), OptimizationRequest(), &error);
-        ASSERT_TRUE(back) << error.text().toStdString();
+        const auto back = OptimizationRequest::fromCheckpoint(run.checkpoint(), OptimizationRequest());
+        ASSERT_TRUE(back) << whyNot(back);
         EXPECT_TRUE(back->coefficients == c.coefficients) << c.method;
     }
     // Unset values keep the thesis's (particles=20, population=150).
@@ -237,23 +236,22 @@ TEST(OptimizationRequest, MethodCoefficientsReachTheRunAndItsCheckpoint)
 TEST(OptimizationRequest, TrainingAndProblemCarryPhysicsAndWeights)
 {
     OptimizationRequest s = everyFieldSet();
-    RequestError error;
     // Explicit scenarios win over the mode text, and keep where they came from.
-    const auto training = s.training(3, &error);
-    ASSERT_TRUE(training) << error.text().toStdString();
+    const auto training = s.training(3);
+    ASSERT_TRUE(training) << whyNot(training);
     EXPECT_EQ(training->mode, FailureTraining::Mode::Scenarios);
     EXPECT_EQ(training->scenarios.size(), 2u);
     EXPECT_EQ(training->aggregate, FailureTraining::Aggregate::Min);
     EXPECT_EQ(training->toString(), "scenarios:mine.json");
     s.scenarios.reset();
     s.failures = "random:9:2";
-    EXPECT_FALSE(s.training(3, &error));
+    const RequestError error = errorOf(s.training(3));
     EXPECT_EQ(error.key, "failures");
     EXPECT_NE(error.message.indexOf(QLatin1String("random:9:2")), -1) << error.message.toStdString();
 
     s.failures = "none";
-    const auto problem = s.problem(robot("snake3"), &error);
-    ASSERT_TRUE(problem) << error.text().toStdString();
+    const auto problem = s.problem(robot("snake3"));
+    ASSERT_TRUE(problem) << whyNot(problem);
     EXPECT_EQ(problem->config().friction, 0.4);
     EXPECT_EQ(problem->config().dt, 0.005);
     EXPECT_EQ(problem->settings().weights, (FitnessWeights{1.5, 0.25}));
@@ -276,9 +274,8 @@ TEST(OptimizationRequest, ACheckpointGivesBackWhatItOptimized)
     const OptimizationRun run(*problem, s.method, s.seed, s.methodOptions());
     OptimizationRequest base;
     base.iterations = 99;
-    RequestError error;
-    const auto back = OptimizationRequest::fromCheckpoint(run.checkpoint(), base, &error);
-    ASSERT_TRUE(back) << error.text().toStdString();
+    const auto back = OptimizationRequest::fromCheckpoint(run.checkpoint(), base);
+    ASSERT_TRUE(back) << whyNot(back);
     EXPECT_EQ(back->sim, s.sim);
     EXPECT_EQ(back->weights, s.weights);
     EXPECT_EQ(back->method, "cmaes");
@@ -296,8 +293,8 @@ TEST(OptimizationRequest, ACheckpointGivesBackWhatItOptimized)
     const auto crossProblem = shared.problem(robot("cross"));
     ASSERT_TRUE(crossProblem);
     const OptimizationRun sharedRun(*crossProblem, shared.method, shared.seed, shared.methodOptions());
-    const auto sharedBack = OptimizationRequest::fromCheckpoint(sharedRun.checkpoint(), base, &error);
-    ASSERT_TRUE(sharedBack) << error.text().toStdString();
+    const auto sharedBack = OptimizationRequest::fromCheckpoint(sharedRun.checkpoint(), base);
+    ASSERT_TRUE(sharedBack) << whyNot(sharedBack);
     EXPECT_TRUE(sharedBack->structuredStarts);
     EXPECT_TRUE(sharedBack->mirrorSharing);
 
@@ -306,7 +303,7 @@ TEST(OptimizationRequest, ACheckpointGivesBackWhatItOptimized)
     QJsonObject identity = checkpoint.value(QStringLiteral("problem")).toObject();
     identity.insert(QStringLiteral("scenarios"), QJsonArray{QStringLiteral("2:melted")});
     checkpoint.insert(QStringLiteral("problem"), identity);
-    EXPECT_FALSE(OptimizationRequest::fromCheckpoint(checkpoint, base, &error));
+    const RequestError error = errorOf(OptimizationRequest::fromCheckpoint(checkpoint, base));
     EXPECT_EQ(error.key, "checkpoint scenarios");
     EXPECT_NE(error.message.indexOf(QLatin1String("2:melted")), -1) << error.message.toStdString();
 }

@@ -1,5 +1,6 @@
 // The optimization driver on the real simulator: counting, thread
 // independence, checkpoints and resume.
+#include "../support/resultsupport.h"
 #include "optim/batchspreader.h"
 #include "optim/optimizationrun.h"
 #include "organism/gridfile.h"
@@ -9,6 +10,9 @@
 #include <gtest/gtest.h>
 
 using namespace loco;
+using loco::testsupport::succeeded;
+using loco::testsupport::whyNot;
+using loco::testsupport::errorOf;
 
 namespace {
 
@@ -26,8 +30,7 @@ LocomotionProblem quickProblem(const char *name = "snake3", FailureTraining trai
 
 FailureTraining mode(const char *text, int modules)
 {
-    Error error;
-    return *FailureTraining::parse(text, modules, error);
+    return *FailureTraining::parse(text, modules);
 }
 
 } // namespace
@@ -141,8 +144,7 @@ TEST(OptimizationRun, ResumedRunEndsIdenticalToAnUninterruptedOne)
         first.run(evaluator, RunBudget{2, 0}, {});
         const QByteArray saved = QJsonDocument(first.checkpoint()).toJson();
         OptimizationRun resumed(quickProblem("snake3", mode("random:1:2", 3)), method, 11);
-        std::string error;
-        ASSERT_TRUE(resumed.restore(QJsonDocument::fromJson(saved).object(), error)) << method << ": " << error;
+        ASSERT_TRUE(succeeded(resumed.restore(QJsonDocument::fromJson(saved).object()))) << method;
         resumed.run(evaluator, RunBudget{4, 0}, {});
 
         EXPECT_EQ(resumed.optimizer().stats().best, straight.optimizer().stats().best) << method;
@@ -162,28 +164,27 @@ TEST(OptimizationRun, RefusesACheckpointOfAnotherProblem)
     const QJsonObject saved = run.checkpoint();
 
     OptimizationRun other(quickProblem("snake4"), "pso", 1);
-    std::string error;
-    EXPECT_FALSE(other.restore(saved, error));
+    std::string error = errorOf(other.restore(saved)).message;
     EXPECT_NE(error.find("another problem: its organism_hash"), std::string::npos) << error;
     EXPECT_EQ(other.iteration(), 0);
 
     OptimizationRun otherSeed(quickProblem("snake3"), "pso", 2);
-    EXPECT_FALSE(otherSeed.restore(saved, error));
+    error = errorOf(otherSeed.restore(saved)).message;
     EXPECT_NE(error.find("seed 1"), std::string::npos) << error;
 
     QJsonObject corrupt = saved;
     corrupt.insert(QStringLiteral("random"), QStringLiteral("garbage"));
     OptimizationRun same(quickProblem("snake3"), "pso", 1);
-    EXPECT_FALSE(same.restore(corrupt, error));
+    error = errorOf(same.restore(corrupt)).message;
     EXPECT_EQ(error.rfind("corrupt checkpoint", 0), 0u) << error;
-    EXPECT_FALSE(same.restore(QJsonObject{{QStringLiteral("format"), QStringLiteral("x")}}, error));
+    error = errorOf(same.restore(QJsonObject{{QStringLiteral("format"), QStringLiteral("x")}})).message;
     EXPECT_EQ(error, "not a LocoStudio checkpoint");
 
     // A checkpoint written before fitness counted module lengths is refused
     // with the reason, not continued on a mixed scale.
     QJsonObject metres = saved;
     metres.insert(QStringLiteral("version"), 1);
-    EXPECT_FALSE(same.restore(metres, error));
+    error = errorOf(same.restore(metres)).message;
     EXPECT_NE(error.find("format 1 checkpoint"), std::string::npos) << error;
     EXPECT_NE(error.find("metres"), std::string::npos) << error;
     EXPECT_EQ(same.iteration(), 0);

@@ -1,3 +1,4 @@
+#include "../support/resultsupport.h"
 #include "optim/particleswarm.h"
 
 #include <gtest/gtest.h>
@@ -11,11 +12,14 @@
 #include <iostream>
 #include <limits>
 #include <numbers>
-#include <stdexcept>
 #include <vector>
 
 namespace loco {
 namespace {
+
+using loco::testsupport::errorOf;
+using loco::testsupport::whyNot;
+using loco::testsupport::succeeded;
 
 using Function = std::function<double(const Eigen::VectorXd &)>;
 
@@ -127,13 +131,13 @@ TEST(Pso, TellRejectsWrongCountAndNonFinite)
 {
     ParticleSwarm pso(cube(3, -1, 1), {}, 3);
     const std::vector<double> short_(19, 0.0);
-    EXPECT_THROW(pso.tell(short_), std::invalid_argument);
+    EXPECT_DEATH(pso.tell(short_), "broken precondition: .*expected 20 fitness values");
     const std::vector<double> long_(21, 0.0);
-    EXPECT_THROW(pso.tell(long_), std::invalid_argument);
+    EXPECT_DEATH(pso.tell(long_), "broken precondition: .*expected 20 fitness values");
     std::vector<double> nan(20, 0.0);
     nan[7] = std::numeric_limits<double>::quiet_NaN();
-    EXPECT_THROW(pso.tell(nan), std::invalid_argument);
-    // Nothing was consumed.
+    EXPECT_DEATH(pso.tell(nan), "broken precondition: .*fitness must be finite");
+    // Each refused call died in a child process; this swarm still works.
     EXPECT_EQ(pso.stats().iteration, 0);
     EXPECT_EQ(pso.ask().size(), 20u);
     step(pso, negSphere);
@@ -142,14 +146,16 @@ TEST(Pso, TellRejectsWrongCountAndNonFinite)
 
 TEST(Pso, RejectsBadConstruction)
 {
-    EXPECT_THROW(ParticleSwarm(Bounds{Eigen::VectorXd(0), Eigen::VectorXd(0)}, {}, 1), std::invalid_argument);
-    EXPECT_THROW(ParticleSwarm(Bounds{Eigen::Vector2d(0, 1), Eigen::Vector2d(1, 0)}, {}, 1), std::invalid_argument);
+    EXPECT_DEATH(ParticleSwarm(Bounds{Eigen::VectorXd(0), Eigen::VectorXd(0)}, {}, 1),
+                 "broken precondition: .*equal, nonzero dimension");
+    EXPECT_DEATH(ParticleSwarm(Bounds{Eigen::Vector2d(0, 1), Eigen::Vector2d(1, 0)}, {}, 1),
+                 "broken precondition: .*finite with lower <= upper");
     PsoSettings s;
     s.particles = 0;
-    EXPECT_THROW(ParticleSwarm(cube(2, 0, 1), s, 1), std::invalid_argument);
+    EXPECT_DEATH(ParticleSwarm(cube(2, 0, 1), s, 1), "broken precondition: .*particles and tkeep");
     s = {};
     s.tkeep = 0;
-    EXPECT_THROW(ParticleSwarm(cube(2, 0, 1), s, 1), std::invalid_argument);
+    EXPECT_DEATH(ParticleSwarm(cube(2, 0, 1), s, 1), "broken precondition: .*particles and tkeep");
 }
 
 TEST(Pso, StatsAfterFirstTell)
@@ -547,8 +553,7 @@ void checkpointRoundTrip(const PsoSettings &settings, bool viaText)
         state = doc.object();
     }
     ParticleSwarm resumed(b, settings, 999); // different seed: everything comes from the state
-    std::string error;
-    ASSERT_TRUE(resumed.restoreState(state, error)) << error;
+    ASSERT_TRUE(succeeded(resumed.restoreState(state)));
     expectSameStats(resumed.stats(), first.stats());
     expectSameBatch(resumed.ask(), first.ask());
     run(resumed, negRosenbrock, 4);
@@ -582,18 +587,18 @@ TEST(Pso, RestoreRejectsOtherMethodOrDimension)
     std::string error;
 
     ParticleSwarm fe(cube(3, -1, 1), feSettings(), 1);
-    EXPECT_FALSE(pso.restoreState(fe.saveState(), error));
+    error = errorOf(pso.restoreState(fe.saveState())).message;
     EXPECT_NE(error.find("method"), std::string::npos) << error;
 
     error.clear();
     ParticleSwarm wide(cube(4, -1, 1), {}, 1);
-    EXPECT_FALSE(pso.restoreState(wide.saveState(), error));
+    error = errorOf(pso.restoreState(wide.saveState())).message;
     EXPECT_NE(error.find("dimension"), std::string::npos) << error;
 
     error.clear();
     PsoSettings few;
     few.particles = 5;
-    EXPECT_FALSE(pso.restoreState(ParticleSwarm(cube(3, -1, 1), few, 1).saveState(), error));
+    error = errorOf(pso.restoreState(ParticleSwarm(cube(3, -1, 1), few, 1).saveState())).message;
     EXPECT_FALSE(error.empty());
 
     // A damaged field late in the object must not leave half a restore.
@@ -602,11 +607,11 @@ TEST(Pso, RestoreRejectsOtherMethodOrDimension)
     QJsonObject broken = other.saveState();
     broken["random"] = QStringLiteral("not an engine state");
     error.clear();
-    EXPECT_FALSE(pso.restoreState(broken, error));
+    error = errorOf(pso.restoreState(broken)).message;
     EXPECT_NE(error.find("random"), std::string::npos) << error;
     broken = other.saveState();
     broken["pending"] = QJsonArray{0, 0};
-    EXPECT_FALSE(pso.restoreState(broken, error));
+    EXPECT_FALSE(pso.restoreState(broken));
 
     EXPECT_EQ(pso.saveState(), before);
 }

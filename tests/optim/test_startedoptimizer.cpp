@@ -1,5 +1,6 @@
 // Structured starts: the hand-made gaits for any shape, and a CMA-ES that
 // starts from the best of them, checkpointed and resumed bit-identically.
+#include "../support/resultsupport.h"
 #include "cpg/cpg.h"
 #include "optim/cmaes.h"
 #include "optim/optimizationrun.h"
@@ -12,6 +13,9 @@
 #include <numbers>
 
 using namespace loco;
+using loco::testsupport::succeeded;
+using loco::testsupport::whyNot;
+using loco::testsupport::errorOf;
 
 namespace {
 
@@ -91,7 +95,7 @@ TEST(StartedOptimizer, AsksTheStartsThenSearchesFromTheBest)
     s = started.stats();
     EXPECT_EQ(s.iteration, 2);
     EXPECT_EQ(s.bestFitness, 4.0);
-    EXPECT_THROW(StartedOptimizer(box, {}, {}), std::invalid_argument);
+    EXPECT_DEATH(StartedOptimizer(box, {}, {}), "broken precondition: .*no start points");
 }
 
 TEST(StartedOptimizer, ARunFromStructuredStartsResumesBitIdentically)
@@ -114,8 +118,7 @@ TEST(StartedOptimizer, ARunFromStructuredStartsResumesBitIdentically)
         first.step(evaluator);
     const QJsonObject saved = first.checkpoint();
     OptimizationRun resumed(problem, "cmaes", 3, options);
-    std::string error;
-    ASSERT_TRUE(resumed.restore(saved, error)) << error;
+    ASSERT_TRUE(succeeded(resumed.restore(saved)));
     ASSERT_TRUE(resumed.run(evaluator, budget, {}));
     EXPECT_EQ(resumed.optimizer().stats().best, straight.optimizer().stats().best);
     EXPECT_EQ(resumed.optimizer().stats().bestFitness, straight.optimizer().stats().bestFitness);
@@ -123,5 +126,5 @@ TEST(StartedOptimizer, ARunFromStructuredStartsResumesBitIdentically)
 
     // A plain CMA-ES cannot continue it.
     OptimizationRun plain(problem, "cmaes", 3, MethodOptions{});
-    EXPECT_FALSE(plain.restore(saved, error));
+    EXPECT_FALSE(plain.restore(saved));
 }

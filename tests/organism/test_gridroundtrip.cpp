@@ -211,7 +211,7 @@ TEST_P(RobotRoundTrip, SaveAndLoadInTemporaryDirectory)
     ASSERT_TRUE(tmp.isValid());
     const std::string path = tmp.filePath(QString::fromStdString(stemOf(GetParam()) + ".grid")).toStdString();
 
-    ASSERT_EQ(saveGridFile(m_organism, path), std::nullopt);
+    ASSERT_TRUE(saveGridFile(m_organism, path).ok());
     EXPECT_EQ(readFile(path), writeGrid(m_organism));
     const GridParseResult loaded = loadGridFile(path);
     ASSERT_TRUE(loaded.ok()) << errorText(loaded);
@@ -220,7 +220,7 @@ TEST_P(RobotRoundTrip, SaveAndLoadInTemporaryDirectory)
     Organism edited = m_organism;
     edited.setName("edited");
     edited.setDescription("saved over the old file");
-    ASSERT_EQ(saveGridFile(edited, path), std::nullopt);
+    ASSERT_TRUE(saveGridFile(edited, path).ok());
     const GridParseResult reloaded = loadGridFile(path);
     ASSERT_TRUE(reloaded.ok()) << errorText(reloaded);
     EXPECT_EQ(reloaded.organism.name(), "edited");
@@ -311,14 +311,14 @@ TEST(GridRoundTrip, SaveFailsCleanly)
     ASSERT_TRUE(snake.ok());
 
     const std::string missingDir = tmp.filePath(QStringLiteral("no/such/dir/x.grid")).toStdString();
-    const std::optional<Error> error = saveGridFile(snake.organism, missingDir);
-    ASSERT_TRUE(error.has_value());
-    EXPECT_EQ(error->file, missingDir);
-    EXPECT_EQ(error->line, 0);
-    EXPECT_TRUE(error->message.starts_with("cannot write: ")) << error->message;
+    const Result<void> saved = saveGridFile(snake.organism, missingDir);
+    ASSERT_FALSE(saved.ok());
+    EXPECT_EQ(saved.error().file, missingDir);
+    EXPECT_EQ(saved.error().line, 0);
+    EXPECT_TRUE(saved.error().message.starts_with("cannot write: ")) << saved.error().message;
 
     const std::string dirPath = tmp.path().toStdString();
-    EXPECT_TRUE(saveGridFile(snake.organism, dirPath).has_value());
+    EXPECT_FALSE(saveGridFile(snake.organism, dirPath).ok());
     EXPECT_TRUE(QFileInfo(tmp.path()).isDir());
 }
 

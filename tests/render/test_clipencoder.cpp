@@ -1,5 +1,6 @@
 // ClipEncoder and `loco render --clip` with the real ffmpeg: files are read
 // back with ffprobe, failures must leave no file behind.
+#include "../support/resultsupport.h"
 #include "cpg/cpg.h"
 #include "cpg/travellingwave.h"
 #include "gait/gait.h"
@@ -24,6 +25,7 @@
 #include <unistd.h>
 
 using namespace loco;
+using loco::testsupport::succeeded;
 
 namespace {
 
@@ -117,8 +119,8 @@ int renderWave(ClipEncoder &encoder, int width, int height, double fps, double s
             ADD_FAILURE() << renderer.lastError();
             return false;
         }
-        if (auto error = encoder.addFrame(renderer.rgba())) {
-            ADD_FAILURE() << error->toString();
+        if (auto added = encoder.addFrame(renderer.rgba()); !added) {
+            ADD_FAILURE() << added.error().toString();
             return false;
         }
         ++frames;
@@ -157,11 +159,10 @@ TEST(ClipEncoder, GifOfSnake5Wave)
     ASSERT_TRUE(dir.isValid());
     const QString path = dir.filePath(QStringLiteral("wave.gif"));
     ClipEncoder encoder;
-    ASSERT_FALSE(encoder.open(path.toStdString(), 160, 120, 10));
+    ASSERT_TRUE(succeeded(encoder.open(path.toStdString(), 160, 120, 10)));
     const int frames = renderWave(encoder, 160, 120, 10, 1.0);
     EXPECT_EQ(frames, 10);
-    const auto error = encoder.finish();
-    ASSERT_FALSE(error) << error->toString();
+    ASSERT_TRUE(succeeded(encoder.finish()));
     EXPECT_EQ(head(path, 6), QByteArray("GIF89a"));
     const Probe p = probe(path);
     EXPECT_EQ(p.codec, QStringLiteral("gif"));
@@ -178,10 +179,9 @@ TEST(ClipEncoder, Mp4OfSnake5Wave)
     ASSERT_TRUE(dir.isValid());
     const QString path = dir.filePath(QStringLiteral("wave.mp4"));
     ClipEncoder encoder;
-    ASSERT_FALSE(encoder.open(path.toStdString(), 160, 120, 10));
+    ASSERT_TRUE(succeeded(encoder.open(path.toStdString(), 160, 120, 10)));
     EXPECT_EQ(renderWave(encoder, 160, 120, 10, 1.0), 10);
-    const auto error = encoder.finish();
-    ASSERT_FALSE(error) << error->toString();
+    ASSERT_TRUE(succeeded(encoder.finish()));
     EXPECT_EQ(head(path, 8).mid(4), QByteArray("ftyp"));
     const Probe p = probe(path);
     EXPECT_EQ(p.codec, QStringLiteral("h264"));
@@ -198,10 +198,10 @@ TEST(ClipEncoder, OddSizedMp4IsPaddedToEven)
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("odd.mp4"));
     ClipEncoder encoder;
-    ASSERT_FALSE(encoder.open(path.toStdString(), 161, 121, 25));
+    ASSERT_TRUE(succeeded(encoder.open(path.toStdString(), 161, 121, 25)));
     for (int i = 0; i < 5; ++i)
-        ASSERT_FALSE(encoder.addFrame(greyFrame(161, 121, static_cast<std::uint8_t>(40 * i))));
-    ASSERT_FALSE(encoder.finish());
+        ASSERT_TRUE(succeeded(encoder.addFrame(greyFrame(161, 121, static_cast<std::uint8_t>(40 * i)))));
+    ASSERT_TRUE(succeeded(encoder.finish()));
     const Probe p = probe(path);
     EXPECT_EQ(p.frames, 5);
     EXPECT_EQ(p.width, 162);
@@ -214,17 +214,17 @@ TEST(ClipEncoder, WorksInAThreadWithoutEventLoop)
     SKIP_WITHOUT_FFMPEG();
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("thread.gif"));
-    std::optional<Error> error;
+    Result<void> done;
     std::thread worker([&] {
         ClipEncoder encoder;
-        error = encoder.open(path.toStdString(), 64, 48, 10);
-        for (int i = 0; i < 4 && !error; ++i)
-            error = encoder.addFrame(greyFrame(64, 48, static_cast<std::uint8_t>(60 * i)));
-        if (!error)
-            error = encoder.finish();
+        done = encoder.open(path.toStdString(), 64, 48, 10);
+        for (int i = 0; i < 4 && done; ++i)
+            done = encoder.addFrame(greyFrame(64, 48, static_cast<std::uint8_t>(60 * i)));
+        if (done)
+            done = encoder.finish();
     });
     worker.join();
-    ASSERT_FALSE(error) << error->toString();
+    ASSERT_TRUE(succeeded(done));
     EXPECT_EQ(probe(path).frames, 4);
 }
 
@@ -239,9 +239,9 @@ TEST(ClipEncoder, UnwritableDirectoryLeavesNoFile)
         ASSERT_TRUE(file.open(QIODevice::WriteOnly));
     }
     ClipEncoder encoder;
-    const auto error = encoder.open((notADir + QStringLiteral("/clip.gif")).toStdString(), 64, 48, 10);
-    ASSERT_TRUE(error);
-    EXPECT_NE(error->message.find("no such directory"), std::string::npos) << error->toString();
+    const auto opened = encoder.open((notADir + QStringLiteral("/clip.gif")).toStdString(), 64, 48, 10);
+    ASSERT_FALSE(opened);
+    EXPECT_NE(opened.error().message.find("no such directory"), std::string::npos) << opened.error().toString();
     EXPECT_FALSE(encoder.isOpen());
     EXPECT_EQ(entries(dir.path()), QStringList{QStringLiteral("plain")});
 
@@ -250,8 +250,8 @@ TEST(ClipEncoder, UnwritableDirectoryLeavesNoFile)
         ASSERT_TRUE(QDir().mkdir(locked));
         QFile::setPermissions(locked, QFile::ReadOwner | QFile::ExeOwner);
         const auto denied = encoder.open((locked + QStringLiteral("/clip.mp4")).toStdString(), 64, 48, 10);
-        ASSERT_TRUE(denied);
-        EXPECT_NE(denied->message.find("cannot create a file"), std::string::npos) << denied->toString();
+        ASSERT_FALSE(denied);
+        EXPECT_NE(denied.error().message.find("cannot create a file"), std::string::npos) << denied.error().toString();
         QFile::setPermissions(locked, QFile::ReadOwner | QFile::WriteOwner | QFile::ExeOwner);
         EXPECT_TRUE(entries(locked).isEmpty());
     }
@@ -273,37 +273,35 @@ TEST(ClipEncoder, FailedOrAbortedExportKeepsTheOldFile)
     };
     {
         ClipEncoder encoder;
-        ASSERT_FALSE(encoder.open(path.toStdString(), 64, 48, 10));
-        ASSERT_FALSE(encoder.addFrame(greyFrame(64, 48, 100)));
+        ASSERT_TRUE(succeeded(encoder.open(path.toStdString(), 64, 48, 10)));
+        ASSERT_TRUE(succeeded(encoder.addFrame(greyFrame(64, 48, 100))));
         EXPECT_TRUE(QFile::exists(QString::fromStdString(encoder.temporaryPath())));
         // A wrong-sized frame is an error and ends the clip.
-        const auto error = encoder.addFrame(greyFrame(32, 48, 100));
-        ASSERT_TRUE(error);
+        EXPECT_FALSE(encoder.addFrame(greyFrame(32, 48, 100)));
         EXPECT_FALSE(encoder.isOpen());
         EXPECT_TRUE(oldIsIntact());
         EXPECT_EQ(entries(dir.path()), QStringList{QStringLiteral("clip.gif")});
     }
     {
         ClipEncoder encoder;
-        ASSERT_FALSE(encoder.open(path.toStdString(), 64, 48, 10));
-        const auto error = encoder.finish(); // no frame: nothing to write
-        ASSERT_TRUE(error);
+        ASSERT_TRUE(succeeded(encoder.open(path.toStdString(), 64, 48, 10)));
+        EXPECT_FALSE(encoder.finish()); // no frame: nothing to write
         EXPECT_TRUE(oldIsIntact());
     }
     {
         // Going out of scope mid-clip (a cancelled export) aborts it.
         ClipEncoder encoder;
-        ASSERT_FALSE(encoder.open(path.toStdString(), 64, 48, 10));
-        ASSERT_FALSE(encoder.addFrame(greyFrame(64, 48, 100)));
+        ASSERT_TRUE(succeeded(encoder.open(path.toStdString(), 64, 48, 10)));
+        ASSERT_TRUE(succeeded(encoder.addFrame(greyFrame(64, 48, 100))));
     }
     EXPECT_TRUE(oldIsIntact());
     EXPECT_EQ(entries(dir.path()), QStringList{QStringLiteral("clip.gif")});
     {
         ClipEncoder encoder;
-        ASSERT_FALSE(encoder.open(path.toStdString(), 64, 48, 10));
+        ASSERT_TRUE(succeeded(encoder.open(path.toStdString(), 64, 48, 10)));
         for (int i = 0; i < 3; ++i)
-            ASSERT_FALSE(encoder.addFrame(greyFrame(64, 48, static_cast<std::uint8_t>(50 * i))));
-        ASSERT_FALSE(encoder.finish());
+            ASSERT_TRUE(succeeded(encoder.addFrame(greyFrame(64, 48, static_cast<std::uint8_t>(50 * i)))));
+        ASSERT_TRUE(succeeded(encoder.finish()));
     }
     EXPECT_EQ(head(path, 6), QByteArray("GIF89a"));
     EXPECT_EQ(probe(path).frames, 3);
@@ -314,9 +312,9 @@ TEST(ClipEncoder, RefusesBadSettings)
 {
     QTemporaryDir dir;
     ClipEncoder encoder;
-    EXPECT_TRUE(encoder.open(dir.filePath(QStringLiteral("clip.avi")).toStdString(), 64, 48, 10));
-    EXPECT_TRUE(encoder.open(dir.filePath(QStringLiteral("clip.gif")).toStdString(), 0, 48, 10));
-    EXPECT_TRUE(encoder.open(dir.filePath(QStringLiteral("clip.gif")).toStdString(), 64, 48, 0));
+    EXPECT_FALSE(encoder.open(dir.filePath(QStringLiteral("clip.avi")).toStdString(), 64, 48, 10));
+    EXPECT_FALSE(encoder.open(dir.filePath(QStringLiteral("clip.gif")).toStdString(), 0, 48, 10));
+    EXPECT_FALSE(encoder.open(dir.filePath(QStringLiteral("clip.gif")).toStdString(), 64, 48, 0));
     EXPECT_TRUE(entries(dir.path()).isEmpty());
 }
 

@@ -7,25 +7,23 @@ using namespace loco;
 
 TEST(FailureScenario, ParsesEveryState)
 {
-    Error error;
-    const auto s = FailureScenario::parse("2:stuck=0,4:limp,5:weak=0.3,1:stuck=-0.5", 5, error);
-    ASSERT_TRUE(s) << error.message;
+    const auto s = FailureScenario::parse("2:stuck=0,4:limp,5:weak=0.3,1:stuck=-0.5", 5);
+    ASSERT_TRUE(s) << s.error().message;
     EXPECT_EQ(s->failure(2), (ModuleFailure{ModuleHealth::Stuck, 0.0}));
     EXPECT_EQ(s->failure(4).health, ModuleHealth::Limp);
     EXPECT_EQ(s->failure(5), (ModuleFailure{ModuleHealth::Weak, 0.3}));
     EXPECT_EQ(s->failure(1).value, -0.5);
     EXPECT_EQ(s->failure(3).health, ModuleHealth::Healthy);
-    EXPECT_EQ(FailureScenario::parse("3:stuck", 5, error)->failure(3), (ModuleFailure{ModuleHealth::Stuck, 0.0}));
+    EXPECT_EQ(FailureScenario::parse("3:stuck", 5)->failure(3), (ModuleFailure{ModuleHealth::Stuck, 0.0}));
 }
 
 TEST(FailureScenario, TextRoundTrips)
 {
-    Error error;
-    const auto s = FailureScenario::parse("5:weak=0.25,2:stuck=0.125,4:limp", 5, error);
+    const auto s = FailureScenario::parse("5:weak=0.25,2:stuck=0.125,4:limp", 5);
     ASSERT_TRUE(s);
     EXPECT_EQ(s->toString(), "2:stuck=0.125,4:limp,5:weak=0.25");
-    EXPECT_EQ(FailureScenario::parse(s->toString(), 5, error), s);
-    EXPECT_TRUE(FailureScenario::parse("", 5, error)->isHealthy());
+    EXPECT_EQ(*FailureScenario::parse(s->toString(), 5), *s);
+    EXPECT_TRUE(FailureScenario::parse("", 5)->isHealthy());
 }
 
 TEST(FailureScenario, ErrorsNameTheColumn)
@@ -49,9 +47,9 @@ TEST(FailureScenario, ErrorsNameTheColumn)
         {"2", 1, "expected MODULE:STATE, e.g. 2:stuck=0, got '2'"},
     };
     for (const Case &c : cases) {
-        Error error;
-        EXPECT_FALSE(FailureScenario::parse(c.text, 5, error)) << c.text;
-        EXPECT_EQ(error.column, c.column) << c.text;
-        EXPECT_EQ(error.message, c.message) << c.text;
+        const auto parsed = FailureScenario::parse(c.text, 5);
+        ASSERT_FALSE(parsed) << c.text;
+        EXPECT_EQ(parsed.error().column, c.column) << c.text;
+        EXPECT_EQ(parsed.error().message, c.message) << c.text;
     }
 }

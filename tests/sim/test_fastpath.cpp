@@ -87,9 +87,8 @@ TEST(FastPath, ReferenceGaitsKeepTheirFitnessOnTheDefaultPath)
 {
     EXPECT_EQ(SimConfig(), referenceSimConfig());
     for (const char *name : kShippedRobots) {
-        Error error;
-        const auto gait = loadGaitFile(std::string(LOCO_SOURCE_DIR) + "/tests/data/reference-gaits/" + name + ".json", error);
-        ASSERT_TRUE(gait) << error.toString();
+        const auto gait = loadGaitFile(std::string(LOCO_SOURCE_DIR) + "/tests/data/reference-gaits/" + name + ".json");
+        ASSERT_TRUE(gait) << gait.error().toString();
         ASSERT_TRUE(gait->fitness) << name;
         EXPECT_EQ(gait->config, referenceSimConfig()) << name;
         const Simulator simulator(robot(name), SimConfig());

@@ -81,8 +81,7 @@ private Q_SLOTS:
         panel.cycleFailure(9);
         QCOMPARE(doc.failures().toString(), std::string("4:stuck=0"));
         // A change made elsewhere (the 3D view, an undo) shows in the table.
-        Error error;
-        doc.setFailures(*FailureScenario::parse("1:limp,5:weak=0.25", 5, error));
+        doc.setFailures(*FailureScenario::parse("1:limp,5:weak=0.25", 5));
         QCOMPARE(panel.stateEditor(1)->currentIndex(), 2);
         QCOMPARE(panel.stateEditor(4)->currentIndex(), 0);
         QCOMPARE(panel.valueEditor(5)->value(), 0.25);
@@ -428,9 +427,7 @@ private Q_SLOTS:
         QPushButton *train = buttonWithText(panel, QStringLiteral("Train for these failures"));
         QVERIFY(train);
         QVERIFY(!train->isEnabled()); // nothing to train for on a healthy robot
-
-        Error error;
-        const FailureScenario current = *FailureScenario::parse("2:stuck=0.3,4:limp", 5, error);
+        const FailureScenario current = *FailureScenario::parse("2:stuck=0.3,4:limp", 5);
         doc.setFailures(current);
         QVERIFY(train->isEnabled());
         train->click();

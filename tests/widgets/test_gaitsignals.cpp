@@ -395,8 +395,7 @@ private Q_SLOTS:
     {
         StudioDocument doc;
         doc.setOrganism(robot("snake5"));
-        Error error;
-        doc.setFailures(*FailureScenario::parse("3:stuck=0.5", 5, error));
+        doc.setFailures(*FailureScenario::parse("3:stuck=0.5", 5));
         SignalsPlot plot(&doc);
         plot.resize(700, 600);
         QSignalSpy finished(&plot, &SignalsPlot::simulationFinished);
@@ -426,7 +425,7 @@ private Q_SLOTS:
         QVERIFY(std::fabs(amplitude - 0.5) < 0.02); // pso #7 has A = 0.5
 
         if (const QByteArray dir = qgetenv("LOCO_GRAB_DIR"); !dir.isEmpty()) {
-            doc.setFailures(*FailureScenario::parse("3:stuck=0.5", 5, error));
+            doc.setFailures(*FailureScenario::parse("3:stuck=0.5", 5));
             doc.setCurrentGait(0);
             QVERIFY(plot.simulate(doc, 20));
             QVERIFY(finished.wait(60000));

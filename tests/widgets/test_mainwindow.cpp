@@ -500,8 +500,7 @@ private Q_SLOTS:
         QCOMPARE(read(mjcfPath), QByteArray::fromStdString(organismToMjcf(*window.document()->organism())));
         const QString builtIn = m_dir.filePath(QStringLiteral("built-in.json"));
         QVERIFY(window.exports()->exportGait(builtIn).isEmpty());
-        Error waveError;
-        const auto wavePlayed = loadGaitFile(builtIn.toStdString(), waveError);
+        const auto wavePlayed = loadGaitFile(builtIn.toStdString());
         QVERIFY(wavePlayed);
         QCOMPARE(wavePlayed->parameters, travellingWaveGait(*window.document()->organism()).parameters);
 
@@ -510,11 +509,10 @@ private Q_SLOTS:
         QVERIFY(firmware->isEnabled() && gaitFile->isEnabled());
         const QString cPath = m_dir.filePath(QStringLiteral("wave.c"));
         QVERIFY(window.exports()->exportFirmware(cPath).isEmpty());
-        Error error;
-        QCOMPARE(read(cPath), QByteArray::fromStdString(*gaitToC(wave, "wave", error)));
+        QCOMPARE(read(cPath), QByteArray::fromStdString(*gaitToC(wave, "wave")));
         const QString gaitPath = m_dir.filePath(QStringLiteral("wave.json"));
         QVERIFY(window.exports()->exportGait(gaitPath).isEmpty());
-        const auto loaded = loadGaitFile(gaitPath.toStdString(), error);
+        const auto loaded = loadGaitFile(gaitPath.toStdString());
         QVERIFY(loaded);
         QCOMPARE(loaded->parameters, wave.parameters);
         QCOMPARE(loaded->organismHash, wave.organismHash);
@@ -527,7 +525,7 @@ private Q_SLOTS:
         QVERIFY(window.openFile(robot("snake3.grid")));
         Gait gait = gaitFor(*window.document()->organism(), CpgKind::Sine, std::vector<double>(9, 0.1));
         const QString path = m_dir.filePath(QStringLiteral("g.json"));
-        QVERIFY(!saveGaitFile(gait, path.toStdString()));
+        QVERIFY(saveGaitFile(gait, path.toStdString()));
         QVERIFY(window.openFile(path));
         QCOMPARE(window.document()->gaits().size(), std::size_t(1));
         QCOMPARE(window.document()->currentGait(), 0);

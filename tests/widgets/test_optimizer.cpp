@@ -183,8 +183,7 @@ private Q_SLOTS:
         QCOMPARE(panel.settings().rMin, std::optional<double>(0.5));
 
         // Scenarios from the failure panel replace the mode.
-        Error e;
-        panel.setTrainingScenarios({*FailureScenario::parse("1:stuck=0", 3, e)});
+        panel.setTrainingScenarios({*FailureScenario::parse("1:stuck=0", 3)});
         QVERIFY(panel.settings().scenarios);
         // The combo ("none") would contradict them: it gives way to a line
         // naming them.
@@ -486,7 +485,7 @@ private Q_SLOTS:
         Evaluator evaluator(2);
         QVERIFY(run.run(evaluator, RunBudget{2, 0}, {}));
         const QString ckpt = m_dir.filePath(QStringLiteral("cli.ckpt"));
-        QVERIFY(!saveCheckpointFile(run.checkpoint(), ckpt.toStdString()));
+        QVERIFY(saveCheckpointFile(run.checkpoint(), ckpt.toStdString()));
         const QString csv = m_dir.filePath(QStringLiteral("history.csv"));
         {
             std::ofstream out(csv.toStdString());
@@ -564,7 +563,7 @@ private Q_SLOTS:
                               "pso", 5);
         QVERIFY(other.run(evaluator, RunBudget{1, 0}, {}));
         const QString otherCkpt = m_dir.filePath(QStringLiteral("other.ckpt"));
-        QVERIFY(!saveCheckpointFile(other.checkpoint(), otherCkpt.toStdString()));
+        QVERIFY(saveCheckpointFile(other.checkpoint(), otherCkpt.toStdString()));
         StudioDocument snake5;
         snake5.setOrganism(loadGridFile(LOCO_SOURCE_DIR "/robots/snake5.grid").organism);
         panel.setDocument(&snake5);

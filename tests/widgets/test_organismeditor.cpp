@@ -343,8 +343,7 @@ private Q_SLOTS:
         Studio s;
         QVERIFY(s.exposed());
         QVERIFY(loadGridIntoDocument(s.doc, robot("snake3.grid"), nullptr));
-        Error error;
-        s.doc.setFailures(*FailureScenario::parse("3:limp", 3, error)); // the last module
+        s.doc.setFailures(*FailureScenario::parse("3:limp", 3)); // the last module
         QSignalSpy notes(s.editor.get(), &OrganismEditor::statusMessage);
         // A module above the first becomes #1: every other number moves on.
         s.editor->setBrush(o('^'));

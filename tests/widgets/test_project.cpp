@@ -28,8 +28,7 @@ void fill(StudioDocument &doc)
     Gait other = gaitFor(robot("cross"), CpgKind::Sine, travellingWave(5, -2, 0.4, 0.1));
     doc.addGait({QStringLiteral("for the cross"), other});
     doc.setCurrentGait(0);
-    Error error;
-    doc.setFailures(*FailureScenario::parse("3:stuck=0.2,5:limp", 5, error));
+    doc.setFailures(*FailureScenario::parse("3:stuck=0.2,5:limp", 5));
     ProgressRecord r;
     r.iteration = 1;
     r.trueEvaluations = 20;

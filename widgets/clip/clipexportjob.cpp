@@ -108,8 +108,8 @@ void ClipExportJob::run()
         const ClipSettings &s = m_settings;
         // The rate the frame spacing really gives, so the clip plays in real time.
         const double clipFps = 1.0 / (stepsPerFrame() * m_config.dt);
-        if (auto error = encoder.open(s.fileName.toStdString(), s.width, s.height, clipFps)) {
-            fail(tr("Cannot export the clip: %1").arg(QString::fromStdString(error->toString())));
+        if (auto done = encoder.open(s.fileName.toStdString(), s.width, s.height, clipFps); !done) {
+            fail(tr("Cannot export the clip: %1").arg(QString::fromStdString(done.error().toString())));
             return;
         }
         OffscreenRenderer renderer(s.width, s.height);
@@ -138,8 +138,8 @@ void ClipExportJob::run()
                 problem = tr("Cannot draw the clip: %1").arg(QString::fromStdString(renderer.lastError()));
                 return false;
             }
-            if (auto error = encoder.addFrame(renderer.rgba())) {
-                problem = tr("Cannot export the clip: %1").arg(QString::fromStdString(error->toString()));
+            if (auto done = encoder.addFrame(renderer.rgba()); !done) {
+                problem = tr("Cannot export the clip: %1").arg(QString::fromStdString(done.error().toString()));
                 return false;
             }
             ++frames;
@@ -158,11 +158,11 @@ void ClipExportJob::run()
             return;
         }
         post([this, total] { Q_EMIT progress(total, total); });
-        if (auto error = encoder.finish([this] { return m_worker.cancelRequested(); })) {
+        if (auto done = encoder.finish([this] { return m_worker.cancelRequested(); }); !done) {
             if (m_worker.cancelRequested())
                 stopped();
             else
-                fail(tr("Cannot export the clip: %1").arg(QString::fromStdString(error->toString())));
+                fail(tr("Cannot export the clip: %1").arg(QString::fromStdString(done.error().toString())));
             return;
         }
         post([this, frames] {

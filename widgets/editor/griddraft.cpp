@@ -1,12 +1,11 @@
 #include "griddraft.h"
 
+#include "boundedfile.h"
 #include "organism/gridlimits.h"
 #include "organism/gridparser.h"
 #include "organism/gridwriter.h"
 
 #include <QCoreApplication>
-#include <QFile>
-#include <QFileInfo>
 
 #include <algorithm>
 #include <climits>
@@ -114,21 +113,12 @@ GridDraft failed(const QString &path, const QString &message)
 
 GridDraft readGridDraft(const QString &path)
 {
-    const QFileInfo info(path);
-    if (!info.exists())
-        return failed(path, translate("cannot open: no such file"));
-    if (info.isDir())
-        return failed(path, translate("cannot open: is a directory, expected a .grid file"));
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return failed(path, translate("cannot open: %1").arg(file.errorString()));
-    // Never more than the limit plus one byte, so a device cannot hang us.
-    const QByteArray bytes = file.read(static_cast<qint64>(grid::kMaxFileBytes) + 1);
-    if (file.error() != QFileDevice::NoError)
-        return failed(path, translate("cannot read: %1").arg(file.errorString()));
-    if (static_cast<std::size_t>(bytes.size()) > grid::kMaxFileBytes)
-        return failed(path, translate("file is larger than the %1 KiB limit for robot files")
-                                .arg(grid::kMaxFileBytes / 1024));
+    // The reader every program uses: never more than the limit plus one
+    // byte, so a device or an endless pipe cannot hang us.
+    const Result<QByteArray> read = readBoundedFile(path, files::kRobot);
+    if (!read)
+        return failed(path, translate(read.error().message.c_str()));
+    const QByteArray &bytes = *read;
 
     const std::string_view text(bytes.constData(), static_cast<std::size_t>(bytes.size()));
     GridParseResult strict = parseGrid(text, path.toStdString());

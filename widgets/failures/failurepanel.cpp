@@ -481,8 +481,8 @@ void FailurePanel::exportMatrix()
 QString FailurePanel::exportMatrixTo(const QString &path) const
 {
     if (path.endsWith(QLatin1String(".csv"), Qt::CaseInsensitive)) {
-        if (const auto error = writeFileAtomically(path, failureMatrixCsv(m_matrix).toUtf8()))
-            return tr("Could not write %1: %2").arg(path, QString::fromStdString(*error));
+        if (const auto written = writeFileAtomically(path, failureMatrixCsv(m_matrix).toUtf8()); !written)
+            return tr("Could not write %1: %2").arg(path, QString::fromStdString(written.error().message));
         return {};
     }
     if (!exportPlot(m_plot, path))

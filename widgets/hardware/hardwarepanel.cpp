@@ -244,10 +244,9 @@ void HardwarePanel::rememberUrl(const QString &url)
 void HardwarePanel::connectToRobot()
 {
     const QString text = m_url->currentText().trimmed();
-    QString error;
-    const auto url = LinkUrl::parse(text, error);
+    const auto url = LinkUrl::parse(text);
     if (!url) {
-        setStatus(tr("Not a robot link: %1").arg(error), Tone::Error);
+        setStatus(tr("Not a robot link: %1").arg(QString::fromStdString(url.error().toString())), Tone::Error);
         return;
     }
     if (m_wanted) {
@@ -501,13 +500,14 @@ void HardwarePanel::emergencyStop()
 void HardwarePanel::onAcked(MessageType type)
 {
     if (type == MessageType::AuthCheck && m_pairing) {
-        QString error;
         const std::string robot = m_client->hello().robotId;
-        if (PairingStore().setKey(robot, *m_pairing, error))
+        if (const auto stored = PairingStore().setKey(robot, *m_pairing))
             setStatus(tr("Paired with %1: commands to it are signed from now on.").arg(QString::fromStdString(robot)),
                       Tone::Good);
         else
-            setStatus(tr("Paired for this link, but the pairing could not be stored: %1").arg(error), Tone::Error);
+            setStatus(tr("Paired for this link, but the pairing could not be stored: %1")
+                          .arg(QString::fromStdString(stored.error().toString())),
+                      Tone::Error);
         m_pairing.reset();
     } else if (type == MessageType::Start) {
         m_startPending = false;

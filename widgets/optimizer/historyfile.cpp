@@ -1,9 +1,9 @@
 #include "historyfile.h"
 
+#include "boundedfile.h"
 #include "optim/optimizationrun.h"
 
 #include <QCoreApplication>
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonObject>
 
@@ -24,17 +24,17 @@ bool fail(QString *error, const QString &message)
 
 bool loadHistoryCsv(const QString &path, std::vector<ProgressRecord> &records, QString *error)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly | QIODevice::Text))
-        return fail(error, QStringLiteral("%1: %2").arg(path, file.errorString()));
+    const Result<QByteArray> bytes = readBoundedFile(path, files::kHistory);
+    if (!bytes)
+        return fail(error, QString::fromStdString(bytes.error().toString()));
     const auto located = [&](int line, const QString &message) {
         return fail(error, QStringLiteral("%1:%2: %3").arg(path).arg(line).arg(message));
     };
     std::vector<ProgressRecord> read;
     std::map<QString, int> column;
     int lineNumber = 0;
-    while (!file.atEnd()) {
-        const QString line = QString::fromUtf8(file.readLine()).trimmed();
+    for (const QByteArray &raw : bytes->split('\n')) {
+        const QString line = QString::fromUtf8(raw).trimmed();
         ++lineNumber;
         if (line.isEmpty())
             continue;
@@ -82,10 +82,9 @@ bool loadHistoryCsv(const QString &path, std::vector<ProgressRecord> &records, Q
 bool loadCheckpointHistory(const QString &path, std::vector<ProgressRecord> &records, QString *error,
                            QString *description)
 {
-    std::string message;
-    const auto checkpoint = loadCheckpointFile(path.toStdString(), message);
+    const auto checkpoint = loadCheckpointFile(path.toStdString());
     if (!checkpoint)
-        return fail(error, QStringLiteral("%1: %2").arg(path, QString::fromStdString(message)));
+        return fail(error, QStringLiteral("%1: %2").arg(path, QString::fromStdString(checkpoint.error().message)));
     const QJsonValue history = checkpoint->value(QStringLiteral("history"));
     if (!history.isArray())
         return fail(error, QStringLiteral("%1: %2").arg(path, QCoreApplication::translate("loco::HistoryFile", "not a checkpoint: it has no \"history\" list")));

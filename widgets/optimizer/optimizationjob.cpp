@@ -17,10 +17,9 @@ OptimizationJob::OptimizationJob(const Organism &organism, const OptimizationReq
     qRegisterMetaType<ProgressRecord>();
     qRegisterMetaType<Gait>();
     qRegisterMetaType<State>();
-    RequestError error;
-    auto problem = settings.problem(organism, &error);
+    auto problem = settings.problem(organism);
     if (!problem) {
-        m_error = error.text();
+        m_error = problem.error().text();
         return;
     }
     try {
@@ -62,10 +61,10 @@ bool OptimizationJob::restoreCheckpoint(const QString &path, QString *error)
         return fail(m_error);
     if (m_state != State::Ready)
         return fail(tr("The optimization has already started."));
-    std::string message;
-    const auto saved = loadCheckpointFile(path.toStdString(), message);
-    if (!saved || !m_run->restore(*saved, message))
-        return fail(QStringLiteral("%1: %2").arg(path, QString::fromStdString(message)));
+    const auto saved = loadCheckpointFile(path.toStdString());
+    const auto restored = saved ? m_run->restore(*saved) : Result<void>(saved.error());
+    if (!restored)
+        return fail(QStringLiteral("%1: %2").arg(path, QString::fromStdString(restored.error().message)));
     m_history = m_run->history();
     if (m_run->iteration() > 0)
         m_best = loco::bestGait(*m_run);
@@ -162,8 +161,8 @@ void OptimizationJob::work()
         if (holdOrContinue()) {
             completed = m_run->run(evaluator, m_settings.budget(), [&](const ProgressRecord &record) {
                 if (!m_checkpointPath.isEmpty()) {
-                    if (auto e = saveCheckpointFile(m_run->checkpoint(), m_checkpointPath.toStdString())) {
-                        failure = QStringLiteral("%1: %2").arg(m_checkpointPath, QString::fromStdString(*e));
+                    if (auto saved = saveCheckpointFile(m_run->checkpoint(), m_checkpointPath.toStdString()); !saved) {
+                        failure = QStringLiteral("%1: %2").arg(m_checkpointPath, QString::fromStdString(saved.error().message));
                         return false;
                     }
                 }

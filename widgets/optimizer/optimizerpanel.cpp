@@ -274,17 +274,15 @@ bool OptimizerPanel::startFromCheckpoint(const QString &path)
 {
     if (isRunning())
         return false;
-    std::string message;
-    const auto checkpoint = loadCheckpointFile(path.toStdString(), message);
+    const auto checkpoint = loadCheckpointFile(path.toStdString());
     if (!checkpoint) {
-        showStatus(QStringLiteral("%1: %2").arg(QDir::toNativeSeparators(path), QString::fromStdString(message)), true);
+        showStatus(QStringLiteral("%1: %2").arg(QDir::toNativeSeparators(path), QString::fromStdString(checkpoint.error().message)), true);
         return false;
     }
     // The checkpoint says what was optimized; budget and threads stay the form's.
-    RequestError error;
-    const auto s = OptimizationRequest::fromCheckpoint(*checkpoint, settings(), &error);
+    const auto s = OptimizationRequest::fromCheckpoint(*checkpoint, settings());
     if (!s) {
-        showStatus(QStringLiteral("%1: %2").arg(QDir::toNativeSeparators(path), error.text()), true);
+        showStatus(QStringLiteral("%1: %2").arg(QDir::toNativeSeparators(path), s.error().text()), true);
         return false;
     }
     setSettings(*s);

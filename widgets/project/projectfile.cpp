@@ -2,8 +2,8 @@
 
 #include "studiodocument.h"
 #include "atomicfile.h"
+#include "boundedfile.h"
 
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -11,8 +11,6 @@
 namespace loco {
 
 namespace {
-
-constexpr qint64 kMaxProjectBytes = 64 * 1024 * 1024;
 
 std::pair<int, int> lineColumn(const QByteArray &text, qsizetype offset)
 {
@@ -103,19 +101,15 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
     std::vector<NamedGait> gaits;
     for (const QJsonValue &v : root.value(QStringLiteral("gaits")).toArray()) {
         const QJsonObject entry = v.toObject();
-        Error gaitError;
         const QByteArray gaitJson = QJsonDocument(entry.value(QStringLiteral("gait")).toObject()).toJson();
-        auto gait = gaitFromJson(std::string_view(gaitJson.constData(), static_cast<std::size_t>(gaitJson.size())), file,
-                                 gaitError);
+        auto gait = gaitFromJson(std::string_view(gaitJson.constData(), static_cast<std::size_t>(gaitJson.size())), file);
         if (!gait)
-            return fail("gait '" + entry.value(QStringLiteral("name")).toString().toStdString() + "': " + gaitError.message);
+            return fail("gait '" + entry.value(QStringLiteral("name")).toString().toStdString() + "': " + gait.error().message);
         gaits.push_back({entry.value(QStringLiteral("name")).toString(), std::move(*gait)});
     }
-    Error scenarioError;
-    const auto failures = FailureScenario::parse(root.value(QStringLiteral("failures")).toString().toStdString(), 0,
-                                                 scenarioError);
+    const auto failures = FailureScenario::parse(root.value(QStringLiteral("failures")).toString().toStdString(), 0);
     if (!failures)
-        return fail("failures: " + scenarioError.message);
+        return fail("failures: " + failures.error().message);
     std::vector<RunRecord> runs;
     for (const QJsonValue &v : root.value(QStringLiteral("runs")).toArray()) {
         const QJsonObject r = v.toObject();
@@ -141,20 +135,17 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
 
 std::optional<Error> ProjectFile::save(const StudioDocument &document, const QString &path)
 {
-    if (auto why = writeFileAtomically(path, toJson(document)))
-        return Error{path.toStdString(), 0, 0, *why};
+    if (auto written = writeFileAtomically(path, toJson(document)); !written)
+        return written.error();
     return std::nullopt;
 }
 
 std::optional<Error> ProjectFile::load(const QString &path, StudioDocument &document)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return Error{path.toStdString(), 0, 0, "cannot open: " + file.errorString().toStdString()};
-    const QByteArray bytes = file.read(kMaxProjectBytes + 1);
-    if (bytes.size() > kMaxProjectBytes)
-        return Error{path.toStdString(), 0, 0, "file is larger than the 64 MiB limit for projects"};
-    return fromJson(bytes, path, document);
+    const Result<QByteArray> bytes = readBoundedFile(path, files::kProject);
+    if (!bytes)
+        return bytes.error();
+    return fromJson(*bytes, path, document);
 }
 
 } // namespace loco

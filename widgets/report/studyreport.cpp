@@ -270,9 +270,11 @@ std::optional<StudyReportSummary> writeStudyReport(const QString &dir, const Stu
 {
     if (badInput)
         *badInput = true;
-    auto study = loadStudy(dir, error);
-    if (!study)
+    auto study = loadStudy(dir);
+    if (!study) {
+        error = study.error();
         return std::nullopt;
+    }
     if (badInput)
         *badInput = false;
     if (options.bins)
@@ -286,8 +288,8 @@ std::optional<StudyReportSummary> writeStudyReport(const QString &dir, const Stu
     summary.partial = study->isPartial();
 
     const AnalysisResults results = analyseStudy(*study);
-    if (const auto failed = writeAnalysisTables(dir, results)) {
-        error = *failed;
+    if (const auto written = writeAnalysisTables(dir, results); !written) {
+        error = written.error();
         return std::nullopt;
     }
     for (const auto &[name, text] : results.tables)
@@ -320,21 +322,19 @@ std::optional<StudyReportSummary> writeStudyReport(const QString &dir, const Stu
     provenanceSection(*study, html);
 
     const QString path = QDir(dir).filePath(QStringLiteral("report.html"));
-    if (auto why = writeFileAtomically(path, html.toHtml().toUtf8())) {
-        error = Error{QDir::toNativeSeparators(path).toStdString(), 0, 0, *why};
+    if (auto written = writeFileAtomically(path, html.toHtml().toUtf8()); !written) {
+        error = Error{QDir::toNativeSeparators(path).toStdString(), 0, 0, written.error().message};
         return std::nullopt;
     }
     return summary;
 }
 
-bool writeStudyReportHook(const QString &dir, QString *error)
+Result<void> writeStudyReportHook(const QString &dir)
 {
     Error e;
     if (writeStudyReport(dir, {}, e))
-        return true;
-    if (error)
-        *error = QString::fromStdString(e.toString());
-    return false;
+        return success();
+    return e;
 }
 
 } // namespace loco

@@ -5,7 +5,7 @@
 // DIR/report.html. Needs a QApplication (QCustomPlot draws on QPixmap);
 // under the offscreen platform no display is needed.
 
-#include "error.h"
+#include "result.h"
 
 #include <QString>
 #include <QStringList>
@@ -37,6 +37,6 @@ std::optional<StudyReportSummary> writeStudyReport(const QString &dir, const Stu
                                                    bool *badInput = nullptr);
 
 // The shape of the experiment runner's onFinished hook.
-bool writeStudyReportHook(const QString &dir, QString *error);
+Result<void> writeStudyReportHook(const QString &dir);
 
 } // namespace loco

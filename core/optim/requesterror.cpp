@@ -1,0 +1,15 @@
+#include "requesterror.h"
+
+#include "qtstring.h"
+
+namespace loco {
+
+QString RequestError::text() const
+{
+    // Training messages are whole sentences that name what they concern.
+    if (key.empty() || key == "failures" || key == "scenarios")
+        return message;
+    return qs(key) + QLatin1Char(' ') + message;
+}
+
+} // namespace loco

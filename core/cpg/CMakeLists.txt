@@ -1,5 +1,6 @@
 target_sources(loco_core PRIVATE
   cpgkind.h cpgkind.cpp
+  parameterlayout.h
   cpg.h cpg.cpp
   sinecpg.h sinecpg.cpp
   nonlinearcpg.h nonlinearcpg.cpp

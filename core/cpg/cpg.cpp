@@ -1,6 +1,7 @@
 #include "cpg.h"
 
 #include "nonlinearcpg.h"
+#include "parameterlayout.h"
 #include "sinecpg.h"
 
 #include <cmath>
@@ -21,35 +22,13 @@ std::string id(std::size_t index)
     return std::to_string(index + 1);
 }
 
-// Appends "<prefix><i>_<j>" for all i, j != i, row-major.
-void appendPairs(std::vector<ParameterSpec> &specs, std::size_t m, const char *prefix,
-                 double lower, double upper, const char *unit)
-{
-    for (std::size_t i = 0; i < m; ++i) {
-        for (std::size_t j = 0; j < m; ++j) {
-            if (j != i)
-                specs.push_back({prefix + id(i) + "_" + id(j), lower, upper, unit});
-        }
-    }
-}
-
 } // namespace
 
 std::size_t cpgParameterCount(CpgKind kind, int moduleCount)
 {
     if (moduleCount < 1)
         return 0;
-    const auto m = static_cast<std::size_t>(moduleCount);
-    switch (kind) {
-    case CpgKind::Sine:
-        return 3 * m;
-    case CpgKind::Nonlinear:
-    case CpgKind::NonlinearTwoSided:
-        return 2 * m * m + m;
-    case CpgKind::FbNonlinear:
-        return m * m + 2 * m;
-    }
-    return 0;
+    return ParameterLayout(kind, static_cast<std::size_t>(moduleCount)).size();
 }
 
 std::vector<ParameterSpec> cpgParameterSpecs(CpgKind kind, int moduleCount)
@@ -59,23 +38,24 @@ std::vector<ParameterSpec> cpgParameterSpecs(CpgKind kind, int moduleCount)
     if (count == 0)
         return specs;
     const auto m = static_cast<std::size_t>(moduleCount);
-    specs.reserve(count);
-    if (kind == CpgKind::Sine) {
-        for (std::size_t i = 0; i < m; ++i) {
-            specs.push_back({"f" + id(i), 0.0, kSineMaxFrequency, "Hz"});
-            specs.push_back({"A" + id(i), 0.0, kMaxAngle, "rad"});
-            specs.push_back({"phi" + id(i), 0.0, kTwoPi, "rad"});
-        }
-        return specs;
+    const ParameterLayout layout(kind, m);
+    specs.resize(count);
+    const bool sine = kind == CpgKind::Sine;
+    for (std::size_t i = 0; i < m; ++i) {
+        specs[layout.frequency(i)] = {"f" + id(i), 0.0, sine ? kSineMaxFrequency : kNonlinearMaxFrequency, "Hz"};
+        specs[layout.amplitude(i)] = {(sine ? "A" : "R") + id(i), 0.0, kMaxAngle, "rad"};
+        specs[layout.phase(i)] = {(sine ? "phi" : "theta0_") + id(i), 0.0, kTwoPi, "rad"};
     }
     for (std::size_t i = 0; i < m; ++i) {
-        specs.push_back({"f" + id(i), 0.0, kNonlinearMaxFrequency, "Hz"});
-        specs.push_back({"R" + id(i), 0.0, kMaxAngle, "rad"});
-        specs.push_back({"theta0_" + id(i), 0.0, kTwoPi, "rad"});
+        for (std::size_t j = 0; j < m; ++j) {
+            if (j == i)
+                continue;
+            if (layout.hasWeights())
+                specs[layout.weight(i, j)] = {"w" + id(i) + "_" + id(j), -1.0, 1.0, ""};
+            if (layout.hasPhaseBiases())
+                specs[layout.phaseBias(i, j)] = {"phi" + id(i) + "_" + id(j), 0.0, kTwoPi, "rad"};
+        }
     }
-    appendPairs(specs, m, "w", -1.0, 1.0, "");
-    if (kind != CpgKind::FbNonlinear)
-        appendPairs(specs, m, "phi", 0.0, kTwoPi, "rad");
     return specs;
 }
 

@@ -41,7 +41,8 @@ public:
     virtual double time() const = 0;
 };
 
-// The flat parameter layout of a CPG kind for m modules, with bounds.
+// The flat parameter layout of a CPG kind for m modules (ParameterLayout,
+// parameterlayout.h, says where each value sits), with names and bounds.
 // Module ids in names are 1-based; "i_j" entries exist only for j != i and
 // run row-major (w1_2, w1_3, ..., w2_1, w2_3, ...).
 //   sine (3m):            f1 A1 phi1  f2 A2 phi2 ...  (module-major)

@@ -1,9 +1,11 @@
 #include "nonlinearcpg.h"
 
+#include "contract.h"
+#include "parameterlayout.h"
+
 #include <cmath>
 #include <cstddef>
 #include <numbers>
-#include <stdexcept>
 
 namespace loco {
 
@@ -20,35 +22,33 @@ NonlinearCpg::NonlinearCpg(CpgKind kind, int moduleCount, std::span<const double
     , m_moduleCount(moduleCount)
 {
     if (kind == CpgKind::Sine)
-        throw std::invalid_argument("NonlinearCpg: kind must be one of the nonlinear kinds");
+        contractViolation("NonlinearCpg: kind must be one of the nonlinear kinds");
     if (moduleCount < 1 || parameters.size() != cpgParameterCount(kind, moduleCount))
-        throw std::invalid_argument("NonlinearCpg: wrong parameter count");
+        contractViolation("NonlinearCpg: wrong parameter count");
 
     const auto m = static_cast<std::size_t>(moduleCount);
+    const ParameterLayout layout(kind, m);
     m_m = m;
     m_omega.resize(m);
     m_amplitude.resize(m);
     m_theta0.resize(m);
     for (std::size_t i = 0; i < m; ++i) {
-        m_omega[i] = 2.0 * std::numbers::pi * parameters[3 * i];
-        m_amplitude[i] = parameters[3 * i + 1];
-        m_theta0[i] = parameters[3 * i + 2];
+        m_omega[i] = 2.0 * std::numbers::pi * parameters[layout.frequency(i)];
+        m_amplitude[i] = parameters[layout.amplitude(i)];
+        m_theta0[i] = parameters[layout.phase(i)];
     }
 
     // Dense matrices with a zero diagonal keep the inner loop branch-light;
     // the flat parameters skip the diagonal.
     m_weight.assign(m * m, 0.0);
     m_bias.assign(m * m, 0.0);
-    const std::size_t offDiagonal = m * (m - 1);
-    std::size_t k = 3 * m;
     for (std::size_t i = 0; i < m; ++i) {
         for (std::size_t j = 0; j < m; ++j) {
             if (j == i)
                 continue;
-            m_weight[i * m + j] = parameters[k];
-            if (!feedback())
-                m_bias[i * m + j] = parameters[k + offDiagonal];
-            ++k;
+            m_weight[i * m + j] = parameters[layout.weight(i, j)];
+            if (layout.hasPhaseBiases())
+                m_bias[i * m + j] = parameters[layout.phaseBias(i, j)];
         }
     }
 
@@ -115,7 +115,7 @@ void NonlinearCpg::step(double dt, std::span<const double> measuredAngles)
 {
     if (feedback()) {
         if (measuredAngles.size() != m_m)
-            throw std::invalid_argument("NonlinearCpg: fb-nonlinear needs one measured angle per module");
+            contractViolation("NonlinearCpg: fb-nonlinear needs one measured angle per module");
         // Same summation shape as the nonlinear coupling, so w = 0 gives
         // exactly 2 pi f in both kinds.
         for (std::size_t i = 0; i < m_m; ++i) {

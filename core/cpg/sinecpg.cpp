@@ -1,26 +1,30 @@
 #include "sinecpg.h"
 
+#include "contract.h"
+#include "parameterlayout.h"
+
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <numbers>
-#include <stdexcept>
 
 namespace loco {
 
 SineCpg::SineCpg(int moduleCount, std::span<const double> parameters)
     : m_moduleCount(moduleCount)
 {
-    if (moduleCount < 1 || parameters.size() != 3 * static_cast<std::size_t>(moduleCount))
-        throw std::invalid_argument("SineCpg: needs 3 parameters per module");
+    const ParameterLayout layout(CpgKind::Sine, static_cast<std::size_t>(std::max(moduleCount, 0)));
+    if (moduleCount < 1 || parameters.size() != layout.size())
+        contractViolation("SineCpg: needs 3 parameters per module");
     const auto m = static_cast<std::size_t>(moduleCount);
     m_omega.resize(m);
     m_amplitude.resize(m);
     m_phase.resize(m);
     m_targets.resize(m);
     for (std::size_t i = 0; i < m; ++i) {
-        m_omega[i] = 2.0 * std::numbers::pi * parameters[3 * i];
-        m_amplitude[i] = parameters[3 * i + 1];
-        m_phase[i] = parameters[3 * i + 2];
+        m_omega[i] = 2.0 * std::numbers::pi * parameters[layout.frequency(i)];
+        m_amplitude[i] = parameters[layout.amplitude(i)];
+        m_phase[i] = parameters[layout.phase(i)];
     }
     updateTargets();
 }

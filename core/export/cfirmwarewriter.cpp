@@ -2,6 +2,7 @@
 
 #include "cpg/cpg.h"
 #include "cpg/nonlinearcpg.h"
+#include "cpg/parameterlayout.h"
 #include "exporttext.h"
 
 #include <cmath>
@@ -58,11 +59,12 @@ std::string table(const char *name, const std::vector<double> &values, std::size
 
 void writeSine(std::ostringstream &out, std::size_t m, const std::vector<double> &p)
 {
+    using L = ParameterLayout;
     std::vector<double> f(m), a(m), phi(m);
     for (std::size_t i = 0; i < m; ++i) {
-        f[i] = p[3 * i];
-        a[i] = p[3 * i + 1];
-        phi[i] = p[3 * i + 2];
+        f[i] = p[L::frequency(i)];
+        a[i] = p[L::amplitude(i)];
+        phi[i] = p[L::phase(i)];
     }
     out << "/* u_i(t) = A_i sin(2 pi f_i t + phi_i), in closed form at the accumulated time. */\n"
         << "typedef struct loco_gait_state {\n    double time;\n} loco_gait_state;\n" << kPrototypes
@@ -98,21 +100,19 @@ void writeNonlinear(std::ostringstream &out, std::size_t m, CpgKind kind, const 
     const bool feedback = kind == CpgKind::FbNonlinear;
     const bool twoSided = kind == CpgKind::NonlinearTwoSided;
     const std::string convergence = roundTripNumber(NonlinearCpg::convergence(kind));
+    const ParameterLayout layout(kind, m);
     std::vector<double> f(m), r(m), theta0(m), w(m * m, 0.0), phi(m * m, 0.0);
     for (std::size_t i = 0; i < m; ++i) {
-        f[i] = p[3 * i];
-        r[i] = p[3 * i + 1];
-        theta0[i] = p[3 * i + 2];
+        f[i] = p[layout.frequency(i)];
+        r[i] = p[layout.amplitude(i)];
+        theta0[i] = p[layout.phase(i)];
     }
-    const std::size_t offDiagonal = m * (m - 1);
-    std::size_t k = 3 * m;
     for (std::size_t i = 0; i < m; ++i)
         for (std::size_t j = 0; j < m; ++j)
             if (j != i) {
-                w[i * m + j] = p[k];
-                if (!feedback)
-                    phi[i * m + j] = p[k + offDiagonal];
-                ++k;
+                w[i * m + j] = p[layout.weight(i, j)];
+                if (layout.hasPhaseBiases())
+                    phi[i * m + j] = p[layout.phaseBias(i, j)];
             }
 
     if (feedback)

@@ -1,6 +1,7 @@
 #include "robotsession.h"
 
 #include "cpg/cpg.h"
+#include "cpg/parameterlayout.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -395,9 +396,11 @@ const std::vector<double> &RobotSession::control(std::uint64_t nowUs, double dt,
     }
     if (m_state == RobotState::Running && m_gait) {
         const double t = double(nowUs - m_startUs) * 1e-6;
+        // Each module's oscillator (f, A, phi; ParameterLayout) as a sine.
+        using L = ParameterLayout;
         const auto &q = m_gait->parameters;
-        for (std::size_t i = 0; i < m_targets.size() && 3 * i + 2 < q.size(); ++i)
-            m_targets[i] = q[3 * i + 1] * std::sin(2 * std::numbers::pi * q[3 * i] * t + q[3 * i + 2]);
+        for (std::size_t i = 0; i < m_targets.size() && L::phase(i) < q.size(); ++i)
+            m_targets[i] = q[L::amplitude(i)] * std::sin(2 * std::numbers::pi * q[L::frequency(i)] * t + q[L::phase(i)]);
     }
     if (m_state == RobotState::EStopped)
         std::fill(m_clamped.begin(), m_clamped.end(), false);

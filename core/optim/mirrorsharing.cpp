@@ -26,6 +26,19 @@ double wrap(double phase)
     return phase < 0 ? phase + kTwoPi : phase;
 }
 
+// Index `k` of a parameter vector as Eigen wants it.
+Eigen::Index at(std::size_t k)
+{
+    return static_cast<Eigen::Index>(k);
+}
+
+// The oscillator (f, A, phi) of module or leader slot `i` in a sine layout.
+template<typename Vector>
+auto oscillator(Vector &v, std::size_t i)
+{
+    return v.template segment<ParameterLayout::kPerModule>(at(ParameterLayout::frequency(i)));
+}
+
 } // namespace
 
 std::optional<MirrorSharing> MirrorSharing::forOrganism(const Organism &organism)
@@ -57,9 +70,12 @@ std::optional<MirrorSharing> MirrorSharing::forOrganism(const Organism &organism
     const auto n = static_cast<Eigen::Index>(s.reducedSize());
     s.m_bounds.lower.resize(n);
     s.m_bounds.upper.resize(n);
+    // Every leader's f, A, phi have module 1's bounds (the sine CPG's are
+    // the same for every module).
     for (Eigen::Index k = 0; k + 1 < n; ++k) {
-        s.m_bounds.lower[k] = specs[static_cast<std::size_t>(k % 3)].lower;
-        s.m_bounds.upper[k] = specs[static_cast<std::size_t>(k % 3)].upper;
+        const auto same = static_cast<std::size_t>(k) % ParameterLayout::kPerModule;
+        s.m_bounds.lower[k] = specs[same].lower;
+        s.m_bounds.upper[k] = specs[same].upper;
     }
     s.m_bounds.lower[n - 1] = 0;
     s.m_bounds.upper[n - 1] = kTwoPi;
@@ -73,28 +89,32 @@ int MirrorSharing::pairCount() const
 
 Eigen::VectorXd MirrorSharing::expand(const Eigen::VectorXd &reduced) const
 {
+    using L = ParameterLayout;
     Eigen::VectorXd full(fullSize());
     const double offset = reduced[reduced.size() - 1];
-    for (int i = 0; i < m_moduleCount; ++i) {
-        const auto &follower = m_of[static_cast<std::size_t>(i)];
-        const int slot = follower ? follower->leader : m_leaderSlot[static_cast<std::size_t>(i)];
-        full.segment<3>(3 * i) = reduced.segment<3>(3 * slot);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(m_moduleCount); ++i) {
+        const auto &follower = m_of[i];
+        const auto slot = static_cast<std::size_t>(follower ? follower->leader : m_leaderSlot[i]);
+        oscillator(full, i) = oscillator(reduced, slot);
         if (follower)
-            full[3 * i + 2] = wrap(full[3 * i + 2] + offset + (follower->flipped ? std::numbers::pi : 0.0));
+            full[at(L::phase(i))] = wrap(full[at(L::phase(i))] + offset + (follower->flipped ? std::numbers::pi : 0.0));
     }
     return full;
 }
 
 Eigen::VectorXd MirrorSharing::reduce(const Eigen::VectorXd &full) const
 {
+    using L = ParameterLayout;
     Eigen::VectorXd reduced(reducedSize());
     for (std::size_t slot = 0; slot < m_leaders.size(); ++slot)
-        reduced.segment<3>(3 * static_cast<Eigen::Index>(slot)) = full.segment<3>(3 * m_leaders[slot]);
+        oscillator(reduced, slot) = oscillator(full, static_cast<std::size_t>(m_leaders[slot]));
     reduced[reduced.size() - 1] = 0;
-    for (int i = 0; i < m_moduleCount; ++i) {
-        if (const auto &f = m_of[static_cast<std::size_t>(i)]) {
-            const double leaderPhase = full[3 * m_leaders[static_cast<std::size_t>(f->leader)] + 2];
-            reduced[reduced.size() - 1] = wrap(full[3 * i + 2] - leaderPhase - (f->flipped ? std::numbers::pi : 0.0));
+    for (std::size_t i = 0; i < static_cast<std::size_t>(m_moduleCount); ++i) {
+        if (const auto &f = m_of[i]) {
+            const auto leader = static_cast<std::size_t>(m_leaders[static_cast<std::size_t>(f->leader)]);
+            const double leaderPhase = full[at(L::phase(leader))];
+            reduced[reduced.size() - 1] =
+                wrap(full[at(L::phase(i))] - leaderPhase - (f->flipped ? std::numbers::pi : 0.0));
             break;
         }
     }

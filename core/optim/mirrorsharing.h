@@ -1,6 +1,7 @@
 #pragma once
 
 #include "bounds.h"
+#include "cpg/parameterlayout.h"
 #include "organism/organism.h"
 
 #include <Eigen/Core>
@@ -27,8 +28,9 @@ public:
     // nullopt when the organism has no mirrored pair.
     static std::optional<MirrorSharing> forOrganism(const Organism &organism);
 
-    int fullSize() const { return 3 * m_moduleCount; }
-    int reducedSize() const { return static_cast<int>(m_leaders.size()) * 3 + 1; }
+    int fullSize() const { return static_cast<int>(ParameterLayout::kPerModule) * m_moduleCount; }
+    // The leaders' oscillators laid out as a sine CPG's (ParameterLayout), then the offset.
+    int reducedSize() const { return static_cast<int>(m_leaders.size() * ParameterLayout::kPerModule) + 1; }
     int pairCount() const;
     const Bounds &reducedBounds() const { return m_bounds; }
 

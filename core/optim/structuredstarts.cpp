@@ -1,6 +1,7 @@
 #include "structuredstarts.h"
 
 #include "cpg/cpg.h"
+#include "cpg/parameterlayout.h"
 
 #include <cmath>
 #include <numbers>
@@ -40,17 +41,20 @@ std::vector<Eigen::VectorXd> structuredStarts(const Organism &organism, CpgKind 
     std::vector<Eigen::VectorXd> starts;
     if (specs.empty())
         return starts;
-    // Every kind lays out f, amplitude, phase for each module first (cpg.h).
-    const double frequency = kInside * specs[0].upper;
-    const double amplitude = kInside * specs[1].upper;
+    // Every kind lays out f, amplitude, phase for each module first (ParameterLayout).
+    using L = ParameterLayout;
+    const double frequency = kInside * specs[L::frequency(0)].upper;
+    const double amplitude = kInside * specs[L::amplitude(0)].upper;
     for (const double c : {-2.0, -3.0, -4.0, 2.0, 3.0, 4.0}) {
         for (const bool alongAxis : {false, true}) {
             Eigen::VectorXd x = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(specs.size()));
             for (int i = 0; i < m; ++i) {
                 const Module &module = organism.modules()[static_cast<std::size_t>(i)];
-                x[3 * i] = frequency;
-                x[3 * i + 1] = amplitude;
-                x[3 * i + 2] = alongAxis ? axisPhase(module, c) : wrap(std::numbers::pi / c * (i + 1));
+                const auto k = static_cast<std::size_t>(i);
+                x[static_cast<Eigen::Index>(L::frequency(k))] = frequency;
+                x[static_cast<Eigen::Index>(L::amplitude(k))] = amplitude;
+                x[static_cast<Eigen::Index>(L::phase(k))] =
+                    alongAxis ? axisPhase(module, c) : wrap(std::numbers::pi / c * (i + 1));
             }
             starts.push_back(std::move(x));
         }

@@ -367,10 +367,11 @@ TEST(FbNonlinearCpg, NeedsOneMeasuredAnglePerModule)
 {
     std::unique_ptr<Cpg> cpg = makeCpg(CpgKind::FbNonlinear, 3, defaultParameters(CpgKind::FbNonlinear, 3));
     ASSERT_NE(cpg, nullptr);
-    EXPECT_THROW(cpg->step(kDt, {}), std::invalid_argument);
-    EXPECT_THROW(cpg->step(kDt, std::vector<double>{0.0, 0.0}), std::invalid_argument);
-    EXPECT_THROW(cpg->step(kDt, std::vector<double>(4, 0.0)), std::invalid_argument);
-    EXPECT_EQ(cpg->time(), 0.0); // a rejected step does not advance
+    EXPECT_DEATH(cpg->step(kDt, {}), "broken precondition: .*one measured angle per module");
+    EXPECT_DEATH(cpg->step(kDt, std::vector<double>{0.0, 0.0}),
+                 "broken precondition: .*one measured angle per module");
+    EXPECT_DEATH(cpg->step(kDt, std::vector<double>(4, 0.0)), "broken precondition: .*one measured angle per module");
+    EXPECT_EQ(cpg->time(), 0.0); // each refused step died in a child process
     EXPECT_NO_THROW(cpg->step(kDt, std::vector<double>(3, 0.0)));
 }
 

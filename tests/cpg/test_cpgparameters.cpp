@@ -1,6 +1,8 @@
 // CPG kinds, their parameter layouts and bounds, and building a CPG from parameters.
 #include "cpgtestsupport.h"
 
+#include "cpg/parameterlayout.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -136,6 +138,60 @@ TEST(CpgParameterSpecs, FbLayoutHasWeightsButNoBiases)
     EXPECT_DOUBLE_EQ(specs[14].lower, -1.0);
     EXPECT_DOUBLE_EQ(specs[14].upper, 1.0);
     EXPECT_EQ(cpgParameterSpecs(CpgKind::FbNonlinear, 1).back().name, "theta0_1");
+}
+
+// Every index the layout gives (what the CPGs, optimizers, exports and the
+// robot emulator read) holds the parameter of that name, for every kind.
+TEST(ParameterLayout, EverySlotHoldsTheParameterItNames)
+{
+    for (CpgKind kind : kAllKinds) {
+        for (std::size_t m = 1; m <= 6; ++m) {
+            const ParameterLayout layout(kind, m);
+            const std::vector<ParameterSpec> specs = cpgParameterSpecs(kind, static_cast<int>(m));
+            ASSERT_EQ(layout.size(), specs.size());
+            const bool sine = kind == CpgKind::Sine;
+            const auto id = [](std::size_t i) { return std::to_string(i + 1); };
+            std::set<std::size_t> used;
+            for (std::size_t i = 0; i < m; ++i) {
+                EXPECT_EQ(specs[layout.frequency(i)].name, "f" + id(i));
+                EXPECT_EQ(specs[layout.amplitude(i)].name, (sine ? "A" : "R") + id(i));
+                EXPECT_EQ(specs[layout.phase(i)].name, (sine ? "phi" : "theta0_") + id(i));
+                used.insert({layout.frequency(i), layout.amplitude(i), layout.phase(i)});
+                for (std::size_t j = 0; j < m; ++j) {
+                    if (j == i)
+                        continue;
+                    if (layout.hasWeights()) {
+                        EXPECT_EQ(specs[layout.weight(i, j)].name, "w" + id(i) + "_" + id(j));
+                        used.insert(layout.weight(i, j));
+                    }
+                    if (layout.hasPhaseBiases()) {
+                        EXPECT_EQ(specs[layout.phaseBias(i, j)].name, "phi" + id(i) + "_" + id(j));
+                        used.insert(layout.phaseBias(i, j));
+                    }
+                }
+            }
+            EXPECT_EQ(used.size(), specs.size()) << cpgKindName(kind) << " m=" << m << ": every slot once";
+        }
+    }
+}
+
+// The thesis's flat order, by index, for three modules.
+TEST(ParameterLayout, IndicesOfThreeModules)
+{
+    const ParameterLayout nonlinear(CpgKind::Nonlinear, 3);
+    EXPECT_EQ(nonlinear.frequency(2), 6u);
+    EXPECT_EQ(nonlinear.amplitude(2), 7u);
+    EXPECT_EQ(nonlinear.phase(2), 8u);
+    EXPECT_EQ(nonlinear.weight(0, 1), 9u);
+    EXPECT_EQ(nonlinear.weight(1, 0), 11u);
+    EXPECT_EQ(nonlinear.weight(2, 1), 14u);
+    EXPECT_EQ(nonlinear.phaseBias(0, 1), 15u);
+    EXPECT_EQ(nonlinear.phaseBias(2, 1), 20u);
+    EXPECT_EQ(nonlinear.size(), 21u);
+    EXPECT_EQ(ParameterLayout(CpgKind::FbNonlinear, 3).size(), 15u);
+    EXPECT_FALSE(ParameterLayout(CpgKind::FbNonlinear, 3).hasPhaseBiases());
+    EXPECT_EQ(ParameterLayout(CpgKind::Sine, 3).size(), 9u);
+    EXPECT_EQ(ParameterLayout(CpgKind::Sine, 0).size(), 0u);
 }
 
 // ---------------------------------------------------------------- makeCpg

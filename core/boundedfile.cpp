@@ -110,6 +110,22 @@ Result<QByteArray> readBoundedFile(const QString &path, const FileKind &kind)
     return readBounded(QFile::encodeName(path), path.toStdString(), kind);
 }
 
+Result<void> checkBoundedFile(const QString &path, const FileKind &kind)
+{
+    struct stat info = {};
+    if (::stat(QFile::encodeName(path).constData(), &info) != 0) {
+        const int error = errno;
+        return Error{path.toStdString(), 0, 0,
+                     error == ENOENT ? std::string("cannot open: no such file") : "cannot open: " + reason(error)};
+    }
+    if (S_ISDIR(info.st_mode))
+        return Error{path.toStdString(), 0, 0, std::string("cannot open: is a directory, expected ") + kind.expected};
+    if (S_ISREG(info.st_mode) && info.st_size > kind.limit)
+        return Error{path.toStdString(), 0, 0,
+                     "file is larger than the " + fileLimitText(kind.limit) + " limit for " + kind.plural};
+    return success();
+}
+
 Result<QByteArray> readBoundedFile(const std::string &path, const FileKind &kind)
 {
     return readBoundedFile(QString::fromStdString(path), kind);

@@ -50,6 +50,12 @@ inline constexpr FileKind kHistory{"a history file (.csv)", "history files", 256
 Result<QByteArray> readBoundedFile(const QString &path, const FileKind &kind);
 Result<QByteArray> readBoundedFile(const std::string &path, const FileKind &kind);
 
+// What readBoundedFile would refuse before reading a byte (a missing path,
+// a directory, a regular file over the limit), with the same messages,
+// without opening the file: a FIFO named here is still unread for the
+// reader that comes after.
+Result<void> checkBoundedFile(const QString &path, const FileKind &kind);
+
 // "1024 KiB", "16 MiB": a limit as the messages name it.
 std::string fileLimitText(std::int64_t bytes);
 

@@ -35,7 +35,7 @@ public:
     // A value of a type that converts to T (a derived class, a string literal for std::string, ...).
     template <typename U>
         requires(std::is_constructible_v<T, U &&> && !std::is_same_v<std::decay_t<U>, T>
-                 && !std::is_same_v<std::decay_t<U>, E> && !std::is_constructible_v<E, U &&>)
+                 && !std::is_same_v<std::decay_t<U>, E> && !std::is_convertible_v<U &&, E>)
     Result(U &&value) : m_state(std::in_place_index<0>, std::forward<U>(value))
     {
     }

@@ -6,6 +6,7 @@ if(LOCO_FUZZ)
 endif()
 
 include(GoogleTest)
+add_subdirectory(core)
 add_subdirectory(organism)
 add_subdirectory(cli)
 add_subdirectory(widgets)

@@ -4,11 +4,15 @@
 #include "performanceprobe.h"
 #include "studioapplication.h"
 
+#include "boundedfile.h"
+
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QTimer>
 #include <QSettings>
+
+#include <cstdio>
 
 int main(int argc, char **argv)
 {
@@ -35,8 +39,23 @@ int main(int argc, char **argv)
     parser.addOption(measure);
     parser.process(app);
 
-    loco::MainWindow window(settings, languages);
     const QStringList files = parser.positionalArguments();
+    if (!files.isEmpty()) {
+        // A file named here that cannot be read at all (missing, a folder,
+        // over the size limit) is refused as the command-line tools refuse
+        // it, before any window; one that reads but is not valid opens with
+        // the studio's questions (a draft, say).
+        const QString &file = files.front();
+        const loco::FileKind &kind = file.endsWith(QLatin1String(".locoproj"), Qt::CaseInsensitive) ? loco::files::kProject
+                                     : file.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)   ? loco::files::kGait
+                                                                                                      : loco::files::kRobot;
+        if (const auto readable = loco::checkBoundedFile(file, kind); !readable) {
+            std::fprintf(stderr, "%s\n", readable.error().toString().c_str());
+            return 2;
+        }
+    }
+
+    loco::MainWindow window(settings, languages);
     if (parser.isSet(measure)) {
         const double seconds = parser.value(measure).toDouble();
         if (!(seconds > 0) || files.isEmpty() || !window.openFile(files.front()))

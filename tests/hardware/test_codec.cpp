@@ -2,12 +2,16 @@
 // exactly, and damaged or hostile bytes never come back as a frame.
 #include "hardware/crc32.h"
 #include "hardware/framedecoder.h"
+#include "hardware/linkguard.h"
 #include "hardware/linkkey.h"
 #include "hardware/messages.h"
+#include "hardware/messagetraits.h"
 
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <iterator>
+#include <set>
 #include <string>
 
 using namespace loco;
@@ -263,4 +267,38 @@ TEST(Messages, Sha256Hex)
     EXPECT_EQ(hex.substr(0, 2), "ab");
     EXPECT_EQ(sha256FromHex(hex), d);
     EXPECT_FALSE(sha256FromHex("xyz"));
+}
+
+// The one table of message traits (messagetraits.h): every code this
+// version knows is in it once, under its protocol name, and what it says
+// fits the protocol's rules.
+TEST(MessageTraits, OneEntryPerKnownTypeWithTheProtocolsRules)
+{
+    std::set<std::string> names;
+    int known = 0;
+    for (int code = 0; code < 256; ++code) {
+        const MessageTraits *t = messageTraits(static_cast<std::uint8_t>(code));
+        EXPECT_EQ(isKnownMessageType(static_cast<std::uint8_t>(code)), t != nullptr) << code;
+        if (!t) {
+            EXPECT_STREQ(messageTypeName(static_cast<MessageType>(code)), "unknown");
+            continue;
+        }
+        ++known;
+        EXPECT_EQ(static_cast<int>(t->type), code);
+        EXPECT_STREQ(messageTypeName(t->type), t->name);
+        EXPECT_TRUE(names.insert(t->name).second) << t->name;
+        EXPECT_EQ(LinkGuard::needsSignature(t->type), t->signedWhenPaired) << t->name;
+        if (t->sender == MessageSender::Robot) { // what the robot sends needs no studio's say
+            EXPECT_FALSE(t->signedWhenPaired || t->request || t->controllerOnly) << t->name;
+        }
+        if (t->controllerOnly) { // only a paired client can be the controller
+            EXPECT_TRUE(t->signedWhenPaired) << t->name;
+        }
+    }
+    EXPECT_EQ(known, static_cast<int>(std::size(kMessageTraits)));
+    EXPECT_EQ(known, 16);
+    // Anyone can always stop the robot and see it.
+    for (MessageType open : {MessageType::EmergencyStop, MessageType::HelloRequest, MessageType::TelemetryRequest})
+        EXPECT_FALSE(LinkGuard::needsSignature(open)) << messageTypeName(open);
+    EXPECT_STREQ(messageTypeName(MessageType::UploadChunk), "upload-chunk");
 }

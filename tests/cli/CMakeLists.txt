@@ -18,3 +18,18 @@ gtest_discover_tests(test_cli_optimize
 gtest_discover_tests(test_cli_headless
   TEST_PREFIX "cli."
   PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS cli TIMEOUT 300)
+
+# Every option that reads a file, through loco, loco-robotd and locostudio
+# (FIFOs, folders, files over the limit, missing files).
+add_executable(test_cli_files test_cli_files.cpp ../support/fifowriter.h ../hardware/robotdrunner.h)
+target_link_libraries(test_cli_files PRIVATE loco_core Qt6::Network GTest::gtest_main)
+target_compile_definitions(test_cli_files PRIVATE
+  LOCO_BIN="$<TARGET_FILE:loco>"
+  LOCO_ROBOTD="$<TARGET_FILE:loco-robotd>"
+  LOCOSTUDIO="$<TARGET_FILE:locostudio>"
+  LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_files loco loco-robotd locostudio)
+gtest_discover_tests(test_cli_files
+  TEST_PREFIX "cli.files."
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8;QT_QPA_PLATFORM=offscreen" LABELS cli TIMEOUT 600)

@@ -11,6 +11,7 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <pthread.h>
 #include <thread>
 
 #include <fcntl.h>
@@ -29,7 +30,6 @@ public:
                std::chrono::milliseconds deadline = std::chrono::seconds(60))
         : m_path(path.toLocal8Bit())
     {
-        std::signal(SIGPIPE, SIG_IGN); // a reader that stops early ends the write with EPIPE
         m_made = ::mkfifo(m_path.constData(), 0600) == 0;
         if (m_made)
             m_thread = std::thread([this, content = std::move(content), endless, deadline] { feed(content, endless, deadline); });
@@ -52,6 +52,13 @@ public:
 private:
     void feed(const QByteArray &content, bool endless, std::chrono::milliseconds deadline)
     {
+        // A reader that stops early ends the write with EPIPE: SIGPIPE is
+        // blocked in this thread only, so neither the test nor the programs
+        // it starts change how they handle it.
+        sigset_t pipe;
+        sigemptyset(&pipe);
+        sigaddset(&pipe, SIGPIPE);
+        pthread_sigmask(SIG_BLOCK, &pipe, nullptr);
         const auto end = std::chrono::steady_clock::now() + deadline;
         int fd = -1;
         // Non-blocking open fails with ENXIO until a reader has the FIFO open.

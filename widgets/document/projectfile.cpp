@@ -31,13 +31,21 @@ QJsonObject runToJson(const RunRecord &run)
     QJsonArray history;
     for (const ProgressRecord &r : run.history)
         history.append(r.toJson());
-    return {{QStringLiteral("name"), run.name}, {QStringLiteral("settings"), run.settings},
-            {QStringLiteral("history"), history}};
+    QJsonObject out{{QStringLiteral("name"), run.name}, {QStringLiteral("settings"), run.settings},
+                    {QStringLiteral("history"), history}};
+    if (run.objective.recorded)
+        out.insert(QStringLiteral("objective"), run.objective.toJson());
+    return out;
 }
 
 } // namespace
 
 QByteArray ProjectFile::toJson(const StudioDocument &document)
+{
+    return QJsonDocument(toObject(document)).toJson(QJsonDocument::Indented);
+}
+
+QJsonObject ProjectFile::toObject(const StudioDocument &document)
 {
     QJsonArray cells;
     for (const auto &[cell, orientation] : document.cells())
@@ -60,10 +68,10 @@ QByteArray ProjectFile::toJson(const StudioDocument &document)
         {QStringLiteral("failures"), QString::fromStdString(document.failures().toString())},
         {QStringLiteral("gaits"), gaits},
         {QStringLiteral("current_gait"), document.currentGait()},
-        {QStringLiteral("optimizer_settings"), document.optimizerSettings()},
+        {QStringLiteral("optimizer_settings"), document.settings().toJson()},
         {QStringLiteral("runs"), runs},
     };
-    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+    return root;
 }
 
 std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString &fileName, StudioDocument &document)
@@ -110,26 +118,34 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
     const auto failures = FailureScenario::parse(root.value(QStringLiteral("failures")).toString().toStdString(), 0);
     if (!failures)
         return fail("failures: " + failures.error().message);
+    QString settingsError;
+    const auto settings = OptimizerSettings::fromJson(root.value(QStringLiteral("optimizer_settings")).toObject(),
+                                                      &settingsError);
+    if (!settings)
+        return fail("optimizer_settings: " + settingsError.toStdString());
     std::vector<RunRecord> runs;
     for (const QJsonValue &v : root.value(QStringLiteral("runs")).toArray()) {
         const QJsonObject r = v.toObject();
         RunRecord run{r.value(QStringLiteral("name")).toString(), r.value(QStringLiteral("settings")).toString(), {}};
         for (const QJsonValue &h : r.value(QStringLiteral("history")).toArray())
             run.history.push_back(ProgressRecord::fromJson(h.toObject()));
+        // Older projects do not say what a run measured: its own axis, "not recorded".
+        run.objective = RunObjective::fromJson(r.value(QStringLiteral("objective")).toObject());
         runs.push_back(std::move(run));
     }
 
     // Everything read: only now change the document.
-    document.setFileName(fileName);
-    document.setGrid(cells, organism.value(QStringLiteral("name")).toString(),
-                     organism.value(QStringLiteral("description")).toString());
-    document.setFailures(*failures);
-    document.replaceGaits(std::move(gaits));
-    document.setCurrentGait(root.value(QStringLiteral("current_gait")).toInt(-1));
-    document.setOptimizerSettings(root.value(QStringLiteral("optimizer_settings")).toObject());
-    document.replaceRuns(std::move(runs));
-    document.undoStack()->clear();
-    document.undoStack()->setClean();
+    StudioDocument::Content content;
+    content.fileName = fileName;
+    content.cells = std::move(cells);
+    content.name = organism.value(QStringLiteral("name")).toString();
+    content.description = organism.value(QStringLiteral("description")).toString();
+    content.failures = *failures;
+    content.gaits = std::move(gaits);
+    content.currentGait = root.value(QStringLiteral("current_gait")).toInt(-1);
+    content.settings = *settings;
+    content.runs = std::move(runs);
+    document.replace(std::move(content));
     return std::nullopt;
 }
 
@@ -140,12 +156,53 @@ std::optional<Error> ProjectFile::save(const StudioDocument &document, const QSt
     return std::nullopt;
 }
 
+std::optional<Error> ProjectFile::readFile(const QString &path, QByteArray &bytes)
+{
+    Result<QByteArray> read = readBoundedFile(path, files::kProject);
+    if (!read)
+        return read.error();
+    bytes = std::move(*read);
+    return std::nullopt;
+}
+
 std::optional<Error> ProjectFile::load(const QString &path, StudioDocument &document)
 {
-    const Result<QByteArray> bytes = readBoundedFile(path, files::kProject);
-    if (!bytes)
-        return bytes.error();
-    return fromJson(*bytes, path, document);
+    QByteArray bytes;
+    if (auto error = readFile(path, bytes))
+        return error;
+    return fromJson(bytes, path, document);
+}
+
+std::optional<Error> ProjectFile::saveRecoveryCopy(const StudioDocument &document, const QString &copyPath,
+                                                   const QString &workFile)
+{
+    QJsonObject root = toObject(document);
+    root.insert(QLatin1String(kRecoveryOfKey), workFile);
+    if (auto written = writeFileAtomically(copyPath, QJsonDocument(root).toJson(QJsonDocument::Indented)); !written)
+        return written.error();
+    return std::nullopt;
+}
+
+std::optional<ProjectFile::RecoveryCopy> ProjectFile::readRecoveryCopy(const QString &copyPath, StudioDocument *document,
+                                                                       Error *error)
+{
+    QByteArray bytes;
+    if (auto why = readFile(copyPath, bytes)) {
+        if (error)
+            *error = *why;
+        return std::nullopt;
+    }
+    const QJsonObject root = QJsonDocument::fromJson(bytes).object();
+    RecoveryCopy copy{root.value(QStringLiteral("organism")).toObject().value(QStringLiteral("name")).toString(),
+                      root.value(QLatin1String(kRecoveryOfKey)).toString()};
+    if (document) {
+        if (auto why = fromJson(bytes, copyPath, *document)) {
+            if (error)
+                *error = *why;
+            return std::nullopt;
+        }
+    }
+    return copy;
 }
 
 } // namespace loco

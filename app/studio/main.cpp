@@ -1,4 +1,5 @@
 // locostudio: the LocoStudio desktop application.
+#include "boundedfile.h"
 #include "languageswitcher.h"
 #include "mainwindow.h"
 #include "organism/gridfile.h"
@@ -38,6 +39,14 @@ QString robotToMeasure(const QString &secondsText, const QStringList &files, dou
                      qPrintable(file));
         return QString();
     }
+    if (const auto readable = loco::checkBoundedFile(file, loco::files::kRobot); !readable) {
+        std::fprintf(stderr, "%s\n", readable.error().toString().c_str());
+        return QString();
+    }
+    // A regular file is parsed here too; a FIFO or pipe can be read only
+    // once, by the window that opens it.
+    if (!QFileInfo(file).isFile())
+        return file;
     const loco::GridParseResult robot = loco::loadGridFile(file.toStdString());
     if (!robot.ok()) {
         for (const loco::Error &e : robot.errors)
@@ -75,6 +84,20 @@ int main(int argc, char **argv)
     parser.process(app);
 
     const QStringList files = parser.positionalArguments();
+    if (!files.isEmpty()) {
+        // A file named here that cannot be read at all (missing, a folder,
+        // over the size limit) is refused as the command-line tools refuse
+        // it, before any window; one that reads but is not valid opens with
+        // the studio's questions (a draft, say).
+        const QString &file = files.front();
+        const loco::FileKind &kind = file.endsWith(QLatin1String(".locoproj"), Qt::CaseInsensitive) ? loco::files::kProject
+                                     : file.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)   ? loco::files::kGait
+                                                                                                      : loco::files::kRobot;
+        if (const auto readable = loco::checkBoundedFile(file, kind); !readable) {
+            std::fprintf(stderr, "%s\n", readable.error().toString().c_str());
+            return 2;
+        }
+    }
     double seconds = 0;
     const QString measured = parser.isSet(measure) ? robotToMeasure(parser.value(measure), files, seconds) : QString();
     if (parser.isSet(measure) && measured.isEmpty())

@@ -33,7 +33,7 @@ public:
     virtual void reset() = 0;
     // Advances by dt seconds. `measuredAngles` (m values, radians) are the
     // actual hinge angles, used only by the feedback CPG, which needs exactly
-    // m of them (std::invalid_argument otherwise) and holds them constant
+    // m of them (its contract, contract.h) and holds them constant
     // over the step; the other kinds ignore the span, so it may be empty.
     virtual void step(double dt, std::span<const double> measuredAngles) = 0;
     // Target angles for the current time, radians, m values.
@@ -41,7 +41,8 @@ public:
     virtual double time() const = 0;
 };
 
-// The flat parameter layout of a CPG kind for m modules, with bounds.
+// The flat parameter layout of a CPG kind for m modules (ParameterLayout,
+// parameterlayout.h, says where each value sits), with names and bounds.
 // Module ids in names are 1-based; "i_j" entries exist only for j != i and
 // run row-major (w1_2, w1_3, ..., w2_1, w2_3, ...).
 //   sine (3m):            f1 A1 phi1  f2 A2 phi2 ...  (module-major)

@@ -1,7 +1,7 @@
 #pragma once
 
 #include "cpg/cpgkind.h"
-#include "error.h"
+#include "result.h"
 #include "fitness/task.h"
 #include "organism/organism.h"
 #include "sim/failurescenario.h"
@@ -75,10 +75,11 @@ std::optional<long long> trueEvaluationsOf(const Gait &gait);
 
 std::string gaitToJson(const Gait &gait);
 // Errors carry `fileName` and, for malformed JSON, the line and column.
-std::optional<Gait> gaitFromJson(std::string_view json, const std::string &fileName, Error &error);
+Result<Gait> gaitFromJson(std::string_view json, const std::string &fileName);
 
-std::optional<Gait> loadGaitFile(const std::string &path, Error &error);
-std::optional<Error> saveGaitFile(const Gait &gait, const std::string &path); // atomic
+// Reads with readBoundedFile (files::kGait) and parses.
+Result<Gait> loadGaitFile(const std::string &path);
+Result<void> saveGaitFile(const Gait &gait, const std::string &path); // atomic
 
 // The one rule for "this gait fits this organism", used by the CLI, the
 // robot and every view of the studio: the gait names the organism's content
@@ -90,6 +91,6 @@ std::optional<Error> saveGaitFile(const Gait &gait, const std::string &path); //
 bool gaitFitsOrganism(const Gait &gait, const Organism &organism);
 
 // Refuses a gait that does not fit (gaitFitsOrganism), naming both robots.
-std::optional<Error> checkGaitMatches(const Gait &gait, const Organism &organism, const std::string &gaitFile);
+Result<void> checkGaitMatches(const Gait &gait, const Organism &organism, const std::string &gaitFile);
 
 } // namespace loco

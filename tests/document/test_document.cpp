@@ -69,8 +69,8 @@ std::vector<OptimizerSettings> unusualSettings()
     r.structuredStarts = false;
     r.failures = "random:2:5";
     r.aggregate = FailureTraining::Aggregate::Min;
-    r.scenarios = std::vector<FailureScenario>{*FailureScenario::parse("1:stuck=0.25", 5, error),
-                                               *FailureScenario::parse("2:limp,4:weak=0.5", 5, error)};
+    r.scenarios = std::vector<FailureScenario>{*FailureScenario::parse("1:stuck=0.25", 5),
+                                               *FailureScenario::parse("2:limp,4:weak=0.5", 5)};
     r.scenarioSource = "scenarios.txt";
     ga.repeats = 7;
     ga.checkpointPath = QStringLiteral("/somewhere/run one.ckpt");
@@ -148,8 +148,8 @@ private Q_SLOTS:
         QTemporaryDir dir;
         int n = 0;
         for (const OptimizerSettings &settings : unusualSettings()) {
-            const auto invalid = settings.request.validate();
-            QVERIFY2(!invalid, invalid ? qPrintable(invalid->text()) : "");
+            const auto valid = settings.request.validate();
+            QVERIFY2(valid, valid ? "" : qPrintable(valid.error().text()));
             StudioDocument doc;
             doc.setOrganism(robot("snake5"));
             doc.setSettings(settings);

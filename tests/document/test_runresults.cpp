@@ -34,10 +34,9 @@ RunObjective objectiveOf(const Organism &organism, const std::string &failures,
     OptimizationRequest r;
     r.failures = failures;
     r.aggregate = aggregate;
-    RequestError error;
-    const auto problem = r.problem(organism, &error);
+    const auto problem = r.problem(organism);
     if (!problem)
-        qFatal("%s", qPrintable(error.text()));
+        qFatal("%s", qPrintable(problem.error().text()));
     return RunObjective::of(*problem);
 }
 

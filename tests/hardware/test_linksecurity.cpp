@@ -140,10 +140,9 @@ private:
 
 LinkKey keyOf(const Robotd &robotd)
 {
-    QString error;
-    const auto key = LinkKey::load(robotd.keyFile(), error);
-    EXPECT_TRUE(key) << error.toStdString();
-    return key.value_or(LinkKey::generate());
+    const auto key = LinkKey::load(robotd.keyFile());
+    EXPECT_TRUE(key) << key.error().toString();
+    return key.valueOr(LinkKey::generate());
 }
 
 // loco with arguments, calling `meanwhile` every 100 ms until it ends: a

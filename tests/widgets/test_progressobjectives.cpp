@@ -164,7 +164,7 @@ private Q_SLOTS:
         Evaluator evaluator(2);
         QVERIFY(run.run(evaluator, RunBudget{1, 0}, {}));
         const QString ckpt = m_dir.filePath(QStringLiteral("trained.ckpt"));
-        QVERIFY(!saveCheckpointFile(run.checkpoint(), ckpt.toStdString()));
+        QVERIFY(saveCheckpointFile(run.checkpoint(), ckpt.toStdString()));
         const QString csv = m_dir.filePath(QStringLiteral("history.csv"));
         {
             std::ofstream out(csv.toStdString());

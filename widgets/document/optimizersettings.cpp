@@ -44,10 +44,9 @@ std::optional<OptimizerSettings> OptimizerSettings::fromJson(const QJsonObject &
     OptimizerSettings s;
     if (object.isEmpty())
         return s; // a project that never kept settings: the studio's defaults
-    RequestError requestError;
-    const auto request = OptimizationRequest::fromJson(object, &requestError);
+    const auto request = OptimizationRequest::fromJson(object);
     if (!request)
-        return fail(requestError.text());
+        return fail(request.error().text());
     s.request = *request;
     const QJsonValue repeats = object.value(kRepeatsKey);
     if (!repeats.isUndefined()) {

@@ -2,8 +2,8 @@
 
 #include "studiodocument.h"
 #include "atomicfile.h"
+#include "boundedfile.h"
 
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -11,8 +11,6 @@
 namespace loco {
 
 namespace {
-
-constexpr qint64 kMaxProjectBytes = 64 * 1024 * 1024;
 
 std::pair<int, int> lineColumn(const QByteArray &text, qsizetype offset)
 {
@@ -127,25 +125,24 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
     // A gait entry and its results; false (with the error set) when either is bad.
     auto readGait = [&](const QJsonObject &entry, const std::string &what, std::optional<Gait> &gait,
                         std::optional<Error> &error) {
-        Error gaitError;
         const QByteArray gaitJson = QJsonDocument(entry.value(QStringLiteral("gait")).toObject()).toJson();
-        gait = gaitFromJson(std::string_view(gaitJson.constData(), static_cast<std::size_t>(gaitJson.size())), file,
-                            gaitError);
-        if (!gait) {
-            error = fail(what + ": " + gaitError.message);
+        auto read = gaitFromJson(std::string_view(gaitJson.constData(), static_cast<std::size_t>(gaitJson.size())), file);
+        if (!read) {
+            error = fail(what + ": " + read.error().message);
             return false;
         }
+        gait = std::move(*read);
         if (!entry.contains(QStringLiteral("results")))
             return true;
         QString resultsError;
-        const auto read = gaitResultsFromJson(entry.value(QStringLiteral("results")).toObject(), gait->moduleCount,
-                                              &resultsError);
-        if (!read) {
+        const auto gaitResults = gaitResultsFromJson(entry.value(QStringLiteral("results")).toObject(),
+                                                     gait->moduleCount, &resultsError);
+        if (!gaitResults) {
             error = fail(what + ": " + resultsError.toStdString());
             return false;
         }
-        if (!read->isEmpty())
-            results[gaitKey(*gait)] = *read;
+        if (!gaitResults->isEmpty())
+            results[gaitKey(*gait)] = *gaitResults;
         return true;
     };
     for (const QJsonValue &v : root.value(QStringLiteral("gaits")).toArray()) {
@@ -162,11 +159,9 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
         if (!readGait(root.value(QStringLiteral("built_in_wave")).toObject(), "built_in_wave", wave, error))
             return error;
     }
-    Error scenarioError;
-    const auto failures = FailureScenario::parse(root.value(QStringLiteral("failures")).toString().toStdString(), 0,
-                                                 scenarioError);
+    const auto failures = FailureScenario::parse(root.value(QStringLiteral("failures")).toString().toStdString(), 0);
     if (!failures)
-        return fail("failures: " + scenarioError.message);
+        return fail("failures: " + failures.error().message);
     QString settingsError;
     const auto settings = OptimizerSettings::fromJson(root.value(QStringLiteral("optimizer_settings")).toObject(),
                                                       &settingsError);
@@ -201,19 +196,17 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
 
 std::optional<Error> ProjectFile::save(const StudioDocument &document, const QString &path)
 {
-    if (auto why = writeFileAtomically(path, toJson(document)))
-        return Error{path.toStdString(), 0, 0, *why};
+    if (auto written = writeFileAtomically(path, toJson(document)); !written)
+        return written.error();
     return std::nullopt;
 }
 
 std::optional<Error> ProjectFile::readFile(const QString &path, QByteArray &bytes)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly))
-        return Error{path.toStdString(), 0, 0, "cannot open: " + file.errorString().toStdString()};
-    bytes = file.read(kMaxProjectBytes + 1);
-    if (bytes.size() > kMaxProjectBytes)
-        return Error{path.toStdString(), 0, 0, "file is larger than the 64 MiB limit for projects"};
+    Result<QByteArray> read = readBoundedFile(path, files::kProject);
+    if (!read)
+        return read.error();
+    bytes = std::move(*read);
     return std::nullopt;
 }
 
@@ -230,8 +223,8 @@ std::optional<Error> ProjectFile::saveRecoveryCopy(const StudioDocument &documen
 {
     QJsonObject root = toObject(document);
     root.insert(QLatin1String(kRecoveryOfKey), workFile);
-    if (auto why = writeFileAtomically(copyPath, QJsonDocument(root).toJson(QJsonDocument::Indented)))
-        return Error{copyPath.toStdString(), 0, 0, *why};
+    if (auto written = writeFileAtomically(copyPath, QJsonDocument(root).toJson(QJsonDocument::Indented)); !written)
+        return written.error();
     return std::nullopt;
 }
 

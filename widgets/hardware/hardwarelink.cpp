@@ -43,10 +43,10 @@ void HardwarePanel::rememberUrl(const QString &url)
 void HardwarePanel::connectToRobot()
 {
     const QString text = m_url->currentText().trimmed();
-    QString error;
-    const auto url = LinkUrl::parse(text, error);
+    const auto url = LinkUrl::parse(text);
     if (!url) {
-        setStatus([error] { return tr("Not a robot link: %1").arg(error); }, Tone::Error);
+        setStatus([error = QString::fromStdString(url.error().toString())] { return tr("Not a robot link: %1").arg(error); },
+                  Tone::Error);
         return;
     }
     if (m_wanted) {

@@ -349,14 +349,15 @@ void HardwarePanel::emergencyStop()
 void HardwarePanel::onAcked(MessageType type)
 {
     if (type == MessageType::AuthCheck && m_pairing) {
-        QString error;
         const std::string robot = m_client->hello().robotId;
-        if (PairingStore().setKey(robot, *m_pairing, error))
+        if (const auto stored = PairingStore().setKey(robot, *m_pairing))
             setStatus([id = QString::fromStdString(robot)] {
                 return tr("Paired with %1: commands to it are signed from now on.").arg(id);
             }, Tone::Good);
         else
-            setStatus([error] { return tr("Paired for this link, but the pairing could not be stored: %1").arg(error); },
+            setStatus([error = QString::fromStdString(stored.error().toString())] {
+                return tr("Paired for this link, but the pairing could not be stored: %1").arg(error);
+            },
                       Tone::Error);
         m_pairing.reset();
     } else if (type == MessageType::Start) {

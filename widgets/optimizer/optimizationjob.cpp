@@ -17,10 +17,9 @@ OptimizationJob::OptimizationJob(const Organism &organism, const OptimizationReq
     qRegisterMetaType<ProgressRecord>();
     qRegisterMetaType<Gait>();
     qRegisterMetaType<State>();
-    RequestError error;
-    auto problem = settings.problem(organism, &error);
+    auto problem = settings.problem(organism);
     if (!problem) {
-        m_error = error.text();
+        m_error = problem.error().text();
         return;
     }
     try {
@@ -63,10 +62,9 @@ bool OptimizationJob::restoreCheckpoint(const QString &path, QString *error)
         return fail(m_error);
     if (m_state != State::Ready)
         return fail(tr("The optimization has already started."));
-    std::string message;
-    const auto saved = loadCheckpointFile(path.toStdString(), message);
+    const auto saved = loadCheckpointFile(path.toStdString());
     if (!saved)
-        return fail(QStringLiteral("%1: %2").arg(path, QString::fromStdString(message)));
+        return fail(QStringLiteral("%1: %2").arg(path, QString::fromStdString(saved.error().message)));
     QString why;
     if (!restoreState(*saved, &why))
         return fail(QStringLiteral("%1: %2").arg(path, why));
@@ -84,9 +82,8 @@ bool OptimizationJob::restoreState(const QJsonObject &state, QString *error)
         return fail(m_error);
     if (m_state != State::Ready)
         return fail(tr("The optimization has already started."));
-    std::string message;
-    if (!m_run->restore(state, message))
-        return fail(QString::fromStdString(message));
+    if (auto restored = m_run->restore(state); !restored)
+        return fail(QString::fromStdString(restored.error().message));
     m_history = m_run->history();
     if (m_run->iteration() > 0)
         m_best = loco::bestGait(*m_run);
@@ -194,8 +191,8 @@ void OptimizationJob::work()
         if (holdOrContinue()) {
             completed = m_run->run(evaluator, m_settings.budget(), [&](const ProgressRecord &record) {
                 if (!m_checkpointPath.isEmpty()) {
-                    if (auto e = saveCheckpointFile(m_run->checkpoint(), m_checkpointPath.toStdString())) {
-                        failure = QStringLiteral("%1: %2").arg(m_checkpointPath, QString::fromStdString(*e));
+                    if (auto saved = saveCheckpointFile(m_run->checkpoint(), m_checkpointPath.toStdString()); !saved) {
+                        failure = QStringLiteral("%1: %2").arg(m_checkpointPath, QString::fromStdString(saved.error().message));
                         return false;
                     }
                 }

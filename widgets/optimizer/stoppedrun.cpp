@@ -40,11 +40,13 @@ std::optional<OptimizationRequest> StoppedRun::continuation(const OptimizationRe
     }
     if (state.isEmpty())
         return next; // the repeat begins again
-    RequestError why;
-    const auto restored = OptimizationRequest::fromCheckpoint(state, next, &why);
-    if (!restored && error)
-        *error = why.text();
-    return restored;
+    auto restored = OptimizationRequest::fromCheckpoint(state, next);
+    if (!restored) {
+        if (error)
+            *error = restored.error().text();
+        return std::nullopt;
+    }
+    return std::move(*restored);
 }
 
 } // namespace loco

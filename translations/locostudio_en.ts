@@ -73,6 +73,30 @@
     </message>
 </context>
 <context>
+    <name>loco::GaitTableModel</name>
+    <message numerus="yes">
+        <source>Over the %n scenario(s) it was trained on (%1).</source>
+        <translation>
+            <numerusform>Over the %n scenario it was trained on (%1).</numerusform>
+            <numerusform>Over the %n scenarios it was trained on (%1).</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Over the %n scenario(s) of the failure map it was last evaluated on.</source>
+        <translation>
+            <numerusform>Over the %n scenario of the failure map it was last evaluated on.</numerusform>
+            <numerusform>Over the %n scenarios of the failure map it was last evaluated on.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Recorded fitness: %1, the %2 over its %n training scenario(s).</source>
+        <translation>
+            <numerusform>Recorded fitness: %1, the %2 over its %n training scenario.</numerusform>
+            <numerusform>Recorded fitness: %1, the %2 over its %n training scenarios.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>loco::HardwarePanel</name>
     <message numerus="yes">
         <source>Pushing “%1” (%n byte(s)) to %2…</source>

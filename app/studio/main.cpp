@@ -4,6 +4,8 @@
 #include "mainwindow.h"
 #include "organism/gridfile.h"
 #include "performanceprobe.h"
+#include "document/projectfile.h"
+#include "document/studiodocument.h"
 #include "studioapplication.h"
 
 #include <QApplication>
@@ -17,29 +19,32 @@
 
 namespace {
 
-// `--measure-performance S [FILE]`: the seconds and the robot, checked before
-// the window opens it, so that bad input is a message on stderr and exit
-// status 2 rather than a dialog nobody answers. Without FILE the probe
-// measures the robot the studio opens by default (snake5). Empty when the
-// input is bad.
+// `--measure-performance S [FILE]`: the seconds and the robot or project,
+// checked before the window opens it, so that bad input is a message on
+// stderr and exit status 2 rather than a dialog nobody answers. Without FILE
+// the probe measures the robot the studio opens by default (snake5); with a
+// project, what that project plays. Empty when the input is bad.
 QString robotToMeasure(const QString &secondsText, const QStringList &files, double &seconds)
 {
     bool ok = false;
     seconds = secondsText.toDouble(&ok);
     if (!ok || !(seconds > 0) || !std::isfinite(seconds)) {
         std::fprintf(stderr, "locostudio: --measure-performance needs a positive number of seconds, got '%s'\n"
-                             "usage: locostudio --measure-performance S [ROBOT.grid]\n",
+                             "usage: locostudio --measure-performance S [ROBOT.grid | PROJECT.locoproj]\n",
                      qPrintable(secondsText));
         return QString();
     }
     const QString file = files.isEmpty() ? loco::MainWindow::robotsDirectory() + QStringLiteral("/snake5.grid")
                                          : files.front();
-    if (!file.endsWith(QLatin1String(".grid"), Qt::CaseInsensitive)) {
-        std::fprintf(stderr, "locostudio: --measure-performance measures a robot file (.grid), not '%s'\n",
+    const bool project = file.endsWith(QLatin1String(".locoproj"), Qt::CaseInsensitive);
+    if (!project && !file.endsWith(QLatin1String(".grid"), Qt::CaseInsensitive)) {
+        std::fprintf(stderr,
+                     "locostudio: --measure-performance measures a robot (.grid) or a project (.locoproj), not '%s'\n",
                      qPrintable(file));
         return QString();
     }
-    if (const auto readable = loco::checkBoundedFile(file, loco::files::kRobot); !readable) {
+    if (const auto readable = loco::checkBoundedFile(file, project ? loco::files::kProject : loco::files::kRobot);
+        !readable) {
         std::fprintf(stderr, "%s\n", readable.error().toString().c_str());
         return QString();
     }
@@ -47,6 +52,14 @@ QString robotToMeasure(const QString &secondsText, const QStringList &files, dou
     // once, by the window that opens it.
     if (!QFileInfo(file).isFile())
         return file;
+    if (project) {
+        loco::StudioDocument scratch;
+        if (const auto error = loco::ProjectFile::load(file, scratch)) {
+            std::fprintf(stderr, "%s\n", error->toString().c_str());
+            return QString();
+        }
+        return file;
+    }
     const loco::GridParseResult robot = loco::loadGridFile(file.toStdString());
     if (!robot.ok()) {
         for (const loco::Error &e : robot.errors)

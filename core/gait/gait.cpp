@@ -233,12 +233,11 @@ Result<Gait> gaitFromJson(std::string_view json, const std::string &fileName)
             return fail("training.aggregate must be sum, mean or min");
         const QJsonArray scenarios = training.value(QStringLiteral("scenarios")).toArray();
         for (qsizetype i = 0; i < scenarios.size(); ++i) {
-            Error entryError;
-            const auto scenario = FailureScenario::parse(scenarios.at(i).toString().toStdString(), gait.moduleCount,
-                                                         entryError);
+            const auto scenario = FailureScenario::parse(scenarios.at(i).toString().toStdString(), gait.moduleCount);
             if (!scenarios.at(i).isString() || !scenario)
                 return fail("training.scenarios[" + std::to_string(i) + "]: "
-                            + (scenarios.at(i).isString() ? entryError.message : std::string("expected a scenario string")));
+                            + (scenarios.at(i).isString() ? scenario.error().message
+                                                          : std::string("expected a scenario string")));
             record.scenarios.push_back(*scenario);
         }
         if (record.scenarios.empty())

@@ -42,7 +42,6 @@ void edit(StudioDocument &doc, const QString &field, const std::function<void(Op
 // each has its own coefficients).
 std::vector<OptimizerSettings> unusualSettings()
 {
-    Error error;
     OptimizerSettings ga;
     OptimizationRequest &r = ga.request;
     r.kind = CpgKind::FbNonlinear;
@@ -235,11 +234,10 @@ private Q_SLOTS:
         StudioDocument doc;
         const Organism snake3 = robot("snake3");
         doc.setOrganism(snake3);
-        Error error;
-        doc.setFailures(*FailureScenario::parse("3:limp", 3, error));
+        doc.setFailures(*FailureScenario::parse("3:limp", 3));
         OptimizerSettings settings = doc.settings();
         settings.request.scenarios = std::vector<FailureScenario>{FailureScenario(),
-                                                                  *FailureScenario::parse("1:stuck,3:limp", 3, error)};
+                                                                  *FailureScenario::parse("1:stuck,3:limp", 3)};
         doc.setSettings(settings);
         doc.setCurrentGait(doc.addGait({QStringLiteral("snake3 wave"), travellingWaveGait(snake3)}));
         QVERIFY(doc.gaitFits(0));

@@ -92,8 +92,7 @@ private Q_SLOTS:
         const QByteArray key = gaitKey(gait);
         QVERIFY(!doc.results(key));
         doc.setHealthyRun(key, {0.4125, -0.01, 0.125, 3.9, false});
-        Error error;
-        const std::vector<FailureScenario> scenarios{FailureScenario(), *FailureScenario::parse("2:stuck=0", 5, error)};
+        const std::vector<FailureScenario> scenarios{FailureScenario(), *FailureScenario::parse("2:stuck=0", 5)};
         doc.setScenarioFitness(key, {ScenarioFitness::Source::FailureMap, scenarios, {3.9, 1.0000000000000002}});
         QVERIFY(doc.undoStack()->isClean()); // a cache, not an edit
         QCOMPARE(doc.results(key)->tool, resultsTool());

@@ -1,5 +1,5 @@
 # Gait files: JSON round trip, located errors, the robot check.
 add_executable(test_gait test_gait.cpp ../support/simtestsupport.h)
-target_link_libraries(test_gait PRIVATE loco_core GTest::gtest_main)
+target_link_libraries(test_gait PRIVATE loco_core GTest::gtest_main GTest::gmock)
 target_compile_definitions(test_gait PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_gait TEST_PREFIX "gait." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

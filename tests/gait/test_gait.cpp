@@ -5,6 +5,8 @@
 #include "cpg/cpg.h"
 #include "gait/gait.h"
 
+#include <gmock/gmock.h>
+
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTemporaryDir>
@@ -36,7 +38,7 @@ Gait sampleGait()
     TrainingRecord training;
     training.failures = "all:1";
     training.aggregate = "mean";
-    training.scenarios = {FailureScenario(), *FailureScenario::parse("2:stuck=0", 5, error)};
+    training.scenarios = {FailureScenario(), *FailureScenario::parse("2:stuck=0", 5)};
     gait.training = training;
     return gait;
 }
@@ -76,9 +78,8 @@ TEST(GaitFile, TrainingAndBudgetAreOptionalAndChecked)
     const std::string json = gaitToJson(healthy);
     EXPECT_EQ(json.find("\"training\""), std::string::npos);
     EXPECT_EQ(json.find("true_evaluations"), std::string::npos);
-    Error error;
-    const auto back = gaitFromJson(json, "g.json", error);
-    ASSERT_TRUE(back) << error.toString();
+    const auto back = gaitFromJson(json, "g.json");
+    ASSERT_TRUE(back) << back.error().toString();
     EXPECT_FALSE(back->training);
     EXPECT_FALSE(back->provenance.trueEvaluations);
 
@@ -86,13 +87,15 @@ TEST(GaitFile, TrainingAndBudgetAreOptionalAndChecked)
         text.replace(text.find(from), from.size(), to);
         return text;
     };
+    // Why a gait file is refused ("" when it is read).
+    auto refusal = [](const std::string &json) {
+        const auto read = gaitFromJson(json, "g.json");
+        return read ? std::string() : read.error().message;
+    };
     const std::string trained = gaitToJson(sampleGait());
-    EXPECT_FALSE(gaitFromJson(edited(trained, "\"2:stuck=0\"", "\"9:stuck=0\""), "g.json", error));
-    EXPECT_NE(error.message.find("training.scenarios[1]"), std::string::npos) << error.message;
-    EXPECT_FALSE(gaitFromJson(edited(trained, "\"mean\"", "\"median\""), "g.json", error));
-    EXPECT_NE(error.message.find("training.aggregate"), std::string::npos) << error.message;
-    EXPECT_FALSE(gaitFromJson(edited(trained, "\"true_evaluations\": 1234567", "\"true_evaluations\": -3"), "g.json", error));
-    EXPECT_NE(error.message.find("provenance.true_evaluations"), std::string::npos) << error.message;
+    EXPECT_THAT(refusal(edited(trained, "\"2:stuck=0\"", "\"9:stuck=0\"")), testing::HasSubstr("training.scenarios[1]"));
+    EXPECT_THAT(refusal(edited(trained, "\"mean\"", "\"median\"")), testing::HasSubstr("training.aggregate"));
+    EXPECT_THAT(refusal(edited(trained, "\"true_evaluations\": 1234567", "\"true_evaluations\": -3")), testing::HasSubstr("provenance.true_evaluations"));
 }
 
 TEST(GaitFile, TrueEvaluationsOfOlderGaitsComeFromTheirSettingsText)
@@ -154,9 +157,9 @@ TEST(GaitFile, RefusesMoreModulesThanARobotCanHave)
     QJsonObject cpg = o.value(QStringLiteral("cpg")).toObject();
     cpg.insert(QStringLiteral("kind"), QStringLiteral("fb-nonlinear"));
     o.insert(QStringLiteral("cpg"), cpg);
-    Error error;
-    EXPECT_FALSE(gaitFromJson(QJsonDocument(o).toJson().toStdString(), "g.json", error));
-    EXPECT_EQ(error.message, "\"organism\".\"modules\" is 2000000000; a robot has at most 64 modules");
+    const auto refused = gaitFromJson(QJsonDocument(o).toJson().toStdString(), "g.json");
+    ASSERT_FALSE(refused);
+    EXPECT_EQ(refused.error().message, "\"organism\".\"modules\" is 2000000000; a robot has at most 64 modules");
 }
 
 TEST(GaitFile, SaveAndLoad)

@@ -79,10 +79,9 @@ TEST(OptimizationRun, BestGaitRecordsItsTrainingScenariosAndBudget)
     OptimizationRun random(quickProblem("snake3", mode("random:1:2", 3)), "pso", 1);
     random.step(evaluator);
     EXPECT_EQ(bestGait(random).training->scenarios, stuckCombinations(3, 1));
-    Error error;
     FailureTraining listed;
     listed.mode = FailureTraining::Mode::Scenarios;
-    listed.scenarios = {FailureScenario(), *FailureScenario::parse("2:limp", 3, error)};
+    listed.scenarios = {FailureScenario(), *FailureScenario::parse("2:limp", 3)};
     listed.scenarioFile = "studio";
     OptimizationRun fromList(quickProblem("snake3", listed), "pso", 1);
     fromList.step(evaluator);

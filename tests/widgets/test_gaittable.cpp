@@ -47,8 +47,7 @@ Gait trainedGait(const Organism &snake3)
 {
     EvaluationSettings settings;
     settings.duration = 2.0;
-    Error error;
-    FailureTraining training = *FailureTraining::parse("all:1", 3, error);
+    FailureTraining training = *FailureTraining::parse("all:1", 3);
     OptimizationRun run(LocomotionProblem(snake3, CpgKind::Sine, settings, SimConfig(), training), "pso", 1);
     Evaluator evaluator(2);
     run.step(evaluator);

@@ -222,8 +222,7 @@ private Q_SLOTS:
         };
         for (const bool stale : {false, true}) {
             if (stale) {
-                QString error;
-                QVERIFY(PairingStore().setKey("watched", LinkKey::generate(), error)); // not the robot's key
+                QVERIFY(PairingStore().setKey("watched", LinkKey::generate()).ok()); // not the robot's key
             }
             Fixture f;
             f.connectTo(robotd.url());

@@ -721,8 +721,7 @@ private Q_SLOTS:
         QVERIFY2(readAll(cPath).contains("#define LOCO_GAIT_DT 0.005 "), readAll(cPath).left(2000).constData());
         const QString gaitPath = m_dir.filePath(QStringLiteral("wave-dt.json"));
         QVERIFY(window.exports()->exportGait(gaitPath).isEmpty());
-        Error error;
-        const auto gait = loadGaitFile(gaitPath.toStdString(), error);
+        const auto gait = loadGaitFile(gaitPath.toStdString());
         QVERIFY(gait);
         QCOMPARE(gait->config.dt, 0.005);
         QCOMPARE(gait->config.gain, 7.5);

@@ -100,7 +100,16 @@ private Q_SLOTS:
         const Run notARobot = studio({QStringLiteral("--measure-performance"), QStringLiteral("1"), QStringLiteral("README.md")},
                                      m_home);
         QCOMPARE(notARobot.exitCode, 2);
-        QVERIFY2(notARobot.err.contains("measures a robot file (.grid)"), notARobot.err.constData());
+        QVERIFY2(notARobot.err.contains("measures a robot (.grid) or a project (.locoproj)"), notARobot.err.constData());
+        // A broken project is refused the same way, naming its file.
+        const QString projectPath = m_home.filePath(QStringLiteral("broken.locoproj"));
+        QFile project(projectPath);
+        QVERIFY(project.open(QIODevice::WriteOnly));
+        project.write("{\"format\": \"locostudio-project\",\n \"version\": ");
+        project.close();
+        const Run brokenProject = studio({QStringLiteral("--measure-performance"), QStringLiteral("1"), projectPath}, m_home);
+        QCOMPARE(brokenProject.exitCode, 2);
+        QVERIFY2(brokenProject.err.startsWith(projectPath.toUtf8() + ':'), brokenProject.err.constData());
     }
 
 private:

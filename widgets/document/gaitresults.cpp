@@ -119,18 +119,21 @@ std::optional<GaitResults> gaitResultsFromJson(const QJsonObject &object, int mo
         const QJsonArray list = s.value(QStringLiteral("fitness")).toArray();
         for (qsizetype i = 0; i < list.size(); ++i) {
             const QJsonArray entry = list.at(i).toArray();
-            Error scenarioError;
-            const auto scenario = entry.size() == 2 && entry.at(0).isString()
-                                      ? FailureScenario::parse(entry.at(0).toString().toStdString(), moduleCount,
-                                                               scenarioError)
-                                      : std::nullopt;
+            std::optional<FailureScenario> scenario;
+            std::string scenarioError;
+            if (entry.size() == 2 && entry.at(0).isString()) {
+                auto parsed = FailureScenario::parse(entry.at(0).toString().toStdString(), moduleCount);
+                if (parsed)
+                    scenario = std::move(*parsed);
+                else
+                    scenarioError = parsed.error().message;
+            }
             const QJsonValue value = entry.at(1);
             if (!scenario || !(value.isDouble() || value.isNull()))
                 return fail(QStringLiteral("results.scenarios.fitness[%1] must be [\"scenario\", fitness]%2")
                                 .arg(i)
-                                .arg(scenarioError.message.empty()
-                                         ? QString()
-                                         : QStringLiteral(": ") + QString::fromStdString(scenarioError.message)));
+                                .arg(scenarioError.empty() ? QString()
+                                                           : QStringLiteral(": ") + QString::fromStdString(scenarioError)));
             fitness.scenarios.push_back(*scenario);
             fitness.fitness.push_back(value.isNull() ? std::numeric_limits<double>::quiet_NaN() : value.toDouble());
         }

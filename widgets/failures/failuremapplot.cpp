@@ -23,26 +23,6 @@ constexpr int kLabelGap = 8;
 // change the sizes the next one sees; two settle every case seen).
 constexpr int kFitPasses = 3;
 
-// `text` broken at spaces into lines no longer than `length` pixels (a word
-// longer than that keeps a line of its own).
-QString wrapWords(const QString &text, const QFontMetrics &metrics, int length)
-{
-    QStringList lines;
-    QString line;
-    for (const QString &word : text.split(QLatin1Char(' '), Qt::SkipEmptyParts)) {
-        const QString longer = line.isEmpty() ? word : line + QLatin1Char(' ') + word;
-        if (!line.isEmpty() && metrics.horizontalAdvance(longer) > length) {
-            lines << line;
-            line = word;
-        } else {
-            line = longer;
-        }
-    }
-    if (!line.isEmpty())
-        lines << line;
-    return lines.join(QLatin1Char('\n'));
-}
-
 // Low fitness red, middling amber, high green: a bad cell stands out.
 QCPColorGradient fitnessGradient()
 {
@@ -86,7 +66,6 @@ int healthyScenario(const FailureMatrix &matrix)
 
 FailureMapPlot::FailureMapPlot(QWidget *parent) : QCustomPlot(parent)
 {
-    new AxisLabelWrapper(this); // a short dock breaks the long y label into lines
     m_scale = new QCPColorScale(this);
     m_scale->setType(QCPAxis::atRight);
     m_scale->setGradient(fitnessGradient());
@@ -228,7 +207,8 @@ bool FailureMapPlot::fitAxisTitles()
 {
     bool changed = false;
     auto fit = [&changed](QCPAxis *axis, const QString &title, int length) {
-        const QString wrapped = length > 0 ? wrapWords(title, QFontMetrics(axis->labelFont()), length) : title;
+        // Wrapped to the axis's own length (fitAxisTitles runs in the map's layout passes).
+        const QString wrapped = length > 0 ? AxisLabelWrapper::wrapped(axis, title, length) : title;
         if (wrapped != axis->label()) {
             axis->setLabel(wrapped);
             changed = true;

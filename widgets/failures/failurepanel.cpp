@@ -61,7 +61,9 @@ FailurePanel::FailurePanel(StudioDocument *document, QWidget *parent) : QWidget(
     m_table = new QTableWidget(0, 4, this);
     m_table->verticalHeader()->hide();
     m_table->setSelectionMode(QAbstractItemView::NoSelection);
-    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    // Columns as wide as their headers and contents (shared equally, the
+    // Czech "Robot reports" was cut in a narrow dock; the table scrolls).
+    m_table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     // Five modules' rows at least, on a short screen too (the dock scrolls).
     m_table->setMinimumHeight(m_table->horizontalHeader()->sizeHint().height()
                               + 5 * m_table->verticalHeader()->defaultSectionSize() + 2 * m_table->frameWidth());

@@ -29,7 +29,9 @@ GaitTable::GaitTable(StudioDocument *document, QWidget *parent)
     setSelectionMode(QAbstractItemView::SingleSelection);
     setEditTriggers(QAbstractItemView::EditKeyPressed | QAbstractItemView::DoubleClicked);
     verticalHeader()->hide();
-    horizontalHeader()->setStretchLastSection(true);
+    // Every column as wide as its header or cells. No stretched last
+    // column: without room to stretch, Qt gives it the default width and
+    // cuts its header ("Robot Δx (m)" at 1366×768).
     horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     // Unsorted until a header is clicked; a third click unsorts again.
     horizontalHeader()->setSortIndicatorClearable(true);
@@ -91,8 +93,8 @@ std::vector<int> GaitTable::rowsInViewOrder() const
 
 QString GaitTable::exportCsvTo(const QString &path) const
 {
-    if (const auto error = writeFileAtomically(path, gaitTableCsv(*m_model, rowsInViewOrder()).toUtf8()))
-        return tr("Could not write %1: %2").arg(path, QString::fromStdString(*error));
+    if (const auto written = writeFileAtomically(path, gaitTableCsv(*m_model, rowsInViewOrder()).toUtf8()); !written)
+        return tr("Could not write %1: %2").arg(path, QString::fromStdString(written.error().message));
     return {};
 }
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # LocoStudio set-up on Debian 12: installs what is missing, builds, then
 #   ./locostudio.sh [ROBOT.grid]   starts the studio (default robots/snake5.grid)
 #   ./locostudio.sh test           runs the whole test suite through ctest

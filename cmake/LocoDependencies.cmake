@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Every dependency comes from a Debian 12 package (see locostudio.sh); all are
 # found here, even those no code uses yet, so a fresh machine proves the set.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets PrintSupport Svg Network SerialPort Test LinguistTools)

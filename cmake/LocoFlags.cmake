@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # One INTERFACE target carries the language level and warning policy for all
 # project code; third-party headers are included as SYSTEM and stay quiet.
 add_library(loco_flags INTERFACE)

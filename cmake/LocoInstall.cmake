@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installing LocoStudio like real software (docs/packaging.md): the three
 # programs, the robot library, the experiment specs, the translations and
 # the docs in the GNUInstallDirs places; desktop entry, icons, MIME types,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 add_library(loco_core STATIC
   error.h error.cpp
   qtstring.h

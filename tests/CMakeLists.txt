@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # One executable per unit; ctest runs them all. LOCO_SOURCE_DIR lets tests
 # find robots/ and translations/ wherever the build tree is.
 if(LOCO_FUZZ)
@@ -22,3 +23,7 @@ add_subdirectory(hardware)
 add_subdirectory(export)
 add_subdirectory(experiment)
 add_subdirectory(install)
+
+# Every source file states its licence (tools/spdx-headers.sh adds the line).
+add_test(NAME licence.spdxHeaders COMMAND ${PROJECT_SOURCE_DIR}/tools/spdx-headers.sh --check ${PROJECT_SOURCE_DIR})
+set_tests_properties(licence.spdxHeaders PROPERTIES TIMEOUT 60)

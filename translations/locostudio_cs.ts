@@ -1871,6 +1871,10 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Redo</source>
         <translation>Znovu</translation>
     </message>
+    <message>
+        <source>&lt;p&gt;LocoStudio is free software: you may redistribute and modify it under the GNU General Public License, version 3 or (at your option) any later version (GPL-3.0-or-later; it links QCustomPlot, which is under that licence). It comes with no warranty. The licence text is in the file LICENSE; see &lt;a href=&quot;https://www.gnu.org/licenses/&quot;&gt;gnu.org/licenses&lt;/a&gt;.&lt;/p&gt;</source>
+        <translation>&lt;p&gt;LocoStudio je svobodný software: smíte jej šířit a upravovat podle GNU General Public License, verze 3 nebo (podle své volby) kterékoli pozdější (GPL-3.0-or-later; program používá knihovnu QCustomPlot, která je pod touto licencí). Je poskytován bez jakékoli záruky. Text licence je v souboru LICENSE; viz &lt;a href=&quot;https://www.gnu.org/licenses/&quot;&gt;gnu.org/licenses&lt;/a&gt;.&lt;/p&gt;</translation>
+    </message>
 </context>
 <context>
     <name>loco::MethodForm</name>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 add_subdirectory(document)
 add_library(loco_widgets STATIC
   modulepalette.h modulepalette.cpp

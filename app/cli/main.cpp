@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // loco: the LocoStudio command line. Each verb parses its own options.
 #include "exitcode.h"
 #include "benchcommand.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // loco-iconrender SVG SIZE PNG: the application icon at one hicolor size,
 // drawn by QtSvg at build time so the PNGs always match the SVG (not installed).
 #include <QGuiApplication>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # loco-robotd: the robot emulator (docs/protocol.md), the peer of every
 # hardware test.
 add_executable(loco-robotd

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // loco-robotd: a robot emulator speaking the LocoStudio robot protocol over
 // TCP or a serial line, running received gaits on the core simulator.
 #include "robotemulator.h"

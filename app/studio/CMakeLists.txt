@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The studio's window lives in a library so the GUI tests drive the same code.
 add_library(locostudio_ui STATIC
   mainwindow.h mainwindow.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // locostudio: the LocoStudio desktop application.
 #include "boundedfile.h"
 #include "languageswitcher.h"

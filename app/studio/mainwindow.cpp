@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "mainwindow.h"
 
 #include "editor/organismeditor.h"
@@ -620,16 +621,24 @@ void MainWindow::showUserGuide()
     m_guide->raise();
 }
 
+QString MainWindow::aboutText() const
+{
+    return tr("<h3>LocoStudio %1</h3>"
+              "<p>A studio for modular-robot locomotion: design robots of cube modules, "
+              "simulate them, optimize the central pattern generators that drive them, "
+              "and push the gaits to real robots.</p>"
+              "<p>The method follows the diploma thesis <i>Locomotion Generation for "
+              "Modular Robots</i> (CTU Prague, 2015).</p>")
+               .arg(QStringLiteral(LOCO_VERSION))
+           + tr("<p>LocoStudio is free software: you may redistribute and modify it under the GNU General Public "
+                "License, version 3 or (at your option) any later version (GPL-3.0-or-later; it links QCustomPlot, "
+                "which is under that licence). It comes with no warranty. The licence text is in the file LICENSE; "
+                "see <a href=\"https://www.gnu.org/licenses/\">gnu.org/licenses</a>.</p>");
+}
+
 void MainWindow::showAbout()
 {
-    QMessageBox::about(this, tr("About LocoStudio"),
-                       tr("<h3>LocoStudio %1</h3>"
-                          "<p>A studio for modular-robot locomotion: design robots of cube modules, "
-                          "simulate them, optimize the central pattern generators that drive them, "
-                          "and push the gaits to real robots.</p>"
-                          "<p>The method follows the diploma thesis <i>Locomotion Generation for "
-                          "Modular Robots</i> (CTU Prague, 2015).</p>")
-                           .arg(QStringLiteral(LOCO_VERSION)));
+    QMessageBox::about(this, tr("About LocoStudio"), aboutText());
 }
 
 void MainWindow::selectLanguage(const QString &code)

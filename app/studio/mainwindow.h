@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 #include "recoverystore.h"
@@ -43,6 +44,9 @@ class MainWindow final : public QMainWindow
 public:
     MainWindow(QSettings &settings, LanguageSwitcher &languages, QWidget *parent = nullptr);
     ~MainWindow() override;
+
+    // The About box's text: what the studio is, its method and its licence.
+    QString aboutText() const;
 
     // Opens a robot (.grid), a project (.locoproj) or a gait (.json). A .grid with problems
     // can be opened as a draft in the editor (the dialog asks); refusing

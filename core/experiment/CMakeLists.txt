@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The experiment runner: spec, run plan and seeding, one run's execution, the
 # study directory and the local scheduler (plain C++ and QtCore; MPI lives in app/cli).
 target_sources(loco_core PRIVATE

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 // Method comparisons (thesis 4.3.2, Figs. 4.8–4.10): the best fitness so far

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 // Failure studies (thesis 4.3.3, Figs. 4.11–4.13): per robot, CPG and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 // Parameter sweeps (thesis 4.3.1, Figs. 4.5–4.7, Table 4.1): per setting,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Exports of an organism and its gaits to other tools (docs/export.md).
 target_sources(loco_core PRIVATE
   exporttext.h exporttext.cpp

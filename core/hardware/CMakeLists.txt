@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The robot link (docs/protocol.md). The codec is plain C++ and always built
 # (the fuzz configuration has no Qt Network); the robot-side state machine,
 # transports and client need QtNetwork / QtSerialPort.

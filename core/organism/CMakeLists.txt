@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Robots as grids of modules: parsing, validation, writing (docs/robot-format.md).
 target_sources(loco_core PRIVATE
   orientation.h orientation.cpp

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # OSMesa software renderer: headless pictures of a WorldSnapshot. OSMesa is
 # linked privately by loco_core (core/CMakeLists.txt); modulecolors is also
 # what the grid view colours modules with, without the renderer. The clip

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Medians over seeds for docs/gaits.md, from a finished (or partial) study.
 
     experiments/gaits/gaits_table.py STUDY_DIR [LOCO]

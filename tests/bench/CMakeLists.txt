@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Google Benchmark micro-benchmarks of the hot paths; `loco bench sim` gives
 # the whole-simulation figures. The suite runs a very short pass only to keep
 # them building and running; measure by hand with build/release/bin/bench_core.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Micro-benchmarks: parsing a robot, one CPG step, one simulated second.
 #include "cpg/cpg.h"
 #include "cpg/travellingwave.h"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 foreach(unit cli cli_engine cli_optimize cli_headless)
   add_executable(test_${unit} test_${unit}.cpp clirunner.h)
   target_link_libraries(test_${unit} PRIVATE loco::flags Qt6::Gui GTest::gtest_main)

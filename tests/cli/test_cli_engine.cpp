@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The engine verbs through the real binary: gait, simulate, render, bench.
 #include "clirunner.h"
 

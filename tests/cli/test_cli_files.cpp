@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every option of loco (every verb), loco-robotd and locostudio that reads a
 // file, through the real binaries and core's one bounded reader: a FIFO with
 // valid content is read to its end and the command works; a directory, a

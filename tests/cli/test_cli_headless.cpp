@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `loco` on a machine without a display: every verb runs, and only the verbs
 // that draw figures (report, and experiment when it writes its report)
 // create a QApplication, on the offscreen platform they pick themselves.

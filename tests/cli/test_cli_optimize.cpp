@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // loco optimize and loco failures through the real binary: reproducibility
 // across thread counts, interruption and resume, bad checkpoints.
 #include "clirunner.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The one reader of every file the programs take: regular files, FIFOs and
 // devices are read up to the kind's limit; directories, files over it and
 // missing ones are refused, naming the file and what was expected.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Result<T>: a value or why there is none, as every fallible core function returns.
 #include "result.h"
 

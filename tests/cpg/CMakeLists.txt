@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # TEST_PREFIX puts the unit name into every ctest name, so `ctest -R cpg`
 # selects exactly this suite.
 add_executable(test_cpg test_cpgparameters.cpp test_cpgdynamics.cpp cpgtestsupport.h

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Helpers the CPG tests share: step counts, parameter vectors, bit patterns.
 #include "cpg/cpg.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CPG dynamics: the sine closed form, the nonlinear amplitude and phase locking, feedback, reset and allocation.
 #include "cpgtestsupport.h"
 #include "allocationcounter.h"

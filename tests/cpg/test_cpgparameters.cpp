@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CPG kinds, their parameter layouts and bounds, and building a CPG from parameters.
 #include "cpgtestsupport.h"
 

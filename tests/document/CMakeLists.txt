@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The document layer (widgets/document) without any widget: these tests link
 # loco_document and QtTest only, so they do not link if the layer ever uses
 # QtWidgets.

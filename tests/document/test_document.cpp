@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The document layer on its own: settings as undoable document state that
 // projects keep exactly, the one played scene, replacing a document, a run
 // as one undo step and the recovery copy's own file. This executable links

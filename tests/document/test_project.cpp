@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Project files: round trip, and bad files refused without touching the
 // open project.
 #include "document/projectfile.h"

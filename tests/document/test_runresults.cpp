@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What a run leaves in the project: the objective its fitness measured
 // survives the project file (and an older project's run says it has none),
 // and a continued run's result takes the place of what its stop added, as

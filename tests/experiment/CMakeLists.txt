@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The experiment runner's tests (ctest names experiment.*), then the report's.
 add_executable(test_experiment_spec test_experimentspec.cpp)
 target_link_libraries(test_experiment_spec PRIVATE loco_core GTest::gtest_main)

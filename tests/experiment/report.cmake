@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The study report's statistics and analyses (core side).
 foreach(unit statistics analysis)
   add_executable(test_report_${unit} ${CMAKE_CURRENT_LIST_DIR}/test_${unit}.cpp)

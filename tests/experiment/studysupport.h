@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Runs the real `loco` binary on study specs and compares study directories
 // the way a user would: every result, ignoring wall-clock times.

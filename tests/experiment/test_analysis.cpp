@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The report's analyses on small study directories written here by hand,
 // following the study-directory contract (docs/experiments.md).
 #include "../support/resultsupport.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // loco experiment through the real binary: the study directory, progress,
 // interruption and --resume, re-running one run alone, thread counts.
 #include "studysupport.h"

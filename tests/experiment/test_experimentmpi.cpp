@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // mpirun -n 3 loco experiment: rank 0 schedules and writes, two workers run;
 // the study equals a single-process run of the same spec. mpirun -n 3 loco
 // optimize: every rank simulates a share of each batch; the optimization

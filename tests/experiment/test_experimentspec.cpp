@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Study specs: located errors, run enumeration and seeding, the shipped specs.
 #include "../support/resultsupport.h"
 #include "experiment/experimentspec.h"

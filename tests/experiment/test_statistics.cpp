@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Statistics of the study report against values derived independently of
 // Boost.Math: closed forms, a t table, and a direct numerical integration of
 // Student's t density (composite Simpson rule, 400,000 intervals, in Python

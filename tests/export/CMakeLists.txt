@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Exports (docs/export.md): the URDF is checked by the real check_urdf, the C
 # firmware compiled by the real C compiler and compared with core/cpg.
 foreach(unit urdf cfirmware exportcli)

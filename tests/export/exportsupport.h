@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Runs the real tools the exports are made for (check_urdf, the C compiler,
 // the loco binary) for the export tests.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "cpg/cpg.h"
 #include "cpg/travellingwave.h"
 #include "export/cfirmwarewriter.h"

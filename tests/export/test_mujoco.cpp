@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The URDF and MJCF exports loaded by the real MuJoCo (docs/export.md): every
 // part is a body with its mass, every hinge a limited joint, and the MJCF
 // walks. A cross-check of the exports, not of either simulator's physics.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fitness tasks (Eq. 4.1).
 add_executable(test_fitness test_fitness.cpp ../support/simtestsupport.h)
 target_link_libraries(test_fitness PRIVATE loco_core GTest::gtest_main)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fitness tasks: Eq. 4.1 in module lengths, the task signs, motion (docs/simulation.md).
 #include "../support/simtestsupport.h"
 

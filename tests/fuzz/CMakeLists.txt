@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # libFuzzer targets; configure with clang and -DLOCO_FUZZ=ON. Run with a
 # scratch directory first so new inputs stay out of the seed corpus:
 #   fuzz_gridparser -max_total_time=60 "$(mktemp -d)" tests/fuzz/corpus/gridparser

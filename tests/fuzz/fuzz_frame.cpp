@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Feeds arbitrary bytes to the frame decoder, in two differently split
 // passes, and every frame it yields to every payload decoder: events, never
 // a crash; both splits give the same frames; a decoded frame encodes back to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Feeds arbitrary bytes to the gait-file reader and the failure-scenario
 // parser: either a value or an error, never a crash; what parses must
 // write back to text that parses to the same thing.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Gait files: JSON round trip, located errors, the robot check.
 add_executable(test_gait test_gait.cpp ../support/simtestsupport.h)
 target_link_libraries(test_gait PRIVATE loco_core GTest::gtest_main GTest::gmock)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Gait files: JSON round trip, located errors, the robot check.
 #include "../support/resultsupport.h"
 #include "../support/simtestsupport.h"

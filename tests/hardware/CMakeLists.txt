@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Hardware link: codec and robot state machine (unit), and loco against the
 # real loco-robotd over loopback TCP and a socat pty pair (integration).
 foreach(unit codec session pairingstore)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Starts the real loco-robotd and runs the real loco verbs against it.
 #include <QCryptographicHash>

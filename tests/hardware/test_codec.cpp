@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The frame codec and message payloads: what goes on the wire comes back
 // exactly, and damaged or hostile bytes never come back as a frame.
 #include "hardware/crc32.h"

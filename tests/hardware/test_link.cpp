@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // loco against the real loco-robotd: loopback TCP, a socat pty pair, a
 // lossy and a cut link, and a studio that goes silent.
 #include "robotdrunner.h"

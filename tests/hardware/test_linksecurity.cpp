@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Robot link security against the real loco-robotd over loopback: only a
 // paired client moves the robot; unsigned, wrongly signed and replayed
 // frames are refused and the robot does not move; one controller at a

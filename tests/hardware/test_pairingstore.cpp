@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The user's pairing keys: written by QSettings, read back through the
 // bounded reader, whatever the file turns out to be.
 #include "boundedfile.h"

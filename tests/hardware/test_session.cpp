@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The robot's side of the protocol without sockets: uploads, organism
 // check, clamp and slew limit, watchdog, streaming, malformed input.
 #include "hardware/robotsession.h"

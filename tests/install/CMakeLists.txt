@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The installed layout (cmake/LocoInstall.cmake), staged into a scratch
 # prefix: the installed programs find the installed robots, and the desktop
 # entry, AppStream metadata, MIME types, man pages and completion are valid.

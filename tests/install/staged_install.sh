@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # staged_install.sh BUILD STAGE: `cmake --install BUILD --prefix STAGE`, then
 # checks the installed files with the tools a distribution would use.
 set -euo pipefail

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # CMA-ES: unit tests, and the comparison with pagmo2's cmaes (test-only
 # dependency; its Boost/Eigen headers come in as system includes).
 add_executable(test_cmaes test_cmaes.cpp cmaesbenchmarks.h)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 // Benchmark functions (minimized) shared by test_cmaes and test_cmaes_vs_pagmo.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 foreach(unit evaluator failuretraining optimizationrun optimizationrequest startedoptimizer mirrorsharing)
   add_executable(test_${unit} ${CMAKE_CURRENT_LIST_DIR}/test_${unit}.cpp)
   target_link_libraries(test_${unit} PRIVATE loco_core GTest::gtest_main)

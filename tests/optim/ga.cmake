@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # GA and UNDX tests; TEST_PREFIX lets `ctest -R optim` select the optimizer suites.
 add_executable(test_ga test_ga.cpp)
 target_link_libraries(test_ga PRIVATE loco_core GTest::gtest_main)

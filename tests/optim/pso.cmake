@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # PSO / FE-PSO and the shared fitness-estimation equations.
 add_executable(test_pso test_pso.cpp)
 target_link_libraries(test_pso PRIVATE loco_core GTest::gtest_main)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Our CMA-ES against pagmo2's cmaes (the reference peer): on the 10-D
 // sphere and rotated ellipsoid (target 1e-8) and Rosenbrock (1e-6), the
 // median over seeds 1..10 of our evaluations to the target is at most

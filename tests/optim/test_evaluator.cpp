@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The evaluation thread pool: every job once, results independent of threads.
 #include "optim/evaluator.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Failure-training modes and the scenario combinations of Eq. 2.2.
 #include "../support/resultsupport.h"
 #include "optim/failuretraining.h"

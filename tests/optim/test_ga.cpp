@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // GeneticAlgorithm: the generation cycle (costs, elitism, bounds), roulette
 // and mutation statistics, convergence on test functions, FE-GA, determinism
 // and checkpoints.

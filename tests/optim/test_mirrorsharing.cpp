@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Mirror sharing: mirrored modules found on the shipped robots, the reduced
 // vector expanded to every module, and a run that searches the smaller box.
 #include "cpg/cpg.h"

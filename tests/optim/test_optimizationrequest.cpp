@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One optimization request for the CLI, the studio and studies: JSON round
 // trip, one located message per bad field, physics reaching the problem.
 #include "../support/resultsupport.h"

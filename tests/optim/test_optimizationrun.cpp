@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The optimization driver on the real simulator: counting, thread
 // independence, checkpoints and resume.
 #include "../support/resultsupport.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Structured starts: the hand-made gaits for any shape, and a CMA-ES that
 // starts from the best of them, checkpointed and resumed bit-identically.
 #include "../support/resultsupport.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // UNDX against Eqs. 3.4–3.8: the children of fixed parents are normal with
 // mean x^p and covariance σ_ξ² d dᵀ + D² σ_η² (I − d dᵀ/|d|²). Moments are
 // checked entrywise within 5 standard errors of the sample size; a sampler

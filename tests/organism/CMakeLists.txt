@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # TEST_PREFIX puts the unit name into every ctest name, so `ctest -R grid`
 # selects exactly these suites.
 foreach(unit gridparser gridvalidation gridroundtrip)

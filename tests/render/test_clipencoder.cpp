@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // ClipEncoder and `loco render --clip` with the real ffmpeg: files are read
 // back with ffprobe, failures must leave no file behind.
 #include "../support/resultsupport.h"

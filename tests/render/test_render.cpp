@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "render/camera.h"
 #include "render/modulecolors.h"
 #include "render/offscreenrenderer.h"

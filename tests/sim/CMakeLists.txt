@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 foreach(unit robotmodel simulator heading failures fastpath)
   add_executable(test_${unit} test_${unit}.cpp ../support/simtestsupport.h)
   target_link_libraries(test_${unit} PRIVATE loco_core GTest::gtest_main)

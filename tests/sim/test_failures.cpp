@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Failure scenarios written as MODULE:STATE[=VALUE],...
 #include "../support/simtestsupport.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The opt-in fast path (QuickStep) and the reference path: determinism of
 // QuickStep's shuffles, the guard on it, and the reference gaits' fitness.
 #include "../support/simtestsupport.h"

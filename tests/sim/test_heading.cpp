@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The organism heading the simulator measures (docs/simulation.md).
 #include "../support/simtestsupport.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The rigid-body layout built from a grid: halves, merged parts, hinges.
 #include "../support/simtestsupport.h"
 #include "sim/robotmodel.h"

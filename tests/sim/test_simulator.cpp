@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The simulator: rest, motion, failures, the guard, reproducibility.
 #include "../support/simtestsupport.h"
 

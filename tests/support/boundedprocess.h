@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Runs a real program (loco, loco-robotd's peers, check_urdf, gcc, ...) for
 // the tests, bounded in time: a hung program fails the test instead of

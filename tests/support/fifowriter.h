@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A real FIFO (mkfifo) fed by a writer thread, for tests of programs that
 // read a file: the reader sees a pipe, not a regular file. Every wait is
@@ -47,7 +48,16 @@ public:
     bool made() const { return m_made; }
     // A reader opened the FIFO (the program got as far as reading it).
     bool opened() const { return m_opened; }
-    long long written() const { return m_written; }
+    // What went into the FIFO. Call it once the reader is done: it stops the
+    // writer and waits for it, so the last write is counted (the reader can
+    // have the bytes before the writer has added them up).
+    long long written()
+    {
+        m_stop = true;
+        if (m_thread.joinable())
+            m_thread.join();
+        return m_written;
+    }
 
 private:
     void feed(const QByteArray &content, bool endless, std::chrono::milliseconds deadline)

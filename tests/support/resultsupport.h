@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Reading a Result (core/result.h) in a test's expectations (GoogleTest).
 #include "result.h"

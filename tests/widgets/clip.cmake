@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Clip export (widgets/clip): real simulation, OSMesa and ffmpeg on the
 # offscreen platform.
 add_executable(test_clipexport ${CMAKE_CURRENT_LIST_DIR}/test_clipexport.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // What a user cannot read or reach in a window: texts cut or elided by a
 // widget too small for them, widgets cut off by their parents (a direction

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The organism editor, driven offscreen with simulated mouse and keys.
 add_executable(test_organismeditor ${CMAKE_CURRENT_LIST_DIR}/test_organismeditor.cpp)
 target_link_libraries(test_organismeditor PRIVATE loco_widgets Qt6::Test)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Failure panel and failure matrix; gait table, parameter editor, signals plot.
 foreach(_t test_failurepanel test_gaitsignals)
   add_executable(${_t} ${_t}.cpp)

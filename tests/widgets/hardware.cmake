@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Hardware panel against the real robot emulator over loopback TCP.
 add_executable(test_hardwarepanel test_hardwarepanel.cpp)
 target_link_libraries(test_hardwarepanel PRIVATE loco_widgets Qt6::Test)

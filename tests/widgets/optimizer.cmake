@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 add_executable(test_optimizer ${CMAKE_CURRENT_LIST_DIR}/test_optimizer.cpp)
 target_link_libraries(test_optimizer PRIVATE loco_widgets Qt6::Test)
 target_compile_definitions(test_optimizer PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

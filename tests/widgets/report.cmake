@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The study report: figures, tables and report.html from hand-written study
 # directories, through the library and through `loco report`.
 add_executable(test_report ${CMAKE_CURRENT_LIST_DIR}/test_report.cpp)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The studio on a 1366×768 laptop screen in English and Czech, with the real
 # loco-robotd connected (no text cut, no plot's legend or axes out of view),
 # and the texts that stayed English in Czech.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Clip export from the studio: the background job renders and encodes with
 // the real ffmpeg while the GUI thread keeps running; Cancel leaves no file.
 #include "clip/clipexportdialog.h"

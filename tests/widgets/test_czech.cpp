@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Texts that stayed English in a Czech studio: the shipped robots'
 // descriptions in the shape library (they come from the robot files), the
 // Hardware dock's first status line, and Qt's own What's This? action, after

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // End to end in a real window (run under xvfb-run): open snake5, optimize
 // briefly, see the progress plot fill, mark module 3 stuck, evaluate the
 // failure matrix, save the project, reopen it and find everything back.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The several-gait failure map in the studio on a 1366×768 screen, in
 // English and in Czech: its column headers never overlap, every gait is
 // named (in its header or in the key under the map), and the colour scale's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Failure panel: marking modules, the failure matrix job and plot, and the
 // request to train for the current failures. Set LOCO_GRAB_DIR to also
 // write a PNG of a bigger failure matrix there.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Gait table, parameter editor, amplitude spectrum and signals plot. Set
 // LOCO_GRAB_DIR to also write a PNG of the signals plot there.
 #include "gaits/gaittable.h"

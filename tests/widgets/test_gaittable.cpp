@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The gait table a researcher compares gaits in: its values are core's
 // evaluate() of each gait (healthy, and under the scenarios it was trained
 // on or the failure map's), sorted as numbers, exported as CSV; the robot's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Hardware panel against the real robot emulator (loco-robotd) over
 // loopback TCP: connect, organism check, push, start, telemetry against
 // the simulation, emergency stop, a refused gait, a robot that dies

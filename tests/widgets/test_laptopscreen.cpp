@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The studio on a 1366×768 laptop screen (Qt's offscreen platform with a
 // virtual screen of that size), in English and in Czech: with a robot
 // connected (the real loco-robotd, keyed, so the Hardware dock says its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The studio's first window, driven offscreen: open a robot, refuse a bad
 // file without losing the robot, recent files, and live language switching.
 #include "documentexports.h"
@@ -230,6 +231,18 @@ private Q_SLOTS:
         QCOMPARE(shown.size(), 3); // the copy, snake3, lizard
         QVERIFY2(shown.at(0).contains(QDir::toNativeSeparators(m_dir.path())), qPrintable(shown.join('|')));
         QVERIFY2(shown.at(1).contains(QStringLiteral("snake3.grid (in ")), qPrintable(shown.join('|')));
+    }
+
+    void aboutBoxStatesTheLicence()
+    {
+        LanguageSwitcher languages;
+        MainWindow window(*m_settings, languages);
+        QVERIFY2(window.aboutText().contains(QStringLiteral("GPL-3.0-or-later")), qPrintable(window.aboutText()));
+        QVERIFY(window.aboutText().contains(QStringLiteral("GNU General Public License")));
+        QVERIFY(languages.setLanguage(QStringLiteral("cs")));
+        QTRY_VERIFY2(window.aboutText().contains(QStringLiteral("svobodný software")), qPrintable(window.aboutText()));
+        QVERIFY(window.aboutText().contains(QStringLiteral("GPL-3.0-or-later")));
+        QVERIFY(languages.setLanguage(QStringLiteral("en")));
     }
 
     void f1OpensTheUserGuideInTheStudiosLanguage()

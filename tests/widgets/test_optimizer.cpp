@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The optimizer panel, its background job and the progress plot, driven
 // offscreen: a short PSO run started, paused, resumed and finished with the
 // buttons while the GUI thread stays responsive; the best gait lands in the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Issue 24, items 8 and 9 in the Optimizer dock: a stopped run continues
 // without a checkpoint file chosen beforehand and ends exactly as an
 // uninterrupted run; stopping and continuing leaves one gait per run, not

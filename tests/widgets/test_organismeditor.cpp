@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The organism editor driven offscreen with simulated mouse and keys: edits
 // through the undo stack, drags as one step, validation marks, limits, the
 // failure request, lenient loading of broken files, writing drafts, and the

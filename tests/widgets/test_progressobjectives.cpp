@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Issue 24, item 7: the Progress plot drew a 7-scenario sum and a single
 // run's fitness on one axis. Runs whose fitness measures different things
 // (healthy Eq. 4.1, a sum or mean over N failure scenarios, other weights)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The study report end to end: small study directories written here by hand
 // (the study-directory contract), then report.html, the PNG/SVG figures and
 // the CSV tables it writes — through the library and through `loco report`.

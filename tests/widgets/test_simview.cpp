@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "document/studiodocument.h"
 #include "view3d/playbackbar.h"
 #include "view3d/simview.h"

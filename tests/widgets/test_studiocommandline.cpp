@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Issue 24, item 12: `locostudio --measure-performance 5` without a file
 // exited 2 printing nothing. Through the real binary: without a file it
 // measures the robot the studio opens by default (snake5); bad seconds or a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Issue 24, item 8: the toolbar reflowed whenever the Undo text changed
 // (Play moved from x = 395 to 563). The toolbar's Undo and Redo keep their
 // short names and the tooltip names the step; the Edit menu keeps the full

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Czech translation is complete: re-scanning the sources finds no string
 // that lacks a finished translation, and the embedded catalogue loads.
 // English, the source language, has the plural forms of every count

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The user guide (Help ▸ LocoStudio User Guide) names the studio's buttons,
 // menus and docks exactly as the window shows them, in English and Czech;
 // and the module numbers of the 3D view behave as the guide says (View ▸

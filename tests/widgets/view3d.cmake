@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The live 3D view (widgets/view3d): real simulation and OSMesa rendering on
 # the offscreen platform.
 add_executable(test_simview ${CMAKE_CURRENT_LIST_DIR}/test_simview.cpp)

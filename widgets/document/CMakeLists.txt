@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The studio document and everything that is document state: its undo
 # commands, the project file, the grid draft, the optimizer settings and the
 # one answer to "what is played". It links core and QtGui (QUndoStack) and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The organism editor: grid editing widget, its brush palette and the shape
 # library (its undo command and the lenient .grid reading are document/).
 target_sources(loco_widgets PRIVATE

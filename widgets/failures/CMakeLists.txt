@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Failure panel, failure matrix and signals plot (the Gaits dock is gaits/).
 target_sources(loco_widgets PRIVATE
   failurematrix.h

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The Gaits dock: the table of the project's gaits under the built-in wave,
 # its model, sorting and CSV, the background simulation that fills its
 # values, and the parameter editor of the gait that plays.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The Hardware panel: robot link, push / start / stop / emergency stop, and
 # the telemetry plot against the simulation.
 target_sources(loco_widgets PRIVATE

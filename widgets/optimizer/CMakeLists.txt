@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The optimizer panel, its background job and the live progress plot.
 target_sources(loco_widgets PRIVATE
   optimizationjob.h optimizationjob.cpp

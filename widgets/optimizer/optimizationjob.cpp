@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "optimizationjob.h"
 
 #include "optim/bestgait.h"
@@ -53,22 +54,14 @@ void OptimizationJob::setCheckpointPath(const QString &path)
 
 bool OptimizationJob::restoreCheckpoint(const QString &path, QString *error)
 {
-    auto fail = [&](const QString &message) {
-        if (error)
-            *error = message;
-        return false;
-    };
-    if (!isValid())
-        return fail(m_error);
-    if (m_state != State::Ready)
-        return fail(tr("The optimization has already started."));
+    // restoreState refuses a job that cannot take a state; the file is read first.
     const auto saved = loadCheckpointFile(path.toStdString());
-    if (!saved)
-        return fail(QStringLiteral("%1: %2").arg(path, QString::fromStdString(saved.error().message)));
-    QString why;
-    if (!restoreState(*saved, &why))
-        return fail(QStringLiteral("%1: %2").arg(path, why));
-    return true;
+    QString why = saved ? QString() : QString::fromStdString(saved.error().message);
+    if (saved && restoreState(*saved, &why))
+        return true;
+    if (error)
+        *error = QStringLiteral("%1: %2").arg(path, why);
+    return false;
 }
 
 bool OptimizationJob::restoreState(const QJsonObject &state, QString *error)

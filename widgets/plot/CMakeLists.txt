@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The plotting kit every figure shares: QCustomPlot for Qt 6, PNG and SVG
 # export, one graph per module. The studio's docks and the study report use it.
 add_library(loco_plot STATIC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 // qcustomplot.h 2.1 (Debian) uses the `signals` and `foreach` keywords that

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The study report: QCustomPlot figures (PNG, SVG) and the self-contained
 # report.html. Its own library, so `loco` links it without the studio's docks.
 add_library(loco_report STATIC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 // Figs. 4.8–4.10: box plots of the best fitness so far per evaluation bin,

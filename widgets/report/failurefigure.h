@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 // Figs. 4.11–4.13: one column per CPG and training mode, one dot per failure

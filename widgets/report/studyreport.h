@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 // `loco report DIR`: reads a study directory, runs the analyses of its kind

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
 // Figs. 4.5–4.7: one series of a parameter sweep — mean best fitness (left

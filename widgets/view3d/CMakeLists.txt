@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The live 3D view: simulation and OSMesa rendering in a worker thread.
 target_sources(loco_widgets PRIVATE
   simscene.h

@@ -90,6 +90,11 @@ Cmaes::Cmaes(Bounds bounds, CmaesSettings settings, std::uint64_t seed)
         m_startGiven = true;
         start = clamp01((m_bounds.clamp(settings.start) - m_bounds.lower).cwiseQuotient(m_scale));
     }
+    if (settings.startFitness) {
+        if (!m_startGiven || !std::isfinite(*settings.startFitness))
+            throw std::invalid_argument("cmaes: a start fitness needs a start point and must be finite");
+        m_startFitness = settings.startFitness;
+    }
 
     // Tutorial defaults (Hansen 2016, Table 1), positive weights only.
     const double n = m_n;
@@ -113,6 +118,7 @@ Cmaes::Cmaes(Bounds bounds, CmaesSettings settings, std::uint64_t seed)
     m_s.pathSigma = Eigen::VectorXd::Zero(m_n);
     m_s.pathC = Eigen::VectorXd::Zero(m_n);
     m_s.gamma = Eigen::VectorXd::Zero(m_n);
+    m_s.searchingStep = m_startFitness.has_value();
 }
 
 Eigen::VectorXd Cmaes::toBox(const Eigen::VectorXd &normalized) const
@@ -171,7 +177,7 @@ void Cmaes::updateBoundaryWeights(const std::vector<double> &objective)
 
     // (Re)initialized when the mean first leaves the box, and once more at
     // the second generation, whose spread is more representative.
-    if ((outside.array() != 0).any() && (!m_s.gammaSet || m_s.generation == 1)) {
+    if ((outside.array() != 0).any() && (!m_s.gammaSet || m_s.generation - m_s.stepHalvings == 1)) {
         m_s.gamma.setConstant(2 * dfit);
         m_s.gammaSet = true;
     }
@@ -185,6 +191,32 @@ void Cmaes::updateBoundaryWeights(const std::vector<double> &objective)
         if (m_s.gamma[i] > 5 * dfit)
             m_s.gamma[i] *= std::pow(std::exp(-1.0 / 3), damp);
     }
+}
+
+// A structured start is usually far better than anything σ₀ around it,
+// and cumulative step-size adaptation shrinks σ by a few per cent a
+// generation: the mean wanders off and needs many generations to come back
+// to the start's level (snake5 healthy: the wave's 3.29 is first passed in
+// the 59th of 84 generations), more than a run whose candidates each cost
+// several simulations can afford (docs/optimization.md). So while no
+// sample reaches the start, the mean stays there and σ halves; true when
+// this generation was spent that way.
+bool Cmaes::halveAtStart(std::span<const double> fitness)
+{
+    if (!m_s.searchingStep)
+        return false;
+    const bool reached = std::any_of(fitness.begin(), fitness.end(), [&](double f) { return f >= *m_startFitness; });
+    if (reached || m_s.stepHalvings >= kMaxStartHalvings) {
+        m_s.searchingStep = false;
+        return false;
+    }
+    m_s.sigma /= 2;
+    ++m_s.stepHalvings;
+    ++m_s.generation;
+    m_s.evaluations += m_lambda;
+    m_s.eigenAt = m_s.evaluations; // C is untouched: its decomposition is current
+    m_s.pending.clear();
+    return true;
 }
 
 void Cmaes::decompose()
@@ -226,6 +258,8 @@ void Cmaes::tell(std::span<const double> fitness)
     for (double f : fitness)
         squares += (f - m_s.meanFitness) * (f - m_s.meanFitness);
     m_s.stdFitness = std::sqrt(squares / m_lambda);
+    if (halveAtStart(fitness))
+        return;
 
     updateBoundaryWeights(objective);
     std::vector<double> ranked = objective;
@@ -247,8 +281,9 @@ void Cmaes::tell(std::span<const double> fitness)
     m_s.pathSigma = (1 - m_cSigma) * m_s.pathSigma + std::sqrt(m_cSigma * (2 - m_cSigma) * m_muEff) * whitened;
     m_s.evaluations += m_lambda;
     ++m_s.generation;
+    const int updates = m_s.generation - m_s.stepHalvings; // the paths started with the first update
     const double pathNorm = m_s.pathSigma.norm();
-    const bool hSigma = pathNorm / std::sqrt(1 - std::pow(1 - m_cSigma, 2.0 * m_s.generation))
+    const bool hSigma = pathNorm / std::sqrt(1 - std::pow(1 - m_cSigma, 2.0 * updates))
                         < (1.4 + 2 / (n + 1)) * m_chiN;
     m_s.pathC = (1 - m_cc) * m_s.pathC + (hSigma ? std::sqrt(m_cc * (2 - m_cc) * m_muEff) : 0.0) * yw;
 
@@ -289,7 +324,8 @@ std::string Cmaes::settingsText() const
     char text[160];
     std::snprintf(text, sizeof text, "lambda=%d mu=%d sigma0=%g start=%s bounds=penalty", m_lambda, m_mu, m_sigma0,
                   m_startGiven ? "given" : "centre");
-    return text;
+    // Only a search that does it says so: other runs' records stay as they were.
+    return std::string(text) + (m_startFitness ? " step_search=halve-at-start" : "");
 }
 
 QJsonObject Cmaes::saveState() const
@@ -325,6 +361,10 @@ QJsonObject Cmaes::saveState() const
     o[QStringLiteral("meanFitness")] = numberToJson(m_s.meanFitness);
     o[QStringLiteral("stdFitness")] = numberToJson(m_s.stdFitness);
     o[QStringLiteral("random")] = QString::fromStdString(m_random.state());
+    if (m_startFitness) {
+        o[QStringLiteral("stepSearch")] = QJsonObject{{QStringLiteral("searching"), m_s.searchingStep},
+                                                      {QStringLiteral("halvings"), m_s.stepHalvings}};
+    }
     return o;
 }
 
@@ -346,7 +386,7 @@ bool Cmaes::restoreState(const QJsonObject &o, std::string &error)
     // Read into a fresh state: on any error this optimizer is unchanged.
     State s;
     for (const auto step : {&Cmaes::restoreDistribution, &Cmaes::restoreCounters, &Cmaes::restoreSamples,
-                            &Cmaes::restoreStatistics}) {
+                            &Cmaes::restoreStatistics, &Cmaes::restoreStepSearch}) {
         const std::string problem = (this->*step)(o, s);
         if (!problem.empty())
             return fail(problem);
@@ -444,6 +484,25 @@ std::string Cmaes::restoreStatistics(const QJsonObject &o, State &s) const
             return "malformed best position";
         s.best = *best;
     }
+    return {};
+}
+
+// The step search at a start of known fitness: present exactly when this
+// optimizer does one.
+std::string Cmaes::restoreStepSearch(const QJsonObject &o, State &s) const
+{
+    const QJsonValue value = o.value(QStringLiteral("stepSearch"));
+    if (!m_startFitness)
+        return value.isUndefined() ? std::string() : "a step search at the start, which this search does not do";
+    if (!value.isObject())
+        return "no step search at the start (written by a version without it: start the run again)";
+    const QJsonObject search = value.toObject();
+    const auto halvings = integerFromJson(search.value(QStringLiteral("halvings")));
+    if (!search.value(QStringLiteral("searching")).isBool() || !halvings || *halvings > kMaxStartHalvings
+        || *halvings > s.generation)
+        return "malformed step search at the start";
+    s.searchingStep = search.value(QStringLiteral("searching")).toBool();
+    s.stepHalvings = static_cast<int>(*halvings);
     return {};
 }
 

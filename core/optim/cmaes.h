@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace loco {
@@ -16,7 +17,18 @@ struct CmaesSettings
     int lambda = 0;        // offspring per generation; 0 → 4 + floor(3 ln n)
     double sigma0 = 0.3;   // initial step size as a fraction of each parameter's box range
     Eigen::VectorXd start; // initial mean; empty → box centre (clamped into the box otherwise)
+    // The start's fitness when it is already known (a structured start that
+    // was evaluated). Then the search first finds its step size at the
+    // start: while no sample of a generation reaches this fitness, the mean
+    // stays at the start and σ halves, at most kMaxStartHalvings times; the
+    // usual update takes over from the first generation that reaches it.
+    // Unset: the usual CMA-ES from the first generation.
+    std::optional<double> startFitness;
 };
+
+// Halvings of σ at a start of known fitness (σ₀ / 64 at the most): a start
+// that no nearby sample reaches is left to the usual update after that.
+inline constexpr int kMaxStartHalvings = 6;
 
 // (μ/μ_w, λ) CMA-ES with the default parameters of Hansen, "The CMA
 // Evolution Strategy: A Tutorial" (2016): positive recombination weights
@@ -63,6 +75,9 @@ private:
         long long evaluations = 0;      // samples told (drives h_σ and the eigen schedule)
         long long eigenAt = 0;          // evaluations at the last decomposition
         int generation = 0;
+        // Step search at a start of known fitness (CmaesSettings::startFitness).
+        bool searchingStep = false;
+        int stepHalvings = 0;
         std::vector<Eigen::VectorXd> pending; // normalized steps y = B D z of the asked generation
         // Boundary penalty (Hansen et al. 2009).
         Eigen::VectorXd gamma;
@@ -78,12 +93,14 @@ private:
 
     Eigen::VectorXd toBox(const Eigen::VectorXd &normalized) const;
     void updateBoundaryWeights(const std::vector<double> &objective);
+    bool halveAtStart(std::span<const double> fitness);
     void decompose();
     // restoreState's steps: each returns what was wrong, or "".
     std::string restoreDistribution(const QJsonObject &o, State &s) const;
     std::string restoreCounters(const QJsonObject &o, State &s) const;
     std::string restoreSamples(const QJsonObject &o, State &s) const;
     std::string restoreStatistics(const QJsonObject &o, State &s) const;
+    std::string restoreStepSearch(const QJsonObject &o, State &s) const;
 
     Bounds m_bounds;
     Eigen::VectorXd m_scale;   // box range per parameter (1 for a zero-width one)
@@ -92,6 +109,7 @@ private:
     int m_mu = 0;
     double m_sigma0 = 0;
     bool m_startGiven = false;
+    std::optional<double> m_startFitness;
     // Strategy parameters, fixed by n and λ.
     Eigen::VectorXd m_weights;
     double m_muEff = 0;

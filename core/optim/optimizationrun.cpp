@@ -51,14 +51,30 @@ OptimizationRun::OptimizationRun(LocomotionProblem problem, std::string method, 
                 start = sharing->reduce(start);
         }
     }
-    m_optimizer = makeOptimizer(m_method, m_problem.bounds(), seed, m_problem.organism().name(), m_problem.kind(),
-                                m_options);
-    if (!m_optimizer)
-        throw std::invalid_argument("unknown optimization method '" + m_method + "'");
     const FailureTraining &t = m_problem.training();
     if (t.mode == FailureTraining::Mode::All || t.mode == FailureTraining::Mode::Random
         || t.mode == FailureTraining::Mode::Worst)
         m_combinations = stuckCombinations(m_problem.organism().moduleCount(), t.maxFailed);
+    // A generation costs this many times as many true evaluations: too few
+    // generations for CMA-ES to leave its start and come back (optimizerfactory.h).
+    m_options.stepSearchAtStart = simulationsPerCandidate() > 1;
+    m_optimizer = makeOptimizer(m_method, m_problem.bounds(), seed, m_problem.organism().name(), m_problem.kind(),
+                                m_options);
+    if (!m_optimizer)
+        throw std::invalid_argument("unknown optimization method '" + m_method + "'");
+}
+
+std::size_t OptimizationRun::simulationsPerCandidate() const
+{
+    const FailureTraining &t = m_problem.training();
+    switch (t.mode) {
+    case FailureTraining::Mode::None: return 1;
+    case FailureTraining::Mode::Scenarios: return t.scenarios.size();
+    case FailureTraining::Mode::All: return m_combinations.size();
+    case FailureTraining::Mode::Random:
+    case FailureTraining::Mode::Worst: return static_cast<std::size_t>(t.count);
+    }
+    return 1;
 }
 
 std::string OptimizationRun::settingsText() const

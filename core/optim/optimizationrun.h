@@ -55,6 +55,9 @@ public:
     long long trueEvaluations() const { return m_trueEvaluations; }
     const std::vector<ProgressRecord> &history() const { return m_history; }
     std::string settingsText() const;  // method, optimizer and training settings, for results
+    // Simulations (true evaluations) one candidate costs in an iteration:
+    // the number of failure scenarios it is scored under.
+    std::size_t simulationsPerCandidate() const;
 
     // The whole state, including the problem's identity.
     QJsonObject checkpoint() const;

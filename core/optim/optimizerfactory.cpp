@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace loco {
 
@@ -85,9 +86,14 @@ std::unique_ptr<Optimizer> makeOptimizer(std::string_view method, const Bounds &
     cmaes.lambda = options.coefficients.population.value_or(cmaes.lambda);
     if (method == "cmaes" && !options.starts.empty()) {
         cmaes.sigma0 = options.coefficients.sigma0.value_or(kStartedSigma);
-        return std::make_unique<StartedOptimizer>(bounds, options.starts, [bounds, seed, cmaes](const Eigen::VectorXd &start) {
+        const bool stepSearch = options.stepSearchAtStart;
+        return std::make_unique<StartedOptimizer>(bounds, options.starts, [bounds, seed, cmaes, stepSearch](
+                                                                              const Eigen::VectorXd &start, double startFitness) {
             CmaesSettings settings = cmaes;
             settings.start = start;
+            // NaN never wins the choice of start unless every start is NaN: then the usual search.
+            if (stepSearch && std::isfinite(startFitness))
+                settings.startFitness = startFitness;
             return std::make_unique<Cmaes>(bounds, settings, seed);
         });
     }

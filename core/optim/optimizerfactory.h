@@ -39,6 +39,12 @@ struct MethodOptions
     // instead of the box centre; OptimizationRun fills `starts` from it.
     bool structuredStarts = false;
     std::vector<Eigen::VectorXd> starts;
+    // cmaes from starts: find the step size at the best start before
+    // leaving it (CmaesSettings::startFitness). OptimizationRun sets it when
+    // every candidate costs more than one simulation (failure training),
+    // where the usual return to the start's level costs more generations
+    // than the budget gives (docs/optimization.md).
+    bool stepSearchAtStart = false;
 };
 
 // Initial CMA-ES step size (fraction of each range) from a structured start:

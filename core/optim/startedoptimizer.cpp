@@ -20,7 +20,7 @@ StartedOptimizer::StartedOptimizer(Bounds bounds, std::vector<Eigen::VectorXd> s
         if (x.size() != m_bounds.dimension())
             throw std::invalid_argument("StartedOptimizer: a start point has the wrong size");
     }
-    const std::unique_ptr<Optimizer> probe = m_makeInner(m_starts.front());
+    const std::unique_ptr<Optimizer> probe = m_makeInner(m_starts.front(), 0.0);
     m_method = std::string(probe->method());
     m_innerSettings = probe->settingsText();
 }
@@ -39,7 +39,7 @@ void StartedOptimizer::startFrom(std::vector<double> startFitness)
         if (m_startFitness[i] > m_startFitness[m_chosen] || std::isnan(m_startFitness[m_chosen]))
             m_chosen = i;
     }
-    m_inner = m_makeInner(m_starts[m_chosen]);
+    m_inner = m_makeInner(m_starts[m_chosen], m_startFitness[m_chosen]);
 }
 
 void StartedOptimizer::tell(std::span<const double> fitness)

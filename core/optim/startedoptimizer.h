@@ -13,14 +13,16 @@ namespace loco {
 // A search that starts from the best of a few hand-made gaits
 // (structuredStarts): its first iteration asks for those gaits (true
 // evaluations like any other), then builds the inner optimizer around the
-// best of them, which runs from there. The best so far includes the starts,
-// so a run never ends worse than its best start.
+// best of them, told what that start scored, and the inner one runs from
+// there. The best so far includes the starts, so a run never ends worse
+// than its best start.
 class StartedOptimizer final : public Optimizer
 {
 public:
-    // Makes the inner optimizer around a start point (always the same way
-    // for the same point: restoring a checkpoint calls it again).
-    using Factory = std::function<std::unique_ptr<Optimizer>(const Eigen::VectorXd &start)>;
+    // Makes the inner optimizer around a start point, told the fitness that
+    // point scored (always the same way for the same point and fitness:
+    // restoring a checkpoint calls it again).
+    using Factory = std::function<std::unique_ptr<Optimizer>(const Eigen::VectorXd &start, double startFitness)>;
 
     // Throws std::invalid_argument without starts or with one of the wrong size.
     StartedOptimizer(Bounds bounds, std::vector<Eigen::VectorXd> starts, Factory makeInner);

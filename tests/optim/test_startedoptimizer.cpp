@@ -66,8 +66,10 @@ TEST(StartedOptimizer, AsksTheStartsThenSearchesFromTheBest)
     starts[1] = Eigen::VectorXd::Constant(6, 0.15);
     starts[2] = Eigen::VectorXd::Constant(6, 0.05);
     Eigen::VectorXd madeAround;
-    StartedOptimizer started(box, starts, [&](const Eigen::VectorXd &start) {
+    double toldFitness = 0;
+    StartedOptimizer started(box, starts, [&](const Eigen::VectorXd &start, double startFitness) {
         madeAround = start;
+        toldFitness = startFitness;
         CmaesSettings settings;
         settings.start = start;
         return std::make_unique<Cmaes>(box, settings, 5);
@@ -79,6 +81,7 @@ TEST(StartedOptimizer, AsksTheStartsThenSearchesFromTheBest)
     started.tell(fitness);
     EXPECT_TRUE(started.started());
     EXPECT_EQ(madeAround, starts[1]);
+    EXPECT_EQ(toldFitness, 4.0); // the inner search knows what it has to beat
     OptimizerStats s = started.stats();
     EXPECT_EQ(s.iteration, 1);
     EXPECT_EQ(s.bestFitness, 4.0);
@@ -124,4 +127,47 @@ TEST(StartedOptimizer, ARunFromStructuredStartsResumesBitIdentically)
     // A plain CMA-ES cannot continue it.
     OptimizationRun plain(problem, "cmaes", 3, MethodOptions{});
     EXPECT_FALSE(plain.restore(saved, error));
+}
+
+// Under failure training a candidate costs one simulation per scenario, so
+// the search finds its step size at the start first (cmaes.h); its state is
+// in the checkpoint like the rest, and a healthy run's settings do not change.
+TEST(StartedOptimizer, AFailureTrainedRunSearchesItsStepAtTheStartAndResumesBitIdentically)
+{
+    EvaluationSettings settings;
+    settings.duration = 2.0; // the shortest gait where seed 5 has to halve σ (at 1 s a sample reaches the start at once)
+    Error error;
+    const Organism snake = robot("snake3");
+    FailureTraining all = *FailureTraining::parse("all:1", snake.moduleCount(), error);
+    const LocomotionProblem problem(snake, CpgKind::Sine, settings, SimConfig(), all);
+    MethodOptions options;
+    options.structuredStarts = true;
+    Evaluator evaluator(2);
+    OptimizationRun straight(problem, "cmaes", 5, options);
+    EXPECT_EQ(straight.simulationsPerCandidate(), 4u); // healthy + 3 single failures
+    EXPECT_NE(straight.settingsText().find("step_search=halve-at-start"), std::string::npos) << straight.settingsText();
+    RunBudget budget;
+    budget.iterations = 6;
+    ASSERT_TRUE(straight.run(evaluator, budget, {}));
+
+    OptimizationRun first(problem, "cmaes", 5, options);
+    for (int i = 0; i < 2; ++i)
+        first.step(evaluator);
+    const QJsonObject saved = first.checkpoint();
+    // Saved while σ is still halving at the start.
+    const QJsonObject search = saved.value(QStringLiteral("optimizer")).toObject().value(QStringLiteral("inner")).toObject()
+                                   .value(QStringLiteral("stepSearch")).toObject();
+    EXPECT_TRUE(search.value(QStringLiteral("searching")).toBool());
+    EXPECT_EQ(search.value(QStringLiteral("halvings")).toInt(), 1);
+    OptimizationRun resumed(problem, "cmaes", 5, options);
+    std::string message;
+    ASSERT_TRUE(resumed.restore(saved, message)) << message;
+    ASSERT_TRUE(resumed.run(evaluator, budget, {}));
+    EXPECT_EQ(resumed.optimizer().saveState(), straight.optimizer().saveState());
+    EXPECT_EQ(resumed.trueEvaluations(), straight.trueEvaluations());
+
+    const LocomotionProblem healthy(snake, CpgKind::Sine, settings, SimConfig(), FailureTraining());
+    const OptimizationRun plain(healthy, "cmaes", 5, options);
+    EXPECT_EQ(plain.simulationsPerCandidate(), 1u);
+    EXPECT_EQ(plain.settingsText().find("step_search"), std::string::npos) << plain.settingsText();
 }

@@ -2,6 +2,101 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="cs_CZ">
 <context>
+    <name>FitnessAxes</name>
+    <message>
+        <source>True evaluations · solid: best, dashed: mean</source>
+        <translation>Skutečná vyhodnocení · plná: nejlepší, čárkovaná: průměr</translation>
+    </message>
+    <message>
+        <source>Fitness</source>
+        <translation>Fitness</translation>
+    </message>
+    <message>
+        <source>Eq. 4.1</source>
+        <translation>rov. 4.1</translation>
+    </message>
+    <message>
+        <source>Eq. 4.1 backwards</source>
+        <translation>rov. 4.1 pozpátku</translation>
+    </message>
+    <message>
+        <source>the turning fitness (left)</source>
+        <translation>fitness otáčení (vlevo)</translation>
+    </message>
+    <message>
+        <source>the turning fitness (right)</source>
+        <translation>fitness otáčení (vpravo)</translation>
+    </message>
+    <message>
+        <source>Fitness (what it measures was not recorded)</source>
+        <translation>Fitness (co měří, nebylo zaznamenáno)</translation>
+    </message>
+    <message>
+        <source>Fitness: %1</source>
+        <translation>Fitness: %1</translation>
+    </message>
+    <message>
+        <source>Sum of %1 over the scenarios of %2</source>
+        <translation>Součet %1 přes scénáře %2</translation>
+    </message>
+    <message>
+        <source>Mean of %1 over the scenarios of %2</source>
+        <translation>Průměr %1 přes scénáře %2</translation>
+    </message>
+    <message>
+        <source>Worst %1 of the scenarios of %2</source>
+        <translation>Minimum %1 přes scénáře %2</translation>
+    </message>
+    <message>
+        <source>Sum of %1 over 1 scenario</source>
+        <translation>Součet %1 přes 1 scénář</translation>
+    </message>
+    <message numerus="yes">
+        <source>Sum of %1 over %n scenarios</source>
+        <translation>
+            <numerusform>Součet %1 přes %n scénář</numerusform>
+            <numerusform>Součet %1 přes %n scénáře</numerusform>
+            <numerusform>Součet %1 přes %n scénářů</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Mean of %1 over 1 scenario</source>
+        <translation>Průměr %1 přes 1 scénář</translation>
+    </message>
+    <message numerus="yes">
+        <source>Mean of %1 over %n scenarios</source>
+        <translation>
+            <numerusform>Průměr %1 přes %n scénář</numerusform>
+            <numerusform>Průměr %1 přes %n scénáře</numerusform>
+            <numerusform>Průměr %1 přes %n scénářů</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Worst %1 of 1 scenario</source>
+        <translation>Minimum %1 přes 1 scénář</translation>
+    </message>
+    <message numerus="yes">
+        <source>Worst %1 of %n scenarios</source>
+        <translation>
+            <numerusform>Minimum %1 přes %n scénář</numerusform>
+            <numerusform>Minimum %1 přes %n scénáře</numerusform>
+            <numerusform>Minimum %1 přes %n scénářů</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>read from a file that does not say</source>
+        <translation>načteno ze souboru, který to neuvádí</translation>
+    </message>
+    <message>
+        <source>%1 · a = %2, b = %3 · %4 s</source>
+        <translation>%1 · a = %2, b = %3 · %4 s</translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <translation>%1 · %2</translation>
+    </message>
+</context>
+<context>
     <name>MethodCoefficients</name>
     <message>
         <source>applies to pso, fe-pso, ga, fe-ga and cmaes</source>
@@ -99,10 +194,6 @@
         <translation>Seznam trénovacích scénářů je prázdný.</translation>
     </message>
     <message>
-        <source>Training scenario &quot;%1&quot; names module %2, but the robot has %3 modules.</source>
-        <translation>Trénovací scénář „%1“ uvádí modul %2, ale robot má %3 modulů.</translation>
-    </message>
-    <message>
         <source>Failure training &quot;%1&quot;: %2</source>
         <translation>Trénování s poruchami „%1“: %2</translation>
     </message>
@@ -174,6 +265,10 @@
         <source>must be none or mirror</source>
         <translation>musí být none nebo mirror</translation>
     </message>
+    <message>
+        <source>Training scenario &quot;%1&quot; names module %2, but the robot has %3 modules.</source>
+        <translation>Trénovací scénář „%1“ uvádí modul %2, ale robot má %3 modulů.</translation>
+    </message>
 </context>
 <context>
     <name>RepeatSeries</name>
@@ -187,6 +282,128 @@
             <numerusform>nejlepší konečná fitness z %n běhu: medián %1, kvartily %2 – %3; nejlepší %4 (semínko %5)</numerusform>
             <numerusform>nejlepší konečná fitness z %n běhů: medián %1, kvartily %2 – %3; nejlepší %4 (semínko %5)</numerusform>
             <numerusform>nejlepší konečná fitness z %n běhů: medián %1, kvartily %2 – %3; nejlepší %4 (semínko %5)</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>RobotDescriptions</name>
+    <message>
+        <source>Five modules in a plus sign: a pitching row of three along x with one pitching arm on each side (thesis 4.2.6).</source>
+        <translation>Pět modulů do kříže: klopící řada tří modulů podél osy x a po jednom klopícím rameni na každé straně (diplomová práce, 4.2.6).</translation>
+    </message>
+    <message>
+        <source>A six-module yawing spine along x with four short pitching legs.</source>
+        <translation>Zatáčející páteř ze šesti modulů podél osy x se čtyřmi krátkými klopícími nohami.</translation>
+    </message>
+    <message>
+        <source>Sixteen modules: a four-module spine along x with four three-module legs (thesis Fig. 2.1).</source>
+        <translation>Šestnáct modulů: páteř ze čtyř modulů podél osy x a čtyři nohy po třech modulech (diplomová práce, obr. 2.1).</translation>
+    </message>
+    <message>
+        <source>Five modules in an S: two rows of two along x joined by one cross-pitching module (thesis 4.2.6).</source>
+        <translation>Pět modulů do tvaru S: dvě dvojice podél osy x spojené jedním modulem, který klopí napříč (diplomová práce, 4.2.6).</translation>
+    </message>
+    <message>
+        <source>Three modules in a row, every hinge pitching in the x-z plane (thesis 4.2.6).</source>
+        <translation>Tři moduly v řadě, všechny klouby klopí v rovině x-z (diplomová práce, 4.2.6).</translation>
+    </message>
+    <message>
+        <source>Four modules in a row, every hinge pitching in the x-z plane (thesis 4.2.6).</source>
+        <translation>Čtyři moduly v řadě, všechny klouby klopí v rovině x-z (diplomová práce, 4.2.6).</translation>
+    </message>
+    <message>
+        <source>Five modules in a row, every hinge pitching in the x-z plane (thesis 4.2.6).</source>
+        <translation>Pět modulů v řadě, všechny klouby klopí v rovině x-z (diplomová práce, 4.2.6).</translation>
+    </message>
+</context>
+<context>
+    <name>RunStatusText</name>
+    <message>
+        <source>&lt; 1 s</source>
+        <translation>&lt; 1 s</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 min %2 s</source>
+        <translation>%1 min %2 s</translation>
+    </message>
+    <message>
+        <source>%1 h %2 min</source>
+        <translation>%1 h %2 min</translation>
+    </message>
+    <message>
+        <source>Iteration %1 of %2</source>
+        <translation>Iterace %1 z %2</translation>
+    </message>
+    <message>
+        <source> · %1 left</source>
+        <translation> · zbývá %1</translation>
+    </message>
+    <message>
+        <source>Run %1 of %2 · %3</source>
+        <translation>Běh %1 z %2 · %3</translation>
+    </message>
+    <message>
+        <source>“%1” updated</source>
+        <translation>aktualizováno „%1“</translation>
+    </message>
+    <message>
+        <source>added as “%1”</source>
+        <translation>přidáno jako „%1“</translation>
+    </message>
+    <message>
+        <source>Finished: %1; %2.</source>
+        <translation>Dokončeno: %1; %2.</translation>
+    </message>
+    <message>
+        <source>Stopped: %1; %2. Continue goes on from here.</source>
+        <translation>Zastaveno: %1; %2. Tlačítkem Navázat pokračujete odsud.</translation>
+    </message>
+    <message>
+        <source>Stopped: %1; %2.</source>
+        <translation>Zastaveno: %1; %2.</translation>
+    </message>
+    <message>
+        <source>the best run&apos;s gait was updated</source>
+        <translation>chůze nejlepšího běhu byla aktualizována</translation>
+    </message>
+    <message>
+        <source>the best run&apos;s gait was added</source>
+        <translation>chůze nejlepšího běhu byla přidána</translation>
+    </message>
+    <message>
+        <source>Finished %1: %2; %3.</source>
+        <translation>Dokončeno %1: %2; %3.</translation>
+    </message>
+    <message>
+        <source>Stopped %1: %2; %3. Continue goes on from here.</source>
+        <translation>Zastaveno %1: %2; %3. Tlačítkem Navázat pokračujete odsud.</translation>
+    </message>
+    <message>
+        <source>Stopped %1: %2; %3.</source>
+        <translation>Zastaveno %1: %2; %3.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%1 of %n true evaluation(s)</source>
+        <translation>
+            <numerusform>%1 z %n skutečného vyhodnocení</numerusform>
+            <numerusform>%1 z %n skutečných vyhodnocení</numerusform>
+            <numerusform>%1 z %n skutečných vyhodnocení</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Best %1 · mean %2 · evaluations: %3 true, %4 estimated · %5</source>
+        <translation>Nejlepší %1 · průměr %2 · vyhodnocení: skutečná %3, odhadnutá %4 · %5</translation>
+    </message>
+    <message numerus="yes">
+        <source>best fitness %1 after %n iteration(s) (true evaluations: %2)</source>
+        <translation>
+            <numerusform>nejlepší fitness %1 po %n iteraci (skutečná vyhodnocení: %2)</numerusform>
+            <numerusform>nejlepší fitness %1 po %n iteracích (skutečná vyhodnocení: %2)</numerusform>
+            <numerusform>nejlepší fitness %1 po %n iteracích (skutečná vyhodnocení: %2)</numerusform>
         </translation>
     </message>
 </context>
@@ -474,12 +691,35 @@
         <translation>%1 je starší chůze: její zaznamenaná fitness počítá metry, ne délky modulů.</translation>
     </message>
     <message>
-        <source>A LocoStudio window did not close normally. Restore the project it had not saved, last written %1?</source>
-        <translation>Okno LocoStudia nebylo řádně ukončeno. Obnovit projekt, který neuložilo (naposledy zapsán %1)?</translation>
-    </message>
-    <message>
         <source>Open gait %1</source>
         <translation>Otevřít chůzi %1</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>Bez názvu</translation>
+    </message>
+    <message>
+        <source>never saved</source>
+        <translation>nikdy neuloženo</translation>
+    </message>
+    <message>
+        <source>A LocoStudio window did not close normally. Restore its unsaved work on “%1” (%2), last written %3?</source>
+        <translation>Okno LocoStudia nebylo řádně ukončeno. Obnovit jeho neuloženou práci na „%1“ (%2), naposledy zapsanou %3?</translation>
+    </message>
+</context>
+<context>
+    <name>loco::EditorMessages</name>
+    <message>
+        <source>Left click: place · right click: erase · drag: paint · R: rotate · Shift+R: pitch/yaw · 1–8: brush, 0: eraser · Ctrl+click: failure · Ctrl+wheel: zoom</source>
+        <translation>Levé tlačítko: umístit · pravé tlačítko: smazat · tažení: kreslit · R: otočit · Shift+R: klopení/zatáčení · 1–8: štětec, 0: guma · Ctrl+klik: porucha · Ctrl+kolečko: přiblížení</translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more (in the tooltip)</source>
+        <translation>
+            <numerusform>… a %n další (celé v bublinové nápovědě)</numerusform>
+            <numerusform>… a %n další (celé v bublinové nápovědě)</numerusform>
+            <numerusform>… a %n dalších (celé v bublinové nápovědě)</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -535,6 +775,10 @@
     <message>
         <source>failed modules (stuck at 0)</source>
         <translation>selhané moduly (zaseknuté na 0)</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -743,13 +987,29 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Delete the selected gait; Undo brings it back (Delete)</source>
         <translation>Smazat vybranou chůzi; Zpět ji vrátí (Delete)</translation>
     </message>
+    <message>
+        <source>Could not write %1: %2</source>
+        <translation>Nelze zapsat %1: %2</translation>
+    </message>
+    <message>
+        <source>Export gait table</source>
+        <translation>Export tabulky chůzí</translation>
+    </message>
+    <message>
+        <source>CSV table (*.csv)</source>
+        <translation>Tabulka CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Gait Table as &amp;CSV…</source>
+        <translation>Tabulka chůzí jako &amp;CSV…</translation>
+    </message>
+    <message>
+        <source>Write the gait table, as sorted, to a CSV file</source>
+        <translation>Zapsat tabulku chůzí, jak je seřazena, do souboru CSV</translation>
+    </message>
 </context>
 <context>
     <name>loco::GaitTableModel</name>
-    <message>
-        <source>not scored</source>
-        <translation>nehodnoceno</translation>
-    </message>
     <message>
         <source>unknown</source>
         <translation>neznámý</translation>
@@ -763,40 +1023,12 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Vytvořena pro jiný tvar: %1 (moduly: %2). Lze ji vybrat, ale ne přehrát.</translation>
     </message>
     <message>
-        <source>, failures %1</source>
-        <translation>, poruchy %1</translation>
-    </message>
-    <message>
         <source>Name</source>
         <translation>Název</translation>
     </message>
     <message>
         <source>CPG</source>
         <translation>CPG</translation>
-    </message>
-    <message>
-        <source>Origin</source>
-        <translation>Původ</translation>
-    </message>
-    <message>
-        <source>%1 (m, old)</source>
-        <translation>%1 (m, stará)</translation>
-    </message>
-    <message>
-        <source>%1 over %2 s%3; distance in %4</source>
-        <translation>%1 za %2 s%3; vzdálenost v %4</translation>
-    </message>
-    <message>
-        <source>metres (a gait from before fitness counted module lengths; simulate it to score it again)</source>
-        <translation>metrech (chůze z doby, kdy fitness nepočítala délky modulů; nasimulujte ji pro nové ohodnocení)</translation>
-    </message>
-    <message>
-        <source>module lengths</source>
-        <translation>délkách modulů</translation>
-    </message>
-    <message>
-        <source>Fitness (Eq. 4.1)</source>
-        <translation>Fitness (rov. 4.1)</translation>
     </message>
     <message>
         <source>Rename gait “%1” to “%2”</source>
@@ -809,6 +1041,142 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Travelling wave (built in)</source>
         <translation>Postupná vlna (vestavěná)</translation>
+    </message>
+    <message>
+        <source>training (%1)</source>
+        <translation>trénink (%1)</translation>
+    </message>
+    <message>
+        <source>failure map (%1)</source>
+        <translation>mapa poruch (%1)</translation>
+    </message>
+    <message>
+        <source>Being simulated in the background…</source>
+        <translation>Simuluje se na pozadí…</translation>
+    </message>
+    <message>
+        <source>The healthy robot over %1 s of gait, %2, with the gait&apos;s own physics.</source>
+        <translation>Zdravý robot během %1 s chůze, %2, s vlastní fyzikou chůze.</translation>
+    </message>
+    <message>
+        <source>The plausibility guard stopped the run: the fitness is that of an unstable run.</source>
+        <translation>Kontrola věrohodnosti běh zastavila: fitness je fitness nestabilního běhu.</translation>
+    </message>
+    <message>
+        <source>Trained on the healthy robot: evaluate it on the failure map (Failures dock) to fill these.</source>
+        <translation>Trénována na zdravém robotu: vyhodnoťte ji v mapě poruch (panel Poruchy) a hodnoty se doplní.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Over the %n scenario(s) it was trained on (%1).</source>
+        <translation>
+            <numerusform>Přes %n scénář, na kterém byla trénována (%1).</numerusform>
+            <numerusform>Přes %n scénáře, na kterých byla trénována (%1).</numerusform>
+            <numerusform>Přes %n scénářů, na kterých byla trénována (%1).</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Over the %n scenario(s) of the failure map it was last evaluated on.</source>
+        <translation>
+            <numerusform>Přes %n scénář mapy poruch, na které byla naposledy vyhodnocena.</numerusform>
+            <numerusform>Přes %n scénáře mapy poruch, na které byla naposledy vyhodnocena.</numerusform>
+            <numerusform>Přes %n scénářů mapy poruch, na které byla naposledy vyhodnocena.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Worst: %1 (%2).</source>
+        <translation>Nejhorší: %1 (%2).</translation>
+    </message>
+    <message>
+        <source>%1 m (a format 1 gait: metres)</source>
+        <translation>%1 m (chůze formátu 1: metry)</translation>
+    </message>
+    <message numerus="yes">
+        <source>Recorded fitness: %1, the %2 over its %n training scenario(s).</source>
+        <translation>
+            <numerusform>Zaznamenaná fitness: %1, %2 přes její %n trénovací scénář.</numerusform>
+            <numerusform>Zaznamenaná fitness: %1, %2 přes její %n trénovací scénáře.</numerusform>
+            <numerusform>Zaznamenaná fitness: %1, %2 přes jejích %n trénovacích scénářů.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Recorded fitness: %1.</source>
+        <translation>Zaznamenaná fitness: %1.</translation>
+    </message>
+    <message>
+        <source>Measured on the robot after a run (Hardware dock); the simulation&apos;s Δx is %1 m.</source>
+        <translation>Naměřeno na robotu po běhu (panel Hardware); Δx simulace je %1 m.</translation>
+    </message>
+    <message>
+        <source>not known yet</source>
+        <translation>zatím neznámé</translation>
+    </message>
+    <message>
+        <source>No run on the robot recorded: run it from the Hardware dock and record how far it went.</source>
+        <translation>Žádný běh na robotu není zapsán: spusťte chůzi z panelu Hardware a zapište, jak daleko robot došel.</translation>
+    </message>
+    <message>
+        <source>Δx (m)</source>
+        <translation>Δx (m)</translation>
+    </message>
+    <message>
+        <source>Heading (°)</source>
+        <translation>Změna směru (°)</translation>
+    </message>
+    <message>
+        <source>Healthy fitness</source>
+        <translation>Fitness zdravého</translation>
+    </message>
+    <message>
+        <source>Worst</source>
+        <translation>Nejhorší</translation>
+    </message>
+    <message>
+        <source>Mean</source>
+        <translation>Průměr</translation>
+    </message>
+    <message>
+        <source>Scenarios</source>
+        <translation>Scénáře</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Metoda</translation>
+    </message>
+    <message>
+        <source>Budget</source>
+        <translation>Rozpočet</translation>
+    </message>
+    <message>
+        <source>Robot Δx (m)</source>
+        <translation>Δx robota (m)</translation>
+    </message>
+    <message>
+        <source>How far the healthy robot moved along x over the gait&apos;s duration (mean over its modules), simulated with the gait&apos;s own physics.</source>
+        <translation>Jak daleko se zdravý robot posunul ve směru x za dobu chůze (průměr přes jeho moduly), simulováno s vlastní fyzikou chůze.</translation>
+    </message>
+    <message>
+        <source>The healthy robot&apos;s heading change over the gait (counter-clockwise positive).</source>
+        <translation>Změna směru zdravého robota během chůze (kladná proti směru hodinových ručiček).</translation>
+    </message>
+    <message>
+        <source>Eq. 4.1 on the healthy robot, in module lengths: one simulation of the gait, whatever it was trained on, so every row compares.</source>
+        <translation>Rov. 4.1 na zdravém robotu v délkách modulu: jedna simulace chůze, ať byla trénována na čemkoli, takže lze porovnat každý řádek.</translation>
+    </message>
+    <message>
+        <source>Eq. 4.1 (module lengths) under the gait&apos;s scenarios: the failures it was trained on, or for a gait trained on the healthy robot those of the failure map it was last evaluated on (each over the gait&apos;s own duration). The Scenarios column says which and how many.</source>
+        <translation>Rov. 4.1 (délky modulu) ve scénářích chůze: poruchy, na kterých byla trénována, nebo u chůze trénované na zdravém robotu scénáře mapy poruch, na které byla naposledy vyhodnocena (vždy za vlastní dobu chůze). Sloupec Scénáře říká které a kolik.</translation>
+    </message>
+    <message>
+        <source>What made the gait, with its seed; the tooltip has every setting and the score the run recorded.</source>
+        <translation>Co chůzi vytvořilo, se semínkem; bublina ukáže všechna nastavení a skóre, které zaznamenal běh.</translation>
+    </message>
+    <message>
+        <source>True evaluations (simulations) the run that made the gait spent.</source>
+        <translation>Skutečná vyhodnocení (simulace), která spotřeboval běh, jenž chůzi vytvořil.</translation>
+    </message>
+    <message>
+        <source>How far the real robot went with the gait, as recorded in the Hardware dock after a run.</source>
+        <translation>Jak daleko skutečný robot s chůzí došel, jak to bylo po běhu zapsáno v panelu Hardware.</translation>
     </message>
 </context>
 <context>
@@ -856,10 +1224,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Connected to %1.</source>
         <translation>Připojeno k %1.</translation>
-    </message>
-    <message>
-        <source>Pushing “%1” (%2 bytes) to %3…</source>
-        <translation>Odesílání chůze „%1“ (bajtů: %2) do %3…</translation>
     </message>
     <message>
         <source>Could not simulate the gait for comparison: %1</source>
@@ -1117,16 +1481,36 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>P&amp;air…</source>
         <translation>Spá&amp;rovat…</translation>
     </message>
+    <message numerus="yes">
+        <source>Pushing “%1” (%n byte(s)) to %2…</source>
+        <translation>
+            <numerusform>Odesílání chůze „%1“ (%n bajt) do %2…</numerusform>
+            <numerusform>Odesílání chůze „%1“ (%n bajty) do %2…</numerusform>
+            <numerusform>Odesílání chůze „%1“ (%n bajtů) do %2…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 takes commands only from paired studios: choose Pair… and enter the pairing code the robot printed.</source>
+        <translation>%1 přijímá příkazy jen od spárovaných studií: zvolte Spárovat… a zadejte párovací kód, který robot vypsal.</translation>
+    </message>
+    <message>
+        <source>Wrong code: %1 did not accept this pairing code. Enter the code the robot printed when its key was made; nothing was stored.</source>
+        <translation>Chybný kód: %1 tento párovací kód nepřijal. Zadejte kód, který robot vypsal, když vznikal jeho klíč; nic nebylo uloženo.</translation>
+    </message>
+    <message>
+        <source>This robot takes commands only from paired studios: choose Pair… first.</source>
+        <translation>Tento robot přijímá příkazy jen od spárovaných studií: nejprve zvolte Spárovat…</translation>
+    </message>
+    <message>
+        <source>The emergency stop works meanwhile.</source>
+        <translation>Nouzové zastavení mezitím funguje.</translation>
+    </message>
 </context>
 <context>
     <name>loco::HistoryFile</name>
     <message>
         <source>not a history CSV: the header has no &quot;%1&quot; column</source>
         <translation>nejde o CSV s historií: hlavička nemá sloupec „%1“</translation>
-    </message>
-    <message>
-        <source>expected %1 values, found %2</source>
-        <translation>očekávaný počet hodnot %1, nalezeno %2</translation>
     </message>
     <message>
         <source>a value is not a number</source>
@@ -1143,6 +1527,14 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>corrupt checkpoint: a history entry is not an object</source>
         <translation>poškozený kontrolní bod: položka historie není objekt</translation>
+    </message>
+    <message numerus="yes">
+        <source>expected %n value(s), found %1</source>
+        <translation>
+            <numerusform>očekávána %n hodnota, nalezeno %1</numerusform>
+            <numerusform>očekávány %n hodnoty, nalezeno %1</numerusform>
+            <numerusform>očekáváno %n hodnot, nalezeno %1</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1462,6 +1854,22 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Robot as &amp;MuJoCo Model…</source>
         <translation>Robot jako model &amp;MuJoCo…</translation>
+    </message>
+    <message>
+        <source>Undo %1 (Ctrl+Z)</source>
+        <translation>Zpět: %1 (Ctrl+Z)</translation>
+    </message>
+    <message>
+        <source>Redo %1 (Ctrl+Shift+Z)</source>
+        <translation>Znovu: %1 (Ctrl+Shift+Z)</translation>
+    </message>
+    <message>
+        <source>Undo</source>
+        <translation>Zpět</translation>
+    </message>
+    <message>
+        <source>Redo</source>
+        <translation>Znovu</translation>
     </message>
 </context>
 <context>
@@ -1848,38 +2256,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
 <context>
     <name>loco::OptimizerPanel</name>
     <message>
-        <source>&amp;Start</source>
-        <translation>&amp;Spustit</translation>
-    </message>
-    <message>
-        <source>&amp;Pause</source>
-        <translation>Po&amp;zastavit</translation>
-    </message>
-    <message>
-        <source>Finish the current iteration, then hold; the run stays in memory (and in the checkpoint file, if one is set)</source>
-        <translation>Dokončit aktuální iteraci a pak čekat; běh zůstane v paměti (a v souboru kontrolního bodu, je-li nastaven)</translation>
-    </message>
-    <message>
-        <source>&amp;Resume</source>
-        <translation>P&amp;okračovat</translation>
-    </message>
-    <message>
-        <source>Continue the paused run</source>
-        <translation>Pokračovat v pozastaveném běhu</translation>
-    </message>
-    <message>
-        <source>S&amp;top</source>
-        <translation>Zastav&amp;it</translation>
-    </message>
-    <message>
-        <source>End the run after the current iteration and add its best gait to the project</source>
-        <translation>Ukončit běh po aktuální iteraci a přidat jeho nejlepší chůzi do projektu</translation>
-    </message>
-    <message>
-        <source>Continue from checkpoint…</source>
-        <translation>Pokračovat z kontrolního bodu…</translation>
-    </message>
-    <message>
         <source>No project</source>
         <translation>Žádný projekt</translation>
     </message>
@@ -1964,50 +2340,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Pokračování %1 od iterace %2…</translation>
     </message>
     <message>
-        <source>&lt; 1 s</source>
-        <translation>&lt; 1 s</translation>
-    </message>
-    <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>%1 min %2 s</source>
-        <translation>%1 min %2 s</translation>
-    </message>
-    <message>
-        <source>%1 h %2 min</source>
-        <translation>%1 h %2 min</translation>
-    </message>
-    <message>
-        <source>Iteration %1 of %2</source>
-        <translation>Iterace %1 z %2</translation>
-    </message>
-    <message>
-        <source>%1 of %2 true evaluations</source>
-        <translation>%1 z %2 skutečných vyhodnocení</translation>
-    </message>
-    <message>
-        <source> · %1 left</source>
-        <translation> · zbývá %1</translation>
-    </message>
-    <message>
-        <source>Best %1 · mean %2 · %3 true, %4 estimated evaluations · %5</source>
-        <translation>Nejlepší %1 · průměr %2 · vyhodnocení skutečná: %3, odhadnutá: %4 · %5</translation>
-    </message>
-    <message>
-        <source>best fitness %1 after %2 iterations, %3 true evaluations; added as &quot;%4&quot;</source>
-        <translation>nejlepší fitness %1 (iterace: %2, skutečná vyhodnocení: %3); přidáno jako „%4“</translation>
-    </message>
-    <message>
-        <source>Finished: %1.</source>
-        <translation>Dokončeno: %1.</translation>
-    </message>
-    <message>
-        <source>Stopped: %1.</source>
-        <translation>Zastaveno: %1.</translation>
-    </message>
-    <message>
         <source>Stopped before the first iteration.</source>
         <translation>Zastaveno před první iterací.</translation>
     </message>
@@ -2039,18 +2371,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Running %1: run %2 of %3 (seed %4)…</source>
         <translation>Běží %1: běh %2 z %3 (semínko %4)…</translation>
     </message>
-    <message>
-        <source>Run %1 of %2 · %3</source>
-        <translation>Běh %1 z %2 · %3</translation>
-    </message>
-    <message>
-        <source>Finished %1: %2; the best run&apos;s gait was added.</source>
-        <translation>Dokončeno %1: %2; chůze nejlepšího běhu byla přidána.</translation>
-    </message>
-    <message>
-        <source>Stopped %1: %2; the best run&apos;s gait was added.</source>
-        <translation>Zastaveno %1: %2; chůze nejlepšího běhu byla přidána.</translation>
-    </message>
     <message numerus="yes">
         <source>Done: %n run(s)</source>
         <translation>
@@ -2067,6 +2387,42 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
             <numerusform>Zastaveno po %n bězích</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Change the optimizer settings</source>
+        <translation>Změnit nastavení optimalizace</translation>
+    </message>
+    <message>
+        <source>Train for the failure scenarios</source>
+        <translation>Trénovat na scénářích poruch</translation>
+    </message>
+    <message>
+        <source>Add run “%1”</source>
+        <translation>Přidat běh „%1“</translation>
+    </message>
+    <message>
+        <source>Continue the repeats of “%1” where they were stopped; the best run&apos;s gait takes the place of the one the stop added</source>
+        <translation>Navázat na opakování „%1“ tam, kde byla zastavena; chůze nejlepšího běhu nahradí tu, kterou přidalo zastavení</translation>
+    </message>
+    <message>
+        <source>Continue “%1” from iteration %2 with the budget set above; its gait takes the place of the one the stop added</source>
+        <translation>Navázat na „%1“ od iterace %2 s rozpočtem nastaveným výše; jeho chůze nahradí tu, kterou přidalo zastavení</translation>
+    </message>
+    <message>
+        <source>Nothing to continue: a stopped run can be continued until another run starts or another project is opened</source>
+        <translation>Není na co navázat: na zastavený běh lze navázat, dokud nezačne jiný běh nebo se neotevře jiný projekt</translation>
+    </message>
+    <message>
+        <source>Cannot continue “%1”: the robot has changed since it was stopped</source>
+        <translation>Na „%1“ nelze navázat: robot se od zastavení změnil</translation>
+    </message>
+    <message>
+        <source>Continue the stopped run</source>
+        <translation>Navázat na zastavený běh</translation>
+    </message>
+    <message>
+        <source>Update run “%1”</source>
+        <translation>Aktualizovat běh „%1“</translation>
+    </message>
 </context>
 <context>
     <name>loco::OrganismEditor</name>
@@ -2077,10 +2433,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>No document.</source>
         <translation>Žádný dokument.</translation>
-    </message>
-    <message>
-        <source>Valid robot: %1 modules in %2×%3 cells.</source>
-        <translation>Platný robot: počet modulů %1 na ploše %2×%3 buněk.</translation>
     </message>
     <message>
         <source>Empty grid: click a cell to place a module.</source>
@@ -2095,10 +2447,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Problémy v souboru, načteno jako koncept:</translation>
     </message>
     <message>
-        <source>… and %1 more</source>
-        <translation>… a dalších %1</translation>
-    </message>
-    <message>
         <source>Organism editor</source>
         <translation>Editor organismu</translation>
     </message>
@@ -2109,10 +2457,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Editor status</source>
         <translation>Stav editoru</translation>
-    </message>
-    <message>
-        <source>Cannot place a module: an organism has at most %1 modules.</source>
-        <translation>Modul nelze umístit: organismus může mít nejvýše %1 modulů.</translation>
     </message>
     <message>
         <source>Cannot place a module there: an organism spans at most %1×%2 cells.</source>
@@ -2163,16 +2507,40 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Zde je v souboru problém (viz zprávy pod mřížkou).</translation>
     </message>
     <message>
-        <source>Left click: place · right click: erase · drag: paint · R: rotate · Shift+R: pitch/yaw · 1–8: brush, 0: eraser · Ctrl+click: failure · Ctrl+wheel: zoom</source>
-        <translation>Levé tlačítko: umístit · pravé tlačítko: smazat · tažení: kreslit · R: otočit · Shift+R: klopení/zatáčení · 1–8: štětec, 0: guma · Ctrl+klik: porucha · Ctrl+kolečko: přiblížení</translation>
-    </message>
-    <message>
         <source>Modules renumbered (they count in reading order): %1. Failures moved with their modules.</source>
         <translation>Moduly přečíslovány (číslují se v pořadí čtení): %1. Poruchy se přesunuly se svými moduly.</translation>
     </message>
     <message>
         <source>Modules renumbered (they count in reading order): %1.</source>
         <translation>Moduly přečíslovány (číslují se v pořadí čtení): %1.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Valid robot: %n module(s) in %1×%2 cells.</source>
+        <translation>
+            <numerusform>Platný robot: %n modul na ploše %1×%2 buněk.</numerusform>
+            <numerusform>Platný robot: %n moduly na ploše %1×%2 buněk.</numerusform>
+            <numerusform>Platný robot: %n modulů na ploše %1×%2 buněk.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The selected gait “%1” was made for another shape; the 3D view plays “%2” until that shape is back.</source>
+        <translation>Vybraná chůze „%1“ byla vytvořena pro jiný tvar; 3D pohled přehrává „%2“, dokud se tento tvar nevrátí.</translation>
+    </message>
+    <message numerus="yes">
+        <source>… and %n more</source>
+        <translation>
+            <numerusform>… a %n další</numerusform>
+            <numerusform>… a %n další</numerusform>
+            <numerusform>… a %n dalších</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Cannot place a module: an organism has at most %n module(s).</source>
+        <translation>
+            <numerusform>Modul nelze umístit: organismus může mít nejvýše %n modul.</numerusform>
+            <numerusform>Modul nelze umístit: organismus může mít nejvýše %n moduly.</numerusform>
+            <numerusform>Modul nelze umístit: organismus může mít nejvýše %n modulů.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2454,14 +2822,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>iterace %1: %2</translation>
     </message>
     <message>
-        <source>%1 true evaluations: %2</source>
-        <translation>skutečná vyhodnocení %1: %2</translation>
-    </message>
-    <message>
-        <source>True evaluations · solid: best, dashed: mean</source>
-        <translation>Skutečná vyhodnocení · plná: nejlepší, čárkovaná: průměr</translation>
-    </message>
-    <message>
         <source>Iteration · solid: true, dashed: estimated</source>
         <translation>Iterace · plná: skutečná, čárkovaná: odhadnutá</translation>
     </message>
@@ -2470,16 +2830,16 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Vyhodnocení</translation>
     </message>
     <message>
-        <source>Fitness (Eq. 4.1)</source>
-        <translation>Fitness (rov. 4.1)</translation>
-    </message>
-    <message>
         <source>%1: median and quartile band (runs: %2)</source>
         <translation>%1: medián a pás kvartilů (běhů: %2)</translation>
     </message>
     <message>
-        <source>%1 true evaluations: median %2, quartiles %3 – %4</source>
-        <translation>%1 skutečných hodnocení: medián %2, kvartily %3 – %4</translation>
+        <source>true evaluations %1: median %2, quartiles %3 – %4</source>
+        <translation>skutečná vyhodnocení %1: medián %2, kvartily %3 – %4</translation>
+    </message>
+    <message>
+        <source>true evaluations %1: %2</source>
+        <translation>skutečná vyhodnocení %1: %2</translation>
     </message>
 </context>
 <context>
@@ -2585,6 +2945,75 @@ Organismus: %4 (%5)</translation>
     <message>
         <source>untitled</source>
         <translation>bez názvu</translation>
+    </message>
+</context>
+<context>
+    <name>loco::RobotResultButton</name>
+    <message>
+        <source>Record the robot&apos;s Δx %1 m for “%2”</source>
+        <translation>Zapsat Δx robota %1 m pro „%2“</translation>
+    </message>
+    <message>
+        <source>Robot&apos;s result</source>
+        <translation>Výsledek robota</translation>
+    </message>
+    <message>
+        <source>How far did the robot go with “%1”, along its forward axis (m)?</source>
+        <translation>Jak daleko robot s „%1“ došel podél své přední osy (m)?</translation>
+    </message>
+    <message>
+        <source>Record robot&apos;s Δx…</source>
+        <translation>Zapsat Δx robota…</translation>
+    </message>
+    <message>
+        <source>After a run: enter how far the robot went; the Gaits dock shows it beside the simulated Δx</source>
+        <translation>Po běhu zadejte, jak daleko robot došel; panel Chůze to ukáže vedle simulovaného Δx</translation>
+    </message>
+</context>
+<context>
+    <name>loco::RunControls</name>
+    <message>
+        <source>&amp;Start</source>
+        <translation>&amp;Spustit</translation>
+    </message>
+    <message>
+        <source>&amp;Pause</source>
+        <translation>Po&amp;zastavit</translation>
+    </message>
+    <message>
+        <source>Finish the current iteration, then hold; the run stays in memory (and in the checkpoint file, if one is set)</source>
+        <translation>Dokončit aktuální iteraci a pak čekat; běh zůstane v paměti (a v souboru kontrolního bodu, je-li nastaven)</translation>
+    </message>
+    <message>
+        <source>&amp;Resume</source>
+        <translation>P&amp;okračovat</translation>
+    </message>
+    <message>
+        <source>Continue the paused run</source>
+        <translation>Pokračovat v pozastaveném běhu</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>Zastav&amp;it</translation>
+    </message>
+    <message>
+        <source>End the run after the current iteration and add its best gait to the project; Continue goes on from there</source>
+        <translation>Ukončit běh po aktuální iteraci a přidat jeho nejlepší chůzi do projektu; tlačítkem Navázat pak pokračujete odtud</translation>
+    </message>
+    <message>
+        <source>Co&amp;ntinue</source>
+        <translation>Na&amp;vázat</translation>
+    </message>
+    <message>
+        <source>Continue from checkpoint…</source>
+        <translation>Pokračovat z kontrolního bodu…</translation>
+    </message>
+</context>
+<context>
+    <name>loco::SettingsBinding</name>
+    <message>
+        <source>Change “%1”</source>
+        <translation>Změnit „%1“</translation>
     </message>
 </context>
 <context>
@@ -2868,6 +3297,14 @@ Organismus: %4 (%5)</translation>
         <source>Draw module %1&apos;s path on the ground in its colour, beside the centre&apos;s</source>
         <translation>Kreslit dráhu modulu %1 po zemi v jeho barvě vedle dráhy středu</translation>
     </message>
+    <message>
+        <source>Module &amp;Numbers</source>
+        <translation>Čísla &amp;modulů</translation>
+    </message>
+    <message>
+        <source>Show each module&apos;s number on its cube, as the editor numbers them (N in the 3D view)</source>
+        <translation>Ukázat na každé krychli číslo modulu, jak je čísluje editor (N ve 3D pohledu)</translation>
+    </message>
 </context>
 <context>
     <name>loco::SimulationWorker</name>
@@ -2977,8 +3414,8 @@ Organismus: %4 (%5)</translation>
         <translation>Soubor robota (.grid), který se má otevřít.</translation>
     </message>
     <message>
-        <source>Measure start-up, frame rate, GUI latency and memory during a PSO run of S seconds on two threads; print JSON and quit.</source>
-        <translation>Změřit spuštění, snímkovou frekvenci, odezvu GUI a paměť během běhu PSO trvajícího S sekund ve dvou vláknech; vypsat JSON a skončit.</translation>
+        <source>Measure start-up, frame rate, GUI latency and memory during a PSO run of S seconds on two threads with FILE (default: snake5); print JSON and quit.</source>
+        <translation>Změřit spuštění, snímkovou frekvenci, odezvu GUI a paměť během běhu PSO trvajícího S sekund ve dvou vláknech se souborem FILE (výchozí: snake5); vypsat JSON a skončit.</translation>
     </message>
 </context>
 </TS>

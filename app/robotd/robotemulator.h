@@ -1,6 +1,7 @@
 #pragma once
 
 #include "faultinjector.h"
+#include "refusallog.h"
 
 #include "hardware/framedecoder.h"
 #include "hardware/linklistener.h"
@@ -28,7 +29,7 @@ public:
     RobotEmulator(RobotIdentity identity, const SimConfig &config, const FaultSettings &faults, bool verbose,
                   QObject *parent = nullptr);
 
-    bool listen(const LinkUrl &url, QString &error);
+    Result<void> listen(const LinkUrl &url);
     QString boundUrl() const { return m_listener.boundUrl(); }
 
 private:
@@ -53,6 +54,7 @@ private:
     SteppingSession m_sim;
     FaultInjector m_faults;
     bool m_verbose;
+    RefusalLog m_refusals;
     LinkListener m_listener;
     std::map<int, std::unique_ptr<Peer>> m_peers;
     int m_nextPeer = 1;

@@ -3,10 +3,9 @@
 #include "atomicfile.h"
 #include "export/cfirmwarewriter.h"
 #include "export/mjcfwriter.h"
-#include "failures/wavegait.h"
 #include "export/urdfwriter.h"
 #include "gait/gait.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 
 #include <QDir>
 #include <QFileDialog>
@@ -19,8 +18,8 @@ namespace {
 
 QString writeText(const QString &path, const std::string &text)
 {
-    if (const auto error = writeFileAtomically(path, QByteArray::fromStdString(text)))
-        return QStringLiteral("%1: %2").arg(QDir::toNativeSeparators(path), QString::fromStdString(*error));
+    if (const auto written = writeFileAtomically(path, QByteArray::fromStdString(text)); !written)
+        return QStringLiteral("%1: %2").arg(QDir::toNativeSeparators(path), QString::fromStdString(written.error().message));
     return {};
 }
 
@@ -49,38 +48,41 @@ QString DocumentExports::whyNoUrdf() const
 QString DocumentExports::whyNoGait() const
 {
     // No gait chosen: the built-in travelling wave, as the view plays it.
-    const int index = m_document->currentGait();
-    if (!playedGait(*m_document))
+    const auto scene = m_document->playedScene();
+    if (!scene)
         return tr("The robot is not valid yet.");
-    if (index >= 0 && !m_document->gaitFits(index))
+    if (scene->refused)
         return tr("The current gait was made for another robot.");
     return {};
 }
 
+// The robot models take the project's physics (masses, limits, gains,
+// friction: the Optimizer dock's), whatever gait plays: they describe the
+// robot, not a run. With no gait chosen that is the played scene's too.
 QString DocumentExports::exportUrdf(const QString &path) const
 {
     if (const QString why = whyNoUrdf(); !why.isEmpty())
         return why;
-    return writeText(path, organismToUrdf(*m_document->organism()));
+    return writeText(path, organismToUrdf(*m_document->organism(), m_document->physics()));
 }
 
 QString DocumentExports::exportMjcf(const QString &path) const
 {
     if (const QString why = whyNoUrdf(); !why.isEmpty())
         return why;
-    return writeText(path, organismToMjcf(*m_document->organism()));
+    return writeText(path, organismToMjcf(*m_document->organism(), m_document->physics()));
 }
 
 QString DocumentExports::exportFirmware(const QString &path) const
 {
     if (const QString why = whyNoGait(); !why.isEmpty())
         return why;
-    const NamedGait named = *playedGait(*m_document);
-    Error error;
-    // The gait's name records where it came from, as the file name does for the CLI.
-    const auto source = gaitToC(named.gait, named.name.toStdString(), error);
+    const NamedGait named = m_document->playedScene()->gait;
+    // The gait's name records where it came from, as the file name does for
+    // the CLI; its config (LOCO_GAIT_DT) is the played scene's physics.
+    const auto source = gaitToC(named.gait, named.name.toStdString());
     if (!source)
-        return QString::fromStdString(error.message);
+        return QString::fromStdString(source.error().message);
     return writeText(path, *source);
 }
 
@@ -88,9 +90,9 @@ QString DocumentExports::exportGait(const QString &path) const
 {
     if (const QString why = whyNoGait(); !why.isEmpty())
         return why;
-    const NamedGait named = *playedGait(*m_document);
-    if (const auto error = saveGaitFile(named.gait, path.toStdString()))
-        return QString::fromStdString(error->toString());
+    const NamedGait named = m_document->playedScene()->gait;
+    if (const auto saved = saveGaitFile(named.gait, path.toStdString()); !saved)
+        return QString::fromStdString(saved.error().toString());
     return {};
 }
 
@@ -110,8 +112,8 @@ void DocumentExports::chooseAndExport(const QString &title, const QString &name,
 
 QString DocumentExports::currentGaitName() const
 {
-    const auto played = playedGait(*m_document);
-    return played ? played->name : QString();
+    const auto scene = m_document->playedScene();
+    return scene ? scene->chosen().name : QString();
 }
 
 void DocumentExports::chooseAndExportUrdf()

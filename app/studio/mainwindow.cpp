@@ -1,11 +1,11 @@
 #include "mainwindow.h"
 
 #include "editor/organismeditor.h"
-#include "editor/setcellscommand.h"
+#include "document/describedcommand.h"
 #include "editor/shapelibrary.h"
 #include "failures/failurepanel.h"
-#include "failures/gaittable.h"
-#include "failures/parametereditor.h"
+#include "gaits/gaittable.h"
+#include "gaits/parametereditor.h"
 #include "failures/signalsplot.h"
 #include "hardware/hardwarepanel.h"
 #include "clip/clipexportdialog.h"
@@ -14,12 +14,10 @@
 #include "documentfiles.h"
 #include "languageswitcher.h"
 #include "userguide.h"
-#include "optimizer/optimizationjob.h"
-#include "optim/optimizationrequest.h"
 #include "optimizer/optimizerpanel.h"
 #include "optimizer/progressplot.h"
 #include "recentfiles.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 #include "verticalscrollarea.h"
 #include "view3d/playbackbar.h"
 #include "view3d/simview.h"
@@ -152,8 +150,8 @@ void MainWindow::createDocks()
     auto *gaitsLayout = new QVBoxLayout(gaits);
     m_gaits = new GaitTable(m_document, gaits);
     m_parameters = new ParameterEditor(m_document, gaits);
-    gaitsLayout->addWidget(m_gaits, 1);
-    gaitsLayout->addWidget(m_parameters, 2);
+    gaitsLayout->addWidget(m_gaits, 1); // the table compares gaits: as much room as the parameters
+    gaitsLayout->addWidget(m_parameters, 1);
     m_gaitsDock = addDock(gaits, QStringLiteral("GaitsDock"), Qt::RightDockWidgetArea);
     tabifyDockWidget(m_failuresDock, m_gaitsDock);
     m_hardware = new HardwarePanel(m_document, m_settings, this);
@@ -162,18 +160,22 @@ void MainWindow::createDocks()
     m_optimizerDock->raise(); // the first tab a new user needs
 
     m_progress = new ProgressPlot(this);
+    m_progress->setDocument(m_document);
     m_optimizer->setProgressPlot(m_progress);
     m_progressDock = addDock(m_progress, QStringLiteral("ProgressDock"), Qt::BottomDockWidgetArea);
     m_signals = new SignalsPlot(m_document, this);
     m_signalsDock = addDock(m_signals, QStringLiteral("SignalsDock"), Qt::BottomDockWidgetArea);
     tabifyDockWidget(m_progressDock, m_signalsDock);
     m_progressDock->raise();
-    // Plots and lists can shrink: the window must fit a laptop screen.
-    for (QWidget *w : {static_cast<QWidget *>(m_progress), static_cast<QWidget *>(m_signals),
-                       static_cast<QWidget *>(m_library), static_cast<QWidget *>(m_gaits)}) {
+    // Lists can shrink (they scroll): the window must fit a laptop screen.
+    for (QWidget *w : {static_cast<QWidget *>(m_library), static_cast<QWidget *>(m_gaits)}) {
         w->setMinimumSize(160, 80);
         w->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Ignored);
     }
+    // Plots shrink to the least that still shows their axes and legends
+    // (their own minimum), never below: a shorter dock would cut the x axis off.
+    for (QWidget *w : {static_cast<QWidget *>(m_progress), static_cast<QWidget *>(m_signals)})
+        w->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
 }
 
 void MainWindow::createActions()
@@ -211,6 +213,7 @@ void MainWindow::createActions()
     m_redoAction->setEnabled(stack->canRedo());
 
     m_playAction = action("media-playback-start", QKeySequence(Qt::CTRL | Qt::Key_Space), [this] { m_view->togglePlaying(); });
+    m_playAction->setObjectName(QStringLiteral("playAction"));
     m_playAction->setCheckable(true);
     m_restartAction = action("media-skip-backward", QKeySequence(Qt::CTRL | Qt::Key_Home), [this] { m_view->restart(); });
     m_resetCameraAction = action("zoom-original", QKeySequence(Qt::CTRL | Qt::Key_0), [this] { m_view->resetCamera(); });
@@ -228,6 +231,7 @@ void MainWindow::createActions()
     m_guideAction = action("help-contents", QKeySequence::HelpContents, [this] { showUserGuide(); });
     m_guideAction->setObjectName(QStringLiteral("userGuideAction"));
     m_whatsThisAction = QWhatsThis::createAction(this);
+    m_whatsThisAction->setObjectName(QStringLiteral("whatsThisAction"));
     m_aboutAction = action("help-about", QKeySequence(), [this] { showAbout(); });
     m_aboutAction->setMenuRole(QAction::AboutRole);
     m_aboutQtAction = new QAction(this);
@@ -255,6 +259,8 @@ void MainWindow::createMenusAndToolbar()
     m_fileMenu->addActions({m_saveAction, m_saveAsAction});
     m_exportMenu = m_fileMenu->addMenu(QString());
     m_exportMenu->addActions({m_exportUrdfAction, m_exportMjcfAction, m_exportFirmwareAction, m_exportGaitAction});
+    m_exportMenu->addSeparator();
+    m_exportMenu->addAction(m_gaits->exportCsvAction()); // the Gaits dock's, as sorted there
     m_fileMenu->addSeparator();
     m_fileMenu->addAction(m_quitAction);
 
@@ -262,7 +268,13 @@ void MainWindow::createMenusAndToolbar()
     m_editMenu->addActions({m_undoAction, m_redoAction});
 
     m_viewMenu = menuBar()->addMenu(QString());
-    m_viewMenu->addActions({m_playAction, m_restartAction, m_resetCameraAction, m_view->measureAction()});
+    m_viewMenu->addActions({m_playAction, m_restartAction, m_resetCameraAction, m_view->measureAction(),
+                            m_view->numbersAction()});
+    // A view preference like the window layout: kept in the settings, never in the project.
+    const QString numbersKey = QStringLiteral("view/moduleNumbers");
+    m_view->setShowModuleNumbers(m_settings.value(numbersKey, true).toBool());
+    connect(m_view->numbersAction(), &QAction::toggled, this,
+            [this, numbersKey](bool on) { m_settings.setValue(numbersKey, on); });
     m_viewMenu->addSeparator();
     m_viewMenu->addAction(m_exportClipAction);
     m_viewMenu->addSeparator();
@@ -299,9 +311,6 @@ void MainWindow::connectPanels()
     connect(m_editor, &OrganismEditor::statusMessage, this, [this](const QString &m) { statusBar()->showMessage(m, 4000); });
     connect(m_view, &SimView::moduleFailureToggleRequested, m_failures, &FailurePanel::cycleFailure);
     connect(m_view, &SimView::moduleFailureChosen, m_failures, &FailurePanel::setModuleFailure);
-    // The travelling wave plays with the physics the optimizer will use.
-    connect(m_optimizer, &OptimizerPanel::physicsChanged, m_view, &SimView::setWaveConfig);
-    m_view->setWaveConfig(m_optimizer->settings().sim);
     connect(m_hardware, &HardwarePanel::robotFaultsChanged, m_failures, &FailurePanel::setRobotFaults);
     connect(m_hardware, &HardwarePanel::statusChanged, this, [this](const QString &m) { statusBar()->showMessage(m, 6000); });
     connect(m_view, &SimView::statsChanged, this, [this](double realtime, double fps) {
@@ -311,17 +320,8 @@ void MainWindow::connectPanels()
     connect(m_view, &SimView::playingChanged, m_playAction, &QAction::setChecked);
     m_playAction->setChecked(m_view->isPlaying());
     connect(m_optimizer, &OptimizerPanel::bestGaitChanged, this, [this](const Gait &gait) { m_view->setOverrideGait(gait); });
-    connect(m_optimizer, &OptimizerPanel::runFinished, this, [this](bool, int gaitIndex) {
-        m_view->setOverrideGait(std::nullopt);
-        if (const OptimizationJob *job = m_optimizer->job(); job && !job->history().empty()) {
-            const QString name = gaitIndex >= 0 ? m_document->gaits()[static_cast<std::size_t>(gaitIndex)].name
-                                                : m_optimizer->settings().shortName();
-            m_document->addRun({name, job->settingsText(), job->history()});
-        }
-        if (gaitIndex >= 0)
-            m_document->setCurrentGait(gaitIndex);
-        m_document->markModified();
-    });
+    // The run's gait and record reach the document as an undo step (the panel's).
+    connect(m_optimizer, &OptimizerPanel::runFinished, this, [this] { m_view->setOverrideGait(std::nullopt); });
     connect(m_optimizer, &OptimizerPanel::errorOccurred, this,
             [this](const QString &message) { QMessageBox::warning(this, tr("Optimization"), message); });
     connect(m_failures, &FailurePanel::trainForScenariosRequested, this, [this](const std::vector<FailureScenario> &s) {
@@ -329,10 +329,6 @@ void MainWindow::connectPanels()
         m_optimizerDock->raise();
         statusBar()->showMessage(tr("The optimizer will train on %n scenario(s).", nullptr, static_cast<int>(s.size())), 5000);
     });
-    connect(m_files, &DocumentFiles::aboutToSaveProject, this,
-            [this] { m_document->setOptimizerSettings(m_optimizer->settings().toJson()); });
-    connect(m_files, &DocumentFiles::projectLoaded, this, &MainWindow::reloadFromProject);
-    connect(m_files, &DocumentFiles::documentReset, this, &MainWindow::resetDocks);
     connect(m_files, &DocumentFiles::recentFilesChanged, this, &MainWindow::updateRecentMenu);
     connect(m_files, &DocumentFiles::titleChanged, this, &MainWindow::updateTitle);
     connect(m_files, &DocumentFiles::statusMessage, statusBar(), &QStatusBar::showMessage);
@@ -362,11 +358,18 @@ void MainWindow::updateExportActions()
     m_exportGaitAction->setToolTip(noGait.isEmpty() ? tr("The gait as a JSON file for loco and other projects") : noGait);
 }
 
+// The Edit menu names the step ("Undo Change “Seed”"); the toolbar keeps
+// its fixed "Undo" and "Redo" (the actions' icon texts) and names the step
+// in the tooltip, so its buttons never move as the texts change.
 void MainWindow::updateUndoTexts()
 {
     const QUndoStack *stack = m_document->undoStack();
     m_undoAction->setText(stack->canUndo() ? tr("&Undo %1").arg(stack->undoText()) : tr("&Undo"));
     m_redoAction->setText(stack->canRedo() ? tr("&Redo %1").arg(stack->redoText()) : tr("&Redo"));
+    m_undoAction->setToolTip(stack->canUndo() ? tr("Undo %1 (Ctrl+Z)").arg(stack->undoText())
+                                              : tr("Undo the last edit (Ctrl+Z)"));
+    m_redoAction->setToolTip(stack->canRedo() ? tr("Redo %1 (Ctrl+Shift+Z)").arg(stack->redoText())
+                                              : tr("Redo (Ctrl+Shift+Z)"));
 }
 
 void MainWindow::retranslateUi()
@@ -390,8 +393,8 @@ void MainWindow::retranslateUi()
     m_saveAsAction->setToolTip(tr("Save as a project (.locoproj) or as a robot file (.grid) (Ctrl+Shift+S)"));
     m_quitAction->setText(tr("&Quit"));
     m_editMenu->setTitle(tr("&Edit"));
-    m_undoAction->setToolTip(tr("Undo the last edit (Ctrl+Z)"));
-    m_redoAction->setToolTip(tr("Redo (Ctrl+Shift+Z)"));
+    m_undoAction->setIconText(tr("Undo"));
+    m_redoAction->setIconText(tr("Redo"));
     m_viewMenu->setTitle(tr("&View"));
     m_playAction->setText(tr("&Play"));
     m_playAction->setToolTip(tr("Play or pause the simulation (Ctrl+Space)"));
@@ -416,6 +419,11 @@ void MainWindow::retranslateUi()
     m_helpMenu->setTitle(tr("&Help"));
     m_guideAction->setText(tr("LocoStudio &User Guide"));
     m_guideAction->setToolTip(tr("A short guide to the studio (F1)"));
+    // Qt names its own action once, when it is made: name it again in this
+    // language from Qt's own catalogue (qtbase_LANG.qm, LanguageSwitcher),
+    // not ours (a context in a variable keeps lupdate from copying it here).
+    static const char *const qtContext = "QWhatsThisAction";
+    m_whatsThisAction->setText(QCoreApplication::translate(qtContext, "What's This?"));
     if (m_guide)
         m_guide->showLanguage(m_languages.language());
     // Shift+F1, then a click on a dock: what it is for.
@@ -557,24 +565,6 @@ bool MainWindow::offerRecovery()
     return m_files->offerRecovery();
 }
 
-// Nothing of the previous project stays on screen.
-void MainWindow::resetDocks()
-{
-    m_progress->clear();
-    m_signals->clear();
-    m_optimizer->resetForNewDocument();
-    m_failures->clearMatrix();
-}
-
-void MainWindow::reloadFromProject()
-{
-    resetDocks();
-    for (const RunRecord &run : m_document->runs())
-        m_progress->addHistory(run.name, run.settings, run.history);
-    if (auto settings = OptimizationRequest::fromJson(m_document->optimizerSettings()))
-        m_optimizer->setSettings(*settings);
-}
-
 void MainWindow::closeEvent(QCloseEvent *event)
 {
     if (!m_files->maybeSave()) {
@@ -608,12 +598,12 @@ void MainWindow::saveLayout()
 
 void MainWindow::exportClip()
 {
-    const auto &scene = m_view->scene();
+    const auto scene = m_document->playedScene();
     if (!scene) {
         statusBar()->showMessage(tr("Nothing is playing: the robot is not valid yet."), 5000);
         return;
     }
-    Gait gait = gaitFor(scene->organism, scene->kind, scene->parameters);
+    Gait gait = scene->gait.gait;
     gait.duration = scene->duration;
     ClipExportDialog dialog(scene->organism, gait, scene->failures, scene->config, m_view->camera(), m_view->size(), this);
     connect(&dialog, &ClipExportDialog::exported, this,

@@ -1,15 +1,17 @@
 #include "gait.h"
 
 #include "cpg/cpg.h"
+#include "organism/gridlimits.h"
 #include "simconfigjson.h"
 #include "atomicfile.h"
+#include "boundedfile.h"
 #include "qtstring.h"
 
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <charconv>
 #include <cmath>
 
 namespace loco {
@@ -56,6 +58,25 @@ std::optional<std::string> fitnessUnitNote(const Gait &gait, const std::string &
                   "score it again";
 }
 
+std::optional<long long> trueEvaluationsOf(const Gait &gait)
+{
+    if (gait.provenance.trueEvaluations)
+        return gait.provenance.trueEvaluations;
+    // Runs wrote the count only into their settings text before it had a key.
+    static constexpr std::string_view kKey = "true_evaluations=";
+    const std::string &text = gait.provenance.settings;
+    for (std::size_t at = text.find(kKey); at != std::string::npos; at = text.find(kKey, at + 1)) {
+        if (at > 0 && text[at - 1] != ' ')
+            continue;
+        const char *first = text.data() + at + kKey.size();
+        long long count = 0;
+        const auto [end, ec] = std::from_chars(first, text.data() + text.size(), count);
+        if (ec == std::errc() && end != first && (end == text.data() + text.size() || *end == ' ') && count >= 0)
+            return count;
+    }
+    return std::nullopt;
+}
+
 std::string gaitToJson(const Gait &gait)
 {
     QJsonObject parameters;
@@ -69,6 +90,8 @@ std::string gaitToJson(const Gait &gait)
         provenance.insert(QStringLiteral("seed"), QString::number(*gait.provenance.seed));
     if (!gait.provenance.settings.empty())
         provenance.insert(QStringLiteral("settings"), qs(gait.provenance.settings));
+    if (gait.provenance.trueEvaluations)
+        provenance.insert(QStringLiteral("true_evaluations"), static_cast<double>(*gait.provenance.trueEvaluations));
 
     QJsonObject root{
         {QStringLiteral("format"), QStringLiteral("locostudio-gait")},
@@ -91,14 +114,21 @@ std::string gaitToJson(const Gait &gait)
                                                                                  : QStringLiteral("module-lengths")},
         {QStringLiteral("provenance"), provenance},
     };
+    if (gait.training) {
+        QJsonArray scenarios;
+        for (const FailureScenario &scenario : gait.training->scenarios)
+            scenarios.append(qs(scenario.toString()));
+        root.insert(QStringLiteral("training"), QJsonObject{{QStringLiteral("failures"), qs(gait.training->failures)},
+                                                            {QStringLiteral("aggregate"), qs(gait.training->aggregate)},
+                                                            {QStringLiteral("scenarios"), scenarios}});
+    }
     return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
 }
 
-std::optional<Gait> gaitFromJson(std::string_view json, const std::string &fileName, Error &error)
+Result<Gait> gaitFromJson(std::string_view json, const std::string &fileName)
 {
     auto fail = [&](std::string message, int line = 0, int column = 0) {
-        error = Error{fileName, line, column, std::move(message)};
-        return std::nullopt;
+        return Error{fileName, line, column, std::move(message)};
     };
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(
@@ -131,6 +161,11 @@ std::optional<Gait> gaitFromJson(std::string_view json, const std::string &fileN
     gait.moduleCount = organism.value(QStringLiteral("modules")).toInt(0);
     if (gait.organismHash.size() != 64 || gait.moduleCount < 1)
         return fail("\"organism\" needs \"name\", a 64-digit \"hash\" and \"modules\" >= 1");
+    // No robot has more modules than a grid may hold; a larger count would
+    // only ask for (fb-nonlinear: m² + 2m) parameters no file can carry.
+    if (gait.moduleCount > grid::kMaxModules)
+        return fail("\"organism\".\"modules\" is " + std::to_string(gait.moduleCount) + "; a robot has at most "
+                    + std::to_string(grid::kMaxModules) + " modules");
 
     const QJsonObject cpg = root.value(QStringLiteral("cpg")).toObject();
     const auto kind = cpgKindFromName(cpg.value(QStringLiteral("kind")).toString().toStdString());
@@ -160,17 +195,15 @@ std::optional<Gait> gaitFromJson(std::string_view json, const std::string &fileN
     if (!(gait.duration > 0 && gait.duration <= 3600))
         return fail("duration must be in (0, 3600] s");
 
-    std::string configError;
-    const auto config = simConfigFromJson(root.value(QStringLiteral("sim_config")).toObject(), configError);
+    const auto config = simConfigFromJson(root.value(QStringLiteral("sim_config")).toObject());
     if (!config)
-        return fail(configError);
+        return fail(config.error().message);
     gait.config = *config;
 
-    Error scenarioError;
     const auto failures = FailureScenario::parse(root.value(QStringLiteral("failures")).toString().toStdString(),
-                                                 gait.moduleCount, scenarioError);
+                                                 gait.moduleCount);
     if (!failures)
-        return fail("failures: " + scenarioError.message);
+        return fail("failures: " + failures.error().message);
     gait.failures = *failures;
 
     const QJsonValue fitness = root.value(QStringLiteral("fitness"));
@@ -184,36 +217,67 @@ std::optional<Gait> gaitFromJson(std::string_view json, const std::string &fileN
     const qulonglong seed = provenance.value(QStringLiteral("seed")).toString().toULongLong(&seedOk);
     if (seedOk)
         gait.provenance.seed = seed;
+    if (provenance.contains(QStringLiteral("true_evaluations"))) {
+        const double count = provenance.value(QStringLiteral("true_evaluations")).toDouble(-1);
+        if (!(count >= 0 && count <= 9007199254740992.0) || count != std::floor(count))
+            return fail("provenance.true_evaluations must be a whole number >= 0");
+        gait.provenance.trueEvaluations = static_cast<long long>(count);
+    }
+
+    if (root.contains(QStringLiteral("training"))) {
+        const QJsonObject training = root.value(QStringLiteral("training")).toObject();
+        TrainingRecord record;
+        record.failures = training.value(QStringLiteral("failures")).toString().toStdString();
+        record.aggregate = training.value(QStringLiteral("aggregate")).toString(QStringLiteral("sum")).toStdString();
+        if (record.aggregate != "sum" && record.aggregate != "mean" && record.aggregate != "min")
+            return fail("training.aggregate must be sum, mean or min");
+        const QJsonArray scenarios = training.value(QStringLiteral("scenarios")).toArray();
+        for (qsizetype i = 0; i < scenarios.size(); ++i) {
+            const auto scenario = FailureScenario::parse(scenarios.at(i).toString().toStdString(), gait.moduleCount);
+            if (!scenarios.at(i).isString() || !scenario)
+                return fail("training.scenarios[" + std::to_string(i) + "]: "
+                            + (scenarios.at(i).isString() ? scenario.error().message
+                                                          : std::string("expected a scenario string")));
+            record.scenarios.push_back(*scenario);
+        }
+        if (record.scenarios.empty())
+            return fail("training.scenarios must list the scenarios the gait was trained on");
+        gait.training = std::move(record);
+    }
     return gait;
 }
 
-std::optional<Gait> loadGaitFile(const std::string &path, Error &error)
+Result<Gait> loadGaitFile(const std::string &path)
 {
-    QFile file(QString::fromStdString(path));
-    constexpr qint64 kMaxBytes = 16 * 1024 * 1024;
-    if (!file.open(QIODevice::ReadOnly)) {
-        error = Error{path, 0, 0, "cannot open: " + file.errorString().toStdString()};
-        return std::nullopt;
-    }
-    const QByteArray bytes = file.read(kMaxBytes + 1);
-    if (bytes.size() > kMaxBytes) {
-        error = Error{path, 0, 0, "file is larger than the 16 MiB limit for gait files"};
-        return std::nullopt;
-    }
-    return gaitFromJson(std::string_view(bytes.constData(), static_cast<std::size_t>(bytes.size())), path, error);
+    const Result<QByteArray> bytes = readBoundedFile(path, files::kGait);
+    if (!bytes)
+        return bytes.error();
+    return gaitFromJson(std::string_view(bytes->constData(), static_cast<std::size_t>(bytes->size())), path);
 }
 
-std::optional<Error> saveGaitFile(const Gait &gait, const std::string &path)
+Result<void> saveGaitFile(const Gait &gait, const std::string &path)
 {
-    if (auto why = writeFileAtomically(QString::fromStdString(path), QByteArray::fromStdString(gaitToJson(gait))))
-        return Error{path, 0, 0, *why};
-    return std::nullopt;
+    return writeFileAtomically(QString::fromStdString(path), QByteArray::fromStdString(gaitToJson(gait)));
 }
 
-std::optional<Error> checkGaitMatches(const Gait &gait, const Organism &organism, const std::string &gaitFile)
+bool gaitFitsOrganism(const Gait &gait, const Organism &organism)
 {
+    return !gait.organismHash.empty() && gait.organismHash == organism.contentHash()
+           && gait.parameters.size() == cpgParameterCount(gait.kind, organism.moduleCount());
+}
+
+Result<void> checkGaitMatches(const Gait &gait, const Organism &organism, const std::string &gaitFile)
+{
+    if (gaitFitsOrganism(gait, organism))
+        return success();
+    if (gait.organismHash.empty())
+        return Error{gaitFile, 0, 0, "this gait does not say which robot it was made for (no organism hash)"};
     if (gait.organismHash == organism.contentHash())
-        return std::nullopt;
+        return Error{gaitFile, 0, 0,
+                     "this gait has " + std::to_string(gait.parameters.size()) + " parameters; a "
+                         + std::string(cpgKindName(gait.kind)) + " CPG for '" + organism.name() + "' ("
+                         + std::to_string(organism.moduleCount()) + " modules) has "
+                         + std::to_string(cpgParameterCount(gait.kind, organism.moduleCount()))};
     return Error{gaitFile, 0, 0,
                  "this gait was made for robot '" + gait.organismName + "' (" + std::to_string(gait.moduleCount)
                      + " modules, hash " + gait.organismHash.substr(0, 12) + "), not for '" + organism.name()

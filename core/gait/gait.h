@@ -1,7 +1,7 @@
 #pragma once
 
 #include "cpg/cpgkind.h"
-#include "error.h"
+#include "result.h"
 #include "fitness/task.h"
 #include "organism/organism.h"
 #include "sim/failurescenario.h"
@@ -21,6 +21,20 @@ struct Provenance
     std::string method;                  // "wave c=-3", "pso", ...
     std::optional<std::uint64_t> seed;
     std::string settings;                // the method's settings, as the method writes them
+    std::optional<long long> trueEvaluations; // simulations the run spent (its budget), when it was a run
+};
+
+// How a gait was trained to survive failures (thesis 4.3.3): the scenarios
+// its `fitness` aggregates over. A gait trained on the healthy robot alone
+// has none.
+struct TrainingRecord
+{
+    std::string failures;                // as requested: "all:1", "random:1:2", "scenarios:studio"
+    std::string aggregate = "sum";       // how `fitness` combines them: "sum", "mean" or "min"
+    // Every scenario it was trained on, healthy included when it was; for
+    // random and worst training, the pool its scenarios were drawn from.
+    std::vector<FailureScenario> scenarios;
+    bool operator==(const TrainingRecord &) const = default;
 };
 
 // A gait: a CPG with its parameters, for one organism, with how it was
@@ -40,6 +54,7 @@ struct Gait
     double duration = 10.0;              // s of gait the fitness was measured over
     SimConfig config;
     FailureScenario failures;            // the scenario it was scored under
+    std::optional<TrainingRecord> training; // nullopt: trained on the healthy robot, or not recorded
     std::optional<double> fitness;
     FitnessUnit fitnessUnit = FitnessUnit::ModuleLengths; // what `fitness` counts distance in
     Provenance provenance;
@@ -52,14 +67,30 @@ Gait gaitFor(const Organism &organism, CpgKind kind, std::vector<double> paramet
 // that says so, naming the file (for people to read; the gait works as is).
 std::optional<std::string> fitnessUnitNote(const Gait &gait, const std::string &fileName);
 
+// The true evaluations the run that made the gait spent: the recorded
+// count, or for gaits written before it was recorded the
+// "true_evaluations=N" their settings text carries; nullopt for gaits no
+// run made (a hand-set wave).
+std::optional<long long> trueEvaluationsOf(const Gait &gait);
+
 std::string gaitToJson(const Gait &gait);
 // Errors carry `fileName` and, for malformed JSON, the line and column.
-std::optional<Gait> gaitFromJson(std::string_view json, const std::string &fileName, Error &error);
+Result<Gait> gaitFromJson(std::string_view json, const std::string &fileName);
 
-std::optional<Gait> loadGaitFile(const std::string &path, Error &error);
-std::optional<Error> saveGaitFile(const Gait &gait, const std::string &path); // atomic
+// Reads with readBoundedFile (files::kGait) and parses.
+Result<Gait> loadGaitFile(const std::string &path);
+Result<void> saveGaitFile(const Gait &gait, const std::string &path); // atomic
 
-// Refuses a gait made for another organism, naming both.
-std::optional<Error> checkGaitMatches(const Gait &gait, const Organism &organism, const std::string &gaitFile);
+// The one rule for "this gait fits this organism", used by the CLI, the
+// robot and every view of the studio: the gait names the organism's content
+// hash and holds exactly the parameters its CPG has for the organism's
+// module count. A gait with an empty hash fits nothing: it does not say
+// which robot it was made for, and a parameter count that happens to match
+// is no evidence (gait files always carry a hash; only code builds gaits
+// without one).
+bool gaitFitsOrganism(const Gait &gait, const Organism &organism);
+
+// Refuses a gait that does not fit (gaitFitsOrganism), naming both robots.
+Result<void> checkGaitMatches(const Gait &gait, const Organism &organism, const std::string &gaitFile);
 
 } // namespace loco

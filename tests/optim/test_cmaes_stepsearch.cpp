@@ -1,6 +1,7 @@
 // CMA-ES from a start of known fitness: it finds its step size at the
 // start (σ halves while no sample reaches the start) before the usual
 // update, and a start that a sample reaches at once changes nothing.
+#include "../support/resultsupport.h"
 #include "cmaesbenchmarks.h"
 #include "optim/cmaes.h"
 
@@ -9,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <vector>
 
 namespace loco {
@@ -134,8 +134,7 @@ TEST(CmaesStepSearch, ResumesMidSearchBitIdentically)
 
     const QByteArray text = QJsonDocument(first.saveState()).toJson(QJsonDocument::Compact);
     Cmaes resumed(box, settings, 99);
-    std::string error;
-    ASSERT_TRUE(resumed.restoreState(QJsonDocument::fromJson(text).object(), error)) << error;
+    ASSERT_TRUE(testsupport::succeeded(resumed.restoreState(QJsonDocument::fromJson(text).object())));
     for (int g = 0; g < 10; ++g)
         tellPeak(resumed, peak);
     EXPECT_EQ(resumed.saveState(), whole.saveState());
@@ -144,12 +143,12 @@ TEST(CmaesStepSearch, ResumesMidSearchBitIdentically)
     // by a search that does one, and the other way round.
     QJsonObject old = first.saveState();
     old.remove(QStringLiteral("stepSearch"));
-    EXPECT_FALSE(resumed.restoreState(old, error));
-    EXPECT_NE(error.find("step search"), std::string::npos) << error;
+    const std::string refused = testsupport::whyNot(resumed.restoreState(old));
+    EXPECT_NE(refused.find("step search"), std::string::npos) << refused;
     CmaesSettings plain = settings;
     plain.startFitness.reset();
     Cmaes usual(box, plain, 11);
-    EXPECT_FALSE(usual.restoreState(first.saveState(), error));
+    EXPECT_FALSE(usual.restoreState(first.saveState()));
     EXPECT_EQ(resumed.saveState(), whole.saveState()); // unchanged by the refusals
 }
 
@@ -157,9 +156,9 @@ TEST(CmaesStepSearch, NeedsAStartAndAFiniteFitness)
 {
     CmaesSettings noStart;
     noStart.startFitness = 1.0;
-    EXPECT_THROW(Cmaes(bench::box(3, 0, 1), noStart, 1), std::invalid_argument);
-    EXPECT_THROW(Cmaes(bench::box(3, 0, 1), fromStart(Eigen::VectorXd::Zero(3), std::nan("")), 1),
-                 std::invalid_argument);
+    EXPECT_DEATH(Cmaes(bench::box(3, 0, 1), noStart, 1), "broken precondition: .*start fitness needs a start point");
+    EXPECT_DEATH(Cmaes(bench::box(3, 0, 1), fromStart(Eigen::VectorXd::Zero(3), std::nan("")), 1),
+                 "broken precondition: .*must be finite");
 }
 
 } // namespace

@@ -64,8 +64,7 @@ Trained train(const LocomotionProblem &problem, Evaluator &evaluator)
 void expectFailureTrainingBeatsHealthyTraining(const char *name)
 {
     const Organism organism = robot(name);
-    Error error;
-    FailureTraining all = *FailureTraining::parse("all:1", organism.moduleCount(), error);
+    FailureTraining all = *FailureTraining::parse("all:1", organism.moduleCount());
     all.aggregate = FailureTraining::Aggregate::Mean;
     const EvaluationSettings settings; // the default 10 s gaits
     const LocomotionProblem failures(organism, CpgKind::Sine, settings, SimConfig(), all);

@@ -1,5 +1,6 @@
 // Structured starts: the hand-made gaits for any shape, and a CMA-ES that
 // starts from the best of them, checkpointed and resumed bit-identically.
+#include "../support/resultsupport.h"
 #include "cpg/cpg.h"
 #include "optim/cmaes.h"
 #include "optim/optimizationrun.h"
@@ -12,6 +13,9 @@
 #include <numbers>
 
 using namespace loco;
+using loco::testsupport::succeeded;
+using loco::testsupport::whyNot;
+using loco::testsupport::errorOf;
 
 namespace {
 
@@ -94,7 +98,7 @@ TEST(StartedOptimizer, AsksTheStartsThenSearchesFromTheBest)
     s = started.stats();
     EXPECT_EQ(s.iteration, 2);
     EXPECT_EQ(s.bestFitness, 4.0);
-    EXPECT_THROW(StartedOptimizer(box, {}, {}), std::invalid_argument);
+    EXPECT_DEATH(StartedOptimizer(box, {}, {}), "broken precondition: .*no start points");
 }
 
 TEST(StartedOptimizer, ARunFromStructuredStartsResumesBitIdentically)
@@ -117,8 +121,7 @@ TEST(StartedOptimizer, ARunFromStructuredStartsResumesBitIdentically)
         first.step(evaluator);
     const QJsonObject saved = first.checkpoint();
     OptimizationRun resumed(problem, "cmaes", 3, options);
-    std::string error;
-    ASSERT_TRUE(resumed.restore(saved, error)) << error;
+    ASSERT_TRUE(succeeded(resumed.restore(saved)));
     ASSERT_TRUE(resumed.run(evaluator, budget, {}));
     EXPECT_EQ(resumed.optimizer().stats().best, straight.optimizer().stats().best);
     EXPECT_EQ(resumed.optimizer().stats().bestFitness, straight.optimizer().stats().bestFitness);
@@ -126,7 +129,7 @@ TEST(StartedOptimizer, ARunFromStructuredStartsResumesBitIdentically)
 
     // A plain CMA-ES cannot continue it.
     OptimizationRun plain(problem, "cmaes", 3, MethodOptions{});
-    EXPECT_FALSE(plain.restore(saved, error));
+    EXPECT_FALSE(plain.restore(saved));
 }
 
 // Under failure training a candidate costs one simulation per scenario, so
@@ -136,9 +139,8 @@ TEST(StartedOptimizer, AFailureTrainedRunSearchesItsStepAtTheStartAndResumesBitI
 {
     EvaluationSettings settings;
     settings.duration = 2.0; // the shortest gait where seed 5 has to halve σ (at 1 s a sample reaches the start at once)
-    Error error;
     const Organism snake = robot("snake3");
-    FailureTraining all = *FailureTraining::parse("all:1", snake.moduleCount(), error);
+    FailureTraining all = *FailureTraining::parse("all:1", snake.moduleCount());
     const LocomotionProblem problem(snake, CpgKind::Sine, settings, SimConfig(), all);
     MethodOptions options;
     options.structuredStarts = true;
@@ -160,8 +162,7 @@ TEST(StartedOptimizer, AFailureTrainedRunSearchesItsStepAtTheStartAndResumesBitI
     EXPECT_TRUE(search.value(QStringLiteral("searching")).toBool());
     EXPECT_EQ(search.value(QStringLiteral("halvings")).toInt(), 1);
     OptimizationRun resumed(problem, "cmaes", 5, options);
-    std::string message;
-    ASSERT_TRUE(resumed.restore(saved, message)) << message;
+    ASSERT_TRUE(succeeded(resumed.restore(saved)));
     ASSERT_TRUE(resumed.run(evaluator, budget, {}));
     EXPECT_EQ(resumed.optimizer().saveState(), straight.optimizer().saveState());
     EXPECT_EQ(resumed.trueEvaluations(), straight.trueEvaluations());

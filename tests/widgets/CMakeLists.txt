@@ -7,6 +7,21 @@ target_compile_definitions(test_mainwindow PRIVATE LOCO_SOURCE_DIR="${PROJECT_SO
 add_test(NAME gui.mainwindow COMMAND test_mainwindow)
 set_tests_properties(gui.mainwindow PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 120)
 
+add_executable(test_studiotoolbar test_studiotoolbar.cpp)
+target_link_libraries(test_studiotoolbar PRIVATE locostudio_ui Qt6::Test)
+target_compile_definitions(test_studiotoolbar PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME gui.studiotoolbar COMMAND test_studiotoolbar)
+set_tests_properties(gui.studiotoolbar PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 120)
+
+# The real locostudio binary's command line.
+add_executable(test_studiocommandline test_studiocommandline.cpp)
+target_link_libraries(test_studiocommandline PRIVATE Qt6::Core Qt6::Test)
+target_compile_definitions(test_studiocommandline PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           LOCOSTUDIO_BIN="$<TARGET_FILE:locostudio>")
+add_dependencies(test_studiocommandline locostudio)
+add_test(NAME gui.studiocommandline COMMAND test_studiocommandline)
+set_tests_properties(gui.studiocommandline PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 300)
+
 add_executable(test_translations test_translations.cpp)
 target_link_libraries(test_translations PRIVATE locostudio_ui Qt6::Test)
 target_compile_definitions(test_translations PRIVATE
@@ -15,11 +30,11 @@ target_compile_definitions(test_translations PRIVATE
 add_test(NAME gui.translations COMMAND test_translations)
 set_tests_properties(gui.translations PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 120)
 
-add_executable(test_project test_project.cpp)
-target_link_libraries(test_project PRIVATE loco_widgets Qt6::Test)
-target_compile_definitions(test_project PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_test(NAME gui.project COMMAND test_project)
-set_tests_properties(gui.project PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 120)
+add_executable(test_userguide test_userguide.cpp)
+target_link_libraries(test_userguide PRIVATE locostudio_ui Qt6::Test)
+target_compile_definitions(test_userguide PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME gui.userguide COMMAND test_userguide)
+set_tests_properties(gui.userguide PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 120)
 
 # The end-to-end test uses a real X server when xvfb-run is there.
 add_executable(test_endtoend test_endtoend.cpp)
@@ -42,3 +57,4 @@ include(${CMAKE_CURRENT_LIST_DIR}/failures.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/hardware.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/clip.cmake)
 include(${CMAKE_CURRENT_LIST_DIR}/report.cmake)
+include(${CMAKE_CURRENT_LIST_DIR}/screen.cmake)

@@ -1,4 +1,4 @@
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 #include "view3d/playbackbar.h"
 #include "view3d/simview.h"
 
@@ -128,7 +128,9 @@ private Q_SLOTS:
     void measuresTheGaitAsItPlays();
     void drawsTheTrailsOfChosenModules();
     void playsDocumentGaitAndOverride();
+    void settingsRestartOnlyWhatTheyChange();
     void taskArrowIsDrawn();
+    void moduleNumbersAreDrawnOnTheCubes();
     void playbackBarDrivesTheView();
     void guiThreadStaysResponsive();
     void framesPerSecondAt800x600();
@@ -430,6 +432,46 @@ void TestSimView::playsDocumentGaitAndOverride()
     QVERIFY(s.view->message().isEmpty());
 }
 
+// The built-in wave plays with the document's physics; a settings change
+// that does not change what plays (the seed, or the physics while a stored
+// gait plays with its own) does not restart the loop.
+void TestSimView::settingsRestartOnlyWhatTheyChange()
+{
+    Studio s;
+    QVERIFY(s.waitForFrames());
+    QCOMPARE(s.view->playingName(), QStringLiteral("Travelling wave (built in)"));
+    const std::uint64_t first = s.view->sceneGeneration();
+    OptimizerSettings settings = s.document.settings();
+    settings.request.seed = 99;
+    settings.request.iterations = 5;
+    s.document.setSettings(settings);
+    QCOMPARE(s.view->sceneGeneration(), first);
+
+    settings.request.sim.friction = 0.6;
+    s.document.setSettings(settings);
+    QCOMPARE(s.view->sceneGeneration(), first + 1);
+    QCOMPARE(s.view->scene()->config.friction, 0.6);
+
+    Gait own = gaitFor(*s.document.organism(), CpgKind::Sine, travellingWave(5, 3.0, std::numbers::pi / 5, 0.2));
+    s.document.setCurrentGait(s.document.addGait({QStringLiteral("own"), own}));
+    const std::uint64_t stored = s.view->sceneGeneration();
+    QCOMPARE(s.view->scene()->config.friction, 1.0); // its own physics
+    settings.request.sim.friction = 0.4;
+    s.document.setSettings(settings);
+    QCOMPARE(s.view->sceneGeneration(), stored);
+    QVERIFY(s.waitForFrames());
+
+    // Another document, even of the same robot: the old module trails go.
+    s.view->setModuleTrail(2, true);
+    StudioDocument::Content same;
+    same.cells = s.document.cells();
+    same.name = s.document.name();
+    s.document.replace(same);
+    QVERIFY(!s.view->hasModuleTrail(2));
+    QCOMPARE(s.view->playingName(), QStringLiteral("Travelling wave (built in)"));
+    QVERIFY(s.waitForFrames());
+}
+
 void TestSimView::taskArrowIsDrawn()
 {
     Studio s;
@@ -446,6 +488,50 @@ void TestSimView::taskArrowIsDrawn()
     for (int i = 0; i < 4; ++i)
         for (int j = i + 1; j < 4; ++j)
             QVERIFY2(differingPixels(pictures[i], pictures[j]) > 200, qPrintable(QStringLiteral("%1 %2").arg(i).arg(j)));
+}
+
+// Issue 10: each module's number on its cube, on by default, toggled by
+// the view's action (N): the pixels around every module's projected centre
+// change, the rest of the picture does not.
+void TestSimView::moduleNumbersAreDrawnOnTheCubes()
+{
+    Studio s;
+    QVERIFY(s.waitForFrames());
+    s.view->setPlaying(false);
+    QTest::qWait(300);
+    QVERIFY(s.view->showsModuleNumbers());
+    QVERIFY(s.view->numbersAction()->isChecked());
+    QCOMPARE(s.view->numbersAction()->shortcut(), QKeySequence(Qt::Key_N));
+    const QImage with = s.view->grab().toImage();
+    s.view->numbersAction()->trigger();
+    QVERIFY(!s.view->showsModuleNumbers());
+    const QImage without = s.view->grab().toImage();
+    const double dpr = with.devicePixelRatio();
+    const auto near = [&](QPointF p, double radius) {
+        QImage a = with.copy(QRectF((p - QPointF(radius, radius)) * dpr, QSizeF(2 * radius, 2 * radius) * dpr).toRect());
+        QImage b = without.copy(QRectF((p - QPointF(radius, radius)) * dpr, QSizeF(2 * radius, 2 * radius) * dpr).toRect());
+        return differingPixels(a, b);
+    };
+    QRegion numbered;
+    for (int module = 1; module <= 5; ++module) {
+        const auto centre = s.view->moduleScreenPosition(module);
+        QVERIFY(centre);
+        QVERIFY2(near(*centre, 8) > 40, qPrintable(QStringLiteral("module %1").arg(module)));
+        numbered += QRect((*centre - QPointF(30, 30)).toPoint(), QSize(60, 60));
+    }
+    // Away from the modules nothing changed.
+    int elsewhere = 0;
+    for (int y = 0; y < with.height(); ++y)
+        for (int x = 0; x < with.width(); ++x)
+            if (!numbered.contains(QPoint(qRound(x / dpr), qRound(y / dpr))) && with.pixel(x, y) != without.pixel(x, y))
+                ++elsewhere;
+    QCOMPARE(elsewhere, 0);
+    s.view->activateWindow();
+    s.view->setFocus();
+    QVERIFY(QTest::qWaitForWindowActive(s.view.get()));
+    QTest::keyClick(s.view.get(), Qt::Key_N);
+    QVERIFY(s.view->showsModuleNumbers());
+    QCOMPARE(s.view->grab().toImage(), with);
 }
 
 void TestSimView::playbackBarDrivesTheView()
@@ -475,7 +561,7 @@ void TestSimView::playbackBarDrivesTheView()
           view->framesPerSecond());
 
     const auto buttons = bar->findChildren<QToolButton *>();
-    QCOMPARE(buttons.size(), 5); // play, step, restart, follow, measure (reset camera: the main toolbar)
+    QCOMPARE(buttons.size(), 6); // play, step, restart, follow, measure, module numbers (reset camera: the main toolbar)
     for (QToolButton *b : buttons)
         QVERIFY(!b->toolTip().isEmpty());
     view->playAction()->trigger();

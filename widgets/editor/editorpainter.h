@@ -3,7 +3,7 @@
 #include "gridlayout.h"
 #include "organism/orientation.h"
 #include "sim/failurescenario.h"
-#include "studiodocument.h"
+#include "document/studiodocument.h"
 
 #include <optional>
 #include <set>
@@ -25,6 +25,9 @@ struct EditorScene
     std::optional<Orientation> brush;                   // nullopt: the eraser
     bool preview = true;                                // show what a click would do
 };
+
+// The side of a module's square in a cell of the layout (a cell less its inset).
+double moduleSquareSide(const GridLayout &layout);
 
 // Paints the grid: the frame's cells (greyed where a module would break the
 // size limit), the modules numbered in reading order, problem marks,

@@ -1,11 +1,11 @@
 #include "signalsplot.h"
 
 #include "modulepalette.h"
+#include "plot/axislabelwrapper.h"
 #include "plot/plotexport.h"
 #include "jobs/signalsjob.h"
 #include "sim/spectrum.h"
-#include "studiodocument.h"
-#include "wavegait.h"
+#include "document/studiodocument.h"
 
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
@@ -47,9 +47,13 @@ SignalsPlot::SignalsPlot(StudioDocument *document, QWidget *parent) : QWidget(pa
     m_title->setWordWrap(true);
     m_timePlot = new QCustomPlot(this);
     m_spectrumPlot = new QCustomPlot(this);
-    m_timePlot->setMinimumSize(240, 160);
+    // The least that still shows every axis, tick label and legend entry
+    // (the legend gets columns when short): a laptop's bottom dock.
+    m_timePlot->setMinimumSize(220, 120);
     m_timePlot->installEventFilter(this);
-    m_spectrumPlot->setMinimumSize(240, 120);
+    m_spectrumPlot->setMinimumSize(220, 120);
+    new AxisLabelWrapper(m_timePlot); // at that height the y labels take two lines
+    new AxisLabelWrapper(m_spectrumPlot);
     styleLegend(m_timePlot);
     // The legend sits right of the axes, so it never covers a signal.
     m_timePlot->axisRect()->insetLayout()->take(m_timePlot->legend);
@@ -87,7 +91,7 @@ SignalsPlot::SignalsPlot(StudioDocument *document, QWidget *parent) : QWidget(pa
     m_limitLabel->setColor(QColor(170, 20, 20));
     m_limitLabel->setPadding(QMargins(4, 2, 4, 2));
 
-    m_splitter = new QSplitter(Qt::Vertical, this);
+    m_splitter = new QSplitter(Qt::Horizontal, this); // side by side until there is height for both
     m_splitter->addWidget(m_timePlot);
     m_splitter->addWidget(m_spectrumPlot);
     m_splitter->setStretchFactor(0, 1);
@@ -113,6 +117,8 @@ SignalsPlot::SignalsPlot(StudioDocument *document, QWidget *parent) : QWidget(pa
         bar->addWidget(m_secondsLabel);
         bar->addWidget(m_seconds);
         bar->addWidget(m_simulate);
+        // Another document: the old one's signals go.
+        connect(m_document, &StudioDocument::documentReplaced, this, &SignalsPlot::clear);
     }
     m_export = new QPushButton(this);
     connect(m_export, &QPushButton::clicked, this, &SignalsPlot::exportPlots);
@@ -297,16 +303,10 @@ bool SignalsPlot::simulate(const StudioDocument &document, double seconds)
     const std::optional<Organism> &organism = document.organism();
     if (!organism || organism->isEmpty())
         return false;
-    Gait gait;
-    QString name;
-    const int current = document.currentGait();
-    if (current >= 0 && document.gaitFits(current)) {
-        gait = document.gaits()[static_cast<std::size_t>(current)].gait;
-        name = document.gaits()[static_cast<std::size_t>(current)].name;
-    } else {
-        gait = travellingWaveGait(*organism);
-        name = tr("travelling wave");
-    }
+    // What the 3D view plays, with the physics it plays with.
+    const auto scene = document.playedScene();
+    const Gait gait = scene->gait.gait;
+    QString name = scene->builtInWave ? tr("travelling wave") : scene->gait.name;
     if (!document.failures().isHealthy())
         name = tr("%1, failures %2").arg(name, QString::fromStdString(document.failures().toString()));
     m_job = std::make_unique<SignalsJob>(*organism, gait, document.failures(), seconds);
@@ -388,12 +388,36 @@ void SignalsPlot::retranslate()
     m_export->setEnabled(m_modules > 0);
 }
 
+QSize SignalsPlot::minimumSizeHint() const
+{
+    // Side by side, whatever the orientation now: the plots go one above
+    // the other only when there is height for both (resizeEvent), so a dock
+    // may always be made as short as one plot.
+    const QMargins margins = layout()->contentsMargins();
+    const QSize bar = layout()->itemAt(0)->minimumSize();
+    const int width = std::max(bar.width(), m_timePlot->minimumWidth() + m_splitter->handleWidth() +
+                                                m_spectrumPlot->minimumWidth());
+    const int height = bar.height() + layout()->spacing() +
+                       std::max(m_timePlot->minimumHeight(), m_spectrumPlot->minimumHeight());
+    return {width + margins.left() + margins.right(), height + margins.top() + margins.bottom()};
+}
+
 void SignalsPlot::resizeEvent(QResizeEvent *event)
 {
-    // The wide, short bottom dock shows the two plots side by side.
-    const Qt::Orientation wanted = width() > 2 * height() ? Qt::Horizontal : Qt::Vertical;
-    if (m_splitter->orientation() != wanted)
+    // The wide, short bottom dock shows the two plots side by side; a tall
+    // one, one above the other if both fit.
+    const int aboveEachOther = height() - m_splitter->height() + m_timePlot->minimumHeight() +
+                               m_splitter->handleWidth() + m_spectrumPlot->minimumHeight();
+    const Qt::Orientation wanted =
+        width() > 2 * height() || height() < aboveEachOther ? Qt::Horizontal : Qt::Vertical;
+    if (m_splitter->orientation() != wanted || !m_splitShared) {
         m_splitter->setOrientation(wanted);
+        // Side by side the signals and their legend get two thirds, the
+        // spectrum (and its hinge-limit label) the rest; until the user drags.
+        const int room = wanted == Qt::Horizontal ? width() : height();
+        m_splitter->setSizes(wanted == Qt::Horizontal ? QList<int>{2 * room / 3, room / 3} : QList<int>{room / 2, room / 2});
+        m_splitShared = true;
+    }
     QWidget::resizeEvent(event);
 }
 

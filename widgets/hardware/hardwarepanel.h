@@ -1,8 +1,10 @@
 #pragma once
 
+#include "document/playedscene.h"
 #include "gait/gait.h"
 #include "hardware/linkkey.h"
 #include "hardware/messages.h"
+#include "hardwarestatusline.h"
 
 #include <QDateTime>
 #include <QWidget>
@@ -24,6 +26,7 @@ namespace loco {
 
 class RobotClient;
 class RobotInfoView;
+class RobotResultButton;
 class SetpointStreamer;
 class SignalsJob;
 class StudioDocument;
@@ -31,10 +34,10 @@ class TelemetryPlot;
 
 // The studio's end of a real robot (or loco-robotd): connects to a link URL
 // (remembered in the settings), shows the robot's hello and whether it is
-// the document's organism, pushes the current gait with progress, starts
+// the document's organism, pushes the played scene's gait with progress, starts
 // and stops it (sine gaits on the modules' own oscillators, coupled CPGs
 // streamed from here), and plots telemetry against the simulation of the
-// same gait. Nothing here waits on the link: RobotClient reports through
+// same scene (gait, physics, failures). Another document clears the plot. Nothing here waits on the link: RobotClient reports through
 // signals. The emergency stop is enabled whenever a robot is connected.
 class HardwarePanel final : public QWidget
 {
@@ -78,6 +81,7 @@ public:
     QPushButton *startButton() const { return m_start; }
     QPushButton *stopButton() const { return m_stop; }
     QProgressBar *pushProgress() const { return m_progress; }
+    RobotResultButton *recordResultButton() const { return m_record; }
     bool isSimulating() const;
 
 public Q_SLOTS:
@@ -105,19 +109,32 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
-    enum class Tone { Normal, Good, Warning, Error };
+    using Tone = HardwareStatusLine::Tone;
+    static constexpr int kTelemetryHz = 25;         // enough for the plot and the fault column
+    static constexpr int kFeedbackTelemetryHz = 50; // the feedback CPG reads the measured angles
 
-    void setStatus(const QString &text, Tone tone = Tone::Normal);
+    static QByteArray gaitBytes(const Gait &gait);  // what is uploaded: the gait file's JSON
+    static std::string gaitSha(const QByteArray &bytes);
+    static bool moving(std::uint8_t state);          // armed, running or streaming
+
+    void setStatus(HardwareStatusLine::Message message, Tone tone = Tone::Normal);
     void reportPairing(); // after a hello: unpaired robot, or pairing missing
+    // Connected, and the robot takes this studio's commands (not a keyed
+    // robot this studio has not paired with): only then go push, start and stop.
+    bool mayCommand() const;
+    HardwareStatusLine::Message pairFirst() const;  // what a keyed robot wants before it obeys: Pair…
+    HardwareStatusLine::Message wrongCode() const;  // the robot did not accept the pairing code
     void dropClient();
     void linkEnded();
-    QString lostNote() const;
+    // `message`, after what the user must know of a link lost mid-gait.
+    HardwareStatusLine::Message afterLostNote(HardwareStatusLine::Message message) const;
     void onHello(const Hello &hello);
     void onTelemetry(const Telemetry &telemetry);
     void onAcked(MessageType type);
     void onNacked(MessageType type, NackReason reason, const QString &message);
     void checkOrganism();
-    void simulate(const Gait &gait, const QString &name);
+    void simulate(const PlayedScene &scene);
+    void forgetDocumentRuns();
     void setFaults(std::map<int, QString> faults);
     void rememberUrl(const QString &url);
     void updateControls();
@@ -135,7 +152,7 @@ private:
     QComboBox *m_url = nullptr;
     QPushButton *m_connect = nullptr;
     QPushButton *m_pair = nullptr;
-    QLabel *m_status = nullptr;
+    HardwareStatusLine *m_status = nullptr;
     RobotInfoView *m_robotBox = nullptr;
     QGroupBox *m_gaitBox = nullptr;
     QLabel *m_gaitLabel = nullptr;
@@ -144,6 +161,7 @@ private:
     QPushButton *m_start = nullptr;
     QPushButton *m_stop = nullptr;
     QToolButton *m_estopButton = nullptr;
+    RobotResultButton *m_record = nullptr;
     QAction *m_estopAction = nullptr;
     TelemetryPlot *m_plot = nullptr;
 
@@ -166,7 +184,6 @@ private:
     QString m_robotGaitName;
     Telemetry m_telemetry;
     std::map<int, QString> m_faults;
-    Tone m_tone = Tone::Normal;
 };
 
 } // namespace loco

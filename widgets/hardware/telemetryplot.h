@@ -48,6 +48,8 @@ public:
     void setWindowSeconds(double seconds);
     double windowSeconds() const { return m_window; }
 
+    // The heading: "Telemetry", or "Telemetry against the simulation of …".
+    QString title() const;
     // Telemetry frames plotted since the last clear.
     int robotSampleCount() const { return m_samples; }
     int simulationSampleCount() const { return m_simSamples; }
@@ -65,9 +67,11 @@ public Q_SLOTS:
 
 protected:
     void changeEvent(QEvent *event) override;
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
     void retranslate();
+    void fitLegendColumns();
     void rebuildSelector();
     void applyVisibility();
     void scheduleReplot();

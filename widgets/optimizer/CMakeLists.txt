@@ -2,10 +2,17 @@
 target_sources(loco_widgets PRIVATE
   optimizationjob.h optimizationjob.cpp
   progressplot.h progressplot.cpp
+  fitnessaxes.h fitnessaxes.cpp
+  statusline.h statusline.cpp
+  runcontrols.h runcontrols.cpp
+  stoppedrun.h stoppedrun.cpp
+  runstatustext.h runstatustext.cpp
   historyfile.h historyfile.cpp
   optimizationform.h optimizationform.cpp
   physicsform.h physicsform.cpp
   methodform.h methodform.cpp
   repeatseries.h repeatseries.cpp
+  settingfieldname.h settingfieldname.cpp
+  settingsbinding.h settingsbinding.cpp
   optimizerpanel.h optimizerpanel.cpp
 )

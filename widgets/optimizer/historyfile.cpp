@@ -1,9 +1,9 @@
 #include "historyfile.h"
 
+#include "boundedfile.h"
 #include "optim/optimizationrun.h"
 
 #include <QCoreApplication>
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonObject>
 
@@ -24,17 +24,17 @@ bool fail(QString *error, const QString &message)
 
 bool loadHistoryCsv(const QString &path, std::vector<ProgressRecord> &records, QString *error)
 {
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly | QIODevice::Text))
-        return fail(error, QStringLiteral("%1: %2").arg(path, file.errorString()));
+    const Result<QByteArray> bytes = readBoundedFile(path, files::kHistory);
+    if (!bytes)
+        return fail(error, QString::fromStdString(bytes.error().toString()));
     const auto located = [&](int line, const QString &message) {
         return fail(error, QStringLiteral("%1:%2: %3").arg(path).arg(line).arg(message));
     };
     std::vector<ProgressRecord> read;
     std::map<QString, int> column;
     int lineNumber = 0;
-    while (!file.atEnd()) {
-        const QString line = QString::fromUtf8(file.readLine()).trimmed();
+    for (const QByteArray &raw : bytes->split('\n')) {
+        const QString line = QString::fromUtf8(raw).trimmed();
         ++lineNumber;
         if (line.isEmpty())
             continue;
@@ -48,8 +48,8 @@ bool loadHistoryCsv(const QString &path, std::vector<ProgressRecord> &records, Q
             }
             continue;
         }
-        if (cells.size() != static_cast<qsizetype>(column.size()))
-            return located(lineNumber, QCoreApplication::translate("loco::HistoryFile", "expected %1 values, found %2").arg(column.size()).arg(cells.size()));
+        if (const int expected = static_cast<int>(column.size()); cells.size() != expected)
+            return located(lineNumber, QCoreApplication::translate("loco::HistoryFile", "expected %n value(s), found %1", nullptr, expected).arg(cells.size()));
         bool ok = true;
         const auto value = [&](const char *name) {
             const auto it = column.find(QLatin1String(name));
@@ -80,12 +80,11 @@ bool loadHistoryCsv(const QString &path, std::vector<ProgressRecord> &records, Q
 }
 
 bool loadCheckpointHistory(const QString &path, std::vector<ProgressRecord> &records, QString *error,
-                           QString *description)
+                           QString *description, QJsonObject *problemIdentity)
 {
-    std::string message;
-    const auto checkpoint = loadCheckpointFile(path.toStdString(), message);
+    const auto checkpoint = loadCheckpointFile(path.toStdString());
     if (!checkpoint)
-        return fail(error, QStringLiteral("%1: %2").arg(path, QString::fromStdString(message)));
+        return fail(error, QStringLiteral("%1: %2").arg(path, QString::fromStdString(checkpoint.error().message)));
     const QJsonValue history = checkpoint->value(QStringLiteral("history"));
     if (!history.isArray())
         return fail(error, QStringLiteral("%1: %2").arg(path, QCoreApplication::translate("loco::HistoryFile", "not a checkpoint: it has no \"history\" list")));
@@ -107,6 +106,8 @@ bool loadCheckpointHistory(const QString &path, std::vector<ProgressRecord> &rec
                                 problem.value(QStringLiteral("failures")).toString(),
                                 problem.value(QStringLiteral("aggregate")).toString());
     }
+    if (problemIdentity)
+        *problemIdentity = checkpoint->value(QStringLiteral("problem")).toObject();
     records = std::move(read);
     return true;
 }

@@ -17,16 +17,16 @@ OptimizationJob::OptimizationJob(const Organism &organism, const OptimizationReq
     qRegisterMetaType<ProgressRecord>();
     qRegisterMetaType<Gait>();
     qRegisterMetaType<State>();
-    RequestError error;
-    auto problem = settings.problem(organism, &error);
+    auto problem = settings.problem(organism);
     if (!problem) {
-        m_error = error.text();
+        m_error = problem.error().text();
         return;
     }
     try {
         m_run = std::make_unique<OptimizationRun>(std::move(*problem), settings.method, settings.seed,
                                                   settings.methodOptions());
         m_settingsText = QString::fromStdString(m_run->settingsText());
+        m_objective = RunObjective::of(m_run->problem());
     } catch (const std::exception &e) {
         m_error = tr("Cannot set up the optimization: %1").arg(QString::fromUtf8(e.what()));
     }
@@ -62,14 +62,43 @@ bool OptimizationJob::restoreCheckpoint(const QString &path, QString *error)
         return fail(m_error);
     if (m_state != State::Ready)
         return fail(tr("The optimization has already started."));
-    std::string message;
-    const auto saved = loadCheckpointFile(path.toStdString(), message);
-    if (!saved || !m_run->restore(*saved, message))
-        return fail(QStringLiteral("%1: %2").arg(path, QString::fromStdString(message)));
+    const auto saved = loadCheckpointFile(path.toStdString());
+    if (!saved)
+        return fail(QStringLiteral("%1: %2").arg(path, QString::fromStdString(saved.error().message)));
+    QString why;
+    if (!restoreState(*saved, &why))
+        return fail(QStringLiteral("%1: %2").arg(path, why));
+    return true;
+}
+
+bool OptimizationJob::restoreState(const QJsonObject &state, QString *error)
+{
+    auto fail = [&](const QString &message) {
+        if (error)
+            *error = message;
+        return false;
+    };
+    if (!isValid())
+        return fail(m_error);
+    if (m_state != State::Ready)
+        return fail(tr("The optimization has already started."));
+    if (auto restored = m_run->restore(state); !restored)
+        return fail(QString::fromStdString(restored.error().message));
     m_history = m_run->history();
     if (m_run->iteration() > 0)
         m_best = loco::bestGait(*m_run);
     return true;
+}
+
+QJsonObject OptimizationJob::checkpoint()
+{
+    if (!isValid() || m_state != State::Finished)
+        return {};
+    // The worker posted "finished" as its last act; joining makes sure it
+    // has let go of the run before this thread reads it.
+    if (m_thread.joinable())
+        m_thread.join();
+    return m_run->checkpoint();
 }
 
 bool OptimizationJob::start()
@@ -162,8 +191,8 @@ void OptimizationJob::work()
         if (holdOrContinue()) {
             completed = m_run->run(evaluator, m_settings.budget(), [&](const ProgressRecord &record) {
                 if (!m_checkpointPath.isEmpty()) {
-                    if (auto e = saveCheckpointFile(m_run->checkpoint(), m_checkpointPath.toStdString())) {
-                        failure = QStringLiteral("%1: %2").arg(m_checkpointPath, QString::fromStdString(*e));
+                    if (auto saved = saveCheckpointFile(m_run->checkpoint(), m_checkpointPath.toStdString()); !saved) {
+                        failure = QStringLiteral("%1: %2").arg(m_checkpointPath, QString::fromStdString(saved.error().message));
                         return false;
                     }
                 }

@@ -89,7 +89,7 @@ Eigen::VectorXd startPoint(const Bounds &bounds, std::uint64_t seed)
 
 double ours(const Objective &f, const Bounds &bounds, std::uint64_t seed, double target)
 {
-    Cmaes cmaes(bounds, {.lambda = 0, .sigma0 = kSigma0, .start = startPoint(bounds, seed)}, seed);
+    Cmaes cmaes(bounds, {.lambda = 0, .sigma0 = kSigma0, .start = startPoint(bounds, seed), .startFitness = {}}, seed);
     Counter counter{target, 0, -1};
     while (counter.hitAt < 0 && counter.evaluations < kBudget) {
         std::vector<double> fitness;

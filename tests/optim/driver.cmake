@@ -7,10 +7,10 @@ foreach(unit evaluator failuretraining optimizationrun optimizationrequest start
 endforeach()
 
 # Failure training against healthy training at 4,032 true evaluations per
-# robot (about 130 s of CPU each): label slow, which the sanitizer suite
-# leaves out (.ci/run); the step search itself is tested there by
-# optim.CmaesStepSearch and optim.StartedOptimizer.
+# robot (about 130 s of CPU each; a high COST starts them first): label
+# slow, which the sanitizer suite leaves out (.ci/run); the step search
+# itself is tested there by optim.CmaesStepSearch and optim.StartedOptimizer.
 add_executable(test_failuretrainingrun ${CMAKE_CURRENT_LIST_DIR}/test_failuretrainingrun.cpp)
 target_link_libraries(test_failuretrainingrun PRIVATE loco_core GTest::gtest_main)
 target_compile_definitions(test_failuretrainingrun PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(test_failuretrainingrun TEST_PREFIX "optim." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS slow)
+gtest_discover_tests(test_failuretrainingrun TEST_PREFIX "optim." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS slow COST 10000)

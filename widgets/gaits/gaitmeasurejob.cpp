@@ -42,17 +42,27 @@ void GaitMeasureJob::run()
 {
     // Results reach the GUI thread as queued calls on this object.
     auto post = [this](auto function) { QMetaObject::invokeMethod(this, std::move(function), Qt::QueuedConnection); };
-    auto stopped = [this, &post] {
-        post([this] {
-            m_worker.done();
-            Q_EMIT cancelled();
-        });
-    };
     lowerThisThreadPriority(); // the GUI and the live view come first
+    // The evaluator's threads are joined before the last word goes out:
+    // the GUI thread then never waits for these low-priority threads.
+    const bool complete = measureAll(post);
+    post([this, complete] {
+        m_worker.done();
+        if (complete)
+            Q_EMIT finished();
+        else
+            Q_EMIT cancelled();
+    });
+}
+
+// Every task in turn; false when cancelled before the end.
+template <typename Post>
+bool GaitMeasureJob::measureAll(const Post &post)
+{
     Evaluator evaluator(m_threads, ThreadPriority::Background);
     for (const Task &task : m_tasks) {
         if (m_worker.cancelRequested())
-            return stopped();
+            return false;
         try {
             if (task.healthy) {
                 // Exactly what evaluate() reports for the gait: the table's
@@ -67,7 +77,7 @@ void GaitMeasureJob::run()
                 auto fitness = fitnessUnderFailures(m_organism, task.gait, task.gait.duration, task.scenarios, evaluator,
                                                     [this](int, int) { return !m_worker.cancelRequested(); });
                 if (!fitness)
-                    return stopped();
+                    return false;
                 post([this, key = task.key, scenarios = task.scenarios, values = std::move(*fitness)] {
                     Q_EMIT scenariosMeasured(key, scenarios, values);
                 });
@@ -76,10 +86,7 @@ void GaitMeasureJob::run()
             post([this, key = task.key, message = QString::fromLocal8Bit(e.what())] { Q_EMIT failed(key, message); });
         }
     }
-    post([this] {
-        m_worker.done();
-        Q_EMIT finished();
-    });
+    return true;
 }
 
 } // namespace loco

@@ -53,6 +53,8 @@ Q_SIGNALS:
 
 private:
     void run();
+    template <typename Post>
+    bool measureAll(const Post &post);
 
     Organism m_organism;
     std::vector<Task> m_tasks;

@@ -117,7 +117,10 @@ void GaitMeasurer::startNeeded()
 
 void GaitMeasurer::jobEnded()
 {
-    m_job->wait(); // its last word is posted; reap the thread now
+    // Its last word is posted and its evaluator's threads are joined; its
+    // own low-priority thread may not have returned yet, so it is joined
+    // when the next job ends (or with us), not now on the GUI thread.
+    m_finished = std::move(m_job);
     m_pending.clear();
     Q_EMIT busyChanged(false);
     // What changed meanwhile; not from inside the job's signal, since

@@ -50,6 +50,7 @@ private:
     int m_threads = 0;
     bool m_scheduled = false;
     std::unique_ptr<GaitMeasureJob> m_job;
+    std::unique_ptr<GaitMeasureJob> m_finished; // the last job that ended, its thread still to be joined
     std::map<QByteArray, int> m_pending;  // key → parts of it not reported yet
     std::set<QByteArray> m_failed;        // not tried again in this document
 };

@@ -496,7 +496,7 @@ std::string Cmaes::restoreStepSearch(const QJsonObject &o, State &s) const
         return "no step search at the start (written by a version without it: start the run again)";
     const QJsonObject search = value.toObject();
     const auto halvings = integerFromJson(search.value(QStringLiteral("halvings")));
-    if (!search.value(QStringLiteral("searching")).isBool() || !halvings || *halvings > kMaxStartHalvings
+    if (!search.value(QStringLiteral("searching")).isBool() || !halvings || *halvings < 0 || *halvings > kMaxStartHalvings
         || *halvings > s.generation)
         return "malformed step search at the start";
     s.searchingStep = search.value(QStringLiteral("searching")).toBool();

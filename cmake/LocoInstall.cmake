@@ -16,7 +16,11 @@ set(LOCO_DATA_SUBDIR "${CMAKE_INSTALL_DATADIR}/locostudio")
 set(LOCO_DOC_DIR "${CMAKE_INSTALL_DATADIR}/doc/locostudio")
 
 install(TARGETS loco locostudio loco-robotd RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots/ DESTINATION ${LOCO_DATA_SUBDIR}/robots FILES_MATCHING PATTERN "*.grid")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots/ DESTINATION ${LOCO_DATA_SUBDIR}/robots FILES_MATCHING PATTERN "*.grid"
+        PATTERN profiles EXCLUDE)
+# loco-robotd --profile's examples (docs/robot-profile.md).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots/profiles/ DESTINATION ${LOCO_DATA_SUBDIR}/robots/profiles
+        FILES_MATCHING PATTERN "*.json")
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/experiments/ DESTINATION ${LOCO_DATA_SUBDIR}/experiments
         FILES_MATCHING PATTERN "*.json" PATTERN "*.md")
 install(FILES ${PROJECT_SOURCE_DIR}/README.md DESTINATION ${LOCO_DOC_DIR})

@@ -25,3 +25,5 @@ if(NOT LOCO_FUZZ)
   # Only core/hardware may use these; linked here so the dependency set is proven.
   target_link_libraries(loco_core PRIVATE Qt6::Network Qt6::SerialPort)
 endif()
+# Not part of loco_core: its own library, linked only by what needs MuJoCo.
+add_subdirectory(mujoco)

@@ -3,7 +3,12 @@
 add_executable(loco-robotd
   main.cpp
   robotemulator.h robotemulator.cpp
+  plantfactory.h plantfactory.cpp
   faultinjector.h faultinjector.cpp
   refusallog.h refusallog.cpp
 )
 target_link_libraries(loco-robotd PRIVATE loco_core Qt6::Network Qt6::SerialPort)
+# --engine mujoco where MuJoCo is installed (core/mujoco).
+if(TARGET loco_mujoco)
+  target_link_libraries(loco-robotd PRIVATE loco_mujoco)
+endif()

@@ -1,5 +1,6 @@
 // loco-robotd: a robot emulator speaking the LocoStudio robot protocol over
 // TCP or a serial line, running received gaits on the core simulator.
+#include "plantfactory.h"
 #include "robotemulator.h"
 
 #include "hardware/linkkey.h"
@@ -118,6 +119,17 @@ int main(int argc, char **argv)
          QStringLiteral("SCENARIO")},
         {QStringLiteral("seed"), QStringLiteral("Seed of the fault injection (default 1)."), QStringLiteral("N")},
         {QStringLiteral("quiet"), QStringLiteral("No log on stderr.")},
+        {QStringLiteral("engine"), QStringLiteral("The physics the robot runs on: ode (default, the studio's simulator)\n"
+                                                  "or mujoco (the MJCF 'loco export mjcf' writes, in MuJoCo).\n"
+                                                  "Reported in hello's firmware."),
+         QStringLiteral("ENGINE")},
+        {QStringLiteral("profile"), QStringLiteral("How this robot differs (docs/robot-profile.md): a JSON of SimConfig\n"
+                                                   "fields, per-module gain_scale, torque_scale, mass_scale and\n"
+                                                   "servo effects (latency_ms, backlash_rad, deadband_rad,\n"
+                                                   "angle_noise_rad, encoder_step_rad; servo_kv for mujoco), e.g.\n"
+                                                   "robots/profiles/worn-snake5.json. Default: none, the studio's\n"
+                                                   "physics exactly."),
+         QStringLiteral("FILE")},
     });
     parser.process(app);
     if (!parser.isSet(QStringLiteral("robot"))) {
@@ -129,6 +141,31 @@ int main(int argc, char **argv)
         for (const loco::Error &e : grid.errors)
             std::fprintf(stderr, "%s\n", e.toString().c_str());
         return kBadInput;
+    }
+    const std::string engineText =
+        parser.isSet(QStringLiteral("engine")) ? parser.value(QStringLiteral("engine")).toStdString() : "ode";
+    const std::optional<loco::Engine> engine = loco::engineFromName(engineText);
+    if (!engine) {
+        std::fprintf(stderr, "loco-robotd: --engine expects ode or mujoco, got '%s'\n", engineText.c_str());
+        return kBadInput;
+    }
+    if (!loco::engineAvailable(*engine)) {
+        std::fprintf(stderr, "loco-robotd: --engine %s: this build has no MuJoCo (Debian libmujoco-dev)\n",
+                     engineText.c_str());
+        return kBadInput;
+    }
+    std::optional<loco::RobotProfile> profile;
+    if (parser.isSet(QStringLiteral("profile"))) {
+        auto loaded = loco::loadRobotProfile(parser.value(QStringLiteral("profile")).toStdString(),
+                                             grid.organism.moduleCount());
+        if (!loaded) {
+            std::fprintf(stderr, "%s\n", loaded.error().toString().c_str());
+            return kBadInput;
+        }
+        profile = std::move(*loaded);
+        if (profile->servoKv && *engine == loco::Engine::Ode)
+            std::fprintf(stderr, "loco-robotd: %s: servo_kv is the MuJoCo servo's damping; the ode engine ignores it\n",
+                         qPrintable(parser.value(QStringLiteral("profile"))));
     }
     const QString listen = parser.isSet(QStringLiteral("listen")) ? parser.value(QStringLiteral("listen"))
                                                                    : QString::fromLatin1(kDefaultListen);
@@ -151,6 +188,9 @@ int main(int argc, char **argv)
 
     loco::RobotIdentity identity;
     identity.organism = grid.organism;
+    // What the studio talks to, in hello: "loco-robotd 0.1.0 (engine mujoco, profile worn-snake5)".
+    identity.firmware += std::string(" (engine ") + loco::engineName(*engine) + ", profile "
+                         + (profile ? profile->name : std::string("none")) + ")";
     if (parser.isSet(QStringLiteral("id")))
         identity.robotId = parser.value(QStringLiteral("id")).toStdString();
     if (!unpaired) {
@@ -189,7 +229,12 @@ int main(int argc, char **argv)
         identity.failuresAtStart = *scenario;
     }
 
-    loco::RobotEmulator emulator(identity, loco::SimConfig{}, faults, !parser.isSet(QStringLiteral("quiet")));
+    auto plant = loco::makePlant(*engine, grid.organism, profile);
+    if (!plant) {
+        std::fprintf(stderr, "loco-robotd: %s\n", plant.error().toString().c_str());
+        return kRuntimeFailure;
+    }
+    loco::RobotEmulator emulator(identity, std::move(*plant), faults, !parser.isSet(QStringLiteral("quiet")));
     if (auto listening = emulator.listen(*url); !listening) {
         std::fprintf(stderr, "loco-robotd: %s\n", listening.error().toString().c_str());
         return kRuntimeFailure;

@@ -14,12 +14,13 @@ constexpr int kMaxCatchUp = 20;
 
 } // namespace
 
-RobotEmulator::RobotEmulator(RobotIdentity identity, const SimConfig &config, const FaultSettings &faults,
+RobotEmulator::RobotEmulator(RobotIdentity identity, std::unique_ptr<RobotPlant> plant, const FaultSettings &faults,
                              bool verbose, QObject *parent)
-    : QObject(parent), m_session(identity), m_sim(identity.organism, config, identity.failuresAtStart),
+    : QObject(parent), m_session(identity), m_plant(std::move(plant)),
       m_faults(faults), m_verbose(verbose),
       m_refusals([this](const std::string &line) { log(QString::fromStdString(line)); })
 {
+    m_plant->setFailures(identity.failuresAtStart);
     m_session.setFailures(identity.failuresAtStart);
     m_lastFailures = identity.failuresAtStart;
     connect(&m_listener, &LinkListener::newTransport, this, &RobotEmulator::accept);
@@ -32,7 +33,7 @@ Result<void> RobotEmulator::listen(const LinkUrl &url)
     if (auto listening = m_listener.listen(url); !listening)
         return listening;
     m_clock.start();
-    m_timer.start(std::max(1, int(m_sim.config().dt * 1000 / 2)));
+    m_timer.start(std::max(1, int(m_plant->dt() * 1000 / 2)));
     return success();
 }
 
@@ -160,25 +161,31 @@ void RobotEmulator::write(int id, const std::vector<std::uint8_t> &bytes)
 
 void RobotEmulator::tick()
 {
-    const double dt = m_sim.config().dt;
+    const double dt = m_plant->dt();
     const std::uint64_t now = nowUs();
     const long long due = static_cast<long long>(double(now) * 1e-6 / dt);
     if (due - m_stepsDone > kMaxCatchUp)
         m_stepsDone = due - kMaxCatchUp;
     if (!(m_session.failures() == m_lastFailures)) {
         m_lastFailures = m_session.failures();
-        m_sim.setFailures(m_lastFailures);
+        m_plant->setFailures(m_lastFailures);
         log(QStringLiteral("failures now '%1'").arg(QString::fromStdString(m_lastFailures.toString())));
     }
     for (; m_stepsDone < due; ++m_stepsDone) {
         const std::uint64_t t = std::uint64_t(double(m_stepsDone + 1) * dt * 1e6);
-        const std::vector<double> &cmd = m_session.control(t, dt, m_sim.angles());
-        m_sim.step(cmd);
+        const std::vector<double> &cmd = m_session.control(t, dt, m_plant->angles());
+        m_plant->step(cmd);
     }
     if (m_session.state() != m_lastState) {
-        log(QStringLiteral("state %1 (stop reason %2)")
+        // Where the body is, as a tracker would see it: the log's record of
+        // how far a gait took it.
+        const PlantPose pose = m_plant->pose();
+        log(QStringLiteral("state %1 (stop reason %2), centre %3 %4 m, heading %5 rad")
                 .arg(QLatin1String(robotStateName(m_session.state()).data()),
-                     QLatin1String(stopReasonName(m_session.stopReason()).data())));
+                     QLatin1String(stopReasonName(m_session.stopReason()).data()))
+                .arg(pose.x, 0, 'f', 4)
+                .arg(pose.y, 0, 'f', 4)
+                .arg(pose.heading, 0, 'f', 4));
         m_lastState = m_session.state();
     }
     for (const auto &[peer, frame] : m_session.telemetryDue(now))

@@ -6,7 +6,7 @@
 #include "hardware/framedecoder.h"
 #include "hardware/linklistener.h"
 #include "hardware/robotsession.h"
-#include "sim/steppingsession.h"
+#include "sim/robotplant.h"
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -20,14 +20,15 @@ namespace loco {
 
 class Transport;
 
-// loco-robotd's engine: links in, RobotSession for the protocol, the core
-// simulator stepped in real time for the hinge angles, telemetry out.
+// loco-robotd's engine: links in, RobotSession for the protocol, a robot
+// plant (ODE or MuJoCo, with a profile's servo effects) stepped in real time
+// for the hinge angles, telemetry out.
 class RobotEmulator final : public QObject
 {
     Q_OBJECT
 public:
-    RobotEmulator(RobotIdentity identity, const SimConfig &config, const FaultSettings &faults, bool verbose,
-                  QObject *parent = nullptr);
+    RobotEmulator(RobotIdentity identity, std::unique_ptr<RobotPlant> plant, const FaultSettings &faults,
+                  bool verbose, QObject *parent = nullptr);
 
     Result<void> listen(const LinkUrl &url);
     QString boundUrl() const { return m_listener.boundUrl(); }
@@ -51,7 +52,7 @@ private:
     void log(const QString &line) const;
 
     RobotSession m_session;
-    SteppingSession m_sim;
+    std::unique_ptr<RobotPlant> m_plant;
     FaultInjector m_faults;
     bool m_verbose;
     RefusalLog m_refusals;

@@ -28,7 +28,7 @@ std::size_t at(int i)
 // error: the full torque at an error of maxJointSpeed.
 double servoDamping(const SimConfig &config)
 {
-    return config.torqueLimit / config.maxJointSpeed;
+    return mjcfServoDamping(config);
 }
 
 class MjcfWriter
@@ -194,6 +194,11 @@ private:
 };
 
 } // namespace
+
+double mjcfServoDamping(const SimConfig &config)
+{
+    return config.torqueLimit / config.maxJointSpeed;
+}
 
 std::string organismToMjcf(const Organism &organism, const SimConfig &config)
 {

@@ -14,4 +14,8 @@ namespace loco {
 // and time step. Loop-closing docks are weld equalities.
 std::string organismToMjcf(const Organism &organism, const SimConfig &config = {});
 
+// The servos' damping kv (N·m·s/rad): the full torque at a velocity error of
+// maxJointSpeed. Their stiffness is gain × kv.
+double mjcfServoDamping(const SimConfig &config);
+
 } // namespace loco

@@ -24,5 +24,6 @@ if(NOT LOCO_FUZZ)
     pairingstore.h pairingstore.cpp
     robotclient.h robotclient.cpp
     setpointstreamer.h setpointstreamer.cpp
+    robotprofile.h robotprofile.cpp
   )
 endif()

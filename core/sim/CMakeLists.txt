@@ -11,7 +11,9 @@ target_sources(loco_core PRIVATE
   motorcommand.h motorcommand.cpp
   simulator.h simulator.cpp
   barereplay.h barereplay.cpp
+  robotplant.h modulescales.h servoeffects.h
   steppingsession.h steppingsession.cpp
+  servoeffectplant.h servoeffectplant.cpp
   worldsnapshot.h
 )
 # The amplitude spectrum of recorded signals (FFTW).

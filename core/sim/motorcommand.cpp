@@ -4,10 +4,13 @@
 
 namespace loco {
 
-MotorCommand motorFor(const ModuleFailure &f, double target, double angle, const SimConfig &c)
+MotorCommand motorFor(const ModuleFailure &f, double target, double angle, const SimConfig &c, double gainScale,
+                      double torqueScale)
 {
-    double torque = c.torqueLimit;
-    double gain = c.gain;
+    // × 1 is exact: an unscaled module moves as before to the last bit.
+    const double torqueLimit = c.torqueLimit * torqueScale;
+    double torque = torqueLimit;
+    double gain = c.gain * gainScale;
     switch (f.health) {
     case ModuleHealth::Healthy: break;
     case ModuleHealth::Stuck:
@@ -16,7 +19,7 @@ MotorCommand motorFor(const ModuleFailure &f, double target, double angle, const
         gain = c.stuckGain;
         break;
     case ModuleHealth::Limp: return {0.0, 0.0};
-    case ModuleHealth::Weak: torque = c.torqueLimit * f.value; break;
+    case ModuleHealth::Weak: torque = torqueLimit * f.value; break;
     }
     const double velocity = std::clamp(gain * (target - angle), -c.maxJointSpeed, c.maxJointSpeed);
     return {velocity, torque};

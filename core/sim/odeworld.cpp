@@ -26,7 +26,8 @@ constexpr int kMaxContactsPerPair = 8;
 
 } // namespace
 
-OdeWorld::OdeWorld(const RobotModel &model, const SimConfig &config) : m_model(model), m_config(config)
+OdeWorld::OdeWorld(const RobotModel &model, const SimConfig &config, const std::vector<double> &massScale)
+    : m_model(model), m_config(config)
 {
     initOdeOnce();
     // Per-thread ODE data; repeated calls in the same thread are cheap no-ops.
@@ -59,7 +60,9 @@ OdeWorld::OdeWorld(const RobotModel &model, const SimConfig &config) : m_model(m
         for (int h : part.halves) {
             const HalfBox &half = model.halves[static_cast<std::size_t>(h)];
             dMass box;
-            dMassSetBoxTotal(&box, halfMass, half.size.x(), half.size.y(), half.size.z());
+            // × 1 when unscaled: the same mass to the last bit.
+            const double mass = halfMass * ModuleScales::of(massScale, half.moduleId - 1);
+            dMassSetBoxTotal(&box, mass, half.size.x(), half.size.y(), half.size.z());
             const Eigen::Vector3d offset = half.centre - com;
             dMassTranslate(&box, offset.x(), offset.y(), offset.z());
             dMassAdd(&total, &box);
@@ -165,6 +168,12 @@ double OdeWorld::hingeAngle(int index) const
 {
     const dJointID joint = m_hinges[static_cast<std::size_t>(index)];
     return joint ? dJointGetHingeAngle(joint) : 0.0;
+}
+
+double OdeWorld::hingeRate(int index) const
+{
+    const dJointID joint = m_hinges[static_cast<std::size_t>(index)];
+    return joint ? dJointGetHingeAngleRate(joint) : 0.0;
 }
 
 void OdeWorld::setMotor(int index, double velocity, double maxTorque)

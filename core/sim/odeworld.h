@@ -1,5 +1,6 @@
 #pragma once
 
+#include "modulescales.h"
 #include "robotmodel.h"
 #include "simconfig.h"
 #include "steprandom.h"
@@ -19,7 +20,8 @@ namespace loco {
 class OdeWorld final
 {
 public:
-    OdeWorld(const RobotModel &model, const SimConfig &config);
+    // `massScale`: per module, × config.moduleMass (empty: all 1; modulescales.h).
+    OdeWorld(const RobotModel &model, const SimConfig &config, const std::vector<double> &massScale = {});
     ~OdeWorld();
     OdeWorld(const OdeWorld &) = delete;
     OdeWorld &operator=(const OdeWorld &) = delete;
@@ -38,6 +40,8 @@ public:
     int moduleCount() const { return static_cast<int>(m_hinges.size()); }
     // Hinge angle of module `index` (0-based), positive as in docs/robot-format.md.
     double hingeAngle(int index) const;
+    // Its rate (rad/s); 0 for a locked hinge.
+    double hingeRate(int index) const;
     // Motor: target angular velocity and the torque available to reach it.
     void setMotor(int index, double velocity, double maxTorque);
     bool hingeLocked(int index) const { return m_hinges[static_cast<std::size_t>(index)] == nullptr; }

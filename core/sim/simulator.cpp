@@ -10,8 +10,9 @@
 
 namespace loco {
 
-Simulator::Simulator(const Organism &organism, const SimConfig &config, const FailureScenario &failures)
-    : m_model(buildRobotModel(organism, config.moduleSize)), m_config(config), m_failures(failures)
+Simulator::Simulator(const Organism &organism, const SimConfig &config, const FailureScenario &failures,
+                     const ModuleScales &scales)
+    : m_model(buildRobotModel(organism, config.moduleSize)), m_config(config), m_failures(failures), m_scales(scales)
 {
     for (int id = 1; id <= m_model.moduleCount(); ++id)
         m_health.push_back(m_failures.failure(id).health);
@@ -39,7 +40,7 @@ void recordSample(const OdeWorld &world, double time, const std::vector<double> 
 SimResult Simulator::run(Cpg &cpg, const SimOptions &options) const
 {
     SimResult result;
-    OdeWorld world(m_model, m_config);
+    OdeWorld world(m_model, m_config, m_scales.mass);
     const PlausibilityGuard guard(m_config);
     const int m = m_model.moduleCount();
     const double dt = m_config.dt;
@@ -60,7 +61,8 @@ SimResult Simulator::run(Cpg &cpg, const SimOptions &options) const
     auto driveMotors = [&] {
         for (int i = 0; i < m; ++i) {
             const auto k = static_cast<std::size_t>(i);
-            const MotorCommand cmd = motorFor(failures[k], targets[k], angles[k], m_config);
+            const MotorCommand cmd = motorFor(failures[k], targets[k], angles[k], m_config,
+                                              ModuleScales::of(m_scales.gain, i), ModuleScales::of(m_scales.torque, i));
             world.setMotor(i, cmd.velocity, cmd.torque);
             if (options.motorLog)
                 options.motorLog->insert(options.motorLog->end(), {cmd.velocity, cmd.torque});

@@ -2,6 +2,7 @@
 
 #include "cpg/cpg.h"
 #include "failurescenario.h"
+#include "modulescales.h"
 #include "robotmodel.h"
 #include "simconfig.h"
 #include "trajectory.h"
@@ -48,7 +49,10 @@ struct SimResult
 class Simulator final
 {
 public:
-    Simulator(const Organism &organism, const SimConfig &config, const FailureScenario &failures = {});
+    // `scales`: how each module differs from the config's (modulescales.h);
+    // all 1 (empty) simulates exactly as without.
+    Simulator(const Organism &organism, const SimConfig &config, const FailureScenario &failures = {},
+              const ModuleScales &scales = {});
 
     SimResult run(Cpg &cpg, const SimOptions &options) const;
 
@@ -60,6 +64,7 @@ private:
     RobotModel m_model;
     SimConfig m_config;
     FailureScenario m_failures;
+    ModuleScales m_scales;
     std::vector<ModuleHealth> m_health;
 };
 

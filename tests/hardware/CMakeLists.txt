@@ -9,7 +9,7 @@ endforeach()
 
 # Against the real loco-robotd: the link (test_link.cpp) and its security
 # (test_linksecurity.cpp: pairing, signed frames, one controller).
-foreach(unit link linksecurity)
+foreach(unit link linksecurity robotprofile)
   add_executable(test_hw_${unit} test_${unit}.cpp robotdrunner.h)
   target_link_libraries(test_hw_${unit} PRIVATE loco_core Qt6::Network GTest::gtest_main)
   target_compile_definitions(test_hw_${unit} PRIVATE

@@ -1,4 +1,4 @@
-foreach(unit robotmodel simulator heading failures fastpath)
+foreach(unit robotmodel simulator heading failures fastpath robotplant)
   add_executable(test_${unit} test_${unit}.cpp ../support/simtestsupport.h)
   target_link_libraries(test_${unit} PRIVATE loco_core GTest::gtest_main)
   target_compile_definitions(test_${unit} PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

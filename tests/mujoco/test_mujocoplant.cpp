@@ -1,0 +1,180 @@
+// The MuJoCo robot plant: the MJCF of core/export stepped in MuJoCo, with a
+// profile's scales on the compiled model, and a credible robot for every
+// shape a user can draw (docs/export.md, "A credible MuJoCo robot").
+#include "mujocoplant.h"
+
+#include "cpg/cpg.h"
+#include "cpg/travellingwave.h"
+#include "sim/simulator.h"
+
+#include "../support/simtestsupport.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace loco {
+namespace {
+
+using test::fromGrid;
+using test::robot;
+
+std::unique_ptr<MujocoPlant> plantOf(const Organism &organism, const SimConfig &config = {},
+                                     const ModuleScales &scales = {}, std::optional<double> kv = std::nullopt)
+{
+    auto plant = MujocoPlant::create(organism, config, FailureScenario{}, scales, kv);
+    EXPECT_TRUE(plant) << (plant ? "" : plant.error().toString());
+    return plant ? std::move(*plant) : nullptr;
+}
+
+struct WaveRun
+{
+    double dx = 0;
+    double dy = 0;
+    int resets = 0;
+    std::string problem;
+    double largestAngle = 0;
+};
+
+// The forward wave as the simulator runs it: settle with every target 0,
+// then the sine CPG's targets every step.
+WaveRun runWave(RobotPlant &plant, double seconds, const SimConfig &config = {})
+{
+    const int m = plant.moduleCount();
+    const long long settle = std::llround(config.settleTime / config.dt);
+    for (long long s = 0; s < settle; ++s)
+        plant.step(std::vector<double>(static_cast<std::size_t>(m), 0.0));
+    const PlantPose start = plant.pose();
+    const int resetsBefore = plant.resets();
+    auto cpg = makeCpg(CpgKind::Sine, m, forwardWave(m));
+    EXPECT_TRUE(cpg);
+    WaveRun run;
+    const long long steps = std::llround(seconds / config.dt);
+    for (long long s = 0; s < steps; ++s) {
+        const auto targets = cpg->targets();
+        plant.step(std::vector<double>(targets.begin(), targets.end()));
+        cpg->step(config.dt, plant.angles());
+        for (double a : plant.angles())
+            run.largestAngle = std::max(run.largestAngle, std::fabs(a));
+    }
+    const PlantPose end = plant.pose();
+    run.dx = end.x - start.x;
+    run.dy = end.y - start.y;
+    run.resets = plant.resets() - resetsBefore;
+    run.problem = plant.lastProblem();
+    return run;
+}
+
+TEST(MujocoPlant, Snake5FollowsTheWaveAndCrawlsForward)
+{
+    auto plant = plantOf(robot("snake5"));
+    ASSERT_TRUE(plant);
+    EXPECT_EQ(plant->moduleCount(), 5);
+    EXPECT_NEAR(plant->pose().x, 0.2, 1e-9);
+    const WaveRun run = runWave(*plant, 10);
+    std::printf("[ mujoco   ] snake5 wave 10 s: dx %.4f m, dy %.4f m\n", run.dx, run.dy);
+    EXPECT_EQ(run.resets, 0) << run.problem;
+    EXPECT_GT(run.largestAngle, 0.4) << "the hinges follow the wave (amplitude 0.63 rad)";
+    EXPECT_GT(run.dx, 0.1);
+    EXPECT_LT(std::fabs(run.dy), 0.05);
+}
+
+TEST(MujocoPlant, ResetReturnsToTheRestPose)
+{
+    auto plant = plantOf(robot("snake5"));
+    ASSERT_TRUE(plant);
+    runWave(*plant, 2);
+    plant->reset();
+    for (double a : plant->angles())
+        EXPECT_EQ(a, 0.0);
+    EXPECT_NEAR(plant->pose().x, 0.2, 1e-9);
+    EXPECT_EQ(plant->pose().heading, 0.0);
+}
+
+TEST(MujocoPlant, ScalesAndServoDampingSetTheCompiledModel)
+{
+    const SimConfig config;
+    ModuleScales scales;
+    scales.gain = {1, 0.5, 1, 1, 1};
+    scales.torque = {1, 1, 0.25, 1, 1};
+    scales.mass = {2, 1, 1, 1, 1};
+    auto plant = plantOf(robot("snake5"), config, scales, 8.0);
+    ASSERT_TRUE(plant);
+    const mjModel &m = plant->model();
+    EXPECT_EQ(plant->servoKv(), 8.0);
+    const int a2 = mj_name2id(&m, mjOBJ_ACTUATOR, "m2_servo"), a3 = mj_name2id(&m, mjOBJ_ACTUATOR, "m3_servo");
+    EXPECT_DOUBLE_EQ(m.actuator_gainprm[mjNGAIN * a2], config.gain * 0.5 * 8.0);
+    EXPECT_DOUBLE_EQ(m.actuator_biasprm[mjNBIAS * a2 + 2], -8.0);
+    EXPECT_DOUBLE_EQ(m.actuator_forcerange[2 * a3 + 1], config.torqueLimit * 0.25);
+    EXPECT_DOUBLE_EQ(m.body_mass[mj_name2id(&m, mjOBJ_BODY, "m1_head")], config.moduleMass);
+    EXPECT_DOUBLE_EQ(m.body_mass[mj_name2id(&m, mjOBJ_BODY, "m2_head")], config.moduleMass / 2);
+    // And the physics feels it: module 2 rises slower than module 4.
+    for (int s = 0; s < 8; ++s)
+        plant->step(std::vector<double>(5, 0.4));
+    EXPECT_LT(plant->angles()[1], 0.8 * plant->angles()[3]);
+}
+
+TEST(MujocoPlant, LimpModulesHangAndStuckOnesHold)
+{
+    auto plant = plantOf(robot("snake5"));
+    ASSERT_TRUE(plant);
+    plant->setFailures(*FailureScenario::parse("2:stuck=0.3,4:limp", 5));
+    for (int s = 0; s < 200; ++s)
+        plant->step(std::vector<double>(5, -0.4));
+    EXPECT_NEAR(plant->angles()[1], 0.3, 0.05) << "stuck at 0.3 whatever the command";
+    EXPECT_NEAR(plant->angles()[0], -0.4, 0.05);
+    EXPECT_GT(std::fabs(plant->angles()[3] - -0.4), 0.1) << "a limp hinge does not follow";
+}
+
+// Every shipped robot and shapes a user can draw that the MJCF once got
+// wrong (big blocks, where most docks close loops), with loops, flat yaw
+// modules, T and L: under the forward wave for 5 s the MuJoCo robot stays
+// within the plausibility guard's limits (no reset) and its hinges move.
+struct Shape
+{
+    const char *name;
+    const char *grid; // empty: robots/NAME.grid
+};
+const Shape kShapes[] = {
+    {"snake3", ""}, {"snake4", ""}, {"snake5", ""}, {"cross", ""}, {"s-shape", ""}, {"lizard", ""},
+    {"quadruped", ""},
+    {"block4x4", ">>>>\n>>>>\n>>>>\n>>>>\n"},
+    {"block6x6", ">>>>>>\n>>>>>>\n>>>>>>\n>>>>>>\n>>>>>>\n>>>>>>\n"},
+    {"ring", ">>v\n^.v\n^<<\n"},
+    {"yaw-snake", "EEEEE\n"},
+    {"tee", ">>>\n.v.\n.v.\n"},
+    {"ell", "v..\nv..\n>>>\n"},
+};
+
+double odeDx(const Organism &organism, double seconds)
+{
+    const int m = organism.moduleCount();
+    auto cpg = makeCpg(CpgKind::Sine, m, forwardWave(m));
+    SimOptions options;
+    options.duration = seconds;
+    const SimResult r = Simulator(organism, SimConfig{}).run(*cpg, options);
+    double dx = 0;
+    for (std::size_t i = 0; i < r.startCentres.size(); ++i)
+        dx += (r.endCentres[i].x() - r.startCentres[i].x()) / double(r.startCentres.size());
+    return r.unstable ? NAN : dx;
+}
+
+TEST(MujocoShapes, EveryShapeStaysWithinTheGuardsLimitsUnderTheWave)
+{
+    const SimConfig config;
+    for (const Shape &shape : kShapes) {
+        SCOPED_TRACE(shape.name);
+        const Organism organism = *shape.grid ? fromGrid(std::string("name: ") + shape.name + "\n\n" + shape.grid)
+                                              : robot(shape.name);
+        auto plant = plantOf(organism);
+        ASSERT_TRUE(plant);
+        const WaveRun run = runWave(*plant, 5);
+        std::printf("[ mujoco   ] %-10s %2d modules, 5 s wave: centre dx %+.4f m dy %+.4f m in MuJoCo, dx %+.4f m in "
+                    "ODE; largest angle %.2f rad\n",
+                    shape.name, organism.moduleCount(), run.dx, run.dy, odeDx(organism, 5), run.largestAngle);
+        EXPECT_EQ(run.resets, 0) << run.problem;
+        EXPECT_GT(run.largestAngle, 0.1) << "the hinges move";
+    }
+}
+
+} // namespace
+} // namespace loco

@@ -2,6 +2,8 @@
 
 #include "render/modulecolors.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cstddef>
 #include <numeric>
@@ -43,13 +45,16 @@ int findRoot(std::vector<int> &parent, int i)
 
 // Every hinge, then every dock in module order: hinges are a matching of
 // the halves, so they never close a loop and all of them make the tree;
-// only docks can be left out.
-std::vector<Edge> allEdges(const Organism &organism, const RobotModel &model)
+// only docks can be left out. DocksFirst the other way round.
+std::vector<Edge> allEdges(const Organism &organism, const RobotModel &model, TreeOrder order)
 {
     std::vector<Edge> edges;
+    std::vector<Edge> hinges;
     for (const HingeSpec &hinge : model.hinges)
-        edges.push_back({halfIndex(hinge.moduleId, false), halfIndex(hinge.moduleId, true), hinge.moduleId,
-                         hinge.moduleId, true, hinge.anchor});
+        hinges.push_back({halfIndex(hinge.moduleId, false), halfIndex(hinge.moduleId, true), hinge.moduleId,
+                          hinge.moduleId, true, hinge.anchor});
+    if (order == TreeOrder::HingesFirst)
+        edges = hinges;
     for (const Module &mod : organism.modules()) {
         for (const Neighbor &n : organism.neighbors(mod.id)) {
             if (n.moduleId < mod.id)
@@ -62,7 +67,20 @@ std::vector<Edge> allEdges(const Organism &organism, const RobotModel &model)
             edges.push_back({halfIndex(mod.id, mine), halfIndex(other.id, theirs), mod.id, other.id, false, anchor});
         }
     }
+    if (order == TreeOrder::DocksFirst)
+        edges.insert(edges.end(), hinges.begin(), hinges.end());
     return edges;
+}
+
+// Whether two hinges turn about one line: parallel axes, and the anchor of
+// one on the other's axis.
+bool sameLine(const HingeSpec &a, const HingeSpec &b, double moduleSize)
+{
+    const double tolerance = 1e-9 * moduleSize;
+    if (a.axis.cross(b.axis).norm() > 1e-9)
+        return false;
+    const Eigen::Vector3d offset = b.anchor - a.anchor;
+    return offset.cross(a.axis).norm() <= tolerance;
 }
 
 } // namespace
@@ -73,13 +91,14 @@ int BodyTree::lockedHinges() const
                                           [](const HingeSpec &h) { return h.locked; }));
 }
 
-BodyTree buildBodyTree(const Organism &organism, double moduleSize)
+BodyTree buildBodyTree(const Organism &organism, double moduleSize, TreeOrder order)
 {
     BodyTree tree;
     tree.model = buildRobotModel(organism, moduleSize);
     const RobotModel &model = tree.model;
     const int halves = static_cast<int>(model.halves.size());
-    const std::vector<Edge> edges = allEdges(organism, model);
+    const std::vector<Edge> edges = allEdges(organism, model, order);
+    std::vector<int> treeHinges; // module ids of the hinges in the tree, DocksFirst
 
     std::vector<int> component(at(halves));
     std::iota(component.begin(), component.end(), 0);
@@ -88,9 +107,35 @@ BodyTree buildBodyTree(const Organism &organism, double moduleSize)
         const Edge &e = edges[index];
         const int ra = findRoot(component, e.a), rb = findRoot(component, e.b);
         if (ra == rb) {
-            tree.loopDocks.push_back({e.moduleA, e.moduleB, e.a, e.b});
+            if (!e.hinge) {
+                // DocksFirst, a dock closes a loop of docks only: a rigid
+                // part already, nothing to tie.
+                if (order == TreeOrder::HingesFirst)
+                    tree.loopDocks.push_back({e.moduleA, e.moduleB, e.a, e.b});
+                continue;
+            }
+            const HingeSpec &hinge = model.hinges[at(e.moduleA - 1)];
+            if (hinge.locked)
+                continue; // both halves in one rigid part: it cannot move
+            LoopHinge loop{e.moduleA, e.a, e.b, 0, 1};
+            for (int other : treeHinges) {
+                const HingeSpec &h = model.hinges[at(other - 1)];
+                const bool sameParts = (h.bodyPart == hinge.bodyPart && h.headPart == hinge.headPart)
+                                       || (h.bodyPart == hinge.headPart && h.headPart == hinge.bodyPart);
+                if (!h.locked && sameParts && sameLine(h, hinge, moduleSize)) {
+                    // Turning the head part about the other's axis: the same
+                    // sense when body and head parts match and axes agree.
+                    const double axes = h.axis.dot(hinge.axis) > 0 ? 1.0 : -1.0;
+                    loop.sharedWith = other;
+                    loop.sign = h.bodyPart == hinge.bodyPart ? axes : -axes;
+                    break;
+                }
+            }
+            tree.loopHinges.push_back(loop);
             continue;
         }
+        if (e.hinge)
+            treeHinges.push_back(e.moduleA);
         component[at(std::max(ra, rb))] = std::min(ra, rb);
         adjacent[at(e.a)].push_back(index);
         adjacent[at(e.b)].push_back(index);

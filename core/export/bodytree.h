@@ -31,11 +31,35 @@ struct LoopDock
     int halfB = 0;
 };
 
-// The organism's module halves as the kinematic tree both the URDF and the
-// MJCF export write (docs/export.md): every hinge, then the docks in module
-// order, minus the docks that would close a loop; oriented breadth first
-// from module 1's body half. Every half's frame sits at the joint that
-// carries it, axis aligned with the world at the start pose.
+// A moving hinge left out of a docks-first tree because it would close a
+// loop: its two halves are already joined through the tree.
+struct LoopHinge
+{
+    int moduleId = 0;
+    int halfA = 0;              // body half
+    int halfB = 0;              // head half
+    // The tree joint on the same line (parallel axis through the anchor)
+    // between the same two rigid parts, when there is one: this hinge then
+    // is that joint, turned the same way (sign 1) or the other (−1).
+    int sharedWith = 0;         // module id of that joint, 0 for none
+    double sign = 1;
+};
+
+// Which edges a loop leaves out of the tree.
+enum class TreeOrder
+{
+    HingesFirst, // every hinge is a joint; docks that close a loop are left out (URDF)
+    DocksFirst,  // rigid parts first: hinges that close a loop are left out (MJCF)
+};
+
+// The organism's module halves as the kinematic tree the URDF and the MJCF
+// export write (docs/export.md): every hinge, then the docks in module
+// order, minus the docks that would close a loop (HingesFirst); or the
+// docks first, minus the hinges that would close a loop (DocksFirst: every
+// rigid part of the simulator is then a rigid subtree, and only hinges
+// close loops); oriented breadth first from module 1's body half. Every
+// half's frame sits at the joint that carries it, axis aligned with the
+// world at the start pose.
 struct BodyTree
 {
     RobotModel model;
@@ -43,12 +67,13 @@ struct BodyTree
     std::vector<Eigen::Vector3d> frame;  // per half: its frame's world position
     std::vector<int> parent;             // per half: parent half, -1 for the root
     std::vector<TreeJoint> joints;       // parents before children
-    std::vector<LoopDock> loopDocks;     // in module order
+    std::vector<LoopDock> loopDocks;     // in module order (HingesFirst)
+    std::vector<LoopHinge> loopHinges;   // in module order (DocksFirst)
 
     int lockedHinges() const;
 };
 
-BodyTree buildBodyTree(const Organism &organism, double moduleSize);
+BodyTree buildBodyTree(const Organism &organism, double moduleSize, TreeOrder order = TreeOrder::HingesFirst);
 
 // "m3_body", "m3_head": the name of a half's link or body.
 std::string halfName(const HalfBox &half);

@@ -35,7 +35,7 @@ class MjcfWriter
 {
 public:
     MjcfWriter(const Organism &organism, const SimConfig &config)
-        : m_organism(organism), m_config(config), m_tree(buildBodyTree(organism, config.moduleSize))
+        : m_organism(organism), m_config(config), m_tree(buildBodyTree(organism, config.moduleSize, TreeOrder::DocksFirst))
     {
         m_children.resize(m_tree.model.halves.size());
         m_jointOf.assign(m_tree.model.halves.size(), nullptr);
@@ -54,7 +54,7 @@ public:
         writeBody(m_tree.root, 2);
         m_out << "  </worldbody>\n";
         writeExclusions();
-        writeLoopWelds();
+        writeLoopConnects();
         writeActuators();
         m_out << "</mujoco>\n";
         return m_out.str();
@@ -84,10 +84,11 @@ private:
         if (m_tree.lockedHinges() > 0)
             m_out << "  Hinges whose two halves a docking loop ties together cannot move in the simulator;\n"
                   << "  they have no joint here.\n";
-        if (m_tree.loopDocks.empty())
-            m_out << "  The dock graph is a tree: every dock is a child body without a joint.\n";
-        else
-            m_out << "  Docks that close a loop are weld equalities, the others child bodies without a joint.\n";
+        m_out << "  Every dock is a child body without a joint: the simulator's rigid parts are rigid here.\n";
+        if (!m_tree.loopHinges.empty())
+            m_out << "  Hinges that close a loop: one on the line of a joint between the same two parts is\n"
+                  << "  that joint (its servo drives it, geared +-1); any other is two connect equalities on\n"
+                  << "  its axis, without a servo.\n";
         m_out << "-->\n<mujoco model=\"" << xmlEscape(m_organism.name()) << "\">\n"
               << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
               // The implicit integrator takes the servo's damping into the
@@ -97,10 +98,10 @@ private:
         // MuJoCo 2.2 preallocates contacts and constraint rows (100 and 500
         // by default: the quadruped's 32 halves on the ground need more):
         // room for 16 contacts a half, 4 rows each (a pyramid of condim 3),
-        // a row per hinge limit and 6 per loop weld.
+        // a row per hinge limit and 6 per loop hinge's connects.
         const std::size_t halves = m_tree.model.halves.size();
         const std::size_t contacts = 16 * halves;
-        const std::size_t rows = 4 * contacts + m_tree.model.hinges.size() + 6 * m_tree.loopDocks.size();
+        const std::size_t rows = 4 * contacts + m_tree.model.hinges.size() + 6 * m_tree.loopHinges.size();
         m_out << "  <size nconmax=\"" << contacts << "\" njmax=\"" << rows << "\"/>\n";
     }
 
@@ -133,7 +134,8 @@ private:
     }
 
     // MuJoCo never collides a body with its parent; the simulator never
-    // collides the halves of docked modules either.
+    // collides the two halves of a module (not parent and child where a
+    // hinge closes a loop) or the halves of docked modules either.
     void writeExclusions()
     {
         const RobotModel &model = m_tree.model;
@@ -141,7 +143,7 @@ private:
         for (std::size_t a = 0; a < model.halves.size(); ++a) {
             for (std::size_t b = a + 1; b < model.halves.size(); ++b) {
                 const int ma = model.halves[a].moduleId, mb = model.halves[b].moduleId;
-                if (ma == mb || !model.docked[at(ma)][at(mb)])
+                if (ma != mb && !model.docked[at(ma)][at(mb)])
                     continue;
                 if (m_tree.parent[a] == static_cast<int>(b) || m_tree.parent[b] == static_cast<int>(a))
                     continue;
@@ -153,16 +155,25 @@ private:
             m_out << "  <contact>\n" << rows.str() << "  </contact>\n";
     }
 
-    // A weld without a relative pose keeps the one of the start pose.
-    void writeLoopWelds()
+    // A hinge closing a loop off any joint's line: two ball joints on its
+    // axis, half a module apart, leave the two halves its one rotation.
+    // MJCF's connect anchor is in body1's frame, axis aligned at rest.
+    void writeLoopConnects()
     {
-        if (m_tree.loopDocks.empty())
-            return;
-        m_out << "  <equality>\n";
-        for (const LoopDock &d : m_tree.loopDocks)
-            m_out << "    <weld name=\"dock_" << d.moduleA << '_' << d.moduleB << "\" body1=\""
-                  << halfName(half(d.halfA)) << "\" body2=\"" << halfName(half(d.halfB)) << "\"/>\n";
-        m_out << "  </equality>\n";
+        std::ostringstream rows;
+        for (const LoopHinge &loop : m_tree.loopHinges) {
+            if (loop.sharedWith != 0)
+                continue;
+            const HingeSpec &hinge = m_tree.model.hinges[at(loop.moduleId - 1)];
+            const Eigen::Vector3d local = hinge.anchor - m_tree.frame[at(loop.halfA)];
+            const Eigen::Vector3d along = hinge.axis * (m_config.moduleSize / 4);
+            for (int side : {-1, 1})
+                rows << "    <connect name=\"m" << loop.moduleId << "_hinge_" << (side < 0 ? 'a' : 'b') << "\" body1=\""
+                     << halfName(half(loop.halfA)) << "\" body2=\"" << halfName(half(loop.halfB)) << "\" anchor=\""
+                     << vectorText(local + side * along) << "\"/>\n";
+        }
+        if (!rows.str().empty())
+            m_out << "  <equality>\n" << rows.str() << "  </equality>\n";
     }
 
     void writeActuators()
@@ -171,12 +182,22 @@ private:
         const double kp = m_config.gain * kv;
         const std::string range = roundTripNumber(-kHingeRange) + ' ' + roundTripNumber(kHingeRange);
         const std::string limit = roundTripNumber(-m_config.torqueLimit) + ' ' + roundTripNumber(m_config.torqueLimit);
+        // Which joint each module's servo turns, and which way.
+        std::vector<int> jointModule(m_tree.model.hinges.size() + 1, 0);
+        std::vector<double> gear(m_tree.model.hinges.size() + 1, 1.0);
+        for (const TreeJoint &j : m_tree.joints)
+            if (j.hinge && j.moves)
+                jointModule[at(j.moduleA)] = j.moduleA;
+        for (const LoopHinge &loop : m_tree.loopHinges) {
+            jointModule[at(loop.moduleId)] = loop.sharedWith;
+            gear[at(loop.moduleId)] = loop.sign;
+        }
         std::ostringstream rows;
         for (const HingeSpec &h : m_tree.model.hinges) {
-            if (h.locked)
+            if (h.locked || jointModule[at(h.moduleId)] == 0)
                 continue;
-            rows << "    <general name=\"m" << h.moduleId << "_servo\" joint=\"m" << h.moduleId
-                 << "_hinge\" ctrllimited=\"true\" ctrlrange=\"" << range << "\" forcelimited=\"true\" forcerange=\""
+            rows << "    <general name=\"m" << h.moduleId << "_servo\" joint=\"m" << jointModule[at(h.moduleId)]
+                 << "_hinge\"" << (gear[at(h.moduleId)] < 0 ? " gear=\"-1\"" : "") << " ctrllimited=\"true\" ctrlrange=\"" << range << "\" forcelimited=\"true\" forcerange=\""
                  << limit << "\" gaintype=\"fixed\" gainprm=\"" << roundTripNumber(kp)
                  << "\" biastype=\"affine\" biasprm=\"0 " << roundTripNumber(-kp) << ' ' << roundTripNumber(-kv)
                  << "\"/>\n";

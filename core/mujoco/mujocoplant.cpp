@@ -3,6 +3,8 @@
 #include "export/mjcfwriter.h"
 #include "sim/heading.h"
 
+#include <Eigen/Dense>
+
 #include <cmath>
 #include <cstdio>
 
@@ -44,12 +46,18 @@ MujocoPlant::MujocoPlant(MjModelPtr model, const Organism &organism, const SimCo
     for (const HingeSpec &h : robot.hinges) {
         Module module;
         module.actuator = mj_name2id(m, mjOBJ_ACTUATOR, moduleName(h.moduleId, "_servo").c_str());
-        const int joint = mj_name2id(m, mjOBJ_JOINT, moduleName(h.moduleId, "_hinge").c_str());
-        if (joint >= 0) {
+        if (module.actuator >= 0) {
+            // Hinges on one line share a joint (docs/export.md): the servo's
+            // joint and gear say which and which way.
+            const int joint = m->actuator_trnid[2 * module.actuator];
             module.qpos = m->jnt_qposadr[joint];
             module.dof = m->jnt_dofadr[joint];
+            module.gear = m->actuator_gear[6 * module.actuator];
         }
         module.bodyHalf = mj_name2id(m, mjOBJ_BODY, moduleName(h.moduleId, "_body").c_str());
+        module.headHalf = mj_name2id(m, mjOBJ_BODY, moduleName(h.moduleId, "_head").c_str());
+        module.locked = h.locked;
+        module.axis = h.axis;
         // Each module's mass on both of its halves, inertia with it.
         const double massScale = ModuleScales::of(scales.mass, h.moduleId - 1);
         for (const char *half : {"_body", "_head"}) {
@@ -128,9 +136,31 @@ void MujocoPlant::readState()
 {
     for (std::size_t i = 0; i < m_modules.size(); ++i) {
         const Module &module = m_modules[i];
-        m_angles[i] = module.qpos >= 0 ? m_data->qpos[module.qpos] : 0.0;
-        m_rates[i] = module.dof >= 0 ? m_data->qvel[module.dof] : 0.0;
+        if (module.qpos >= 0) {
+            m_angles[i] = module.gear * m_data->qpos[module.qpos];
+            m_rates[i] = module.gear * m_data->qvel[module.dof];
+        } else {
+            m_angles[i] = module.locked ? 0.0 : relativeAngle(module);
+            m_rates[i] = 0.0; // a passive loop hinge: no joint, no rate to read
+        }
     }
+}
+
+// The rotation of the head half against the body half about the module's
+// axis, for a hinge that is a pair of connect equalities (no joint): both
+// frames are world-aligned at rest, so R = R_bodyᵀ R_head is the hinge's
+// rotation, sin θ = axis · vee(R − Rᵀ) / 2 and cos θ = (trace R − 1) / 2.
+double MujocoPlant::relativeAngle(const Module &module) const
+{
+    Eigen::Matrix3d body, head;
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+            body(r, c) = m_data->xmat[9 * module.bodyHalf + 3 * r + c];
+            head(r, c) = m_data->xmat[9 * module.headHalf + 3 * r + c];
+        }
+    const Eigen::Matrix3d rel = body.transpose() * head;
+    const Eigen::Vector3d vee(rel(2, 1) - rel(1, 2), rel(0, 2) - rel(2, 0), rel(1, 0) - rel(0, 1));
+    return std::atan2(module.axis.dot(vee) / 2, (rel.trace() - 1) / 2);
 }
 
 void MujocoPlant::step(std::span<const double> targets)

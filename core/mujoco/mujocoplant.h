@@ -53,10 +53,14 @@ public:
 private:
     struct Module
     {
-        int actuator = -1;     // -1: a hinge a loop locks has none
-        int qpos = -1;
+        int actuator = -1;     // -1: a hinge a loop locks, or one that closes a loop off any joint's line
+        int qpos = -1;         // of the joint its servo turns
         int dof = -1;
+        double gear = 1;       // the module's angle is gear × that joint's
         int bodyHalf = -1;     // body id of the module's body half
+        int headHalf = -1;
+        bool locked = false;
+        Eigen::Vector3d axis = Eigen::Vector3d::Zero(); // at rest, in the world
         Eigen::Vector3d centreInBody = Eigen::Vector3d::Zero(); // the module centre in that body's frame
     };
 
@@ -64,6 +68,7 @@ private:
                 std::optional<double> servoKv);
     void configureServos();
     void readState();
+    double relativeAngle(const Module &module) const;
     std::vector<Eigen::Vector3d> centres() const;
     std::string implausible() const;
 

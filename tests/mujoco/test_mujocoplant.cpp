@@ -173,7 +173,42 @@ TEST(MujocoShapes, EveryShapeStaysWithinTheGuardsLimitsUnderTheWave)
                     shape.name, organism.moduleCount(), run.dx, run.dy, odeDx(organism, 5), run.largestAngle);
         EXPECT_EQ(run.resets, 0) << run.problem;
         EXPECT_GT(run.largestAngle, 0.1) << "the hinges move";
+        for (int w = 0; w < mjNWARNING; ++w)
+            EXPECT_EQ(plant->data().warning[w].number, 0) << "MuJoCo warning " << w << " (a full contact buffer, "
+                                                                                     "an unstable step, ...)";
     }
+}
+
+// A line of hinges between the same two rigid parts is one joint in the
+// MJCF, every module's servo on it (docs/export.md): the servos' torques
+// add, so the line swings to the mean of their targets. In the 4 x 4
+// block under the wave the four targets of a line are sines a third of a
+// turn apart (two of them equal): their mean has a quarter of the
+// amplitude, a swing of 2 × 0.628 / 4 = 0.314 rad.
+TEST(MujocoShapes, ServosOnOneHingeLineAddUp)
+{
+    const Organism block = fromGrid("name: block4x4\n\n>>>>\n>>>>\n>>>>\n>>>>\n");
+    auto plant = plantOf(block);
+    ASSERT_TRUE(plant);
+    EXPECT_EQ(plant->model().nu, 16) << "a servo per module";
+    // Side by side, pitch modules dock body to body: the columns' bodies and
+    // the heads before them are rigid parts, and the last column's heads
+    // dangle each on its own hinge.
+    EXPECT_EQ(plant->model().njnt, 1 + 3 + 4) << "the free root, three lines, four lone hinges";
+    const int m = plant->moduleCount();
+    auto cpg = makeCpg(CpgKind::Sine, m, forwardWave(m));
+    double low = 1, high = -1;
+    for (int s = 0; s < 1000; ++s) {
+        const auto targets = cpg->targets();
+        plant->step(std::vector<double>(targets.begin(), targets.end()));
+        cpg->step(0.01, plant->angles());
+        EXPECT_EQ(plant->angles()[0], plant->angles()[4]) << "modules 1 and 5 turn on one line";
+        if (s >= 200) {
+            low = std::min(low, plant->angles()[0]);
+            high = std::max(high, plant->angles()[0]);
+        }
+    }
+    EXPECT_NEAR(high - low, 2 * kForwardWave.amplitude / 4, 0.03);
 }
 
 } // namespace

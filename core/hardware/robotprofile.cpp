@@ -101,7 +101,7 @@ bool inside(double v, double lower, double upper, bool lowerOpen)
 
 std::string knownKeys()
 {
-    std::string list = "name, description";
+    std::string list = "$schema, name, description";
     for (const SimConfigField &f : simConfigFields())
         list += std::string(", ") + f.name;
     for (const char *k : kScaleKeys)
@@ -158,6 +158,11 @@ private:
     Result<void> readKey(RobotProfile &profile, const QString &key, const QJsonValue &value, qsizetype offset)
     {
         const std::string name = key.toStdString();
+        if (key == QLatin1String("$schema")) { // an editor's pointer to docs/robot-profile.schema.json
+            if (!value.isString())
+                return at(offset, "$schema must be a string");
+            return success();
+        }
         if (key == QLatin1String("name") || key == QLatin1String("description")) {
             if (!value.isString())
                 return at(offset, name + " must be a string");

@@ -5,6 +5,7 @@
 
 #include "cpg/travellingwave.h"
 #include "gait/gait.h"
+#include "hardware/robotprofile.h"
 #include "organism/gridfile.h"
 
 #include <QFile>
@@ -55,7 +56,7 @@ TEST(RobotProfileCli, BadProfilesExitTwoWithTheirPlace)
     };
     const Case cases[] = {
         {"unknown.json", "{\n  \"friction\": 0.5,\n  \"frictoin\": 0.4\n}\n",
-         QStringLiteral("3:3: unknown key \"frictoin\"; expected one of name, description, dt,")},
+         QStringLiteral("3:3: unknown key \"frictoin\"; expected one of $schema, name, description, dt,")},
         {"range.json", "{\n  \"latency_ms\": 20,\n    \"deadband_rad\": 2\n}\n",
          QStringLiteral("3:5: deadband_rad must be in [0, 0.5] rad, got 2")},
         {"simrange.json", "{ \"friction\": -1 }", QStringLiteral("1:3: friction must be in [0, 10]")},
@@ -77,6 +78,55 @@ TEST(RobotProfileCli, BadProfilesExitTwoWithTheirPlace)
     const LocoRun missing = refusedProfile(dir.filePath(QStringLiteral("none.json")));
     EXPECT_EQ(missing.exitCode, 2);
     EXPECT_TRUE(missing.err.contains(QLatin1String("none.json: cannot open"))) << missing.err.toStdString();
+}
+
+// The schema in docs/ lists exactly the keys loco-robotd reads.
+TEST(RobotProfileFormat, SchemaListsEveryKeyTheParserKnows)
+{
+    QFile file(kSourceDir + QStringLiteral("/docs/robot-profile.schema.json"));
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QJsonObject properties = QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("properties")).toObject();
+    QStringList expected{QStringLiteral("$schema"), QStringLiteral("name"), QStringLiteral("description")};
+    for (const SimConfigField &f : simConfigFields())
+        expected << QString::fromLatin1(f.name);
+    for (const char *k : profileScaleKeys())
+        expected << QString::fromLatin1(k);
+    for (const ProfileKey &k : profileEffectKeys())
+        expected << QString::fromLatin1(k.name);
+    QStringList listed = properties.keys();
+    listed.sort();
+    expected.sort();
+    EXPECT_EQ(listed, expected);
+    for (const QString &key : expected) {
+        const QByteArray json = "{\"" + key.toUtf8() + "\": {}}";
+        const auto parsed = parseRobotProfile(json, "p.json", 5);
+        ASSERT_FALSE(parsed) << key.toStdString();
+        EXPECT_EQ(parsed.error().line, 1);
+        EXPECT_EQ(parsed.error().column, 2);
+        EXPECT_NE(parsed.error().message.find("must be"), std::string::npos) << parsed.error().message;
+    }
+}
+
+TEST(RobotProfileFormat, ReadsEveryKindOfKey)
+{
+    const auto parsed = parseRobotProfile(R"({"$schema": "../../docs/robot-profile.schema.json",
+        "friction": 0.4, "contacts_per_pair": 2, "mass_scale": [1, 2, 1, 1, 1.5],
+        "latency_ms": 30, "servo_kv": 7, "seed": 42})", "robots/profiles/x.json", 5);
+    ASSERT_TRUE(parsed) << parsed.error().toString();
+    EXPECT_EQ(parsed->name, "x");
+    EXPECT_EQ(parsed->config.friction, 0.4);
+    EXPECT_EQ(parsed->config.contactsPerPair, 2);
+    EXPECT_EQ(parsed->config.gain, SimConfig{}.gain);
+    EXPECT_EQ(parsed->scales.mass, (std::vector<double>{1, 2, 1, 1, 1.5}));
+    EXPECT_TRUE(parsed->scales.gain.empty());
+    EXPECT_EQ(parsed->effects.latencyMs, 30);
+    EXPECT_EQ(parsed->effects.seed, 42u);
+    EXPECT_EQ(parsed->servoKv, 7.0);
+    EXPECT_EQ(parsed->simFields, (std::vector<std::string>{"friction", "contacts_per_pair"}));
+    const auto empty = parseRobotProfile("{}", "none.json", 5);
+    ASSERT_TRUE(empty);
+    EXPECT_EQ(empty->config, SimConfig{});
+    EXPECT_FALSE(empty->effects.any());
 }
 
 TEST(RobotProfileCli, EveryShippedProfileLoadsForItsRobot)

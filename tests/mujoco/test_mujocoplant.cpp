@@ -5,11 +5,16 @@
 
 #include "cpg/cpg.h"
 #include "cpg/travellingwave.h"
+#include "hardware/robotprofile.h"
+#include "sim/servoeffectplant.h"
 #include "sim/simulator.h"
+#include "sim/steppingsession.h"
 
 #include "../support/simtestsupport.h"
 
+#include <array>
 #include <cmath>
+#include <map>
 #include <cstdio>
 
 namespace loco {
@@ -209,6 +214,55 @@ TEST(MujocoShapes, ServosOnOneHingeLineAddUp)
         }
     }
     EXPECT_NEAR(high - low, 2 * kForwardWave.amplitude / 4, 0.03);
+}
+
+// The shipped profiles on both engines, as loco-robotd builds its robot:
+// each changes the walk it says it changes (docs/robot-profile.md's table
+// is this test's output).
+std::unique_ptr<RobotPlant> profiledPlant(bool mujoco, const Organism &organism, const std::optional<RobotProfile> &p)
+{
+    const SimConfig config = p ? p->config : SimConfig{};
+    const ModuleScales scales = p ? p->scales : ModuleScales{};
+    std::unique_ptr<RobotPlant> plant;
+    if (mujoco)
+        plant = plantOf(organism, config, scales, p ? p->servoKv : std::nullopt);
+    else
+        plant = std::make_unique<SteppingSession>(organism, config, FailureScenario{}, scales);
+    if (p && p->effects.any())
+        plant = std::make_unique<ServoEffectPlant>(std::move(plant), p->effects);
+    return plant;
+}
+
+TEST(MujocoProfiles, ShippedProfilesChangeTheWalkOnBothEngines)
+{
+    const Organism snake = robot("snake5");
+    std::map<std::string, std::array<double, 2>> dx;
+    for (const char *name : {"none", "worn-snake5", "heavy-snake5", "slippery", "noisy-sensors"}) {
+        std::optional<RobotProfile> profile;
+        if (std::string(name) != "none") {
+            auto loaded = loadRobotProfile(std::string(LOCO_SOURCE_DIR) + "/robots/profiles/" + name + ".json", 5);
+            ASSERT_TRUE(loaded) << loaded.error().toString();
+            profile = *loaded;
+        }
+        for (int engine = 0; engine < 2; ++engine) {
+            auto plant = profiledPlant(engine == 1, snake, profile);
+            const WaveRun run = runWave(*plant, 10);
+            EXPECT_EQ(run.resets, 0) << name << ": " << run.problem;
+            dx[name][static_cast<std::size_t>(engine)] = run.dx;
+        }
+        std::printf("[ profile  ] snake5 %-14s forward wave 10 s: dx %+.3f m ODE, %+.3f m MuJoCo\n", name, dx[name][0],
+                    dx[name][1]);
+    }
+    for (std::size_t engine = 0; engine < 2; ++engine) {
+        SCOPED_TRACE(engine == 0 ? "ode" : "mujoco");
+        // Each acts (how much is the table in docs/robot-profile.md: ODE's
+        // snake lifts more than it slides, so friction and mass move it little).
+        for (const char *changed : {"worn-snake5", "heavy-snake5", "slippery"})
+            EXPECT_NE(dx[changed][engine], dx["none"][engine]) << changed;
+        EXPECT_LT(dx["slippery"][engine], dx["none"][engine]) << "less grip, less push";
+        // Noise is only in what the robot reports: the sine gait ignores it.
+        EXPECT_EQ(dx["noisy-sensors"][engine], dx["none"][engine]);
+    }
 }
 
 } // namespace

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # loco_mujoco: the MuJoCo robot plant (docs/robot-profile.md), apart from
 # loco_core so that nothing but loco-robotd and its tests depends on MuJoCo
 # (Debian libmujoco-dev). The library and header directly: Debian's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // loco-robotd's engines and robot profiles through the real binary: bad
 // profiles are refused with FILE:LINE:COL, hello names the engine and the
 // profile, and the MuJoCo robot walks a pushed gait over loopback.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The MuJoCo robot plant (core/mujoco): built where MuJoCo is.
 if(TARGET loco_mujoco)
   add_executable(test_mujocoplant test_mujocoplant.cpp ../support/simtestsupport.h)

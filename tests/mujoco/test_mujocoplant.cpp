@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The MuJoCo robot plant: the MJCF of core/export stepped in MuJoCo, with a
 // profile's scales on the compiled model, and a credible robot for every
 // shape a user can draw (docs/export.md, "A credible MuJoCo robot").

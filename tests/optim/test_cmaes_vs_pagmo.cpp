@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Our CMA-ES against pagmo2's cmaes (the reference peer): on the 10-D
 // sphere and rotated ellipsoid (target 1e-8) and Rosenbrock (1e-6), the
 // median over seeds 1..10 of our evaluations to the target is at most
@@ -89,7 +90,7 @@ Eigen::VectorXd startPoint(const Bounds &bounds, std::uint64_t seed)
 
 double ours(const Objective &f, const Bounds &bounds, std::uint64_t seed, double target)
 {
-    Cmaes cmaes(bounds, {.lambda = 0, .sigma0 = kSigma0, .start = startPoint(bounds, seed)}, seed);
+    Cmaes cmaes(bounds, {.lambda = 0, .sigma0 = kSigma0, .start = startPoint(bounds, seed), .startFitness = {}}, seed);
     Counter counter{target, 0, -1};
     while (counter.hitAt < 0 && counter.evaluations < kBudget) {
         std::vector<double> fitness;

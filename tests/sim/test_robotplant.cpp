@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The ODE robot plant (SteppingSession) against a trace recorded from the
 // stepping session before robot plants existed, and the servo effects a
 // robot profile wraps around any plant, each measured in what it reports.

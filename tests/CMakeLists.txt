@@ -21,6 +21,7 @@ add_subdirectory(optim)
 add_subdirectory(bench)
 add_subdirectory(hardware)
 add_subdirectory(export)
+add_subdirectory(mujoco)
 add_subdirectory(experiment)
 add_subdirectory(install)
 

@@ -6,6 +6,7 @@ add_library(loco_core STATIC
   result.h
   contract.h contract.cpp
   boundedfile.h boundedfile.cpp
+  textposition.h textposition.cpp
 )
 # Each folder lists its own sources (docs/architecture.md: what each may include).
 add_subdirectory(organism)

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "experiment/analysisstudy.h"
+#include "textposition.h"
 
 #include "boundedfile.h"
 
@@ -32,22 +33,6 @@ Error fileError(const QString &path, const std::string &message, int line = 0, i
     return Error{QDir::toNativeSeparators(path).toStdString(), line, column, message};
 }
 
-// Line and column (1-based) of a byte offset, for JSON parse errors.
-std::pair<int, int> lineColumn(const QByteArray &bytes, qsizetype offset)
-{
-    int line = 1;
-    int column = 1;
-    for (qsizetype i = 0; i < std::min(offset, bytes.size()); ++i) {
-        if (bytes[i] == '\n') {
-            ++line;
-            column = 1;
-        } else if ((static_cast<unsigned char>(bytes[i]) & 0xC0) != 0x80) {
-            ++column;
-        }
-    }
-    return {line, column};
-}
-
 Result<QJsonObject> readJsonObject(const QString &path)
 {
     const Result<QByteArray> bytes = readBoundedFile(QDir::toNativeSeparators(path), files::kStudyFile);
@@ -56,7 +41,7 @@ Result<QJsonObject> readJsonObject(const QString &path)
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(*bytes, &parseError);
     if (parseError.error != QJsonParseError::NoError) {
-        const auto [line, column] = lineColumn(*bytes, parseError.offset);
+        const auto [line, column] = lineColumnAt(*bytes, parseError.offset);
         return fileError(path, "malformed JSON: " + parseError.errorString().toStdString(), line, column);
     }
     if (!doc.isObject())

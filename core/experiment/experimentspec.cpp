@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "experimentspec.h"
+#include "textposition.h"
 
 #include "cpg/cpgkind.h"
 #include "fitness/task.h"
@@ -19,22 +20,6 @@ namespace loco {
 
 namespace {
 
-// Line and column (1-based, in code points) of a byte offset.
-std::pair<int, int> lineColumn(const QByteArray &bytes, qsizetype offset)
-{
-    int line = 1, column = 1;
-    for (qsizetype i = 0; i < std::min(offset, bytes.size()); ++i) {
-        const auto c = static_cast<unsigned char>(bytes[i]);
-        if (c == '\n') {
-            ++line;
-            column = 1;
-        } else if ((c & 0xC0) != 0x80) {
-            ++column;
-        }
-    }
-    return {line, column};
-}
-
 class SpecReader
 {
 public:
@@ -50,7 +35,7 @@ public:
             const auto match = re.match(text);
             if (match.hasMatch()) {
                 const auto offset = text.left(match.capturedStart()).toUtf8().size();
-                std::tie(e.line, e.column) = lineColumn(m_bytes, offset);
+                std::tie(e.line, e.column) = lineColumnAt(m_bytes, offset);
             }
         }
         return e;
@@ -420,7 +405,7 @@ Result<ExperimentSpec> parseExperimentSpec(const QByteArray &bytes, const std::s
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(bytes, &parseError);
     if (parseError.error != QJsonParseError::NoError) {
-        const auto [line, column] = lineColumn(bytes, parseError.offset);
+        const auto [line, column] = lineColumnAt(bytes, parseError.offset);
         return Error{file, line, column, "malformed JSON: " + parseError.errorString().toStdString()};
     }
     if (!doc.isObject())

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "gait.h"
+#include "textposition.h"
 
 #include "cpg/cpg.h"
 #include "organism/gridlimits.h"
@@ -16,25 +17,6 @@
 #include <cmath>
 
 namespace loco {
-
-namespace {
-
-// Line and column (1-based) of a byte offset, for JSON parse errors.
-std::pair<int, int> lineColumn(std::string_view text, qsizetype offset)
-{
-    int line = 1, column = 1;
-    for (qsizetype i = 0; i < offset && i < static_cast<qsizetype>(text.size()); ++i) {
-        if (text[static_cast<std::size_t>(i)] == '\n') {
-            ++line;
-            column = 1;
-        } else if ((static_cast<unsigned char>(text[static_cast<std::size_t>(i)]) & 0xC0) != 0x80) {
-            ++column;
-        }
-    }
-    return {line, column};
-}
-
-} // namespace
 
 Gait gaitFor(const Organism &organism, CpgKind kind, std::vector<double> parameters)
 {
@@ -135,7 +117,7 @@ Result<Gait> gaitFromJson(std::string_view json, const std::string &fileName)
     const QJsonDocument doc = QJsonDocument::fromJson(
         QByteArray(json.data(), static_cast<qsizetype>(json.size())), &parseError);
     if (parseError.error != QJsonParseError::NoError) {
-        const auto [line, column] = lineColumn(json, parseError.offset);
+        const auto [line, column] = lineColumnAt(json, parseError.offset);
         return fail("malformed JSON: " + parseError.errorString().toStdString(), line, column);
     }
     if (!doc.isObject())

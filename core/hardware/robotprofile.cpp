@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "robotprofile.h"
+#include "textposition.h"
 
 #include "boundedfile.h"
 
@@ -27,22 +28,6 @@ constexpr ProfileKey kEffectKeys[] = {
 };
 constexpr const char *kScaleKeys[] = {"gain_scale", "torque_scale", "mass_scale"};
 constexpr double kScaleLower = 0, kScaleUpper = 10; // (0, 10]
-
-// Line and column (1-based, in code points) of a byte offset.
-std::pair<int, int> lineColumn(const QByteArray &bytes, qsizetype offset)
-{
-    int line = 1, column = 1;
-    for (qsizetype i = 0; i < std::min(offset, bytes.size()); ++i) {
-        const auto c = static_cast<unsigned char>(bytes[i]);
-        if (c == '\n') {
-            ++line;
-            column = 1;
-        } else if ((c & 0xC0) != 0x80) {
-            ++column;
-        }
-    }
-    return {line, column};
-}
 
 // The byte offset of every key of the top-level object, in file order (a
 // key written twice appears twice). QJsonDocument keeps no positions; the
@@ -125,7 +110,7 @@ public:
         QJsonParseError parseError;
         const QJsonDocument doc = QJsonDocument::fromJson(m_bytes, &parseError);
         if (parseError.error != QJsonParseError::NoError) {
-            const auto [line, column] = lineColumn(m_bytes, parseError.offset);
+            const auto [line, column] = lineColumnAt(m_bytes, parseError.offset);
             return Error{m_file, line, column, "malformed JSON: " + parseError.errorString().toStdString()};
         }
         if (!doc.isObject())
@@ -152,7 +137,7 @@ public:
 private:
     Error at(qsizetype offset, const std::string &message) const
     {
-        const auto [line, column] = lineColumn(m_bytes, offset);
+        const auto [line, column] = lineColumnAt(m_bytes, offset);
         return Error{m_file, line, column, message};
     }
 

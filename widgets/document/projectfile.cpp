@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "projectfile.h"
+#include "textposition.h"
 
 #include "studiodocument.h"
 #include "atomicfile.h"
@@ -12,20 +13,6 @@
 namespace loco {
 
 namespace {
-
-std::pair<int, int> lineColumn(const QByteArray &text, qsizetype offset)
-{
-    int line = 1, column = 1;
-    for (qsizetype i = 0; i < offset && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) {
-            ++column;
-        }
-    }
-    return {line, column};
-}
 
 QJsonObject runToJson(const RunRecord &run)
 {
@@ -98,7 +85,7 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
     QJsonParseError parseError;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &parseError);
     if (parseError.error != QJsonParseError::NoError) {
-        const auto [line, column] = lineColumn(json, parseError.offset);
+        const auto [line, column] = lineColumnAt(json, parseError.offset);
         return fail("corrupt project: " + parseError.errorString().toStdString(), line, column);
     }
     const QJsonObject root = doc.object();

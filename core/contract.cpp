@@ -6,10 +6,9 @@
 
 namespace loco {
 
-void contractViolation(std::string_view what, std::source_location where)
+void contractViolation(std::string_view what, const char *file, unsigned line)
 {
-    std::fprintf(stderr, "%s:%u: broken precondition: %.*s\n", where.file_name(), static_cast<unsigned>(where.line()),
-                 static_cast<int>(what.size()), what.data());
+    std::fprintf(stderr, "%s:%u: broken precondition: %.*s\n", file, line, static_cast<int>(what.size()), what.data());
     std::fflush(stderr);
     std::abort();
 }

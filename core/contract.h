@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include <source_location>
 #include <string_view>
 
 namespace loco {
@@ -10,7 +9,9 @@ namespace loco {
 // parameter vector of the wrong size), never bad input, which gets a Result
 // (docs/architecture.md, "Errors"). Prints what and where on stderr and
 // aborts, in every build type: going on would compute garbage.
-[[noreturn]] void contractViolation(std::string_view what,
-                                    std::source_location where = std::source_location::current());
+// The place comes from __builtin_FILE()/__builtin_LINE(), which GCC and the
+// Clang of the fuzz build both have; std::source_location needs Clang 15.
+[[noreturn]] void contractViolation(std::string_view what, const char *file = __builtin_FILE(),
+                                    unsigned line = __builtin_LINE());
 
 } // namespace loco

@@ -15,7 +15,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev libpagmo-dev
   clang libclang-rt-14-dev
   xvfb xauth socat fonts-dejavu-core ffmpeg
-  liburdfdom-tools libmujoco-dev libboost-math-dev openmpi-bin libopenmpi-dev
+  liburdfdom-tools libmujoco-dev libnlopt-cxx-dev libdlib-dev libboost-math-dev openmpi-bin libopenmpi-dev
   help2man desktop-file-utils appstream shared-mime-info man-db dpkg-dev
 )
 

@@ -51,3 +51,8 @@ target_link_libraries(loco PRIVATE loco_core Qt6::Gui)
 target_sources(loco PRIVATE
   reportcommand.h reportcommand.cpp)
 target_link_libraries(loco PRIVATE loco_report)
+# loco refine (docs/refinement.md): --emulate steps loco-robotd's own plant in process.
+target_sources(loco PRIVATE refinecommand.h refinecommand.cpp ../robotd/plantfactory.h ../robotd/plantfactory.cpp)
+if(TARGET loco_mujoco)
+  target_link_libraries(loco PRIVATE loco_mujoco)
+endif()

@@ -8,6 +8,7 @@
 #include "gaitcommand.h"
 #include "optimizecommand.h"
 #include "pushcommand.h"
+#include "refinecommand.h"
 #include "paircommand.h"
 #include "robotinfocommand.h"
 #include "setfailedcommand.h"
@@ -46,6 +47,7 @@ const char *const kUsage =
     "  report DIR              report.html, tables and figures of a study\n"
     "  export urdf|mjcf ROBOT | export c GAIT   URDF or MuJoCo model of the robot, C99 firmware of a gait\n"
     "  push GAIT --to URL [--start]   upload a gait to a robot (and run it)\n"
+    "  refine GAIT --emulate E --robot R --out G   refine a gait in a few trials on a robot\n"
     "  stop --to URL [--emergency]    stop a robot (at once with --emergency)\n"
     "  set-failed FAILURES --to URL   tell a robot its failed modules (2:stuck=0,4:limp | none)\n"
     "  telemetry --to URL [--csv F]   record a robot's commanded and actual angles\n"
@@ -94,6 +96,7 @@ int main(int argc, char **argv)
         {QStringLiteral("optimize"), loco::cli::runOptimize},
         {QStringLiteral("failures"), loco::cli::runFailures},
         {QStringLiteral("push"), loco::cli::runPush},
+        {QStringLiteral("refine"), loco::cli::runRefine},
         {QStringLiteral("stop"), loco::cli::runStop},
         {QStringLiteral("set-failed"), loco::cli::runSetFailed},
         {QStringLiteral("telemetry"), loco::cli::runTelemetry},

@@ -2,4 +2,5 @@
 target_sources(loco_core PRIVATE
   gait.h gait.cpp
   simconfigjson.h simconfigjson.cpp
+  refinementsummary.h refinementsummary.cpp
 )

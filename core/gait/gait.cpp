@@ -105,6 +105,8 @@ std::string gaitToJson(const Gait &gait)
                                                             {QStringLiteral("aggregate"), qs(gait.training->aggregate)},
                                                             {QStringLiteral("scenarios"), scenarios}});
     }
+    if (gait.refinement)
+        root.insert(QStringLiteral("refinement"), refinementToJson(*gait.refinement));
     return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
 }
 
@@ -226,6 +228,12 @@ Result<Gait> gaitFromJson(std::string_view json, const std::string &fileName)
         if (record.scenarios.empty())
             return fail("training.scenarios must list the scenarios the gait was trained on");
         gait.training = std::move(record);
+    }
+    if (root.contains(QStringLiteral("refinement"))) {
+        Result<RefinementSummary> refinement = refinementFromJson(root.value(QStringLiteral("refinement")).toObject());
+        if (!refinement)
+            return fail(refinement.error().message);
+        gait.refinement = std::move(refinement).value();
     }
     return gait;
 }

@@ -5,6 +5,7 @@
 #include "result.h"
 #include "fitness/task.h"
 #include "organism/organism.h"
+#include "refinementsummary.h"
 #include "sim/failurescenario.h"
 #include "sim/simconfig.h"
 
@@ -59,6 +60,7 @@ struct Gait
     std::optional<double> fitness;
     FitnessUnit fitnessUnit = FitnessUnit::ModuleLengths; // what `fitness` counts distance in
     Provenance provenance;
+    std::optional<RefinementSummary> refinement; // refined on a robot from another gait (docs/refinement.md)
 };
 
 // A gait made for `organism` from parameters (fills name, hash, count).

@@ -17,7 +17,8 @@ namespace loco {
 struct RefineSettings
 {
     RefineMethod method = RefineMethod::Cmaes;
-    ParameterSetKind parameters = ParameterSetKind::All;
+    // The defaults are the measured choice (docs/refinement.md).
+    ParameterSetKind parameters = ParameterSetKind::SharedFrequency;
     int trials = 20;            // the start's own trial included
     double step = 0.1;          // fraction of each range (TrialSearchSettings::step)
     std::uint64_t seed = 1;

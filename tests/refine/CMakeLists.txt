@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+# Refinement in a few trials (core/refine); the emulator's trials need MuJoCo.
+if(TARGET loco_mujoco)
+  add_executable(test_refinement test_refinement.cpp ../support/simtestsupport.h)
+  target_link_libraries(test_refinement PRIVATE loco_mujoco GTest::gtest_main)
+  target_compile_definitions(test_refinement PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(test_refinement TEST_PREFIX "refine." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()

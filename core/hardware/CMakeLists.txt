@@ -26,5 +26,12 @@ if(NOT LOCO_FUZZ)
     robotclient.h robotclient.cpp
     setpointstreamer.h setpointstreamer.cpp
     robotprofile.h robotprofile.cpp
+    posesample.h
+    poselineparser.h poselineparser.cpp
+    poseurl.h poseurl.cpp
+    posesource.h posesource.cpp
+    tcpposesource.h tcpposesource.cpp
+    udpposesource.h udpposesource.cpp
+    trialmeasurement.h trialmeasurement.cpp
   )
 endif()

@@ -8,6 +8,14 @@ foreach(unit codec session pairingstore)
   gtest_discover_tests(test_hw_${unit} TEST_PREFIX "hardware.${unit}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 endforeach()
 
+# Pose sources (docs/pose-source.md) and trial measurement: the line
+# protocol in plain C++, its TCP and UDP sources on real loopback sockets.
+foreach(unit posesource trialmeasurement)
+  add_executable(test_hw_${unit} test_${unit}.cpp)
+  target_link_libraries(test_hw_${unit} PRIVATE loco_core Qt6::Network GTest::gtest_main)
+  gtest_discover_tests(test_hw_${unit} TEST_PREFIX "hardware.${unit}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+endforeach()
+
 # Against the real loco-robotd: the link (test_link.cpp) and its security
 # (test_linksecurity.cpp: pairing, signed frames, one controller).
 foreach(unit link linksecurity robotprofile)

@@ -7,6 +7,7 @@ add_executable(loco-robotd
   plantfactory.h plantfactory.cpp
   faultinjector.h faultinjector.cpp
   refusallog.h refusallog.cpp
+  posetracker.h posetracker.cpp
 )
 target_link_libraries(loco-robotd PRIVATE loco_core Qt6::Network Qt6::SerialPort)
 # --engine mujoco where MuJoCo is installed (core/mujoco).

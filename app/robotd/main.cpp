@@ -2,6 +2,7 @@
 // loco-robotd: a robot emulator speaking the LocoStudio robot protocol over
 // TCP or a serial line, running received gaits on the core simulator.
 #include "plantfactory.h"
+#include "posetracker.h"
 #include "robotemulator.h"
 
 #include "hardware/linkkey.h"
@@ -81,6 +82,62 @@ loco::Result<loco::LinkKey> robotKey(const QString &path)
     return key;
 }
 
+// The tracker the options ask for (docs/pose-source.md), nullopt for none;
+// prints the problem and sets `bad` on bad input.
+std::optional<loco::TrackerSettings> trackerSettings(const QCommandLineParser &parser, const loco::LinkUrl &link,
+                                                     std::uint64_t seed, bool &bad)
+{
+    const auto fail = [&bad](const std::string &message) {
+        std::fprintf(stderr, "loco-robotd: %s\n", message.c_str());
+        bad = true;
+        return std::nullopt;
+    };
+    loco::TrackerSettings settings;
+    settings.seed = seed;
+    if (parser.isSet(QStringLiteral("pose-listen"))) {
+        auto url = loco::PoseUrl::parse(parser.value(QStringLiteral("pose-listen")));
+        if (!url || url->kind != loco::PoseUrl::Kind::Tcp)
+            return fail("--pose-listen expects tcp://HOST:PORT" + (url ? std::string() : ": " + url.error().message));
+        settings.listen = *url;
+    } else if (parser.isSet(QStringLiteral("tracker"))) {
+        // The rule loco trial and the Hardware dock share: the link port + 1.
+        settings.listen = link.kind == loco::LinkUrl::Kind::Tcp ? loco::PoseUrl::besideLink(link.host, link.port)
+                                                                 : loco::PoseUrl::besideLink(QStringLiteral("127.0.0.1"), 7700);
+    }
+    if (parser.isSet(QStringLiteral("pose-to"))) {
+        auto url = loco::PoseUrl::parse(parser.value(QStringLiteral("pose-to")));
+        if (!url || url->kind != loco::PoseUrl::Kind::Udp || url->port == 0)
+            return fail("--pose-to expects udp://HOST:PORT with a port" + (url ? std::string() : ": " + url.error().message));
+        settings.sendTo = *url;
+    }
+    const bool wanted = settings.listen || settings.sendTo;
+    if (!wanted) {
+        for (const char *option : {"pose-rate", "pose-noise"})
+            if (parser.isSet(QString::fromLatin1(option)))
+                return fail(std::string("--") + option + " without a tracker; add --tracker, --pose-listen or --pose-to");
+        return std::nullopt;
+    }
+    if (parser.isSet(QStringLiteral("pose-rate"))) {
+        bool ok = false;
+        settings.rateHz = parser.value(QStringLiteral("pose-rate")).toDouble(&ok);
+        if (!ok || !(settings.rateHz >= 20 && settings.rateHz <= 500))
+            return fail("--pose-rate expects 20..500 Hz (a trial needs at least 20 samples a second), got '" +
+                        parser.value(QStringLiteral("pose-rate")).toStdString() + "'");
+    }
+    if (parser.isSet(QStringLiteral("pose-noise"))) {
+        const QStringList parts = parser.value(QStringLiteral("pose-noise")).split(QLatin1Char(','));
+        bool ok1 = false, ok2 = true;
+        const double mm = parts[0].toDouble(&ok1);
+        const double deg = parts.size() > 1 ? parts[1].toDouble(&ok2) : (mm == 0 ? 0.0 : 0.3);
+        if (parts.size() > 2 || !ok1 || !ok2 || !(mm >= 0 && mm <= 100) || !(deg >= 0 && deg <= 30))
+            return fail("--pose-noise expects SD_MM[,SD_DEG] (e.g. 2,0.3; 0 for the exact pose), got '" +
+                        parser.value(QStringLiteral("pose-noise")).toStdString() + "'");
+        settings.positionSd = mm / 1000;
+        settings.headingSd = deg * 3.14159265358979323846 / 180;
+    }
+    return settings;
+}
+
 } // namespace
 
 int main(int argc, char **argv)
@@ -131,6 +188,16 @@ int main(int argc, char **argv)
                                                    "robots/profiles/worn-snake5.json. Default: none, the studio's\n"
                                                    "physics exactly."),
          QStringLiteral("FILE")},
+        {QStringLiteral("allow-reset"), QStringLiteral("Take reset requests: the body back to its rest pose, for tests and\n"
+                                                       "studies (a real robot cannot put itself back).")},
+        {QStringLiteral("tracker"), QStringLiteral("Publish the body's pose as an overhead camera would, on TCP at the\n"
+                                                   "link's host and port + 1 (docs/pose-source.md).")},
+        {QStringLiteral("pose-listen"), QStringLiteral("Publish the pose on tcp://HOST:PORT (port 0: any free port)."),
+         QStringLiteral("URL")},
+        {QStringLiteral("pose-to"), QStringLiteral("Send the pose as datagrams to udp://HOST:PORT."), QStringLiteral("URL")},
+        {QStringLiteral("pose-rate"), QStringLiteral("Tracker samples per second, 20..500 (default 50)."), QStringLiteral("HZ")},
+        {QStringLiteral("pose-noise"), QStringLiteral("Tracker noise, SD_MM[,SD_DEG] (default 2,0.3; 0: exact)."),
+         QStringLiteral("SD")},
     });
     parser.process(app);
     if (!parser.isSet(QStringLiteral("robot"))) {
@@ -217,6 +284,11 @@ int main(int argc, char **argv)
         !integer(parser, QStringLiteral("seed"), 0, 1LL << 62, seed))
         return kBadInput;
     identity.heartbeatTimeoutMs = static_cast<std::uint32_t>(timeout);
+    identity.allowReset = parser.isSet(QStringLiteral("allow-reset"));
+    bool badTracker = false;
+    const auto tracking = trackerSettings(parser, *url, static_cast<std::uint64_t>(seed), badTracker);
+    if (badTracker)
+        return kBadInput;
     faults.delayMs = static_cast<int>(delayMs);
     faults.disconnectAfter = cut;
     faults.seed = static_cast<std::uint64_t>(seed);
@@ -240,7 +312,18 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "loco-robotd: %s\n", listening.error().toString().c_str());
         return kRuntimeFailure;
     }
-    std::printf("listening %s\n", qPrintable(emulator.boundUrl()));
+    std::unique_ptr<loco::PoseTracker> tracker;
+    QString poseLine;
+    if (tracking) {
+        tracker = std::make_unique<loco::PoseTracker>(*tracking);
+        if (auto started = tracker->start(); !started) {
+            std::fprintf(stderr, "loco-robotd: %s\n", started.error().toString().c_str());
+            return kRuntimeFailure;
+        }
+        emulator.setTracker(tracker.get());
+        poseLine = QStringLiteral(" pose ") + tracker->url();
+    }
+    std::printf("listening %s%s\n", qPrintable(emulator.boundUrl()), qPrintable(poseLine));
     std::fflush(stdout);
     return app.exec();
 }

@@ -125,7 +125,14 @@ void RobotEmulator::process(int id, const DecodeEvent &event)
 {
     if (!event.ok)
         log(QStringLiteral("peer %1: damaged frame").arg(id));
-    for (const Frame &reply : m_session.handle(id, event, nowUs()))
+    const std::vector<Frame> replies = m_session.handle(id, event, nowUs());
+    if (m_session.takeResetRequest()) {
+        // Before the ack leaves: whoever reads it finds the body at rest.
+        m_plant->reset();
+        const PlantPose pose = m_plant->pose();
+        log(QStringLiteral("reset by peer %1: body back at its rest pose, centre %2 %3 m").arg(id).arg(pose.x, 0, 'f', 4).arg(pose.y, 0, 'f', 4));
+    }
+    for (const Frame &reply : replies)
         send(id, reply);
     for (const SecurityEvent &refused : m_session.takeSecurityEvents())
         m_refusals.refused(refused, nowUs());
@@ -176,6 +183,8 @@ void RobotEmulator::tick()
         const std::uint64_t t = std::uint64_t(double(m_stepsDone + 1) * dt * 1e6);
         const std::vector<double> &cmd = m_session.control(t, dt, m_plant->angles());
         m_plant->step(cmd);
+        if (m_tracker && m_tracker->due(t))
+            m_tracker->publish(t, m_plant->pose());
     }
     if (m_session.state() != m_lastState) {
         // Where the body is, as a tracker would see it: the log's record of

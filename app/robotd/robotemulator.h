@@ -2,6 +2,7 @@
 #pragma once
 
 #include "faultinjector.h"
+#include "posetracker.h"
 #include "refusallog.h"
 
 #include "hardware/framedecoder.h"
@@ -33,6 +34,8 @@ public:
 
     Result<void> listen(const LinkUrl &url);
     QString boundUrl() const { return m_listener.boundUrl(); }
+    // The overhead camera's view of the body (docs/pose-source.md); none by default.
+    void setTracker(PoseTracker *tracker) { m_tracker = tracker; }
 
 private:
     struct Peer
@@ -64,6 +67,7 @@ private:
     QElapsedTimer m_clock;
     QTimer m_timer;
     long long m_stepsDone = 0;
+    PoseTracker *m_tracker = nullptr;
     RobotState m_lastState = RobotState::Idle;
     std::string m_lastGait;
     FailureScenario m_lastFailures;

@@ -37,6 +37,7 @@ enum class MessageType : std::uint8_t {
     Stop = 0x21,
     EmergencyStop = 0x22,
     SetFailed = 0x23,
+    ResetRequest = 0x24, // back to the rest pose; only robots started for studies take it
     Heartbeat = 0x30,
     Setpoints = 0x31,
     TelemetryRequest = 0x40,

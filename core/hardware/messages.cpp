@@ -527,6 +527,7 @@ std::string_view nackReasonName(NackReason reason)
     case NackReason::BadSignature: return "bad signature";
     case NackReason::Replayed: return "replayed frame";
     case NackReason::Controlled: return "controlled by another client";
+    case NackReason::ResetRefused: return "reset refused";
     }
     return "unknown reason";
 }

@@ -57,6 +57,7 @@ enum class NackReason : std::uint16_t {
     BadSignature = 19,      // signed under another key or for another session
     Replayed = 20,          // counter not above the last one of the session
     Controlled = 21,        // another client controls the robot
+    ResetRefused = 22,      // the robot takes no reset request (not started with --allow-reset)
 };
 
 struct HelloRequest
@@ -186,7 +187,7 @@ Frame encodeMessage(const TelemetryRequest &m, std::uint32_t seq);
 Frame encodeMessage(const Telemetry &m, std::uint32_t seq);
 Frame encodeMessage(const Ack &m, std::uint32_t seq);
 Frame encodeMessage(const Nack &m, std::uint32_t seq);
-// Stop and EmergencyStop carry no payload.
+// Stop, EmergencyStop, AuthCheck and ResetRequest carry no payload.
 Frame encodeEmpty(MessageType type, std::uint32_t seq);
 
 // Decoders: nullopt when the payload is malformed for that type.

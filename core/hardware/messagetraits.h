@@ -42,6 +42,7 @@ inline constexpr MessageTraits kMessageTraits[] = {
     {MessageType::Stop,             "stop",              MessageSender::Studio, true,  true,  true},
     {MessageType::EmergencyStop,    "emergency-stop",    MessageSender::Studio, false, false, false},
     {MessageType::SetFailed,        "set-failed",        MessageSender::Studio, true,  true,  true},
+    {MessageType::ResetRequest,     "reset-request",     MessageSender::Studio, true,  true,  true},
     {MessageType::Heartbeat,        "heartbeat",         MessageSender::Studio, true,  false, false},
     {MessageType::Setpoints,        "setpoints",         MessageSender::Studio, true,  false, true},
     {MessageType::TelemetryRequest, "telemetry-request", MessageSender::Studio, false, true,  false},

@@ -471,6 +471,14 @@ void RobotClient::requestTelemetry(int rateHz)
     pump();
 }
 
+void RobotClient::requestReset()
+{
+    Pending p;
+    p.frame = encodeEmpty(MessageType::ResetRequest, 0);
+    m_queue.push_back(std::move(p));
+    pump();
+}
+
 void RobotClient::stop()
 {
     m_queue.erase(std::remove_if(m_queue.begin(), m_queue.end(),

@@ -83,6 +83,10 @@ public:
     void start(StartMode mode, int delayMs, int streamPeriodUs = 0);
     void setFailed(const SetFailed &modules);
     void requestTelemetry(int rateHz);
+    // Asks the robot to put its body back to the rest pose (only robots
+    // started with --allow-reset take it, and only when idle): commandAcked
+    // or commandNacked(ResetRequest, ResetRefused or InMotion, ...).
+    void requestReset();
     // Goes before every queued command and drops queued starts.
     void stop();
     // Sent at once, three copies, repeated until acknowledged

@@ -239,6 +239,17 @@ std::vector<Frame> RobotSession::dispatch(int peer, Peer &p, const Frame &frame,
         if (moving() || m_state == RobotState::EStopped)
             stopMotion(StopReason::Command);
         return {ack(p, frame.seq)};
+    case MessageType::ResetRequest:
+        if (!decodeEmpty(frame))
+            return {nack(p, frame.seq, NackReason::Malformed)};
+        if (!m_identity.allowReset)
+            return {nack(p, frame.seq, NackReason::ResetRefused,
+                         "reset refused: the robot was started without --allow-reset; put it back by hand")};
+        if (moving() || m_state == RobotState::Stopping || m_state == RobotState::EStopped)
+            return {nack(p, frame.seq, NackReason::InMotion,
+                         std::string("cannot reset while ") + std::string(robotStateName(m_state)) + "; stop first and wait for idle")};
+        m_resetRequested = true;
+        return {ack(p, frame.seq)};
     case MessageType::EmergencyStop:
         // Acted on before anything else and even when malformed: a garbled
         // emergency stop is still an emergency stop.

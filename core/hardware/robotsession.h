@@ -41,6 +41,9 @@ struct RobotIdentity
     // signed (linkguard.h); without, the robot is unpaired and obeys anyone
     // who can reach it (loco-robotd allows that on loopback only).
     std::optional<LinkKey> key;
+    // Takes reset requests (the plant back to its rest pose): a simulated
+    // robot for tests and studies; a real one cannot put itself back.
+    bool allowReset = false;
 };
 
 // A frame the robot refused, for its log: who sent it, what it was, why.
@@ -90,6 +93,9 @@ public:
     // Refused frames since the last call, for the robot's log.
     std::vector<SecurityEvent> takeSecurityEvents() { return std::exchange(m_securityEvents, {}); }
     const RobotIdentity &identity() const { return m_identity; }
+    // Whether a reset request was accepted since the last call: the body
+    // goes back to its rest pose (the emulator resets its plant).
+    bool takeResetRequest() { return std::exchange(m_resetRequested, false); }
 
 private:
     struct Peer
@@ -146,6 +152,7 @@ private:
     std::uint64_t m_lastControlUs = 0;
     std::uint64_t m_commits = 0;
     std::uint64_t m_nacks = 0;
+    bool m_resetRequested = false;
 };
 
 } // namespace loco

@@ -44,7 +44,8 @@ inline LocoRun runLoco(const QStringList &arguments, int timeoutMs = 30000)
     return {run.exitedNormally ? run.exitCode : -1, QString::fromUtf8(run.out), QString::fromUtf8(run.err)};
 }
 
-// A running loco-robotd; its URL is what it printed ("listening URL").
+// A running loco-robotd; its URL is what it printed ("listening URL", then
+// "pose URL" when it has a tracker).
 class Robotd
 {
 public:
@@ -75,7 +76,10 @@ public:
             ADD_FAILURE() << "loco-robotd said '" << text.toStdString() << "', stderr " << log().toStdString();
             return false;
         }
-        m_url = text.mid(10);
+        const QStringList words = text.split(QLatin1Char(' '), Qt::SkipEmptyParts);
+        m_url = words.value(1);
+        const int pose = int(words.indexOf(QStringLiteral("pose")));
+        m_poseUrl = pose > 0 ? words.value(pose + 1) : QString();
         return true;
     }
     ~Robotd()
@@ -84,6 +88,8 @@ public:
         m_process.waitForFinished(5000);
     }
     const QString &url() const { return m_url; }
+    // Its tracker's URL (docs/pose-source.md); empty without one.
+    const QString &poseUrl() const { return m_poseUrl; }
     // The key file a paired robot uses (made by loco-robotd on first start).
     QString keyFile() const { return m_logDir.filePath(QStringLiteral("robot.key")); }
     // Starts it with a key and pairs this process's loco with it (over `pairUrl`, default its own URL).
@@ -115,6 +121,7 @@ private:
     QTemporaryDir m_logDir;
     QProcess m_process;
     QString m_url;
+    QString m_poseUrl;
 };
 
 // robot-info --json as an object (empty when it fails).

@@ -41,12 +41,14 @@ DecodeEvent ok(Frame f)
 // Drives one RobotSession as one studio peer would.
 struct Harness
 {
-    explicit Harness(const char *name, std::uint32_t timeoutMs = 1000, std::optional<LinkKey> key = std::nullopt)
+    explicit Harness(const char *name, std::uint32_t timeoutMs = 1000, std::optional<LinkKey> key = std::nullopt,
+                     bool allowReset = false)
         : organism(robot(name)), session([&] {
               RobotIdentity id;
               id.organism = organism;
               id.heartbeatTimeoutMs = timeoutMs;
               id.key = key;
+              id.allowReset = allowReset;
               return id;
           }())
     {
@@ -209,6 +211,46 @@ TEST(RobotSession, OscillatorsRunAndTheWatchdogStopsASilentStudio)
     for (const double c : h.session.control(h.now, 0.01, h.angles()))
         moved = std::max(moved, std::fabs(c));
     EXPECT_EQ(moved, 0.0);
+}
+
+// A reset request: refused by a robot started without --allow-reset, and by
+// one that allows it while it moves, stops or is emergency-stopped; taken
+// (once) only when idle.
+TEST(RobotSession, ResetOnlyWhenAllowedAndIdle)
+{
+    Harness refusing("snake5");
+    const auto refused = refusing.nacked(encodeEmpty(MessageType::ResetRequest, refusing.seq++));
+    ASSERT_TRUE(refused);
+    EXPECT_EQ(refused->reason, NackReason::ResetRefused);
+    EXPECT_NE(refused->message.find("--allow-reset"), std::string::npos) << refused->message;
+    EXPECT_FALSE(refusing.session.takeResetRequest());
+
+    Harness h("snake5", 1000, std::nullopt, true);
+    const std::string json = gaitToJson(gaitFor(h.organism, CpgKind::Sine, sineParameters(5, 0.2, 0.6)));
+    ASSERT_TRUE(decodeAck(h.upload(json, shaOf(json))));
+    ASSERT_TRUE(h.acked(encodeMessage(Start{StartMode::Oscillators, 0, 0}, h.seq++)));
+    h.run(0.5);
+    const auto moving = h.nacked(encodeEmpty(MessageType::ResetRequest, h.seq++));
+    ASSERT_TRUE(moving);
+    EXPECT_EQ(moving->reason, NackReason::InMotion);
+    ASSERT_TRUE(h.acked(encodeEmpty(MessageType::Stop, h.seq++)));
+    const auto stopping = h.nacked(encodeEmpty(MessageType::ResetRequest, h.seq++));
+    ASSERT_TRUE(stopping);
+    EXPECT_EQ(stopping->reason, NackReason::InMotion);
+    EXPECT_NE(stopping->message.find("stopping"), std::string::npos) << stopping->message;
+    h.run(1.0);
+    ASSERT_EQ(h.session.state(), RobotState::Idle);
+    EXPECT_FALSE(h.session.takeResetRequest());
+    EXPECT_TRUE(h.acked(encodeEmpty(MessageType::ResetRequest, h.seq++)));
+    EXPECT_TRUE(h.session.takeResetRequest());
+    EXPECT_FALSE(h.session.takeResetRequest()); // once per request
+    // A payload on it is malformed, not a reset.
+    Frame odd = encodeEmpty(MessageType::ResetRequest, h.seq++);
+    odd.payload = {1};
+    const auto malformed = h.nacked(odd);
+    ASSERT_TRUE(malformed);
+    EXPECT_EQ(malformed->reason, NackReason::Malformed);
+    EXPECT_FALSE(h.session.takeResetRequest());
 }
 
 TEST(RobotSession, OscillatorModeRefusesCoupledCpgsAndStreamingRunsThem)

@@ -33,5 +33,6 @@ if(NOT LOCO_FUZZ)
     tcpposesource.h tcpposesource.cpp
     udpposesource.h udpposesource.cpp
     trialmeasurement.h trialmeasurement.cpp
+    trialrunner.h trialrunner.cpp
   )
 endif()

@@ -4,23 +4,32 @@
 #include "clisupport.h"
 #include "exitcode.h"
 #include "interruption.h"
+#include "linkcommand.h"
 
 #include "gait/gait.h"
+#include "hardware/posesource.h"
+#include "hardware/poseurl.h"
 #include "hardware/robotprofile.h"
+#include "hardware/trialrunner.h"
 #include "qtstring.h"
 #include "refine/planttrial.h"
 #include "refine/refinement.h"
+#include "refine/robotrefinement.h"
 #include "../robotd/plantfactory.h"
 
 #include <QDateTime>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSocketNotifier>
+#include <QTimer>
 
 #include <cmath>
+#include <functional>
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <unistd.h>
 
 namespace loco::cli {
 
@@ -146,6 +155,83 @@ QJsonObject summaryJson(const Refinement &r, const QString &out, const QString &
     };
 }
 
+
+// The pose source: --pose-from, else the robot's tracker beside its link
+// (docs/pose-source.md: the link port + 1), as loco trial finds it.
+std::optional<QString> poseSourceUrl(const QCommandLineParser &parser, const QString &verb)
+{
+    if (parser.isSet(QStringLiteral("pose-from"))) {
+        const QString text = parser.value(QStringLiteral("pose-from"));
+        if (auto url = PoseUrl::parse(text); !url) {
+            printUsageError(verb, QStringLiteral("--pose-from %1").arg(qs(url.error().message)));
+            return std::nullopt;
+        }
+        return text;
+    }
+    const auto link = LinkUrl::parse(parser.value(QStringLiteral("to")));
+    if (!link || link->kind != LinkUrl::Kind::Tcp) {
+        printUsageError(verb, QStringLiteral("a robot on a serial line has no tracker beside its link; name one with "
+                                             "--pose-from tcp://HOST:PORT or udp://HOST:PORT"));
+        return std::nullopt;
+    }
+    return PoseUrl::besideLink(link->host, link->port).toString();
+}
+
+// The trials on a robot: TrialRunner through RobotRefinement on the link's
+// event loop. Ctrl-C stops after the trial under way, which is recorded.
+int runOnRobot(LinkCommand &link, const QString &poseUrl, bool reset, Refinement &refinement,
+               RefinementRecord &record, const Gait &gait, double seconds,
+               const std::function<void(double, double, bool)> &printTrial, bool &interrupted)
+{
+    auto made = makePoseSource(poseUrl);
+    if (!made) {
+        printUsageError(link.verb(), QStringLiteral("--pose-from %1").arg(qs(made.error().message)));
+        return BadInput;
+    }
+    std::unique_ptr<PoseSource> poses = std::move(made).value();
+    RobotClient &client = link.client();
+    TrialRunner runner(client, *poses);
+    TrialSettings settings;
+    settings.seconds = seconds;
+    settings.requestReset = reset;
+    RobotRefinement run(refinement, record, runner, gait, settings);
+    std::unique_ptr<QSocketNotifier> enter;
+    QObject::connect(&runner, &TrialRunner::putBackNeeded, &client, [&] {
+        std::fprintf(stderr, "loco refine: trial %d: put the robot on its start mark, then press Enter ",
+                     refinement.trialsDone() + 1);
+        std::fflush(stderr);
+        enter = std::make_unique<QSocketNotifier>(STDIN_FILENO, QSocketNotifier::Read);
+        QObject::connect(enter.get(), &QSocketNotifier::activated, &client, [&] {
+            char line[256];
+            const ssize_t n = ::read(STDIN_FILENO, line, sizeof line);
+            enter->setEnabled(false);
+            if (n <= 0)
+                return run.stop();
+            runner.confirmPutBack();
+        });
+    });
+    QObject::connect(&run, &RobotRefinement::trialRecorded, &client, [&](int, double fitness, double dx) {
+        printTrial(fitness, dx, false);
+        if (interruptionRequested() && !interrupted) {
+            interrupted = true;
+            run.stop();
+        }
+    });
+    QObject::connect(&run, &RobotRefinement::finished, &client, [&](bool) { link.finish(Success); });
+    QObject::connect(&run, &RobotRefinement::failed, &client,
+                     [&](const QString &message) { link.fail(message, RuntimeFailure); });
+    return link.run([&] {
+        if (client.hello().organismHash != gait.organismHash)
+            return link.fail(QStringLiteral("the gait is for organism %1, %2 is %3 %4")
+                                 .arg(qs(gait.organismHash.substr(0, 12)), client.peerName(),
+                                      qs(client.hello().organismName), qs(client.hello().organismHash.substr(0, 12))),
+                             BadInput);
+        // Each trial's own limits (a pose each second, its seconds plus slack) bound it from here.
+        link.disarmDeadline();
+        run.start();
+    });
+}
+
 } // namespace
 
 int runRefine(const QStringList &arguments)
@@ -156,8 +242,13 @@ int runRefine(const QStringList &arguments)
         "Refine a gait on a robot in a few trials: each trial runs a candidate gait for S seconds and scores how "
         "far it went; the best gait is written with every trial recorded (docs/refinement.md)."));
     parser.addPositionalArgument(QStringLiteral("gait"), QStringLiteral("Start gait (JSON)."), QStringLiteral("GAIT"));
+    LinkCommand::addOptions(parser, 10);
     parser.addOptions({
-        {QStringLiteral("to"), QStringLiteral("The robot: tcp://HOST:PORT or serial:DEVICE."), QStringLiteral("URL")},
+        {QStringLiteral("pose-from"), QStringLiteral("With --to: the tracker, tcp://HOST:PORT or udp://HOST:PORT (default: TCP\n"
+                                                     "on the robot's host, its link port + 1)."),
+         QStringLiteral("URL")},
+        {QStringLiteral("reset"), QStringLiteral("With --to: put the robot back by a reset request (robots started with\n"
+                                                 "--allow-reset) instead of by hand.")},
         {QStringLiteral("emulate"), QStringLiteral("Run the trials on loco-robotd's robot in process: ode or mujoco."),
          QStringLiteral("ENGINE")},
         {QStringLiteral("robot"), QStringLiteral("With --emulate: the robot file the gait was made for."),
@@ -194,10 +285,6 @@ int runRefine(const QStringList &arguments)
         printUsageError(verb, QStringLiteral("give exactly one of --to URL and --emulate ENGINE"));
         return BadInput;
     }
-    if (parser.isSet(QStringLiteral("to"))) {
-        printUsageError(verb, QStringLiteral("--to: this build runs trials on the emulator only (--emulate)"));
-        return BadInput;
-    }
     const std::optional<RefineSettings> settings = readSettings(parser, verb);
     if (!settings)
         return BadInput;
@@ -216,16 +303,39 @@ int runRefine(const QStringList &arguments)
         return BadInput;
     }
     const double trialSeconds = seconds.value_or(gait->duration);
-    std::optional<Emulator> emulator = makeEmulator(parser, *gait, trialSeconds, verb);
-    if (!emulator)
-        return BadInput;
+    const bool onRobot = parser.isSet(QStringLiteral("to"));
+    std::optional<Emulator> emulator;
+    std::optional<LinkCommand> link;
+    QString poseUrl;
+    std::string robotName;
+    if (onRobot) {
+        link.emplace(verb, parser);
+        if (!link->readOptions())
+            return BadInput;
+        const std::optional<QString> url = poseSourceUrl(parser, verb);
+        if (!url)
+            return BadInput;
+        poseUrl = *url;
+        if (!parser.isSet(QStringLiteral("reset")) && isatty(STDIN_FILENO) != 1) {
+            printUsageError(verb, QStringLiteral("no terminal to confirm that the robot is back on its start mark "
+                                                 "before each trial; run it from a terminal, or pass --reset for a "
+                                                 "robot started with --allow-reset"));
+            return BadInput;
+        }
+        robotName = parser.value(QStringLiteral("to")).toStdString();
+    } else {
+        emulator = makeEmulator(parser, *gait, trialSeconds, verb);
+        if (!emulator)
+            return BadInput;
+        robotName = emulator->name;
+    }
 
     const QString out = parser.value(QStringLiteral("out"));
     const QString recordPath = parser.isSet(QStringLiteral("resume")) ? parser.value(QStringLiteral("resume"))
                                : parser.isSet(QStringLiteral("record")) ? parser.value(QStringLiteral("record"))
                                                                          : out + QStringLiteral(".record.jsonl");
     Refinement refinement(*gait, *settings);
-    const RefinementHeader header = refinement.header(emulator->name, trialSeconds);
+    const RefinementHeader header = refinement.header(robotName, trialSeconds);
     std::optional<RefinementRecord> record;
     if (parser.isSet(QStringLiteral("resume"))) {
         Result<RefinementRecord> loaded = RefinementRecord::load(recordPath.toStdString());
@@ -263,33 +373,48 @@ int runRefine(const QStringList &arguments)
         record = std::move(created).value();
     }
 
+    const bool json = parser.isSet(QStringLiteral("json"));
+    auto printTrial = [&](double fitness, double dx, bool unstable) {
+        if (json)
+            return;
+        std::printf("trial %d/%d: fitness %.4f (dx %.3f m)%s, best %.4f (trial %d)\n", refinement.trialsDone(),
+                    settings->trials, fitness, dx, unstable ? ", unstable" : "", *refinement.bestFitness(),
+                    refinement.bestTrial() + 1);
+        std::fflush(stdout);
+    };
     installInterruptionHandlers();
     bool interrupted = false;
-    while (const std::optional<std::vector<double>> candidate = refinement.next()) {
-        if (interruptionRequested()) {
-            interrupted = true;
-            break;
+    if (onRobot) {
+        const int exit = runOnRobot(*link, poseUrl, parser.isSet(QStringLiteral("reset")), refinement, *record, *gait,
+                                    trialSeconds, printTrial, interrupted);
+        if (exit != Success) {
+            // What was recorded stays; the gait so far is still written.
+            if (refinement.trialsDone() > 0)
+                (void)saveGaitFile(refinement.refinedGait(robotName, trialSeconds), out.toStdString());
+            return exit;
         }
-        const TrialOutcome outcome = runPlantTrial(*emulator->plant, gait->kind, *candidate, emulator->settings);
-        refinement.report(outcome.fitness, outcome.motion);
-        if (Result<void> appended = record->append({*candidate, outcome.fitness, outcome.motion,
-                                                    utcNow().toStdString()});
-            !appended) {
-            printError(appended.error());
-            return RuntimeFailure;
-        }
-        if (!parser.isSet(QStringLiteral("json"))) {
-            std::printf("trial %d/%d: fitness %.4f (dx %.3f m)%s, best %.4f (trial %d)\n", refinement.trialsDone(),
-                        settings->trials, outcome.fitness, outcome.motion.dx, outcome.unstable ? ", unstable" : "",
-                        *refinement.bestFitness(), refinement.bestTrial() + 1);
-            std::fflush(stdout);
+    } else {
+        while (const std::optional<std::vector<double>> candidate = refinement.next()) {
+            if (interruptionRequested()) {
+                interrupted = true;
+                break;
+            }
+            const TrialOutcome outcome = runPlantTrial(*emulator->plant, gait->kind, *candidate, emulator->settings);
+            refinement.report(outcome.fitness, outcome.motion);
+            if (Result<void> appended = record->append({*candidate, outcome.fitness, outcome.motion,
+                                                        utcNow().toStdString()});
+                !appended) {
+                printError(appended.error());
+                return RuntimeFailure;
+            }
+            printTrial(outcome.fitness, outcome.motion.dx, outcome.unstable);
         }
     }
-    if (!saveGaitFile(refinement.refinedGait(emulator->name, trialSeconds), out.toStdString())) {
+    if (!saveGaitFile(refinement.refinedGait(robotName, trialSeconds), out.toStdString())) {
         printError(Error{out.toStdString(), 0, 0, "cannot write the refined gait"});
         return RuntimeFailure;
     }
-    if (parser.isSet(QStringLiteral("json")))
+    if (json)
         std::printf("%s\n", QJsonDocument(summaryJson(refinement, out, recordPath, interrupted))
                                 .toJson(QJsonDocument::Compact)
                                 .constData());

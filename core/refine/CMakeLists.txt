@@ -11,6 +11,7 @@ target_sources(loco_core PRIVATE
   planttrial.h planttrial.cpp
   refinementrecord.h refinementrecord.cpp
   refinement.h refinement.cpp
+  robotrefinement.h robotrefinement.cpp
 )
 # Debian's libnlopt-cxx-dev and libdlib-dev, through their pkg-config files.
 pkg_check_modules(LOCO_NLOPT REQUIRED IMPORTED_TARGET GLOBAL nlopt)

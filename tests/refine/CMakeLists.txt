@@ -14,3 +14,12 @@ if(TARGET loco_mujoco)
   add_dependencies(test_cli_refine loco)
   gtest_discover_tests(test_cli_refine TEST_PREFIX "refine." PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" TIMEOUT 300)
 endif()
+# loco refine --to: the real loco-robotd (MuJoCo, --allow-reset, --tracker) over loopback.
+if(TARGET loco_mujoco)
+  add_executable(test_robot_refine test_robot_refine.cpp ../hardware/robotdrunner.h)
+  target_link_libraries(test_robot_refine PRIVATE loco::flags Qt6::Core GTest::gtest_main)
+  target_compile_definitions(test_robot_refine PRIVATE
+    LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" LOCO_BIN="$<TARGET_FILE:loco>" LOCO_ROBOTD="$<TARGET_FILE:loco-robotd>")
+  add_dependencies(test_robot_refine loco loco-robotd)
+  gtest_discover_tests(test_robot_refine TEST_PREFIX "refine." PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS hardware TIMEOUT 300)
+endif()

@@ -22,11 +22,13 @@
 #include "verticalscrollarea.h"
 #include "view3d/playbackbar.h"
 #include "view3d/simview.h"
+#include "refine/refinedialog.h"
 
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QFileInfo>
@@ -283,6 +285,10 @@ void MainWindow::createMenusAndToolbar()
                               m_signalsDock})
         m_viewMenu->addAction(dock->toggleViewAction());
 
+    m_hardwareMenu = menuBar()->addMenu(QString());
+    m_refineAction = m_hardwareMenu->addAction(QString(), this, &MainWindow::refineOnRobot);
+    m_refineAction->setObjectName(QStringLiteral("RefineOnRobotAction"));
+
     m_settingsMenu = menuBar()->addMenu(QString());
     m_languageMenu = m_settingsMenu->addMenu(QString());
     m_languageMenu->addActions(m_languageGroup->actions());
@@ -413,6 +419,8 @@ void MainWindow::retranslateUi()
     m_exportClipAction->setToolTip(ClipEncoder::isAvailable()
                                        ? tr("Save the gait in the view as an animated GIF or MP4 (Ctrl+Shift+E)")
                                        : tr("Exporting clips needs ffmpeg: install Debian's ffmpeg package"));
+    m_hardwareMenu->setTitle(tr("Hard&ware"));
+    m_refineAction->setText(tr("&Refine on robot…"));
     m_settingsMenu->setTitle(tr("&Settings"));
     m_languageMenu->setTitle(tr("&Language"));
     m_englishAction->setText(tr("English"));
@@ -647,6 +655,18 @@ void MainWindow::selectLanguage(const QString &code)
         m_settings.setValue(QStringLiteral("language"), code);
     for (QAction *a : m_languageGroup->actions())
         a->setChecked(a->data().toString() == m_languages.language());
+}
+
+void MainWindow::refineOnRobot()
+{
+    const int gait = m_document->currentGait();
+    if (gait < 0 || !m_document->gaitFits(gait)) {
+        statusBar()->showMessage(tr("Select a gait of this robot to refine it on the robot."), 6000);
+        return;
+    }
+    auto *dialog = new RefineDialog(m_document, gait, m_hardware->urlBox()->currentText(), this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->show();
 }
 
 } // namespace loco

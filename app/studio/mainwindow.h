@@ -101,6 +101,7 @@ private:
     void exportClip();
     void showAbout();
     void selectLanguage(const QString &code);
+    void refineOnRobot(); // Hardware ▸ Refine on robot… (docs/refinement.md)
     void restoreLayout();
     void saveLayout();
     // Side docks scroll their form unless `ownScrolling` (the dock keeps its
@@ -144,6 +145,8 @@ private:
     QMenu *m_viewMenu = nullptr;
     QMenu *m_settingsMenu = nullptr;
     QMenu *m_languageMenu = nullptr;
+    QMenu *m_hardwareMenu = nullptr;
+    QAction *m_refineAction = nullptr;
     QMenu *m_helpMenu = nullptr;
     QToolBar *m_toolbar = nullptr;
     QAction *m_newAction = nullptr;

@@ -1875,6 +1875,18 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>&lt;p&gt;LocoStudio is free software: you may redistribute and modify it under the GNU General Public License, version 3 or (at your option) any later version (GPL-3.0-or-later; it links QCustomPlot, which is under that licence). It comes with no warranty. The licence text is in the file LICENSE; see &lt;a href=&quot;https://www.gnu.org/licenses/&quot;&gt;gnu.org/licenses&lt;/a&gt;.&lt;/p&gt;</source>
         <translation>&lt;p&gt;LocoStudio je svobodný software: smíte jej šířit a upravovat podle GNU General Public License, verze 3 nebo (podle své volby) kterékoli pozdější (GPL-3.0-or-later; program používá knihovnu QCustomPlot, která je pod touto licencí). Je poskytován bez jakékoli záruky. Text licence je v souboru LICENSE; viz &lt;a href=&quot;https://www.gnu.org/licenses/&quot;&gt;gnu.org/licenses&lt;/a&gt;.&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Hard&amp;ware</source>
+        <translation>Hard&amp;ware</translation>
+    </message>
+    <message>
+        <source>&amp;Refine on robot…</source>
+        <translation>&amp;Doladit na robotu…</translation>
+    </message>
+    <message>
+        <source>Select a gait of this robot to refine it on the robot.</source>
+        <translation>Vyberte chůzi tohoto robota, kterou chcete doladit na robotu.</translation>
+    </message>
 </context>
 <context>
     <name>loco::MethodForm</name>
@@ -2844,6 +2856,160 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>true evaluations %1: %2</source>
         <translation>skutečná vyhodnocení %1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>loco::RefineDialog</name>
+    <message>
+        <source>Robot address: %1</source>
+        <translation>Adresa robota: %1</translation>
+    </message>
+    <message>
+        <source>A robot on a serial line has no tracker beside its link: name the tracker.</source>
+        <translation>Robot na sériové lince nemá sledovač vedle svého spojení: zadejte sledovač.</translation>
+    </message>
+    <message>
+        <source>Tracker: %1</source>
+        <translation>Sledovač: %1</translation>
+    </message>
+    <message>
+        <source>Connecting to %1…</source>
+        <translation>Připojuji se k %1…</translation>
+    </message>
+    <message>
+        <source>%1 is robot “%2”; the gait “%3” was made for “%4”.</source>
+        <translation>%1 je robot „%2“; chůze „%3“ byla vytvořena pro „%4“.</translation>
+    </message>
+    <message>
+        <source>Put the robot on its start mark for trial %1.</source>
+        <translation>Postavte robota na startovní značku pro pokus %1.</translation>
+    </message>
+    <message>
+        <source>Trial %1 of %2: %3</source>
+        <translation>Pokus %1 z %2: %3</translation>
+    </message>
+    <message>
+        <source>Trial %1 of %2: fitness %3 (%4 m); best %5 in trial %6.</source>
+        <translation>Pokus %1 z %2: fitness %3 (%4 m); nejlepší %5 v pokusu %6.</translation>
+    </message>
+    <message>
+        <source>Stopped: %1</source>
+        <translation>Zastaveno: %1</translation>
+    </message>
+    <message>
+        <source>Stopped after %1 trials; Resume goes on with the next candidate.</source>
+        <translation>Zastaveno po %1 pokusech; Pokračovat zkusí dalšího kandidáta.</translation>
+    </message>
+    <message>
+        <source>Done: best fitness %1 in trial %2 (the start gait: %3).</source>
+        <translation>Hotovo: nejlepší fitness %1 v pokusu %2 (výchozí chůze: %3).</translation>
+    </message>
+    <message>
+        <source>%1 (refined)</source>
+        <translation>%1 (doladěná)</translation>
+    </message>
+    <message>
+        <source>Add refined gait “%1”</source>
+        <translation>Přidat doladěnou chůzi „%1“</translation>
+    </message>
+    <message>
+        <source>Refine “%1” on the robot</source>
+        <translation>Doladit „%1“ na robotu</translation>
+    </message>
+    <message>
+        <source>Robot:</source>
+        <translation>Robot:</translation>
+    </message>
+    <message>
+        <source>Tracker:</source>
+        <translation>Sledovač:</translation>
+    </message>
+    <message>
+        <source>Put back:</source>
+        <translation>Vrácení:</translation>
+    </message>
+    <message>
+        <source>Trials:</source>
+        <translation>Pokusy:</translation>
+    </message>
+    <message>
+        <source>Seconds per trial:</source>
+        <translation>Sekund na pokus:</translation>
+    </message>
+    <message>
+        <source>Method:</source>
+        <translation>Metoda:</translation>
+    </message>
+    <message>
+        <source>Parameters:</source>
+        <translation>Parametry:</translation>
+    </message>
+    <message>
+        <source>Seed:</source>
+        <translation>Semínko:</translation>
+    </message>
+    <message>
+        <source>beside the robot&apos;s link (its port + 1)</source>
+        <translation>vedle spojení s robotem (jeho port + 1)</translation>
+    </message>
+    <message>
+        <source>by a reset request (robots started with --allow-reset)</source>
+        <translation>požadavkem na reset (roboti spuštění s --allow-reset)</translation>
+    </message>
+    <message>
+        <source>shared frequency, amplitude and phase per module</source>
+        <translation>společná frekvence, amplituda a fáze každého modulu</translation>
+    </message>
+    <message>
+        <source>every parameter</source>
+        <translation>všechny parametry</translation>
+    </message>
+    <message>
+        <source>Robot is back</source>
+        <translation>Robot je zpět</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Spustit</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Zastavit</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Pokračovat</translation>
+    </message>
+    <message>
+        <source>Add to project</source>
+        <translation>Přidat do projektu</translation>
+    </message>
+    <message>
+        <source>Trial 1 runs the gait as it is; each later trial a candidate. Every trial is recorded.</source>
+        <translation>Pokus 1 spustí chůzi, jak je; každý další pokus kandidáta. Každý pokus se zaznamená.</translation>
+    </message>
+</context>
+<context>
+    <name>loco::RefinePlot</name>
+    <message>
+        <source>Trial fitness</source>
+        <translation>Fitness pokusu</translation>
+    </message>
+    <message>
+        <source>Best so far</source>
+        <translation>Zatím nejlepší</translation>
+    </message>
+    <message>
+        <source>Start gait</source>
+        <translation>Výchozí chůze</translation>
+    </message>
+    <message>
+        <source>Trial</source>
+        <translation>Pokus</translation>
+    </message>
+    <message>
+        <source>Fitness on the robot</source>
+        <translation>Fitness na robotu</translation>
     </message>
 </context>
 <context>

@@ -120,31 +120,37 @@ TEST_P(EachMethod, ResumedFromItsRecordContinuesAsTheUninterruptedRun)
     const auto whole = candidates(start, settings);
     ASSERT_EQ(whole.size(), 18u);
 
-    // Stopped after 7 trials: the record holds them.
-    const std::string path = dir.filePath(QStringLiteral("run.jsonl")).toStdString();
-    {
-        Refinement r(start, settings);
-        Result<RefinementRecord> record = RefinementRecord::create(path, r.header("test", 5));
-        ASSERT_TRUE(record);
-        for (int i = 0; i < 7; ++i) {
-            const auto p = r.next();
-            ASSERT_TRUE(p);
-            const double f = syntheticFitness(*p);
-            r.report(f);
-            ASSERT_TRUE(record->append({*p, f, {}, "t"}));
+    // Stopped after 7 trials of the same budget (Ctrl-C), or a finished run
+    // of 7 trials given a larger budget: the record holds 7 either way.
+    for (const int partBudget : {18, 7}) {
+        SCOPED_TRACE(partBudget);
+        const std::string path = dir.filePath(QStringLiteral("run%1.jsonl").arg(partBudget)).toStdString();
+        {
+            RefineSettings part = settings;
+            part.trials = partBudget;
+            Refinement r(start, part);
+            Result<RefinementRecord> record = RefinementRecord::create(path, r.header("test", 5));
+            ASSERT_TRUE(record);
+            for (int i = 0; i < 7; ++i) {
+                const auto p = r.next();
+                ASSERT_TRUE(p);
+                const double f = syntheticFitness(*p);
+                r.report(f);
+                ASSERT_TRUE(record->append({*p, f, {}, "t"}));
+            }
+        } // the refinement (and BOBYQA's worker thread) ends here
+        Result<RefinementRecord> loaded = RefinementRecord::load(path);
+        ASSERT_TRUE(loaded) << loaded.error().toString();
+        ASSERT_EQ(loaded->trials().size(), 7u);
+        Refinement resumed(start, settings);
+        ASSERT_TRUE(resumed.replay(loaded->trials(), path));
+        std::vector<std::vector<double>> asked(whole.begin(), whole.begin() + 7);
+        while (auto p = resumed.next()) {
+            asked.push_back(*p);
+            resumed.report(syntheticFitness(*p));
         }
-    } // the refinement (and BOBYQA's worker thread) ends here
-    Result<RefinementRecord> loaded = RefinementRecord::load(path);
-    ASSERT_TRUE(loaded) << loaded.error().toString();
-    ASSERT_EQ(loaded->trials().size(), 7u);
-    Refinement resumed(start, settings);
-    ASSERT_TRUE(resumed.replay(loaded->trials(), path));
-    std::vector<std::vector<double>> asked(whole.begin(), whole.begin() + 7);
-    while (auto p = resumed.next()) {
-        asked.push_back(*p);
-        resumed.report(syntheticFitness(*p));
+        EXPECT_EQ(asked, whole);
     }
-    EXPECT_EQ(asked, whole);
 }
 
 INSTANTIATE_TEST_SUITE_P(Refine, EachMethod,

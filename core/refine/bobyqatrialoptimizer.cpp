@@ -47,7 +47,9 @@ void BobyqaTrialOptimizer::run()
     auto objective = [](const std::vector<double> &x, std::vector<double> &, void *data) -> double {
         auto *self = static_cast<BobyqaTrialOptimizer *>(data);
         const Eigen::VectorXd point = Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
-        if (point == self->m_start)
+        // NLopt rescales by the step and back, so its first point is the
+        // start up to roundoff: answered from the start's trial, not rerun.
+        if (((point - self->m_start).cwiseAbs().array() <= 1e-9 * self->m_bounds.range().array()).all())
             return self->m_startFitness;
         const std::optional<double> fitness = self->m_bridge.evaluate(point);
         if (!fitness)

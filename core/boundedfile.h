@@ -38,6 +38,7 @@ inline constexpr FileKind kPairingStore{"the pairing file", "pairing files", 16 
 inline constexpr FileKind kProject{"a project file (.locoproj)", "projects", 64 * kMiB};
 inline constexpr FileKind kRobotProfile{"a robot profile (.json)", "robot profiles", 1 * kMiB};
 inline constexpr FileKind kHistory{"a history file (.csv)", "history files", 256 * kMiB};
+inline constexpr FileKind kRefinementRecord{"a refinement record (.jsonl)", "refinement records", 64 * kMiB};
 } // namespace files
 
 // Reads the whole file at `path`, at most kind.limit bytes: a regular file,

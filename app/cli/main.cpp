@@ -47,7 +47,7 @@ const char *const kUsage =
     "  report DIR              report.html, tables and figures of a study\n"
     "  export urdf|mjcf ROBOT | export c GAIT   URDF or MuJoCo model of the robot, C99 firmware of a gait\n"
     "  push GAIT --to URL [--start]   upload a gait to a robot (and run it)\n"
-    "  refine GAIT --emulate E --robot R --out G   refine a gait in a few trials on a robot\n"
+    "  refine GAIT --to URL --out G   refine a gait in a few trials on a robot (or --emulate E --robot R)\n"
     "  stop --to URL [--emergency]    stop a robot (at once with --emergency)\n"
     "  set-failed FAILURES --to URL   tell a robot its failed modules (2:stuck=0,4:limp | none)\n"
     "  telemetry --to URL [--csv F]   record a robot's commanded and actual angles\n"

@@ -2,6 +2,7 @@
 #include "refinementrecord.h"
 
 #include "atomicfile.h"
+#include "boundedfile.h"
 #include "qtstring.h"
 #include "textposition.h"
 
@@ -15,8 +16,6 @@ namespace loco {
 namespace {
 
 constexpr int kRecordVersion = 1;
-// A record of 40 trials of a 2m²+m CPG is well below this.
-constexpr qint64 kMaxRecordBytes = 64LL * 1024 * 1024;
 
 QByteArray headerLine(const RefinementHeader &h)
 {
@@ -85,12 +84,10 @@ Result<void> RefinementRecord::append(const RecordedTrial &trial)
 
 Result<RefinementRecord> RefinementRecord::load(const std::string &path)
 {
-    QFile file(qs(path));
-    if (!file.open(QIODevice::ReadOnly))
-        return Error{path, 0, 0, "cannot read the refinement record: " + file.errorString().toStdString()};
-    if (file.size() > kMaxRecordBytes)
-        return Error{path, 0, 0, "not a refinement record: larger than 64 MiB"};
-    const QByteArray text = file.readAll();
+    const Result<QByteArray> bytes = readBoundedFile(path, files::kRefinementRecord);
+    if (!bytes)
+        return bytes.error();
+    const QByteArray &text = *bytes;
     const QList<QByteArray> lines = text.split('\n');
     auto fail = [&](int line, int column, const std::string &message) { return Error{path, line, column, message}; };
 

@@ -2,7 +2,7 @@
 # Hardware ▸ Refine on robot… against the real loco-robotd (MuJoCo) over loopback TCP.
 if(TARGET loco_mujoco)
   add_executable(test_refinedialog test_refinedialog.cpp)
-  target_link_libraries(test_refinedialog PRIVATE loco_widgets Qt6::Test)
+  target_link_libraries(test_refinedialog PRIVATE locostudio_ui Qt6::Test)
   target_compile_definitions(test_refinedialog PRIVATE
     LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LOCO_ROBOTD="$<TARGET_FILE:loco-robotd>")

@@ -4,18 +4,23 @@
 // trial, Stop and Resume go on with the same run, and the refined gait goes
 // into the document as one undoable step with its trials recorded.
 #include "document/studiodocument.h"
+#include "languageswitcher.h"
+#include "mainwindow.h"
 #include "refine/refinedialog.h"
 #include "refine/refineplot.h"
 
 #include "gait/gait.h"
 #include "organism/gridfile.h"
 
+#include <QAction>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QLineEdit>
 #include <QProcess>
+#include <QSettings>
+#include <QTemporaryDir>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -103,6 +108,26 @@ class TestRefineDialog : public QObject
 
 private Q_SLOTS:
     void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void theHardwareMenuOpensItForTheSelectedGaitOnly()
+    {
+        QTemporaryDir dir;
+        QSettings settings(dir.filePath(QStringLiteral("settings.ini")), QSettings::IniFormat);
+        LanguageSwitcher languages;
+        MainWindow window(settings, languages);
+        auto *action = window.findChild<QAction *>(QStringLiteral("RefineOnRobotAction"));
+        QVERIFY(action);
+        action->trigger(); // no gait yet: nothing to refine
+        QVERIFY(!window.findChild<RefineDialog *>());
+        fillDocument(*window.document());
+        window.document()->setCurrentGait(int(window.document()->gaits().size()) - 1);
+        action->trigger();
+        auto *dialog = window.findChild<RefineDialog *>();
+        QVERIFY(dialog);
+        QVERIFY(dialog->isVisible());
+        QVERIFY(dialog->windowTitle().contains(QStringLiteral("half")));
+        QVERIFY(dialog->startButton()->isEnabled());
+    }
 
     void plotsEveryTrialAndAddsTheRefinedGaitAsOneUndoableStep()
     {

@@ -2988,6 +2988,22 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Trial 1 runs the gait as it is; each later trial a candidate. Every trial is recorded.</source>
         <translation>Pokus 1 spustí chůzi, jak je; každý další pokus kandidáta. Každý pokus se zaznamená.</translation>
     </message>
+    <message>
+        <source>Resume from a refinement record</source>
+        <translation>Pokračovat podle záznamu doladění</translation>
+    </message>
+    <message>
+        <source>Refinement records (*.jsonl)</source>
+        <translation>Záznamy doladění (*.jsonl)</translation>
+    </message>
+    <message>
+        <source>%1 is the record of another gait or method; it cannot go on from “%2”.</source>
+        <translation>%1 je záznam jiné chůze nebo metody; od „%2“ v něm pokračovat nelze.</translation>
+    </message>
+    <message>
+        <source>Resume from record…</source>
+        <translation>Pokračovat podle záznamu…</translation>
+    </message>
 </context>
 <context>
     <name>loco::RefinePlot</name>

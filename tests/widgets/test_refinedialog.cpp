@@ -190,6 +190,45 @@ private Q_SLOTS:
         QCOMPARE(dialog.plot()->trialCount(), 4);
         QCOMPARE(recordLines(dialog.recordPath()), 1 + 4);
     }
+
+    void resumesARecordInANewDialogWithoutRerunningItsTrials()
+    {
+        Robotd robotd;
+        QVERIFY(!robotd.url().isEmpty());
+        StudioDocument document;
+        fillDocument(document);
+        QString record;
+        {
+            RefineDialog dialog(&document, 0, QString());
+            setUp(dialog, robotd, 2);
+            QSignalSpy ended(&dialog, &RefineDialog::runEnded);
+            dialog.startButton()->click();
+            QVERIFY(ended.wait(kWaitMs));
+            QCOMPARE(dialog.trialsDone(), 2);
+            record = dialog.recordPath();
+        }
+        QCOMPARE(recordLines(record), 1 + 2);
+        RefineDialog dialog(&document, 0, QString());
+        dialog.trackerEdit()->setText(robotd.poseUrl());
+        dialog.resetBox()->setChecked(true);
+        dialog.trialsBox()->setValue(4);
+        QSignalSpy ended(&dialog, &RefineDialog::runEnded);
+        QVERIFY(dialog.resumeFromRecord(record));
+        QCOMPARE(dialog.robotEdit()->text(), robotd.url()); // from the record
+        QVERIFY(ended.wait(kWaitMs));
+        QCOMPARE(dialog.trialsDone(), 4);
+        QCOMPARE(dialog.plot()->trialCount(), 4); // the 2 replayed ones are plotted too
+        QCOMPARE(recordLines(record), 1 + 4);     // only 2 more were run and appended
+
+        // A record of another gait is refused, naming it.
+        document.addGait({QStringLiteral("other"), document.gaits().front().gait});
+        NamedGait other = document.gaits().back();
+        other.gait.parameters[0] *= 0.9;
+        document.addGait(other);
+        RefineDialog wrong(&document, int(document.gaits().size()) - 1, robotd.url());
+        QVERIFY(!wrong.resumeFromRecord(record));
+        QVERIFY(wrong.startButton()->isEnabled());
+    }
 };
 
 QTEST_MAIN(TestRefineDialog)

@@ -22,6 +22,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QEvent>
+#include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -30,6 +31,8 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace loco {
 
@@ -83,11 +86,13 @@ RefineDialog::RefineDialog(StudioDocument *document, int gaitIndex, const QStrin
     m_stop = new QPushButton(this);
     m_resume = new QPushButton(this);
     m_add = new QPushButton(this);
+    m_resumeRecord = new QPushButton(this);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Close, this);
     buttons->addButton(m_start, QDialogButtonBox::ActionRole);
     buttons->addButton(m_stop, QDialogButtonBox::ActionRole);
     buttons->addButton(m_resume, QDialogButtonBox::ActionRole);
     buttons->addButton(m_add, QDialogButtonBox::ActionRole);
+    buttons->addButton(m_resumeRecord, QDialogButtonBox::ActionRole);
     m_start->setDefault(true);
 
     auto *layout = new QVBoxLayout(this);
@@ -102,6 +107,14 @@ RefineDialog::RefineDialog(StudioDocument *document, int gaitIndex, const QStrin
     connect(m_stop, &QPushButton::clicked, this, &RefineDialog::stopRun);
     connect(m_resume, &QPushButton::clicked, this, &RefineDialog::resumeRun);
     connect(m_add, &QPushButton::clicked, this, &RefineDialog::addToProject);
+    connect(m_resumeRecord, &QPushButton::clicked, this, [this] {
+        const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation)
+                            + QStringLiteral("/refinements");
+        const QString path = QFileDialog::getOpenFileName(this, tr("Resume from a refinement record"), dir,
+                                                          tr("Refinement records (*.jsonl)"));
+        if (!path.isEmpty())
+            resumeFromRecord(path);
+    });
     connect(m_putBack, &QPushButton::clicked, this, [this] {
         m_putBackLabel->hide();
         m_putBack->hide();
@@ -142,6 +155,7 @@ void RefineDialog::updateButtons()
                                                        m_parameters, m_seed})
         w->setEnabled(!begun);
     m_start->setEnabled(!running && !begun);
+    m_resumeRecord->setEnabled(!running && !begun);
     m_stop->setEnabled(running);
     const bool more = begun && m_refinement->trialsDone() < m_refinement->settings().trials;
     m_resume->setEnabled(!running && begun && more && m_run);
@@ -201,22 +215,44 @@ void RefineDialog::onConnected()
     settings.trials = m_trials->value();
     settings.seed = std::uint64_t(m_seed->value());
     m_runSeconds = m_seconds->value();
+    settings.step = m_resumeFrom ? m_resumeFrom->header().step : settings.step;
     m_refinement = std::make_unique<Refinement>(m_gait, settings);
-
+    const RefinementHeader header = m_refinement->header(m_robotName.toStdString(), m_runSeconds);
+    m_plot->clear();
+    if (m_resumeFrom) {
+        std::unique_ptr<RefinementRecord> record = std::move(m_resumeFrom);
+        Result<void> replayed = m_refinement->replay(record->trials(), m_recordPath.toStdString());
+        if (replayed)
+            replayed = record->rewrite(header);
+        if (!replayed) {
+            m_refinement.reset();
+            onEnded(false, qs(replayed.error().toString()));
+            return;
+        }
+        for (int i = 0; i < m_refinement->trialsDone(); ++i)
+            m_plot->addTrial(i, m_refinement->fitnessHistory()[std::size_t(i)]);
+        m_record = std::move(record);
+        startTrials();
+        return;
+    }
     const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppLocalDataLocation)
                         + QStringLiteral("/refinements");
     QDir().mkpath(dir);
     m_recordPath = dir + QLatin1Char('/')
                    + QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss"))
                    + QStringLiteral(".record.jsonl");
-    Result<RefinementRecord> record =
-        RefinementRecord::create(m_recordPath.toStdString(), m_refinement->header(m_robotName.toStdString(), m_runSeconds));
+    Result<RefinementRecord> record = RefinementRecord::create(m_recordPath.toStdString(), header);
     if (!record) {
         m_refinement.reset();
         onEnded(false, qs(record.error().toString()));
         return;
     }
     m_record = std::make_unique<RefinementRecord>(std::move(record).value());
+    startTrials();
+}
+
+void RefineDialog::startTrials()
+{
     m_runner = std::make_unique<TrialRunner>(*m_client, *m_poses);
     TrialSettings trial;
     trial.seconds = m_runSeconds;
@@ -233,7 +269,6 @@ void RefineDialog::onConnected()
     connect(m_run.get(), &RobotRefinement::trialRecorded, this, &RefineDialog::onTrialRecorded);
     connect(m_run.get(), &RobotRefinement::finished, this, [this](bool stopped) { onEnded(stopped, QString()); });
     connect(m_run.get(), &RobotRefinement::failed, this, [this](const QString &m) { onEnded(false, m); });
-    m_plot->clear();
     m_run->start();
     updateButtons();
 }
@@ -267,6 +302,7 @@ void RefineDialog::onEnded(bool stopped, const QString &error)
                            'f', 3));
     if (!m_refinement) {
         // Nothing began: the form may be used again.
+        m_resumeFrom.reset();
         m_run.reset();
         m_runner.reset();
         m_client.reset();
@@ -274,6 +310,35 @@ void RefineDialog::onEnded(bool stopped, const QString &error)
     }
     updateButtons();
     Q_EMIT runEnded();
+}
+
+bool RefineDialog::resumeFromRecord(const QString &path)
+{
+    if (isRunning() || m_refinement)
+        return false;
+    Result<RefinementRecord> loaded = RefinementRecord::load(path.toStdString());
+    if (!loaded) {
+        setStatus(qs(loaded.error().toString()));
+        return false;
+    }
+    const RefinementHeader &h = loaded->header();
+    const auto method = refineMethodFromName(h.method);
+    const auto set = parameterSetFromName(h.parameterSet);
+    if (h.startGaitHash != Refinement::gaitHash(m_gait) || !method || !set) {
+        setStatus(tr("%1 is the record of another gait or method; it cannot go on from “%2”.").arg(path, m_gaitName));
+        return false;
+    }
+    m_method->setCurrentIndex(m_method->findData(int(*method)));
+    m_parameters->setCurrentIndex(m_parameters->findData(int(*set)));
+    m_seed->setValue(int(h.seed));
+    m_trials->setValue(std::max(m_trials->value(), std::max(h.trials, int(loaded->trials().size()) + 1)));
+    m_seconds->setValue(h.seconds);
+    if (!h.robot.empty())
+        m_robot->setText(qs(h.robot));
+    m_resumeFrom = std::make_unique<RefinementRecord>(std::move(loaded).value());
+    m_recordPath = path;
+    startRun();
+    return true;
 }
 
 void RefineDialog::stopRun()
@@ -336,6 +401,7 @@ void RefineDialog::retranslate()
     m_stop->setText(tr("Stop"));
     m_resume->setText(tr("Resume"));
     m_add->setText(tr("Add to project"));
+    m_resumeRecord->setText(tr("Resume from record…"));
     m_plot->retranslate();
     if (m_status->text().isEmpty())
         setStatus(tr("Trial 1 runs the gait as it is; each later trial a candidate. Every trial is recorded."));

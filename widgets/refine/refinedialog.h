@@ -57,7 +57,14 @@ public:
     QPushButton *resumeButton() const { return m_resume; }
     QPushButton *addButton() const { return m_add; }
     RefinePlot *plot() const { return m_plot; }
+    QPushButton *resumeRecordButton() const { return m_resumeRecord; }
     QString recordPath() const { return m_recordPath; }
+    // Goes on with the run a record holds (one this dialog or `loco refine`
+    // wrote for this gait): its settings fill the form, its trials are
+    // replayed, not rerun, and the rest run on the robot. The trial count
+    // may be raised beyond the record's before. False (the reason in the
+    // status line) when the record cannot be read or is of another gait.
+    bool resumeFromRecord(const QString &path);
     int trialsDone() const;
     bool isRunning() const;
 
@@ -71,6 +78,7 @@ protected:
 private:
     void startRun();
     void onConnected();
+    void startTrials();
     void stopRun();
     void resumeRun();
     void addToProject();
@@ -99,6 +107,7 @@ private:
     QPushButton *m_stop = nullptr;
     QPushButton *m_resume = nullptr;
     QPushButton *m_add = nullptr;
+    QPushButton *m_resumeRecord = nullptr;
     QLabel *m_labels[7] = {};
     QLabel *m_seedLabel = nullptr;
 
@@ -109,6 +118,7 @@ private:
     std::unique_ptr<RefinementRecord> m_record;
     std::unique_ptr<RobotRefinement> m_run;
     QString m_recordPath;
+    std::unique_ptr<RefinementRecord> m_resumeFrom; // a record to go on with, until connected
     QString m_robotName;
     double m_runSeconds = 0;
     bool m_connecting = false;

@@ -244,10 +244,10 @@ int runRefine(const QStringList &arguments)
     parser.addPositionalArgument(QStringLiteral("gait"), QStringLiteral("Start gait (JSON)."), QStringLiteral("GAIT"));
     LinkCommand::addOptions(parser, 10);
     parser.addOptions({
-        {QStringLiteral("pose-from"), QStringLiteral("With --to: the tracker, tcp://HOST:PORT or udp://HOST:PORT (default: TCP\n"
+        {QStringLiteral("pose-from"), QStringLiteral("With --to: the tracker, tcp://HOST:PORT or udp://HOST:PORT (default: TCP "
                                                      "on the robot's host, its link port + 1)."),
          QStringLiteral("URL")},
-        {QStringLiteral("reset"), QStringLiteral("With --to: put the robot back by a reset request (robots started with\n"
+        {QStringLiteral("reset"), QStringLiteral("With --to: put the robot back by a reset request (robots started with "
                                                  "--allow-reset) instead of by hand.")},
         {QStringLiteral("emulate"), QStringLiteral("Run the trials on loco-robotd's robot in process: ode or mujoco."),
          QStringLiteral("ENGINE")},

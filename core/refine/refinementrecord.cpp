@@ -22,6 +22,8 @@ QByteArray headerLine(const RefinementHeader &h)
     const QJsonObject o{
         {QStringLiteral("format"), QStringLiteral("locostudio-refinement-record")},
         {QStringLiteral("version"), kRecordVersion},
+        // Who wrote it, for people: a resume compares what makes the candidates, not this.
+        {QStringLiteral("tool"), QStringLiteral("loco " LOCO_VERSION)},
         {QStringLiteral("method"), qs(h.method)},
         {QStringLiteral("seed"), QString::number(h.seed)},
         {QStringLiteral("parameters"), qs(h.parameterSet)},

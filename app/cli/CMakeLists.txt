@@ -16,7 +16,8 @@ add_executable(loco
   physicsoptions.h physicsoptions.cpp
   failurescommand.h failurescommand.cpp
 )
-# The hardware verbs: push, stop, set-failed, telemetry, robot-info (docs/protocol.md).
+# The hardware verbs: push, stop, set-failed, telemetry, robot-info (docs/protocol.md),
+# trial (docs/pose-source.md).
 target_sources(loco PRIVATE
   linkcommand.h linkcommand.cpp
   pushcommand.h pushcommand.cpp
@@ -25,6 +26,8 @@ target_sources(loco PRIVATE
   telemetrycommand.h telemetrycommand.cpp
   robotinfocommand.h robotinfocommand.cpp
   paircommand.h paircommand.cpp
+  gaitbytes.h gaitbytes.cpp
+  trialcommand.h trialcommand.cpp
 )
 target_link_libraries(loco PRIVATE Qt6::Network Qt6::SerialPort)
 # loco export urdf | mjcf | c (docs/export.md).

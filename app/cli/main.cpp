@@ -8,6 +8,7 @@
 #include "gaitcommand.h"
 #include "optimizecommand.h"
 #include "pushcommand.h"
+#include "trialcommand.h"
 #include "paircommand.h"
 #include "robotinfocommand.h"
 #include "setfailedcommand.h"
@@ -50,7 +51,8 @@ const char *const kUsage =
     "  set-failed FAILURES --to URL   tell a robot its failed modules (2:stuck=0,4:limp | none)\n"
     "  telemetry --to URL [--csv F]   record a robot's commanded and actual angles\n"
     "  robot-info --to URL [--json]   who a robot is: modules, organism, gait\n"
-    "  pair URL [--code CODE]         pair with a robot: store its key to sign commands\n\n"
+    "  pair URL [--code CODE]         pair with a robot: store its key to sign commands\n"
+    "  trial GAIT --to URL [--reset]  run a gait on a robot, measure it by its tracker, beside the simulator\n\n"
     "Options:\n"
     "  -h, --help              show this help (or 'loco VERB --help')\n"
     "  -v, --version           show the version\n\n"
@@ -94,6 +96,7 @@ int main(int argc, char **argv)
         {QStringLiteral("optimize"), loco::cli::runOptimize},
         {QStringLiteral("failures"), loco::cli::runFailures},
         {QStringLiteral("push"), loco::cli::runPush},
+        {QStringLiteral("trial"), loco::cli::runTrial},
         {QStringLiteral("stop"), loco::cli::runStop},
         {QStringLiteral("set-failed"), loco::cli::runSetFailed},
         {QStringLiteral("telemetry"), loco::cli::runTelemetry},

@@ -3,9 +3,9 @@
 
 #include "clisupport.h"
 #include "exitcode.h"
+#include "gaitbytes.h"
 #include "linkcommand.h"
 
-#include "boundedfile.h"
 #include "gait/gait.h"
 #include "hardware/setpointstreamer.h"
 
@@ -70,25 +70,6 @@ struct RunSummary
                     samples, largestAngle, largestGap);
     }
 };
-
-// The gait, and its file's bytes as they go to the robot (which checks
-// their SHA-256); prints the problem and returns nullopt on bad input.
-std::optional<std::pair<Gait, QByteArray>> loadGaitAndBytes(const QString &path)
-{
-    // Read once: the bytes parsed are the bytes sent, even from a pipe.
-    auto bytes = readBoundedFile(path, files::kGait);
-    if (!bytes) {
-        printError(bytes.error());
-        return std::nullopt;
-    }
-    auto gait = gaitFromJson(std::string_view(bytes->constData(), static_cast<std::size_t>(bytes->size())),
-                             path.toStdString());
-    if (!gait) {
-        printError(gait.error());
-        return std::nullopt;
-    }
-    return std::pair{std::move(*gait), std::move(*bytes)};
-}
 
 } // namespace
 

@@ -34,3 +34,16 @@ gtest_discover_tests(test_cli_files
   TEST_PREFIX "cli.files."
   DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8;QT_QPA_PLATFORM=offscreen" LABELS cli TIMEOUT 600)
+
+# loco trial against the real loco-robotd with its tracker (docs/pose-source.md).
+add_executable(test_cli_trial test_cli_trial.cpp ../hardware/robotdrunner.h)
+target_link_libraries(test_cli_trial PRIVATE loco_core Qt6::Network GTest::gtest_main)
+target_compile_definitions(test_cli_trial PRIVATE
+  LOCO_BIN="$<TARGET_FILE:loco>"
+  LOCO_ROBOTD="$<TARGET_FILE:loco-robotd>"
+  LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(test_cli_trial loco loco-robotd)
+gtest_discover_tests(test_cli_trial
+  TEST_PREFIX "cli.trial."
+  DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS "cli;hardware" TIMEOUT 300)

@@ -297,9 +297,15 @@ TEST(MessageTraits, OneEntryPerKnownTypeWithTheProtocolsRules)
         }
     }
     EXPECT_EQ(known, static_cast<int>(std::size(kMessageTraits)));
-    EXPECT_EQ(known, 16);
+    EXPECT_EQ(known, 17);
     // Anyone can always stop the robot and see it.
     for (MessageType open : {MessageType::EmergencyStop, MessageType::HelloRequest, MessageType::TelemetryRequest})
         EXPECT_FALSE(LinkGuard::needsSignature(open)) << messageTypeName(open);
     EXPECT_STREQ(messageTypeName(MessageType::UploadChunk), "upload-chunk");
+    // A reset moves the body: signed, answered, the controller's alone.
+    const MessageTraits *reset = messageTraits(0x24);
+    ASSERT_NE(reset, nullptr);
+    EXPECT_STREQ(reset->name, "reset-request");
+    EXPECT_TRUE(reset->signedWhenPaired && reset->request && reset->controllerOnly);
+    EXPECT_EQ(nackReasonName(NackReason::ResetRefused), "reset refused");
 }

@@ -3401,6 +3401,93 @@ Organismus: %4 (%5)</translation>
     </message>
 </context>
 <context>
+    <name>loco::TrialBox</name>
+    <message>
+        <source>Pose from: %1</source>
+        <translation>Poloha z: %1</translation>
+    </message>
+    <message>
+        <source>Trial of “%1” for %2 s, poses from %3…</source>
+        <translation>Pokus s „%1“ na %2 s, polohy z %3…</translation>
+    </message>
+    <message>
+        <source>Put the robot back</source>
+        <translation>Vraťte robota zpět</translation>
+    </message>
+    <message>
+        <source>Put the robot on its start mark, facing forward, then press OK to run “%1”.</source>
+        <translation>Postavte robota na startovní značku čelem vpřed a stiskněte OK, aby se spustila „%1“.</translation>
+    </message>
+    <message>
+        <source>Trial failed: %1</source>
+        <translation>Pokus selhal: %1</translation>
+    </message>
+    <message>
+        <source>Trial done: %1</source>
+        <translation>Pokus hotov: %1</translation>
+    </message>
+    <message>
+        <source>Cancel trial</source>
+        <translation>Zrušit pokus</translation>
+    </message>
+    <message>
+        <source>T&amp;rial</source>
+        <translation>&amp;Pokus</translation>
+    </message>
+    <message>
+        <source>Connect to a robot first.</source>
+        <translation>Nejprve se připojte k robotovi.</translation>
+    </message>
+    <message>
+        <source>Push a gait first: a trial runs the gait the robot holds.</source>
+        <translation>Nejprve odešlete chůzi: pokus spouští chůzi, kterou robot má.</translation>
+    </message>
+    <message>
+        <source>Name a pose source: a robot on a serial line has no tracker beside its link.</source>
+        <translation>Zadejte zdroj polohy: robot na sériové lince nemá sledování vedle svého spojení.</translation>
+    </message>
+    <message>
+        <source>Stop the robot and drop this trial</source>
+        <translation>Zastavit robota a zahodit tento pokus</translation>
+    </message>
+    <message>
+        <source>Put the robot back, run “%1” for the seconds below, measure it by its tracker and record the Δx</source>
+        <translation>Vrátit robota zpět, spustit „%1“ na zadané sekundy, změřit ho sledováním a zapsat Δx</translation>
+    </message>
+    <message>
+        <source>Trial</source>
+        <translation>Pokus</translation>
+    </message>
+    <message>
+        <source>Pose &amp;from:</source>
+        <translation>Poloha &amp;z:</translation>
+    </message>
+    <message>
+        <source>beside the link (its port + 1)</source>
+        <translation>vedle spojení (jeho port + 1)</translation>
+    </message>
+    <message>
+        <source>The tracker: tcp://HOST:PORT or udp://HOST:PORT, one &apos;t x y heading&apos; line per pose (docs/pose-source.md)</source>
+        <translation>Sledování: tcp://HOST:PORT nebo udp://HOST:PORT, jeden řádek „t x y směr“ na polohu (docs/pose-source.md)</translation>
+    </message>
+    <message>
+        <source>Seconds:</source>
+        <translation>Sekundy:</translation>
+    </message>
+    <message>
+        <source>robot %1 m, simulator %2 m</source>
+        <translation>robot %1 m, simulátor %2 m</translation>
+    </message>
+    <message>
+        <source>%1: %2 %</source>
+        <translation>%1: %2 %</translation>
+    </message>
+    <message>
+        <source>No trial yet.</source>
+        <translation>Zatím žádný pokus.</translation>
+    </message>
+</context>
+<context>
     <name>loco::UserGuide</name>
     <message>
         <source>LocoStudio User Guide</source>

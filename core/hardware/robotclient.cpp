@@ -381,6 +381,8 @@ void RobotClient::finishHead(bool ok, NackReason reason, const QString &message)
             Q_EMIT uploadProgress(head.uploadDone, m_gait.size());
             if (type == MessageType::UploadCommit) {
                 m_uploading = false;
+                // The robot holds it now: hello() says so until the next hello.
+                m_hello.gaitHash = toHex(m_gaitSha);
                 Q_EMIT uploadFinished(QString::fromStdString(toHex(m_gaitSha)));
             }
         }

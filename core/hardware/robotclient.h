@@ -71,6 +71,7 @@ public:
     void connectTo(const LinkUrl &url);
     void disconnectFromRobot();
     bool isConnected() const { return m_ready; }
+    // The robot's last hello; its gaitHash follows this client's committed uploads.
     const Hello &hello() const { return m_hello; }
     // "tcp://127.0.0.1:4000": whom errors are about.
     QString peerName() const;

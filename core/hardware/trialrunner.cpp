@@ -215,7 +215,10 @@ void TrialRunner::onNacked(MessageType type, NackReason reason, const QString &m
         m_resetRetry.start(kResetRetryMs); // still stopping from the last trial
         return;
     }
-    fail(QStringLiteral("%1: the robot refused %2: %3").arg(peer(), QLatin1String(messageTypeName(type)), message));
+    const QString why = QStringLiteral("%1: the robot refused %2: %3").arg(peer(), QLatin1String(messageTypeName(type)), message);
+    if (type == MessageType::ResetRequest && reason == NackReason::ResetRefused)
+        Q_EMIT resetRefused(why);
+    fail(why);
 }
 
 void TrialRunner::onPose(const PoseSample &pose)

@@ -78,6 +78,9 @@ public:
 
 Q_SIGNALS:
     void putBackNeeded();
+    // The robot takes no reset request (nack 22, not started with
+    // --allow-reset); trialFailed follows. A caller may run again by hand.
+    void resetRefused(const QString &message);
     // "resetting", "uploading", "running", ... for a status line.
     void phaseChanged(const QString &phase);
     void trialFinished(const loco::TrialRecord &record);

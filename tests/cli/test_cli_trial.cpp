@@ -40,7 +40,8 @@ QJsonObject trialJson(const QString &url, QStringList extra = {})
 // stepped in real time, so the robot's dx must come out as predicted. 10 %:
 // the tracker's 2 mm noise at both ends is 2.8 mm sd on dx (2.4 % of the
 // 0.12 m walked), and the real-time loop may drop or delay a step around
-// the start; ten trials measured 0.99–1.06 (docs/pose-source.md). A broken
+// the start; ten trials in a row measured ratios of 0.98–1.02
+// (docs/pose-source.md). A broken
 // measurement (wrong window, wrong sign, metres for module lengths) or a
 // prediction of other physics or seconds is far outside.
 TEST(CliTrial, RobotBesidePredictedOnTheOdeEngine)

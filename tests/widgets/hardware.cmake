@@ -8,3 +8,13 @@ target_compile_definitions(test_hardwarepanel PRIVATE
 add_dependencies(test_hardwarepanel loco-robotd)
 add_test(NAME gui.hardwarepanel COMMAND test_hardwarepanel)
 set_tests_properties(gui.hardwarepanel PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 180)
+
+# The dock's trials (a pose source, the read-out) against the real emulator with its tracker.
+add_executable(test_trialbox test_trialbox.cpp)
+target_link_libraries(test_trialbox PRIVATE loco_widgets Qt6::Test)
+target_compile_definitions(test_trialbox PRIVATE
+  LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LOCO_ROBOTD="$<TARGET_FILE:loco-robotd>")
+add_dependencies(test_trialbox loco-robotd)
+add_test(NAME gui.trialbox COMMAND test_trialbox)
+set_tests_properties(gui.trialbox PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 180)

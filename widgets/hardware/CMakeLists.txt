@@ -7,4 +7,6 @@ target_sources(loco_widgets PRIVATE
   robotinfoview.h robotinfoview.cpp
   robotresultbutton.h robotresultbutton.cpp
   telemetryplot.h telemetryplot.cpp
+  trialbox.h trialbox.cpp
+  trialprediction.h trialprediction.cpp
 )

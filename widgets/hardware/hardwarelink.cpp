@@ -3,6 +3,7 @@
 
 #include "robotinfoview.h"
 #include "telemetryplot.h"
+#include "trialbox.h"
 
 #include "document/studiodocument.h"
 #include "hardware/linkurl.h"
@@ -135,6 +136,7 @@ void HardwarePanel::dropClient()
         return;
     RobotClient *c = m_client;
     m_client = nullptr;
+    m_trialBox->setClient(nullptr, {});
     disconnect(c, nullptr, this, nullptr);
     c->disconnectFromRobot();
     // Later: we may be inside one of its signals.
@@ -167,6 +169,7 @@ void HardwarePanel::linkEnded()
     m_startPending = false;
     m_pushing.reset();
     m_robotGait.reset();
+    m_trialBox->setClient(nullptr, {});
     m_telemetry = {};
     m_streamer->stop();
     m_progress->setValue(0);
@@ -204,6 +207,7 @@ void HardwarePanel::onHello(const Hello &hello)
         }
     }
     m_plot->setModuleCount(static_cast<int>(hello.moduleIds.size()));
+    m_trialBox->setClient(m_client, m_url->currentText().trimmed());
     checkOrganism();
     setStatus([peer = m_client->peerName()] { return tr("Connected to %1.").arg(peer); }, Tone::Good);
     reportPairing();

@@ -8,6 +8,7 @@
 #include "hardware/setpointstreamer.h"
 #include "document/studiodocument.h"
 #include "telemetryplot.h"
+#include "trialbox.h"
 
 #include "hardware/linkurl.h"
 #include "hardware/pairingstore.h"
@@ -142,7 +143,16 @@ HardwarePanel::HardwarePanel(StudioDocument *document, QSettings &settings, QWid
     m_record = new RobotResultButton(m_document, m_gaitBox);
     gaitLayout->addWidget(m_record);
 
+    m_trialBox = new TrialBox(m_settings, this);
+    // A trial's Δx goes into the document as the manual button's does: one undo step.
+    connect(m_trialBox, &TrialBox::trialMeasured, m_record, [this](const Gait &, double dx) { m_record->record(dx); });
+    connect(m_trialBox, &TrialBox::trialStarted, this, [this] { m_plot->clearRobot(); });
+    connect(m_trialBox, &TrialBox::statusChanged, this, [this](const QString &text, bool error) {
+        setStatus([text] { return text; }, error ? Tone::Error : Tone::Normal);
+    });
+
     m_plot = new TelemetryPlot(this);
+    connect(m_trialBox, &TrialBox::readOutChanged, m_plot, &TelemetryPlot::markTrial);
     // One column, every text at its full wrapped height and the plot at
     // least as tall as its axes and legend need; the dock scrolls the whole
     // (a laptop's short dock neither cuts a message nor squeezes the plot).
@@ -150,6 +160,7 @@ HardwarePanel::HardwarePanel(StudioDocument *document, QSettings &settings, QWid
     layout->addWidget(m_linkBox);
     layout->addWidget(m_robotBox);
     layout->addWidget(m_gaitBox);
+    layout->addWidget(m_trialBox);
     layout->addWidget(m_plot, 1);
 
     connect(m_document, &StudioDocument::organismChanged, this, &HardwarePanel::checkOrganism);
@@ -170,6 +181,7 @@ HardwarePanel::~HardwarePanel()
     m_streamer->stop();
     // Before our child widgets go: a closing link still reports, and
     // nothing of this panel may hear it.
+    m_trialBox->setClient(nullptr, {}); // its runner stops a trial on this client, then lets go of it
     if (m_client) {
         disconnect(m_client, nullptr, this, nullptr);
         delete m_client;
@@ -375,6 +387,8 @@ void HardwarePanel::onAcked(MessageType type)
 
 void HardwarePanel::onNacked(MessageType type, NackReason reason, const QString &message)
 {
+    if (type == MessageType::ResetRequest && m_trialBox->isRunning())
+        return; // the trial asked; it says what it does about it
     if (type == MessageType::AuthCheck)
         m_pairing.reset();
     if (type == MessageType::Start) {
@@ -455,6 +469,7 @@ void HardwarePanel::updateControls()
         gaitText += QLatin1Char('\n') + tr("On the robot: %1").arg(m_robotGaitName);
     m_gaitLabel->setText(gaitText);
     m_record->setGait(m_robotGait, m_robotGaitName);
+    m_trialBox->setRobotGait(m_robotGait, m_robotGaitName, m_document->organism());
 
     const bool robotMoving = moving(m_telemetry.state);
     const QString pairWhy = tr("This robot takes commands only from paired studios: choose Pair… first.");
@@ -504,6 +519,16 @@ void HardwarePanel::updateControls()
     m_stop->setToolTip(m_linkUp && !mayCommand()
                            ? pairWhy + QLatin1Char(' ') + tr("The emergency stop works meanwhile.")
                            : tr("Stop the gait: the modules return to 0; also clears an emergency stop"));
+    QString trialWhy;
+    if (m_linkUp && !mayCommand())
+        trialWhy = pairWhy;
+    else if (m_linkUp && !m_matches)
+        trialWhy = tr("The robot is not the document's organism: %1").arg(m_robotBox->checkText());
+    else if (m_uploading)
+        trialWhy = tr("A push is in progress.");
+    else if (!m_trialBox->isRunning() && (m_startPending || robotMoving))
+        trialWhy = tr("The robot is moving; stop it first.");
+    m_trialBox->setBlocked(!trialWhy.isEmpty(), trialWhy);
     // Never grey while a robot is connected or being reconnected to.
     m_estopAction->setEnabled(m_linkUp || (m_client && m_wanted));
 }

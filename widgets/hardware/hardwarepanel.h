@@ -32,6 +32,7 @@ class SetpointStreamer;
 class SignalsJob;
 class StudioDocument;
 class TelemetryPlot;
+class TrialBox;
 
 // The studio's end of a real robot (or loco-robotd): connects to a link URL
 // (remembered in the settings), shows the robot's hello and whether it is
@@ -83,6 +84,8 @@ public:
     QPushButton *stopButton() const { return m_stop; }
     QProgressBar *pushProgress() const { return m_progress; }
     RobotResultButton *recordResultButton() const { return m_record; }
+    // Trials measured by a pose source (trialbox.h).
+    TrialBox *trialBox() const { return m_trialBox; }
     bool isSimulating() const;
 
 public Q_SLOTS:
@@ -163,6 +166,7 @@ private:
     QPushButton *m_stop = nullptr;
     QToolButton *m_estopButton = nullptr;
     RobotResultButton *m_record = nullptr;
+    TrialBox *m_trialBox = nullptr;
     QAction *m_estopAction = nullptr;
     TelemetryPlot *m_plot = nullptr;
 

@@ -222,8 +222,37 @@ void TelemetryPlot::setSimulation(const Trajectory &trajectory, const QString &t
     scheduleReplot();
 }
 
+void TelemetryPlot::markTrial(const QString &text, double endGaitTime)
+{
+    if (!m_trialLine) {
+        m_trialLine = new QCPItemStraightLine(m_plot);
+        m_trialLine->setPen(QPen(palette().color(QPalette::WindowText), 1, Qt::DashDotLine));
+        m_trialText = new QCPItemText(m_plot);
+        m_trialText->setPositionAlignment(Qt::AlignRight | Qt::AlignTop);
+        m_trialText->setTextAlignment(Qt::AlignRight);
+        m_trialText->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+        m_trialText->setPadding(QMargins(4, 2, 4, 2));
+    }
+    m_trialLine->point1->setCoords(endGaitTime, 0);
+    m_trialLine->point2->setCoords(endGaitTime, 1);
+    m_trialText->position->setCoords(endGaitTime, 0.02);
+    m_trialText->setText(text);
+    m_trialLine->setVisible(true);
+    m_trialText->setVisible(true);
+    scheduleReplot();
+}
+
+QString TelemetryPlot::trialMark() const
+{
+    return m_trialText && m_trialText->visible() ? m_trialText->text() : QString();
+}
+
 void TelemetryPlot::clearRobot()
 {
+    if (m_trialLine) {
+        m_trialLine->setVisible(false);
+        m_trialText->setVisible(false);
+    }
     for (auto *list : {&m_commanded, &m_actual})
         for (QCPGraph *g : *list)
             g->data()->clear();

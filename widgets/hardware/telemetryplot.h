@@ -10,6 +10,8 @@
 #include <vector>
 
 class QCPGraph;
+class QCPItemStraightLine;
+class QCPItemText;
 class QComboBox;
 class QCustomPlot;
 class QLabel;
@@ -41,6 +43,11 @@ public:
     void setSimulation(const Trajectory &trajectory, const QString &title = {});
     void clearRobot();
     void clearSimulation();
+    // A trial's end at `endGaitTime` (s) with its read-out ("robot 0.21 m,
+    // simulator 0.33 m: 64 %"): a vertical line and its label, until the
+    // robot's data is cleared.
+    void markTrial(const QString &text, double endGaitTime);
+    QString trialMark() const;
 
     // 0 shows every module, otherwise only module `id`.
     void setVisibleModule(int id);
@@ -87,6 +94,8 @@ private:
     QCPGraph *m_simulatedKey = nullptr;
     std::vector<QCPGraph *> m_commanded, m_actual, m_simulated;
     QTimer m_replotTimer;
+    QCPItemStraightLine *m_trialLine = nullptr;
+    QCPItemText *m_trialText = nullptr;
     QString m_simTitle;
     int m_visible = 0;
     double m_window = 10.0;

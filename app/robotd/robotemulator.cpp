@@ -130,7 +130,10 @@ void RobotEmulator::process(int id, const DecodeEvent &event)
         // Before the ack leaves: whoever reads it finds the body at rest.
         m_plant->reset();
         const PlantPose pose = m_plant->pose();
-        log(QStringLiteral("reset by peer %1: body back at its rest pose, centre %2 %3 m").arg(id).arg(pose.x, 0, 'f', 4).arg(pose.y, 0, 'f', 4));
+        log(QStringLiteral("reset by peer %1: body back at its rest pose, centre %2 %3 m")
+                .arg(id)
+                .arg(pose.x, 0, 'f', 4)
+                .arg(pose.y, 0, 'f', 4));
     }
     for (const Frame &reply : replies)
         send(id, reply);

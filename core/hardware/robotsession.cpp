@@ -247,7 +247,8 @@ std::vector<Frame> RobotSession::dispatch(int peer, Peer &p, const Frame &frame,
                          "reset refused: the robot was started without --allow-reset; put it back by hand")};
         if (moving() || m_state == RobotState::Stopping || m_state == RobotState::EStopped)
             return {nack(p, frame.seq, NackReason::InMotion,
-                         std::string("cannot reset while ") + std::string(robotStateName(m_state)) + "; stop first and wait for idle")};
+                         "cannot reset while " + std::string(robotStateName(m_state)) +
+                             "; stop first and wait for idle")};
         m_resetRequested = true;
         return {ack(p, frame.seq)};
     case MessageType::EmergencyStop:

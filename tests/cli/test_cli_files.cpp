@@ -92,14 +92,20 @@ public:
             m_oneRobot = inTmp("one-robot");
         return m_oneRobot;
     }
-    QString robotdUrl() // an unpaired robot emulator on loopback, to push to
+    QString robotdUrl() // an unpaired robot emulator on loopback, to push to and run trials on
     {
         if (!m_robotd) {
             m_robotd = std::make_unique<hwtest::Robotd>();
             EXPECT_TRUE(m_robotd->start({QStringLiteral("--robot"), robotPath("snake3"), QStringLiteral("--listen"),
-                                         QStringLiteral("tcp://127.0.0.1:0")}));
+                                         QStringLiteral("tcp://127.0.0.1:0"), QStringLiteral("--tracker"),
+                                         QStringLiteral("--allow-reset")}));
         }
         return m_robotd->url();
+    }
+    QString robotdPoseUrl() // its tracker
+    {
+        robotdUrl();
+        return m_robotd->poseUrl();
     }
 
 private:
@@ -337,6 +343,20 @@ const std::vector<FileOption> &options()
                                 shared->robotdUrl()};
          },
          gait},
+        {"loco trial GAIT", Program::Loco, ".json", files::kGait,
+         [](const QString &p) {
+             return QStringList{QStringLiteral("trial"), p, QStringLiteral("--to"), shared->robotdUrl(),
+                                QStringLiteral("--pose-from"), shared->robotdPoseUrl(), QStringLiteral("--reset"),
+                                QStringLiteral("--seconds"), QStringLiteral("0.5")};
+         },
+         gait},
+        {"loco trial --sim-config", Program::Loco, ".json", files::kSimConfig,
+         [](const QString &p) {
+             return QStringList{QStringLiteral("trial"), shared->gait(), QStringLiteral("--to"), shared->robotdUrl(),
+                                QStringLiteral("--pose-from"), shared->robotdPoseUrl(), QStringLiteral("--reset"),
+                                QStringLiteral("--seconds"), QStringLiteral("0.5"), QStringLiteral("--sim-config"), p};
+         },
+         [] { return QByteArray(R"({"friction": 0.8})"); }},
         {"loco bench sim --sim-config", Program::Loco, ".json", files::kSimConfig,
          [](const QString &p) {
              return QStringList{QStringLiteral("bench"), QStringLiteral("sim"), QStringLiteral("--quick"),

@@ -117,7 +117,7 @@ void TrialRunner::run(const QByteArray &gaitJson, const Gait &gait, const TrialS
                     // Malformed lines are skipped and the trial goes on; a
                     // source that stops sending fails by the pose timeout.
                     if (!m_poses.isOpen())
-                        fail(message);
+                        fail(QStringLiteral("%1: %2").arg(peer(), message));
                 }),
         connect(&m_client, &RobotClient::commandAcked, this, &TrialRunner::onAcked),
         connect(&m_client, &RobotClient::commandNacked, this, &TrialRunner::onNacked),

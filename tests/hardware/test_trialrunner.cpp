@@ -191,3 +191,22 @@ TEST(TrialRunner, CancelStopsTheRobot)
     EXPECT_TRUE(waitFor([&] { return robotd.log().contains(QLatin1String("stop reason command")); }, 5000))
         << robotd.log().toStdString();
 }
+
+TEST(TrialRunner, LinkLostMidTrialFailsNamingThePeer)
+{
+    auto robotd = std::make_unique<Robotd>();
+    ASSERT_TRUE(robotd->start(robotdArguments({QStringLiteral("--allow-reset"), QStringLiteral("--tracker")})));
+    const QString url = robotd->url();
+    Bench bench(url, robotd->poseUrl());
+    QObject::connect(bench.runner.get(), &TrialRunner::phaseChanged, [&](const QString &phase) {
+        if (phase == QLatin1String("running"))
+            QTimer::singleShot(500, [&] { robotd.reset(); }); // the robot dies mid-walk
+    });
+    ASSERT_TRUE(bench.run(TrialSettings{10.0, true, 20}));
+    ASSERT_TRUE(bench.failure);
+    EXPECT_TRUE(bench.failure->contains(url)) << bench.failure->toStdString();
+    // Whichever the runner hears of first: the link or the tracker going.
+    EXPECT_TRUE(bench.failure->contains(QLatin1String("link lost")) || bench.failure->contains(QLatin1String("pose source")))
+        << bench.failure->toStdString();
+    EXPECT_FALSE(bench.runner->isRunning());
+}

@@ -239,7 +239,7 @@ void RefineDialog::onConnected()
                         + QStringLiteral("/refinements");
     QDir().mkpath(dir);
     m_recordPath = dir + QLatin1Char('/')
-                   + QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss"))
+                   + QDateTime::currentDateTimeUtc().toString(QStringLiteral("yyyyMMdd-HHmmss-zzz"))
                    + QStringLiteral(".record.jsonl");
     Result<RefinementRecord> record = RefinementRecord::create(m_recordPath.toStdString(), header);
     if (!record) {

@@ -16,6 +16,7 @@
 #include <QHostAddress>
 #include <QStandardPaths>
 
+#include <cmath>
 #include <cstdio>
 
 namespace {
@@ -198,6 +199,9 @@ int main(int argc, char **argv)
         {QStringLiteral("pose-rate"), QStringLiteral("Tracker samples per second, 20..500 (default 50)."), QStringLiteral("HZ")},
         {QStringLiteral("pose-noise"), QStringLiteral("Tracker noise, SD_MM[,SD_DEG] (default 2,0.3; 0: exact)."),
          QStringLiteral("SD")},
+        {QStringLiteral("time-scale"), QStringLiteral("Robot time runs F times wall time, 1..20 (studies; default 1).\n"
+                                                      "Named in hello's firmware; the watchdog stays 1 s of wall time."),
+         QStringLiteral("F")},
     });
     parser.process(app);
     if (!parser.isSet(QStringLiteral("robot"))) {
@@ -258,7 +262,7 @@ int main(int argc, char **argv)
     identity.organism = grid.organism;
     // What the studio talks to, in hello: "loco-robotd 0.1.0 (engine mujoco, profile worn-snake5)".
     identity.firmware += std::string(" (engine ") + loco::engineName(*engine) + ", profile "
-                         + (profile ? profile->name : std::string("none")) + ")";
+                         + (profile ? profile->name : std::string("none"));
     if (parser.isSet(QStringLiteral("id")))
         identity.robotId = parser.value(QStringLiteral("id")).toStdString();
     if (!unpaired) {
@@ -283,7 +287,23 @@ int main(int argc, char **argv)
         !integer(parser, QStringLiteral("disconnect-after"), 0, 1LL << 40, cut) ||
         !integer(parser, QStringLiteral("seed"), 0, 1LL << 62, seed))
         return kBadInput;
-    identity.heartbeatTimeoutMs = static_cast<std::uint32_t>(timeout);
+    double timeScale = 1;
+    if (parser.isSet(QStringLiteral("time-scale"))) {
+        bool ok = false;
+        timeScale = parser.value(QStringLiteral("time-scale")).toDouble(&ok);
+        if (!ok || !(timeScale >= 1 && timeScale <= 20)) {
+            std::fprintf(stderr, "loco-robotd: --time-scale expects a factor in [1, 20], got '%s'\n",
+                         qPrintable(parser.value(QStringLiteral("time-scale"))));
+            return kBadInput;
+        }
+    }
+    // The watchdog counts robot time, the studio's heartbeats come in wall
+    // time: the timeout scales so a studio's lease lasts as long as ever.
+    identity.heartbeatTimeoutMs = static_cast<std::uint32_t>(std::lround(double(timeout) * timeScale));
+    // "loco-robotd 0.1.0 (engine ode, profile none, time scale 4)": a studio sees it runs fast.
+    if (timeScale != 1)
+        identity.firmware += ", time scale " + QString::number(timeScale).toStdString();
+    identity.firmware += ")";
     identity.allowReset = parser.isSet(QStringLiteral("allow-reset"));
     bool badTracker = false;
     const auto tracking = trackerSettings(parser, *url, static_cast<std::uint64_t>(seed), badTracker);
@@ -308,6 +328,7 @@ int main(int argc, char **argv)
         return kRuntimeFailure;
     }
     loco::RobotEmulator emulator(identity, std::move(*plant), faults, !parser.isSet(QStringLiteral("quiet")));
+    emulator.setTimeScale(timeScale);
     if (auto listening = emulator.listen(*url); !listening) {
         std::fprintf(stderr, "loco-robotd: %s\n", listening.error().toString().c_str());
         return kRuntimeFailure;

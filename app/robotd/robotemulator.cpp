@@ -3,6 +3,7 @@
 
 #include "hardware/transport.h"
 
+#include <cmath>
 #include <cstdio>
 
 namespace loco {
@@ -34,7 +35,8 @@ Result<void> RobotEmulator::listen(const LinkUrl &url)
     if (auto listening = m_listener.listen(url); !listening)
         return listening;
     m_clock.start();
-    m_timer.start(std::max(1, int(m_plant->dt() * 1000 / 2)));
+    // Twice per physics step of robot time, at least once a millisecond.
+    m_timer.start(std::max(1, int(m_plant->dt() * 1000 / 2 / m_timeScale)));
     return success();
 }
 
@@ -68,7 +70,7 @@ void RobotEmulator::drop(int id, const QString &reason)
     }
     m_peers.erase(it);
     m_session.peerDisconnected(id, nowUs());
-    m_refusals.peerGone(id, nowUs());
+    m_refusals.peerGone(id, wallUs());
     log(QStringLiteral("peer %1 gone: %2").arg(id).arg(reason));
 }
 
@@ -138,7 +140,7 @@ void RobotEmulator::process(int id, const DecodeEvent &event)
     for (const Frame &reply : replies)
         send(id, reply);
     for (const SecurityEvent &refused : m_session.takeSecurityEvents())
-        m_refusals.refused(refused, nowUs());
+        m_refusals.refused(refused, wallUs());
     if (m_session.gaitHash() != m_lastGait) {
         m_lastGait = m_session.gaitHash();
         log(QStringLiteral("gait committed %1").arg(QString::fromStdString(m_lastGait)));
@@ -175,8 +177,9 @@ void RobotEmulator::tick()
     const double dt = m_plant->dt();
     const std::uint64_t now = nowUs();
     const long long due = static_cast<long long>(double(now) * 1e-6 / dt);
-    if (due - m_stepsDone > kMaxCatchUp)
-        m_stepsDone = due - kMaxCatchUp;
+    const long long catchUp = static_cast<long long>(std::ceil(kMaxCatchUp * m_timeScale));
+    if (due - m_stepsDone > catchUp)
+        m_stepsDone = due - catchUp;
     if (!(m_session.failures() == m_lastFailures)) {
         m_lastFailures = m_session.failures();
         m_plant->setFailures(m_lastFailures);
@@ -203,7 +206,7 @@ void RobotEmulator::tick()
     }
     for (const auto &[peer, frame] : m_session.telemetryDue(now))
         send(peer, frame);
-    m_refusals.flush(now);
+    m_refusals.flush(wallUs());
 }
 
 } // namespace loco

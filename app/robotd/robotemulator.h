@@ -36,6 +36,8 @@ public:
     QString boundUrl() const { return m_listener.boundUrl(); }
     // The overhead camera's view of the body (docs/pose-source.md); none by default.
     void setTracker(PoseTracker *tracker) { m_tracker = tracker; }
+    // Robot time runs `factor` times wall time (studies; before listen()).
+    void setTimeScale(double factor) { m_timeScale = factor; }
 
 private:
     struct Peer
@@ -52,7 +54,13 @@ private:
     void send(int id, const Frame &frame);
     void write(int id, const std::vector<std::uint8_t> &bytes);
     void tick();
-    std::uint64_t nowUs() const { return std::uint64_t(m_clock.nsecsElapsed() / 1000); }
+    // Robot time: what the protocol, the physics and the tracker count in.
+    std::uint64_t nowUs() const
+    {
+        return m_timeScale == 1 ? wallUs() : std::uint64_t(double(m_clock.nsecsElapsed()) * m_timeScale / 1000);
+    }
+    // Wall time: what the log's rate limits count in (they are for a person reading it).
+    std::uint64_t wallUs() const { return std::uint64_t(m_clock.nsecsElapsed() / 1000); }
     void log(const QString &line) const;
 
     RobotSession m_session;
@@ -68,6 +76,7 @@ private:
     QTimer m_timer;
     long long m_stepsDone = 0;
     PoseTracker *m_tracker = nullptr;
+    double m_timeScale = 1;
     RobotState m_lastState = RobotState::Idle;
     std::string m_lastGait;
     FailureScenario m_lastFailures;

@@ -152,3 +152,40 @@ TEST(CliTrial, FindsTheTrackerBesideTheLink)
     EXPECT_TRUE(r.out.contains(QStringLiteral("samples from tcp://127.0.0.1:%1").arg(port + 1))) << r.out.toStdString();
     EXPECT_TRUE(r.out.contains(QLatin1String("ratio "))) << r.out.toStdString();
 }
+
+// --time-scale: robot time runs faster than wall time, the physics and so
+// the measured distance stay the robot's, the hello names it, and the
+// studio's heartbeats (every 0.2 s of wall time, 2 s of robot time at 10x)
+// keep its lease: an unscaled 1 s watchdog would stop this 20 s trial.
+TEST(CliTrial, TimeScaleKeepsTheDistanceAndTheLease)
+{
+    Robotd robotd;
+    ASSERT_TRUE(startRobot(robotd, {QStringLiteral("--time-scale"), QStringLiteral("10")}));
+    const QJsonObject info = robotInfo(robotd.url());
+    EXPECT_TRUE(info.value(QStringLiteral("firmware")).toString().contains(QLatin1String("time scale 10")))
+        << info.value(QStringLiteral("firmware")).toString().toStdString();
+    EXPECT_EQ(info.value(QStringLiteral("heartbeat_timeout_ms")).toDouble(), 10000.0);
+    const LocoRun r = runLoco({QStringLiteral("trial"), kGait, QStringLiteral("--to"), robotd.url(), QStringLiteral("--pose-from"),
+                               robotd.poseUrl(), QStringLiteral("--seconds"), QStringLiteral("20"), QStringLiteral("--reset"),
+                               QStringLiteral("--json")},
+                              60000);
+    ASSERT_EQ(r.exitCode, 0) << r.err.toStdString();
+    const QJsonObject out = QJsonDocument::fromJson(r.out.toUtf8()).object();
+    const double robotDx = out.value(QStringLiteral("robot")).toObject().value(QStringLiteral("dx")).toDouble();
+    const double predictedDx = out.value(QStringLiteral("predicted")).toObject().value(QStringLiteral("dx")).toDouble();
+    EXPECT_GT(predictedDx, 0.5);
+    EXPECT_NEAR(robotDx, predictedDx, 0.1 * predictedDx);
+    EXPECT_GE(out.value(QStringLiteral("pose_samples")).toDouble(), 20 * 50 - 2); // 50 Hz of robot time
+}
+
+TEST(CliTrial, TimeScaleOutOfRangeIsRefused)
+{
+    const testsupport::ProcessRun run = testsupport::runBounded(
+        QStringLiteral(LOCO_ROBOTD),
+        {QStringLiteral("--robot"), kSourceDir + QStringLiteral("/robots/snake5.grid"), QStringLiteral("--no-key"),
+         QStringLiteral("--listen"), QStringLiteral("tcp://127.0.0.1:0"), QStringLiteral("--time-scale"), QStringLiteral("0.5")},
+        10000, kSourceDir);
+    EXPECT_EQ(run.exitCode, 2);
+    EXPECT_TRUE(QString::fromUtf8(run.err).contains(QLatin1String("--time-scale expects a factor in [1, 20]")))
+        << run.err.toStdString();
+}

@@ -1,0 +1,116 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The reality study of docs/reality.md: for each robot and robot profile, on
+# loco-robotd's MuJoCo engine (robot time 20x wall time, reset requests, its
+# tracker), the simulator-only gait on the robot, calibration and the
+# prediction error of five gaits, the gait optimised on the calibrated
+# simulator, and refinement from it. Every step is a loco verb; the JSON each
+# prints is kept in OUT/ROBOT/PROFILE/ and reality_table.py turns them into
+# the tables.
+#
+#   experiments/reality/study.sh [--loco DIR] [--out DIR] [--robots "snake5 cross"]
+#                                [--profiles "none slippery ..."] [--quick]
+#
+# --quick (a check of the script, not a measurement): 200 evaluations,
+# quick probes, 4 refinement trials, 3 s gaits.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+
+bin=build/release/bin
+out=build/reality
+robots="snake5 cross s-shape lizard"
+profiles="none slippery noisy-sensors worn-snake5 heavy-snake5 tired-servos carpet"
+quick=0
+while (($#)); do
+  case "$1" in
+    --loco) bin=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --robots) robots=$2; shift 2 ;;
+    --profiles) profiles=$2; shift 2 ;;
+    --quick) quick=1; shift ;;
+    *) echo "study.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+
+evaluations=2000 other_evaluations=1000 trials=40 quick_flag=() seconds=()
+if ((quick)); then
+  evaluations=200 other_evaluations=100 trials=4 quick_flag=(--quick) seconds=(--seconds 3)
+fi
+
+profile_file() {
+  case "$1" in
+    none) echo "" ;;
+    tired-servos|carpet) echo "experiments/reality/profiles/$1.json" ;;
+    *) echo "robots/profiles/$1.json" ;;
+  esac
+}
+
+# A profile with per-module lists fits only the robot it was written for.
+profile_fits() {
+  local file=$1 robot=$2
+  [[ -z $file ]] && return 0
+  ! grep -q '_scale' "$file" || [[ $(basename "$file") == *"-$robot.json" ]]
+}
+
+daemon_pid=""
+stop_daemon() { [[ -n $daemon_pid ]] && kill "$daemon_pid" 2>/dev/null && wait "$daemon_pid" 2>/dev/null; daemon_pid=""; }
+trap stop_daemon EXIT
+
+# Starts loco-robotd for ROBOT with PROFILE; sets $url.
+start_daemon() {
+  local robot=$1 file=$2 log=$3
+  local args=(--robot "robots/$robot.grid" --engine mujoco --listen tcp://127.0.0.1:0 --no-key --allow-reset
+              --tracker --time-scale 20 --quiet)
+  [[ -n $file ]] && args+=(--profile "$file")
+  coproc ROBOTD { exec "$bin/loco-robotd" "${args[@]}" 2> "$log"; }
+  daemon_pid=$ROBOTD_PID
+  local line
+  read -r -t 20 line <&"${ROBOTD[0]}" || { echo "loco-robotd did not start (see $log)" >&2; exit 1; }
+  url=$(awk '{print $2}' <<< "$line")
+}
+
+# The five gaits whose predictions calibration is judged by, per robot and
+# independent of the profile: the simulator-only gait (the default method,
+# the full budget), the shipped reference gait, and three more methods/seeds.
+simulator_gaits() {
+  local robot=$1 dir=$2
+  mkdir -p "$dir"
+  [[ -f $dir/g1.json ]] || "$bin/loco" optimize "robots/$robot.grid" --evaluations "$evaluations" --seed 1 --out "$dir/g1.json" > "$dir/g1.log"
+  [[ -f $dir/g2.json ]] || cp "tests/data/reference-gaits/$robot.json" "$dir/g2.json"
+  [[ -f $dir/g3.json ]] || "$bin/loco" optimize "robots/$robot.grid" --method pso --evaluations "$other_evaluations" --seed 2 --out "$dir/g3.json" > "$dir/g3.log"
+  [[ -f $dir/g4.json ]] || "$bin/loco" optimize "robots/$robot.grid" --method ga --evaluations "$other_evaluations" --seed 3 --out "$dir/g4.json" > "$dir/g4.log"
+  [[ -f $dir/g5.json ]] || "$bin/loco" optimize "robots/$robot.grid" --evaluations "$other_evaluations" --seed 4 --out "$dir/g5.json" > "$dir/g5.log"
+}
+
+trial() { "$bin/loco" trial "$@" --to "$url" --reset "${seconds[@]}" --json; }
+
+for robot in $robots; do
+  gaits="$out/$robot/gaits"
+  simulator_gaits "$robot" "$gaits"
+  for profile in $profiles; do
+    file=$(profile_file "$profile")
+    profile_fits "$file" "$robot" || continue
+    dir="$out/$robot/$profile"
+    [[ -f $dir/done ]] && continue
+    mkdir -p "$dir"
+    echo "== $robot on MuJoCo, profile $profile"
+    start_daemon "$robot" "$file" "$dir/robotd.log"
+    # 1. The simulator-only gait on the robot.
+    trial "$gaits/g1.json" > "$dir/sim-trial.json"
+    # 2. Calibration, then each of the five gaits predicted with the default
+    #    and the calibrated physics (two trials, one per prediction).
+    "$bin/loco" calibrate --to "$url" --reset "${quick_flag[@]}" --out "$dir/cal.json" --recording "$dir/recording.json" --json > "$dir/calibration.json"
+    for g in 1 2 3 4 5; do
+      trial "$gaits/g$g.json" > "$dir/g$g-default.json"
+      trial "$gaits/g$g.json" --sim-config "$dir/cal.json" > "$dir/g$g-calibrated.json"
+    done
+    # 3. The gait optimised on the calibrated simulator, on the robot.
+    "$bin/loco" optimize "robots/$robot.grid" --sim-config "$dir/cal.json" --evaluations "$evaluations" --seed 1 --out "$dir/cal-gait.json" > "$dir/cal-gait.log"
+    trial "$dir/cal-gait.json" > "$dir/cal-trial.json"
+    # 4. Refinement on the robot from that gait.
+    "$bin/loco" refine "$dir/cal-gait.json" --to "$url" --reset --trials "$trials" "${seconds[@]}" --record "$dir/refine-record.json" --out "$dir/refined.json" --json > "$dir/refine.json"
+    stop_daemon
+    touch "$dir/done"
+  done
+done
+echo "study.sh: results in $out; tables: experiments/reality/reality_table.py $out"

@@ -83,7 +83,8 @@ std::vector<double> MpiBatchSpreader::spread(const LocomotionProblem &problem,
     MPI_Bcast(&length, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
     MPI_Bcast(text.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
 
-    const std::size_t jobs = candidates.size() * scenarios.size();
+    // Every rank holds the same drawn physics (the same request and seed).
+    const std::size_t jobs = candidates.size() * scenarios.size() * problem.physicsCount();
     const std::vector<double> share =
         problem.evaluateJobs(candidates, scenarios, shareOfBatch(jobs, m_rank, m_size), local);
     return gather(share, jobs);
@@ -124,7 +125,7 @@ Result<void> MpiBatchSpreader::serve(const LocomotionProblem &problem, Evaluator
             return plainError("rank " + std::to_string(m_rank) + ": a batch arrived with "
                               + std::to_string(scenarios.size()) + " failure scenarios, " + std::to_string(header[3])
                               + " announced");
-        const std::size_t jobs = count * scenarios.size();
+        const std::size_t jobs = count * scenarios.size() * problem.physicsCount();
         gather(problem.evaluateJobs(candidates, scenarios, shareOfBatch(jobs, m_rank, m_size), local), jobs);
     }
 }

@@ -124,7 +124,7 @@ std::optional<OptimizeInput> readRequest(const QCommandLineParser &parser, const
     r.seed = parser.value(QStringLiteral("seed")).toULongLong(&seedOk);
     if (!seedOk)
         return usage(QStringLiteral("--seed must be a non-negative integer"));
-    if (!applyPhysicsOptions(parser, verb, r.sim, r.weights))
+    if (!applyPhysicsOptions(parser, verb, r.sim, r.weights) || !applyPhysicsRangesOption(parser, r.simRanges))
         return std::nullopt;
     if (auto valid = r.validate(); !valid) {
         printRequestError(verb, valid.error());
@@ -229,7 +229,7 @@ void printSummary(const OptimizationRun &run, const OptimizationRequest &asked, 
     const OptimizerStats stats = run.optimizer().stats();
     const double elapsed = run.history().empty() ? 0 : run.history().back().elapsedSeconds;
     if (json) {
-        const QJsonObject out{
+        QJsonObject out{
             {QStringLiteral("robot"), QString::fromStdString(run.problem().organism().name())},
             {QStringLiteral("cpg"), QString::fromUtf8(cpgKindName(run.problem().kind()).data())},
             {QStringLiteral("method"), QString::fromStdString(run.method())},
@@ -246,6 +246,11 @@ void printSummary(const OptimizationRun &run, const OptimizationRequest &asked, 
             {QStringLiteral("best_parameters"),
              toJson(stats.best.size() > 0 ? run.problem().cpgParameters(stats.best) : stats.best)},
         };
+        if (const auto &ranges = run.problem().ranges()) {
+            QJsonObject record = ranges->toJson();
+            record.insert(QStringLiteral("drawn"), drawnPhysicsToJson(*ranges, run.problem().drawnPhysics()));
+            out.insert(QStringLiteral("sim_ranges"), record);
+        }
         std::fputs(QJsonDocument(out).toJson(QJsonDocument::Indented).constData(), stdout);
     } else {
         std::printf("%s %s on %s: best fitness %.6f after %d iterations, %lld true evaluations (%lld estimated), %.1f s\n",

@@ -44,6 +44,10 @@ QList<QCommandLineOption> physicsOptions()
     options.append({QStringLiteral("sim-config"),
                     QStringLiteral("Physics from a JSON file with the keys a gait's sim_config records."),
                     QStringLiteral("FILE")});
+    options.append({QStringLiteral("physics-ranges"),
+                    QStringLiteral("Train or score across physics: k physics drawn from the [low, high] ranges of a\n"
+                                   "JSON file around the other physics options (docs/physics-ranges.md)."),
+                    QStringLiteral("FILE")});
     return options;
 }
 
@@ -57,6 +61,8 @@ QString optionForKey(const std::string &key)
         return QStringLiteral("--weights");
     if (key == "sim.solver")
         return QStringLiteral("--solver");
+    if (key.starts_with("sim_ranges"))
+        return QStringLiteral("--physics-ranges");
     if (key.starts_with("sim"))
         return QStringLiteral("--sim-config ") + QString::fromStdString(key.size() > 4 ? key.substr(4) : key);
     if (key == "r_min")
@@ -156,6 +162,19 @@ bool applyPhysicsOptions(const QCommandLineParser &parser, const QString &verb, 
         printUsageError(verb, QString::fromStdString(valid.error().message));
         return false;
     }
+    return true;
+}
+
+bool applyPhysicsRangesOption(const QCommandLineParser &parser, std::optional<PhysicsRanges> &ranges)
+{
+    if (!parser.isSet(QStringLiteral("physics-ranges")))
+        return true;
+    auto loaded = loadPhysicsRangesFile(parser.value(QStringLiteral("physics-ranges")).toStdString());
+    if (!loaded) {
+        printError(loaded.error());
+        return false;
+    }
+    ranges = std::move(*loaded);
     return true;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "fitness/task.h"
+#include "sim/physicsranges.h"
 #include "sim/simconfig.h"
 
 #include <QCommandLineOption>
@@ -16,8 +17,9 @@
 namespace loco::cli {
 
 // The physics and fitness options `optimize` and `simulate` share:
-// --friction, --torque, --gain, --dt, --solver, --weights A,B and --sim-config FILE
-// (a JSON SimConfig with the keys a gait's "sim_config" records).
+// --friction, --torque, --gain, --dt, --solver, --weights A,B, --sim-config FILE
+// (a JSON SimConfig with the keys a gait's "sim_config" records) and
+// --physics-ranges FILE (docs/physics-ranges.md).
 QList<QCommandLineOption> physicsOptions();
 
 // The option that sets a request or SimConfig key ("sim.friction" ->
@@ -35,5 +37,9 @@ bool loadSimConfigOption(const QString &path, SimConfig &config);
 // false on bad input.
 bool applyPhysicsOptions(const QCommandLineParser &parser, const QString &verb, SimConfig &config,
                          FitnessWeights &weights);
+
+// The --physics-ranges FILE, when given, into `ranges`. Prints the problem
+// as FILE:LINE:COL and returns false on bad input.
+bool applyPhysicsRangesOption(const QCommandLineParser &parser, std::optional<PhysicsRanges> &ranges);
 
 } // namespace loco::cli

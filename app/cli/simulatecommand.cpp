@@ -7,9 +7,12 @@
 #include "gait/gait.h"
 #include "gait/simconfigjson.h"
 #include "gaitsetup.h"
+#include "optim/evaluator.h"
+#include "optim/rangespread.h"
 #include "physicsoptions.h"
 #include "qtstring.h"
 
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -17,6 +20,65 @@
 #include <cstdio>
 
 namespace loco::cli {
+
+namespace {
+
+// `simulate --physics-ranges`: the gait under each drawn physics, and its
+// mean, worst and best.
+int printRangeSpread(const Organism &organism, const Gait &gait, const EvaluationSettings &settings,
+                     const FailureScenario &failures, const PhysicsRanges &ranges, const std::vector<SimConfig> &physics,
+                     int threads, bool json)
+{
+    Evaluator evaluator(threads);
+    const RangeSpread spread = measureRangeSpread(organism, gait.kind, gait.parameters, settings, physics, failures,
+                                                  evaluator);
+    const QJsonArray drawn = drawnPhysicsToJson(ranges, physics);
+    if (json) {
+        QJsonArray each;
+        for (std::size_t i = 0; i < spread.each.size(); ++i) {
+            QJsonObject one = drawn.at(static_cast<qsizetype>(i)).toObject();
+            one.insert(QStringLiteral("fitness"), spread.each[i].fitness);
+            one.insert(QStringLiteral("dx"), spread.each[i].motion.dx);
+            one.insert(QStringLiteral("unstable"), spread.each[i].sim.unstable);
+            each.append(one);
+        }
+        const auto triple = [](double mean, double worst, double best) {
+            return QJsonObject{{QStringLiteral("mean"), mean}, {QStringLiteral("worst"), worst}, {QStringLiteral("best"), best}};
+        };
+        const QJsonObject out{
+            {QStringLiteral("robot"), qs(organism.name())},
+            {QStringLiteral("organism_hash"), qs(organism.contentHash())},
+            {QStringLiteral("failures"), qs(failures.toString())},
+            {QStringLiteral("seconds"), settings.duration},
+            {QStringLiteral("sim_ranges"), ranges.toJson()},
+            {QStringLiteral("physics"), each},
+            {QStringLiteral("dx"), triple(spread.meanDx, spread.worstDx, spread.bestDx)},
+            {QStringLiteral("fitness"), triple(spread.meanFitness, spread.worstFitness, spread.bestFitness)},
+            {QStringLiteral("unstable"), spread.unstable},
+            {QStringLiteral("fitness_unit"), QStringLiteral("module-lengths")},
+            {QStringLiteral("tool"), QStringLiteral("loco " LOCO_VERSION)},
+        };
+        std::fputs(QJsonDocument(out).toJson(QJsonDocument::Indented).constData(), stdout);
+        return Success;
+    }
+    std::printf("robot      %s (%s)\n", organism.name().c_str(), organism.contentHash().substr(0, 12).c_str());
+    std::printf("physics    %d drawn (%s)\n", ranges.samples, std::string(distributionName(ranges.distribution)).c_str());
+    for (std::size_t i = 0; i < spread.each.size(); ++i) {
+        const QJsonObject one = drawn.at(static_cast<qsizetype>(i)).toObject();
+        std::string fields;
+        for (auto it = one.begin(); it != one.end(); ++it)
+            fields += " " + it.key().toStdString() + "=" + QString::number(it.value().toDouble(), 'g', 4).toStdString();
+        std::printf("  %2zu%s: dx %.4f m, fitness %.4f%s\n", i + 1, fields.c_str(), spread.each[i].motion.dx,
+                    spread.each[i].fitness, spread.each[i].sim.unstable ? " (unstable)" : "");
+    }
+    std::printf("dx         mean %.6f  worst %.6f  best %.6f m\n", spread.meanDx, spread.worstDx, spread.bestDx);
+    std::printf("fitness    mean %.6f  worst %.6f  best %.6f\n", spread.meanFitness, spread.worstFitness,
+                spread.bestFitness);
+    std::printf("unstable   %d of %zu\n", spread.unstable, spread.each.size());
+    return Success;
+}
+
+} // namespace
 
 int runSimulate(const QStringList &arguments)
 {
@@ -34,6 +96,11 @@ int runSimulate(const QStringList &arguments)
          QStringLiteral("SCENARIO")},
         {QStringLiteral("trajectory"), QStringLiteral("Write the trajectory as CSV."), QStringLiteral("FILE")},
         {QStringLiteral("json"), QStringLiteral("Print a JSON object.")},
+        {QStringLiteral("seed"), QStringLiteral("With --physics-ranges: the seed the k physics are drawn from (default 1;\n"
+                                                "a run's own physics: its seed)."),
+         QStringLiteral("S"), QStringLiteral("1")},
+        {QStringLiteral("threads"), QStringLiteral("With --physics-ranges: simulation threads (default 0: all cores)."),
+         QStringLiteral("T"), QStringLiteral("0")},
     });
     parser.addOptions(physicsOptions()); // default: the physics and weights the gait records
     if (auto stop = parseVerbArguments(parser, arguments, verb))
@@ -78,6 +145,20 @@ int runSimulate(const QStringList &arguments)
     const FailureScenario failures = *chosen;
     if (!applyPhysicsOptions(parser, verb, config, settings.weights))
         return BadInput;
+    std::optional<PhysicsRanges> ranges;
+    if (!applyPhysicsRangesOption(parser, ranges))
+        return BadInput;
+    if (ranges) {
+        bool seedOk = false, threadsOk = false;
+        const std::uint64_t seed = parser.value(QStringLiteral("seed")).toULongLong(&seedOk);
+        const int threads = parser.value(QStringLiteral("threads")).toInt(&threadsOk);
+        if (!seedOk || !threadsOk || threads < 0 || threads > 256) {
+            printUsageError(verb, QStringLiteral("--seed must be a non-negative integer, --threads 0..256"));
+            return BadInput;
+        }
+        return printRangeSpread(*organism, *gait, settings, failures, *ranges, ranges->draw(config, seed), threads,
+                                parser.isSet(QStringLiteral("json")));
+    }
 
     const Simulator simulator(*organism, config, failures);
     SimOptions options;

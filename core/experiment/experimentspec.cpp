@@ -261,6 +261,16 @@ Result<void> readPhysics(const QJsonObject &o, const SpecReader &reader, Experim
         if (auto valid = validateSimConfig(spec.sim); !valid)
             return reader.at(QStringLiteral("sim"), "sim: " + valid.error().message);
     }
+    if (o.contains(QStringLiteral("sim_ranges"))) {
+        const QJsonValue rv = o.value(QStringLiteral("sim_ranges"));
+        if (!rv.isObject())
+            return reader.at(QStringLiteral("sim_ranges"),
+                             "\"sim_ranges\" must be an object like {\"friction\": [0.5, 1.2], \"samples\": 4}");
+        auto ranges = PhysicsRanges::fromJson(rv.toObject());
+        if (!ranges)
+            return reader.at(QStringLiteral("sim_ranges"), "sim_ranges: " + ranges.error().message);
+        spec.simRanges = *ranges;
+    }
     if (o.contains(QStringLiteral("weights"))) {
         const QJsonValue wv = o.value(QStringLiteral("weights"));
         const QJsonObject wo = wv.toObject();
@@ -414,7 +424,7 @@ Result<ExperimentSpec> parseExperimentSpec(const QByteArray &bytes, const std::s
     auto fail = [&](const QString &key, const std::string &message) { return reader.at(key, message); };
     static const std::initializer_list<const char *> known{
         "name", "kind", "description", "base_seed", "repeats", "robots", "cpgs", "methods", "budget", "seconds",
-        "threads", "settings", "baseline", "max_failed", "targets", "report", "sim", "weights"};
+        "threads", "settings", "baseline", "max_failed", "targets", "report", "sim", "sim_ranges", "weights"};
     for (auto it = o.begin(); it != o.end(); ++it) {
         if (std::none_of(known.begin(), known.end(), [&](const char *k) { return it.key() == QLatin1String(k); }))
             return fail(it.key(), "unknown key \"" + it.key().toStdString() + "\"; a spec has " + keyList(known));

@@ -3,6 +3,7 @@
 
 #include "result.h"
 #include "fitness/task.h"
+#include "sim/physicsranges.h"
 #include "sim/simconfig.h"
 
 #include <QByteArray>
@@ -50,6 +51,7 @@ struct ExperimentSpec
     long long evaluations = 0;
     double seconds = 10.0;                 // simulated seconds per evaluation
     SimConfig sim;                         // "sim": the physics of every run
+    std::optional<PhysicsRanges> simRanges; // "sim_ranges": every run trains across these (docs/physics-ranges.md)
     FitnessWeights weights;                // "weights": Eq. 4.1's a and b
     std::optional<int> threads;
     std::vector<SettingAxis> settings;

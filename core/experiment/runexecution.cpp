@@ -73,6 +73,7 @@ OptimizationRequest runRequest(const Study &study, const PlannedRun &run)
     r.iterations = spec.iterations;
     r.evaluations = spec.evaluations;
     r.sim = spec.sim;
+    r.simRanges = spec.simRanges;
     r.weights = spec.weights;
     r.failures = settingOr(run, "failures", "none");
     r.aggregate = *aggregateFromName(settingOr(run, "aggregate", "sum"));

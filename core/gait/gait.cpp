@@ -105,6 +105,11 @@ std::string gaitToJson(const Gait &gait)
                                                             {QStringLiteral("aggregate"), qs(gait.training->aggregate)},
                                                             {QStringLiteral("scenarios"), scenarios}});
     }
+    if (gait.simRanges) {
+        QJsonObject ranges = gait.simRanges->toJson();
+        ranges.insert(QStringLiteral("drawn"), drawnPhysicsToJson(*gait.simRanges, gait.drawnPhysics));
+        root.insert(QStringLiteral("sim_ranges"), ranges);
+    }
     return QJsonDocument(root).toJson(QJsonDocument::Indented).toStdString();
 }
 
@@ -226,6 +231,18 @@ Result<Gait> gaitFromJson(std::string_view json, const std::string &fileName)
         if (record.scenarios.empty())
             return fail("training.scenarios must list the scenarios the gait was trained on");
         gait.training = std::move(record);
+    }
+    if (root.contains(QStringLiteral("sim_ranges"))) {
+        QJsonObject object = root.value(QStringLiteral("sim_ranges")).toObject();
+        const QJsonArray drawn = object.take(QStringLiteral("drawn")).toArray();
+        auto ranges = PhysicsRanges::fromJson(object);
+        if (!ranges)
+            return fail("sim_ranges: " + ranges.error().message);
+        auto physics = drawnPhysicsFromJson(*ranges, drawn, gait.config);
+        if (!physics)
+            return fail("sim_ranges: " + physics.error().message);
+        gait.simRanges = std::move(*ranges);
+        gait.drawnPhysics = std::move(*physics);
     }
     return gait;
 }

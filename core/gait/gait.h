@@ -6,6 +6,7 @@
 #include "fitness/task.h"
 #include "organism/organism.h"
 #include "sim/failurescenario.h"
+#include "sim/physicsranges.h"
 #include "sim/simconfig.h"
 
 #include <cstdint>
@@ -56,6 +57,10 @@ struct Gait
     SimConfig config;
     FailureScenario failures;            // the scenario it was scored under
     std::optional<TrainingRecord> training; // nullopt: trained on the healthy robot, or not recorded
+    // Trained across physics ranges: the ranges and the k physics drawn from
+    // them around `config`; `fitness` then combines those physics ("sim_ranges").
+    std::optional<PhysicsRanges> simRanges;
+    std::vector<SimConfig> drawnPhysics;
     std::optional<double> fitness;
     FitnessUnit fitnessUnit = FitnessUnit::ModuleLengths; // what `fitness` counts distance in
     Provenance provenance;

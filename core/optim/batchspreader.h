@@ -22,8 +22,9 @@ class BatchSpreader
 public:
     virtual ~BatchSpreader() = default;
 
-    // Every simulation's fitness, job j being candidate j / S under scenario
-    // j % S for S scenarios.
+    // Every simulation's fitness, job j being candidate j / (S·P) under
+    // scenario (j / P) % S and drawn physics j % P, for S scenarios and
+    // P = problem.physicsCount() physics.
     virtual std::vector<double> spread(const LocomotionProblem &problem, const std::vector<Eigen::VectorXd> &candidates,
                                        const std::vector<FailureScenario> &scenarios, Evaluator &local) = 0;
 };

@@ -29,12 +29,19 @@ Gait bestGait(const OptimizationRun &run)
                                : stuckCombinations(p.organism().moduleCount(), training.maxFailed);
         gait.training = std::move(record);
     }
+    if (p.ranges()) {
+        gait.simRanges = p.ranges();
+        gait.drawnPhysics = p.drawnPhysics();
+    }
     gait.provenance.settings = run.settingsText() + (p.sharing() ? " sharing=mirror" : "") + " iterations=" + std::to_string(run.iteration())
                                + " true_evaluations=" + std::to_string(run.trueEvaluations())
                                + (p.training().mode == FailureTraining::Mode::None
                                       ? std::string()
                                       : " (fitness is the " + std::string(aggregateName(p.training().aggregate))
-                                            + " over the training scenarios)");
+                                            + " over the training scenarios)")
+                               + (p.ranges() ? " (fitness is the " + std::string(rangesAggregateName(p.ranges()->aggregate))
+                                                   + " over " + std::to_string(p.physicsCount()) + " drawn physics)"
+                                             : std::string());
     return gait;
 }
 

@@ -32,16 +32,27 @@ LocomotionProblem::LocomotionProblem(Organism organism, CpgKind kind, Evaluation
     }
 }
 
+void LocomotionProblem::spreadOver(const PhysicsRanges &ranges, std::uint64_t seed)
+{
+    m_ranges = ranges;
+    m_physics = ranges.draw(m_config, seed);
+}
+
 std::vector<double> LocomotionProblem::evaluateJobs(const std::vector<Eigen::VectorXd> &candidates,
                                                     const std::vector<FailureScenario> &scenarios,
                                                     const std::vector<std::size_t> &jobs, Evaluator &evaluator) const
 {
-    const std::size_t perCandidate = scenarios.size();
-    // One simulator per scenario, shared read-only by the jobs.
+    const std::size_t physics = physicsCount();
+    const std::size_t perCandidate = scenarios.size() * physics;
+    // One simulator per scenario and physics, shared read-only by the jobs.
     std::vector<Simulator> simulators;
     simulators.reserve(perCandidate);
-    for (const FailureScenario &s : scenarios)
-        simulators.emplace_back(m_organism, m_config, s);
+    for (const FailureScenario &s : scenarios) {
+        if (m_physics.empty())
+            simulators.emplace_back(m_organism, m_config, s);
+        for (const SimConfig &config : m_physics)
+            simulators.emplace_back(m_organism, config, s);
+    }
     std::vector<double> fitness(jobs.size());
     evaluator.run(jobs.size(), [&](std::size_t k) {
         const std::size_t c = jobs[k] / perCandidate, s = jobs[k] % perCandidate;
@@ -62,7 +73,8 @@ std::vector<std::vector<double>> LocomotionProblem::evaluateEach(const std::vect
                                                                  const std::vector<FailureScenario> &scenarios,
                                                                  Evaluator &evaluator) const
 {
-    const std::size_t perCandidate = scenarios.size();
+    const std::size_t physics = physicsCount();
+    const std::size_t perCandidate = scenarios.size() * physics;
     std::vector<double> flat;
     if (BatchSpreader *spreader = evaluator.spreader()) {
         flat = spreader->spread(*this, candidates, scenarios, evaluator);
@@ -72,9 +84,20 @@ std::vector<std::vector<double>> LocomotionProblem::evaluateEach(const std::vect
         flat = evaluateJobs(candidates, scenarios, all, evaluator);
     }
     std::vector<std::vector<double>> result(candidates.size());
-    for (std::size_t c = 0; c < candidates.size(); ++c)
-        result[c].assign(flat.begin() + static_cast<std::ptrdiff_t>(c * perCandidate),
-                         flat.begin() + static_cast<std::ptrdiff_t>((c + 1) * perCandidate));
+    if (!m_ranges) {
+        for (std::size_t c = 0; c < candidates.size(); ++c)
+            result[c].assign(flat.begin() + static_cast<std::ptrdiff_t>(c * perCandidate),
+                             flat.begin() + static_cast<std::ptrdiff_t>((c + 1) * perCandidate));
+        return result;
+    }
+    // Physics first: a scenario's fitness is its mean or worst over the
+    // drawn physics, and the failure aggregate then combines scenarios.
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+        for (std::size_t s = 0; s < scenarios.size(); ++s) {
+            const auto first = flat.begin() + static_cast<std::ptrdiff_t>(c * perCandidate + s * physics);
+            result[c].push_back(m_ranges->combine(std::vector<double>(first, first + static_cast<std::ptrdiff_t>(physics))));
+        }
+    }
     return result;
 }
 

@@ -17,6 +17,20 @@ RequestError problemAt(const char *key, const QString &message)
     return RequestError{key, message};
 }
 
+// An absent or null "sim_ranges" leaves `out` as it is.
+Result<void> rangesFrom(const QJsonValue &value, std::optional<PhysicsRanges> &out)
+{
+    if (value.isUndefined() || value.isNull())
+        return success();
+    if (!value.isObject())
+        return plainError("must be an object like {\"friction\": [0.5, 1.2], \"samples\": 4}");
+    auto ranges = PhysicsRanges::fromJson(value.toObject());
+    if (!ranges)
+        return ranges.error();
+    out = *ranges;
+    return success();
+}
+
 bool isWhole(double v, double lower, double upper)
 {
     return v >= lower && v <= upper && v == std::floor(v);
@@ -132,7 +146,10 @@ Result<LocomotionProblem, RequestError> OptimizationRequest::problem(const Organ
     if (mirrorSharing && !MirrorSharing::forOrganism(organism))
         return RequestError{"sharing", tr("robot \"%1\" has no modules that mirror each other across its long axis")
                                            .arg(qs(organism.name()))};
-    return LocomotionProblem(organism, kind, evaluationSettings(), sim, *t, mirrorSharing);
+    LocomotionProblem p(organism, kind, evaluationSettings(), sim, *t, mirrorSharing);
+    if (simRanges)
+        p.spreadOver(*simRanges, seed);
+    return p;
 }
 
 QString OptimizationRequest::shortName() const
@@ -173,6 +190,8 @@ QJsonObject OptimizationRequest::toJson() const
         o.insert(QStringLiteral("scenarios"), list);
         o.insert(QStringLiteral("scenario_source"), qs(scenarioSource));
     }
+    if (simRanges) // only then: a request without ranges writes what it always wrote
+        o.insert(QStringLiteral("sim_ranges"), simRanges->toJson());
     return o;
 }
 
@@ -297,6 +316,8 @@ Result<OptimizationRequest, RequestError> OptimizationRequest::fromJson(const QJ
         s.scenarios = std::move(list);
         s.scenarioSource = text("scenario_source", "studio");
     }
+    if (auto ranges = rangesFrom(o.value(QStringLiteral("sim_ranges")), s.simRanges); !ranges)
+        return bad("sim_ranges", qs(ranges.error().message));
     if (auto valid = s.validate(); !valid)
         return valid.error();
     return s;
@@ -360,6 +381,9 @@ Result<OptimizationRequest, RequestError> OptimizationRequest::fromCheckpoint(co
     } else {
         r.failures = failures.toStdString();
     }
+    r.simRanges.reset();
+    if (auto ranges = rangesFrom(problem.value(QStringLiteral("sim_ranges")), r.simRanges); !ranges)
+        return bad("sim_ranges", qs(ranges.error().message));
     if (auto valid = r.validate(); !valid)
         return valid.error();
     return r;

@@ -10,6 +10,7 @@
 #include "optim/requesterror.h"
 #include "result.h"
 #include "sim/failurescenario.h"
+#include "sim/physicsranges.h"
 #include "sim/simconfig.h"
 
 #include <QCoreApplication>
@@ -60,6 +61,9 @@ public:
     // the CLI's scenarios:FILE): when set, `failures` is ignored.
     std::optional<std::vector<FailureScenario>> scenarios;
     std::string scenarioSource = "studio";   // where `scenarios` came from, for results
+    // Train across physics (docs/physics-ranges.md): k physics drawn from
+    // these ranges around `sim` with `seed`, every candidate run under each.
+    std::optional<PhysicsRanges> simRanges;
 
     RunBudget budget() const;
     MethodOptions methodOptions() const;

@@ -68,21 +68,30 @@ OptimizationRun::OptimizationRun(LocomotionProblem problem, std::string method, 
 std::size_t OptimizationRun::simulationsPerCandidate() const
 {
     const FailureTraining &t = m_problem.training();
+    const std::size_t physics = m_problem.physicsCount();
     switch (t.mode) {
-    case FailureTraining::Mode::None: return 1;
-    case FailureTraining::Mode::Scenarios: return t.scenarios.size();
-    case FailureTraining::Mode::All: return m_combinations.size();
+    case FailureTraining::Mode::None: return physics;
+    case FailureTraining::Mode::Scenarios: return t.scenarios.size() * physics;
+    case FailureTraining::Mode::All: return m_combinations.size() * physics;
     case FailureTraining::Mode::Random:
-    case FailureTraining::Mode::Worst: return static_cast<std::size_t>(t.count);
+    case FailureTraining::Mode::Worst: return static_cast<std::size_t>(t.count) * physics;
     }
-    return 1;
+    return physics;
 }
 
 std::string OptimizationRun::settingsText() const
 {
     const FailureTraining &t = m_problem.training();
     return "method=" + m_method + " " + m_optimizer->settingsText() + " failures=" + t.toString()
-           + " aggregate=" + std::string(aggregateName(t.aggregate)) + " seed=" + std::to_string(m_seed);
+           + " aggregate=" + std::string(aggregateName(t.aggregate)) + rangesText() + " seed=" + std::to_string(m_seed);
+}
+
+std::string OptimizationRun::rangesText() const
+{
+    const auto &ranges = m_problem.ranges();
+    if (!ranges)
+        return {};
+    return " sim_ranges=" + std::to_string(ranges->samples) + ":" + std::string(rangesAggregateName(ranges->aggregate));
 }
 
 std::vector<FailureScenario> OptimizationRun::scenariosForThisIteration()
@@ -118,7 +127,7 @@ void OptimizationRun::rerankWorstScenarios(Evaluator &evaluator)
     const FailureTraining &t = m_problem.training();
     const Eigen::VectorXd best = m_optimizer->stats().best;
     const std::vector<double> each = m_problem.evaluateEach({best}, m_combinations, evaluator).front();
-    m_trueEvaluations += static_cast<long long>(m_combinations.size());
+    m_trueEvaluations += static_cast<long long>(m_combinations.size() * m_problem.physicsCount());
     std::vector<int> order(m_combinations.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
@@ -135,7 +144,7 @@ ProgressRecord OptimizationRun::step(Evaluator &evaluator)
     const std::vector<FailureScenario> scenarios = scenariosForThisIteration();
     const std::vector<Eigen::VectorXd> candidates = m_optimizer->ask();
     const std::vector<double> fitness = m_problem.evaluate(candidates, scenarios, evaluator);
-    m_trueEvaluations += static_cast<long long>(candidates.size() * scenarios.size());
+    m_trueEvaluations += static_cast<long long>(candidates.size() * scenarios.size() * m_problem.physicsCount());
     m_optimizer->tell(fitness);
 
     const FailureTraining &t = m_problem.training();
@@ -197,6 +206,8 @@ QJsonObject OptimizationRun::problemIdentity(const LocomotionProblem &p)
     };
     if (t.mode == FailureTraining::Mode::Scenarios)
         identity.insert(QStringLiteral("scenarios"), scenarioList(t.scenarios));
+    if (p.ranges()) // only then: a run without ranges keeps the identity it always had
+        identity.insert(QStringLiteral("sim_ranges"), p.ranges()->toJson());
     return identity;
 }
 

@@ -58,7 +58,8 @@ public:
     const std::vector<ProgressRecord> &history() const { return m_history; }
     std::string settingsText() const;  // method, optimizer and training settings, for results
     // Simulations (true evaluations) one candidate costs in an iteration:
-    // the number of failure scenarios it is scored under.
+    // the number of failure scenarios it is scored under, times the drawn
+    // physics when it trains across ranges.
     std::size_t simulationsPerCandidate() const;
 
     // The whole state, including the problem's identity.
@@ -73,6 +74,7 @@ public:
 
 private:
     std::vector<FailureScenario> scenariosForThisIteration();
+    std::string rangesText() const; // " sim_ranges=K:AGGREGATE", or nothing without ranges
     void rerankWorstScenarios(Evaluator &evaluator);
 
     LocomotionProblem m_problem;

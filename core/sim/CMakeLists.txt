@@ -7,6 +7,7 @@ target_sources(loco_core PRIVATE
   steprandom.h steprandom.cpp
   plausibilityguard.h plausibilityguard.cpp
   failurescenario.h failurescenario.cpp
+  physicsranges.h physicsranges.cpp
   trajectory.h trajectory.cpp
   spectrum.h spectrum.cpp
   motorcommand.h motorcommand.cpp

@@ -255,6 +255,12 @@ Result<void> OptimizationRun::restore(const QJsonObject &c)
                               + ", this run's is "
                               + QJsonDocument(QJsonObject{{it.key(), it.value()}}).toJson(QJsonDocument::Compact).toStdString());
     }
+    // A key only the checkpoint has (its sim_ranges, say) is another problem too.
+    for (auto it = theirs.begin(); it != theirs.end(); ++it) {
+        if (!identity.contains(it.key()))
+            return plainError("the checkpoint is for another problem: it has " + it.key().toStdString()
+                              + ", this run has none");
+    }
     if (c.value(QStringLiteral("method")).toString().toStdString() != m_method
         || c.value(QStringLiteral("seed")).toString() != QString::number(m_seed))
         return plainError("the checkpoint was made by method " + c.value(QStringLiteral("method")).toString().toStdString()

@@ -69,6 +69,32 @@ TEST(Mpi, OneOptimizationSpreadsItsBatchesOverRanks)
     EXPECT_EQ(a.value(QStringLiteral("true_evaluations")), b.value(QStringLiteral("true_evaluations")));
 }
 
+// Training across physics ranges: a batch's jobs are candidate × scenario ×
+// drawn physics, and every rank draws the same physics from the run's seed.
+TEST(Mpi, AnOptimizationAcrossPhysicsRangesSpreadsToTheSameResult)
+{
+    QTemporaryDir dir;
+    const QString ranges = writeFile(dir.filePath(QStringLiteral("ranges.json")),
+                                     QByteArray(R"({"friction": [0.5, 1.2], "gain": [3, 6], "samples": 3})"));
+    const QStringList optimize{QStringLiteral("optimize"), kSourceDir + QStringLiteral("/robots/snake3.grid"),
+                               QStringLiteral("--method"), QStringLiteral("pso"), QStringLiteral("--seconds"),
+                               QStringLiteral("2"), QStringLiteral("--threads"), QStringLiteral("1"),
+                               QStringLiteral("--failures"), QStringLiteral("random:1:2"), QStringLiteral("--iterations"),
+                               QStringLiteral("3"), QStringLiteral("--physics-ranges"), ranges, QStringLiteral("--json")};
+    const Result single = loco(optimize);
+    ASSERT_EQ(single.exitCode, 0) << single.err.toStdString();
+    const Result spread = runProgram(QStringLiteral(LOCO_MPIEXEC), mpirun(3) + optimize);
+    ASSERT_EQ(spread.exitCode, 0) << spread.err.toStdString() << spread.out.toStdString();
+    EXPECT_TRUE(spread.err.contains(QStringLiteral("spreading every batch over 3 MPI ranks"))) << spread.err.toStdString();
+    const QJsonObject a = QJsonDocument::fromJson(single.out.toUtf8()).object();
+    const QJsonObject b = QJsonDocument::fromJson(spread.out.toUtf8()).object();
+    ASSERT_FALSE(a.isEmpty());
+    EXPECT_EQ(a.value(QStringLiteral("best_parameters")), b.value(QStringLiteral("best_parameters")));
+    EXPECT_EQ(a.value(QStringLiteral("best_fitness")), b.value(QStringLiteral("best_fitness")));
+    EXPECT_EQ(a.value(QStringLiteral("true_evaluations")).toDouble(), 3 * 20 * 2 * 3);
+    EXPECT_EQ(a.value(QStringLiteral("true_evaluations")), b.value(QStringLiteral("true_evaluations")));
+}
+
 // Every rank must read the same robot: a worker that cannot is a clear error
 // on rank 0, not a hang.
 TEST(Mpi, OptimizationRefusesRanksThatReadDifferentRobots)

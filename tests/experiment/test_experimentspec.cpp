@@ -3,6 +3,7 @@
 #include "../support/resultsupport.h"
 #include "experiment/experimentspec.h"
 #include "experiment/plannedrun.h"
+#include "experiment/runexecution.h"
 #include "experiment/study.h"
 
 #include <QDir>
@@ -164,6 +165,26 @@ TEST(Spec, SimChoosesTheSolver)
     const Error bad = specError(minimal(R"(, "sim": {"solver": "fast"})"));
     EXPECT_NE(bad.message.find("sim.solver must be \"step\" or \"quickstep\""), std::string::npos) << bad.message;
     EXPECT_EQ(bad.line, 2);
+}
+
+// "sim_ranges": every run of the study trains across the same ranges, each
+// drawing its physics from its own seed; a bad entry is located at the key.
+TEST(Spec, SimRangesReachEveryRun)
+{
+    const std::string text = minimal(R"(, "sim_ranges": {"friction": [0.5, 1.2], "samples": 2, "aggregate": "worst"})");
+    const auto study = Study::fromBytes(QByteArray::fromStdString(text), "t.json", kSourceDir);
+    ASSERT_TRUE(study) << testsupport::whyNot(study);
+    ASSERT_FALSE(study->runs().empty());
+    const OptimizationRequest r = runRequest(*study, study->runs().front());
+    ASSERT_TRUE(r.simRanges);
+    EXPECT_EQ(r.simRanges->samples, 2);
+    EXPECT_EQ(r.simRanges->aggregate, PhysicsRanges::Aggregate::Worst);
+    EXPECT_TRUE(r.toJson().contains(QStringLiteral("sim_ranges")));
+
+    const Error bad = specError(minimal(R"(,
+ "sim_ranges": {"friction": [1.2, 0.5]})"));
+    EXPECT_NE(bad.message.find("sim_ranges: friction: [1.2, 0.5] is reversed"), std::string::npos) << bad.message;
+    EXPECT_EQ(bad.line, 3);
 }
 
 // A run no optimizer could start is refused when the study loads, naming the

@@ -2751,6 +2751,83 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Exact is the default. QuickStep runs robots with many ground contacts 2-5 times faster, but its gaits move differently and may not walk on the exact solver</source>
         <translation>Výchozí je přesný řešič. QuickStep simuluje roboty s mnoha body dotyku se zemí 2–5krát rychleji, jeho chůze se ale pohybují jinak a s přesným řešičem nemusí chodit</translation>
     </message>
+    <message>
+        <source>Ph&amp;ysics ranges:</source>
+        <translation>Rozsahy f&amp;yziky:</translation>
+    </message>
+</context>
+<context>
+    <name>loco::PhysicsRangesRow</name>
+    <message>
+        <source>Load Physics Ranges</source>
+        <translation>Načíst rozsahy fyziky</translation>
+    </message>
+    <message>
+        <source>Physics ranges (*.json);;All files (*)</source>
+        <translation>Rozsahy fyziky (*.json);;Všechny soubory (*)</translation>
+    </message>
+    <message>
+        <source>Physics Ranges</source>
+        <translation>Rozsahy fyziky</translation>
+    </message>
+    <message>
+        <source>The ranges file cannot be used:
+%1</source>
+        <translation>Soubor rozsahů nelze použít:
+%1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Every candidate runs under %n physics drawn from these ranges around the values above; its fitness is their mean or worst:
+%1</source>
+        <translation>
+            <numerusform>Každý kandidát běží pod %n fyzikou vylosovanou z těchto rozsahů kolem hodnot výše; jeho fitness je jejich průměr, nebo nejhorší:
+%1</numerusform>
+            <numerusform>Každý kandidát běží pod %n fyzikami vylosovanými z těchto rozsahů kolem hodnot výše; jeho fitness je jejich průměr, nebo nejhorší:
+%1</numerusform>
+            <numerusform>Každý kandidát běží pod %n fyzikami vylosovanými z těchto rozsahů kolem hodnot výše; jeho fitness je jejich průměr, nebo nejhorší:
+%1</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>žádné</translation>
+    </message>
+    <message>
+        <source>Every candidate runs under the physics above alone</source>
+        <translation>Každý kandidát běží jen s fyzikou nastavenou výše</translation>
+    </message>
+    <message>
+        <source>Ranges…</source>
+        <translation>Rozsahy…</translation>
+    </message>
+    <message>
+        <source>Train across physics ranges: a robot that differs from the simulator</source>
+        <translation>Trénovat napříč rozsahy fyziky: robot, který se liší od simulátoru</translation>
+    </message>
+    <message>
+        <source>&amp;Load Ranges File…</source>
+        <translation>&amp;Načíst soubor rozsahů…</translation>
+    </message>
+    <message>
+        <source>&amp;Clear Ranges</source>
+        <translation>&amp;Zrušit rozsahy</translation>
+    </message>
+    <message>
+        <source>Physics drawn per run from the ranges (k)</source>
+        <translation>Počet fyzik vylosovaných z rozsahů pro jeden běh (k)</translation>
+    </message>
+    <message>
+        <source>mean</source>
+        <translation>průměr</translation>
+    </message>
+    <message>
+        <source>worst</source>
+        <translation>nejhorší</translation>
+    </message>
+    <message>
+        <source>A candidate&apos;s fitness over the drawn physics: their mean or the worst</source>
+        <translation>Fitness kandidáta přes vylosované fyziky: jejich průměr, nebo nejhorší</translation>
+    </message>
 </context>
 <context>
     <name>loco::PlaybackBar</name>

@@ -184,4 +184,17 @@
         </translation>
     </message>
 </context>
+<context>
+    <name>loco::PhysicsRangesRow</name>
+    <message numerus="yes">
+        <source>Every candidate runs under %n physics drawn from these ranges around the values above; its fitness is their mean or worst:
+%1</source>
+        <translation>
+            <numerusform>Every candidate runs under %n physics drawn from these ranges around the values above; its fitness is their mean or worst:
+%1</numerusform>
+            <numerusform>Every candidate runs under %n physics drawn from these ranges around the values above; its fitness is their mean or worst:
+%1</numerusform>
+        </translation>
+    </message>
+</context>
 </TS>

@@ -3,6 +3,7 @@
 // open project.
 #include "document/projectfile.h"
 #include "document/setrobotresultcommand.h"
+#include "document/setsettingscommand.h"
 #include "document/studiodocument.h"
 
 #include "cpg/travellingwave.h"
@@ -220,6 +221,48 @@ private Q_SLOTS:
         QVERIFY(!ProjectFile::save(doc, path));
         doc.undoStack()->setClean();
         QVERIFY(doc.undoStack()->isClean());
+    }
+
+    // Training across physics ranges is document state: setting it is one
+    // undo step, it is saved in the project and restored, and a project
+    // whose ranges are broken is refused without touching the open one.
+    void physicsRangesAreAnUndoStepAndSaved()
+    {
+        StudioDocument doc;
+        fill(doc);
+        doc.undoStack()->setClean();
+        auto ranges = PhysicsRanges::parse(R"({"friction": [0.5, 1.2], "gain": [3, 6], "samples": 4})", "r.json");
+        QVERIFY(ranges);
+        OptimizerSettings next = doc.settings();
+        next.request.simRanges = *ranges;
+        doc.undoStack()->push(new SetSettingsCommand(&doc, next, QStringLiteral("sim_ranges"),
+                                                     [] { return QStringLiteral("ranges"); }));
+        QVERIFY(!doc.undoStack()->isClean());
+        QVERIFY(doc.settings().request.simRanges == *ranges);
+        doc.undoStack()->undo();
+        QVERIFY(!doc.settings().request.simRanges);
+        QVERIFY(doc.undoStack()->isClean());
+        doc.undoStack()->redo();
+        QCOMPARE(doc.settings().request.simRanges->samples, 4);
+
+        const QString path = m_dir.filePath(QStringLiteral("ranges.locoproj"));
+        QVERIFY(!ProjectFile::save(doc, path));
+        StudioDocument back;
+        const auto error = ProjectFile::load(path, back);
+        QVERIFY2(!error, error ? error->toString().c_str() : "");
+        QVERIFY(back.settings().request.simRanges == *ranges);
+        QVERIFY(back.settings() == doc.settings());
+        QCOMPARE(ProjectFile::toJson(back), ProjectFile::toJson(doc));
+
+        QJsonObject root = QJsonDocument::fromJson(ProjectFile::toJson(doc)).object();
+        QJsonObject settings = root.value(QStringLiteral("optimizer_settings")).toObject();
+        settings.insert(QStringLiteral("sim_ranges"), QJsonObject{{QStringLiteral("friction"), QJsonArray{0.5, 20}}});
+        root.insert(QStringLiteral("optimizer_settings"), settings);
+        const QByteArray before = ProjectFile::toJson(back);
+        const auto refused = ProjectFile::fromJson(QJsonDocument(root).toJson(), QStringLiteral("bad.locoproj"), back);
+        QVERIFY(refused);
+        QVERIFY2(refused->message.find("sim_ranges") != std::string::npos, refused->toString().c_str());
+        QCOMPARE(ProjectFile::toJson(back), before);
     }
 
 private:

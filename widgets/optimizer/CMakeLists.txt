@@ -11,6 +11,7 @@ target_sources(loco_widgets PRIVATE
   historyfile.h historyfile.cpp
   optimizationform.h optimizationform.cpp
   physicsform.h physicsform.cpp
+  physicsrangesrow.h physicsrangesrow.cpp
   methodform.h methodform.cpp
   repeatseries.h repeatseries.cpp
   settingfieldname.h settingfieldname.cpp

@@ -396,6 +396,7 @@ OptimizationRequest OptimizationForm::settings() const
     s.structuredStarts = s.method == "cmaes" && m_starts->currentData().toString() == QLatin1String("structured");
     s.mirrorSharing = s.kind == CpgKind::Sine && m_mirror->isChecked();
     s.sim = m_physics->config();
+    s.simRanges = m_physics->ranges();
     s.weights = m_physics->weights();
     s.coefficients = m_methodForm->coefficients();
     s.vmax = m_methodForm->vmax();
@@ -451,6 +452,7 @@ void OptimizationForm::setSettings(const OptimizationRequest &s)
     m_scenarios = s.scenarios;
     m_scenarioSource = s.scenarioSource;
     m_physics->setValues(s.sim, s.weights);
+    m_physics->setRanges(s.simRanges);
     m_methodForm->setValues(s.coefficients, s.vmax);
     m_mirror->setChecked(s.mirrorSharing);
     // A non-CMA-ES request says nothing about starts: keep the form's choice.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "physicsform.h"
 
+#include "physicsrangesrow.h"
+
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QEvent>
@@ -42,6 +44,11 @@ PhysicsForm::PhysicsForm(QWidget *parent) : QGroupBox(parent)
     m_solverLabel->setBuddy(m_solver);
     form->addRow(m_solverLabel, m_solver);
     connect(m_solver, &QComboBox::currentIndexChanged, this, [this] { notify(QStringLiteral("sim.solver")); });
+    m_rangesLabel = new QLabel(this);
+    m_ranges = new PhysicsRangesRow(this);
+    m_rangesLabel->setBuddy(m_ranges);
+    form->addRow(m_rangesLabel, m_ranges);
+    connect(m_ranges, &PhysicsRangesRow::changed, this, &PhysicsForm::notify);
     for (auto [spin, label, name, key] : {std::tuple{&m_weightA, &m_weightALabel, "weightASpin", "weights.a"},
                                           std::tuple{&m_weightB, &m_weightBLabel, "weightBSpin", "weights.b"}}) {
         *label = new QLabel(this);
@@ -92,6 +99,16 @@ SimConfig PhysicsForm::config() const
     return c;
 }
 
+std::optional<PhysicsRanges> PhysicsForm::ranges() const
+{
+    return m_ranges->ranges();
+}
+
+void PhysicsForm::setRanges(const std::optional<PhysicsRanges> &ranges)
+{
+    m_ranges->setRanges(ranges);
+}
+
 FitnessWeights PhysicsForm::weights() const
 {
     return {m_weightA->value(), m_weightB->value()};
@@ -130,6 +147,7 @@ void PhysicsForm::retranslate()
     m_solver->setItemText(1, tr("Fast, approximate (QuickStep)"));
     m_solver->setToolTip(tr("Exact is the default. QuickStep runs robots with many ground contacts 2-5 times "
                             "faster, but its gaits move differently and may not walk on the exact solver"));
+    m_rangesLabel->setText(tr("Ph&ysics ranges:"));
     m_weightALabel->setText(tr("Distance weight &a:"));
     m_weightA->setToolTip(tr("Eq. 4.1: a rewards each module length moved (thesis: 1)"));
     m_weightBLabel->setText(tr("Heading weight &b:"));

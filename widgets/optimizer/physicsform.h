@@ -2,6 +2,7 @@
 #pragma once
 
 #include "fitness/task.h"
+#include "sim/physicsranges.h"
 #include "sim/simconfig.h"
 
 #include <QGroupBox>
@@ -13,9 +14,12 @@ class QLabel;
 
 namespace loco {
 
+class PhysicsRangesRow;
+
 // The physics and fitness weights an optimization runs with, as a group of
 // the Optimizer dock: friction, motor torque limit and gain, the time step,
-// the solver (exact, or the opt-in fast QuickStep) and Eq. 4.1's a and b.
+// the solver (exact, or the opt-in fast QuickStep), the ranges to train
+// across (PhysicsRangesRow) and Eq. 4.1's a and b.
 // The other SimConfig values pass through unchanged.
 class PhysicsForm final : public QGroupBox
 {
@@ -28,6 +32,9 @@ public:
     SimConfig config() const;
     FitnessWeights weights() const;
     void setValues(const SimConfig &config, const FitnessWeights &weights);
+    std::optional<PhysicsRanges> ranges() const;
+    void setRanges(const std::optional<PhysicsRanges> &ranges); // does not emit changed()
+    PhysicsRangesRow *rangesRow() const { return m_ranges; }
 
 Q_SIGNALS:
     // The user changed a value (not emitted by setValues); `field` is its
@@ -45,8 +52,9 @@ private:
 
     SimConfig m_config; // the values this form does not show
     QLabel *m_frictionLabel = nullptr, *m_torqueLabel = nullptr, *m_gainLabel = nullptr, *m_dtLabel = nullptr,
-           *m_solverLabel = nullptr, *m_weightALabel = nullptr, *m_weightBLabel = nullptr;
+           *m_solverLabel = nullptr, *m_rangesLabel = nullptr, *m_weightALabel = nullptr, *m_weightBLabel = nullptr;
     QComboBox *m_solver = nullptr;
+    PhysicsRangesRow *m_ranges = nullptr;
     QDoubleSpinBox *m_friction = nullptr, *m_torque = nullptr, *m_gain = nullptr, *m_dt = nullptr,
                    *m_weightA = nullptr, *m_weightB = nullptr;
     bool m_updating = false;

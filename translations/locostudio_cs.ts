@@ -1178,6 +1178,14 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>How far the real robot went with the gait, as recorded in the Hardware dock after a run.</source>
         <translation>Jak daleko skutečný robot s chůzí došel, jak to bylo po běhu zapsáno v panelu Hardware.</translation>
     </message>
+    <message numerus="yes">
+        <source>Over the %n physics drawn from the ranges: mean Δx %1 m, worst %2 m (fitness mean %3, worst %4).</source>
+        <translation>
+            <numerusform>Pod %n fyzikou vylosovanou z rozsahů: průměrné Δx %1 m, nejhorší %2 m (fitness průměr %3, nejhorší %4).</numerusform>
+            <numerusform>Pod %n fyzikami vylosovanými z rozsahů: průměrné Δx %1 m, nejhorší %2 m (fitness průměr %3, nejhorší %4).</numerusform>
+            <numerusform>Pod %n fyzikami vylosovanými z rozsahů: průměrné Δx %1 m, nejhorší %2 m (fitness průměr %3, nejhorší %4).</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>loco::HardwarePanel</name>

@@ -95,6 +95,13 @@
             <numerusform>Recorded fitness: %1, the %2 over its %n training scenarios.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Over the %n physics drawn from the ranges: mean Δx %1 m, worst %2 m (fitness mean %3, worst %4).</source>
+        <translation>
+            <numerusform>Over the %n physics drawn from the ranges: mean Δx %1 m, worst %2 m (fitness mean %3, worst %4).</numerusform>
+            <numerusform>Over the %n physics drawn from the ranges: mean Δx %1 m, worst %2 m (fitness mean %3, worst %4).</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>loco::HardwarePanel</name>

@@ -14,6 +14,7 @@
 #include "sim/physicsranges.h"
 
 #include <QJsonArray>
+#include <QFile>
 #include <QJsonDocument>
 
 #include <gtest/gtest.h>
@@ -307,4 +308,30 @@ TEST(PhysicsRanges, RequestGaitAndCheckpointCarryTheRanges)
     auto plainProblem = quickRequest(std::nullopt).problem(robot("snake3"));
     OptimizationRun plainRun(*plainProblem, "pso", asked.seed);
     EXPECT_FALSE(plainRun.restore(run.checkpoint())); // another problem: it trained across physics
+}
+
+// The schema in docs/ lists exactly the keys a ranges file has, each
+// field's interval bounded by the field's range.
+TEST(PhysicsRanges, TheSchemaListsEveryKeyAndRange)
+{
+    QFile file(QStringLiteral(LOCO_SOURCE_DIR "/docs/physics-ranges.schema.json"));
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QJsonObject properties =
+        QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("properties")).toObject();
+    QStringList expected{QStringLiteral("$schema"), QStringLiteral("description"), QStringLiteral("samples"),
+                         QStringLiteral("distribution"), QStringLiteral("aggregate")};
+    for (const SimConfigField &f : simConfigFields()) {
+        expected.append(QLatin1String(f.name));
+        const QJsonObject item = properties.value(QLatin1String(f.name)).toObject().value(QStringLiteral("items")).toObject();
+        EXPECT_EQ(item.value(QStringLiteral("maximum")).toDouble(), f.upper) << f.name;
+        EXPECT_EQ(item.value(f.lowerOpen ? QStringLiteral("exclusiveMinimum") : QStringLiteral("minimum")).toDouble(), f.lower)
+            << f.name;
+        EXPECT_EQ(item.value(QStringLiteral("type")).toString(),
+                  f.intMember ? QStringLiteral("integer") : QStringLiteral("number"))
+            << f.name;
+    }
+    QStringList listed = properties.keys();
+    listed.sort();
+    expected.sort();
+    EXPECT_EQ(listed, expected);
 }

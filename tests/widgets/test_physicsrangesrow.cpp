@@ -2,9 +2,17 @@
 // The Physics group's "Ranges…" row bound to a document: loading a ranges
 // file, changing k and the aggregate are undo steps of the document's
 // settings, a bad file changes nothing, and a saved project brings the
-// ranges back into the form.
+// ranges back into the form. With ranges set, the Gaits table's Δx tooltip
+// gives each gait's mean and worst Δx over the physics they draw.
 #include "document/projectfile.h"
+#include "document/setsettingscommand.h"
 #include "document/studiodocument.h"
+#include "cpg/travellingwave.h"
+#include "gaits/gaitmeasurer.h"
+#include "gaits/gaittable.h"
+#include "gaits/gaittablemodel.h"
+#include "optim/evaluator.h"
+#include "optim/rangespread.h"
 #include "optimizer/optimizationform.h"
 #include "optimizer/physicsrangesrow.h"
 #include "optimizer/settingsbinding.h"
@@ -13,6 +21,7 @@
 #include <QComboBox>
 #include <QFile>
 #include <QLabel>
+#include <QSignalSpy>
 #include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
@@ -104,6 +113,57 @@ private Q_SLOTS:
         QVERIFY(!doc.settings().request.simRanges);
         doc.undoStack()->undo();
         QVERIFY(doc.settings().request.simRanges);
+    }
+
+    void theGaitTableShowsEachGaitsSpread()
+    {
+        const Organism snake3 = loadGridFile(LOCO_SOURCE_DIR "/robots/snake3.grid").organism;
+        StudioDocument doc;
+        doc.setOrganism(snake3);
+        Gait gait = gaitFor(snake3, CpgKind::Sine, travellingWave(3, -2, 0.5, 0.15));
+        gait.duration = 2.0;
+        doc.addGait({QStringLiteral("wave"), gait});
+        GaitTable table(&doc);
+        {
+            QSignalSpy idle(table.measurer(), &GaitMeasurer::idle);
+            QVERIFY(idle.wait(60000));
+        }
+        const GaitTableModel *model = table.gaitModel();
+        const int row = model->rowOfGait(0);
+        const auto tip = [&] { return model->data(model->index(row, GaitTableModel::DxColumn), Qt::ToolTipRole).toString(); };
+        QVERIFY(!tip().contains(QStringLiteral("physics drawn")));
+
+        OptimizerSettings next = doc.settings();
+        next.request.simRanges = *PhysicsRanges::parse(R"({"friction": [0.5, 1.2], "samples": 3})", "r.json");
+        doc.undoStack()->push(new SetSettingsCommand(&doc, next, QStringLiteral("sim_ranges"), [] { return QString(); }));
+        {
+            QSignalSpy idle(table.measurer(), &GaitMeasurer::idle);
+            QVERIFY(idle.wait(60000));
+        }
+        // The same numbers as core's spread over the same three physics.
+        Evaluator evaluator(1);
+        const RangeSpread expected = measureRangeSpread(snake3, gait.kind, gait.parameters,
+                                                        {gait.task, gait.weights, gait.duration},
+                                                        next.request.simRanges->draw(gait.config, next.request.seed),
+                                                        FailureScenario(), evaluator);
+        const QString text = tip();
+        QVERIFY2(text.contains(QStringLiteral("Over the 3 physics drawn from the ranges")), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("mean Δx %1 m").arg(expected.meanDx, 0, 'f', 3)), qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("worst %1 m").arg(expected.worstDx, 0, 'f', 3)), qPrintable(text));
+        QVERIFY(expected.worstDx < expected.meanDx);
+
+        // Another seed draws other physics: the old spread is not shown as theirs.
+        next.request.seed = 2;
+        doc.undoStack()->push(new SetSettingsCommand(&doc, next, QStringLiteral("seed"), [] { return QString(); }));
+        QVERIFY(!tip().contains(QStringLiteral("physics drawn")));
+        {
+            QSignalSpy idle(table.measurer(), &GaitMeasurer::idle);
+            QVERIFY(idle.wait(60000));
+        }
+        QVERIFY(tip().contains(QStringLiteral("Over the 3 physics drawn")));
+        doc.undoStack()->undo();
+        doc.undoStack()->undo(); // no ranges: no spread
+        QVERIFY(!tip().contains(QStringLiteral("physics drawn")));
     }
 
 private:

@@ -42,6 +42,18 @@ struct ScenarioFitness
     bool operator==(const ScenarioFitness &) const = default;
 };
 
+// The gait under the k physics the Optimizer dock's ranges draw (with the
+// request's seed, around the gait's own physics), over its own duration:
+// how far it goes on a robot that differs (docs/physics-ranges.md). Worst
+// is along the gait's task direction, as `loco simulate --physics-ranges`.
+struct RangeSpreadResult
+{
+    std::vector<SimConfig> physics; // what it was measured under
+    double meanDx = 0, worstDx = 0; // m
+    double meanFitness = 0, worstFitness = 0;
+    bool operator==(const RangeSpreadResult &) const = default;
+};
+
 // What a real robot did with the gait, as the user measured it after a run
 // (the robot reports its hinges, not where it went).
 struct RobotResult
@@ -61,8 +73,10 @@ struct GaitResults
     std::optional<HealthyRun> healthy;
     std::optional<ScenarioFitness> scenarios;
     std::optional<RobotResult> robot;
+    // Not saved in projects: measured again for the ranges of the moment.
+    std::optional<RangeSpreadResult> spread;
 
-    bool isEmpty() const { return !healthy && !scenarios && !robot; }
+    bool isEmpty() const { return !healthy && !scenarios && !robot && !spread; }
     bool operator==(const GaitResults &) const = default;
 };
 

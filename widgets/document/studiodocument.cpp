@@ -281,6 +281,12 @@ void StudioDocument::setScenarioFitness(const QByteArray &key, const ScenarioFit
     Q_EMIT resultsChanged(key);
 }
 
+void StudioDocument::setRangeSpread(const QByteArray &key, const RangeSpreadResult &spread)
+{
+    simulatedResults(key).spread = spread;
+    Q_EMIT resultsChanged(key);
+}
+
 void StudioDocument::setRobotResult(const QByteArray &key, const std::optional<RobotResult> &result)
 {
     auto it = m_results.find(key);

@@ -154,6 +154,7 @@ public:
     // build's resultsTool().
     void setHealthyRun(const QByteArray &key, const HealthyRun &run);
     void setScenarioFitness(const QByteArray &key, const ScenarioFitness &fitness);
+    void setRangeSpread(const QByteArray &key, const RangeSpreadResult &spread);
     // The robot's measured result (for SetRobotResultCommand); nullopt clears it.
     void setRobotResult(const QByteArray &key, const std::optional<RobotResult> &result);
 

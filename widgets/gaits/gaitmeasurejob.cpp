@@ -4,6 +4,7 @@
 #include "fitness/evaluation.h"
 #include "optim/evaluator.h"
 #include "optim/failurematrix.h"
+#include "optim/rangespread.h"
 #include "sim/simulator.h"
 
 #include <QMetaObject>
@@ -81,6 +82,15 @@ bool GaitMeasureJob::measureAll(const Post &post)
                 post([this, key = task.key, scenarios = task.scenarios, values = std::move(*fitness)] {
                     Q_EMIT scenariosMeasured(key, scenarios, values);
                 });
+            }
+            if (!task.physics.empty()) {
+                if (m_worker.cancelRequested())
+                    return false;
+                const RangeSpread s = measureRangeSpread(m_organism, task.gait.kind, task.gait.parameters,
+                                                         {task.gait.task, task.gait.weights, task.gait.duration},
+                                                         task.physics, FailureScenario(), evaluator);
+                const RangeSpreadResult spread{task.physics, s.meanDx, s.worstDx, s.meanFitness, s.worstFitness};
+                post([this, key = task.key, spread] { Q_EMIT spreadMeasured(key, spread); });
             }
         } catch (const std::exception &e) {
             post([this, key = task.key, message = QString::fromLocal8Bit(e.what())] { Q_EMIT failed(key, message); });

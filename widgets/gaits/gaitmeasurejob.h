@@ -15,7 +15,8 @@ namespace loco {
 
 // Simulates gaits for the gait table in a background thread the job owns:
 // each on the healthy robot (core's evaluate(): Δx, heading, fitness) and,
-// when asked, under its scenarios (fitnessUnderFailures), both over the
+// when asked, under its scenarios (fitnessUnderFailures) and over a set of
+// physics (measureRangeSpread), all over the
 // gait's own duration with its own task, weights and physics. Reports each
 // gait as soon as it is done, so a stop loses at most the gait in hand.
 // Cancellable; the destructor cancels and joins. Signals arrive on the
@@ -32,6 +33,7 @@ public:
         Gait gait;                               // fits the job's organism
         bool healthy = true;                     // measure the healthy run
         std::vector<FailureScenario> scenarios;  // and these; none: skip
+        std::vector<SimConfig> physics;          // and the spread over these; none: skip
     };
 
     GaitMeasureJob(Organism organism, std::vector<Task> tasks, int threads = 0, QObject *parent = nullptr);
@@ -47,6 +49,7 @@ Q_SIGNALS:
     void healthyMeasured(const QByteArray &key, const loco::HealthyRun &run);
     void scenariosMeasured(const QByteArray &key, const std::vector<loco::FailureScenario> &scenarios,
                            const std::vector<double> &fitness);
+    void spreadMeasured(const QByteArray &key, const loco::RangeSpreadResult &spread);
     void failed(const QByteArray &key, const QString &message); // that gait; the others go on
     void finished();  // every task done
     void cancelled();

@@ -55,6 +55,7 @@ void GaitMeasurer::startNeeded()
     if (isBusy())
         return; // jobEnded() looks again
     const std::optional<Organism> &organism = m_document->organism();
+    const OptimizationRequest &request = m_document->settings().request;
     std::vector<GaitMeasureJob::Task> tasks;
     std::set<QByteArray> seen;
     auto consider = [&](const Gait &gait) {
@@ -65,14 +66,21 @@ void GaitMeasurer::startNeeded()
             return;
         const GaitResults *known = m_document->results(key);
         const bool current = known && known->tool == resultsTool();
-        GaitMeasureJob::Task task{key, gait, !(current && known->healthy), {}};
+        GaitMeasureJob::Task task{key, gait, !(current && known->healthy), {}, {}};
         // A trained gait is judged on what it was trained for; the failure
         // map's scenarios give way to them.
         if (gait.training
             && !(current && known->scenarios && known->scenarios->source == ScenarioFitness::Source::Training
                  && known->scenarios->scenarios == gait.training->scenarios))
             task.scenarios = gait.training->scenarios;
-        if (task.healthy || !task.scenarios.empty())
+        // With ranges set, each gait's spread over the physics the next run
+        // would draw (its seed), around the gait's own physics.
+        if (request.simRanges) {
+            std::vector<SimConfig> physics = request.simRanges->draw(gait.config, request.seed);
+            if (!(current && known->spread && known->spread->physics == physics))
+                task.physics = std::move(physics);
+        }
+        if (task.healthy || !task.scenarios.empty() || !task.physics.empty())
             tasks.push_back(std::move(task));
     };
     if (const auto wave = m_document->builtInWave())
@@ -86,7 +94,7 @@ void GaitMeasurer::startNeeded()
 
     m_pending.clear();
     for (const GaitMeasureJob::Task &task : tasks)
-        m_pending[task.key] = (task.healthy ? 1 : 0) + (task.scenarios.empty() ? 0 : 1);
+        m_pending[task.key] = (task.healthy ? 1 : 0) + (task.scenarios.empty() ? 0 : 1) + (task.physics.empty() ? 0 : 1);
     m_job = std::make_unique<GaitMeasureJob>(*organism, std::move(tasks), m_threads);
     auto reported = [this](const QByteArray &key) {
         const auto it = m_pending.find(key);
@@ -103,6 +111,11 @@ void GaitMeasurer::startNeeded()
                              const std::vector<double> &fitness) {
                 reported(key);
                 m_document->setScenarioFitness(key, {ScenarioFitness::Source::Training, scenarios, fitness});
+            });
+    connect(m_job.get(), &GaitMeasureJob::spreadMeasured, this,
+            [this, reported](const QByteArray &key, const RangeSpreadResult &spread) {
+                reported(key);
+                m_document->setRangeSpread(key, spread);
             });
     connect(m_job.get(), &GaitMeasureJob::failed, this, [this](const QByteArray &key, const QString &message) {
         m_pending.erase(key);

@@ -238,6 +238,24 @@ QVariant GaitTableModel::display(int row, int column) const
     }
 }
 
+// The gait's spread over the Optimizer's physics ranges, when they are set
+// and it has been measured for them (GaitMeasurer); empty otherwise.
+QString GaitTableModel::spreadText(const Gait &gait, const GaitResults &results) const
+{
+    const OptimizationRequest &request = m_document->settings().request;
+    // Measured for other ranges or another seed: not these physics' spread.
+    if (!request.simRanges || !results.spread
+        || results.spread->physics != request.simRanges->draw(gait.config, request.seed))
+        return {};
+    const RangeSpreadResult &s = *results.spread;
+    return tr("Over the %n physics drawn from the ranges: mean Δx %1 m, worst %2 m (fitness mean %3, worst %4).",
+              nullptr, static_cast<int>(s.physics.size()))
+        .arg(s.meanDx, 0, 'f', 3)
+        .arg(s.worstDx, 0, 'f', 3)
+        .arg(s.meanFitness, 0, 'f', 3)
+        .arg(s.worstFitness, 0, 'f', 3);
+}
+
 QVariant GaitTableModel::toolTip(int row, int column) const
 {
     const NamedGait *named = namedGaitAt(row);
@@ -268,6 +286,8 @@ QVariant GaitTableModel::toolTip(int row, int column) const
                           .arg(QString::fromUtf8(taskName(gait.task)));
         if (results->healthy->unstable)
             tip += QLatin1Char('\n') + tr("The plausibility guard stopped the run: the fitness is that of an unstable run.");
+        if (const QString spread = spreadText(gait, *results); !spread.isEmpty())
+            tip += QLatin1Char('\n') + spread;
         return tip;
     }
     case WorstColumn:

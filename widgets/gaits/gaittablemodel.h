@@ -18,7 +18,9 @@ struct GaitResults;
 // The document's gaits as a table a researcher can compare: per gait the
 // healthy robot's Δx, heading change and fitness, the worst and mean fitness
 // over its scenarios (those it was trained on, or the failure map's), the
-// method, the budget and the real robot's measured Δx. The simulated values
+// method, the budget and the real robot's measured Δx; with physics ranges
+// set in the Optimizer dock, the Δx tooltips add the gait's mean and worst
+// Δx over the physics they draw. The simulated values
 // are the document's results (GaitMeasurer fills them in the background);
 // a cell still being simulated says so. Gaits made for another shape stay
 // listed but greyed, with a warning icon and a tooltip (FitsRole). For a
@@ -80,6 +82,7 @@ private:
     QVariant value(int row, int column) const;  // the numeric or text value, invalid when unknown
     QVariant display(int row, int column) const;
     QVariant toolTip(int row, int column) const;
+    QString spreadText(const Gait &gait, const GaitResults &results) const;
 
     StudioDocument *m_document;
     const GaitMeasurer *m_measurer;

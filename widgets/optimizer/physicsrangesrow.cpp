@@ -4,7 +4,7 @@
 #include <QComboBox>
 #include <QEvent>
 #include <QFileDialog>
-#include <QHBoxLayout>
+#include <QBoxLayout>
 #include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
@@ -15,8 +15,13 @@ namespace loco {
 
 PhysicsRangesRow::PhysicsRangesRow(QWidget *parent) : QWidget(parent)
 {
-    auto *row = new QHBoxLayout(this);
-    row->setContentsMargins(0, 0, 0, 0);
+    // Two lines, so the dock's width need not hold all four.
+    auto *lines = new QVBoxLayout(this);
+    lines->setContentsMargins(0, 0, 0, 0);
+    auto *top = new QHBoxLayout;
+    auto *bottom = new QHBoxLayout;
+    lines->addLayout(top);
+    lines->addLayout(bottom);
     m_summary = new QLabel(this);
     m_summary->setObjectName(QStringLiteral("rangesSummary"));
     m_summary->setWordWrap(true);
@@ -32,12 +37,13 @@ PhysicsRangesRow::PhysicsRangesRow(QWidget *parent) : QWidget(parent)
     m_samples->setRange(1, PhysicsRanges::kMaxSamples);
     m_aggregate = new QComboBox(this);
     m_aggregate->setObjectName(QStringLiteral("rangesAggregateCombo"));
+    m_aggregate->setSizeAdjustPolicy(QComboBox::AdjustToContents); // "mean" is longer in Czech
     m_aggregate->addItem(QString(), QStringLiteral("mean"));
     m_aggregate->addItem(QString(), QStringLiteral("worst"));
-    row->addWidget(m_summary, 1);
-    row->addWidget(m_samples);
-    row->addWidget(m_aggregate);
-    row->addWidget(m_button);
+    top->addWidget(m_summary, 1);
+    top->addWidget(m_button);
+    bottom->addWidget(m_samples);
+    bottom->addWidget(m_aggregate, 1);
     connect(m_samples, &QSpinBox::valueChanged, this, [this] { edited(QStringLiteral("sim_ranges.samples")); });
     connect(m_aggregate, &QComboBox::currentIndexChanged, this,
             [this] { edited(QStringLiteral("sim_ranges.aggregate")); });

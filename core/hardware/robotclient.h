@@ -71,6 +71,7 @@ public:
     void connectTo(const LinkUrl &url);
     void disconnectFromRobot();
     bool isConnected() const { return m_ready; }
+    // The robot's last hello; its gaitHash follows this client's committed uploads.
     const Hello &hello() const { return m_hello; }
     // "tcp://127.0.0.1:4000": whom errors are about.
     QString peerName() const;
@@ -83,6 +84,10 @@ public:
     void start(StartMode mode, int delayMs, int streamPeriodUs = 0);
     void setFailed(const SetFailed &modules);
     void requestTelemetry(int rateHz);
+    // Asks the robot to put its body back to the rest pose (only robots
+    // started with --allow-reset take it, and only when idle): commandAcked
+    // or commandNacked(ResetRequest, ResetRefused or InMotion, ...).
+    void requestReset();
     // Goes before every queued command and drops queued starts.
     void stop();
     // Sent at once, three copies, repeated until acknowledged

@@ -94,7 +94,12 @@ Gait Refinement::refinedGait(const std::string &robot, double seconds) const
     Gait gait = m_start;
     if (m_best >= 0)
         gait.parameters = m_bestParameters;
+    // What the simulated fitness was measured under no longer describes it
+    // either; the refinement block names the start gait they came with.
     gait.fitness.reset();
+    gait.training.reset();
+    gait.simRanges.reset();
+    gait.drawnPhysics.clear();
     gait.provenance.tool = std::string("loco ") + LOCO_VERSION;
     gait.provenance.method = "refine " + std::string(refineMethodName(m_settings.method));
     gait.provenance.seed = m_settings.seed;

@@ -54,7 +54,8 @@ public:
     // What its record's header says (robot and trial length are the caller's).
     RefinementHeader header(const std::string &robot, double seconds) const;
     // The start gait with the best trial's parameters and the refinement
-    // block; its simulated fitness no longer holds, so it has none.
+    // block; its simulated fitness no longer holds, so it has none (nor the
+    // failure training or physics ranges that fitness was measured under).
     Gait refinedGait(const std::string &robot, double seconds) const;
 
     // SHA-256 (hex) of a gait's file text: which gait a refinement started from.

@@ -221,7 +221,9 @@ TEST(Refinement, TheRefinedGaitKeepsItsTrialsThroughItsFile)
 {
     RefineSettings settings;
     settings.trials = 6;
-    Refinement r(halvedSnake5(), settings);
+    Gait start = halvedSnake5();
+    start.training = TrainingRecord{"all:1", "sum", {FailureScenario{}}};
+    Refinement r(start, settings);
     while (auto p = r.next())
         r.report(syntheticFitness(*p), Motion{0.01, 0, 0});
     const Gait refined = r.refinedGait("tcp://127.0.0.1:1", 5);
@@ -231,6 +233,8 @@ TEST(Refinement, TheRefinedGaitKeepsItsTrialsThroughItsFile)
     EXPECT_EQ(*back->refinement, *refined.refinement);
     EXPECT_EQ(back->parameters, r.bestParameters());
     EXPECT_FALSE(back->fitness) << "the simulated fitness no longer holds for a refined gait";
+    EXPECT_FALSE(back->training) << "nor what that fitness was measured under";
+    EXPECT_EQ(back->refinement->startGaitHash, Refinement::gaitHash(start));
 }
 
 } // namespace

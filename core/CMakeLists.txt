@@ -19,6 +19,7 @@ add_subdirectory(render)
 add_subdirectory(hardware)
 add_subdirectory(export)
 add_subdirectory(experiment)
+add_subdirectory(calibration)
 target_include_directories(loco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(loco_core
   PUBLIC loco::flags Qt6::Core Eigen3::Eigen PkgConfig::ODE

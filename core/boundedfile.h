@@ -37,6 +37,7 @@ inline constexpr FileKind kLinkKey{"a key file", "key files", 64 * kKiB};
 inline constexpr FileKind kPairingStore{"the pairing file", "pairing files", 16 * kMiB};
 inline constexpr FileKind kProject{"a project file (.locoproj)", "projects", 64 * kMiB};
 inline constexpr FileKind kRobotProfile{"a robot profile (.json)", "robot profiles", 1 * kMiB};
+inline constexpr FileKind kCalibrationRecording{"a calibration recording (.json)", "calibration recordings", 256 * kMiB};
 inline constexpr FileKind kHistory{"a history file (.csv)", "history files", 256 * kMiB};
 } // namespace files
 

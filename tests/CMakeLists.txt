@@ -23,6 +23,7 @@ add_subdirectory(hardware)
 add_subdirectory(export)
 add_subdirectory(mujoco)
 add_subdirectory(experiment)
+add_subdirectory(calibration)
 add_subdirectory(install)
 
 # Every source file states its licence (tools/spdx-headers.sh adds the line).

@@ -25,6 +25,7 @@ target_sources(loco PRIVATE
   telemetrycommand.h telemetrycommand.cpp
   robotinfocommand.h robotinfocommand.cpp
   paircommand.h paircommand.cpp
+  calibratecommand.h calibratecommand.cpp
 )
 target_link_libraries(loco PRIVATE Qt6::Network Qt6::SerialPort)
 # loco export urdf | mjcf | c (docs/export.md).

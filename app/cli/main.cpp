@@ -13,6 +13,7 @@
 #include "setfailedcommand.h"
 #include "stopcommand.h"
 #include "telemetrycommand.h"
+#include "calibratecommand.h"
 #include "rendercommand.h"
 #include "reportcommand.h"
 #include "infocommand.h"
@@ -50,7 +51,8 @@ const char *const kUsage =
     "  set-failed FAILURES --to URL   tell a robot its failed modules (2:stuck=0,4:limp | none)\n"
     "  telemetry --to URL [--csv F]   record a robot's commanded and actual angles\n"
     "  robot-info --to URL [--json]   who a robot is: modules, organism, gait\n"
-    "  pair URL [--code CODE]         pair with a robot: store its key to sign commands\n\n"
+    "  pair URL [--code CODE]         pair with a robot: store its key to sign commands\n"
+    "  calibrate --to URL --out CAL.json   fit the simulator's physics to a robot\n\n"
     "Options:\n"
     "  -h, --help              show this help (or 'loco VERB --help')\n"
     "  -v, --version           show the version\n\n"
@@ -99,6 +101,7 @@ int main(int argc, char **argv)
         {QStringLiteral("telemetry"), loco::cli::runTelemetry},
         {QStringLiteral("robot-info"), loco::cli::runRobotInfo},
         {QStringLiteral("pair"), loco::cli::runPair},
+        {QStringLiteral("calibrate"), loco::cli::runCalibrate},
         {QStringLiteral("report"), loco::cli::runReport},
         {QStringLiteral("experiment"), loco::cli::runExperiment},
         {QStringLiteral("export"), loco::cli::runExport},

@@ -95,6 +95,9 @@ bool loadSimConfigOption(const QString &path, SimConfig &config)
     QJsonObject merged = simConfigToJson(config);
     const QJsonObject given = doc.object();
     for (auto it = given.begin(); it != given.end(); ++it) {
+        // What `loco calibrate` says of how it found the values (docs/calibration.md).
+        if (it.key() == QLatin1String("calibration"))
+            continue;
         if (!simConfigField(it.key().toStdString()) && it.key() != QLatin1String("solver")) {
             printError(Error{path.toStdString(), 0, 0, "\"" + it.key().toStdString() + "\" is not a physics setting"});
             return false;

@@ -6,6 +6,7 @@ target_sources(loco_core PRIVATE
   plantrecorder.h plantrecorder.cpp
   calibrationreplay.h calibrationreplay.cpp
   calibrationfit.h calibrationfit.cpp
+  calibrationfile.h calibrationfile.cpp
 )
 # The derivative-free local optimisers BOBYQA and Sbplx (Debian libnlopt-cxx-dev).
 find_package(PkgConfig REQUIRED)

@@ -25,6 +25,7 @@ if(NOT LOCO_FUZZ)
     pairingstore.h pairingstore.cpp
     robotclient.h robotclient.cpp
     setpointstreamer.h setpointstreamer.cpp
+  calibrationstreamer.h calibrationstreamer.cpp
     robotprofile.h robotprofile.cpp
   )
 endif()

@@ -12,9 +12,9 @@
 
 namespace loco {
 
-// One telemetry sample of a probe: `t` s since the probe's first setpoint,
-// per module the angle the robot was steering to (after its clamp and slew
-// limit) and the angle it measured, both rad.
+// One telemetry sample of a probe: per module the angle the robot measured
+// `t` s after the probe began and the angle it steered to from then on
+// (after its clamp and slew limit), both rad.
 struct CalibrationSample
 {
     double t = 0;

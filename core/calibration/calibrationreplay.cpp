@@ -39,14 +39,14 @@ const std::vector<CalibrationReplay::PreparedProbe> &CalibrationReplay::prepared
     for (const ProbeRecording &rec : m_recording.probes) {
         PreparedProbe p;
         const int steps = stepsAt(rec.telemetry.back().t, dt);
-        // Zero-order hold of the commanded angles: the step that ends at T
+        // Zero-order hold of the commanded angles: the step that starts at T
         // steers to the last sample taken by T (half a step's slack for a
         // robot's clock); before the first sample, to rest.
         std::size_t next = 0;
         std::vector<double> current(modules, 0.0);
         for (int k = 0; k < steps; ++k) {
-            const double end = (k + 1) * dt;
-            while (next < rec.telemetry.size() && rec.telemetry[next].t <= end + dt / 2)
+            const double start = k * dt;
+            while (next < rec.telemetry.size() && rec.telemetry[next].t <= start + dt / 2)
                 current = rec.telemetry[next++].commanded;
             p.stepTargets.push_back(current);
         }

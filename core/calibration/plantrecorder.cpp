@@ -41,12 +41,12 @@ CalibrationRecording recordFromPlant(RobotPlant &plant, const Organism &organism
         long long step = 0;
         for (const std::vector<double> &targets : probe.targets) {
             for (int k = 0; k < perSetpoint; ++k) {
+                // As a robot's control loop: measure, then steer to the target.
+                rec.telemetry.push_back({static_cast<double>(step) * dt, targets, plant.angles()});
                 plant.step(targets);
                 ++step;
-                const double t = static_cast<double>(step) * dt;
-                rec.telemetry.push_back({t, targets, plant.angles()});
                 if (step % poseEvery == 0)
-                    rec.poses.push_back(poseAt(t, plant.pose()));
+                    rec.poses.push_back(poseAt(static_cast<double>(step) * dt, plant.pose()));
             }
         }
         r.probes.push_back(std::move(rec));

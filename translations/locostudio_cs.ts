@@ -2670,10 +2670,21 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     </message>
 </context>
 <context>
+    <name>loco::PhysicsCalibration</name>
+    <message>
+        <source>Apply the calibration of %1</source>
+        <translation>Použít kalibraci robotu %1</translation>
+    </message>
+</context>
+<context>
     <name>loco::PhysicsForm</name>
     <message>
         <source>Physics and fitness</source>
         <translation>Fyzika a fitness</translation>
+    </message>
+    <message>
+        <source>Calibrated on robot %1, %2</source>
+        <translation>Kalibrováno na robotu %1, %2</translation>
     </message>
     <message>
         <source>&amp;Friction:</source>

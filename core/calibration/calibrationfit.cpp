@@ -49,6 +49,9 @@ constexpr double kSpan = 4.0;
 // cost 0 still has a range), scanned at these steps in ln(value).
 constexpr double kDeterminedRise = 0.05;
 constexpr double kDeterminedFloor = 1e-3;
+// The pull towards the base values per (ln value)²: a factor of e costs
+// 1 mrad of joint RMS, far less than any determined field's cost change.
+constexpr double kPrior = 1e-3;
 constexpr double kScanSteps[] = {0.01, 0.02, 0.05, 0.1, 0.2, 0.4, 0.8, 1.4};
 
 struct Search
@@ -76,7 +79,12 @@ struct Search
 
     double cost(const std::vector<double> &x)
     {
-        const double c = replay.evaluate(configAt(x)).cost;
+        // A weak pull towards the base values: a field the recording does
+        // not see stays where it was instead of drifting along a flat valley.
+        double prior = 0;
+        for (double xi : x)
+            prior += kPrior * xi * xi;
+        const double c = replay.evaluate(configAt(x)).cost + prior;
         ++evaluations;
         // Strictly lower only: the first of equal costs stays, whatever the method.
         if (c < bestCost) {
@@ -191,16 +199,17 @@ Result<CalibrationFit> fitCalibration(const Organism &organism, const Calibratio
         p.before = fieldValue(base, *search.fields[i]);
         p.value = fieldValue(fit.after, *search.fields[i]);
         const double lo = search.lower[i], hi = search.upper[i];
-        // Outwards along this field alone until the cost passes the limit:
-        // a scan, not a curvature, because contact makes the cost rough.
+        // Outwards along this field alone, the farthest step whose cost
+        // stays within the limit: a scan, not a curvature, because contact
+        // makes the cost rough (a nearer step may be above it, a farther
+        // one below).
         double low = search.best[i], high = search.best[i];
         for (int side : {-1, 1}) {
             for (double step : kScanSteps) {
                 std::vector<double> x = search.best;
                 x[i] = std::clamp(search.best[i] + side * step, lo, hi);
-                if (replay.evaluate(search.configAt(x)).cost > limit)
-                    break;
-                (side < 0 ? low : high) = x[i];
+                if (replay.evaluate(search.configAt(x)).cost <= limit)
+                    (side < 0 ? low : high) = x[i];
                 if (x[i] == lo || x[i] == hi)
                     break;
             }

@@ -5,7 +5,7 @@ target_compile_definitions(test_optimizer PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOU
 add_test(NAME gui.optimizer COMMAND test_optimizer)
 set_tests_properties(gui.optimizer PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 300)
 
-foreach(_t optimizercontinue progressobjectives)
+foreach(_t optimizercontinue progressobjectives physicscalibration)
   add_executable(test_${_t} ${CMAKE_CURRENT_LIST_DIR}/test_${_t}.cpp)
   target_link_libraries(test_${_t} PRIVATE loco_widgets Qt6::Test)
   target_compile_definitions(test_${_t} PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

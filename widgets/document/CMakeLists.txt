@@ -9,6 +9,7 @@ add_library(loco_document STATIC
   gaitresults.h gaitresults.cpp
   playedscene.h
   optimizersettings.h optimizersettings.cpp
+  physicscalibration.h physicscalibration.cpp
   describedcommand.h
   setcellscommand.h setcellscommand.cpp
   modulenumbering.h modulenumbering.cpp

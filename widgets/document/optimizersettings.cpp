@@ -9,6 +9,7 @@ namespace {
 
 const QLatin1String kRepeatsKey("repeats");
 const QLatin1String kCheckpointKey("checkpoint");
+const QLatin1String kCalibrationKey("calibration");
 
 } // namespace
 
@@ -32,6 +33,8 @@ QJsonObject OptimizerSettings::toJson() const
     QJsonObject o = request.toJson();
     o.insert(kRepeatsKey, repeats);
     o.insert(kCheckpointKey, checkpointPath);
+    if (calibration)
+        o.insert(kCalibrationKey, calibration->toJson());
     return o;
 }
 
@@ -60,6 +63,15 @@ std::optional<OptimizerSettings> OptimizerSettings::fromJson(const QJsonObject &
     if (!checkpoint.isUndefined() && !checkpoint.isString())
         return fail(QStringLiteral("checkpoint must be a file name (a string)"));
     s.checkpointPath = checkpoint.toString();
+    const QJsonValue calibration = object.value(kCalibrationKey);
+    if (!calibration.isUndefined()) {
+        if (!calibration.isObject())
+            return fail(QStringLiteral("calibration must be an object"));
+        QString why;
+        s.calibration = PhysicsCalibration::fromJson(calibration.toObject(), &why);
+        if (!s.calibration)
+            return fail(why);
+    }
     return s;
 }
 

@@ -3,6 +3,7 @@
 
 #include "error.h"
 #include "optim/optimizationrequest.h"
+#include "physicscalibration.h"
 
 #include <QJsonObject>
 #include <QString>
@@ -27,6 +28,11 @@ struct OptimizerSettings
     OptimizationRequest request = studioRequest();
     int repeats = 1;          // runs with seeds S, S+1, ...; 1 for one run
     QString checkpointPath;   // "" for none
+    // The calibration on a robot that last set the physics, if one did.
+    std::optional<PhysicsCalibration> calibration;
+
+    // The physics are the ones a calibration gave (none edited since).
+    bool physicsCalibrated() const { return calibration && calibration->physics == request.sim; }
 
     // The settings for another robot opened in their place: the training
     // scenarios name the old robot's modules, so they go; the rest stays
@@ -34,7 +40,7 @@ struct OptimizerSettings
     OptimizerSettings forAnotherRobot() const;
 
     // The request's JSON (as run files and checkpoints record it) with
-    // "repeats" and "checkpoint" beside its keys.
+    // "repeats", "checkpoint" and, after a calibration, "calibration" beside its keys.
     QJsonObject toJson() const;
     // Missing keys keep their defaults (an empty object gives the defaults);
     // a bad value is an error naming its key, e.g. "sim.friction must be in

@@ -404,7 +404,7 @@ OptimizationRequest OptimizationForm::settings() const
 
 OptimizerSettings OptimizationForm::values() const
 {
-    return {settings(), repeats(), checkpointPath()};
+    return {settings(), repeats(), checkpointPath(), m_physics->calibration()};
 }
 
 void OptimizationForm::setValues(const OptimizerSettings &values)
@@ -414,6 +414,7 @@ void OptimizationForm::setValues(const OptimizerSettings &values)
     setSettings(values.request);
     m_repeats->setValue(values.repeats);
     m_checkpoint->setText(values.checkpointPath);
+    m_physics->setCalibration(values.calibration);
     m_applying = wasApplying;
 }
 

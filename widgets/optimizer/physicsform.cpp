@@ -2,6 +2,8 @@
 #include "physicsform.h"
 
 #include <QComboBox>
+#include <QDateTime>
+#include <QLocale>
 #include <QDoubleSpinBox>
 #include <QEvent>
 #include <QFormLayout>
@@ -29,6 +31,11 @@ PhysicsForm::PhysicsForm(QWidget *parent) : QGroupBox(parent)
     setObjectName(QStringLiteral("physicsGroup"));
     auto *form = new QFormLayout(this);
     form->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
+    m_calibrationLabel = new QLabel(this);
+    m_calibrationLabel->setObjectName(QStringLiteral("calibrationLabel"));
+    m_calibrationLabel->setWordWrap(true);
+    m_calibrationLabel->setVisible(false);
+    form->addRow(m_calibrationLabel);
     // Ranges come from the SimConfig table, so the form cannot accept what a run refuses.
     m_friction = addField(form, m_frictionLabel, "frictionSpin", simConfigField("friction"), 2, 0.1);
     m_torque = addField(form, m_torqueLabel, "torqueSpin", simConfigField("torque_limit"), 1, 1);
@@ -77,8 +84,28 @@ QDoubleSpinBox *PhysicsForm::addField(QFormLayout *form, QLabel *&label, const c
 
 void PhysicsForm::notify(const QString &field)
 {
-    if (!m_updating)
-        Q_EMIT changed(field);
+    if (m_updating)
+        return;
+    showCalibration();
+    Q_EMIT changed(field);
+}
+
+void PhysicsForm::setCalibration(const std::optional<PhysicsCalibration> &calibration)
+{
+    m_calibration = calibration;
+    showCalibration();
+}
+
+void PhysicsForm::showCalibration()
+{
+    // Derived, never stored: an edit hides it, its undo shows it again.
+    const bool calibrated = m_calibration && m_calibration->physics == config();
+    m_calibrationLabel->setVisible(calibrated);
+    if (calibrated) {
+        const QDateTime when = QDateTime::fromString(m_calibration->date, Qt::ISODate);
+        const QString date = when.isValid() ? QLocale().toString(when.date(), QLocale::ShortFormat) : m_calibration->date;
+        m_calibrationLabel->setText(tr("Calibrated on robot %1, %2").arg(m_calibration->robot, date));
+    }
 }
 
 SimConfig PhysicsForm::config() const
@@ -109,11 +136,13 @@ void PhysicsForm::setValues(const SimConfig &config, const FitnessWeights &weigh
     m_weightA->setValue(weights.a);
     m_weightB->setValue(weights.b);
     m_updating = false;
+    showCalibration();
 }
 
 void PhysicsForm::retranslate()
 {
     setTitle(tr("Physics and fitness"));
+    showCalibration();
     m_frictionLabel->setText(tr("&Friction:"));
     m_friction->setToolTip(tr("Coulomb friction coefficient between modules and the ground (default 1)"));
     m_torqueLabel->setText(tr("Motor &torque limit:"));

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "document/physicscalibration.h"
 #include "fitness/task.h"
 #include "sim/simconfig.h"
 
@@ -28,6 +29,11 @@ public:
     SimConfig config() const;
     FitnessWeights weights() const;
     void setValues(const SimConfig &config, const FitnessWeights &weights);
+    // The calibration that last set the physics: "Calibrated on robot X,
+    // DATE" shows while the values shown are its physics.
+    void setCalibration(const std::optional<PhysicsCalibration> &calibration);
+    const std::optional<PhysicsCalibration> &calibration() const { return m_calibration; }
+    QLabel *calibrationLabel() const { return m_calibrationLabel; }
 
 Q_SIGNALS:
     // The user changed a value (not emitted by setValues); `field` is its
@@ -42,8 +48,11 @@ private:
                              int decimals, double step);
     void notify(const QString &field);
     void retranslate();
+    void showCalibration();
 
     SimConfig m_config; // the values this form does not show
+    std::optional<PhysicsCalibration> m_calibration;
+    QLabel *m_calibrationLabel = nullptr;
     QLabel *m_frictionLabel = nullptr, *m_torqueLabel = nullptr, *m_gainLabel = nullptr, *m_dtLabel = nullptr,
            *m_solverLabel = nullptr, *m_weightALabel = nullptr, *m_weightBLabel = nullptr;
     QComboBox *m_solver = nullptr;

@@ -1736,6 +1736,18 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Uložit jako projekt (.locoproj) nebo jako soubor robota (.grid) (Ctrl+Shift+S)</translation>
     </message>
     <message>
+        <source>&amp;Hardware</source>
+        <translation>&amp;Hardware</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate…</source>
+        <translation>&amp;Kalibrovat…</translation>
+    </message>
+    <message>
+        <source>Fit the simulator's physics to the connected robot (test motions, a minute)</source>
+        <translation>Přizpůsobit fyziku simulátoru připojenému robotu (zkušební pohyby, asi minuta)</translation>
+    </message>
+    <message>
         <source>Export &amp;Clip…</source>
         <translation>Exportovat &amp;klip…</translation>
     </message>
@@ -2667,6 +2679,49 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Add gait “%1”</source>
         <translation>Přidat chůzi „%1“</translation>
+    </message>
+</context>
+<context>
+    <name>loco::CalibrateDialog</name>
+    <message>
+        <source>Calibrate the simulator</source>
+        <translation>Kalibrace simulátoru</translation>
+    </message>
+    <message>
+        <source>The robot makes a minute of test motions: each module steps and sweeps, then the whole body crawls. The simulator's physics are then fitted to what it measured and set in the project (Edit ▸ Undo takes them back). Give it room to move.</source>
+        <translation>Robot asi minutu zkouší pohyby: každý modul skočí a projede kmitočty, pak se plazí celé tělo. Fyzika simulátoru se pak přizpůsobí tomu, co robot naměřil, a nastaví se v projektu (Úpravy ▸ Zpět ji vrátí). Nechte mu místo k pohybu.</translation>
+    </message>
+    <message>
+        <source>&amp;Start</source>
+        <translation>&amp;Spustit</translation>
+    </message>
+    <message>
+        <source>Connect to a robot first (Hardware dock).</source>
+        <translation>Nejprve se připojte k robotu (panel Hardware).</translation>
+    </message>
+    <message>
+        <source>The robot is another organism than the project's.</source>
+        <translation>Robot je jiný organismus než ten v projektu.</translation>
+    </message>
+    <message>
+        <source>Probing the robot…</source>
+        <translation>Zkušební pohyby robotu…</translation>
+    </message>
+    <message>
+        <source>the project has no robot</source>
+        <translation>projekt nemá robota</translation>
+    </message>
+    <message>
+        <source>Fitting the physics to %1 recorded probes…</source>
+        <translation>Přizpůsobuji fyziku %1 zaznamenaným zkouškám…</translation>
+    </message>
+    <message>
+        <source>Calibrated: joint error %1 → %2 rad.</source>
+        <translation>Kalibrováno: chyba kloubů %1 → %2 rad.</translation>
+    </message>
+    <message>
+        <source>Calibration failed: %1</source>
+        <translation>Kalibrace selhala: %1</translation>
     </message>
 </context>
 <context>

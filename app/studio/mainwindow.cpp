@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "mainwindow.h"
 
+#include "hardware/calibratedialog.h"
+
 #include "editor/organismeditor.h"
 #include "document/describedcommand.h"
 #include "editor/shapelibrary.h"
@@ -219,6 +221,9 @@ void MainWindow::createActions()
     m_restartAction = action("media-skip-backward", QKeySequence(Qt::CTRL | Qt::Key_Home), [this] { m_view->restart(); });
     m_resetCameraAction = action("zoom-original", QKeySequence(Qt::CTRL | Qt::Key_0), [this] { m_view->resetCamera(); });
     m_exportClipAction = action("video-x-generic", QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E), [this] { exportClip(); });
+    m_calibrateAction = action("", QKeySequence(), [this] { calibrate(); });
+    m_calibrateAction->setObjectName(QStringLiteral("calibrateAction"));
+    m_calibrateAction->setEnabled(false);
     m_exports = new DocumentExports(m_document, this);
     m_exportUrdfAction = action("document-export", QKeySequence(), [this] { m_exports->chooseAndExportUrdf(); });
     m_exportMjcfAction = action("document-export", QKeySequence(), [this] { m_exports->chooseAndExportMjcf(); });
@@ -283,6 +288,9 @@ void MainWindow::createMenusAndToolbar()
                               m_signalsDock})
         m_viewMenu->addAction(dock->toggleViewAction());
 
+    m_hardwareMenu = menuBar()->addMenu(QString());
+    m_hardwareMenu->addAction(m_calibrateAction);
+
     m_settingsMenu = menuBar()->addMenu(QString());
     m_languageMenu = m_settingsMenu->addMenu(QString());
     m_languageMenu->addActions(m_languageGroup->actions());
@@ -314,6 +322,7 @@ void MainWindow::connectPanels()
     connect(m_view, &SimView::moduleFailureChosen, m_failures, &FailurePanel::setModuleFailure);
     connect(m_hardware, &HardwarePanel::robotFaultsChanged, m_failures, &FailurePanel::setRobotFaults);
     connect(m_hardware, &HardwarePanel::statusChanged, this, [this](const QString &m) { statusBar()->showMessage(m, 6000); });
+    connect(m_hardware, &HardwarePanel::connectionChanged, m_calibrateAction, &QAction::setEnabled);
     connect(m_view, &SimView::statsChanged, this, [this](double realtime, double fps) {
         m_speedLabel->setText(tr("Simulation %1× real time").arg(realtime, 0, 'f', realtime < 10 ? 1 : 0));
         m_fpsLabel->setText(tr("%1 frames/s").arg(fps, 0, 'f', 0));
@@ -404,6 +413,9 @@ void MainWindow::retranslateUi()
     m_resetCameraAction->setText(tr("Reset &Camera"));
     m_resetCameraAction->setToolTip(tr("Frame the robot again (Ctrl+0)"));
     m_exportClipAction->setText(tr("Export &Clip…"));
+    m_hardwareMenu->setTitle(tr("&Hardware"));
+    m_calibrateAction->setText(tr("&Calibrate…"));
+    m_calibrateAction->setToolTip(tr("Fit the simulator's physics to the connected robot (test motions, a minute)"));
     m_exportMenu->setTitle(tr("&Export"));
     m_exportUrdfAction->setText(tr("Robot as &URDF…"));
     m_exportMjcfAction->setText(tr("Robot as &MuJoCo Model…"));
@@ -595,6 +607,13 @@ void MainWindow::saveLayout()
 {
     m_settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     m_settings.setValue(QStringLiteral("window/state"), saveState());
+}
+
+void MainWindow::calibrate()
+{
+    auto *dialog = new CalibrateDialog(m_document, m_hardware->client(), this);
+    dialog->setAttribute(Qt::WA_DeleteOnClose);
+    dialog->open();
 }
 
 void MainWindow::exportClip()

@@ -99,6 +99,7 @@ private:
     void updateExportActions();
     void showUserGuide();
     void exportClip();
+    void calibrate(); // Hardware ▸ Calibrate…
     void showAbout();
     void selectLanguage(const QString &code);
     void restoreLayout();
@@ -142,6 +143,7 @@ private:
     QMenu *m_recentMenu = nullptr;
     QMenu *m_editMenu = nullptr;
     QMenu *m_viewMenu = nullptr;
+    QMenu *m_hardwareMenu = nullptr;
     QMenu *m_settingsMenu = nullptr;
     QMenu *m_languageMenu = nullptr;
     QMenu *m_helpMenu = nullptr;
@@ -158,6 +160,7 @@ private:
     QAction *m_restartAction = nullptr;
     QAction *m_resetCameraAction = nullptr;
     QAction *m_exportClipAction = nullptr;
+    QAction *m_calibrateAction = nullptr;
     QMenu *m_exportMenu = nullptr;
     QAction *m_exportUrdfAction = nullptr;
     QAction *m_exportMjcfAction = nullptr;

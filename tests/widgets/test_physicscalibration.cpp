@@ -5,6 +5,7 @@
 // back, and the project keeps the record.
 #include "document/physicscalibration.h"
 #include "document/studiodocument.h"
+#include "hardware/calibratedialog.h"
 #include "optimizer/optimizerpanel.h"
 #include "optimizer/progressplot.h"
 #include "organism/gridfile.h"
@@ -12,6 +13,8 @@
 #include <QApplication>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
 #include <QTest>
 
 using namespace loco;
@@ -76,6 +79,23 @@ private Q_SLOTS:
 
         doc.undoStack()->redo();
         QVERIFY(label->isVisibleTo(&panel));
+    }
+
+    // Without a connected robot the dialog says so and changes nothing.
+    void calibrateDialogNeedsAConnectedRobot()
+    {
+        StudioDocument doc;
+        const GridParseResult r = loadGridFile(LOCO_SOURCE_DIR "/robots/snake5.grid");
+        QVERIFY(r.ok());
+        doc.setOrganism(r.organism);
+        CalibrateDialog dialog(&doc, nullptr);
+        dialog.show();
+        dialog.startButton()->click();
+        QVERIFY2(dialog.statusLabel()->text().contains(QStringLiteral("Connect to a robot")),
+                 qPrintable(dialog.statusLabel()->text()));
+        QVERIFY(dialog.startButton()->isEnabled());
+        QCOMPARE(dialog.progressBar()->value(), 0);
+        QCOMPARE(doc.undoStack()->count(), 0);
     }
 
     void projectKeepsTheCalibration()

@@ -7,4 +7,5 @@ target_sources(loco_widgets PRIVATE
   robotinfoview.h robotinfoview.cpp
   robotresultbutton.h robotresultbutton.cpp
   telemetryplot.h telemetryplot.cpp
+  calibratedialog.h calibratedialog.cpp
 )

@@ -49,9 +49,6 @@ constexpr double kSpan = 4.0;
 // cost 0 still has a range), scanned at these steps in ln(value).
 constexpr double kDeterminedRise = 0.05;
 constexpr double kDeterminedFloor = 1e-3;
-// The pull towards the base values per (ln value)²: a factor of e costs
-// 1 mrad of joint RMS, far less than any determined field's cost change.
-constexpr double kPrior = 1e-3;
 constexpr double kScanSteps[] = {0.01, 0.02, 0.05, 0.1, 0.2, 0.4, 0.8, 1.4};
 
 struct Search
@@ -79,12 +76,7 @@ struct Search
 
     double cost(const std::vector<double> &x)
     {
-        // A weak pull towards the base values: a field the recording does
-        // not see stays where it was instead of drifting along a flat valley.
-        double prior = 0;
-        for (double xi : x)
-            prior += kPrior * xi * xi;
-        const double c = replay.evaluate(configAt(x)).cost + prior;
+        const double c = replay.evaluate(configAt(x)).cost;
         ++evaluations;
         // Strictly lower only: the first of equal costs stays, whatever the method.
         if (c < bestCost) {

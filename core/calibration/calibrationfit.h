@@ -67,9 +67,9 @@ struct FitProgress
     double bestCost = 0;
 };
 
-// Fits `base`'s parameters to the recording: minimises the replay cost,
-// plus a weak pull towards `base` (docs/calibration.md, "Cost"), over
-// ln(value / base value) within [¼, 4] × base and the field's range.
+// Fits `base`'s parameters to the recording: minimises the replay cost
+// over ln(value / base value) within [¼, 4] × base and the field's range
+// (no pull towards `base`: docs/calibration.md, "Cost", says why).
 // Bit-identical for the same recording, base and settings. Errors: a
 // recording of another module count, an unknown or integer field, a base
 // config the simulator refuses, a cancel.

@@ -8,6 +8,7 @@
 #include "gaitcommand.h"
 #include "optimizecommand.h"
 #include "pushcommand.h"
+#include "trialcommand.h"
 #include "paircommand.h"
 #include "robotinfocommand.h"
 #include "setfailedcommand.h"
@@ -52,7 +53,8 @@ const char *const kUsage =
     "  telemetry --to URL [--csv F]   record a robot's commanded and actual angles\n"
     "  robot-info --to URL [--json]   who a robot is: modules, organism, gait\n"
     "  pair URL [--code CODE]         pair with a robot: store its key to sign commands\n"
-    "  calibrate --to URL --out CAL.json   fit the simulator's physics to a robot\n\n"
+    "  calibrate --to URL --out CAL.json   fit the simulator's physics to a robot\n"
+    "  trial GAIT --to URL [--reset]  run a gait on a robot, measure it by its tracker, beside the simulator\n\n"
     "Options:\n"
     "  -h, --help              show this help (or 'loco VERB --help')\n"
     "  -v, --version           show the version\n\n"
@@ -96,6 +98,7 @@ int main(int argc, char **argv)
         {QStringLiteral("optimize"), loco::cli::runOptimize},
         {QStringLiteral("failures"), loco::cli::runFailures},
         {QStringLiteral("push"), loco::cli::runPush},
+        {QStringLiteral("trial"), loco::cli::runTrial},
         {QStringLiteral("stop"), loco::cli::runStop},
         {QStringLiteral("set-failed"), loco::cli::runSetFailed},
         {QStringLiteral("telemetry"), loco::cli::runTelemetry},

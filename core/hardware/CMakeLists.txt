@@ -27,5 +27,13 @@ if(NOT LOCO_FUZZ)
     setpointstreamer.h setpointstreamer.cpp
   calibrationstreamer.h calibrationstreamer.cpp
     robotprofile.h robotprofile.cpp
+    posesample.h
+    poselineparser.h poselineparser.cpp
+    poseurl.h poseurl.cpp
+    posesource.h posesource.cpp
+    tcpposesource.h tcpposesource.cpp
+    udpposesource.h udpposesource.cpp
+    trialmeasurement.h trialmeasurement.cpp
+    trialrunner.h trialrunner.cpp
   )
 endif()

@@ -381,6 +381,8 @@ void RobotClient::finishHead(bool ok, NackReason reason, const QString &message)
             Q_EMIT uploadProgress(head.uploadDone, m_gait.size());
             if (type == MessageType::UploadCommit) {
                 m_uploading = false;
+                // The robot holds it now: hello() says so until the next hello.
+                m_hello.gaitHash = toHex(m_gaitSha);
                 Q_EMIT uploadFinished(QString::fromStdString(toHex(m_gaitSha)));
             }
         }
@@ -467,6 +469,14 @@ void RobotClient::requestTelemetry(int rateHz)
 {
     Pending p;
     p.frame = encodeMessage(TelemetryRequest{static_cast<std::uint16_t>(std::clamp(rateHz, 0, 100))}, 0);
+    m_queue.push_back(std::move(p));
+    pump();
+}
+
+void RobotClient::requestReset()
+{
+    Pending p;
+    p.frame = encodeEmpty(MessageType::ResetRequest, 0);
     m_queue.push_back(std::move(p));
     pump();
 }

@@ -8,4 +8,6 @@ target_sources(loco_widgets PRIVATE
   robotresultbutton.h robotresultbutton.cpp
   telemetryplot.h telemetryplot.cpp
   calibratedialog.h calibratedialog.cpp
+  trialbox.h trialbox.cpp
+  trialprediction.h trialprediction.cpp
 )

@@ -10,6 +10,7 @@
 #include "calibration/calibrationfit.h"
 #include "calibration/probeset.h"
 #include "hardware/calibrationstreamer.h"
+#include "hardware/posesource.h"
 #include "organism/gridparser.h"
 
 #include <QJsonDocument>
@@ -86,9 +87,11 @@ int runCalibrate(const QStringList &arguments)
         {QStringLiteral("fit"), QStringLiteral("Comma-separated physics keys to fit (default in docs/calibration.md)."),
          QStringLiteral("KEYS")},
         {QStringLiteral("sensitivity"), QStringLiteral("Print each value's ±20 % cost change first.")},
-        {QStringLiteral("pose-from"), QStringLiteral("A pose source for whole-body probes (not in this build yet)."),
+        {QStringLiteral("pose-from"),
+         QStringLiteral("Where the robot is (tcp://HOST:PORT or udp://HOST:PORT, docs/pose-source.md): "
+                        "the whole-body probes' displacement is fitted too, friction with it."),
          QStringLiteral("SOURCE")},
-        {QStringLiteral("reset"), QStringLiteral("Ask the robot to reset between probes (not in this build yet).")},
+        {QStringLiteral("reset"), QStringLiteral("Ask the robot back to its rest pose before the probes (loco-robotd --allow-reset).")},
     });
     if (auto stop = parseVerbArguments(parser, arguments, verb))
         return *stop;
@@ -101,9 +104,8 @@ int runCalibrate(const QStringList &arguments)
         printUsageError(verb, usage);
         return BadInput;
     }
-    if (parser.isSet(QStringLiteral("pose-from")) || parser.isSet(QStringLiteral("reset"))) {
-        printUsageError(verb, QStringLiteral("--pose-from and --reset need the robot trial support, not in this build; "
-                                             "calibrate joint trajectories without them"));
+    if (offline && (parser.isSet(QStringLiteral("pose-from")) || parser.isSet(QStringLiteral("reset")))) {
+        printUsageError(verb, QStringLiteral("--pose-from and --reset are for a robot (--to), not --from-recording"));
         return BadInput;
     }
     FitRequest request;
@@ -160,6 +162,17 @@ int runCalibrate(const QStringList &arguments)
         return BadInput;
     RobotClient &client = link.client();
     CalibrationStreamer streamer;
+    std::unique_ptr<PoseSource> poses;
+    if (parser.isSet(QStringLiteral("pose-from"))) {
+        auto made = makePoseSource(parser.value(QStringLiteral("pose-from")));
+        if (!made) {
+            printUsageError(verb, QStringLiteral("--pose-from: %1").arg(QString::fromStdString(made.error().message)));
+            return BadInput;
+        }
+        poses = std::move(*made);
+        streamer.setPoseSource(poses.get());
+    }
+    const bool reset = parser.isSet(QStringLiteral("reset"));
     std::optional<Organism> organism;
     int lastPercent = -1;
     QObject::connect(&streamer, &CalibrationStreamer::progress, &streamer, [&](double done, double total) {
@@ -192,6 +205,10 @@ int runCalibrate(const QStringList &arguments)
         }
         organism = grid.organism;
         link.disarmDeadline();
+        if (poses)
+            poses->open();
+        if (reset)
+            client.requestReset(); // queued: acknowledged before the streaming start
         const auto length = parser.isSet(QStringLiteral("quick")) ? ProbeLength::Quick : ProbeLength::Full;
         streamer.start(&client, *organism, calibrationProbes(organism->moduleCount(), request.base.dt, length),
                        client.peerName());

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "calibrationstreamer.h"
 
+#include "posesource.h"
 #include "robotclient.h"
 
 #include "cpg/cpg.h"
@@ -39,6 +40,8 @@ void CalibrationStreamer::start(RobotClient *client, const Organism &organism, c
     m_stream.clear();
     m_probeStart.clear();
     m_telemetry.clear();
+    m_poses.clear();
+    m_gaitStartRobotTime = -1;
     m_sent = 0;
     m_streaming = false;
     m_stopping = false;
@@ -68,6 +71,13 @@ void CalibrationStreamer::start(RobotClient *client, const Organism &organism, c
         connect(client, &RobotClient::uploadFailed, this,
                 [this](const QString &message) { fail(QStringLiteral("the robot took no rest gait: %1").arg(message)); }),
     };
+    if (m_poseSource) {
+        m_connections.push_back(connect(m_poseSource, &PoseSource::poseReceived, this,
+                                        [this](const PoseSample &pose) { m_poses.push_back(pose); }));
+        m_connections.push_back(connect(m_poseSource, &PoseSource::errorOccurred, this, [this](const QString &message) {
+            fail(QStringLiteral("pose source %1: %2").arg(m_poseSource ? m_poseSource->url() : QString(), message));
+        }));
+    }
     if (!client->hello().gaitHash.empty()) {
         startStreaming();
         return;
@@ -76,6 +86,11 @@ void CalibrationStreamer::start(RobotClient *client, const Organism &organism, c
     Gait restGait = gaitFor(organism, CpgKind::Sine, still);
     restGait.provenance.method = "calibration rest";
     client->uploadGait(QByteArray::fromStdString(gaitToJson(restGait)));
+}
+
+void CalibrationStreamer::setPoseSource(PoseSource *source)
+{
+    m_poseSource = source;
 }
 
 void CalibrationStreamer::startStreaming()
@@ -150,6 +165,8 @@ void CalibrationStreamer::onTelemetry(const Telemetry &t)
     }
     if (!m_streaming || m_stopping || RobotState(t.state) != RobotState::Streaming)
         return;
+    if (m_gaitStartRobotTime < 0)
+        m_gaitStartRobotTime = double(t.robotTimeUs) * 1e-6 - double(t.gaitTime);
     CalibrationSample s;
     s.t = t.gaitTime;
     const std::size_t modules = m_stream.front().size();
@@ -176,6 +193,8 @@ void CalibrationStreamer::finish()
     r.moduleCount = static_cast<int>(m_stream.front().size());
     r.date = QDateTime::currentDateTimeUtc().toString(Qt::ISODate).toStdString();
     r.source = m_source.toStdString();
+    if (m_poseSource)
+        r.source += " poses " + m_poseSource->url().toStdString();
     // Each probe from the middle of the rest before it to the middle of
     // the rest after it, timed from there.
     for (std::size_t i = 0; i < m_probes.size(); ++i) {
@@ -188,6 +207,11 @@ void CalibrationStreamer::finish()
                 shifted.t = s.t - from;
                 p.telemetry.push_back(std::move(shifted));
             }
+        }
+        for (const PoseSample &pose : m_poses) {
+            const double t = pose.t - m_gaitStartRobotTime;
+            if (m_gaitStartRobotTime >= 0 && t >= from && t < to)
+                p.poses.push_back({t - from, pose.x, pose.y, pose.heading});
         }
         if (p.telemetry.empty()) {
             fail(QStringLiteral("the robot sent no telemetry during probe %1").arg(QString::fromStdString(m_probes[i].name)));

@@ -4,6 +4,7 @@
 #include "calibration/calibrationrecording.h"
 #include "messages.h"
 #include "organism/organism.h"
+#include "posesample.h"
 
 #include <QElapsedTimer>
 #include <QObject>
@@ -15,14 +16,17 @@
 
 namespace loco {
 
+class PoseSource;
 class RobotClient;
 
 // Records calibration probes on a connected robot (docs/calibration.md,
 // "Recording on a robot"): one streaming session at the probes' period
 // with telemetry at the robot's highest rate, every probe framed by a
 // second of rest so that each starts from rest as its replay does; the
-// telemetry is cut into probes by the robot's gait time. Without a pose
-// source the recording has joint angles only. Used by `loco calibrate`
+// telemetry is cut into probes by the robot's gait time. With a pose
+// source (an overhead tracker, docs/pose-source.md) its poses, in robot
+// time, are cut the same way; without one the recording has joint angles
+// only. Used by `loco calibrate`
 // and the studio's Calibrate dialog.
 class CalibrationStreamer final : public QObject
 {
@@ -41,6 +45,8 @@ public:
     // `organism`. A robot streams only with a committed gait: one without
     // gets a motionless sine gait first (a committed gait stays as it is).
     void start(RobotClient *client, const Organism &organism, const std::vector<Probe> &probes, const QString &source);
+    // Before start(): record its poses too (an open or opening source).
+    void setPoseSource(PoseSource *source);
     // Stops the robot; failed("cancelled") follows.
     void cancel();
     double totalSeconds() const;
@@ -71,6 +77,9 @@ private:
     bool m_stopping = false;
     QString m_failure;
     std::vector<CalibrationSample> m_telemetry; // t = gait time
+    QPointer<PoseSource> m_poseSource;
+    std::vector<PoseSample> m_poses;            // t = robot time
+    double m_gaitStartRobotTime = -1;           // s, robot time of gait time 0
     QTimer m_timer;
     QElapsedTimer m_clock;
     std::vector<QMetaObject::Connection> m_connections;

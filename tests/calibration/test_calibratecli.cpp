@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// loco calibrate against the real loco-robotd over loopback TCP: a robot
-// whose physics differ from the studio's comes back as those physics, the
+// loco calibrate against the real loco-robotd over loopback TCP, with its
+// tracker as the pose source: a robot whose physics differ from the
+// studio's comes back as those physics, the
 // file it writes is a physics file every verb takes, a saved recording
 // refits to the same values, and a corrupt or foreign recording is
 // refused with its place.
 #include "../hardware/robotdrunner.h"
 
 #include <QDir>
+
+#include <cmath>
 
 namespace loco::hwtest {
 namespace {
@@ -45,12 +48,15 @@ TEST(CalibrateCli, FitsTheGainOfARobotdAndWritesAPhysicsFileEveryVerbTakes)
     Robotd robot;
     ASSERT_TRUE(robot.start({QStringLiteral("--robot"), QStringLiteral("robots/snake5.grid"), QStringLiteral("--listen"),
                              QStringLiteral("tcp://127.0.0.1:0"), QStringLiteral("--engine"), QStringLiteral("ode"),
-                             QStringLiteral("--profile"), profile}));
+                             QStringLiteral("--profile"), profile, QStringLiteral("--pose-listen"),
+                             QStringLiteral("tcp://127.0.0.1:0"), QStringLiteral("--allow-reset")}));
+    ASSERT_FALSE(robot.poseUrl().isEmpty());
     const QString cal = dir.filePath(QStringLiteral("cal.json"));
     const QString rec = dir.filePath(QStringLiteral("rec.json"));
     const LocoRun run = runLoco({QStringLiteral("calibrate"), QStringLiteral("--to"), robot.url(), QStringLiteral("--out"),
                                  cal, QStringLiteral("--quick"), QStringLiteral("--recording"), rec, QStringLiteral("--json"),
-                                 QStringLiteral("--max-evaluations"), QStringLiteral("80")},
+                                 QStringLiteral("--max-evaluations"), QStringLiteral("80"), QStringLiteral("--pose-from"),
+                                 robot.poseUrl(), QStringLiteral("--reset")},
                                 240000);
     ASSERT_EQ(run.exitCode, 0) << run.err.toStdString() << robot.log().toStdString();
     const QJsonObject file = readJson(cal);
@@ -58,14 +64,25 @@ TEST(CalibrateCli, FitsTheGainOfARobotdAndWritesAPhysicsFileEveryVerbTakes)
     EXPECT_EQ(QJsonDocument::fromJson(run.out.toUtf8()).object(), calibration);
     EXPECT_EQ(calibration.value(QStringLiteral("robot_id")).toString(), QStringLiteral("loco-robotd"));
     EXPECT_EQ(calibration.value(QStringLiteral("recording_sha256")).toString(), sha256File(rec));
-    EXPECT_FALSE(calibration.value(QStringLiteral("poses")).toBool());
+    EXPECT_TRUE(calibration.value(QStringLiteral("poses")).toBool());
     // Tolerance: 5 % of the gain, what the daemon's telemetry timing allows.
     EXPECT_NEAR(file.value(QStringLiteral("gain")).toDouble(), 3.5, 0.175);
     EXPECT_NEAR(fitted(calibration, QStringLiteral("gain")), file.value(QStringLiteral("gain")).toDouble(), 1e-12);
     EXPECT_LT(calibration.value(QStringLiteral("joint_rms_after")).toDouble(),
               0.5 * calibration.value(QStringLiteral("joint_rms_before")).toDouble());
-    // Friction is not fitted without poses: the file keeps the studio's.
-    EXPECT_EQ(file.value(QStringLiteral("friction")).toDouble(), 1.0);
+    // With the tracker's poses the whole-body probes' Δx is fitted too:
+    // within 1 cm (the tracker's noise is 2 mm), where the defaults miss by
+    // more than 2 cm.
+    const QJsonArray moves = calibration.value(QStringLiteral("displacements")).toArray();
+    ASSERT_EQ(moves.size(), 2);
+    for (const QJsonValue &m : moves) {
+        const QJsonObject o = m.toObject();
+        const double recorded = o.value(QStringLiteral("recorded_dx")).toDouble();
+        EXPECT_GT(recorded, 0.1);
+        EXPECT_NEAR(o.value(QStringLiteral("predicted_dx_after")).toDouble(), recorded, 0.01);
+        EXPECT_GT(std::abs(o.value(QStringLiteral("predicted_dx_before")).toDouble() - recorded), 0.02);
+    }
+    EXPECT_NE(fitted(calibration, QStringLiteral("friction")), 0.0);
 
     const QString gait = dir.filePath(QStringLiteral("wave.json"));
     ASSERT_EQ(runLoco({QStringLiteral("gait"), QStringLiteral("wave"), QStringLiteral("robots/snake5.grid"),
@@ -85,7 +102,8 @@ TEST(CalibrateCli, FitsTheGainOfARobotdAndWritesAPhysicsFileEveryVerbTakes)
                                   240000);
     ASSERT_EQ(refit.exitCode, 0) << refit.err.toStdString();
     QJsonObject a = readJson(again), b = file;
-    for (const QString &key : {QStringLiteral("gain"), QStringLiteral("max_joint_speed"), QStringLiteral("torque_limit")})
+    for (const QString &key : {QStringLiteral("gain"), QStringLiteral("max_joint_speed"), QStringLiteral("torque_limit"),
+                               QStringLiteral("friction")})
         EXPECT_EQ(a.value(key).toDouble(), b.value(key).toDouble()) << key.toStdString();
 }
 

@@ -95,6 +95,13 @@
             <numerusform>Recorded fitness: %1, the %2 over its %n training scenarios.</numerusform>
         </translation>
     </message>
+    <message numerus="yes">
+        <source>Over the %n physics drawn from the ranges: mean Δx %1 m, worst %2 m (fitness mean %3, worst %4).</source>
+        <translation>
+            <numerusform>Over the %n physics drawn from the ranges: mean Δx %1 m, worst %2 m (fitness mean %3, worst %4).</numerusform>
+            <numerusform>Over the %n physics drawn from the ranges: mean Δx %1 m, worst %2 m (fitness mean %3, worst %4).</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>loco::HardwarePanel</name>
@@ -181,6 +188,19 @@
         <translation>
             <numerusform>Cannot place a module: an organism has at most %n module.</numerusform>
             <numerusform>Cannot place a module: an organism has at most %n modules.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>loco::PhysicsRangesRow</name>
+    <message numerus="yes">
+        <source>Every candidate runs under %n physics drawn from these ranges around the values above; its fitness is their mean or worst:
+%1</source>
+        <translation>
+            <numerusform>Every candidate runs under %n physics drawn from these ranges around the values above; its fitness is their mean or worst:
+%1</numerusform>
+            <numerusform>Every candidate runs under %n physics drawn from these ranges around the values above; its fitness is their mean or worst:
+%1</numerusform>
         </translation>
     </message>
 </context>

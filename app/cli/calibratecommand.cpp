@@ -80,7 +80,7 @@ int runCalibrate(const QStringList &arguments)
         {QStringLiteral("from-recording"), QStringLiteral("Fit a saved recording instead of a robot (needs --robot)."),
          QStringLiteral("FILE")},
         {QStringLiteral("robot"), QStringLiteral("The organism of --from-recording."), QStringLiteral("GRID")},
-        {QStringLiteral("quick"), QStringLiteral("Short probes (about 15 s on snake5 instead of a minute).")},
+        {QStringLiteral("quick"), QStringLiteral("Short probes (30 s on snake5 instead of 87 s).")},
         {QStringLiteral("method"), QStringLiteral("Optimiser: sbplx (default), bobyqa or cmaes."), QStringLiteral("M")},
         {QStringLiteral("max-evaluations"), QStringLiteral("Simulations of the recording the fit may use (default 200)."),
          QStringLiteral("N")},

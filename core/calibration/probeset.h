@@ -7,8 +7,8 @@
 
 namespace loco {
 
-// How long a probe set runs. Full is what `loco calibrate` sends (about a
-// minute on a five-module snake); Quick keeps every kind of probe but
+// How long a probe set runs. Full is what `loco calibrate` sends (87 s
+// with rests on a five-module snake); Quick keeps every kind of probe but
 // shortens them and chirps one module only, for tests.
 enum class ProbeLength { Full, Quick };
 

@@ -408,6 +408,49 @@
     </message>
 </context>
 <context>
+    <name>loco::CalibrateDialog</name>
+    <message>
+        <source>Calibrate the simulator</source>
+        <translation>Kalibrace simulátoru</translation>
+    </message>
+    <message>
+        <source>The robot makes a minute of test motions: each module steps and sweeps, then the whole body crawls. The simulator&apos;s physics are then fitted to what it measured and set in the project (Edit ▸ Undo takes them back). Give it room to move.</source>
+        <translation>Robot asi minutu zkouší pohyby: každý modul skočí a projede kmitočty, pak se plazí celé tělo. Fyzika simulátoru se pak přizpůsobí tomu, co robot naměřil, a nastaví se v projektu (Úpravy ▸ Zpět ji vrátí). Nechte mu místo k pohybu.</translation>
+    </message>
+    <message>
+        <source>&amp;Start</source>
+        <translation>&amp;Spustit</translation>
+    </message>
+    <message>
+        <source>Connect to a robot first (Hardware dock).</source>
+        <translation>Nejprve se připojte k robotu (panel Hardware).</translation>
+    </message>
+    <message>
+        <source>The robot is another organism than the project&apos;s.</source>
+        <translation>Robot je jiný organismus než ten v projektu.</translation>
+    </message>
+    <message>
+        <source>Probing the robot…</source>
+        <translation>Zkušební pohyby robotu…</translation>
+    </message>
+    <message>
+        <source>the project has no robot</source>
+        <translation>projekt nemá robota</translation>
+    </message>
+    <message>
+        <source>Fitting the physics to %1 recorded probes…</source>
+        <translation>Přizpůsobuji fyziku %1 zaznamenaným zkouškám…</translation>
+    </message>
+    <message>
+        <source>Calibrated: joint error %1 → %2 rad.</source>
+        <translation>Kalibrováno: chyba kloubů %1 → %2 rad.</translation>
+    </message>
+    <message>
+        <source>Calibration failed: %1</source>
+        <translation>Kalibrace selhala: %1</translation>
+    </message>
+</context>
+<context>
     <name>loco::ClipExportDialog</name>
     <message>
         <source>Export Clip</source>
@@ -1744,6 +1787,18 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Uložit jako projekt (.locoproj) nebo jako soubor robota (.grid) (Ctrl+Shift+S)</translation>
     </message>
     <message>
+        <source>&amp;Hardware</source>
+        <translation>&amp;Hardware</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate…</source>
+        <translation>&amp;Kalibrovat…</translation>
+    </message>
+    <message>
+        <source>Fit the simulator&apos;s physics to the connected robot (test motions, a minute)</source>
+        <translation>Přizpůsobit fyziku simulátoru připojenému robotu (zkušební pohyby, asi minuta)</translation>
+    </message>
+    <message>
         <source>Export &amp;Clip…</source>
         <translation>Exportovat &amp;klip…</translation>
     </message>
@@ -1882,10 +1937,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>&lt;p&gt;LocoStudio is free software: you may redistribute and modify it under the GNU General Public License, version 3 or (at your option) any later version (GPL-3.0-or-later; it links QCustomPlot, which is under that licence). It comes with no warranty. The licence text is in the file LICENSE; see &lt;a href=&quot;https://www.gnu.org/licenses/&quot;&gt;gnu.org/licenses&lt;/a&gt;.&lt;/p&gt;</source>
         <translation>&lt;p&gt;LocoStudio je svobodný software: smíte jej šířit a upravovat podle GNU General Public License, verze 3 nebo (podle své volby) kterékoli pozdější (GPL-3.0-or-later; program používá knihovnu QCustomPlot, která je pod touto licencí). Je poskytován bez jakékoli záruky. Text licence je v souboru LICENSE; viz &lt;a href=&quot;https://www.gnu.org/licenses/&quot;&gt;gnu.org/licenses&lt;/a&gt;.&lt;/p&gt;</translation>
-    </message>
-    <message>
-        <source>Hard&amp;ware</source>
-        <translation>Hard&amp;ware</translation>
     </message>
     <message>
         <source>&amp;Refine on robot…</source>
@@ -2690,10 +2741,21 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     </message>
 </context>
 <context>
+    <name>loco::PhysicsCalibration</name>
+    <message>
+        <source>Apply the calibration of %1</source>
+        <translation>Použít kalibraci robotu %1</translation>
+    </message>
+</context>
+<context>
     <name>loco::PhysicsForm</name>
     <message>
         <source>Physics and fitness</source>
         <translation>Fyzika a fitness</translation>
+    </message>
+    <message>
+        <source>Calibrated on robot %1, %2</source>
+        <translation>Kalibrováno na robotu %1, %2</translation>
     </message>
     <message>
         <source>&amp;Friction:</source>

@@ -26,6 +26,7 @@ target_sources(loco PRIVATE
   telemetrycommand.h telemetrycommand.cpp
   robotinfocommand.h robotinfocommand.cpp
   paircommand.h paircommand.cpp
+  calibratecommand.h calibratecommand.cpp
   gaitbytes.h gaitbytes.cpp
   trialcommand.h trialcommand.cpp
 )

@@ -15,6 +15,7 @@
 #include "setfailedcommand.h"
 #include "stopcommand.h"
 #include "telemetrycommand.h"
+#include "calibratecommand.h"
 #include "rendercommand.h"
 #include "reportcommand.h"
 #include "infocommand.h"
@@ -54,6 +55,7 @@ const char *const kUsage =
     "  telemetry --to URL [--csv F]   record a robot's commanded and actual angles\n"
     "  robot-info --to URL [--json]   who a robot is: modules, organism, gait\n"
     "  pair URL [--code CODE]         pair with a robot: store its key to sign commands\n"
+    "  calibrate --to URL --out CAL.json   fit the simulator's physics to a robot\n"
     "  trial GAIT --to URL [--reset]  run a gait on a robot, measure it by its tracker, beside the simulator\n\n"
     "Options:\n"
     "  -h, --help              show this help (or 'loco VERB --help')\n"
@@ -105,6 +107,7 @@ int main(int argc, char **argv)
         {QStringLiteral("telemetry"), loco::cli::runTelemetry},
         {QStringLiteral("robot-info"), loco::cli::runRobotInfo},
         {QStringLiteral("pair"), loco::cli::runPair},
+        {QStringLiteral("calibrate"), loco::cli::runCalibrate},
         {QStringLiteral("report"), loco::cli::runReport},
         {QStringLiteral("experiment"), loco::cli::runExperiment},
         {QStringLiteral("export"), loco::cli::runExport},

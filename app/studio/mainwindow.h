@@ -99,6 +99,7 @@ private:
     void updateExportActions();
     void showUserGuide();
     void exportClip();
+    void calibrate(); // Hardware ▸ Calibrate…
     void showAbout();
     void selectLanguage(const QString &code);
     void refineOnRobot(); // Hardware ▸ Refine on robot… (docs/refinement.md)
@@ -143,9 +144,9 @@ private:
     QMenu *m_recentMenu = nullptr;
     QMenu *m_editMenu = nullptr;
     QMenu *m_viewMenu = nullptr;
+    QMenu *m_hardwareMenu = nullptr;
     QMenu *m_settingsMenu = nullptr;
     QMenu *m_languageMenu = nullptr;
-    QMenu *m_hardwareMenu = nullptr;
     QAction *m_refineAction = nullptr;
     QMenu *m_helpMenu = nullptr;
     QToolBar *m_toolbar = nullptr;
@@ -161,6 +162,7 @@ private:
     QAction *m_restartAction = nullptr;
     QAction *m_resetCameraAction = nullptr;
     QAction *m_exportClipAction = nullptr;
+    QAction *m_calibrateAction = nullptr;
     QMenu *m_exportMenu = nullptr;
     QAction *m_exportUrdfAction = nullptr;
     QAction *m_exportMjcfAction = nullptr;

@@ -7,6 +7,7 @@ target_sources(loco_widgets PRIVATE
   robotinfoview.h robotinfoview.cpp
   robotresultbutton.h robotresultbutton.cpp
   telemetryplot.h telemetryplot.cpp
+  calibratedialog.h calibratedialog.cpp
   trialbox.h trialbox.cpp
   trialprediction.h trialprediction.cpp
 )

@@ -40,7 +40,7 @@ fi
 profile_file() {
   case "$1" in
     none) echo "" ;;
-    tired-servos|carpet) echo "experiments/reality/profiles/$1.json" ;;
+    tired-servos|carpet) echo "robots/profiles/study/$1.json" ;;
     *) echo "robots/profiles/$1.json" ;;
   esac
 }
@@ -53,10 +53,16 @@ profile_fits() {
 }
 
 daemon_pid=""
-stop_daemon() { [[ -n $daemon_pid ]] && kill "$daemon_pid" 2>/dev/null && wait "$daemon_pid" 2>/dev/null; daemon_pid=""; }
+stop_daemon() {
+  if [[ -n $daemon_pid ]]; then
+    kill "$daemon_pid" 2>/dev/null || true
+    wait "$daemon_pid" 2>/dev/null || true
+  fi
+  daemon_pid=""
+}
 trap stop_daemon EXIT
 
-# Starts loco-robotd for ROBOT with PROFILE; sets $url.
+# Starts loco-robotd for ROBOT with PROFILE; sets $url and $pose (its tracker).
 start_daemon() {
   local robot=$1 file=$2 log=$3
   local args=(--robot "robots/$robot.grid" --engine mujoco --listen tcp://127.0.0.1:0 --no-key --allow-reset
@@ -66,7 +72,9 @@ start_daemon() {
   daemon_pid=$ROBOTD_PID
   local line
   read -r -t 20 line <&"${ROBOTD[0]}" || { echo "loco-robotd did not start (see $log)" >&2; exit 1; }
+  # "listening URL pose URL": the tracker's port is free, not the link's + 1.
   url=$(awk '{print $2}' <<< "$line")
+  pose=$(awk '{print $4}' <<< "$line")
 }
 
 # The five gaits whose predictions calibration is judged by, per robot and
@@ -82,7 +90,7 @@ simulator_gaits() {
   [[ -f $dir/g5.json ]] || "$bin/loco" optimize "robots/$robot.grid" --evaluations "$other_evaluations" --seed 4 --out "$dir/g5.json" > "$dir/g5.log"
 }
 
-trial() { "$bin/loco" trial "$@" --to "$url" --reset "${seconds[@]}" --json; }
+trial() { "$bin/loco" trial "$@" --to "$url" --pose-from "$pose" --reset "${seconds[@]}" --json; }
 
 for robot in $robots; do
   gaits="$out/$robot/gaits"
@@ -99,7 +107,7 @@ for robot in $robots; do
     trial "$gaits/g1.json" > "$dir/sim-trial.json"
     # 2. Calibration, then each of the five gaits predicted with the default
     #    and the calibrated physics (two trials, one per prediction).
-    "$bin/loco" calibrate --to "$url" --reset "${quick_flag[@]}" --out "$dir/cal.json" --recording "$dir/recording.json" --json > "$dir/calibration.json"
+    "$bin/loco" calibrate --to "$url" --pose-from "$pose" --reset "${quick_flag[@]}" --out "$dir/cal.json" --recording "$dir/recording.json" --json > "$dir/calibration.json"
     for g in 1 2 3 4 5; do
       trial "$gaits/g$g.json" > "$dir/g$g-default.json"
       trial "$gaits/g$g.json" --sim-config "$dir/cal.json" > "$dir/g$g-calibrated.json"
@@ -108,7 +116,7 @@ for robot in $robots; do
     "$bin/loco" optimize "robots/$robot.grid" --sim-config "$dir/cal.json" --evaluations "$evaluations" --seed 1 --out "$dir/cal-gait.json" > "$dir/cal-gait.log"
     trial "$dir/cal-gait.json" > "$dir/cal-trial.json"
     # 4. Refinement on the robot from that gait.
-    "$bin/loco" refine "$dir/cal-gait.json" --to "$url" --reset --trials "$trials" "${seconds[@]}" --record "$dir/refine-record.json" --out "$dir/refined.json" --json > "$dir/refine.json"
+    "$bin/loco" refine "$dir/cal-gait.json" --to "$url" --pose-from "$pose" --reset --trials "$trials" "${seconds[@]}" --record "$dir/refine-record.jsonl" --out "$dir/refined.json" --json > "$dir/refine.json"
     stop_daemon
     touch "$dir/done"
   done

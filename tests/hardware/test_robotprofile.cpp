@@ -9,7 +9,9 @@
 #include "hardware/robotprofile.h"
 #include "organism/gridfile.h"
 
+#include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QTemporaryDir>
 
 using namespace loco;
@@ -133,9 +135,16 @@ TEST(RobotProfileFormat, ReadsEveryKindOfKey)
 TEST(RobotProfileCli, EveryShippedProfileLoadsForItsRobot)
 {
     // robots/profiles/NAME-ROBOT.json is for ROBOT; the others for any robot.
+    // study/ holds the profiles the reality study was measured on and not
+    // tuned to (docs/reality.md).
     const QDir profiles(kSourceDir + QStringLiteral("/robots/profiles"));
-    const QStringList files = profiles.entryList({QStringLiteral("*.json")}, QDir::Files);
+    QStringList files = profiles.entryList({QStringLiteral("*.json")}, QDir::Files);
     EXPECT_GE(files.size(), 4);
+    const QDir study(profiles.filePath(QStringLiteral("study")));
+    const QStringList studyFiles = study.entryList({QStringLiteral("*.json")}, QDir::Files);
+    EXPECT_GE(studyFiles.size(), 2);
+    for (const QString &file : studyFiles)
+        files.append(QStringLiteral("study/") + file);
     for (const QString &file : files) {
         SCOPED_TRACE(file.toStdString());
         QString robotName = QStringLiteral("snake5");
@@ -147,7 +156,8 @@ TEST(RobotProfileCli, EveryShippedProfileLoadsForItsRobot)
                                   QStringLiteral("tcp://127.0.0.1:0"), QStringLiteral("--profile"),
                                   profiles.filePath(file)}));
         const QString firmware = robotInfo(robotd.url()).value(QStringLiteral("firmware")).toString();
-        EXPECT_TRUE(firmware.contains(QStringLiteral("profile ") + file.chopped(5))) << firmware.toStdString();
+        const QString name = QFileInfo(file).completeBaseName();
+        EXPECT_TRUE(firmware.contains(QStringLiteral("profile ") + name)) << firmware.toStdString();
     }
 }
 

@@ -449,6 +449,14 @@
         <source>Calibration failed: %1</source>
         <translation>Kalibrace selhala: %1</translation>
     </message>
+    <message>
+        <source>Measure the crawls with the tracker at %1 (fits the floor&apos;s friction too)</source>
+        <translation>Změřit plazení sledovačem na %1 (napasuje i tření podlahy)</translation>
+    </message>
+    <message>
+        <source>The tracker %1: %2</source>
+        <translation>Sledovač %1: %2</translation>
+    </message>
 </context>
 <context>
     <name>loco::ClipExportDialog</name>

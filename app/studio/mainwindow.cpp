@@ -2,6 +2,7 @@
 #include "mainwindow.h"
 
 #include "hardware/calibratedialog.h"
+#include "hardware/trialbox.h"
 
 #include "editor/organismeditor.h"
 #include "document/describedcommand.h"
@@ -616,7 +617,7 @@ void MainWindow::saveLayout()
 
 void MainWindow::calibrate()
 {
-    auto *dialog = new CalibrateDialog(m_document, m_hardware->client(), this);
+    auto *dialog = new CalibrateDialog(m_document, m_hardware->client(), m_hardware->trialBox()->poseUrl(), this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->open();
 }

@@ -4,8 +4,11 @@
 #include "calibration/probeset.h"
 #include "document/physicscalibration.h"
 #include "document/studiodocument.h"
+#include "hardware/posesource.h"
 #include "hardware/robotclient.h"
+#include "qtstring.h"
 
+#include <QCheckBox>
 #include <QDialogButtonBox>
 #include <QLabel>
 #include <QProgressBar>
@@ -18,8 +21,9 @@ namespace {
 constexpr int kSteps = 1000; // the bar: first half probing, second half fitting
 } // namespace
 
-CalibrateDialog::CalibrateDialog(StudioDocument *document, RobotClient *client, QWidget *parent)
-    : QDialog(parent), m_document(document), m_client(client)
+CalibrateDialog::CalibrateDialog(StudioDocument *document, RobotClient *client, const QString &poseUrl,
+                                 QWidget *parent)
+    : QDialog(parent), m_document(document), m_client(client), m_poseUrl(poseUrl)
 {
     setObjectName(QStringLiteral("calibrateDialog"));
     setWindowTitle(tr("Calibrate the simulator"));
@@ -30,6 +34,12 @@ CalibrateDialog::CalibrateDialog(StudioDocument *document, RobotClient *client, 
                              this);
     intro->setWordWrap(true);
     layout->addWidget(intro);
+    m_usePoses = new QCheckBox(tr("Measure the crawls with the tracker at %1 (fits the floor's friction too)").arg(poseUrl),
+                               this);
+    m_usePoses->setObjectName(QStringLiteral("calibrateUsePoses"));
+    m_usePoses->setChecked(!poseUrl.isEmpty());
+    m_usePoses->setVisible(!poseUrl.isEmpty());
+    layout->addWidget(m_usePoses);
     m_progress = new QProgressBar(this);
     m_progress->setRange(0, kSteps);
     m_progress->setValue(0);
@@ -68,8 +78,21 @@ void CalibrateDialog::startCalibration()
         m_status->setText(tr("The robot is another organism than the project's."));
         return;
     }
+    m_streamer.setPoseSource(nullptr);
+    m_poseSource.reset();
+    if (m_usePoses->isChecked()) {
+        auto source = makePoseSource(m_poseUrl);
+        if (!source) {
+            m_status->setText(tr("The tracker %1: %2").arg(m_poseUrl, qs(source.error().message)));
+            return;
+        }
+        m_poseSource = std::move(*source);
+        m_poseSource->open();
+        m_streamer.setPoseSource(m_poseSource.get());
+    }
     m_running = true;
     m_start->setEnabled(false);
+    m_usePoses->setEnabled(false);
     m_status->setText(tr("Probing the robot…"));
     const Organism &organism = *m_document->organism();
     m_streamer.start(m_client, organism,
@@ -118,6 +141,7 @@ void CalibrateDialog::onFailed(const QString &message)
 {
     m_running = false;
     m_start->setEnabled(true);
+    m_usePoses->setEnabled(true);
     m_status->setText(tr("Calibration failed: %1").arg(message));
 }
 

@@ -7,6 +7,9 @@
 
 #include <QDialog>
 
+#include <memory>
+
+class QCheckBox;
 class QDialogButtonBox;
 class QLabel;
 class QProgressBar;
@@ -14,6 +17,7 @@ class QPushButton;
 
 namespace loco {
 
+class PoseSource;
 class RobotClient;
 class StudioDocument;
 
@@ -21,19 +25,24 @@ class StudioDocument;
 // calibration probes to the connected robot, fits the document's physics
 // to what it recorded in a background thread, and applies the result to
 // the document as one undo step. Cancellable at any point; closing the
-// dialog cancels and waits for the fit.
+// dialog cancels and waits for the fit. With a tracker (the Hardware dock's
+// pose source) the whole-body probes' displacement is recorded too, so the
+// fit also determines friction.
 class CalibrateDialog final : public QDialog
 {
     Q_OBJECT
     Q_DISABLE_COPY_MOVE(CalibrateDialog)
 
 public:
-    CalibrateDialog(StudioDocument *document, RobotClient *client, QWidget *parent = nullptr);
+    // `poseUrl`: the tracker to record poses from; empty for none.
+    CalibrateDialog(StudioDocument *document, RobotClient *client, const QString &poseUrl = {},
+                    QWidget *parent = nullptr);
     ~CalibrateDialog() override;
 
     QPushButton *startButton() const { return m_start; }
     QProgressBar *progressBar() const { return m_progress; }
     QLabel *statusLabel() const { return m_status; }
+    QCheckBox *usePosesBox() const { return m_usePoses; }
 
 public Q_SLOTS:
     void startCalibration();
@@ -46,9 +55,12 @@ private:
 
     StudioDocument *m_document;
     RobotClient *m_client;
+    QString m_poseUrl;
+    std::unique_ptr<PoseSource> m_poseSource;
     CalibrationStreamer m_streamer;
     QLabel *m_status = nullptr;
     QProgressBar *m_progress = nullptr;
+    QCheckBox *m_usePoses = nullptr;
     QPushButton *m_start = nullptr;
     QDialogButtonBox *m_buttons = nullptr;
     bool m_running = false;

@@ -232,6 +232,9 @@ void TelemetryPlot::markTrial(const QString &text, double endGaitTime)
         m_trialText->setTextAlignment(Qt::AlignRight);
         m_trialText->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
         m_trialText->setPadding(QMargins(4, 2, 4, 2));
+        // On a plot full of hinge curves the read-out needs its own ground.
+        m_trialText->setBrush(palette().color(QPalette::Base));
+        m_trialText->setPen(QPen(palette().color(QPalette::Mid)));
     }
     m_trialLine->point1->setCoords(endGaitTime, 0);
     m_trialLine->point2->setCoords(endGaitTime, 1);

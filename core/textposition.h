@@ -2,10 +2,12 @@
 #pragma once
 
 #include <QByteArray>
+#include <QString>
 
 #include <cstddef>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 namespace loco {
 
@@ -19,5 +21,10 @@ inline std::pair<int, int> lineColumnAt(const QByteArray &text, qsizetype offset
     return lineColumnAt(std::string_view(text.constData(), static_cast<std::size_t>(text.size())),
                         static_cast<std::size_t>(std::max<qsizetype>(0, offset)));
 }
+
+// The byte offset of every key of the top-level object of valid JSON, in
+// file order (a key written twice appears twice): QJsonDocument keeps no
+// positions, and a file format's "unknown key" error needs the key's place.
+std::vector<std::pair<QString, qsizetype>> topLevelJsonKeys(const QByteArray &json);
 
 } // namespace loco

@@ -29,6 +29,7 @@ target_sources(loco PRIVATE
   calibratecommand.h calibratecommand.cpp
   gaitbytes.h gaitbytes.cpp
   trialcommand.h trialcommand.cpp
+  poseoption.h poseoption.cpp
 )
 target_link_libraries(loco PRIVATE Qt6::Network Qt6::SerialPort)
 # loco export urdf | mjcf | c (docs/export.md).

@@ -5,6 +5,7 @@
 #include "exitcode.h"
 #include "interruption.h"
 #include "linkcommand.h"
+#include "poseoption.h"
 
 #include "gait/gait.h"
 #include "hardware/posesource.h"
@@ -155,27 +156,6 @@ QJsonObject summaryJson(const Refinement &r, const QString &out, const QString &
     };
 }
 
-
-// The pose source: --pose-from, else the robot's tracker beside its link
-// (docs/pose-source.md: the link port + 1), as loco trial finds it.
-std::optional<QString> poseSourceUrl(const QCommandLineParser &parser, const QString &verb)
-{
-    if (parser.isSet(QStringLiteral("pose-from"))) {
-        const QString text = parser.value(QStringLiteral("pose-from"));
-        if (auto url = PoseUrl::parse(text); !url) {
-            printUsageError(verb, QStringLiteral("--pose-from %1").arg(qs(url.error().message)));
-            return std::nullopt;
-        }
-        return text;
-    }
-    const auto link = LinkUrl::parse(parser.value(QStringLiteral("to")));
-    if (!link || link->kind != LinkUrl::Kind::Tcp) {
-        printUsageError(verb, QStringLiteral("a robot on a serial line has no tracker beside its link; name one with "
-                                             "--pose-from tcp://HOST:PORT or udp://HOST:PORT"));
-        return std::nullopt;
-    }
-    return PoseUrl::besideLink(link->host, link->port).toString();
-}
 
 // The trials on a robot: TrialRunner through RobotRefinement on the link's
 // event loop. Ctrl-C stops after the trial under way, which is recorded.

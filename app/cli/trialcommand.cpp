@@ -6,6 +6,7 @@
 #include "gaitbytes.h"
 #include "linkcommand.h"
 #include "physicsoptions.h"
+#include "poseoption.h"
 #include "qtstring.h"
 
 #include "fitness/evaluation.h"
@@ -39,26 +40,6 @@ QJsonObject motionJson(double dx, double dy, double dheading, double fitness)
                        {QStringLiteral("fitness"), fitness}};
 }
 
-// The pose source: --pose-from, else the robot's tracker beside its link
-// (docs/pose-source.md: the link port + 1).
-std::optional<QString> poseSourceUrl(const QCommandLineParser &parser, const QString &verb)
-{
-    if (parser.isSet(QStringLiteral("pose-from"))) {
-        const QString text = parser.value(QStringLiteral("pose-from"));
-        if (auto url = PoseUrl::parse(text); !url) {
-            printUsageError(verb, QStringLiteral("--pose-from %1").arg(qs(url.error().message)));
-            return std::nullopt;
-        }
-        return text;
-    }
-    const auto link = LinkUrl::parse(parser.value(QStringLiteral("to")));
-    if (!link || link->kind != LinkUrl::Kind::Tcp) {
-        printUsageError(verb, QStringLiteral("a robot on a serial line has no tracker beside its link; name one with "
-                                             "--pose-from tcp://HOST:PORT or udp://HOST:PORT"));
-        return std::nullopt;
-    }
-    return PoseUrl::besideLink(link->host, link->port).toString();
-}
 
 } // namespace
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "robotprofile.h"
-#include "textposition.h"
 
 #include "boundedfile.h"
+#include "textposition.h"
 
 #include <QFileInfo>
 #include <QJsonArray>
@@ -29,41 +29,6 @@ constexpr ProfileKey kEffectKeys[] = {
 constexpr const char *kScaleKeys[] = {"gain_scale", "torque_scale", "mass_scale"};
 constexpr double kScaleLower = 0, kScaleUpper = 10; // (0, 10]
 
-// The byte offset of every key of the top-level object, in file order (a
-// key written twice appears twice). QJsonDocument keeps no positions; the
-// text is valid JSON when this runs, so a small scan suffices.
-std::vector<std::pair<QString, qsizetype>> topLevelKeys(const QByteArray &bytes)
-{
-    std::vector<std::pair<QString, qsizetype>> keys;
-    int depth = 0;
-    bool expectKey = false;
-    for (qsizetype i = 0; i < bytes.size(); ++i) {
-        const char c = bytes[i];
-        if (c == '"') {
-            const qsizetype start = i;
-            QByteArray raw;
-            for (++i; i < bytes.size() && bytes[i] != '"'; ++i) {
-                if (bytes[i] == '\\')
-                    raw += bytes[i++];
-                raw += bytes[i];
-            }
-            if (depth == 1 && expectKey) {
-                // Unescape through the JSON parser itself.
-                const QJsonDocument key = QJsonDocument::fromJson("[\"" + raw + "\"]");
-                keys.emplace_back(key.array().at(0).toString(), start);
-                expectKey = false;
-            }
-        } else if (c == '{' || c == '[') {
-            ++depth;
-            expectKey = depth == 1 && c == '{';
-        } else if (c == '}' || c == ']') {
-            --depth;
-        } else if (c == ',' && depth == 1) {
-            expectKey = true;
-        }
-    }
-    return keys;
-}
 
 std::string number(double v)
 {
@@ -119,7 +84,7 @@ public:
         RobotProfile profile;
         profile.name = QFileInfo(QString::fromStdString(m_file)).completeBaseName().toStdString();
         std::map<QString, qsizetype> seen;
-        for (const auto &[key, offset] : topLevelKeys(m_bytes)) {
+        for (const auto &[key, offset] : topLevelJsonKeys(m_bytes)) {
             if (seen.count(key))
                 return at(offset, "\"" + key.toStdString() + "\" is given twice");
             seen[key] = offset;

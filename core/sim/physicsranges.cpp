@@ -125,39 +125,6 @@ std::optional<std::string> checkWhole(const PhysicsRanges &r)
     return std::nullopt;
 }
 
-// Byte offsets of the top-level object's keys, in file order (a key written
-// twice appears twice). The text is valid JSON when this runs.
-std::vector<std::pair<QString, qsizetype>> topLevelKeys(const QByteArray &bytes)
-{
-    std::vector<std::pair<QString, qsizetype>> keys;
-    int depth = 0;
-    bool keyNext = false;
-    for (qsizetype i = 0; i < bytes.size(); ++i) {
-        const char c = bytes[i];
-        if (c == '"') {
-            const qsizetype start = i;
-            QByteArray raw;
-            for (++i; i < bytes.size() && bytes[i] != '"'; ++i) {
-                if (bytes[i] == '\\' && i + 1 < bytes.size())
-                    raw += bytes[i++];
-                raw += bytes[i];
-            }
-            if (depth == 1 && keyNext) {
-                const QJsonDocument unescaped = QJsonDocument::fromJson("[\"" + raw + "\"]");
-                keys.emplace_back(unescaped.array().at(0).toString(), start);
-                keyNext = false;
-            }
-        } else if (c == '{' || c == '[') {
-            ++depth;
-            keyNext = depth == 1 && c == '{';
-        } else if (c == '}' || c == ']') {
-            --depth;
-        } else if (c == ',' && depth == 1) {
-            keyNext = true;
-        }
-    }
-    return keys;
-}
 
 double drawOne(Random &random, const SimConfigField &f, const PhysicsRange &r, PhysicsRanges::Distribution d)
 {
@@ -260,7 +227,7 @@ Result<PhysicsRanges> PhysicsRanges::parse(const QByteArray &bytes, const std::s
     const QJsonObject object = doc.object();
     PhysicsRanges r;
     std::map<QString, qsizetype> seen;
-    for (const auto &[key, offset] : topLevelKeys(bytes)) {
+    for (const auto &[key, offset] : topLevelJsonKeys(bytes)) {
         if (seen.count(key))
             return at(offset, "\"" + key.toStdString() + "\" is given twice");
         seen[key] = offset;

@@ -300,6 +300,7 @@ int main(int argc, char **argv)
     // The watchdog counts robot time, the studio's heartbeats come in wall
     // time: the timeout scales so a studio's lease lasts as long as ever.
     identity.heartbeatTimeoutMs = static_cast<std::uint32_t>(std::lround(double(timeout) * timeScale));
+    identity.timeScale = timeScale;
     // "loco-robotd 0.1.0 (engine ode, profile none, time scale 4)": a studio sees it runs fast.
     if (timeScale != 1)
         identity.firmware += ", time scale " + QString::number(timeScale).toStdString();

@@ -13,6 +13,14 @@ namespace loco {
 
 namespace {
 
+// "10", "2.5": a time scale as a user typed it.
+std::string formatScale(double scale)
+{
+    char text[32];
+    std::snprintf(text, sizeof text, "%g", scale);
+    return text;
+}
+
 constexpr std::size_t kReplyCache = 32; // requests per peer remembered for retransmissions
 
 } // namespace
@@ -350,6 +358,11 @@ std::vector<Frame> RobotSession::start(int peer, Peer &p, const Frame &frame, st
         return {nack(p, frame.seq, NackReason::ModeUnsupported,
                      "a " + std::string(cpgKindName(m_gait->kind)) +
                          " CPG couples modules; the robot runs only sine oscillators on board, stream it instead")};
+    if (m->mode == StartMode::Streaming && m_identity.timeScale != 1)
+        return {nack(p, frame.seq, NackReason::ModeUnsupported,
+                     "this robot runs at " + formatScale(m_identity.timeScale) +
+                         "x real time (--time-scale) and streamed setpoints come at the studio's wall-clock period; "
+                         "stream to a robot at --time-scale 1")};
     if (m->mode == StartMode::Streaming && (m->streamPeriodUs < 1000 || m->streamPeriodUs > 1000000))
         return {nack(p, frame.seq, NackReason::Malformed, "stream period must be 1..1000 ms")};
     m_motionOwner = peer;

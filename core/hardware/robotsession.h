@@ -44,6 +44,11 @@ struct RobotIdentity
     // Takes reset requests (the plant back to its rest pose): a simulated
     // robot for tests and studies; a real one cannot put itself back.
     bool allowReset = false;
+    // Robot time per wall second (loco-robotd --time-scale, for studies).
+    // Streamed setpoints come at the studio's wall-clock period, so a robot
+    // whose clock runs faster would starve between them and hold each one
+    // several steps: it refuses streaming unless this is 1.
+    double timeScale = 1;
 };
 
 // A frame the robot refused, for its log: who sent it, what it was, why.

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The reality study of docs/reality.md: for each robot and robot profile, on
-# loco-robotd's MuJoCo engine (robot time 20x wall time, reset requests, its
+# loco-robotd's MuJoCo engine (robot time 10x wall time, reset requests, its
 # tracker), the simulator-only gait on the robot, calibration and the
 # prediction error of five gaits, the gait optimised on the calibrated
 # simulator, and refinement from it. Every step is a loco verb; the JSON each
@@ -9,7 +9,7 @@
 # the tables.
 #
 #   experiments/reality/study.sh [--loco DIR] [--out DIR] [--robots "snake5 cross"]
-#                                [--profiles "none slippery ..."] [--quick]
+#                                [--profiles "none slippery ..."] [--port P] [--quick]
 #
 # --quick (a check of the script, not a measurement): 200 evaluations,
 # quick probes, 4 refinement trials, 3 s gaits.
@@ -21,12 +21,14 @@ out=build/reality
 robots="snake5 cross s-shape lizard"
 profiles="none slippery noisy-sensors worn-snake5 heavy-snake5 tired-servos carpet"
 quick=0
+port=47310 # fixed, so that a refinement's record (it names the robot's URL) resumes
 while (($#)); do
   case "$1" in
     --loco) bin=$2; shift 2 ;;
     --out) out=$2; shift 2 ;;
     --robots) robots=$2; shift 2 ;;
     --profiles) profiles=$2; shift 2 ;;
+    --port) port=$2; shift 2 ;;
     --quick) quick=1; shift ;;
     *) echo "study.sh: unknown option $1" >&2; exit 2 ;;
   esac
@@ -62,17 +64,18 @@ stop_daemon() {
 }
 trap stop_daemon EXIT
 
-# Starts loco-robotd for ROBOT with PROFILE; sets $url and $pose (its tracker).
+# Starts loco-robotd for ROBOT with PROFILE, robot time SCALE times wall
+# time; sets $url and $pose (its tracker).
 start_daemon() {
-  local robot=$1 file=$2 log=$3
-  local args=(--robot "robots/$robot.grid" --engine mujoco --listen tcp://127.0.0.1:0 --no-key --allow-reset
-              --tracker --time-scale 20 --quiet)
+  local robot=$1 file=$2 log=$3 scale=$4
+  local args=(--robot "robots/$robot.grid" --engine mujoco --listen "tcp://127.0.0.1:$port" --no-key --allow-reset
+              --tracker --time-scale "$scale" --quiet)
   [[ -n $file ]] && args+=(--profile "$file")
   coproc ROBOTD { exec "$bin/loco-robotd" "${args[@]}" 2> "$log"; }
   daemon_pid=$ROBOTD_PID
   local line
   read -r -t 20 line <&"${ROBOTD[0]}" || { echo "loco-robotd did not start (see $log)" >&2; exit 1; }
-  # "listening URL pose URL": the tracker's port is free, not the link's + 1.
+  # "listening URL pose URL": the tracker is on the link's port + 1.
   url=$(awk '{print $2}' <<< "$line")
   pose=$(awk '{print $4}' <<< "$line")
 }
@@ -90,6 +93,19 @@ simulator_gaits() {
   [[ -f $dir/g5.json ]] || "$bin/loco" optimize "robots/$robot.grid" --evaluations "$other_evaluations" --seed 4 --out "$dir/g5.json" > "$dir/g5.log"
 }
 
+# step OUT COMMAND...: runs COMMAND into OUT unless OUT is already there;
+# a failed command leaves no OUT behind.
+step() {
+  local out=$1
+  shift
+  [[ -s $out ]] && return 0
+  if ! "$@" > "$out.part"; then
+    rm -f "$out.part"
+    return 1
+  fi
+  mv "$out.part" "$out"
+}
+
 trial() { "$bin/loco" trial "$@" --to "$url" --pose-from "$pose" --reset "${seconds[@]}" --json; }
 
 for robot in $robots; do
@@ -102,21 +118,35 @@ for robot in $robots; do
     [[ -f $dir/done ]] && continue
     mkdir -p "$dir"
     echo "== $robot on MuJoCo, profile $profile"
-    start_daemon "$robot" "$file" "$dir/robotd.log"
+    # Calibration streams its probes as setpoints at the wall clock's stream
+    # period: a robot running faster than real time would starve between
+    # them, so it runs at 1x; the trials at 10x.
+    if [[ ! -s $dir/calibration.json ]]; then
+      start_daemon "$robot" "$file" "$dir/robotd-calibration.log" 1
+      step "$dir/calibration.json" "$bin/loco" calibrate --to "$url" --pose-from "$pose" --reset "${quick_flag[@]}" \
+        --out "$dir/cal.json" --recording "$dir/recording.json" --json
+      stop_daemon
+    fi
+    start_daemon "$robot" "$file" "$dir/robotd.log" 10
+    # Each step keeps its output and is skipped when that is there, so a
+    # study stopped half-way (or a trial the tracker refused) goes on.
     # 1. The simulator-only gait on the robot.
-    trial "$gaits/g1.json" > "$dir/sim-trial.json"
-    # 2. Calibration, then each of the five gaits predicted with the default
-    #    and the calibrated physics (two trials, one per prediction).
-    "$bin/loco" calibrate --to "$url" --pose-from "$pose" --reset "${quick_flag[@]}" --out "$dir/cal.json" --recording "$dir/recording.json" --json > "$dir/calibration.json"
+    step "$dir/sim-trial.json" trial "$gaits/g1.json"
+    # 2. Calibration (above), then each of the five gaits predicted with the
+    #    default and the calibrated physics (two trials, one per prediction).
     for g in 1 2 3 4 5; do
-      trial "$gaits/g$g.json" > "$dir/g$g-default.json"
-      trial "$gaits/g$g.json" --sim-config "$dir/cal.json" > "$dir/g$g-calibrated.json"
+      step "$dir/g$g-default.json" trial "$gaits/g$g.json"
+      step "$dir/g$g-calibrated.json" trial "$gaits/g$g.json" --sim-config "$dir/cal.json"
     done
     # 3. The gait optimised on the calibrated simulator, on the robot.
-    "$bin/loco" optimize "robots/$robot.grid" --sim-config "$dir/cal.json" --evaluations "$evaluations" --seed 1 --out "$dir/cal-gait.json" > "$dir/cal-gait.log"
-    trial "$dir/cal-gait.json" > "$dir/cal-trial.json"
-    # 4. Refinement on the robot from that gait.
-    "$bin/loco" refine "$dir/cal-gait.json" --to "$url" --pose-from "$pose" --reset --trials "$trials" "${seconds[@]}" --record "$dir/refine-record.jsonl" --out "$dir/refined.json" --json > "$dir/refine.json"
+    [[ -s $dir/cal-gait.json ]] || "$bin/loco" optimize "robots/$robot.grid" --sim-config "$dir/cal.json" \
+      --evaluations "$evaluations" --seed 1 --out "$dir/cal-gait.json" > "$dir/cal-gait.log"
+    step "$dir/cal-trial.json" trial "$dir/cal-gait.json"
+    # 4. Refinement on the robot from that gait (resumed from its record).
+    resume=()
+    [[ -s $dir/refine-record.jsonl ]] && resume=(--resume "$dir/refine-record.jsonl")
+    step "$dir/refine.json" "$bin/loco" refine "$dir/cal-gait.json" --to "$url" --pose-from "$pose" --reset \
+      --trials "$trials" "${seconds[@]}" --record "$dir/refine-record.jsonl" "${resume[@]}" --out "$dir/refined.json" --json
     stop_daemon
     touch "$dir/done"
   done

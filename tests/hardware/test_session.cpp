@@ -42,13 +42,14 @@ DecodeEvent ok(Frame f)
 struct Harness
 {
     explicit Harness(const char *name, std::uint32_t timeoutMs = 1000, std::optional<LinkKey> key = std::nullopt,
-                     bool allowReset = false)
+                     bool allowReset = false, double timeScale = 1)
         : organism(robot(name)), session([&] {
               RobotIdentity id;
               id.organism = organism;
               id.heartbeatTimeoutMs = timeoutMs;
               id.key = key;
               id.allowReset = allowReset;
+              id.timeScale = timeScale;
               return id;
           }())
     {
@@ -281,6 +282,22 @@ TEST(RobotSession, OscillatorModeRefusesCoupledCpgsAndStreamingRunsThem)
     const auto t = h.session.telemetryDue(h.now);
     (void)t;
     EXPECT_EQ(h.session.state(), RobotState::Streaming);
+}
+
+// A robot at --time-scale F would starve between setpoints paced by the
+// studio's wall clock (a calibration's probes held ten steps each): it
+// refuses to stream and says why; its own oscillators still run.
+TEST(RobotSession, ARobotFasterThanRealTimeRefusesToStream)
+{
+    Harness h("snake3", 1000, std::nullopt, false, 10);
+    const std::string json = gaitToJson(gaitFor(h.organism, CpgKind::Sine, sineParameters(3, 0.2, 0.5)));
+    ASSERT_TRUE(decodeAck(h.upload(json, shaOf(json))));
+    const auto refused = h.nacked(encodeMessage(Start{StartMode::Streaming, 0, 10000}, h.seq++));
+    ASSERT_TRUE(refused);
+    EXPECT_EQ(refused->reason, NackReason::ModeUnsupported);
+    EXPECT_NE(refused->message.find("--time-scale 1"), std::string::npos) << refused->message;
+    EXPECT_NE(refused->message.find("10x"), std::string::npos) << refused->message;
+    EXPECT_TRUE(h.acked(encodeMessage(Start{StartMode::Oscillators, 0, 0}, h.seq++)));
 }
 
 // A keyed robot, frame by frame: the streaming owner's unsigned setpoints

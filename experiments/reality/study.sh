@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The reality study of docs/reality.md: for each robot and robot profile, on
-# loco-robotd's MuJoCo engine (robot time 10x wall time, reset requests, its
+# loco-robotd's MuJoCo engine (calibration in real time, trials at 10x, reset requests, its
 # tracker), the simulator-only gait on the robot, calibration and the
 # prediction error of five gaits, the gait optimised on the calibrated
 # simulator, and refinement from it. Every step is a loco verb; the JSON each

@@ -40,7 +40,6 @@ QJsonObject motionJson(double dx, double dy, double dheading, double fitness)
                        {QStringLiteral("fitness"), fitness}};
 }
 
-
 } // namespace
 
 int runTrial(const QStringList &arguments)

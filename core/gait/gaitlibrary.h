@@ -17,7 +17,11 @@ namespace loco {
 struct GaitLibraryEntry
 {
     FailureScenario scenario;
-    Gait gait;
+    Gait gait;                           // its fitness: under its own scenario
+    // Under this scenario: the library's healthy gait and its robust gait
+    // (what the failure map shows beside the entry's own).
+    std::optional<double> healthyFitness;
+    std::optional<double> robustFitness;
 };
 
 // A gait for every failure scenario of one organism (docs/gait-library.md):

@@ -28,6 +28,9 @@ inline constexpr std::int64_t kKiB = 1024;
 inline constexpr std::int64_t kMiB = 1024 * kKiB;
 inline constexpr FileKind kRobot{"a .grid file", "robot files", 1 * kMiB}; // grid::kMaxFileBytes
 inline constexpr FileKind kGait{"a gait file (.json)", "gait files", 16 * kMiB};
+// A library holds a gait per failure scenario: pairs of a large robot's
+// modules in several modes are hundreds of gaits.
+inline constexpr FileKind kGaitLibrary{"a gait library (.json)", "gait libraries", 64 * kMiB};
 inline constexpr FileKind kSimConfig{"a physics file (.json)", "physics files", 1 * kMiB};
 inline constexpr FileKind kScenarios{"a scenario list (.json)", "scenario lists", 16 * kMiB};
 inline constexpr FileKind kCheckpoint{"a checkpoint (.json)", "checkpoints", 256 * kMiB};

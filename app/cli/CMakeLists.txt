@@ -15,6 +15,7 @@ add_executable(loco
   optimizecommand.h optimizecommand.cpp
   physicsoptions.h physicsoptions.cpp
   failurescommand.h failurescommand.cpp
+  librarycommand.h librarycommand.cpp
 )
 # The hardware verbs: push, stop, set-failed, telemetry, robot-info (docs/protocol.md),
 # trial (docs/pose-source.md).

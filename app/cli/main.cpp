@@ -6,6 +6,7 @@
 #include "experimentcommand.h"
 #include "failurescommand.h"
 #include "gaitcommand.h"
+#include "librarycommand.h"
 #include "optimizecommand.h"
 #include "pushcommand.h"
 #include "refinecommand.h"
@@ -45,6 +46,7 @@ const char *const kUsage =
     "  bench sim [--json]      simulation and rendering speed\n"
     "  optimize ROBOT --cpg K --method M   tune a CPG (pso, ga, fe-*, cmaes, hybrid; also under mpirun)\n"
     "  failures ROBOT --gait G --max-failed K   a gait under every failure\n"
+    "  library ROBOT --failures single|pairs --out LIB.json   a gait for every failure (also under mpirun)\n"
     "  experiment SPEC --out DIR [--resume]   run a study (also under mpirun)\n"
     "  report DIR              report.html, tables and figures of a study\n"
     "  export urdf|mjcf ROBOT | export c GAIT   URDF or MuJoCo model of the robot, C99 firmware of a gait\n"
@@ -99,6 +101,7 @@ int main(int argc, char **argv)
         {QStringLiteral("bench"), loco::cli::runBench},
         {QStringLiteral("optimize"), loco::cli::runOptimize},
         {QStringLiteral("failures"), loco::cli::runFailures},
+        {QStringLiteral("library"), loco::cli::runLibrary},
         {QStringLiteral("push"), loco::cli::runPush},
         {QStringLiteral("trial"), loco::cli::runTrial},
         {QStringLiteral("refine"), loco::cli::runRefine},

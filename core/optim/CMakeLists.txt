@@ -18,6 +18,7 @@ target_sources(loco_core PRIVATE
   optimizationrun.h optimizationrun.cpp
   optimizationrequest.h optimizationrequest.cpp
   bestgait.h bestgait.cpp
+  gaitlibrarybuilder.h gaitlibrarybuilder.cpp
   rangespread.h rangespread.cpp
   hybridoptimizer.h hybridoptimizer.cpp
   structuredstarts.h structuredstarts.cpp

@@ -14,3 +14,10 @@ add_executable(test_failuretrainingrun ${CMAKE_CURRENT_LIST_DIR}/test_failuretra
 target_link_libraries(test_failuretrainingrun PRIVATE loco_core GTest::gtest_main)
 target_compile_definitions(test_failuretrainingrun PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_failuretrainingrun TEST_PREFIX "optim." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS slow COST 10000)
+
+# The gait library builder (docs/gait-library.md): a few small snake3
+# libraries on the real simulator.
+add_executable(test_gaitlibrarybuilder ${CMAKE_CURRENT_LIST_DIR}/test_gaitlibrarybuilder.cpp)
+target_link_libraries(test_gaitlibrarybuilder PRIVATE loco_core GTest::gtest_main)
+target_compile_definitions(test_gaitlibrarybuilder PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_gaitlibrarybuilder TEST_PREFIX "optim." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

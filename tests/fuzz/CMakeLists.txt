@@ -13,3 +13,7 @@ target_link_options(fuzz_gaitfile PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_frame fuzz_frame.cpp)
 target_link_libraries(fuzz_frame PRIVATE loco_core)
 target_link_options(fuzz_frame PRIVATE -fsanitize=fuzzer)
+
+add_executable(fuzz_gaitlibrary fuzz_gaitlibrary.cpp)
+target_link_libraries(fuzz_gaitlibrary PRIVATE loco_core)
+target_link_options(fuzz_gaitlibrary PRIVATE -fsanitize=fuzzer)

@@ -53,3 +53,19 @@ gtest_discover_tests(test_cli_trial
   TEST_PREFIX "cli.trial."
   DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS "cli;hardware" TIMEOUT 300)
+
+# mpirun -n 3 loco library against one process: only where loco is built
+# with MPI and mpirun exists; label "mpi" (the sanitizer run leaves it out).
+find_package(MPI COMPONENTS C QUIET)
+if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  add_executable(test_cli_librarympi test_cli_librarympi.cpp clirunner.h)
+  target_link_libraries(test_cli_librarympi PRIVATE loco::flags Qt6::Core GTest::gtest_main)
+  target_compile_definitions(test_cli_librarympi PRIVATE
+    LOCO_BIN="$<TARGET_FILE:loco>"
+    LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LOCO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(test_cli_librarympi loco)
+  gtest_discover_tests(test_cli_librarympi
+    TEST_PREFIX "cli."
+    PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS "cli;mpi" TIMEOUT 300)
+endif()

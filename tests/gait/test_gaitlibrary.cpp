@@ -11,6 +11,9 @@
 #include <gmock/gmock.h>
 
 #include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTemporaryDir>
 
 using namespace loco;
@@ -236,4 +239,29 @@ TEST(GaitLibraryFile, SavesAtomicallyAndLoadsNamingTheFile)
     EXPECT_EQ(errorOf(read).file, broken.fileName().toStdString());
     EXPECT_EQ(errorOf(read).line, 3);
     EXPECT_THAT(errorOf(read).message, HasSubstr("unknown key \"extra\""));
+}
+
+// The schema in docs/ lists exactly the keys a library has at each level
+// (a full library writes every key the reader takes; the reader refuses
+// any other).
+TEST(GaitLibraryFile, TheSchemaListsEveryKey)
+{
+    QFile file(QStringLiteral(LOCO_SOURCE_DIR "/docs/gait-library.schema.json"));
+    ASSERT_TRUE(file.open(QIODevice::ReadOnly));
+    const QJsonObject schema = QJsonDocument::fromJson(file.readAll()).object().value(QStringLiteral("properties")).toObject();
+    const QJsonObject written =
+        QJsonDocument::fromJson(QByteArray::fromStdString(gaitLibraryToJson(sampleLibrary()))).object();
+    auto keysOf = [](const QJsonObject &o) {
+        QStringList keys = o.keys();
+        keys.sort();
+        return keys;
+    };
+    auto propertiesOf = [](const QJsonValue &v) { return v.toObject().value(QStringLiteral("properties")).toObject(); };
+    EXPECT_EQ(keysOf(schema), keysOf(written));
+    for (const char *key : {"organism", "provenance"})
+        EXPECT_EQ(keysOf(propertiesOf(schema.value(QLatin1String(key)))),
+                  keysOf(written.value(QLatin1String(key)).toObject()))
+            << key;
+    EXPECT_EQ(keysOf(propertiesOf(schema.value(QStringLiteral("entries")).toObject().value(QStringLiteral("items")))),
+              keysOf(written.value(QStringLiteral("entries")).toArray().at(0).toObject()));
 }

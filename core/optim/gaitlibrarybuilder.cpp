@@ -87,13 +87,14 @@ Result<std::vector<ModuleFailure>> parseFailureModes(std::string_view text)
     for (std::size_t pos = 0; pos <= text.size();) {
         const std::size_t end = std::min(text.find(',', pos), text.size());
         const std::string item(text.substr(pos, end - pos));
+        const std::string state = item.substr(0, item.find('='));
+        if (state != "stuck" && state != "limp" && state != "weak")
+            return Error{"", 1, static_cast<int>(pos) + 1,
+                         "unknown failure mode '" + item + "' (expected stuck[=ANGLE], limp or weak=FRACTION)"};
         auto parsed = FailureScenario::parse("1:" + item, 1);
-        if (!parsed || parsed->isHealthy()) {
-            const int column = parsed ? 1 : std::max(1, parsed.error().column - 2);
-            return Error{"", 1, static_cast<int>(pos) + column,
-                         "expected a failure mode: stuck[=ANGLE], limp or weak=FRACTION, got '" + item + "'"
-                             + (parsed ? std::string() : " (" + parsed.error().message + ")")};
-        }
+        if (!parsed)
+            return Error{"", 1, static_cast<int>(pos) + std::max(1, parsed.error().column - 2),
+                         "'" + item + "': " + parsed.error().message};
         const ModuleFailure mode = parsed->failure(1);
         for (const ModuleFailure &m : modes)
             if (m == mode)

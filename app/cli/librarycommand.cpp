@@ -39,7 +39,7 @@ struct LibraryInput
 QList<QCommandLineOption> libraryOptions()
 {
     return {
-        {QStringLiteral("failures"), QStringLiteral("single: every single failure of each mode; pairs: every pair too\n"
+        {QStringLiteral("failures"), QStringLiteral("single: every single failure of each mode; pairs: every pair too "
                                                     "(default single)."),
          QStringLiteral("WHICH"), QStringLiteral("single")},
         {QStringLiteral("modes"), QStringLiteral("Failure modes, e.g. stuck=0,limp,weak=0.3 (default stuck=0)."),
@@ -47,8 +47,8 @@ QList<QCommandLineOption> libraryOptions()
         {QStringLiteral("evaluations"), QStringLiteral("True evaluations per scenario's gait (default 1000)."),
          QStringLiteral("N")},
         {QStringLiteral("robust-evaluations"),
-         QStringLiteral("True evaluations of the robust gait (default: N times the scenarios,\n"
-                        "as many candidates as each scenario's gait)."),
+         QStringLiteral("True evaluations of the robust gait (default: --evaluations times the scenarios, as "
+                        "many candidates as each scenario's gait)."),
          QStringLiteral("N")},
         {QStringLiteral("cpg"), QString::fromStdString(cpgKindChoices()) + QStringLiteral(" (default sine)."),
          QStringLiteral("KIND"), QStringLiteral("sine")},

@@ -11,7 +11,6 @@
 #include <QJsonDocument>
 
 #include <cstdio>
-#include <set>
 
 namespace loco {
 
@@ -219,6 +218,9 @@ std::optional<GaitLibrary> buildGaitLibrary(const Organism &organism, const Libr
     library.provenance.settings = librarySettingsText(organism, settings);
 
     auto kept = [&](const Gait &gait) { return gaitFitsOrganism(gait, organism) && gait.kind == settings.kind; };
+    // A robust gait already made stays in every partial library written from here on.
+    if (resumeFrom && resumeFrom->robust && kept(*resumeFrom->robust))
+        library.robust = resumeFrom->robust;
     // One optimisation with its progress; nullopt when cancelled.
     auto optimise = [&](int index, const std::string &label, const OptimizationRequest &request) -> std::optional<Gait> {
         auto problem = request.problem(organism);
@@ -265,9 +267,7 @@ std::optional<GaitLibrary> buildGaitLibrary(const Organism &organism, const Libr
     }
 
     const int robustIndex = static_cast<int>(scenarios.size());
-    if (resumeFrom && resumeFrom->robust && kept(*resumeFrom->robust)) {
-        library.robust = resumeFrom->robust;
-    } else {
+    if (!library.robust) {
         const auto robust = optimise(robustIndex, std::string(kRobustKey),
                                      requestFor(settings, scenarioSeed(settings.seed, kRobustKey),
                                                 settings.robustBudget(scenarios.size()), scenarios));

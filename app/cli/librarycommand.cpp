@@ -129,9 +129,11 @@ std::optional<LibraryInput> readInput(const QCommandLineParser &parser, const QS
     if (!organism)
         return std::nullopt;
     if (auto valid = checkLibrarySettings(*organism, s); !valid) {
-        const std::string &option = valid.error().file;
-        return usage(QString::fromStdString((option == "--sim" ? std::string("--sim-config") : option) + " "
-                                            + valid.error().message));
+        // A request key ("--sim.friction") as the option that sets it ("--friction").
+        QString option = QString::fromStdString(valid.error().file);
+        if (option.startsWith(QLatin1String("--sim.")) || option == QLatin1String("--weights"))
+            option = optionForKey(option.mid(2).toStdString());
+        return usage(option + QLatin1Char(' ') + QString::fromStdString(valid.error().message));
     }
     in.organism = std::move(*organism);
     return in;
@@ -160,9 +162,8 @@ std::optional<std::optional<GaitLibrary>> resumeSource(const LibraryInput &in, c
 }
 
 // One self-overwriting status line on a terminal; silent elsewhere.
-void showProgress(const LibraryProgress &p)
+void showProgress(const LibraryProgress &p, bool terminal)
 {
-    static const bool terminal = isatty(fileno(stderr)) != 0;
     if (!terminal)
         return;
     std::fprintf(stderr, "\r%d/%d %-24.24s %7lld/%lld evaluations  best %.5f   ", p.scenarioIndex + 1,
@@ -269,13 +270,14 @@ int runLibrary(const QStringList &arguments)
     }
 
     installInterruptionHandlers();
+    const bool terminal = isatty(fileno(stderr)) != 0;
     std::string saveError;
     std::size_t kept = resumeFrom ? resumeFrom->entries.size() : 0;
     const auto started = std::chrono::steady_clock::now();
     const std::optional<GaitLibrary> library = buildGaitLibrary(
         input->organism, settings, evaluator,
         [&](const LibraryProgress &p) {
-            showProgress(p);
+            showProgress(p, terminal);
             if (p.finished) {
                 if (auto saved = saveGaitLibraryFile(*p.finished, partialPath.toStdString()); !saved) {
                     saveError = saved.error().toString();
@@ -286,7 +288,7 @@ int runLibrary(const QStringList &arguments)
             return !interruptionRequested();
         },
         resumeFrom ? &*resumeFrom : nullptr);
-    if (isatty(fileno(stderr)))
+    if (terminal)
         std::fputc('\n', stderr);
     if (!saveError.empty()) {
         std::fprintf(stderr, "%s\n", saveError.c_str());

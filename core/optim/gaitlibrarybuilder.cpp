@@ -126,7 +126,7 @@ Result<void> checkLibrarySettings(const Organism &organism, const LibrarySetting
     if (settings.evaluationsPerScenario < 1 || settings.evaluationsPerScenario > 1000000000)
         return Error{"--evaluations", 0, 0, "must be a whole number 1..1000000000"};
     if (settings.robustEvaluations < 0 || settings.robustEvaluations > 1000000000)
-        return Error{"--robust-evaluations", 0, 0, "must be a whole number 1..1000000000"};
+        return Error{"--robust-evaluations", 0, 0, "must be a whole number 1..1000000000 (0 in code: automatic)"};
     // A library is for a robot's memory and a person's map: thousands of
     // gaits are neither (10 modules, pairs, 3 modes: 436).
     constexpr std::size_t kMaxScenarios = 5000;

@@ -139,6 +139,13 @@ TEST(CliLibrary, InterruptedBuildKeepsItsGaitsAndResumesToTheSameFile)
         << other.err.toStdString();
     EXPECT_EQ(readAll(partial), before);
 
+    // A partial file that is not a file is refused, naming it and what was expected.
+    const QString folderOut = dir.filePath(QStringLiteral("folder.json"));
+    ASSERT_TRUE(QDir().mkpath(folderOut + QStringLiteral(".partial")));
+    const Result folder = loco(libraryArgs(QStringLiteral("robots/snake4.grid"), folderOut, budget + QStringList{QStringLiteral("--resume")}));
+    EXPECT_EQ(folder.exitCode, 2);
+    EXPECT_TRUE(folder.err.contains(QStringLiteral("is a directory, expected a gait library"))) << folder.err.toStdString();
+
     const Result resumed = loco(libraryArgs(QStringLiteral("robots/snake4.grid"), out, budget + QStringList{QStringLiteral("--resume")}));
     ASSERT_EQ(resumed.exitCode, 0) << resumed.err.toStdString();
     EXPECT_TRUE(resumed.err.contains(QStringLiteral("continuing"))) << resumed.err.toStdString();

@@ -15,6 +15,8 @@ if(NOT LOCO_FUZZ)
   target_sources(loco_core PRIVATE
     uploadassembler.h uploadassembler.cpp
     motionlimiter.h motionlimiter.cpp
+    modulediagnoser.h modulediagnoser.cpp
+    walktrace.h walktrace.cpp
     setpointbuffer.h setpointbuffer.cpp
     robotsession.h robotsession.cpp
     linkurl.h linkurl.cpp

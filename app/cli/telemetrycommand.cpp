@@ -8,6 +8,7 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 namespace loco::cli {
@@ -17,7 +18,8 @@ int runTelemetry(const QStringList &arguments)
     const QString verb = QStringLiteral("telemetry");
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
-        "Record what a robot does: per module the commanded and actual hinge angle, its state and fault."));
+        "Record what a robot does: per module the commanded and actual hinge angle, its state and fault;\n"
+        "a line whenever the robot's own diagnosis of a module changes."));
     LinkCommand::addOptions(parser, 10);
     parser.addOptions({
         {QStringLiteral("seconds"), QStringLiteral("Record this long (default 2)."), QStringLiteral("S")},
@@ -63,6 +65,24 @@ int runTelemetry(const QStringList &arguments)
                             m.fault ? moduleFaultName(ModuleFault(m.fault)).data() : "");
             std::printf("\n");
         }
+    });
+    // The robot's own diagnosis: a line when a module's changes, not every
+    // repetition (it comes again once a second).
+    std::map<std::uint16_t, DiagnosedModule> diagnosed;
+    QObject::connect(&client, &RobotClient::diagnosisReceived, &client, [&](const Diagnosis &d) {
+        std::map<std::uint16_t, DiagnosedModule> now;
+        for (const DiagnosedModule &m : d.modules)
+            now[m.moduleId] = m;
+        for (const auto &[id, m] : now) {
+            const auto was = diagnosed.find(id);
+            if (was == diagnosed.end() || !(was->second == m))
+                std::printf("diagnosis: %s\n", describeDiagnosedModule(m).c_str());
+        }
+        for (const auto &[id, m] : diagnosed)
+            if (!now.count(id))
+                std::printf("diagnosis: module %u healthy again at %.2f s\n", unsigned(id), double(d.robotTimeUs) * 1e-6);
+        std::fflush(stdout);
+        diagnosed = std::move(now);
     });
     QObject::connect(&client, &RobotClient::commandNacked, &client, [&](MessageType, NackReason, const QString &m) {
         link.fail(QStringLiteral("%1 refused telemetry: %2").arg(client.peerName(), m), RuntimeFailure);

@@ -6,6 +6,7 @@ add_executable(loco-robotd
   robotemulator.h robotemulator.cpp
   plantfactory.h plantfactory.cpp
   faultinjector.h faultinjector.cpp
+  failschedule.h failschedule.cpp
   refusallog.h refusallog.cpp
   posetracker.h posetracker.cpp
 )

@@ -176,6 +176,10 @@ int main(int argc, char **argv)
          QStringLiteral("N")},
         {QStringLiteral("fail"), QStringLiteral("Failed modules at start, e.g. 2:stuck=0,4:limp."),
          QStringLiteral("SCENARIO")},
+        {QStringLiteral("fail-at"), QStringLiteral("Failures that strike SECONDS (robot time) into each motion, e.g.\n"
+                                                   "5:3:stuck=0; repeatable. Only the body breaks: the robot must\n"
+                                                   "diagnose it."),
+         QStringLiteral("SECONDS:FAILURES")},
         {QStringLiteral("seed"), QStringLiteral("Seed of the fault injection (default 1)."), QStringLiteral("N")},
         {QStringLiteral("quiet"), QStringLiteral("No log on stderr.")},
         {QStringLiteral("engine"), QStringLiteral("The physics the robot runs on: ode (default, the studio's simulator)\n"
@@ -322,6 +326,15 @@ int main(int argc, char **argv)
         }
         identity.failuresAtStart = *scenario;
     }
+    loco::FailSchedule schedule;
+    for (const QString &value : parser.values(QStringLiteral("fail-at"))) {
+        const auto entry = loco::FailSchedule::parseEntry(value.toStdString(), grid.organism.moduleCount());
+        if (!entry) {
+            std::fprintf(stderr, "--fail-at:%d: %s\n", entry.error().column, entry.error().message.c_str());
+            return kBadInput;
+        }
+        schedule.add(*entry);
+    }
 
     auto plant = loco::makePlant(*engine, grid.organism, profile);
     if (!plant) {
@@ -330,6 +343,7 @@ int main(int argc, char **argv)
     }
     loco::RobotEmulator emulator(identity, std::move(*plant), faults, !parser.isSet(QStringLiteral("quiet")));
     emulator.setTimeScale(timeScale);
+    emulator.setFailSchedule(schedule);
     if (auto listening = emulator.listen(*url); !listening) {
         std::fprintf(stderr, "loco-robotd: %s\n", listening.error().toString().c_str());
         return kRuntimeFailure;

@@ -180,14 +180,13 @@ void RobotEmulator::tick()
     const long long catchUp = static_cast<long long>(std::ceil(kMaxCatchUp * m_timeScale));
     if (due - m_stepsDone > catchUp)
         m_stepsDone = due - catchUp;
-    if (!(m_session.failures() == m_lastFailures)) {
-        m_lastFailures = m_session.failures();
-        m_plant->setFailures(m_lastFailures);
-        log(QStringLiteral("failures now '%1'").arg(QString::fromStdString(m_lastFailures.toString())));
-    }
+    if (m_schedule.empty())
+        applyFailures(now); // set-failed between steps; with a schedule the steps do it
     for (; m_stepsDone < due; ++m_stepsDone) {
         const std::uint64_t t = std::uint64_t(double(m_stepsDone + 1) * dt * 1e6);
-        const std::vector<double> &cmd = m_session.control(t, dt, m_plant->angles());
+        if (!m_schedule.empty())
+            applyFailures(t);
+        const std::vector<double> &cmd = m_session.control(t, dt, m_plant->angles(), m_plant->rates());
         m_plant->step(cmd);
         if (m_tracker && m_tracker->due(t))
             m_tracker->publish(t, m_plant->pose());
@@ -207,6 +206,28 @@ void RobotEmulator::tick()
     for (const auto &[peer, frame] : m_session.telemetryDue(now))
         send(peer, frame);
     m_refusals.flush(wallUs());
+}
+
+void RobotEmulator::applyFailures(std::uint64_t robotUs)
+{
+    const RobotState state = m_session.state();
+    const bool moving = state == RobotState::Running || state == RobotState::Streaming;
+    if (moving && !m_inMotion)
+        m_schedule.motionStarted(robotUs);
+    m_inMotion = moving;
+    if (moving) {
+        for (const TimedFailure *struck : m_schedule.advance(robotUs))
+            log(QStringLiteral("fail-at %1 s struck at robot time %2 s: '%3'")
+                    .arg(struck->atSeconds)
+                    .arg(double(robotUs) * 1e-6, 0, 'f', 3)
+                    .arg(QString::fromStdString(struck->failures.toString())));
+    }
+    const FailureScenario now = FailSchedule::combine(m_session.failures(), m_schedule.struck());
+    if (now == m_lastFailures)
+        return;
+    m_lastFailures = now;
+    m_plant->setFailures(m_lastFailures);
+    log(QStringLiteral("failures now '%1'").arg(QString::fromStdString(m_lastFailures.toString())));
 }
 
 } // namespace loco

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "failschedule.h"
 #include "faultinjector.h"
 #include "posetracker.h"
 #include "refusallog.h"
@@ -38,6 +39,8 @@ public:
     void setTracker(PoseTracker *tracker) { m_tracker = tracker; }
     // Robot time runs `factor` times wall time (studies; before listen()).
     void setTimeScale(double factor) { m_timeScale = factor; }
+    // Failures that strike the body into each motion (--fail-at).
+    void setFailSchedule(const FailSchedule &schedule) { m_schedule = schedule; }
 
 private:
     struct Peer
@@ -80,6 +83,12 @@ private:
     RobotState m_lastState = RobotState::Idle;
     std::string m_lastGait;
     FailureScenario m_lastFailures;
+
+    // --fail-at: the plant's failures are the session's (set-failed) with
+    // what the schedule struck over them.
+    void applyFailures(std::uint64_t robotUs);
+    FailSchedule m_schedule;
+    bool m_inMotion = false;
 };
 
 } // namespace loco

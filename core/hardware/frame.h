@@ -42,6 +42,7 @@ enum class MessageType : std::uint8_t {
     Setpoints = 0x31,
     TelemetryRequest = 0x40,
     Telemetry = 0x41,
+    Diagnosis = 0x42,    // the robot's own diagnosis of its modules
     Ack = 0x50,
     Nack = 0x51,
 };

@@ -3,6 +3,7 @@
 
 #include <bit>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 
 namespace loco {
@@ -247,6 +248,23 @@ Frame encodeMessage(const Telemetry &m, std::uint32_t seq)
     return w.frame(MessageType::Telemetry, seq);
 }
 
+Frame encodeMessage(const Diagnosis &m, std::uint32_t seq)
+{
+    Writer w;
+    w.u64(m.robotTimeUs);
+    const std::size_t n = std::min(m.modules.size(), protocol::kMaxModules);
+    w.u16(static_cast<std::uint16_t>(n));
+    for (std::size_t i = 0; i < n; ++i) {
+        const DiagnosedModule &d = m.modules[i];
+        w.u16(d.moduleId);
+        w.u8(d.health);
+        w.f32(d.value);
+        w.u64(d.onsetUs);
+        w.u64(d.sinceUs);
+    }
+    return w.frame(MessageType::Diagnosis, seq);
+}
+
 Frame encodeMessage(const Ack &m, std::uint32_t seq)
 {
     Writer w;
@@ -442,6 +460,29 @@ std::optional<Telemetry> decodeTelemetry(const Frame &f)
     return finish(r, std::move(m));
 }
 
+std::optional<Diagnosis> decodeDiagnosis(const Frame &f)
+{
+    if (!is(f, MessageType::Diagnosis))
+        return std::nullopt;
+    Reader r(f);
+    Diagnosis m;
+    m.robotTimeUs = r.u64();
+    const std::size_t n = r.count(protocol::kMaxModules);
+    for (std::size_t i = 0; i < n; ++i) {
+        DiagnosedModule d;
+        d.moduleId = r.u16();
+        d.health = r.u8();
+        d.value = r.f32();
+        d.onsetUs = r.u64();
+        d.sinceUs = r.u64();
+        // Only failed modules are listed, each a mode the protocol knows.
+        if (d.moduleId == 0 || d.health < 1 || d.health > 3 || !std::isfinite(d.value))
+            r.fail();
+        m.modules.push_back(d);
+    }
+    return finish(r, std::move(m));
+}
+
 std::optional<Ack> decodeAck(const Frame &f)
 {
     if (!is(f, MessageType::Ack))
@@ -565,8 +606,27 @@ std::string_view moduleFaultName(ModuleFault fault)
     case ModuleFault::Tracking: return "tracking";
     case ModuleFault::Disabled: return "disabled";
     case ModuleFault::Clamped: return "clamped";
+    case ModuleFault::Stuck: return "stuck";
+    case ModuleFault::Limp: return "limp";
+    case ModuleFault::Weak: return "weak";
     }
     return "unknown";
+}
+
+std::string describeDiagnosedModule(const DiagnosedModule &d)
+{
+    const char *mode = d.health == 1 ? "stuck" : d.health == 2 ? "limp" : d.health == 3 ? "weak" : "healthy";
+    char text[160];
+    if (d.health == 1)
+        std::snprintf(text, sizeof text, "module %u stuck at %.2f rad since %.2f s (onset %.2f s)", unsigned(d.moduleId),
+                      double(d.value), double(d.sinceUs) * 1e-6, double(d.onsetUs) * 1e-6);
+    else if (d.health == 3)
+        std::snprintf(text, sizeof text, "module %u weak (%.0f %% of its motion) since %.2f s (onset %.2f s)",
+                      unsigned(d.moduleId), double(d.value) * 100, double(d.sinceUs) * 1e-6, double(d.onsetUs) * 1e-6);
+    else
+        std::snprintf(text, sizeof text, "module %u %s since %.2f s (onset %.2f s)", unsigned(d.moduleId), mode,
+                      double(d.sinceUs) * 1e-6, double(d.onsetUs) * 1e-6);
+    return text;
 }
 
 } // namespace loco

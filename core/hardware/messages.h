@@ -32,7 +32,8 @@ enum class RobotState : std::uint8_t { Idle = 0, Armed = 1, Running = 2, Streami
 enum class StopReason : std::uint8_t { None = 0, Command = 1, Watchdog = 2, Emergency = 3, LinkLost = 4, StreamEnded = 5 };
 // A module's own view of itself.
 enum class ModuleState : std::uint8_t { Ok = 0, Disabled = 1 };
-enum class ModuleFault : std::uint8_t { None = 0, Tracking = 1, Disabled = 2, Clamped = 3 };
+// 4..6: the robot's own diagnosis (docs/protocol.md, "Diagnosis").
+enum class ModuleFault : std::uint8_t { None = 0, Tracking = 1, Disabled = 2, Clamped = 3, Stuck = 4, Limp = 5, Weak = 6 };
 
 // Nack reasons; numbers are part of the protocol.
 enum class NackReason : std::uint16_t {
@@ -161,6 +162,25 @@ struct Telemetry
     std::vector<ModuleTelemetry> modules;
 };
 
+// One module the robot diagnosed as failed (message 0x42).
+struct DiagnosedModule
+{
+    std::uint16_t moduleId = 0;
+    std::uint8_t health = 0;        // ModuleHealth: 1 stuck, 2 limp, 3 weak
+    float value = 0;                // stuck: the angle (rad); weak: the share of its motion it still makes
+    std::uint64_t onsetUs = 0;      // robot time the fault began (estimated)
+    std::uint64_t sinceUs = 0;      // robot time it was diagnosed
+    bool operator==(const DiagnosedModule &) const = default;
+};
+
+// The robot's diagnosis: sent to every telemetry subscriber when it changes
+// and with telemetry at most once a second.
+struct Diagnosis
+{
+    std::uint64_t robotTimeUs = 0;
+    std::vector<DiagnosedModule> modules; // diagnosed ones only; none: all healthy
+};
+
 struct Ack
 {
     std::uint32_t inReplyTo = 0;
@@ -185,6 +205,7 @@ Frame encodeMessage(const Heartbeat &m, std::uint32_t seq);
 Frame encodeMessage(const Setpoints &m, std::uint32_t seq);
 Frame encodeMessage(const TelemetryRequest &m, std::uint32_t seq);
 Frame encodeMessage(const Telemetry &m, std::uint32_t seq);
+Frame encodeMessage(const Diagnosis &m, std::uint32_t seq);
 Frame encodeMessage(const Ack &m, std::uint32_t seq);
 Frame encodeMessage(const Nack &m, std::uint32_t seq);
 // Stop, EmergencyStop, AuthCheck and ResetRequest carry no payload.
@@ -202,6 +223,7 @@ std::optional<Heartbeat> decodeHeartbeat(const Frame &f);
 std::optional<Setpoints> decodeSetpoints(const Frame &f);
 std::optional<TelemetryRequest> decodeTelemetryRequest(const Frame &f);
 std::optional<Telemetry> decodeTelemetry(const Frame &f);
+std::optional<Diagnosis> decodeDiagnosis(const Frame &f);
 std::optional<Ack> decodeAck(const Frame &f);
 std::optional<Nack> decodeNack(const Frame &f);
 bool decodeEmpty(const Frame &f);
@@ -212,5 +234,7 @@ std::string_view nackReasonName(NackReason reason);
 std::string_view robotStateName(RobotState state);
 std::string_view stopReasonName(StopReason reason);
 std::string_view moduleFaultName(ModuleFault fault);
+// "module 3 stuck at 0.02 rad since 5.41 s (onset 5.00 s)": a diagnosis line for people.
+std::string describeDiagnosedModule(const DiagnosedModule &module);
 
 } // namespace loco

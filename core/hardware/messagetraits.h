@@ -47,6 +47,7 @@ inline constexpr MessageTraits kMessageTraits[] = {
     {MessageType::Setpoints,        "setpoints",         MessageSender::Studio, true,  false, true},
     {MessageType::TelemetryRequest, "telemetry-request", MessageSender::Studio, false, true,  false},
     {MessageType::Telemetry,        "telemetry",         MessageSender::Robot,  false, false, false},
+    {MessageType::Diagnosis,        "diagnosis",         MessageSender::Robot,  false, false, false},
     {MessageType::Ack,              "ack",               MessageSender::Robot,  false, false, false},
     {MessageType::Nack,             "nack",              MessageSender::Robot,  false, false, false},
 };

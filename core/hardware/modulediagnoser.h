@@ -13,7 +13,7 @@ namespace loco {
 struct ModuleDiagnosis
 {
     ModuleHealth health = ModuleHealth::Healthy;
-    double value = 0;            // stuck: the angle (rad); weak: the torque fraction left
+    double value = 0;            // stuck: the angle (rad); weak: the share of its commanded motion it still makes
     std::uint64_t onsetUs = 0;   // robot time the fault began (estimated)
     std::uint64_t sinceUs = 0;   // robot time it was diagnosed
     bool operator==(const ModuleDiagnosis &) const = default;

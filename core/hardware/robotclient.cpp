@@ -244,6 +244,12 @@ void RobotClient::onFrame(const Frame &frame)
             Q_EMIT telemetryReceived(*t);
         }
         return;
+    case MessageType::Diagnosis:
+        if (auto d = decodeDiagnosis(frame)) {
+            noteRobotTime(d->robotTimeUs);
+            Q_EMIT diagnosisReceived(*d);
+        }
+        return;
     case MessageType::Ack: {
         const auto a = decodeAck(frame);
         if (a && std::find(m_estopSeqs.begin(), m_estopSeqs.end(), a->inReplyTo) != m_estopSeqs.end()) {

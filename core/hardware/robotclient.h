@@ -113,6 +113,9 @@ Q_SIGNALS:
     void commandNacked(loco::MessageType type, loco::NackReason reason, const QString &message);
     void emergencyStopAcked();
     void telemetryReceived(const loco::Telemetry &telemetry);
+    // The robot's own diagnosis of its modules (message 0x42): on every
+    // change and about once a second.
+    void diagnosisReceived(const loco::Diagnosis &diagnosis);
     void errorOccurred(const QString &message);
     void disconnected();
 

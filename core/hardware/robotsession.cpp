@@ -34,7 +34,8 @@ RobotSession::RobotSession(RobotIdentity identity)
     : m_identity(std::move(identity)), m_moduleCount(m_identity.organism.moduleCount()),
       m_guard(m_identity.key), m_limiter(m_moduleCount, m_identity.hingeLimit, m_identity.maxSlew),
       m_stream(m_identity.streamBuffer), m_targets(static_cast<std::size_t>(m_moduleCount), 0.0),
-      m_actual(m_targets.size(), 0.0), m_trackingFor(m_targets.size(), 0.0), m_clamped(m_targets.size(), false)
+      m_actual(m_targets.size(), 0.0), m_trackingFor(m_targets.size(), 0.0), m_clamped(m_targets.size(), false),
+      m_diagnoser(m_moduleCount)
 {
 }
 
@@ -258,6 +259,7 @@ std::vector<Frame> RobotSession::dispatch(int peer, Peer &p, const Frame &frame,
                          "cannot reset while " + std::string(robotStateName(m_state)) +
                              "; stop first and wait for idle")};
         m_resetRequested = true;
+        m_diagnoser.reset(); // a body back at rest starts healthy
         return {ack(p, frame.seq)};
     case MessageType::EmergencyStop:
         // Acted on before anything else and even when malformed: a garbled
@@ -307,6 +309,7 @@ std::vector<Frame> RobotSession::dispatch(int peer, Peer &p, const Frame &frame,
     }
     case MessageType::Hello:
     case MessageType::Telemetry:
+    case MessageType::Diagnosis:
     case MessageType::Ack:
     case MessageType::Nack:
         break; // robot-to-studio: refused above by their traits
@@ -371,6 +374,7 @@ std::vector<Frame> RobotSession::start(int peer, Peer &p, const Frame &frame, st
     m_startUs = std::max(nowUs, m->startTimeUs);
     m_underruns = 0;
     m_stream.clear();
+    m_diagnoser.reset(); // a new motion: what the last one concluded is history
     if (m->mode == StartMode::Streaming) {
         m_state = RobotState::Streaming;
         m_streamPeriodUs = m->streamPeriodUs;
@@ -381,7 +385,8 @@ std::vector<Frame> RobotSession::start(int peer, Peer &p, const Frame &frame, st
     return {ack(p, frame.seq)};
 }
 
-const std::vector<double> &RobotSession::control(std::uint64_t nowUs, double dt, std::span<const double> actual)
+const std::vector<double> &RobotSession::control(std::uint64_t nowUs, double dt, std::span<const double> actual,
+                                                 std::span<const double> rates)
 {
     for (std::size_t i = 0; i < m_actual.size() && i < actual.size(); ++i)
         m_actual[i] = actual[i];
@@ -443,6 +448,10 @@ const std::vector<double> &RobotSession::control(std::uint64_t nowUs, double dt,
         m_state = RobotState::Idle;
     for (std::size_t i = 0; i < cmd.size(); ++i)
         m_trackingFor[i] = std::fabs(cmd[i] - m_actual[i]) > m_identity.trackingLimit ? m_trackingFor[i] + dt : 0.0;
+    // Only while a gait drives the modules: at rest nothing is asked of
+    // them, and an emergency hold is no motion to follow.
+    if (!rates.empty() && (m_state == RobotState::Running || m_state == RobotState::Streaming))
+        m_diagnoser.observe(nowUs, cmd, m_actual, rates);
     return cmd;
 }
 
@@ -450,7 +459,12 @@ std::vector<std::pair<int, Frame>> RobotSession::telemetryDue(std::uint64_t nowU
 {
     std::vector<std::pair<int, Frame>> out;
     for (auto &[peer, p] : m_peers) {
-        if (p.telemetryHz == 0 || nowUs < p.nextTelemetryUs)
+        if (p.telemetryHz == 0)
+            continue;
+        // A new diagnosis goes out at once, not at the next telemetry frame.
+        if (p.diagnosisSent != m_diagnoser.changes())
+            out.emplace_back(peer, diagnosisFrame(p, nowUs));
+        if (nowUs < p.nextTelemetryUs)
             continue;
         p.nextTelemetryUs = std::max(p.nextTelemetryUs + 1000000 / p.telemetryHz, nowUs);
         Telemetry t;
@@ -475,6 +489,8 @@ std::vector<std::pair<int, Frame>> RobotSession::telemetryDue(std::uint64_t nowU
             ModuleFault fault = ModuleFault::None;
             if (disabled)
                 fault = ModuleFault::Disabled;
+            else if (const ModuleFault diagnosed = diagnosedFault(k); diagnosed != ModuleFault::None)
+                fault = diagnosed;
             else if (m_trackingFor[k] >= m_identity.trackingTime)
                 fault = ModuleFault::Tracking;
             else if (m_clamped[k])
@@ -483,8 +499,39 @@ std::vector<std::pair<int, Frame>> RobotSession::telemetryDue(std::uint64_t nowU
             t.modules.push_back(mt);
         }
         out.emplace_back(peer, encodeMessage(t, p.nextSeq++));
+        // And with telemetry once a second, so a late subscriber learns it too.
+        if (nowUs >= p.diagnosisSentUs + 1000000)
+            out.emplace_back(peer, diagnosisFrame(p, nowUs));
     }
     return out;
+}
+
+Frame RobotSession::diagnosisFrame(Peer &p, std::uint64_t nowUs) const
+{
+    Diagnosis d;
+    d.robotTimeUs = nowUs;
+    const auto &modules = m_diagnoser.modules();
+    for (std::size_t k = 0; k < modules.size(); ++k) {
+        const ModuleDiagnosis &m = modules[k];
+        if (m.health == ModuleHealth::Healthy)
+            continue;
+        d.modules.push_back(DiagnosedModule{static_cast<std::uint16_t>(k + 1), static_cast<std::uint8_t>(m.health),
+                                            static_cast<float>(m.value), m.onsetUs, m.sinceUs});
+    }
+    p.diagnosisSent = m_diagnoser.changes();
+    p.diagnosisSentUs = nowUs;
+    return encodeMessage(d, p.nextSeq++);
+}
+
+ModuleFault RobotSession::diagnosedFault(std::size_t module) const
+{
+    switch (m_diagnoser.modules()[module].health) {
+    case ModuleHealth::Healthy: break;
+    case ModuleHealth::Stuck: return ModuleFault::Stuck;
+    case ModuleHealth::Limp: return ModuleFault::Limp;
+    case ModuleHealth::Weak: return ModuleFault::Weak;
+    }
+    return ModuleFault::None;
 }
 
 } // namespace loco

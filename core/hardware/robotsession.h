@@ -6,6 +6,7 @@
 #include "linkkey.h"
 #include "messages.h"
 #include "messagetraits.h"
+#include "modulediagnoser.h"
 #include "motionlimiter.h"
 #include "setpointbuffer.h"
 #include "uploadassembler.h"
@@ -80,8 +81,10 @@ public:
     // One decoder event from a peer; returns the frames to send back to it.
     std::vector<Frame> handle(int peer, const DecodeEvent &event, std::uint64_t nowUs);
     // One control period: the motor commands (clamped, slew limited) for
-    // the measured angles. Also runs the watchdog.
-    const std::vector<double> &control(std::uint64_t nowUs, double dt, std::span<const double> actual);
+    // the measured angles. Also runs the watchdog and, given the measured
+    // rates, the robot's own diagnosis of its modules.
+    const std::vector<double> &control(std::uint64_t nowUs, double dt, std::span<const double> actual,
+                                       std::span<const double> rates = {});
     // Telemetry frames due now, per peer.
     std::vector<std::pair<int, Frame>> telemetryDue(std::uint64_t nowUs);
 
@@ -101,6 +104,9 @@ public:
     // Whether a reset request was accepted since the last call: the body
     // goes back to its rest pose (the emulator resets its plant).
     bool takeResetRequest() { return std::exchange(m_resetRequested, false); }
+    // The robot's own diagnosis of its modules (docs/protocol.md, "Diagnosis"),
+    // from commands and measured angles only: never from the injected failures.
+    const ModuleDiagnoser &diagnosis() const { return m_diagnoser; }
 
 private:
     struct Peer
@@ -114,6 +120,9 @@ private:
         std::uint16_t telemetryHz = 0;
         std::uint64_t nextTelemetryUs = 0;
         std::map<std::uint32_t, std::vector<Frame>> replies; // recent requests' replies, by seq
+        // Diagnosis messages: the diagnoser's change count last sent, and when.
+        std::uint64_t diagnosisSent = ~std::uint64_t(0);
+        std::uint64_t diagnosisSentUs = 0;
     };
 
     std::vector<Frame> dispatch(int peer, Peer &p, const Frame &frame, std::uint64_t nowUs);
@@ -158,6 +167,11 @@ private:
     std::uint64_t m_commits = 0;
     std::uint64_t m_nacks = 0;
     bool m_resetRequested = false;
+
+    // The robot's diagnosis (docs/protocol.md, "Diagnosis").
+    Frame diagnosisFrame(Peer &p, std::uint64_t nowUs) const;
+    ModuleFault diagnosedFault(std::size_t module) const;
+    ModuleDiagnoser m_diagnoser;
 };
 
 } // namespace loco

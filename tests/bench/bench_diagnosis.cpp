@@ -116,7 +116,7 @@ FaultRun runFault(const WalkTrace &trace, const DiagnoserSettings &settings, int
             const ModuleDiagnosis &d = diagnoser.modules()[std::size_t(k)];
             if (d.health == ModuleHealth::Healthy)
                 continue;
-            if (k + 1 != moduleId) {
+            if (k + 1 != moduleId || d.sinceUs < onsetUs) {
                 run.otherAlarm = true;
                 continue;
             }

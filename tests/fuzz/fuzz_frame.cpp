@@ -27,11 +27,14 @@ void decodeAll(const loco::Frame &f)
     (void)loco::decodeSetpoints(f);
     (void)loco::decodeTelemetryRequest(f);
     (void)loco::decodeTelemetry(f);
+    (void)loco::decodeDiagnosis(f);
     (void)loco::decodeAck(f);
     (void)loco::decodeNack(f);
     (void)loco::decodeEmpty(f);
     // What decodes must encode to the same payload.
     if (const auto t = loco::decodeTelemetry(f); t && loco::encodeMessage(*t, f.seq).payload != f.payload)
+        std::abort();
+    if (const auto d = loco::decodeDiagnosis(f); d && loco::encodeMessage(*d, f.seq).payload != f.payload)
         std::abort();
     if (const auto h = loco::decodeHello(f); h && loco::encodeMessage(*h, f.seq).payload != f.payload)
         std::abort();

@@ -30,3 +30,14 @@ foreach(unit link linksecurity robotprofile tracker trialrunner)
   gtest_discover_tests(test_hw_${unit} TEST_PREFIX "hardware.${unit}." DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS hardware TIMEOUT 300)
 endforeach()
+
+# The robot's own failure diagnosis on recorded walks of the real plants
+# (ODE, and MuJoCo where it is built).
+add_executable(test_hw_modulediagnoser test_modulediagnoser.cpp)
+target_link_libraries(test_hw_modulediagnoser PRIVATE loco_core GTest::gtest_main)
+if(TARGET loco_mujoco)
+  target_link_libraries(test_hw_modulediagnoser PRIVATE loco_mujoco)
+endif()
+target_compile_definitions(test_hw_modulediagnoser PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_hw_modulediagnoser TEST_PREFIX "hardware.modulediagnoser." DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 120)

@@ -73,11 +73,13 @@ void ModuleDiagnoser::observe(std::uint64_t nowUs, std::span<const double> comma
         t.angle += still * (actual[k] - t.angle);
         if (std::fabs(u) >= m_settings.minDemand && r * u >= m_settings.followRatio * u * u)
             t.lastFollowedUs = nowUs;
-        judge(k, nowUs, actual[k]);
+        // The motion a healthy servo would have made this period and this one did not.
+        const double missed = std::max(0.0, std::fabs(u) - (u >= 0 ? r : -r)) * dt;
+        judge(k, nowUs, actual[k], missed);
     }
 }
 
-void ModuleDiagnoser::judge(std::size_t k, std::uint64_t nowUs, double actual)
+void ModuleDiagnoser::judge(std::size_t k, std::uint64_t nowUs, double actual, double missed)
 {
     Track &t = m_tracks[k];
     const DiagnoserSettings &s = m_settings;
@@ -114,14 +116,20 @@ void ModuleDiagnoser::judge(std::size_t k, std::uint64_t nowUs, double actual)
     if (now != t.suspect) {
         t.suspect = now;
         t.suspectSinceUs = nowUs;
+        t.missed = 0;
         return;
     }
+    t.missed += missed;
     const ModuleDiagnosis &old = m_modules[k];
     // A module diagnosed one way changes mode only on longer evidence: a
     // limp module that lies still for a moment is not stuck.
     const bool changesMode = old.health != ModuleHealth::Healthy && old.health != now;
     const double confirm = now == ModuleHealth::Stuck || onStop ? s.confirm : s.confirmMoving;
     if (nowUs - t.suspectSinceUs < std::uint64_t((changesMode ? std::max(s.reclassify, confirm) : confirm) * 1e6))
+        return;
+    // A healthy leg pressed on the floor stands still too, but not for
+    // long enough to miss this much of its command.
+    if (t.missed < s.missedMotion)
         return;
     ModuleDiagnosis d;
     d.health = now;

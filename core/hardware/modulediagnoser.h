@@ -34,8 +34,9 @@ struct DiagnoserSettings
     double weakRatio = 0.15;       // ... between this and followRatio it is weak
     double stillWindow = 0.05;     // s, time constant of the mean |rate| that tells stuck from limp
     double stillRate = 0.05;       // rad/s mean |rate| below which a module that does not follow is stuck
-    double confirm = 0.6;          // s a stuck suspicion must hold before it is a diagnosis
-    double confirmMoving = 0.8;    // s for limp and weak: a healthy leg the floor pushes looks limp for a moment
+    double confirm = 0.3;          // s a stuck suspicion must hold before it is a diagnosis ...
+    double missedMotion = 0.6;     // rad ... and the motion it missed meanwhile (a leg the floor blocks misses less)
+    double confirmMoving = 0.5;    // s for limp and weak: a healthy leg the floor pushes looks limp for a moment
     double reclassify = 1.0;       // s another mode must hold before a diagnosis changes mode
     double clear = 0.5;            // s of following again that clears a diagnosis
 };
@@ -71,6 +72,7 @@ private:
         double motion = 0;    // mean of |r| over the short stillWindow
         double angle = 0;     // mean angle (the stuck angle)
         ModuleHealth suspect = ModuleHealth::Healthy;
+        double missed = 0;    // rad of motion missed since the suspicion began
         std::uint64_t suspectSinceUs = 0;
         std::uint64_t followingSinceUs = 0;
         std::uint64_t lastFollowedUs = 0;
@@ -78,7 +80,7 @@ private:
         bool primed = false;
     };
 
-    void judge(std::size_t k, std::uint64_t nowUs, double actual);
+    void judge(std::size_t k, std::uint64_t nowUs, double actual, double missed);
     void diagnose(std::size_t k, const ModuleDiagnosis &d);
 
     DiagnoserSettings m_settings;

@@ -293,7 +293,7 @@ int main(int argc, char **argv)
             double *field = key == "window" ? &d.window : key == "minDemand" ? &d.minDemand
                           : key == "followRatio" ? &d.followRatio : key == "weakRatio" ? &d.weakRatio
                           : key == "stillRate" ? &d.stillRate : key == "stillWindow" ? &d.stillWindow
-                          : key == "confirm" ? &d.confirm : key == "confirmMoving" ? &d.confirmMoving : key == "clear" ? &d.clear
+                          : key == "confirm" ? &d.confirm : key == "missedMotion" ? &d.missedMotion : key == "confirmMoving" ? &d.confirmMoving : key == "clear" ? &d.clear
                           : key == "reclassify" ? &d.reclassify : nullptr;
             if (!field) {
                 std::fprintf(stderr, "bench_diagnosis: no setting '%s'\n", key.c_str());

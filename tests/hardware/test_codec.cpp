@@ -259,6 +259,38 @@ TEST(Messages, RefuseTruncatedTrailingAndWrongType)
     EXPECT_FALSE(decodeSetpoints(nan));
 }
 
+// The robot's diagnosis (0x42): what it sends is what the studio reads,
+// bounded, and nothing but failed modules of a known mode.
+TEST(Messages, DiagnosisRoundTripsAndRefusesWhatNoRobotSends)
+{
+    Diagnosis d;
+    d.robotTimeUs = 5410000;
+    d.modules = {{3, 1, 0.02f, 5000000, 5410000}, {1, 2, 0.0f, 7000000, 7600000}, {4, 3, 0.25f, 8000000, 9100000}};
+    const Frame f = encodeMessage(d, 9);
+    EXPECT_EQ(f.messageType(), MessageType::Diagnosis);
+    const auto back = decodeDiagnosis(f);
+    ASSERT_TRUE(back);
+    EXPECT_EQ(back->robotTimeUs, d.robotTimeUs);
+    EXPECT_EQ(back->modules, d.modules);
+    EXPECT_EQ(describeDiagnosedModule(back->modules[0]), "module 3 stuck at 0.02 rad since 5.41 s (onset 5.00 s)");
+    EXPECT_TRUE(decodeDiagnosis(encodeMessage(Diagnosis{42, {}}, 1))); // all healthy: an empty list
+
+    Frame trailing = f;
+    trailing.payload.push_back(0);
+    EXPECT_FALSE(decodeDiagnosis(trailing));
+    Frame truncated = f;
+    truncated.payload.pop_back();
+    EXPECT_FALSE(decodeDiagnosis(truncated));
+    Frame many = encodeMessage(Diagnosis{1, {}}, 1);
+    many.payload[8] = 0xFF; // count above kMaxModules
+    EXPECT_FALSE(decodeDiagnosis(many));
+    for (std::uint8_t health : {std::uint8_t(0), std::uint8_t(4)})
+        EXPECT_FALSE(decodeDiagnosis(encodeMessage(Diagnosis{1, {{2, health, 0.0f, 0, 0}}}, 1))) << int(health);
+    EXPECT_FALSE(decodeDiagnosis(encodeMessage(Diagnosis{1, {{0, 1, 0.0f, 0, 0}}}, 1)));
+    EXPECT_FALSE(decodeDiagnosis(encodeMessage(Diagnosis{1, {{2, 1, std::numeric_limits<float>::infinity(), 0, 0}}}, 1)));
+    EXPECT_FALSE(decodeTelemetry(f));
+}
+
 TEST(Messages, Sha256Hex)
 {
     Sha256 d{};
@@ -297,7 +329,7 @@ TEST(MessageTraits, OneEntryPerKnownTypeWithTheProtocolsRules)
         }
     }
     EXPECT_EQ(known, static_cast<int>(std::size(kMessageTraits)));
-    EXPECT_EQ(known, 17);
+    EXPECT_EQ(known, 18);
     // Anyone can always stop the robot and see it.
     for (MessageType open : {MessageType::EmergencyStop, MessageType::HelloRequest, MessageType::TelemetryRequest})
         EXPECT_FALSE(LinkGuard::needsSignature(open)) << messageTypeName(open);

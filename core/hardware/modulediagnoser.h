@@ -35,7 +35,7 @@ struct DiagnoserSettings
     double stillWindow = 0.05;     // s, time constant of the mean |rate| that tells stuck from limp
     double stillRate = 0.05;       // rad/s mean |rate| below which a module that does not follow is stuck
     double confirm = 0.3;          // s a stuck suspicion must hold before it is a diagnosis ...
-    double missedMotion = 0.6;     // rad ... and the motion it missed meanwhile (a leg the floor blocks misses less)
+    double missedMotion = 0.75;    // rad ... and the motion it missed meanwhile (a leg the floor blocks misses less)
     double confirmMoving = 0.5;    // s for limp and weak: a healthy leg the floor pushes looks limp for a moment
     double reclassify = 1.0;       // s another mode must hold before a diagnosis changes mode
     double clear = 0.5;            // s of following again that clears a diagnosis

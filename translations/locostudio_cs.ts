@@ -1333,6 +1333,18 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>omezený</translation>
     </message>
     <message>
+        <source>stuck</source>
+        <translation>zaseknutý</translation>
+    </message>
+    <message>
+        <source>limp</source>
+        <translation>volný</translation>
+    </message>
+    <message>
+        <source>weak</source>
+        <translation>slabý</translation>
+    </message>
+    <message>
         <source>Disconnect</source>
         <translation>Odpojit</translation>
     </message>

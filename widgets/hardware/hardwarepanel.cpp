@@ -424,6 +424,10 @@ void HardwarePanel::onTelemetry(const Telemetry &telemetry)
         case ModuleFault::Tracking: faults[m.moduleId] = tr("tracking"); break;
         case ModuleFault::Disabled: faults[m.moduleId] = tr("disabled"); break;
         case ModuleFault::Clamped: faults[m.moduleId] = tr("clamped"); break;
+        // The robot's own diagnosis (docs/protocol.md, "Diagnosis").
+        case ModuleFault::Stuck: faults[m.moduleId] = tr("stuck"); break;
+        case ModuleFault::Limp: faults[m.moduleId] = tr("limp"); break;
+        case ModuleFault::Weak: faults[m.moduleId] = tr("weak"); break;
         }
     }
     setFaults(std::move(faults));

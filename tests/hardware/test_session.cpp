@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 using namespace loco;
 
@@ -429,4 +430,64 @@ TEST(SteppingSession, FollowsTargetsWithinTheMotorLimits)
     for (int i = 0; i < 100; ++i)
         sim.step(targets);
     EXPECT_NEAR(sim.angles()[1], 0.0, 0.05);
+}
+
+// The robot's own diagnosis in the session: fed from control() with the
+// measured rates, reported as the module's fault and in message 0x42, a
+// set-failed module stays "disabled", and a new motion forgets it.
+TEST(RobotSession, DiagnosesAModuleThatBreaksMidWalk)
+{
+    Harness h("snake5");
+    const std::string json = gaitToJson(gaitFor(h.organism, CpgKind::Sine, sineParameters(5, 0.2, 0.5)));
+    ASSERT_TRUE(decodeAck(h.upload(json, shaOf(json))));
+    ASSERT_TRUE(h.acked(encodeMessage(TelemetryRequest{20}, h.seq++)));
+    ASSERT_TRUE(h.acked(encodeMessage(Start{StartMode::Oscillators, 0, 0}, h.seq++)));
+    SteppingSession body(h.organism, SimConfig{});
+    std::optional<Telemetry> telemetry;
+    std::optional<Diagnosis> diagnosis;
+    const auto walk = [&](double seconds) {
+        for (int i = 0; i < int(std::lround(seconds / 0.01)); ++i) {
+            h.now += 10000;
+            if (i % 20 == 0)
+                h.send(encodeMessage(Heartbeat{h.now}, h.seq++));
+            body.step(h.session.control(h.now, 0.01, body.angles(), body.rates()));
+            for (const auto &[peer, frame] : h.session.telemetryDue(h.now)) {
+                if (auto t = decodeTelemetry(frame))
+                    telemetry = *t;
+                if (auto d = decodeDiagnosis(frame))
+                    diagnosis = *d;
+            }
+        }
+    };
+    walk(3.0);
+    ASSERT_TRUE(telemetry);
+    for (const ModuleTelemetry &m : telemetry->modules)
+        EXPECT_NE(m.fault, std::uint8_t(ModuleFault::Stuck));
+    ASSERT_TRUE(diagnosis); // once a second, even when all is well
+    EXPECT_TRUE(diagnosis->modules.empty());
+
+    // The body breaks; the session is not told.
+    FailureScenario stuck;
+    stuck.set(3, {ModuleHealth::Stuck, 0.0});
+    body.setFailures(stuck);
+    walk(3.0);
+    EXPECT_TRUE(h.session.failures().isHealthy());
+    EXPECT_EQ(h.session.diagnosis().modules()[2].health, ModuleHealth::Stuck);
+    EXPECT_EQ(telemetry->modules[2].fault, std::uint8_t(ModuleFault::Stuck));
+    ASSERT_EQ(diagnosis->modules.size(), 1u);
+    EXPECT_EQ(diagnosis->modules[0].moduleId, 3);
+    EXPECT_EQ(diagnosis->modules[0].health, std::uint8_t(ModuleHealth::Stuck));
+    EXPECT_NEAR(diagnosis->modules[0].value, 0.0, 0.03);
+
+    // What the studio said wins in the fault code.
+    h.session.setFailures(stuck);
+    walk(0.2);
+    EXPECT_EQ(telemetry->modules[2].fault, std::uint8_t(ModuleFault::Disabled));
+
+    // A new motion starts healthy.
+    ASSERT_TRUE(h.acked(encodeEmpty(MessageType::Stop, h.seq++)));
+    walk(1.0);
+    ASSERT_EQ(h.session.state(), RobotState::Idle);
+    ASSERT_TRUE(h.acked(encodeMessage(Start{StartMode::Oscillators, 0, 0}, h.seq++)));
+    EXPECT_TRUE(h.session.diagnosis().scenario().isHealthy());
 }

@@ -46,10 +46,8 @@ void ModuleDiagnoser::observe(std::uint64_t nowUs, std::span<const double> comma
     const std::size_t n = std::min({m_tracks.size(), commanded.size(), actual.size(), rates.size()});
     if (!m_started || nowUs <= m_lastUs) {
         // The first reading (or a clock that did not move) only seeds the averages.
-        for (std::size_t k = 0; k < n; ++k) {
+        for (std::size_t k = 0; k < n; ++k)
             m_tracks[k].angle = actual[k];
-            m_tracks[k].primed = true;
-        }
         m_started = true;
         m_lastUs = nowUs;
         return;
@@ -103,10 +101,10 @@ void ModuleDiagnoser::judge(std::size_t k, std::uint64_t nowUs, double actual, d
     }
     t.following = false;
     // It does not follow: still (stuck), moving its own way (limp) or
-    // moving the right way too little (weak).
-    // A still module lying on its hinge stop fell there: no gearbox
-    // sticks exactly at the end of its range while told to leave it, so
-    // that is limp, and as sure as a stuck one (the short confirmation).
+    // moving the right way too little (weak). A still module lying on its
+    // hinge stop fell there: no gearbox sticks exactly at the end of its
+    // range while told to leave it, so that is limp, and as sure as a stuck
+    // one (the short confirmation).
     const bool onStop = std::fabs(actual) >= s.hingeLimit - s.stopMargin;
     ModuleHealth now = ModuleHealth::Limp;
     if (t.motion < s.stillRate && !onStop)

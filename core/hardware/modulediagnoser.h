@@ -77,7 +77,6 @@ private:
         std::uint64_t followingSinceUs = 0;
         std::uint64_t lastFollowedUs = 0;
         bool following = false;
-        bool primed = false;
     };
 
     void judge(std::size_t k, std::uint64_t nowUs, double actual, double missed);

@@ -17,6 +17,8 @@ if(NOT LOCO_FUZZ)
     motionlimiter.h motionlimiter.cpp
     setpointbuffer.h setpointbuffer.cpp
     robotsession.h robotsession.cpp
+    librarybundle.h librarybundle.cpp
+    gaitswitcher.h gaitswitcher.cpp
     linkurl.h linkurl.cpp
     transport.h transport.cpp
     tcptransport.h tcptransport.cpp

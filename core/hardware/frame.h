@@ -38,10 +38,12 @@ enum class MessageType : std::uint8_t {
     EmergencyStop = 0x22,
     SetFailed = 0x23,
     ResetRequest = 0x24, // back to the rest pose; only robots started for studies take it
+    SetAdaptation = 0x25, // gait libraries: switch by the robot's diagnosis, on or off
     Heartbeat = 0x30,
     Setpoints = 0x31,
     TelemetryRequest = 0x40,
     Telemetry = 0x41,
+    GaitSwitched = 0x43, // gait libraries: the robot switched (or kept) its gait
     Ack = 0x50,
     Nack = 0x51,
 };

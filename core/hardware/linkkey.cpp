@@ -126,4 +126,15 @@ bool LinkKey::verify(const Frame &frame, std::uint64_t sessionNonce) const
     return difference == 0;
 }
 
+std::array<std::uint8_t, 32> LinkKey::hmacSha256(std::span<const std::uint8_t> bytes) const
+{
+    QMessageAuthenticationCode hmac(QCryptographicHash::Sha256,
+                                    QByteArray(reinterpret_cast<const char *>(m_bytes.data()), qsizetype(kSize)));
+    hmac.addData(reinterpret_cast<const char *>(bytes.data()), qsizetype(bytes.size()));
+    const QByteArray digest = hmac.result();
+    std::array<std::uint8_t, 32> out{};
+    std::copy(digest.begin(), digest.begin() + qsizetype(out.size()), out.begin());
+    return out;
+}
+
 } // namespace loco

@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <span>
 
 namespace loco {
 
@@ -40,6 +41,9 @@ public:
     void sign(Frame &frame, std::uint64_t sessionNonce, std::uint64_t counter) const;
     // The frame's MAC is right for this key and session (compared in constant time).
     bool verify(const Frame &frame, std::uint64_t sessionNonce) const;
+    // The full HMAC-SHA256 of `bytes` under this key (a library bundle's
+    // signature, librarybundle.h: it covers a whole upload, not a frame).
+    std::array<std::uint8_t, 32> hmacSha256(std::span<const std::uint8_t> bytes) const;
 
     bool operator==(const LinkKey &) const = default;
 

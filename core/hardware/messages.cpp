@@ -184,6 +184,8 @@ Frame encodeMessage(const Start &m, std::uint32_t seq)
     w.u8(static_cast<std::uint8_t>(m.mode));
     w.u64(m.startTimeUs);
     w.u32(m.streamPeriodUs);
+    if (m.detached)
+        w.u8(1); // flags; absent when none, so older robots read an ordinary start
     return w.frame(MessageType::Start, seq);
 }
 
@@ -245,6 +247,24 @@ Frame encodeMessage(const Telemetry &m, std::uint32_t seq)
         w.u8(t.fault);
     }
     return w.frame(MessageType::Telemetry, seq);
+}
+
+Frame encodeMessage(const SetAdaptation &m, std::uint32_t seq)
+{
+    Writer w;
+    w.u8(m.on ? 1 : 0);
+    return w.frame(MessageType::SetAdaptation, seq);
+}
+
+Frame encodeMessage(const GaitSwitched &m, std::uint32_t seq)
+{
+    Writer w;
+    w.u64(m.robotTimeUs);
+    w.text(m.scenario, protocol::kMaxText);
+    w.u8(static_cast<std::uint8_t>(m.choice));
+    w.u16(m.entryIndex);
+    w.text(m.note, protocol::kMaxText);
+    return w.frame(MessageType::GaitSwitched, seq);
 }
 
 Frame encodeMessage(const Ack &m, std::uint32_t seq)
@@ -358,6 +378,12 @@ std::optional<Start> decodeStart(const Frame &f)
     m.mode = static_cast<StartMode>(mode);
     m.startTimeUs = r.u64();
     m.streamPeriodUs = r.u32();
+    if (r.left() > 0) {
+        const std::uint8_t flags = r.u8();
+        if (flags & ~1u)
+            r.fail(); // a flag this version does not know: refused, not ignored
+        m.detached = flags & 1u;
+    }
     return finish(r, m);
 }
 
@@ -554,6 +580,44 @@ std::string_view stopReasonName(StopReason reason)
     case StopReason::Emergency: return "emergency";
     case StopReason::LinkLost: return "link-lost";
     case StopReason::StreamEnded: return "stream-ended";
+    }
+    return "unknown";
+}
+
+std::optional<SetAdaptation> decodeSetAdaptation(const Frame &f)
+{
+    if (!is(f, MessageType::SetAdaptation))
+        return std::nullopt;
+    Reader r(f);
+    const std::uint8_t on = r.u8();
+    if (on > 1)
+        r.fail();
+    return finish(r, SetAdaptation{on == 1});
+}
+
+std::optional<GaitSwitched> decodeGaitSwitched(const Frame &f)
+{
+    if (!is(f, MessageType::GaitSwitched))
+        return std::nullopt;
+    Reader r(f);
+    GaitSwitched m;
+    m.robotTimeUs = r.u64();
+    m.scenario = r.text(protocol::kMaxText);
+    const std::uint8_t choice = r.u8();
+    if (choice > std::uint8_t(SwitchChoice::Kept))
+        r.fail();
+    m.choice = static_cast<SwitchChoice>(choice);
+    m.entryIndex = r.u16();
+    m.note = r.text(protocol::kMaxText);
+    return finish(r, std::move(m));
+}
+
+std::string_view switchChoiceName(SwitchChoice choice)
+{
+    switch (choice) {
+    case SwitchChoice::Entry: return "entry";
+    case SwitchChoice::Robust: return "robust";
+    case SwitchChoice::Kept: return "kept";
     }
     return "unknown";
 }

@@ -111,6 +111,10 @@ struct Start
     StartMode mode = StartMode::Oscillators;
     std::uint64_t startTimeUs = 0;  // robot clock; 0 or past: now
     std::uint32_t streamPeriodUs = 0; // streaming only
+    // Oscillators only: the motion does not depend on the studio (no
+    // watchdog, no stop when its link closes) — a library run that must go on
+    // when the studio leaves. Sent as an optional flags byte (bit 0).
+    bool detached = false;
 };
 
 struct FailedModule
@@ -161,6 +165,24 @@ struct Telemetry
     std::vector<ModuleTelemetry> modules;
 };
 
+// Gait libraries (docs/protocol.md, "Gait libraries").
+// set-adaptation (0x25): whether the robot switches gaits by its diagnosis.
+struct SetAdaptation
+{
+    bool on = true;
+};
+
+// gait-switched (0x43): which gait the robot plays for the scenario it diagnosed.
+enum class SwitchChoice : std::uint8_t { Entry = 0, Robust = 1, Kept = 2 };
+struct GaitSwitched
+{
+    std::uint64_t robotTimeUs = 0;
+    std::string scenario;           // the diagnosed scenario, FailureScenario text; "" healthy
+    SwitchChoice choice = SwitchChoice::Kept;
+    std::uint16_t entryIndex = 0;   // Entry: the library entry, from 0
+    std::string note;
+};
+
 struct Ack
 {
     std::uint32_t inReplyTo = 0;
@@ -185,6 +207,8 @@ Frame encodeMessage(const Heartbeat &m, std::uint32_t seq);
 Frame encodeMessage(const Setpoints &m, std::uint32_t seq);
 Frame encodeMessage(const TelemetryRequest &m, std::uint32_t seq);
 Frame encodeMessage(const Telemetry &m, std::uint32_t seq);
+Frame encodeMessage(const SetAdaptation &m, std::uint32_t seq);
+Frame encodeMessage(const GaitSwitched &m, std::uint32_t seq);
 Frame encodeMessage(const Ack &m, std::uint32_t seq);
 Frame encodeMessage(const Nack &m, std::uint32_t seq);
 // Stop, EmergencyStop, AuthCheck and ResetRequest carry no payload.
@@ -202,6 +226,8 @@ std::optional<Heartbeat> decodeHeartbeat(const Frame &f);
 std::optional<Setpoints> decodeSetpoints(const Frame &f);
 std::optional<TelemetryRequest> decodeTelemetryRequest(const Frame &f);
 std::optional<Telemetry> decodeTelemetry(const Frame &f);
+std::optional<SetAdaptation> decodeSetAdaptation(const Frame &f);
+std::optional<GaitSwitched> decodeGaitSwitched(const Frame &f);
 std::optional<Ack> decodeAck(const Frame &f);
 std::optional<Nack> decodeNack(const Frame &f);
 bool decodeEmpty(const Frame &f);
@@ -212,5 +238,6 @@ std::string_view nackReasonName(NackReason reason);
 std::string_view robotStateName(RobotState state);
 std::string_view stopReasonName(StopReason reason);
 std::string_view moduleFaultName(ModuleFault fault);
+std::string_view switchChoiceName(SwitchChoice choice); // "entry", "robust", "kept"
 
 } // namespace loco

@@ -47,6 +47,8 @@ inline constexpr MessageTraits kMessageTraits[] = {
     {MessageType::Setpoints,        "setpoints",         MessageSender::Studio, true,  false, true},
     {MessageType::TelemetryRequest, "telemetry-request", MessageSender::Studio, false, true,  false},
     {MessageType::Telemetry,        "telemetry",         MessageSender::Robot,  false, false, false},
+    {MessageType::SetAdaptation,    "set-adaptation",    MessageSender::Studio, true,  true,  true},
+    {MessageType::GaitSwitched,     "gait-switched",     MessageSender::Robot,  false, false, false},
     {MessageType::Ack,              "ack",               MessageSender::Robot,  false, false, false},
     {MessageType::Nack,             "nack",              MessageSender::Robot,  false, false, false},
 };

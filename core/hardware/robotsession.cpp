@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "robotsession.h"
 
+#include "librarybundle.h"
+
 #include "cpg/cpg.h"
 #include "cpg/parameterlayout.h"
 
@@ -52,8 +54,12 @@ void RobotSession::peerDisconnected(int peer, std::uint64_t nowUs)
         m_upload.abort();
         m_uploadOwner.reset();
     }
-    if (m_motionOwner == peer && moving())
-        stopMotion(StopReason::LinkLost);
+    if (m_motionOwner == peer && moving()) {
+        if (m_detached)
+            m_motionOwner.reset(); // goes on; nobody controls it now, any peer may stop it
+        else
+            stopMotion(StopReason::LinkLost);
+    }
 }
 
 bool RobotSession::moving() const
@@ -280,6 +286,13 @@ std::vector<Frame> RobotSession::dispatch(int peer, Peer &p, const Frame &frame,
         m_failures = scenario;
         return {ack(p, frame.seq)};
     }
+    case MessageType::SetAdaptation: {
+        const auto m = decodeSetAdaptation(frame);
+        if (!m)
+            return {nack(p, frame.seq, NackReason::Malformed)};
+        m_adapt = m->on; // off: the gait playing now goes on, no switch back
+        return {ack(p, frame.seq)};
+    }
     case MessageType::Heartbeat:
         if (!decodeHeartbeat(frame))
             return {nack(p, frame.seq, NackReason::Malformed)};
@@ -307,6 +320,7 @@ std::vector<Frame> RobotSession::dispatch(int peer, Peer &p, const Frame &frame,
     }
     case MessageType::Hello:
     case MessageType::Telemetry:
+    case MessageType::GaitSwitched:
     case MessageType::Ack:
     case MessageType::Nack:
         break; // robot-to-studio: refused above by their traits
@@ -329,6 +343,8 @@ std::vector<Frame> RobotSession::commit(int peer, Peer &p, const Frame &frame)
     if (!bytes)
         return {nack(p, frame.seq, bytes.error())};
     m_uploadOwner.reset();
+    if (isLibraryBundle(*bytes))
+        return commitLibrary(p, frame, *bytes, m->sha256);
     const std::string_view json(reinterpret_cast<const char *>(bytes->data()), bytes->size());
     auto gait = gaitFromJson(json, "upload");
     if (!gait)
@@ -339,8 +355,36 @@ std::vector<Frame> RobotSession::commit(int peer, Peer &p, const Frame &frame)
         return {nack(p, frame.seq, NackReason::BadGait, "the gait's parameters do not make a CPG")};
     m_gait = std::move(*gait);
     m_gaitHash = toHex(m->sha256);
+    m_switcher.reset();
     ++m_commits;
     return {ack(p, frame.seq)};
+}
+
+std::vector<Frame> RobotSession::commitLibrary(Peer &p, const Frame &frame, std::span<const std::uint8_t> bytes,
+                                               const Sha256 &sha)
+{
+    auto library = decodeLibraryBundle(bytes, m_identity.organism, m_identity.key);
+    if (!library)
+        return {nack(p, frame.seq, library.error().reason, library.error().message)};
+    m_switcher.emplace(std::move(*library), m_identity.maxSlew);
+    m_gait = m_switcher->startingGait();
+    m_gaitHash = toHex(sha);
+    ++m_commits;
+    return {ack(p, frame.seq)};
+}
+
+void RobotSession::adaptTo(std::uint64_t nowUs, const FailureScenario &diagnosed)
+{
+    if (!m_switcher || !m_adapt || m_state != RobotState::Running || nowUs < m_startUs)
+        return;
+    if (auto event = m_switcher->update(nowUs, double(nowUs - m_startUs) * 1e-6, diagnosed))
+        m_switches.push_back(std::move(*event));
+    constexpr std::size_t kKeptSwitches = 1024; // a flapping diagnosis must not grow memory without end
+    if (m_switches.size() > kKeptSwitches) {
+        const std::size_t drop = m_switches.size() - kKeptSwitches;
+        m_switches.erase(m_switches.begin(), m_switches.begin() + std::ptrdiff_t(drop));
+        m_switchesSent -= std::min(m_switchesSent, drop);
+    }
 }
 
 std::vector<Frame> RobotSession::start(int peer, Peer &p, const Frame &frame, std::uint64_t nowUs)
@@ -363,6 +407,9 @@ std::vector<Frame> RobotSession::start(int peer, Peer &p, const Frame &frame, st
                      "this robot runs at " + formatScale(m_identity.timeScale) +
                          "x real time (--time-scale) and streamed setpoints come at the studio's wall-clock period; "
                          "stream to a robot at --time-scale 1")};
+    if (m->mode == StartMode::Streaming && m->detached)
+        return {nack(p, frame.seq, NackReason::ModeUnsupported,
+                     "a stream comes from the studio: only oscillators run detached")};
     if (m->mode == StartMode::Streaming && (m->streamPeriodUs < 1000 || m->streamPeriodUs > 1000000))
         return {nack(p, frame.seq, NackReason::Malformed, "stream period must be 1..1000 ms")};
     m_motionOwner = peer;
@@ -371,6 +418,11 @@ std::vector<Frame> RobotSession::start(int peer, Peer &p, const Frame &frame, st
     m_startUs = std::max(nowUs, m->startTimeUs);
     m_underruns = 0;
     m_stream.clear();
+    m_detached = m->detached;
+    m_switches.clear();
+    m_switchesSent = 0;
+    if (m_switcher)
+        m_switcher->restart();
     if (m->mode == StartMode::Streaming) {
         m_state = RobotState::Streaming;
         m_streamPeriodUs = m->streamPeriodUs;
@@ -387,7 +439,7 @@ const std::vector<double> &RobotSession::control(std::uint64_t nowUs, double dt,
         m_actual[i] = actual[i];
     m_lastControlUs = nowUs;
 
-    if (moving() && m_motionOwner) {
+    if (moving() && m_motionOwner && !m_detached) {
         const auto owner = m_peers.find(*m_motionOwner);
         const std::uint64_t heard = owner == m_peers.end() ? 0 : owner->second.lastHeardUs;
         if (nowUs > heard + std::uint64_t(m_identity.heartbeatTimeoutMs) * 1000)
@@ -429,8 +481,11 @@ const std::vector<double> &RobotSession::control(std::uint64_t nowUs, double dt,
         // Each module's oscillator (f, A, phi; ParameterLayout) as a sine.
         using L = ParameterLayout;
         const auto &q = m_gait->parameters;
-        for (std::size_t i = 0; i < m_targets.size() && L::phase(i) < q.size(); ++i)
-            m_targets[i] = q[L::amplitude(i)] * std::sin(2 * std::numbers::pi * q[L::frequency(i)] * t + q[L::phase(i)]);
+        if (m_switcher)
+            m_switcher->targets(t, m_targets);
+        else
+            for (std::size_t i = 0; i < m_targets.size() && L::phase(i) < q.size(); ++i)
+                m_targets[i] = q[L::amplitude(i)] * std::sin(2 * std::numbers::pi * q[L::frequency(i)] * t + q[L::phase(i)]);
     }
     if (m_state == RobotState::EStopped)
         std::fill(m_clamped.begin(), m_clamped.end(), false);
@@ -449,6 +504,11 @@ const std::vector<double> &RobotSession::control(std::uint64_t nowUs, double dt,
 std::vector<std::pair<int, Frame>> RobotSession::telemetryDue(std::uint64_t nowUs)
 {
     std::vector<std::pair<int, Frame>> out;
+    // A switch goes to every telemetry subscriber at once, not at their rate.
+    for (; m_switchesSent < m_switches.size(); ++m_switchesSent)
+        for (auto &[peer, p] : m_peers)
+            if (p.telemetryHz > 0)
+                out.emplace_back(peer, encodeMessage(m_switches[m_switchesSent], p.nextSeq++));
     for (auto &[peer, p] : m_peers) {
         if (p.telemetryHz == 0 || nowUs < p.nextTelemetryUs)
             continue;

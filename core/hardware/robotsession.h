@@ -2,6 +2,7 @@
 #pragma once
 
 #include "framedecoder.h"
+#include "gaitswitcher.h"
 #include "linkguard.h"
 #include "linkkey.h"
 #include "messages.h"
@@ -102,6 +103,18 @@ public:
     // goes back to its rest pose (the emulator resets its plant).
     bool takeResetRequest() { return std::exchange(m_resetRequested, false); }
 
+    // Gait libraries (docs/protocol.md, "Gait libraries"): a committed
+    // library is played by the switcher; the committed gait is its starting one.
+    const GaitSwitcher *library() const { return m_switcher ? &*m_switcher : nullptr; }
+    bool adapting() const { return m_adapt; }
+    // The robot's own diagnosis for this control period (ModuleDiagnoser::
+    // scenario()), given before control(): while oscillators run a library
+    // and adaptation is on, switches to the gait it calls for.
+    void adaptTo(std::uint64_t nowUs, const FailureScenario &diagnosed);
+    // Every switch reported since the motion started.
+    const std::vector<GaitSwitched> &switches() const { return m_switches; }
+    bool detached() const { return m_detached; }
+
 private:
     struct Peer
     {
@@ -126,6 +139,7 @@ private:
     Frame hello(Peer &p, std::uint32_t inReplyTo, std::uint64_t nowUs);
     std::vector<Frame> commit(int peer, Peer &p, const Frame &frame);
     std::vector<Frame> start(int peer, Peer &p, const Frame &frame, std::uint64_t nowUs);
+    std::vector<Frame> commitLibrary(Peer &p, const Frame &frame, std::span<const std::uint8_t> bytes, const Sha256 &sha);
     void stopMotion(StopReason reason);
     bool moving() const;
 
@@ -158,6 +172,13 @@ private:
     std::uint64_t m_commits = 0;
     std::uint64_t m_nacks = 0;
     bool m_resetRequested = false;
+
+    // Gait libraries.
+    std::optional<GaitSwitcher> m_switcher;
+    bool m_adapt = true;                   // set-adaptation; on from boot, so a robot alone adapts
+    bool m_detached = false;               // the motion goes on without its studio (Start::detached)
+    std::vector<GaitSwitched> m_switches;  // this motion's
+    std::size_t m_switchesSent = 0;        // of m_switches, sent to the telemetry subscribers
 };
 
 } // namespace loco

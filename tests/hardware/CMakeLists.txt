@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Hardware link: codec and robot state machine (unit), and loco against the
 # real loco-robotd over loopback TCP and a socat pty pair (integration).
-foreach(unit codec session pairingstore)
+foreach(unit codec session pairingstore librarybundle gaitswitcher sessionlibrary)
   add_executable(test_hw_${unit} test_${unit}.cpp)
   target_link_libraries(test_hw_${unit} PRIVATE loco_core GTest::gtest_main)
   target_compile_definitions(test_hw_${unit} PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -236,6 +236,42 @@ TEST(Messages, RoundTrips)
     ASSERT_TRUE(s2);
     EXPECT_EQ(s2->mode, StartMode::Streaming);
     EXPECT_EQ(s2->streamPeriodUs, 20000u);
+    EXPECT_FALSE(s2->detached);
+    EXPECT_EQ(encodeMessage(s, 6).payload.size(), 13u); // no flags byte: what older robots read
+
+    Start detached{StartMode::Oscillators, 0, 0, true};
+    Frame df = encodeMessage(detached, 7);
+    const auto d2 = decodeStart(df);
+    ASSERT_TRUE(d2);
+    EXPECT_TRUE(d2->detached);
+    df.payload.back() = 2; // a flag this version does not know
+    EXPECT_FALSE(decodeStart(df));
+}
+
+TEST(Messages, GaitLibraryMessagesRoundTrip)
+{
+    for (bool on : {false, true}) {
+        const auto a = decodeSetAdaptation(encodeMessage(SetAdaptation{on}, 1));
+        ASSERT_TRUE(a);
+        EXPECT_EQ(a->on, on);
+    }
+    Frame bad = encodeMessage(SetAdaptation{true}, 1);
+    bad.payload[0] = 2;
+    EXPECT_FALSE(decodeSetAdaptation(bad));
+
+    const GaitSwitched g{5400000, "3:stuck=0.02", SwitchChoice::Entry, 4, "entry 4 (3:stuck=0)"};
+    const auto g2 = decodeGaitSwitched(encodeMessage(g, 2));
+    ASSERT_TRUE(g2);
+    EXPECT_EQ(g2->robotTimeUs, g.robotTimeUs);
+    EXPECT_EQ(g2->scenario, g.scenario);
+    EXPECT_EQ(g2->choice, SwitchChoice::Entry);
+    EXPECT_EQ(g2->entryIndex, 4);
+    EXPECT_EQ(g2->note, g.note);
+    Frame unknownChoice = encodeMessage(g, 2);
+    unknownChoice.payload[8 + 2 + g.scenario.size()] = 3;
+    EXPECT_FALSE(decodeGaitSwitched(unknownChoice));
+    EXPECT_STREQ(messageTypeName(MessageType::GaitSwitched), "gait-switched");
+    EXPECT_STREQ(messageTypeName(MessageType::SetAdaptation), "set-adaptation");
 }
 
 TEST(Messages, RefuseTruncatedTrailingAndWrongType)
@@ -297,7 +333,7 @@ TEST(MessageTraits, OneEntryPerKnownTypeWithTheProtocolsRules)
         }
     }
     EXPECT_EQ(known, static_cast<int>(std::size(kMessageTraits)));
-    EXPECT_EQ(known, 17);
+    EXPECT_EQ(known, 19);
     // Anyone can always stop the robot and see it.
     for (MessageType open : {MessageType::EmergencyStop, MessageType::HelloRequest, MessageType::TelemetryRequest})
         EXPECT_FALSE(LinkGuard::needsSignature(open)) << messageTypeName(open);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "robotclient.h"
 
+#include "librarybundle.h"
+
 #include "linkguard.h"
 #include "transport.h"
 #include "uploadassembler.h"
@@ -227,7 +229,18 @@ void RobotClient::onFrame(const Frame &frame)
         m_heartbeatTimer.start(m_options.heartbeatMs);
         m_commandTimer.stop();
         m_queue.pop_front();
-        if (m_uploading && std::none_of(m_queue.begin(), m_queue.end(), [](const Pending &p) { return p.upload; })) {
+        const bool interrupted =
+            m_uploading && std::none_of(m_queue.begin(), m_queue.end(), [](const Pending &p) { return p.upload; });
+        if (m_uploading && m_library && !(interrupted && ++m_uploadAttempt >= m_options.uploadAttempts)) {
+            // Signed with this session's key, which only the hello made known.
+            m_queue.erase(std::remove_if(m_queue.begin(), m_queue.end(),
+                                         [](const Pending &p) { return p.upload && !p.sent; }),
+                          m_queue.end());
+            setUploadBytes(encodeLibraryBundle(*m_library, m_key));
+            queueUpload(true);
+        } else if (m_uploading && m_library) {
+            failUpload(QStringLiteral("gave up after %1 interrupted uploads").arg(m_uploadAttempt));
+        } else if (interrupted) {
             if (++m_uploadAttempt >= m_options.uploadAttempts)
                 failUpload(QStringLiteral("gave up after %1 interrupted uploads").arg(m_uploadAttempt));
             else
@@ -242,6 +255,12 @@ void RobotClient::onFrame(const Frame &frame)
         if (auto t = decodeTelemetry(frame)) {
             noteRobotTime(t->robotTimeUs);
             Q_EMIT telemetryReceived(*t);
+        }
+        return;
+    case MessageType::GaitSwitched:
+        if (auto g = decodeGaitSwitched(frame)) {
+            noteRobotTime(g->robotTimeUs);
+            Q_EMIT gaitSwitched(*g);
         }
         return;
     case MessageType::Ack: {
@@ -427,8 +446,34 @@ void RobotClient::queueUpload(bool first)
     pump();
 }
 
+void RobotClient::setUploadBytes(std::span<const std::uint8_t> bytes)
+{
+    m_gait = QByteArray(reinterpret_cast<const char *>(bytes.data()), qsizetype(bytes.size()));
+    m_gaitSha = sha256Of(bytes);
+}
+
+void RobotClient::pushLibrary(const GaitLibrary &library)
+{
+    m_library = library;
+    setUploadBytes(encodeLibraryBundle(library, m_key)); // re-signed at each hello
+    m_uploadAttempt = 0;
+    m_uploading = true;
+    m_queue.erase(std::remove_if(m_queue.begin(), m_queue.end(), [](const Pending &p) { return p.upload && !p.sent; }),
+                  m_queue.end());
+    queueUpload(false);
+}
+
+void RobotClient::setAdaptation(bool on)
+{
+    Pending p;
+    p.frame = encodeMessage(SetAdaptation{on}, 0);
+    m_queue.push_back(std::move(p));
+    pump();
+}
+
 void RobotClient::uploadGait(const QByteArray &gaitJson)
 {
+    m_library.reset();
     m_gait = gaitJson;
     m_gaitSha = sha256Of(std::span(reinterpret_cast<const std::uint8_t *>(m_gait.constData()),
                                    static_cast<std::size_t>(m_gait.size())));
@@ -447,10 +492,10 @@ void RobotClient::failUpload(const QString &message, bool refused)
     Q_EMIT uploadFailed(message, refused);
 }
 
-void RobotClient::start(StartMode mode, int delayMs, int streamPeriodUs)
+void RobotClient::start(StartMode mode, int delayMs, int streamPeriodUs, bool detached)
 {
     Pending p;
-    p.frame = encodeMessage(Start{mode, 0, static_cast<std::uint32_t>(std::max(0, streamPeriodUs))}, 0);
+    p.frame = encodeMessage(Start{mode, 0, static_cast<std::uint32_t>(std::max(0, streamPeriodUs)), detached}, 0);
     p.startDelayMs = std::max(0, delayMs);
     m_queue.push_back(std::move(p));
     m_streamSeq = 0;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "framedecoder.h"
+#include "gait/gaitlibrary.h"
 #include "linkkey.h"
 #include "pairingstore.h"
 #include "linkurl.h"
@@ -81,7 +82,13 @@ public:
     // Queued commands; each ends in commandAcked or commandNacked (or, for
     // the upload, uploadFinished / uploadFailed).
     void uploadGait(const QByteArray &gaitJson);
-    void start(StartMode mode, int delayMs, int streamPeriodUs = 0);
+    // Uploads a gait library as a bundle (librarybundle.h), signed with the
+    // robot's key when it is paired; the same signals as uploadGait.
+    void pushLibrary(const loco::GaitLibrary &library);
+    // Whether the robot switches gaits by its own diagnosis (set-adaptation).
+    void setAdaptation(bool on);
+    // `detached` (oscillators only): the robot goes on when this studio leaves.
+    void start(StartMode mode, int delayMs, int streamPeriodUs = 0, bool detached = false);
     void setFailed(const SetFailed &modules);
     void requestTelemetry(int rateHz);
     // Asks the robot to put its body back to the rest pose (only robots
@@ -113,6 +120,8 @@ Q_SIGNALS:
     void commandNacked(loco::MessageType type, loco::NackReason reason, const QString &message);
     void emergencyStopAcked();
     void telemetryReceived(const loco::Telemetry &telemetry);
+    // The robot switched gaits by its diagnosis (or kept its gait), 0x43.
+    void gaitSwitched(const loco::GaitSwitched &event);
     void errorOccurred(const QString &message);
     void disconnected();
 
@@ -138,6 +147,7 @@ private:
     void onTimeout();
     void finishHead(bool ok, NackReason reason, const QString &message);
     void queueUpload(bool first);
+    void setUploadBytes(std::span<const std::uint8_t> bytes);
     void sendEmergencyCopies();
     void failUpload(const QString &message, bool refused = false);
     void sendNow(Frame frame);
@@ -182,6 +192,9 @@ private:
     Sha256 m_gaitSha{};
     int m_uploadAttempt = 0;
     bool m_uploading = false;
+    // The library being pushed: its bundle is signed per session (the key
+    // is known once the robot's hello asked for signatures).
+    std::optional<GaitLibrary> m_library;
 };
 
 } // namespace loco

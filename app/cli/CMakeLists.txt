@@ -22,6 +22,7 @@ add_executable(loco
 target_sources(loco PRIVATE
   linkcommand.h linkcommand.cpp
   pushcommand.h pushcommand.cpp
+  pushlibrary.h pushlibrary.cpp
   stopcommand.h stopcommand.cpp
   setfailedcommand.h setfailedcommand.cpp
   telemetrycommand.h telemetrycommand.cpp

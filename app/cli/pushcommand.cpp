@@ -5,6 +5,7 @@
 #include "exitcode.h"
 #include "gaitbytes.h"
 #include "linkcommand.h"
+#include "pushlibrary.h"
 
 #include "gait/gait.h"
 #include "hardware/setpointstreamer.h"
@@ -79,8 +80,11 @@ int runPush(const QStringList &arguments)
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(
         "Upload a gait to a robot (verified by SHA-256 before the robot accepts it) and optionally run it: sine "
-        "gaits run on the modules' own oscillators, coupled CPGs are integrated here and streamed as setpoints."));
-    parser.addPositionalArgument(QStringLiteral("gait"), QStringLiteral("Gait file (JSON)."), QStringLiteral("GAIT"));
+        "gaits run on the modules' own oscillators, coupled CPGs are integrated here and streamed as setpoints. A gait "
+        "library (loco library) goes as one signed bundle; the robot then switches by itself to the gait of the "
+        "failure it diagnoses."));
+    parser.addPositionalArgument(QStringLiteral("gait"), QStringLiteral("Gait file or gait library (JSON)."),
+                                 QStringLiteral("GAIT|LIB"));
     LinkCommand::addOptions(parser, 10);
     parser.addOptions({
         {QStringLiteral("start"), QStringLiteral("Run the gait after the upload, then stop it.")},
@@ -89,6 +93,10 @@ int runPush(const QStringList &arguments)
         {QStringLiteral("stream"), QStringLiteral("Stream setpoints even for a sine gait.")},
         {QStringLiteral("rate"), QStringLiteral("Setpoint rate when streaming, 1..500 Hz (default 50)."),
          QStringLiteral("HZ")},
+        {QStringLiteral("no-adapt"), QStringLiteral("Library: the robot keeps its gait whatever it diagnoses.")},
+        {QStringLiteral("detach"),
+         QStringLiteral("Library with --start: start it detached and leave; the robot walks on without the studio "
+                        "until stopped.")},
     });
     if (auto stop = parseVerbArguments(parser, arguments, verb))
         return *stop;
@@ -110,6 +118,27 @@ int runPush(const QStringList &arguments)
         return BadInput;
 
     const QString gaitPath = parser.positionalArguments().front();
+    if (auto library = loadLibraryIfOne(gaitPath)) {
+        if (!*library) {
+            printError(library->error());
+            return BadInput;
+        }
+        LibraryPushOptions options;
+        options.start = parser.isSet(QStringLiteral("start"));
+        options.detach = parser.isSet(QStringLiteral("detach"));
+        options.adapt = !parser.isSet(QStringLiteral("no-adapt"));
+        const GaitLibraryEntry *healthy = (*library)->find(FailureScenario{});
+        options.seconds = seconds.value_or(healthy ? healthy->gait.duration : 10.0);
+        if (parser.isSet(QStringLiteral("stream"))) {
+            printUsageError(verb, QStringLiteral("a library runs on the robot's own oscillators; --stream is for a gait"));
+            return BadInput;
+        }
+        return pushLibraryCommand(link, gaitPath, **library, options);
+    }
+    if (parser.isSet(QStringLiteral("detach")) || parser.isSet(QStringLiteral("no-adapt"))) {
+        printUsageError(verb, QStringLiteral("--detach and --no-adapt are for a gait library"));
+        return BadInput;
+    }
     const auto loaded = loadGaitAndBytes(gaitPath);
     if (!loaded)
         return BadInput;

@@ -7,6 +7,7 @@
 #include "linkcommand.h"
 #include "physicsoptions.h"
 #include "poseoption.h"
+#include "pushlibrary.h"
 #include "qtstring.h"
 
 #include "fitness/evaluation.h"
@@ -16,6 +17,7 @@
 #include "hardware/trialrunner.h"
 #include "organism/gridparser.h"
 
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QJsonValue>
@@ -40,6 +42,27 @@ QJsonObject motionJson(double dx, double dy, double dheading, double fitness)
                        {QStringLiteral("fitness"), fitness}};
 }
 
+// The switches a library trial saw, in gait time, naming the gait each chose.
+QJsonArray switchesJson(const TrialRecord &r, const GaitLibrary &library)
+{
+    QJsonArray out;
+    for (const GaitSwitched &g : r.switches) {
+        QString gait = QString::fromLatin1(switchChoiceName(g.choice).data());
+        if (g.choice == SwitchChoice::Entry && g.entryIndex < library.entries.size()) {
+            const FailureScenario &s = library.entries[g.entryIndex].scenario;
+            gait = QStringLiteral("entry %1 (%2)").arg(g.entryIndex).arg(s.isHealthy() ? QStringLiteral("healthy") : qs(s.toString()));
+        }
+        out.append(QJsonObject{{QStringLiteral("t"), double(g.robotTimeUs) * 1e-6 - r.startTime},
+                               {QStringLiteral("robot_time"), double(g.robotTimeUs) * 1e-6},
+                               {QStringLiteral("scenario"), qs(g.scenario)},
+                               {QStringLiteral("choice"), QString::fromLatin1(switchChoiceName(g.choice).data())},
+                               {QStringLiteral("entry"), g.choice == SwitchChoice::Entry ? QJsonValue(int(g.entryIndex)) : QJsonValue()},
+                               {QStringLiteral("gait"), gait},
+                               {QStringLiteral("note"), qs(g.note)}});
+    }
+    return out;
+}
+
 } // namespace
 
 int runTrial(const QStringList &arguments)
@@ -49,7 +72,10 @@ int runTrial(const QStringList &arguments)
     parser.setApplicationDescription(QStringLiteral(
         "Run a gait on a robot and measure what it did by its tracker (docs/pose-source.md), beside what the "
         "studio's ODE simulator predicts for the same gait, physics and seconds."));
-    parser.addPositionalArgument(QStringLiteral("gait"), QStringLiteral("Gait file (JSON)."), QStringLiteral("GAIT"));
+    parser.addPositionalArgument(QStringLiteral("gait"),
+                                 QStringLiteral("Gait file, or gait library (JSON): a library runs from its healthy "
+                                                "entry and the robot switches by its diagnosis."),
+                                 QStringLiteral("GAIT|LIB"));
     LinkCommand::addOptions(parser, 10);
     parser.addOptions({
         {QStringLiteral("seconds"), QStringLiteral("Seconds of gait (default: the gait's duration)."), QStringLiteral("S")},
@@ -62,6 +88,7 @@ int runTrial(const QStringList &arguments)
                                                       "sim_config)."),
          QStringLiteral("FILE")},
         {QStringLiteral("json"), QStringLiteral("Print a JSON object.")},
+        {QStringLiteral("no-adapt"), QStringLiteral("Library: the robot keeps its starting gait whatever it diagnoses.")},
     });
     if (auto stop = parseVerbArguments(parser, arguments, verb))
         return *stop;
@@ -92,7 +119,27 @@ int runTrial(const QStringList &arguments)
         return BadInput;
     }
     const QString gaitPath = parser.positionalArguments().front();
-    auto loaded = loadGaitAndBytes(gaitPath);
+    // A library runs like a gait; the prediction is its starting (healthy) gait's.
+    std::optional<GaitLibrary> library;
+    std::optional<std::pair<Gait, QByteArray>> loaded;
+    if (auto lib = loadLibraryIfOne(gaitPath)) {
+        if (!*lib) {
+            printError(lib->error());
+            return BadInput;
+        }
+        if ((*lib)->entries.empty() && !(*lib)->robust) {
+            printUsageError(verb, QStringLiteral("%1: the library has no gait").arg(gaitPath));
+            return BadInput;
+        }
+        library = std::move(**lib);
+        loaded.emplace(TrialRunner::startingGait(*library), QByteArray());
+    } else {
+        if (parser.isSet(QStringLiteral("no-adapt"))) {
+            printUsageError(verb, QStringLiteral("--no-adapt is for a gait library"));
+            return BadInput;
+        }
+        loaded = loadGaitAndBytes(gaitPath);
+    }
     if (!loaded)
         return BadInput;
     const Gait &gait = loaded->first;
@@ -105,6 +152,7 @@ int runTrial(const QStringList &arguments)
     TrialSettings settings;
     settings.seconds = seconds.value_or(gait.duration);
     settings.requestReset = reset;
+    settings.adapt = !parser.isSet(QStringLiteral("no-adapt"));
 
     auto made = makePoseSource(*poseUrl);
     if (!made) {
@@ -145,7 +193,7 @@ int runTrial(const QStringList &arguments)
         const bool hasRatio = std::fabs(predicted.motion.dx) >= kRatioFloor;
         const double ratio = hasRatio ? r.motion.dx / predicted.motion.dx : 0.0;
         if (json) {
-            const QJsonObject out{
+            QJsonObject out{
                 {QStringLiteral("robot"), motionJson(r.motion.dx, r.motion.dy, r.motion.dheading, r.fitness)},
                 {QStringLiteral("predicted"), motionJson(predicted.motion.dx, predicted.motion.dy,
                                                          predicted.motion.dheading, predicted.fitness)},
@@ -169,6 +217,13 @@ int runTrial(const QStringList &arguments)
                 {QStringLiteral("sim_config"), simConfigToJson(config)},
                 {QStringLiteral("tool"), QStringLiteral("loco " LOCO_VERSION)},
             };
+            if (library) {
+                out.insert(QStringLiteral("library"), QJsonObject{{QStringLiteral("entries"), int(library->entries.size())},
+                                                                  {QStringLiteral("robust"), library->robust.has_value()},
+                                                                  {QStringLiteral("adapt"), settings.adapt}});
+                out.insert(QStringLiteral("prediction_of"), QStringLiteral("the library's starting gait"));
+                out.insert(QStringLiteral("switches"), switchesJson(r, *library));
+            }
             std::fputs(QJsonDocument(out).toJson(QJsonDocument::Indented).constData(), stdout);
         } else {
             std::printf("robot      %s, %s, at %s\n", qPrintable(r.robotId), qPrintable(r.firmware), qPrintable(r.peer));
@@ -181,6 +236,19 @@ int runTrial(const QStringList &arguments)
             std::printf("predicted  dx %.4f m, dy %.4f m, dheading %.4f rad, fitness %.4f (ODE simulator%s)\n",
                         predicted.motion.dx, predicted.motion.dy, predicted.motion.dheading, predicted.fitness,
                         predicted.sim.unstable ? ", unstable" : "");
+            if (library) {
+                std::printf("library    %zu entries%s, adaptation %s; predicted: its starting gait\n",
+                            library->entries.size(), library->robust ? " and a robust gait" : "",
+                            settings.adapt ? "on" : "off");
+                for (const QJsonValue &v : switchesJson(r, *library)) {
+                    const QJsonObject o = v.toObject();
+                    std::printf("switch     at %.3f s: diagnosed %s, plays %s\n", o.value(QStringLiteral("t")).toDouble(),
+                                o.value(QStringLiteral("scenario")).toString().isEmpty()
+                                    ? "healthy"
+                                    : qPrintable(o.value(QStringLiteral("scenario")).toString()),
+                                qPrintable(o.value(QStringLiteral("gait")).toString()));
+                }
+            }
             if (hasRatio)
                 std::printf("ratio      %.3f (robot dx / predicted dx)\n", ratio);
             else
@@ -197,7 +265,10 @@ int runTrial(const QStringList &arguments)
                              BadInput);
         // The trial's own limits (a pose each second, its seconds plus slack) bound it from here.
         link.disarmDeadline();
-        runner.run(bytes, measured, settings);
+        if (library)
+            runner.runLibrary(*library, settings);
+        else
+            runner.run(bytes, measured, settings);
     });
 }
 

@@ -80,6 +80,34 @@ void TrialRunner::disconnectAll()
 
 void TrialRunner::run(const QByteArray &gaitJson, const Gait &gait, const TrialSettings &settings)
 {
+    if (!isRunning())
+        m_library.reset();
+    begin(gaitJson, gait, settings);
+}
+
+const Gait &TrialRunner::startingGait(const GaitLibrary &library)
+{
+    if (const GaitLibraryEntry *healthy = library.find(FailureScenario{}))
+        return healthy->gait;
+    if (library.robust)
+        return *library.robust;
+    return library.entries.front().gait;
+}
+
+void TrialRunner::runLibrary(const GaitLibrary &library, const TrialSettings &settings)
+{
+    if (!isRunning()) {
+        if (library.entries.empty() && !library.robust) {
+            Q_EMIT trialFailed(QStringLiteral("the library has no gait"));
+            return;
+        }
+        m_library = library;
+    }
+    begin({}, startingGait(library), settings);
+}
+
+void TrialRunner::begin(const QByteArray &gaitJson, const Gait &gait, const TrialSettings &settings)
+{
     if (isRunning()) {
         Q_EMIT trialFailed(QStringLiteral("%1: a trial is running already").arg(peer()));
         return;
@@ -103,8 +131,10 @@ void TrialRunner::run(const QByteArray &gaitJson, const Gait &gait, const TrialS
     const Hello &hello = m_client.hello();
     m_record.robotId = QString::fromStdString(hello.robotId);
     m_record.firmware = QString::fromStdString(hello.firmware);
-    m_record.gaitHash = QString::fromStdString(toHex(sha256Of(
-        std::span(reinterpret_cast<const std::uint8_t *>(gaitJson.constData()), std::size_t(gaitJson.size())))));
+    m_record.library = m_library.has_value();
+    if (!m_library) // a library's bundle hash is known once uploaded
+        m_record.gaitHash = QString::fromStdString(toHex(sha256Of(
+            std::span(reinterpret_cast<const std::uint8_t *>(gaitJson.constData()), std::size_t(gaitJson.size())))));
     m_record.poseSource = m_poses.url();
     m_record.peer = peer();
     m_record.seconds = settings.seconds;
@@ -122,12 +152,19 @@ void TrialRunner::run(const QByteArray &gaitJson, const Gait &gait, const TrialS
         connect(&m_client, &RobotClient::commandAcked, this, &TrialRunner::onAcked),
         connect(&m_client, &RobotClient::commandNacked, this, &TrialRunner::onNacked),
         connect(&m_client, &RobotClient::telemetryReceived, this, &TrialRunner::onTelemetry),
+        connect(&m_client, &RobotClient::gaitSwitched, this,
+                [this](const GaitSwitched &event) {
+                    if (m_phase == Phase::Recording || m_phase == Phase::Stopping)
+                        m_record.switches.push_back(event);
+                }),
         connect(&m_client, &RobotClient::uploadFinished, this,
                 [this](const QString &sha) {
                     if (m_phase != Phase::Uploading)
                         return;
                     m_uploadedHash = sha;
                     m_record.uploaded = true;
+                    if (m_library)
+                        m_record.gaitHash = sha;
                     afterUpload();
                 }),
         connect(&m_client, &RobotClient::uploadFailed, this,
@@ -159,6 +196,11 @@ void TrialRunner::confirmPutBack()
 
 void TrialRunner::afterPutBack()
 {
+    if (m_library) {
+        setPhase(Phase::Uploading, QStringLiteral("uploading"));
+        m_client.pushLibrary(*m_library);
+        return;
+    }
     if (m_client.hello().gaitHash == m_record.gaitHash.toStdString() || m_uploadedHash == m_record.gaitHash) {
         afterUpload();
         return;
@@ -170,6 +212,8 @@ void TrialRunner::afterPutBack()
 void TrialRunner::afterUpload()
 {
     setPhase(Phase::Telemetry, QStringLiteral("telemetry"));
+    if (m_library)
+        m_client.setAdaptation(m_settings.adapt); // queued ahead of the telemetry request; a nack fails the trial
     m_client.requestTelemetry(m_settings.telemetryHz);
 }
 
@@ -281,6 +325,7 @@ void TrialRunner::finish()
         return;
     }
     m_record.motion = *motion;
+    m_record.startTime = m_startTime;
     m_record.fitness = trialFitness(*motion, m_gait.task, m_gait.weights, m_gait.config.moduleSize);
     m_record.poses = m_trace;
     Q_EMIT trialFinished(m_record);

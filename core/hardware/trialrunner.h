@@ -6,6 +6,7 @@
 #include "trialmeasurement.h"
 
 #include "gait/gait.h"
+#include "gait/gaitlibrary.h"
 
 #include <QByteArray>
 #include <QElapsedTimer>
@@ -14,6 +15,7 @@
 #include <QString>
 #include <QTimer>
 
+#include <optional>
 #include <vector>
 
 namespace loco {
@@ -27,6 +29,7 @@ struct TrialSettings
     double seconds = 10;       // of gait, measured from the robot's start instant
     bool requestReset = false; // put back by a reset request (robots started with --allow-reset), else by hand
     int telemetryHz = 50;
+    bool adapt = true;         // a library: whether the robot switches by its diagnosis (set-adaptation)
 };
 
 // What a trial gave, and what made it.
@@ -44,6 +47,10 @@ struct TrialRecord
     double seconds = 0;
     bool reset = false;                 // put back by a reset request
     bool uploaded = false;              // false: the robot already held the gait
+    // A library trial: every gait switch the robot reported while it ran.
+    bool library = false;
+    std::vector<GaitSwitched> switches;
+    double startTime = 0;               // robot time (s) the gait started: switches' gait time is theirs minus it
 };
 
 // One trial after another on a connected robot: put back (a reset request,
@@ -67,6 +74,13 @@ public:
     // A trial of `gait` (its file's bytes and the gait they hold); refused
     // (trialFailed) while one runs.
     void run(const QByteArray &gaitJson, const Gait &gait, const TrialSettings &settings);
+    // A trial of a gait library: uploaded every time (its bundle is signed
+    // per session), run on the robot's oscillators from its starting gait
+    // (the healthy entry, else the robust one), its switches recorded. The
+    // fitness counts by the starting gait's task and physics.
+    void runLibrary(const GaitLibrary &library, const TrialSettings &settings);
+    // The gait a library starts with on the robot.
+    static const Gait &startingGait(const GaitLibrary &library);
     // The user has put the robot back on its start mark (after putBackNeeded()).
     void confirmPutBack();
     // Stops the robot and ends the trial (trialFailed "cancelled").
@@ -89,6 +103,7 @@ Q_SIGNALS:
 private:
     enum class Phase { Idle, PuttingBack, Uploading, Telemetry, Starting, Recording, Stopping };
 
+    void begin(const QByteArray &gaitJson, const Gait &gait, const TrialSettings &settings);
     void setPhase(Phase phase, const QString &name);
     void afterPutBack();
     void afterUpload();
@@ -119,6 +134,7 @@ private:
     QTimer m_settle;              // after a reset: the body lands, as the simulator's settle phase
     QTimer m_deadline;            // the whole recording, in wall time
     std::vector<QMetaObject::Connection> m_connections;
+    std::optional<GaitLibrary> m_library; // a library trial
 };
 
 } // namespace loco

@@ -19,7 +19,7 @@ endforeach()
 # Against the real loco-robotd: the link (test_link.cpp) and its security
 # (test_linksecurity.cpp: pairing, signed frames, one controller), its
 # tracker and reset request (test_tracker.cpp), trials (test_trialrunner.cpp).
-foreach(unit link linksecurity robotprofile tracker trialrunner)
+foreach(unit link linksecurity robotprofile tracker trialrunner library)
   add_executable(test_hw_${unit} test_${unit}.cpp robotdrunner.h)
   target_link_libraries(test_hw_${unit} PRIVATE loco_core Qt6::Network GTest::gtest_main)
   target_compile_definitions(test_hw_${unit} PRIVATE

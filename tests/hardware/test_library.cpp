@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Gait libraries through the real loco and loco-robotd over loopback TCP:
+// the bundle signed for a paired robot, refused for another organism, and a
+// detached library run that goes on when the studio has gone.
+#include "robotdrunner.h"
+
+#include "gait/gaitlibrary.h"
+#include "hardware/librarybundle.h"
+#include "hardware/uploadassembler.h"
+#include "organism/gridfile.h"
+
+using namespace loco;
+using namespace loco::hwtest;
+
+namespace {
+
+Organism robot(const char *name)
+{
+    GridParseResult r = loadGridFile((kSourceDir + QStringLiteral("/robots/") + QLatin1String(name) + QStringLiteral(".grid")).toStdString());
+    EXPECT_TRUE(r.ok());
+    return r.organism;
+}
+
+Gait sine(const Organism &o, double f, double a, double phaseStep)
+{
+    std::vector<double> p;
+    for (int i = 0; i < o.moduleCount(); ++i)
+        p.insert(p.end(), {f, a, phaseStep * i});
+    return gaitFor(o, CpgKind::Sine, p);
+}
+
+GaitLibrary library(const Organism &o)
+{
+    GaitLibrary lib;
+    lib.organismName = o.name();
+    lib.organismHash = o.contentHash();
+    lib.moduleCount = o.moduleCount();
+    lib.entries.push_back({FailureScenario{}, sine(o, 0.4, 0.5, 0.7), {}, {}});
+    FailureScenario stuck;
+    stuck.set(2, ModuleFailure{ModuleHealth::Stuck, 0});
+    lib.entries.push_back({stuck, sine(o, 0.3, 0.4, 2.0), {}, {}});
+    lib.robust = sine(o, 0.35, 0.45, 1.5);
+    return lib;
+}
+
+QString saved(const GaitLibrary &lib, const QTemporaryDir &dir, const char *name)
+{
+    const QString path = dir.filePath(QLatin1String(name));
+    EXPECT_TRUE(saveGaitLibraryFile(lib, path.toStdString()));
+    return path;
+}
+
+// "gait        <hex>" of loco robot-info.
+QString committedHash(const QString &url)
+{
+    const LocoRun info = runLoco({QStringLiteral("robot-info"), QStringLiteral("--to"), url});
+    const auto m = QRegularExpression(QStringLiteral("\\ngait\\s+([0-9a-f]{64})")).match(info.out);
+    return m.hasMatch() ? m.captured(1) : QString();
+}
+
+} // namespace
+
+TEST(GaitLibraryLink, APairedRobotCommitsTheBundleSignedUnderItsKey)
+{
+    Robotd robotd;
+    ASSERT_TRUE(robotd.startPaired({QStringLiteral("--robot"), QStringLiteral("robots/snake3.grid"),
+                                    QStringLiteral("--listen"), QStringLiteral("tcp://127.0.0.1:0")}));
+    const Organism o = robot("snake3");
+    const GaitLibrary lib = library(o);
+    QTemporaryDir dir;
+    const QString path = saved(lib, dir, "lib.json");
+    const LocoRun push = runLoco({QStringLiteral("push"), path, QStringLiteral("--to"), robotd.url()});
+    ASSERT_EQ(push.exitCode, 0) << push.err.toStdString();
+    EXPECT_TRUE(push.out.contains(QLatin1String("2 entries and a robust gait"))) << push.out.toStdString();
+    EXPECT_TRUE(push.out.contains(QLatin1String(", signed)"))) << push.out.toStdString();
+    // What the robot holds is the bundle signed under its own key, byte for byte.
+    const auto key = LinkKey::load(robotd.keyFile());
+    ASSERT_TRUE(key);
+    const auto bundle = encodeLibraryBundle(lib, *key);
+    EXPECT_EQ(committedHash(robotd.url()), QString::fromStdString(toHex(sha256Of(bundle))));
+}
+
+TEST(GaitLibraryLink, ALibraryForAnotherOrganismIsRefusedNamingBoth)
+{
+    Robotd robotd;
+    ASSERT_TRUE(robotd.start({QStringLiteral("--robot"), QStringLiteral("robots/snake3.grid"), QStringLiteral("--listen"),
+                              QStringLiteral("tcp://127.0.0.1:0")}));
+    QTemporaryDir dir;
+    const QString path = saved(library(robot("snake5")), dir, "snake5.json");
+    const LocoRun push = runLoco({QStringLiteral("push"), path, QStringLiteral("--to"), robotd.url()});
+    EXPECT_EQ(push.exitCode, 2) << push.err.toStdString();
+    EXPECT_TRUE(push.err.contains(QLatin1String("snake5")) && push.err.contains(QLatin1String("snake3")))
+        << push.err.toStdString();
+    EXPECT_TRUE(committedHash(robotd.url()).isEmpty());
+}
+
+TEST(GaitLibraryLink, ADetachedLibraryRunGoesOnWhenTheStudioHasGone)
+{
+    Robotd robotd;
+    ASSERT_TRUE(robotd.start({QStringLiteral("--robot"), QStringLiteral("robots/snake3.grid"), QStringLiteral("--listen"),
+                              QStringLiteral("tcp://127.0.0.1:0"), QStringLiteral("--heartbeat-timeout"),
+                              QStringLiteral("300")}));
+    QTemporaryDir dir;
+    const QString path = saved(library(robot("snake3")), dir, "lib.json");
+    const LocoRun push = runLoco({QStringLiteral("push"), path, QStringLiteral("--to"), robotd.url(),
+                                  QStringLiteral("--start"), QStringLiteral("--detach")});
+    ASSERT_EQ(push.exitCode, 0) << push.err.toStdString();
+    EXPECT_TRUE(push.out.contains(QLatin1String("detached"))) << push.out.toStdString();
+    QThread::msleep(1000); // beyond the watchdog's 300 ms, with the studio gone
+    const LocoRun info = runLoco({QStringLiteral("robot-info"), QStringLiteral("--to"), robotd.url()});
+    EXPECT_TRUE(QRegularExpression(QStringLiteral("\\nstate\\s+running")).match(info.out).hasMatch()) << info.out.toStdString();
+    // Nobody controls it now: another studio stops it.
+    const LocoRun stop = runLoco({QStringLiteral("stop"), QStringLiteral("--to"), robotd.url()});
+    EXPECT_EQ(stop.exitCode, 0) << stop.err.toStdString();
+
+    // Without --detach the same run ends with its studio (link lost or watchdog).
+    const LocoRun attached = runLoco({QStringLiteral("push"), path, QStringLiteral("--to"), robotd.url(),
+                                      QStringLiteral("--start"), QStringLiteral("--seconds"), QStringLiteral("0.5")});
+    ASSERT_EQ(attached.exitCode, 0) << attached.err.toStdString();
+    QThread::msleep(1500); // its stop, then back to the zero pose at the slew limit
+    const LocoRun after = runLoco({QStringLiteral("robot-info"), QStringLiteral("--to"), robotd.url()});
+    EXPECT_TRUE(QRegularExpression(QStringLiteral("\\nstate\\s+idle")).match(after.out).hasMatch()) << after.out.toStdString();
+}

@@ -121,3 +121,26 @@ TEST(GaitLibraryLink, ADetachedLibraryRunGoesOnWhenTheStudioHasGone)
     const LocoRun after = runLoco({QStringLiteral("robot-info"), QStringLiteral("--to"), robotd.url()});
     EXPECT_TRUE(QRegularExpression(QStringLiteral("\\nstate\\s+idle")).match(after.out).hasMatch()) << after.out.toStdString();
 }
+
+TEST(GaitLibraryLink, ATrialOfALibraryRunsItAndListsTheSwitches)
+{
+    Robotd robotd;
+    ASSERT_TRUE(robotd.start({QStringLiteral("--robot"), QStringLiteral("robots/snake3.grid"), QStringLiteral("--listen"),
+                              QStringLiteral("tcp://127.0.0.1:0"), QStringLiteral("--allow-reset"),
+                              QStringLiteral("--tracker")}));
+    QTemporaryDir dir;
+    const GaitLibrary lib = library(robot("snake3"));
+    const QString path = saved(lib, dir, "lib.json");
+    const LocoRun trial = runLoco({QStringLiteral("trial"), path, QStringLiteral("--to"), robotd.url(),
+                                   QStringLiteral("--pose-from"), robotd.poseUrl(), QStringLiteral("--reset"),
+                                   QStringLiteral("--seconds"), QStringLiteral("2"), QStringLiteral("--json")});
+    ASSERT_EQ(trial.exitCode, 0) << trial.err.toStdString();
+    const QJsonObject out = QJsonDocument::fromJson(trial.out.toUtf8()).object();
+    EXPECT_EQ(out.value(QStringLiteral("library")).toObject().value(QStringLiteral("entries")).toInt(), 2);
+    EXPECT_TRUE(out.value(QStringLiteral("switches")).isArray());
+    EXPECT_TRUE(out.value(QStringLiteral("uploaded")).toBool());
+    // The unpaired robot holds the unsigned bundle; the robot walked.
+    EXPECT_EQ(out.value(QStringLiteral("gait_hash")).toString(),
+              QString::fromStdString(toHex(sha256Of(encodeLibraryBundle(lib, std::nullopt)))));
+    EXPECT_GT(out.value(QStringLiteral("robot")).toObject().value(QStringLiteral("dx")).toDouble(), 0.005);
+}

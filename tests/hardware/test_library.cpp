@@ -9,6 +9,8 @@
 #include "hardware/uploadassembler.h"
 #include "organism/gridfile.h"
 
+#include <cmath>
+
 using namespace loco;
 using namespace loco::hwtest;
 
@@ -139,8 +141,9 @@ TEST(GaitLibraryLink, ATrialOfALibraryRunsItAndListsTheSwitches)
     EXPECT_EQ(out.value(QStringLiteral("library")).toObject().value(QStringLiteral("entries")).toInt(), 2);
     EXPECT_TRUE(out.value(QStringLiteral("switches")).isArray());
     EXPECT_TRUE(out.value(QStringLiteral("uploaded")).toBool());
-    // The unpaired robot holds the unsigned bundle; the robot walked.
+    // The unpaired robot holds the unsigned bundle; it played the healthy entry, as predicted (same engine).
     EXPECT_EQ(out.value(QStringLiteral("gait_hash")).toString(),
               QString::fromStdString(toHex(sha256Of(encodeLibraryBundle(lib, std::nullopt)))));
-    EXPECT_GT(out.value(QStringLiteral("robot")).toObject().value(QStringLiteral("dx")).toDouble(), 0.005);
+    EXPECT_GT(std::fabs(out.value(QStringLiteral("robot")).toObject().value(QStringLiteral("dx")).toDouble()), 0.005);
+    EXPECT_GT(out.value(QStringLiteral("ratio")).toDouble(), 0.5) << trial.out.toStdString();
 }

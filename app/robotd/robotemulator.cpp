@@ -204,6 +204,16 @@ void RobotEmulator::tick()
                 .arg(pose.heading, 0, 'f', 4));
         m_lastState = m_session.state();
     }
+    // Gait library switches, for the robot's log (a new motion starts its list again).
+    const std::vector<GaitSwitched> &switches = m_session.switches();
+    if (switches.size() < m_loggedSwitches)
+        m_loggedSwitches = 0;
+    for (; m_loggedSwitches < switches.size(); ++m_loggedSwitches) {
+        const GaitSwitched &g = switches[m_loggedSwitches];
+        log(QStringLiteral("gait switch at robot time %1 s: %2")
+                .arg(double(g.robotTimeUs) * 1e-6, 0, 'f', 3)
+                .arg(QString::fromStdString(g.note)));
+    }
     for (const auto &[peer, frame] : m_session.telemetryDue(now))
         send(peer, frame);
     m_refusals.flush(wallUs());

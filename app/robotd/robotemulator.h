@@ -78,6 +78,7 @@ private:
     PoseTracker *m_tracker = nullptr;
     double m_timeScale = 1;
     RobotState m_lastState = RobotState::Idle;
+    std::size_t m_loggedSwitches = 0; // of the session's gait switches
     std::string m_lastGait;
     FailureScenario m_lastFailures;
 };

@@ -263,6 +263,12 @@ void RobotClient::onFrame(const Frame &frame)
             Q_EMIT gaitSwitched(*g);
         }
         return;
+    case MessageType::Diagnosis:
+        if (auto d = decodeDiagnosis(frame)) {
+            noteRobotTime(d->robotTimeUs);
+            Q_EMIT diagnosisReceived(*d);
+        }
+        return;
     case MessageType::Ack: {
         const auto a = decodeAck(frame);
         if (a && std::find(m_estopSeqs.begin(), m_estopSeqs.end(), a->inReplyTo) != m_estopSeqs.end()) {

@@ -122,6 +122,9 @@ Q_SIGNALS:
     void telemetryReceived(const loco::Telemetry &telemetry);
     // The robot switched gaits by its diagnosis (or kept its gait), 0x43.
     void gaitSwitched(const loco::GaitSwitched &event);
+    // The robot's own diagnosis of its modules (message 0x42): on every
+    // change and about once a second.
+    void diagnosisReceived(const loco::Diagnosis &diagnosis);
     void errorOccurred(const QString &message);
     void disconnected();
 

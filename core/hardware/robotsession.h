@@ -7,6 +7,7 @@
 #include "linkkey.h"
 #include "messages.h"
 #include "messagetraits.h"
+#include "modulediagnoser.h"
 #include "motionlimiter.h"
 #include "setpointbuffer.h"
 #include "uploadassembler.h"
@@ -81,8 +82,10 @@ public:
     // One decoder event from a peer; returns the frames to send back to it.
     std::vector<Frame> handle(int peer, const DecodeEvent &event, std::uint64_t nowUs);
     // One control period: the motor commands (clamped, slew limited) for
-    // the measured angles. Also runs the watchdog.
-    const std::vector<double> &control(std::uint64_t nowUs, double dt, std::span<const double> actual);
+    // the measured angles. Also runs the watchdog and, given the measured
+    // rates, the robot's own diagnosis of its modules.
+    const std::vector<double> &control(std::uint64_t nowUs, double dt, std::span<const double> actual,
+                                       std::span<const double> rates = {});
     // Telemetry frames due now, per peer.
     std::vector<std::pair<int, Frame>> telemetryDue(std::uint64_t nowUs);
 
@@ -102,14 +105,18 @@ public:
     // Whether a reset request was accepted since the last call: the body
     // goes back to its rest pose (the emulator resets its plant).
     bool takeResetRequest() { return std::exchange(m_resetRequested, false); }
+    // The robot's own diagnosis of its modules (docs/protocol.md, "Diagnosis"),
+    // from commands and measured angles only: never from the injected failures.
+    const ModuleDiagnoser &diagnosis() const { return m_diagnoser; }
 
     // Gait libraries (docs/protocol.md, "Gait libraries"): a committed
     // library is played by the switcher; the committed gait is its starting one.
     const GaitSwitcher *library() const { return m_switcher ? &*m_switcher : nullptr; }
     bool adapting() const { return m_adapt; }
-    // The robot's own diagnosis for this control period (ModuleDiagnoser::
-    // scenario()), given before control(): while oscillators run a library
-    // and adaptation is on, switches to the gait it calls for.
+    // The robot's diagnosis for this control period: while oscillators run
+    // a library and adaptation is on, switches to the gait it calls for.
+    // control() calls it with its diagnoser's scenario() when given the
+    // measured rates; tests may call it with a scenario of their own.
     void adaptTo(std::uint64_t nowUs, const FailureScenario &diagnosed);
     // Every switch reported since the motion started.
     const std::vector<GaitSwitched> &switches() const { return m_switches; }
@@ -127,6 +134,9 @@ private:
         std::uint16_t telemetryHz = 0;
         std::uint64_t nextTelemetryUs = 0;
         std::map<std::uint32_t, std::vector<Frame>> replies; // recent requests' replies, by seq
+        // Diagnosis messages: the diagnoser's change count last sent, and when.
+        std::uint64_t diagnosisSent = ~std::uint64_t(0);
+        std::uint64_t diagnosisSentUs = 0;
     };
 
     std::vector<Frame> dispatch(int peer, Peer &p, const Frame &frame, std::uint64_t nowUs);
@@ -179,6 +189,10 @@ private:
     bool m_detached = false;               // the motion goes on without its studio (Start::detached)
     std::vector<GaitSwitched> m_switches;  // this motion's
     std::size_t m_switchesSent = 0;        // of m_switches, sent to the telemetry subscribers
+    // The robot's diagnosis (docs/protocol.md, "Diagnosis").
+    Frame diagnosisFrame(Peer &p, std::uint64_t nowUs) const;
+    ModuleFault diagnosedFault(std::size_t module) const;
+    ModuleDiagnoser m_diagnoser;
 };
 
 } // namespace loco

@@ -87,7 +87,7 @@ int pushLibraryCommand(LinkCommand &link, const QString &path, const GaitLibrary
     });
     QObject::connect(&client, &RobotClient::commandAcked, &client, [&](MessageType type) {
         if (type == MessageType::SetAdaptation) {
-            std::printf("adaptation %s on %s\n", options.adapt ? "on" : "off", qPrintable(client.peerName()));
+            std::printf("adaptation %s at %s\n", options.adapt ? "on" : "off", qPrintable(client.peerName()));
             if (!options.start) {
                 link.finish(Success);
                 return;
@@ -96,13 +96,17 @@ int pushLibraryCommand(LinkCommand &link, const QString &path, const GaitLibrary
             client.start(StartMode::Oscillators, 200, 0, options.detach);
         } else if (type == MessageType::Start) {
             link.disarmDeadline();
-            std::printf("started on %s (on-board oscillators%s) for %.3g s\n", qPrintable(client.peerName()),
-                        options.detach ? ", detached: it goes on without this studio" : "", options.seconds);
-            std::fflush(stdout);
             if (options.detach) {
+                std::printf("started on %s (on-board oscillators, detached): it walks on without this studio until "
+                            "stopped (loco stop --to %s)\n",
+                            qPrintable(client.peerName()), qPrintable(client.peerName()));
+                std::fflush(stdout);
                 link.finish(Success);
                 return;
             }
+            std::printf("started on %s (on-board oscillators) for %.3g s\n", qPrintable(client.peerName()),
+                        options.seconds);
+            std::fflush(stdout);
             runTimer.start(static_cast<int>(options.seconds * 1000) + 200);
         } else if (type == MessageType::Stop && stopping) {
             std::printf("stopped: %s acknowledged the stop; %d gait switches seen\n", qPrintable(client.peerName()),

@@ -50,7 +50,7 @@ std::string named(const FailureScenario &s)
     return s.isHealthy() ? std::string("healthy") : s.toString();
 }
 
-// "2:stuck=0.031" rather than seventeen digits, for the note people read.
+// "2:stuck=0.03" rather than seventeen digits, for the note people read.
 std::string shortText(const FailureScenario &s)
 {
     if (s.isHealthy())
@@ -62,7 +62,7 @@ std::string shortText(const FailureScenario &s)
         text += std::to_string(id) + ':' + std::string(healthName(f.health));
         if (f.health == ModuleHealth::Stuck || f.health == ModuleHealth::Weak) {
             char buf[32];
-            std::snprintf(buf, sizeof buf, "=%.3g", f.value);
+            std::snprintf(buf, sizeof buf, "=%.2f", f.value);
             text += buf;
         }
     }

@@ -6,8 +6,12 @@
 
 #include "gait/gaitlibrary.h"
 #include "hardware/librarybundle.h"
+#include "hardware/robotclient.h"
 #include "hardware/uploadassembler.h"
 #include "organism/gridfile.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
 
 #include <cmath>
 
@@ -58,6 +62,24 @@ QString committedHash(const QString &url)
     const LocoRun info = runLoco({QStringLiteral("robot-info"), QStringLiteral("--to"), url});
     const auto m = QRegularExpression(QStringLiteral("\\ngait\\s+([0-9a-f]{64})")).match(info.out);
     return m.hasMatch() ? m.captured(1) : QString();
+}
+
+void ensureApp()
+{
+    static int argc = 1;
+    static char name[] = "test_hw_library";
+    static char *argv[] = {name, nullptr};
+    static QCoreApplication app(argc, argv);
+}
+
+template <typename Done>
+bool waitFor(Done done, int timeoutMs)
+{
+    QElapsedTimer clock;
+    clock.start();
+    while (!done() && clock.elapsed() < timeoutMs)
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    return done();
 }
 
 } // namespace
@@ -146,4 +168,60 @@ TEST(GaitLibraryLink, ATrialOfALibraryRunsItAndListsTheSwitches)
               QString::fromStdString(toHex(sha256Of(encodeLibraryBundle(lib, std::nullopt)))));
     EXPECT_GT(std::fabs(out.value(QStringLiteral("robot")).toObject().value(QStringLiteral("dx")).toDouble()), 0.005);
     EXPECT_GT(out.value(QStringLiteral("ratio")).toDouble(), 0.5) << trial.out.toStdString();
+}
+
+// The whole point: module 2 sticks two seconds into a detached run whose
+// studio has gone; the robot diagnoses it and switches to the library's gait
+// for it within a second of the onset (robot time), telling a watcher.
+TEST(GaitLibraryLink, TheRobotSwitchesByItselfWithinASecondWithTheStudioGone)
+{
+    ensureApp();
+    constexpr double kOnset = 2.0; // s into the motion
+    Robotd robotd;
+    ASSERT_TRUE(robotd.start({QStringLiteral("--robot"), QStringLiteral("robots/snake3.grid"), QStringLiteral("--listen"),
+                              QStringLiteral("tcp://127.0.0.1:0"), QStringLiteral("--heartbeat-timeout"),
+                              QStringLiteral("300"), QStringLiteral("--fail-at"), QStringLiteral("2:2:stuck=0")}));
+    QTemporaryDir dir;
+    const QString path = saved(library(robot("snake3")), dir, "lib.json");
+
+    // A watcher: telemetry only, it controls nothing.
+    RobotClient watcher;
+    std::vector<GaitSwitched> switches;
+    std::optional<double> startRobotTime;
+    bool connected = false;
+    RobotState lastState = RobotState::Idle;
+    QObject::connect(&watcher, &RobotClient::connected, [&] { connected = true; });
+    QObject::connect(&watcher, &RobotClient::gaitSwitched, [&](const GaitSwitched &g) { switches.push_back(g); });
+    QObject::connect(&watcher, &RobotClient::telemetryReceived, [&](const Telemetry &t) {
+        lastState = RobotState(t.state);
+        if (!startRobotTime && lastState == RobotState::Running)
+            startRobotTime = double(t.robotTimeUs) * 1e-6 - double(t.gaitTime);
+    });
+    watcher.connectTo(*LinkUrl::parse(robotd.url()));
+    ASSERT_TRUE(waitFor([&] { return connected; }, 10000));
+    watcher.requestTelemetry(20);
+
+    const LocoRun push = runLoco({QStringLiteral("push"), path, QStringLiteral("--to"), robotd.url(),
+                                  QStringLiteral("--start"), QStringLiteral("--detach")});
+    ASSERT_EQ(push.exitCode, 0) << push.err.toStdString();
+    ASSERT_TRUE(waitFor([&] { return !switches.empty(); }, 15000)) << robotd.log().toStdString();
+    ASSERT_TRUE(startRobotTime);
+    const GaitSwitched &g = switches.front();
+    EXPECT_EQ(g.choice, SwitchChoice::Entry) << g.note;
+    EXPECT_EQ(g.entryIndex, 1) << g.note;
+    const auto diagnosed = FailureScenario::parse(g.scenario, 3);
+    ASSERT_TRUE(diagnosed) << g.scenario;
+    ASSERT_EQ(diagnosed->failures().size(), 1u) << g.scenario;
+    EXPECT_EQ(diagnosed->failure(2).health, ModuleHealth::Stuck) << g.scenario;
+    const double latency = double(g.robotTimeUs) * 1e-6 - (*startRobotTime + kOnset);
+    EXPECT_GT(latency, 0.0);
+    EXPECT_LE(latency, 1.0) << "switched " << latency << " s after the onset";
+    std::printf("onset to switch: %.3f s (robot time)\n", latency);
+    // It walks on, and its own log says so.
+    waitFor([&] { return false; }, 300);
+    EXPECT_EQ(lastState, RobotState::Running);
+    EXPECT_TRUE(robotd.log().contains(QLatin1String("gait switch at robot time"))) << robotd.log().toStdString();
+    EXPECT_EQ(switches.size(), 1u); // one failure, one switch
+    const LocoRun stop = runLoco({QStringLiteral("stop"), QStringLiteral("--to"), robotd.url()});
+    EXPECT_EQ(stop.exitCode, 0) << stop.err.toStdString();
 }

@@ -62,7 +62,7 @@ std::string shortText(const FailureScenario &s)
         text += std::to_string(id) + ':' + std::string(healthName(f.health));
         if (f.health == ModuleHealth::Stuck || f.health == ModuleHealth::Weak) {
             char buf[32];
-            std::snprintf(buf, sizeof buf, "=%.2f", f.value);
+            std::snprintf(buf, sizeof buf, "=%.2f", std::fabs(f.value) < 0.005 ? 0.0 : f.value); // no "-0.00"
             text += buf;
         }
     }

@@ -29,7 +29,6 @@ target_sources(loco PRIVATE
   robotinfocommand.h robotinfocommand.cpp
   paircommand.h paircommand.cpp
   calibratecommand.h calibratecommand.cpp
-  gaitbytes.h gaitbytes.cpp
   trialcommand.h trialcommand.cpp
   poseoption.h poseoption.cpp
 )

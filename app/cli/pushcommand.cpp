@@ -3,7 +3,6 @@
 
 #include "clisupport.h"
 #include "exitcode.h"
-#include "gaitbytes.h"
 #include "linkcommand.h"
 #include "pushlibrary.h"
 
@@ -118,30 +117,28 @@ int runPush(const QStringList &arguments)
         return BadInput;
 
     const QString gaitPath = parser.positionalArguments().front();
-    if (auto library = loadLibraryIfOne(gaitPath)) {
-        if (!*library) {
-            printError(library->error());
-            return BadInput;
-        }
+    const auto read = loadGaitOrLibrary(gaitPath);
+    if (!read)
+        return BadInput;
+    if (read->library) {
+        const GaitLibrary &library = *read->library;
         LibraryPushOptions options;
         options.start = parser.isSet(QStringLiteral("start"));
         options.detach = parser.isSet(QStringLiteral("detach"));
         options.adapt = !parser.isSet(QStringLiteral("no-adapt"));
-        const GaitLibraryEntry *healthy = (*library)->find(FailureScenario{});
+        const GaitLibraryEntry *healthy = library.find(FailureScenario{});
         options.seconds = seconds.value_or(healthy ? healthy->gait.duration : 10.0);
         if (parser.isSet(QStringLiteral("stream"))) {
             printUsageError(verb, QStringLiteral("a library runs on the robot's own oscillators; --stream is for a gait"));
             return BadInput;
         }
-        return pushLibraryCommand(link, gaitPath, **library, options);
+        return pushLibraryCommand(link, gaitPath, library, options);
     }
     if (parser.isSet(QStringLiteral("detach")) || parser.isSet(QStringLiteral("no-adapt"))) {
         printUsageError(verb, QStringLiteral("--detach and --no-adapt are for a gait library"));
         return BadInput;
     }
-    const auto loaded = loadGaitAndBytes(gaitPath);
-    if (!loaded)
-        return BadInput;
+    const auto &loaded = read->gait;
     const Gait *gait = &loaded->first;
     const QByteArray &bytes = loaded->second;
     const bool run = parser.isSet(QStringLiteral("start"));

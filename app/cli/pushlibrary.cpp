@@ -23,12 +23,33 @@ bool isGaitLibraryJson(const QByteArray &bytes)
                                  QLatin1String("locostudio-gait-library");
 }
 
-std::optional<Result<GaitLibrary>> loadLibraryIfOne(const QString &path)
+std::optional<GaitOrLibrary> loadGaitOrLibrary(const QString &path)
 {
-    const auto bytes = readBoundedFile(path, files::kGaitLibrary);
-    if (!bytes || !isGaitLibraryJson(*bytes))
-        return std::nullopt; // the gait path reads it again and says what is wrong
-    return gaitLibraryFromJson(std::string_view(bytes->constData(), std::size_t(bytes->size())), path.toStdString());
+    // The gait file's limit: a library that goes to a robot must fit a
+    // 1 MiB bundle, far below it.
+    auto bytes = readBoundedFile(path, files::kGait);
+    if (!bytes) {
+        printError(bytes.error());
+        return std::nullopt;
+    }
+    const std::string_view text(bytes->constData(), std::size_t(bytes->size()));
+    GaitOrLibrary out;
+    if (isGaitLibraryJson(*bytes)) {
+        auto library = gaitLibraryFromJson(text, path.toStdString());
+        if (!library) {
+            printError(library.error());
+            return std::nullopt;
+        }
+        out.library = std::move(*library);
+        return out;
+    }
+    auto gait = gaitFromJson(text, path.toStdString());
+    if (!gait) {
+        printError(gait.error());
+        return std::nullopt;
+    }
+    out.gait.emplace(std::move(*gait), std::move(*bytes));
+    return out;
 }
 
 namespace {

@@ -3,21 +3,30 @@
 
 #include "linkcommand.h"
 
+#include "gait/gait.h"
 #include "gait/gaitlibrary.h"
 
 #include <QByteArray>
 #include <QString>
 
 #include <optional>
+#include <utility>
 
 namespace loco::cli {
 
 // Whether the file's bytes are a gait library's JSON (its "format"), so
 // loco push and loco trial take a library where they take a gait.
 bool isGaitLibraryJson(const QByteArray &bytes);
-// The library in `path` when it is one; nullopt when it is not a library,
-// an error (printed) when it is one and is broken.
-std::optional<Result<GaitLibrary>> loadLibraryIfOne(const QString &path);
+
+// A gait file (with its bytes, as they go to the robot) or a gait library.
+struct GaitOrLibrary
+{
+    std::optional<std::pair<Gait, QByteArray>> gait;
+    std::optional<GaitLibrary> library;
+};
+// Reads `path` once (a pipe too) within the gait file limit and parses it
+// as what its "format" says; prints the problem and returns nullopt on bad input.
+std::optional<GaitOrLibrary> loadGaitOrLibrary(const QString &path);
 
 struct LibraryPushOptions
 {

@@ -3,7 +3,6 @@
 
 #include "clisupport.h"
 #include "exitcode.h"
-#include "gaitbytes.h"
 #include "linkcommand.h"
 #include "physicsoptions.h"
 #include "poseoption.h"
@@ -120,25 +119,20 @@ int runTrial(const QStringList &arguments)
     }
     const QString gaitPath = parser.positionalArguments().front();
     // A library runs like a gait; the prediction is its starting (healthy) gait's.
-    std::optional<GaitLibrary> library;
-    std::optional<std::pair<Gait, QByteArray>> loaded;
-    if (auto lib = loadLibraryIfOne(gaitPath)) {
-        if (!*lib) {
-            printError(lib->error());
-            return BadInput;
-        }
-        if ((*lib)->entries.empty() && !(*lib)->robust) {
+    const auto read = loadGaitOrLibrary(gaitPath);
+    if (!read)
+        return BadInput;
+    std::optional<GaitLibrary> library = read->library;
+    std::optional<std::pair<Gait, QByteArray>> loaded = read->gait;
+    if (library) {
+        if (library->entries.empty() && !library->robust) {
             printUsageError(verb, QStringLiteral("%1: the library has no gait").arg(gaitPath));
             return BadInput;
         }
-        library = std::move(**lib);
         loaded.emplace(TrialRunner::startingGait(*library), QByteArray());
-    } else {
-        if (parser.isSet(QStringLiteral("no-adapt"))) {
-            printUsageError(verb, QStringLiteral("--no-adapt is for a gait library"));
-            return BadInput;
-        }
-        loaded = loadGaitAndBytes(gaitPath);
+    } else if (parser.isSet(QStringLiteral("no-adapt"))) {
+        printUsageError(verb, QStringLiteral("--no-adapt is for a gait library"));
+        return BadInput;
     }
     if (!loaded)
         return BadInput;

@@ -143,6 +143,14 @@ int runTrial(const QStringList &arguments)
         return BadInput;
     Gait measured = gait;
     measured.config = config; // the fitness counts module lengths of the physics predicted with
+    if (library) {
+        // The same for a library: its starting gait is the one the runner measures by.
+        GaitLibraryEntry *healthy = nullptr;
+        for (GaitLibraryEntry &e : library->entries)
+            if (e.scenario.isHealthy())
+                healthy = &e;
+        (healthy ? healthy->gait : library->robust ? *library->robust : library->entries.front().gait).config = config;
+    }
     TrialSettings settings;
     settings.seconds = seconds.value_or(gait.duration);
     settings.requestReset = reset;

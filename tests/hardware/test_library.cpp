@@ -153,7 +153,12 @@ TEST(GaitLibraryLink, ATrialOfALibraryRunsItAndListsTheSwitches)
                               QStringLiteral("tcp://127.0.0.1:0"), QStringLiteral("--allow-reset"),
                               QStringLiteral("--tracker")}));
     QTemporaryDir dir;
-    const GaitLibrary lib = library(robot("snake3"));
+    // The healthy entry a gait that walks well (the reference), so the ratio stands clear of tracker noise.
+    GaitLibrary lib = library(robot("snake3"));
+    auto reference = loadGaitFile((kSourceDir + QStringLiteral("/tests/data/reference-gaits/snake3.json")).toStdString());
+    ASSERT_TRUE(reference);
+    ASSERT_EQ(reference->kind, CpgKind::Sine);
+    lib.entries[0].gait = *reference;
     const QString path = saved(lib, dir, "lib.json");
     const LocoRun trial = runLoco({QStringLiteral("trial"), path, QStringLiteral("--to"), robotd.url(),
                                    QStringLiteral("--pose-from"), robotd.poseUrl(), QStringLiteral("--reset"),
@@ -166,8 +171,8 @@ TEST(GaitLibraryLink, ATrialOfALibraryRunsItAndListsTheSwitches)
     // The unpaired robot holds the unsigned bundle; it played the healthy entry, as predicted (same engine).
     EXPECT_EQ(out.value(QStringLiteral("gait_hash")).toString(),
               QString::fromStdString(toHex(sha256Of(encodeLibraryBundle(lib, std::nullopt)))));
-    EXPECT_GT(std::fabs(out.value(QStringLiteral("robot")).toObject().value(QStringLiteral("dx")).toDouble()), 0.005);
-    EXPECT_GT(out.value(QStringLiteral("ratio")).toDouble(), 0.5) << trial.out.toStdString();
+    EXPECT_GT(out.value(QStringLiteral("robot")).toObject().value(QStringLiteral("dx")).toDouble(), 0.02);
+    EXPECT_GT(out.value(QStringLiteral("ratio")).toDouble(), 0.7) << trial.out.toStdString();
 }
 
 // The whole point: module 2 sticks two seconds into a detached run whose

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-foreach(unit cli cli_engine cli_optimize cli_headless cli_ranges)
+foreach(unit cli cli_engine cli_optimize cli_headless cli_ranges cli_library)
   add_executable(test_${unit} test_${unit}.cpp clirunner.h)
   target_link_libraries(test_${unit} PRIVATE loco::flags Qt6::Gui GTest::gtest_main)
   target_compile_definitions(test_${unit} PRIVATE
@@ -37,6 +37,9 @@ gtest_discover_tests(test_cli_files
 gtest_discover_tests(test_cli_ranges
   TEST_PREFIX "cli."
   PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS cli TIMEOUT 300)
+gtest_discover_tests(test_cli_library
+  TEST_PREFIX "cli."
+  PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS cli TIMEOUT 300)
 
 # loco trial against the real loco-robotd with its tracker (docs/pose-source.md).
 add_executable(test_cli_trial test_cli_trial.cpp ../hardware/robotdrunner.h)
@@ -50,3 +53,19 @@ gtest_discover_tests(test_cli_trial
   TEST_PREFIX "cli.trial."
   DISCOVERY_TIMEOUT 60
   PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS "cli;hardware" TIMEOUT 300)
+
+# mpirun -n 3 loco library against one process: only where loco is built
+# with MPI and mpirun exists; label "mpi" (the sanitizer run leaves it out).
+find_package(MPI COMPONENTS C QUIET)
+if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
+  add_executable(test_cli_librarympi test_cli_librarympi.cpp clirunner.h)
+  target_link_libraries(test_cli_librarympi PRIVATE loco::flags Qt6::Core GTest::gtest_main)
+  target_compile_definitions(test_cli_librarympi PRIVATE
+    LOCO_BIN="$<TARGET_FILE:loco>"
+    LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LOCO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(test_cli_librarympi loco)
+  gtest_discover_tests(test_cli_librarympi
+    TEST_PREFIX "cli."
+    PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS "cli;mpi" TIMEOUT 300)
+endif()

@@ -19,6 +19,8 @@ if(NOT LOCO_FUZZ)
     walktrace.h walktrace.cpp
     setpointbuffer.h setpointbuffer.cpp
     robotsession.h robotsession.cpp
+    librarybundle.h librarybundle.cpp
+    gaitswitcher.h gaitswitcher.cpp
     linkurl.h linkurl.cpp
     transport.h transport.cpp
     tcptransport.h tcptransport.cpp

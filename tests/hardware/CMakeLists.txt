@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Hardware link: codec and robot state machine (unit), and loco against the
 # real loco-robotd over loopback TCP and a socat pty pair (integration).
-foreach(unit codec session pairingstore)
+foreach(unit codec session pairingstore librarybundle gaitswitcher sessionlibrary)
   add_executable(test_hw_${unit} test_${unit}.cpp)
   target_link_libraries(test_hw_${unit} PRIVATE loco_core GTest::gtest_main)
   target_compile_definitions(test_hw_${unit} PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -19,8 +19,9 @@ endforeach()
 # Against the real loco-robotd: the link (test_link.cpp) and its security
 # (test_linksecurity.cpp: pairing, signed frames, one controller), its
 # tracker and reset request (test_tracker.cpp), trials (test_trialrunner.cpp),
-# the robot's own diagnosis of a module broken mid-walk (test_diagnosislink.cpp).
-foreach(unit link linksecurity robotprofile tracker trialrunner diagnosislink)
+# the robot's own diagnosis of a module broken mid-walk (test_diagnosislink.cpp),
+# gait libraries and the switch on the robot (test_library.cpp).
+foreach(unit link linksecurity robotprofile tracker trialrunner diagnosislink library)
   add_executable(test_hw_${unit} test_${unit}.cpp robotdrunner.h)
   target_link_libraries(test_hw_${unit} PRIVATE loco_core Qt6::Network GTest::gtest_main)
   target_compile_definitions(test_hw_${unit} PRIVATE

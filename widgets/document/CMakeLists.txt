@@ -17,6 +17,7 @@ add_library(loco_document STATIC
   setsettingscommand.h setsettingscommand.cpp
   gaitcommands.h gaitcommands.cpp
   setrobotresultcommand.h setrobotresultcommand.cpp
+  setlibrarycommand.h setlibrarycommand.cpp
   updateruncommand.h updateruncommand.cpp
   runobjective.h runobjective.cpp
   projectfile.h projectfile.cpp

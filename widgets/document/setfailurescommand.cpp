@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "setfailurescommand.h"
 
+#include <QCoreApplication>
+
 #include <utility>
 
 namespace loco {
@@ -39,6 +41,19 @@ bool SetFailuresCommand::mergeWith(const QUndoCommand *other)
     m_after = next->m_after;
     setObsolete(m_after == m_before);
     return true;
+}
+
+void adoptRobotDiagnosis(StudioDocument &document, const FailureScenario &diagnosed)
+{
+    if (diagnosed == document.failures())
+        return;
+    const QString text = QString::fromStdString(diagnosed.toString());
+    document.undoStack()->push(new SetFailuresCommand(&document, diagnosed, [text] {
+        return text.isEmpty() ? QCoreApplication::translate("loco::SetFailuresCommand",
+                                                            "Use the robot's diagnosis: every module healthy")
+                              : QCoreApplication::translate("loco::SetFailuresCommand", "Use the robot's diagnosis: %1")
+                                    .arg(text);
+    }));
 }
 
 } // namespace loco

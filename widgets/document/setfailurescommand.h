@@ -29,4 +29,11 @@ private:
     int m_mergeModule;
 };
 
+// Makes what the robot diagnosed (its own failure diagnosis, telemetry
+// 0x42) the document's failure scenario, as one undo step named after the
+// robot ("Use the robot's diagnosis: 3:stuck=0.02"), so the view, the map
+// and training play what the robot has. Nothing happens when the document
+// already plays exactly that.
+void adoptRobotDiagnosis(StudioDocument &document, const FailureScenario &diagnosed);
+
 } // namespace loco

@@ -54,6 +54,7 @@ void StudioDocument::replace(Content content)
         }
         it = it->second.isEmpty() ? m_results.erase(it) : std::next(it);
     }
+    m_library = std::move(content.library);
     m_undo.setClean();
     Q_EMIT fileNameChanged(m_fileName);
     Q_EMIT organismChanged();
@@ -62,6 +63,7 @@ void StudioDocument::replace(Content content)
     Q_EMIT currentGaitChanged(m_currentGait);
     Q_EMIT settingsChanged();
     Q_EMIT runsChanged();
+    Q_EMIT libraryChanged();
     Q_EMIT documentReplaced();
 }
 
@@ -301,6 +303,19 @@ void StudioDocument::setRobotResult(const QByteArray &key, const std::optional<R
     if (it->second.isEmpty())
         m_results.erase(it);
     Q_EMIT resultsChanged(key);
+}
+
+bool StudioDocument::libraryFits() const
+{
+    return m_library && m_organism && m_library->moduleCount == m_organism->moduleCount()
+           && m_library->organismHash == m_organism->contentHash();
+}
+
+void StudioDocument::setLibrary(std::optional<GaitLibrary> library)
+{
+    m_library = std::move(library);
+    // Libraries hold many gaits: no comparison, every set is a change.
+    Q_EMIT libraryChanged();
 }
 
 void StudioDocument::markModified()

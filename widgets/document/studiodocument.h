@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "gait/gaitlibrary.h"
 #include "gaitresults.h"
 #include "namedgait.h"
 #include "optimizersettings.h"
@@ -44,7 +45,7 @@ struct RunRecord
 // The studio's document: the organism being designed (as editable cells plus
 // its validated Organism), the failure scenario the views play, the
 // project's gaits and which one is selected, the optimizer and physics
-// settings, and the runs. Whatever a project saves lives here and nowhere
+// settings, the runs and the gait library. Whatever a project saves lives here and nowhere
 // else. Every user edit goes through the undo stack, which owns the dirty
 // flag (cleanChanged). Widgets observe the signals; they never keep their
 // own copy of document state.
@@ -68,6 +69,7 @@ public:
         OptimizerSettings settings;
         std::vector<RunRecord> runs;
         std::map<QByteArray, GaitResults> results; // by gaitKey
+        std::optional<GaitLibrary> library;
     };
 
     explicit StudioDocument(QObject *parent = nullptr);
@@ -158,6 +160,17 @@ public:
     // The robot's measured result (for SetRobotResultCommand); nullopt clears it.
     void setRobotResult(const QByteArray &key, const std::optional<RobotResult> &result);
 
+    // --- gait library -----------------------------------------------------
+    // One gait per failure scenario of the organism (gaitlibrary.h), built
+    // in the Failures dock; a cancelled build leaves the entries it
+    // finished, so the next build resumes from them. Nullopt: none.
+    const std::optional<GaitLibrary> &library() const { return m_library; }
+    // True when there is a library and it was built for the current
+    // (valid) organism: a library of another robot is kept, not used.
+    bool libraryFits() const;
+    // Without an undo command (for loading and for SetLibraryCommand).
+    void setLibrary(std::optional<GaitLibrary> library);
+
     // --- run histories ----------------------------------------------------
     const std::vector<RunRecord> &runs() const { return m_runs; }
     void addRun(const RunRecord &run);
@@ -185,6 +198,7 @@ Q_SIGNALS:
     void fileNameChanged(const QString &fileName);
     void runsChanged();
     void resultsChanged(const QByteArray &key);
+    void libraryChanged();
     // After replace(): the document is another one; views drop whatever
     // they keep of the old one.
     void documentReplaced();
@@ -205,6 +219,7 @@ private:
     OptimizerSettings m_settings;
     std::vector<RunRecord> m_runs;
     std::map<QByteArray, GaitResults> m_results;
+    std::optional<GaitLibrary> m_library;
     QString m_fileName;
 };
 

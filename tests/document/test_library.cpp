@@ -3,6 +3,7 @@
 // setting a library and adopting a diagnosis are undo steps that own the
 // dirty flag, undo brings back exactly what was there, and a library of
 // another robot is kept but not used.
+#include "document/projectfile.h"
 #include "document/setfailurescommand.h"
 #include "document/setlibrarycommand.h"
 #include "document/studiodocument.h"
@@ -10,6 +11,8 @@
 
 #include "organism/gridfile.h"
 
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -118,6 +121,57 @@ private Q_SLOTS:
         doc.replace({});
         QVERIFY(!doc.library());
         QCOMPARE(changed.count(), 1);
+    }
+
+    // The library is saved with the project and comes back exactly
+    // (through the library's own JSON), a partial one too.
+    void theProjectKeepsItsLibrary()
+    {
+        StudioDocument doc;
+        doc.setOrganism(robot("snake3"));
+        GaitLibrary library = libraryFor(*doc.organism());
+        library.entries[2].robustFitness.reset(); // as a partial build leaves it
+        library.provenance.seed = 7;
+        doc.setLibrary(library);
+        const QByteArray json = ProjectFile::toJson(doc);
+        QVERIFY(QJsonDocument::fromJson(json).object().contains(QStringLiteral("gait_library")));
+
+        StudioDocument loaded;
+        QVERIFY(!ProjectFile::fromJson(json, QStringLiteral("p.locoproj"), loaded));
+        QVERIFY(loaded.library());
+        QVERIFY(loaded.libraryFits());
+        QCOMPARE(QByteArray::fromStdString(gaitLibraryToJson(*loaded.library())),
+                 QByteArray::fromStdString(gaitLibraryToJson(library)));
+        QVERIFY(!loaded.library()->entries[2].robustFitness);
+        QCOMPARE(*loaded.library()->entries[1].gait.fitness, 1.1);
+        QVERIFY(loaded.undoStack()->isClean());
+
+        // Without a library: no member, nothing loaded.
+        StudioDocument none;
+        none.setOrganism(robot("snake3"));
+        QVERIFY(!QJsonDocument::fromJson(ProjectFile::toJson(none)).object().contains(QStringLiteral("gait_library")));
+    }
+
+    // A broken library refuses the whole project, naming the member, and
+    // leaves the open document as it was.
+    void aBadLibraryRefusesTheProject()
+    {
+        StudioDocument doc;
+        doc.setOrganism(robot("snake3"));
+        doc.setLibrary(libraryFor(*doc.organism()));
+        QJsonObject root = QJsonDocument::fromJson(ProjectFile::toJson(doc)).object();
+        QJsonObject library = root.value(QStringLiteral("gait_library")).toObject();
+        library.insert(QStringLiteral("entries"), QStringLiteral("none"));
+        root.insert(QStringLiteral("gait_library"), library);
+
+        StudioDocument open;
+        open.setOrganism(robot("snake5"));
+        const auto error = ProjectFile::fromJson(QJsonDocument(root).toJson(), QStringLiteral("bad.locoproj"), open);
+        QVERIFY(error);
+        QCOMPARE(error->file, std::string("bad.locoproj"));
+        QVERIFY2(error->message.find("gait_library") != std::string::npos, error->message.c_str());
+        QCOMPARE(open.organism()->moduleCount(), 5);
+        QVERIFY(!open.library());
     }
 
     // "Use the robot's diagnosis": the document plays what the robot has,

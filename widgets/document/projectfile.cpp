@@ -66,6 +66,11 @@ QJsonObject ProjectFile::toObject(const StudioDocument &document)
         {QStringLiteral("optimizer_settings"), document.settings().toJson()},
         {QStringLiteral("runs"), runs},
     };
+    // The library in its own file format (gaitlibrary.h), so `loco push`
+    // and `loco library` read what the studio built once it is saved alone.
+    if (const auto &library = document.library())
+        root.insert(QStringLiteral("gait_library"),
+                    QJsonDocument::fromJson(QByteArray::fromStdString(gaitLibraryToJson(*library))).object());
     // The built-in wave's results, with the wave they belong to: another
     // version's or another physics' wave does not take them.
     if (const auto wave = document.builtInWave()) {
@@ -155,6 +160,15 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
                                                       &settingsError);
     if (!settings)
         return fail("optimizer_settings: " + settingsError.toStdString());
+    std::optional<GaitLibrary> library;
+    if (root.contains(QStringLiteral("gait_library"))) {
+        // Its own line and column would point into a copy: the project's member is named instead.
+        const QByteArray text = QJsonDocument(root.value(QStringLiteral("gait_library")).toObject()).toJson();
+        auto read = gaitLibraryFromJson(std::string_view(text.constData(), static_cast<std::size_t>(text.size())), file);
+        if (!read)
+            return fail("gait_library: " + read.error().message);
+        library = std::move(*read);
+    }
     std::vector<RunRecord> runs;
     for (const QJsonValue &v : root.value(QStringLiteral("runs")).toArray()) {
         const QJsonObject r = v.toObject();
@@ -178,6 +192,7 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
     content.settings = *settings;
     content.runs = std::move(runs);
     content.results = std::move(results);
+    content.library = std::move(library);
     document.replace(std::move(content));
     return std::nullopt;
 }

@@ -5,6 +5,10 @@ target_sources(loco_widgets PRIVATE
   failurematrixjob.h failurematrixjob.cpp
   failuremapplot.h failuremapplot.cpp
   failurematrixcsv.h failurematrixcsv.cpp
-  failurepanel.h failurepanel.cpp
+  failurepanel.h failurepanel.cpp failurepanellibrary.cpp
+  gaitlibraryjob.h gaitlibraryjob.cpp
+  gaitlibrarydialog.h gaitlibrarydialog.cpp
+  librarymatrix.h librarymatrix.cpp
+  robotdiagnosisview.h robotdiagnosisview.cpp
   signalsplot.h signalsplot.cpp
 )

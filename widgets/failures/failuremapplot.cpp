@@ -377,9 +377,19 @@ QString FailureMapPlot::scenarioLabel(const FailureScenario &scenario)
 {
     if (scenario.isHealthy())
         return tr("healthy");
+    // The thesis's stuck at 0 is the bare id; other modes say theirs (a
+    // library of several modes has a row per module and mode).
     QStringList ids;
-    for (const auto &[id, failure] : scenario.failures())
-        ids << QString::number(id);
+    for (const auto &[id, failure] : scenario.failures()) {
+        if (failure.health == ModuleHealth::Stuck && failure.value == 0)
+            ids << QString::number(id);
+        else if (failure.health == ModuleHealth::Stuck)
+            ids << tr("%1 stuck").arg(id);
+        else if (failure.health == ModuleHealth::Limp)
+            ids << tr("%1 limp").arg(id);
+        else
+            ids << tr("%1 weak").arg(id);
+    }
     return ids.join(QLatin1Char('+'));
 }
 

@@ -4,6 +4,7 @@
 #include "failurematrixjob.h"
 #include "failuremapplot.h"
 #include "failurematrixcsv.h"
+#include "robotdiagnosisview.h"
 #include "document/setfailurescommand.h"
 #include "atomicfile.h"
 #include "modulepalette.h"
@@ -72,10 +73,14 @@ FailurePanel::FailurePanel(StudioDocument *document, QWidget *parent) : QWidget(
     connect(m_reset, &QPushButton::clicked, this, &FailurePanel::resetAll);
     m_train = new QPushButton(this);
     connect(m_train, &QPushButton::clicked, this, &FailurePanel::requestTraining);
+    m_buildLibrary = new QPushButton(this);
+    connect(m_buildLibrary, &QPushButton::clicked, this, &FailurePanel::showLibraryDialog);
+    m_diagnosis = new RobotDiagnosisView(document, this);
     auto *buttons = new QHBoxLayout;
     buttons->addWidget(m_reset);
     buttons->addStretch();
     buttons->addWidget(m_train);
+    buttons->addWidget(m_buildLibrary);
 
     m_kLabel = new QLabel(this);
     m_k = new QSpinBox(this);
@@ -122,6 +127,7 @@ FailurePanel::FailurePanel(StudioDocument *document, QWidget *parent) : QWidget(
     run->addWidget(m_export);
 
     auto *layout = new QVBoxLayout(this);
+    layout->addWidget(m_diagnosis);
     layout->addWidget(m_table, 1);
     layout->addLayout(buttons);
     layout->addLayout(settings);
@@ -139,6 +145,7 @@ FailurePanel::FailurePanel(StudioDocument *document, QWidget *parent) : QWidget(
     connect(m_document, &StudioDocument::failuresChanged, this, &FailurePanel::refreshRows);
     connect(m_document, &StudioDocument::gaitsChanged, this, &FailurePanel::updateButtons);
     connect(m_document, &StudioDocument::currentGaitChanged, this, &FailurePanel::updateButtons);
+    connect(m_document, &StudioDocument::libraryChanged, this, &FailurePanel::showLibraryMap);
     retranslate();
     rebuildRows();
 }
@@ -376,6 +383,7 @@ bool FailurePanel::evaluateCombinations()
                 m_document->setScenarioFitness(recordFor[g], {ScenarioFitness::Source::FailureMap, m_matrix.scenarios,
                                                               m_matrix.fitness[g]});
         m_plot->setMatrix(m_matrix);
+        m_showsLibrary = false;
         showStatus([count = m_matrix.scenarios.size()] {
             return tr("Scenarios per gait: %1. Framed: each gait's worst case. Click a cell to play it.").arg(count);
         });
@@ -407,10 +415,11 @@ void FailurePanel::clearMatrix()
     m_matrix = {};
     m_matrixGaits.clear();
     m_plot->clearMatrix();
+    m_showsLibrary = false;
     showStatus({});
     m_progress->setRange(0, 1);
     m_progress->setValue(0);
-    updateButtons();
+    showLibraryMap();
 }
 
 void FailurePanel::cancelEvaluation()
@@ -476,6 +485,7 @@ void FailurePanel::updateButtons()
     const bool running = isEvaluating();
     m_reset->setEnabled(!m_document->failures().isHealthy());
     m_train->setEnabled(valid && !m_document->failures().isHealthy());
+    m_buildLibrary->setEnabled(valid);
     m_evaluate->setEnabled(valid || running);
     m_evaluate->setText(running ? tr("Cancel") : tr("Evaluate all combinations up to K"));
     m_k->setEnabled(!running);
@@ -525,7 +535,8 @@ void FailurePanel::playScenario(int gait, int scenario)
         m_document->undoStack()->push(new SetFailuresCommand(m_document, chosen, [chosen] {
             return tr("Play failure scenario %1").arg(FailureMapPlot::scenarioLabel(chosen));
         }));
-    const QString gaitName = m_matrix.gaitNames[static_cast<std::size_t>(gait)];
+    // A library map's cells set the scenario; the view plays the current gait.
+    const QString gaitName = m_showsLibrary ? tr("the current gait") : m_matrix.gaitNames[static_cast<std::size_t>(gait)];
     showStatus([gaitName, chosen] { return tr("Playing %1 — %2.").arg(gaitName, FailureMapPlot::scenarioDescription(chosen)); });
 }
 
@@ -564,6 +575,9 @@ void FailurePanel::retranslate()
     m_allGaits->setText(tr("All fitting gaits"));
     m_allGaits->setToolTip(tr("Evaluate every gait made for this robot, not only the current one."));
     m_export->setText(tr("Export…"));
+    m_buildLibrary->setText(tr("Build gait library…"));
+    m_buildLibrary->setToolTip(tr("Optimise one gait for every failure scenario, for the robot to switch to "
+                                  "when it diagnoses one."));
     if (m_describeStatus)
         m_status->setText(m_describeStatus()); // said again in the new language
     updateButtons();

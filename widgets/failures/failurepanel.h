@@ -2,6 +2,7 @@
 #pragma once
 
 #include "failurematrix.h"
+#include "hardware/messages.h"
 #include "sim/failurescenario.h"
 
 #include <QString>
@@ -25,12 +26,17 @@ namespace loco {
 
 class FailureMatrixJob;
 class FailureMapPlot;
+class GaitLibraryDialog;
+class RobotDiagnosisView;
 class StudioDocument;
 
 // Marks modules of the document's organism as healthy, stuck, limp or weak
 // (document->setFailures, so every view replays at once), scores gaits under
 // every combination of at most K stuck modules in the background and plots
-// the result, and asks for training under the current failures.
+// the result, and asks for training under the current failures. Shows the
+// connected robot's own diagnosis with the action that adopts it, builds
+// the document's gait library, and, until a matrix is evaluated, maps the
+// library's gaits beside the healthy and robust gait per scenario.
 class FailurePanel final : public QWidget
 {
     Q_OBJECT
@@ -61,6 +67,12 @@ public:
     // Editors of one module's row (1-based id), nullptr if there is none.
     QComboBox *stateEditor(int moduleId) const;
     QDoubleSpinBox *valueEditor(int moduleId) const;
+    RobotDiagnosisView *diagnosisView() const { return m_diagnosis; }
+    QPushButton *buildLibraryButton() const { return m_buildLibrary; }
+    // The library dialog, made on first use.
+    GaitLibraryDialog *libraryDialog();
+    // True while the map shows the document's gait library (libraryMatrix).
+    bool showsLibrary() const { return m_showsLibrary; }
 
 public Q_SLOTS:
     // healthy → stuck at 0 → limp → weak at 0.5 → healthy.
@@ -79,6 +91,11 @@ public Q_SLOTS:
     // What a connected robot says is wrong with its modules (module id →
     // short text), shown in the "Robot reports" column; empty clears it.
     void setRobotFaults(const std::map<int, QString> &faults);
+    // The connected robot's own diagnosis (RobotClient::diagnosisReceived,
+    // through the Hardware dock); cleared when the link ends.
+    void setRobotDiagnosis(const loco::Diagnosis &diagnosis);
+    void clearRobotDiagnosis();
+    void showLibraryDialog();
 
 Q_SIGNALS:
     void trainForScenariosRequested(const std::vector<loco::FailureScenario> &scenarios);
@@ -103,6 +120,7 @@ private:
     void showStatus(std::function<QString()> describe);
     static QString stateName(ModuleHealth health);
     void showRobotFaults();
+    void showLibraryMap(); // when no evaluated matrix is shown
 
     StudioDocument *m_document;
     QTableWidget *m_table = nullptr;
@@ -124,6 +142,10 @@ private:
     std::vector<int> m_matrixGaits; // document gait index per column, -1: travelling wave
     std::unique_ptr<FailureMatrixJob> m_job;
     std::map<int, QString> m_robotFaults;
+    RobotDiagnosisView *m_diagnosis = nullptr;
+    QPushButton *m_buildLibrary = nullptr;
+    GaitLibraryDialog *m_libraryDialog = nullptr; // ours, made on first use
+    bool m_showsLibrary = false;
 };
 
 } // namespace loco

@@ -186,6 +186,9 @@ void RobotEmulator::tick()
         const std::uint64_t t = std::uint64_t(double(m_stepsDone + 1) * dt * 1e6);
         if (!m_schedule.empty())
             applyFailures(t);
+        // The robot's diagnosis of the last period picks its library's gait
+        // (nothing without a library or with adaptation off).
+        m_session.adaptTo(t, m_session.diagnosis().scenario());
         const std::vector<double> &cmd = m_session.control(t, dt, m_plant->angles(), m_plant->rates());
         m_plant->step(cmd);
         if (m_tracker && m_tracker->due(t))

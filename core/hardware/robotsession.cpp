@@ -481,10 +481,6 @@ const std::vector<double> &RobotSession::control(std::uint64_t nowUs, double dt,
     case RobotState::Running:
         break;
     }
-    // The diagnosis of the last period picks the library's gait (no-op
-    // without a library or with adaptation off).
-    if (m_state == RobotState::Running && m_switcher)
-        adaptTo(nowUs, m_diagnoser.scenario());
     if (m_state == RobotState::Running && m_gait) {
         const double t = double(nowUs - m_startUs) * 1e-6;
         // Each module's oscillator (f, A, phi; ParameterLayout) as a sine.

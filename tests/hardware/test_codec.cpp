@@ -333,7 +333,7 @@ TEST(MessageTraits, OneEntryPerKnownTypeWithTheProtocolsRules)
         }
     }
     EXPECT_EQ(known, static_cast<int>(std::size(kMessageTraits)));
-    EXPECT_EQ(known, 19);
+    EXPECT_EQ(known, 20); // 17, set-adaptation and gait-switched, diagnosis
     // Anyone can always stop the robot and see it.
     for (MessageType open : {MessageType::EmergencyStop, MessageType::HelloRequest, MessageType::TelemetryRequest})
         EXPECT_FALSE(LinkGuard::needsSignature(open)) << messageTypeName(open);

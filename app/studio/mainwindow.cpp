@@ -326,6 +326,8 @@ void MainWindow::connectPanels()
     connect(m_view, &SimView::moduleFailureToggleRequested, m_failures, &FailurePanel::cycleFailure);
     connect(m_view, &SimView::moduleFailureChosen, m_failures, &FailurePanel::setModuleFailure);
     connect(m_hardware, &HardwarePanel::robotFaultsChanged, m_failures, &FailurePanel::setRobotFaults);
+    connect(m_hardware, &HardwarePanel::diagnosisReceived, m_failures, &FailurePanel::setRobotDiagnosis);
+    connect(m_hardware, &HardwarePanel::diagnosisCleared, m_failures, &FailurePanel::clearRobotDiagnosis);
     connect(m_hardware, &HardwarePanel::statusChanged, this, [this](const QString &m) { statusBar()->showMessage(m, 6000); });
     connect(m_hardware, &HardwarePanel::connectionChanged, m_calibrateAction, &QAction::setEnabled);
     connect(m_view, &SimView::statsChanged, this, [this](double realtime, double fps) {

@@ -18,3 +18,13 @@ target_compile_definitions(test_trialbox PRIVATE
 add_dependencies(test_trialbox loco-robotd)
 add_test(NAME gui.trialbox COMMAND test_trialbox)
 set_tests_properties(gui.trialbox PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 180)
+
+# "Adapt to failures on the robot": the toggle, the library push and the switches, against the real emulator.
+add_executable(test_hardwareadaptation test_hardwareadaptation.cpp)
+target_link_libraries(test_hardwareadaptation PRIVATE loco_widgets Qt6::Test)
+target_compile_definitions(test_hardwareadaptation PRIVATE
+  LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  LOCO_ROBOTD="$<TARGET_FILE:loco-robotd>")
+add_dependencies(test_hardwareadaptation loco-robotd)
+add_test(NAME gui.hardwareadaptation COMMAND test_hardwareadaptation)
+set_tests_properties(gui.hardwareadaptation PROPERTIES ENVIRONMENT "${_gui_env}" TIMEOUT 180)

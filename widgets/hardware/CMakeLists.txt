@@ -2,7 +2,7 @@
 # The Hardware panel: robot link, push / start / stop / emergency stop, and
 # the telemetry plot against the simulation.
 target_sources(loco_widgets PRIVATE
-  hardwarepanel.h hardwarepanel.cpp hardwarelink.cpp hardwarepairing.cpp
+  hardwarepanel.h hardwarepanel.cpp hardwarelink.cpp hardwarepairing.cpp hardwareadaptation.cpp
   hardwarestatusline.h hardwarestatusline.cpp
   robotinfoview.h robotinfoview.cpp
   robotresultbutton.h robotresultbutton.cpp

@@ -79,8 +79,15 @@ void HardwarePanel::connectToRobot()
     });
     connect(c, &RobotClient::uploadFinished, this, [this](const QString &sha) {
         m_uploading = false;
+        if (m_pushingLibrary) {
+            m_progress->setValue(m_progress->maximum());
+            libraryPushed();
+            updateControls();
+            return;
+        }
         m_robotGait = m_pushing;
         m_robotGaitName = m_pushingName;
+        m_robotLibrary.reset(); // a plain gait replaces the robot's library
         m_pushing.reset();
         m_progress->setValue(m_progress->maximum());
         setStatus([gait = m_robotGaitName, peer = m_client->peerName(), sha] {
@@ -90,6 +97,7 @@ void HardwarePanel::connectToRobot()
     });
     connect(c, &RobotClient::uploadFailed, this, [this](const QString &message, bool refused) {
         m_uploading = false;
+        m_pushingLibrary.reset();
         m_pushing.reset();
         m_progress->setValue(0);
         if (m_client->pairingMissing())
@@ -107,6 +115,8 @@ void HardwarePanel::connectToRobot()
                   Tone::Warning);
     });
     connect(c, &RobotClient::telemetryReceived, this, &HardwarePanel::onTelemetry);
+    connect(c, &RobotClient::gaitSwitched, this, &HardwarePanel::onGaitSwitched);
+    connect(c, &RobotClient::diagnosisReceived, this, &HardwarePanel::diagnosisReceived);
     connect(c, &RobotClient::errorOccurred, this,
             [this](const QString &message) {
                 setStatus(afterLostNote([message] { return tr("Error: %1").arg(message); }), Tone::Error);
@@ -169,6 +179,10 @@ void HardwarePanel::linkEnded()
     m_startPending = false;
     m_pushing.reset();
     m_robotGait.reset();
+    m_pushingLibrary.reset();
+    m_robotLibrary.reset();
+    m_switchText.clear();
+    Q_EMIT diagnosisCleared();
     m_trialBox->setClient(nullptr, {});
     m_telemetry = {};
     m_streamer->stop();

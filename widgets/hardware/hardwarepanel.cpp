@@ -142,6 +142,7 @@ HardwarePanel::HardwarePanel(StudioDocument *document, QSettings &settings, QWid
     gaitLayout->addLayout(runRow);
     m_record = new RobotResultButton(m_document, m_gaitBox);
     gaitLayout->addWidget(m_record);
+    setUpAdaptation();
 
     m_trialBox = new TrialBox(m_settings, this);
     // A trial's Δx goes into the document as the manual button's does: one undo step.
@@ -244,6 +245,10 @@ void HardwarePanel::pushCurrentGait()
     if (!mayCommand()) {
         // A keyed robot refuses every frame of the upload: say what to do instead of sending them.
         setStatus(pairFirst(), Tone::Warning);
+        return;
+    }
+    if (isAdapting()) {
+        pushLibrary();
         return;
     }
     // The user's choice goes to the robot, also a gait made for another one:
@@ -424,6 +429,10 @@ void HardwarePanel::onTelemetry(const Telemetry &telemetry)
         case ModuleFault::Tracking: faults[m.moduleId] = tr("tracking"); break;
         case ModuleFault::Disabled: faults[m.moduleId] = tr("disabled"); break;
         case ModuleFault::Clamped: faults[m.moduleId] = tr("clamped"); break;
+        // The robot's own diagnosis (its lines with values: the diagnosis above the table).
+        case ModuleFault::Stuck: faults[m.moduleId] = tr("stuck"); break;
+        case ModuleFault::Limp: faults[m.moduleId] = tr("limp"); break;
+        case ModuleFault::Weak: faults[m.moduleId] = tr("weak"); break;
         }
     }
     setFaults(std::move(faults));
@@ -493,6 +502,8 @@ void HardwarePanel::updateControls()
         m_push->setToolTip(tr("Upload the current gait. It was made for %1, not for this robot: the robot will "
                               "refuse it.")
                                .arg(QString::fromStdString(gait->organismName)));
+    else if (isAdapting())
+        m_push->setToolTip(tr("Upload the document's gait library; the robot verifies it and switches by its diagnosis"));
     else
         m_push->setToolTip(tr("Upload the current gait; the robot verifies it (SHA-256) before it accepts it"));
 
@@ -546,6 +557,7 @@ void HardwarePanel::retranslate()
     m_stop->setText(tr("S&top"));
     m_estopAction->setText(tr("EMERGENCY STOP"));
     m_estopAction->setToolTip(tr("Freeze every module where it is now (Esc)"));
+    retranslateAdaptation();
     checkOrganism();
     updateRobotState();
 }

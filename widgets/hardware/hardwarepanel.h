@@ -3,6 +3,7 @@
 
 #include "document/playedscene.h"
 #include "gait/gait.h"
+#include "gait/gaitlibrary.h"
 #include "hardware/linkkey.h"
 #include "hardware/messages.h"
 #include "hardwarestatusline.h"
@@ -15,6 +16,7 @@
 #include <optional>
 
 class QAction;
+class QCheckBox;
 class QComboBox;
 class QGroupBox;
 class QLabel;
@@ -87,6 +89,14 @@ public:
     // Trials measured by a pose source (trialbox.h).
     TrialBox *trialBox() const { return m_trialBox; }
     bool isSimulating() const;
+    // "Adapt to failures on the robot" (hardwareadaptation.cpp): enabled
+    // when the document has a gait library for its organism; while on,
+    // Push uploads the library and turns the robot's switching on.
+    QCheckBox *adaptToggle() const { return m_adapt; }
+    bool isAdapting() const;
+    // What the robot said it plays since its last switch ("" before one).
+    QString switchText() const { return m_switchText; }
+    int switchCount() const { return m_switchCount; }
 
 public Q_SLOTS:
     void connectToRobot();          // the URL in the box
@@ -101,12 +111,19 @@ public Q_SLOTS:
     // Checks `code` with the connected robot (a signed auth-check) and, once
     // it holds, stores it for the robot's id so every later link is signed.
     void pairWith(const QString &code);
+    // The toggle: on sends set-adaptation on (the next Push uploads the
+    // library), off sends it off (the robot keeps the gait it plays).
+    void setAdapting(bool on);
 
 Q_SIGNALS:
     // Module id → what the robot says is wrong ("tracking", "disabled",
     // "clamped"); empty when none, on disconnect too. Only on change.
     void robotFaultsChanged(const std::map<int, QString> &faults);
     void connectionChanged(bool connected);
+    // The robot's own diagnosis, forwarded for the Failures dock; cleared
+    // when the link ends.
+    void diagnosisReceived(const loco::Diagnosis &diagnosis);
+    void diagnosisCleared();
     void statusChanged(const QString &text);
 
 protected:
@@ -144,6 +161,13 @@ private:
     void updateControls();
     void updateRobotState();
     void retranslate();
+    // hardwareadaptation.cpp
+    void setUpAdaptation(); // the toggle, under the push row
+    void pushLibrary();
+    void libraryPushed();   // after its upload was verified
+    void onGaitSwitched(const GaitSwitched &event);
+    void updateAdaptation();
+    void retranslateAdaptation();
 
     StudioDocument *m_document;
     QSettings &m_settings;
@@ -189,6 +213,11 @@ private:
     QString m_robotGaitName;
     Telemetry m_telemetry;
     std::map<int, QString> m_faults;
+    QCheckBox *m_adapt = nullptr;
+    std::optional<GaitLibrary> m_pushingLibrary; // being uploaded
+    std::optional<GaitLibrary> m_robotLibrary;   // the robot holds it (as far as we know)
+    QString m_switchText;
+    int m_switchCount = 0;
 };
 
 } // namespace loco

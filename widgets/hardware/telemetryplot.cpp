@@ -250,12 +250,47 @@ QString TelemetryPlot::trialMark() const
     return m_trialText && m_trialText->visible() ? m_trialText->text() : QString();
 }
 
+void TelemetryPlot::markSwitch(const QString &text, double gaitTime)
+{
+    // Switches in the robot's own colour (the failure panel's robot red).
+    const QColor colour(183, 28, 28);
+    auto *line = new QCPItemStraightLine(m_plot);
+    line->setPen(QPen(colour, 1.5, Qt::DashLine));
+    line->point1->setCoords(gaitTime, 0);
+    line->point2->setCoords(gaitTime, 1);
+    auto *label = new QCPItemText(m_plot);
+    label->setPositionAlignment(Qt::AlignLeft | Qt::AlignTop);
+    label->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+    // Below the trial read-out, and one step lower per switch so that two
+    // switches close together stay readable.
+    label->position->setCoords(gaitTime, 0.12 + 0.08 * static_cast<double>(m_switches.size() % 4));
+    label->setPadding(QMargins(3, 1, 3, 1));
+    label->setColor(colour);
+    label->setBrush(palette().color(QPalette::Base));
+    label->setText(text);
+    m_switches.emplace_back(line, label);
+    scheduleReplot();
+}
+
+QStringList TelemetryPlot::switchMarks() const
+{
+    QStringList marks;
+    for (const auto &[line, label] : m_switches)
+        marks << label->text();
+    return marks;
+}
+
 void TelemetryPlot::clearRobot()
 {
     if (m_trialLine) {
         m_trialLine->setVisible(false);
         m_trialText->setVisible(false);
     }
+    for (const auto &[line, label] : m_switches) {
+        m_plot->removeItem(line);
+        m_plot->removeItem(label);
+    }
+    m_switches.clear();
     for (auto *list : {&m_commanded, &m_actual})
         for (QCPGraph *g : *list)
             g->data()->clear();

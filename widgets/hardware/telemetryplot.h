@@ -48,6 +48,11 @@ public:
     // robot's data is cleared.
     void markTrial(const QString &text, double endGaitTime);
     QString trialMark() const;
+    // The robot switched gaits at `gaitTime` (s): a vertical line and a
+    // short label ("library 3:stuck=0"), every switch of the run, until
+    // the robot's data is cleared.
+    void markSwitch(const QString &text, double gaitTime);
+    QStringList switchMarks() const;
 
     // 0 shows every module, otherwise only module `id`.
     void setVisibleModule(int id);
@@ -96,6 +101,7 @@ private:
     QTimer m_replotTimer;
     QCPItemStraightLine *m_trialLine = nullptr;
     QCPItemText *m_trialText = nullptr;
+    std::vector<std::pair<QCPItemStraightLine *, QCPItemText *>> m_switches;
     QString m_simTitle;
     int m_visible = 0;
     double m_window = 10.0;

@@ -114,7 +114,15 @@ private Q_SLOTS:
         panel.setRobotDiagnosis(Diagnosis{20'000'000, {}});
         QVERIFY(view->text().contains(QStringLiteral("every module follows")));
 
-        // The link ended: nothing of the robot's stays.
+        // A robot of another shape may name modules this one lacks: only
+        // the ones the document has are taken.
+        Diagnosis other = stuckModule3();
+        other.modules.push_back({7, static_cast<std::uint8_t>(ModuleHealth::Limp), 0, 1'000'000, 1'500'000});
+        panel.setRobotDiagnosis(other);
+        view->adopt();
+        QCOMPARE(doc.failures(), scenario("3:stuck=0.02"));
+
+                // The link ended: nothing of the robot's stays.
         panel.clearRobotDiagnosis();
         QVERIFY(!view->isVisible());
         QVERIFY(view->text().isEmpty());

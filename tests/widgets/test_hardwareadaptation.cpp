@@ -3,7 +3,8 @@
 // robot emulator (loco-robotd) over loopback TCP: the toggle follows the
 // document's library, Push uploads the library and turns the robot's
 // switching on, off turns it off, and the robot's switch is marked on the
-// telemetry plot and named in the status line.
+// telemetry plot and named in the status line. Set LOCO_GRAB_DIR to also
+// write a PNG of the dock after the switch there.
 #include "document/setlibrarycommand.h"
 #include "failures/failurepanel.h"
 #include "failures/robotdiagnosisview.h"
@@ -17,6 +18,7 @@
 
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDir>
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QProcess>
@@ -236,6 +238,12 @@ private Q_SLOTS:
         QTRY_VERIFY_WITH_TIMEOUT(failures.diagnosisView()->diagnosis().has_value(), kWaitMs);
         QVERIFY2(failures.diagnosisView()->text().startsWith(QStringLiteral("Robot: module 2 stuck at")),
                  qPrintable(failures.diagnosisView()->text()));
+        if (const QByteArray dir = qgetenv("LOCO_GRAB_DIR"); !dir.isEmpty()) {
+            f.panel->show();
+            QTest::qWait(1500); // a second of curves after the switch
+            f.panel->telemetryPlot()->replotNow();
+            QVERIFY(f.panel->grab().save(QDir(QString::fromLocal8Bit(dir)).filePath(QStringLiteral("hardware-switch.png"))));
+        }
         // The robot's diagnosis becomes the document's failures in one step.
         QTest::mouseClick(failures.diagnosisView()->adoptButton(), Qt::LeftButton);
         QCOMPARE(f.document.failures().failures().size(), std::size_t(1));

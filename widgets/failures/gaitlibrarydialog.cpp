@@ -115,7 +115,9 @@ bool GaitLibraryDialog::settings(LibrarySettings &settings, QString *error) cons
     settings.modes = *modes;
     settings.evaluationsPerScenario = m_evaluations->value();
     settings.seed = static_cast<std::uint64_t>(m_seed->value());
-    settings.kind = request.kind;
+    // Sine whatever the Optimizer's CPG: the robot plays a library on its
+    // modules' own oscillators and refuses other gaits in one.
+    settings.kind = CpgKind::Sine;
     settings.task = request.task;
     settings.weights = request.weights;
     settings.sim = request.sim;

@@ -106,10 +106,24 @@ void RobotDiagnosisView::clear()
     refresh();
 }
 
+// What the document can take of the diagnosis: modules it has (a robot of
+// another shape may report module numbers this organism does not have).
+FailureScenario RobotDiagnosisView::adoptable() const
+{
+    FailureScenario scenario;
+    if (!m_diagnosis || !m_document->organism())
+        return scenario;
+    const FailureScenario diagnosed = scenarioOf(*m_diagnosis);
+    for (const auto &[id, failure] : diagnosed.failures())
+        if (id <= m_document->organism()->moduleCount())
+            scenario.set(id, failure);
+    return scenario;
+}
+
 void RobotDiagnosisView::adopt()
 {
     if (m_diagnosis && m_document->organism())
-        adoptRobotDiagnosis(*m_document, scenarioOf(*m_diagnosis));
+        adoptRobotDiagnosis(*m_document, adoptable());
 }
 
 void RobotDiagnosisView::refresh()
@@ -120,8 +134,7 @@ void RobotDiagnosisView::refresh()
     m_adopt->setToolTip(tr("Make what the robot diagnosed the failures the view, the map and training play "
                            "(one undo step)."));
     // Nothing to do when the document already plays what the robot has.
-    m_adopt->setEnabled(m_diagnosis && m_document->organism()
-                        && scenarioOf(*m_diagnosis) != m_document->failures());
+    m_adopt->setEnabled(m_diagnosis && m_document->organism() && adoptable() != m_document->failures());
 }
 
 void RobotDiagnosisView::changeEvent(QEvent *event)

@@ -48,6 +48,7 @@ protected:
 
 private:
     void refresh();
+    FailureScenario adoptable() const;
     static QString moduleLine(const DiagnosedModule &module);
 
     StudioDocument *m_document;

@@ -15,6 +15,8 @@
 #include <QProgressBar>
 #include <QPushButton>
 
+#include <optional>
+
 namespace loco {
 
 namespace {
@@ -127,15 +129,20 @@ void HardwarePanel::onGaitSwitched(const GaitSwitched &event)
         break;
     }
     m_switchText = message();
-    // Robot time to gait time through the last telemetry frame of the run.
+    // Robot time to gait time through the last telemetry frame of the run,
+    // so the status line and the plot's mark say the same time.
+    std::optional<double> gaitTime;
     if (m_telemetry.robotTimeUs > 0 && moving(m_telemetry.state)) {
         const double dt = (static_cast<double>(event.robotTimeUs) - static_cast<double>(m_telemetry.robotTimeUs)) / 1e6;
-        m_plot->markSwitch(mark, std::max(0.0, static_cast<double>(m_telemetry.gaitTime) + dt));
+        gaitTime = std::max(0.0, static_cast<double>(m_telemetry.gaitTime) + dt);
+        m_plot->markSwitch(mark, *gaitTime);
     }
-    const double at = static_cast<double>(event.robotTimeUs) / 1e6;
-    const QString note = QString::fromStdString(event.note);
-    setStatus([message, at, note] {
-        QString text = tr("Robot at %1 s: %2.").arg(QLocale().toString(at, 'f', 1), message());
+    const double robotTime = static_cast<double>(event.robotTimeUs) / 1e6;
+    // The robot's note says why it found no gait; for an entry the mark says it all.
+    const QString note = event.choice == SwitchChoice::Entry ? QString() : QString::fromStdString(event.note);
+    setStatus([message, gaitTime, robotTime, note] {
+        const QString text = gaitTime ? tr("At %1 s of the gait: %2.").arg(QLocale().toString(*gaitTime, 'f', 1), message())
+                                      : tr("Robot at %1 s: %2.").arg(QLocale().toString(robotTime, 'f', 1), message());
         return note.isEmpty() ? text : text + QLatin1Char(' ') + note;
     }, event.choice == SwitchChoice::Entry ? Tone::Good : Tone::Warning);
 }

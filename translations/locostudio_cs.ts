@@ -831,6 +831,18 @@
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
+    <message>
+        <source>%1 stuck</source>
+        <translation>%1 zaseknutý</translation>
+    </message>
+    <message>
+        <source>%1 limp</source>
+        <translation>%1 bez síly</translation>
+    </message>
+    <message>
+        <source>%1 weak</source>
+        <translation>%1 slabý</translation>
+    </message>
 </context>
 <context>
     <name>loco::FailureMatrixJob</name>
@@ -1014,6 +1026,168 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     <message>
         <source>Play failure scenario %1</source>
         <translation>Přehrát scénář poruch %1</translation>
+    </message>
+    <message>
+        <source>the current gait</source>
+        <translation>aktuální chůze</translation>
+    </message>
+    <message>
+        <source>Build gait library…</source>
+        <translation>Sestavit knihovnu chůzí…</translation>
+    </message>
+    <message>
+        <source>Optimise one gait for every failure scenario, for the robot to switch to when it diagnoses one.</source>
+        <translation>Optimalizovat jednu chůzi pro každý scénář poruchy, na kterou robot přejde, když ho diagnostikuje.</translation>
+    </message>
+    <message>
+        <source>Gait library: %1 scenarios, each with its own gait beside the healthy and the robust gait.</source>
+        <translation>Knihovna chůzí: %1 scénářů, každý s vlastní chůzí vedle zdravé a robustní chůze.</translation>
+    </message>
+</context>
+<context>
+    <name>loco::GaitLibraryDialog</name>
+    <message>
+        <source>Failure modes, column %1: %2</source>
+        <translation>Režimy poruch, sloupec %1: %2</translation>
+    </message>
+    <message>
+        <source>The robot is not valid; there is nothing to build a library for.</source>
+        <translation>Robot není platný; není pro co sestavit knihovnu.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Build a gait library for %1 (%n gait(s))</source>
+        <translation>
+            <numerusform>Sestavit knihovnu chůzí pro %1 (%n chůze)</numerusform>
+            <numerusform>Sestavit knihovnu chůzí pro %1 (%n chůze)</numerusform>
+            <numerusform>Sestavit knihovnu chůzí pro %1 (%n chůzí)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Done: %n gait(s) in the library, stored in the project.</source>
+        <translation>
+            <numerusform>Hotovo: %n chůze v knihovně, uložena v projektu.</numerusform>
+            <numerusform>Hotovo: %n chůze v knihovně, uložené v projektu.</numerusform>
+            <numerusform>Hotovo: %n chůzí v knihovně, uložených v projektu.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Keep a partial gait library (%n gait(s))</source>
+        <translation>
+            <numerusform>Ponechat neúplnou knihovnu chůzí (%n chůze)</numerusform>
+            <numerusform>Ponechat neúplnou knihovnu chůzí (%n chůze)</numerusform>
+            <numerusform>Ponechat neúplnou knihovnu chůzí (%n chůzí)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Cancelled. %n finished gait(s) kept in the project; Build resumes from them.</source>
+        <translation>
+            <numerusform>Zrušeno. %n hotová chůze zůstává v projektu; sestavení na ni naváže.</numerusform>
+            <numerusform>Zrušeno. %n hotové chůze zůstávají v projektu; sestavení na ně naváže.</numerusform>
+            <numerusform>Zrušeno. %n hotových chůzí zůstává v projektu; sestavení na ně naváže.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cancelled before the first gait was finished.</source>
+        <translation>Zrušeno dřív, než byla hotová první chůze.</translation>
+    </message>
+    <message>
+        <source>The library could not be built: %1</source>
+        <translation>Knihovnu nelze sestavit: %1</translation>
+    </message>
+    <message>
+        <source>Building…</source>
+        <translation>Sestavování…</translation>
+    </message>
+    <message>
+        <source>healthy</source>
+        <translation>zdravý</translation>
+    </message>
+    <message>
+        <source>robust gait</source>
+        <translation>robustní chůze</translation>
+    </message>
+    <message>
+        <source>scoring healthy and robust gaits</source>
+        <translation>hodnocení zdravé a robustní chůze</translation>
+    </message>
+    <message>
+        <source>kept</source>
+        <translation>ponecháno</translation>
+    </message>
+    <message>
+        <source>%1 / %2</source>
+        <translation>%1 / %2</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Zrušit</translation>
+    </message>
+    <message>
+        <source>Resume</source>
+        <translation>Pokračovat</translation>
+    </message>
+    <message>
+        <source>Build</source>
+        <translation>Sestavit</translation>
+    </message>
+    <message>
+        <source>Build gait library</source>
+        <translation>Sestavit knihovnu chůzí</translation>
+    </message>
+    <message>
+        <source>&amp;Failures:</source>
+        <translation>&amp;Poruchy:</translation>
+    </message>
+    <message>
+        <source>every single failure</source>
+        <translation>každá jednotlivá porucha</translation>
+    </message>
+    <message>
+        <source>single failures and pairs</source>
+        <translation>jednotlivé poruchy a dvojice</translation>
+    </message>
+    <message>
+        <source>&amp;Modes:</source>
+        <translation>&amp;Režimy:</translation>
+    </message>
+    <message>
+        <source>Failure modes, each tried on every module: stuck=ANGLE (rad), limp, weak=FRACTION; comma-separated, e.g. stuck=0,limp.</source>
+        <translation>Režimy poruch, každý zkoušený na každém modulu: stuck=ÚHEL (rad), limp, weak=PODÍL; oddělené čárkou, např. stuck=0,limp.</translation>
+    </message>
+    <message>
+        <source>&amp;Evaluations per scenario:</source>
+        <translation>&amp;Vyhodnocení na scénář:</translation>
+    </message>
+    <message>
+        <source>True evaluations of the default method for each scenario&apos;s gait.</source>
+        <translation>Skutečná vyhodnocení výchozí metody pro chůzi každého scénáře.</translation>
+    </message>
+    <message>
+        <source>S&amp;eed:</source>
+        <translation>S&amp;emínko:</translation>
+    </message>
+    <message>
+        <source>Scenario</source>
+        <translation>Scénář</translation>
+    </message>
+    <message>
+        <source>Evaluations</source>
+        <translation>Vyhodnocení</translation>
+    </message>
+    <message>
+        <source>Best fitness</source>
+        <translation>Nejlepší fitness</translation>
+    </message>
+</context>
+<context>
+    <name>loco::GaitLibraryJob</name>
+    <message>
+        <source>The robot has no modules.</source>
+        <translation>Robot nemá žádné moduly.</translation>
+    </message>
+    <message>
+        <source>No failure scenario to build a gait for.</source>
+        <translation>Žádný scénář poruchy, pro který sestavit chůzi.</translation>
     </message>
 </context>
 <context>
@@ -1564,6 +1738,118 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>The emergency stop works meanwhile.</source>
         <translation>Nouzové zastavení mezitím funguje.</translation>
     </message>
+    <message>
+        <source>the healthy robot</source>
+        <translation>zdravého robota</translation>
+    </message>
+    <message>
+        <source>adapt to failures</source>
+        <translation>přizpůsobit se poruchám</translation>
+    </message>
+    <message>
+        <source>do not adapt to failures</source>
+        <translation>nepřizpůsobovat se poruchám</translation>
+    </message>
+    <message>
+        <source>The robot no longer switches gaits by its diagnosis; it keeps the gait it plays.</source>
+        <translation>Robot už nepřepíná chůze podle své diagnózy; ponechá si chůzi, kterou hraje.</translation>
+    </message>
+    <message>
+        <source>The robot switches to its library&apos;s gait for the failure it diagnoses.</source>
+        <translation>Robot přejde na chůzi ze své knihovny pro poruchu, kterou diagnostikuje.</translation>
+    </message>
+    <message>
+        <source>Push to upload the gait library; the robot then switches by its diagnosis.</source>
+        <translation>Odešlete knihovnu chůzí; robot pak přepíná podle své diagnózy.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Pushing the gait library (%n gait(s)) to %1…</source>
+        <translation>
+            <numerusform>Odesílání knihovny chůzí (%n chůze) do %1…</numerusform>
+            <numerusform>Odesílání knihovny chůzí (%n chůze) do %1…</numerusform>
+            <numerusform>Odesílání knihovny chůzí (%n chůzí) do %1…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>upload the gait library</source>
+        <translation>nahrání knihovny chůzí</translation>
+    </message>
+    <message numerus="yes">
+        <source>gait library (%n gait(s))</source>
+        <translation>
+            <numerusform>knihovna chůzí (%n chůze)</numerusform>
+            <numerusform>knihovna chůzí (%n chůze)</numerusform>
+            <numerusform>knihovna chůzí (%n chůzí)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Pushed the gait library (%n gait(s)) to %1; it switches by its own diagnosis.</source>
+        <translation>
+            <numerusform>Knihovna chůzí (%n chůze) odeslána do %1; přepíná podle vlastní diagnózy.</numerusform>
+            <numerusform>Knihovna chůzí (%n chůze) odeslána do %1; přepíná podle vlastní diagnózy.</numerusform>
+            <numerusform>Knihovna chůzí (%n chůzí) odeslána do %1; přepíná podle vlastní diagnózy.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>library %1</source>
+        <translation>knihovna %1</translation>
+    </message>
+    <message>
+        <source>playing library gait for %1</source>
+        <translation>hraje chůze z knihovny pro %1</translation>
+    </message>
+    <message>
+        <source>robust</source>
+        <translation>robustní</translation>
+    </message>
+    <message>
+        <source>robust gait: no library gait for %1</source>
+        <translation>robustní chůze: v knihovně není chůze pro %1</translation>
+    </message>
+    <message>
+        <source>kept</source>
+        <translation>ponecháno</translation>
+    </message>
+    <message>
+        <source>kept the current gait: no library or robust gait for %1</source>
+        <translation>ponechána aktuální chůze: pro %1 není chůze v knihovně ani robustní chůze</translation>
+    </message>
+    <message>
+        <source>Robot at %1 s: %2.</source>
+        <translation>Robot v %1 s: %2.</translation>
+    </message>
+    <message>
+        <source>Push uploads the document&apos;s gait library; the robot switches by itself to the gait of the failure it diagnoses, also when this studio is gone.</source>
+        <translation>Odeslat nahraje knihovnu chůzí dokumentu; robot sám přejde na chůzi pro poruchu, kterou diagnostikuje, i když studio není připojeno.</translation>
+    </message>
+    <message>
+        <source>Build a gait library for this robot first (Failures dock ▸ Build gait library…).</source>
+        <translation>Nejprve sestavte knihovnu chůzí pro tohoto robota (panel Poruchy ▸ Sestavit knihovnu chůzí…).</translation>
+    </message>
+    <message>
+        <source>Adapt to failures on the robot</source>
+        <translation>Přizpůsobit se poruchám na robotu</translation>
+    </message>
+    <message>
+        <source>Upload the document&apos;s gait library; the robot verifies it and switches by its diagnosis</source>
+        <translation>Nahrát knihovnu chůzí dokumentu; robot ji ověří a přepíná podle své diagnózy</translation>
+    </message>
+    <message>
+        <source>stuck</source>
+        <translation>zaseknutý</translation>
+    </message>
+    <message>
+        <source>limp</source>
+        <translation>volný</translation>
+    </message>
+    <message>
+        <source>weak</source>
+        <translation>slabý</translation>
+    </message>
+    <message>
+        <source>At %1 s of the gait: %2.</source>
+        <translation>V %1 s chůze: %2.</translation>
+    </message>
 </context>
 <context>
     <name>loco::HistoryFile</name>
@@ -1594,6 +1880,21 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
             <numerusform>očekávány %n hodnoty, nalezeno %1</numerusform>
             <numerusform>očekáváno %n hodnot, nalezeno %1</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>loco::LibraryMatrix</name>
+    <message>
+        <source>healthy gait</source>
+        <translation>zdravá chůze</translation>
+    </message>
+    <message>
+        <source>robust gait</source>
+        <translation>robustní chůze</translation>
+    </message>
+    <message>
+        <source>library gait</source>
+        <translation>chůze z knihovny</translation>
     </message>
 </context>
 <context>
@@ -3184,6 +3485,33 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
     </message>
 </context>
 <context>
+    <name>loco::RobotDiagnosisView</name>
+    <message>
+        <source>Robot: module %1 stuck at %2 rad since %3 s</source>
+        <translation>Robot: modul %1 zaseknutý na %2 rad od %3 s</translation>
+    </message>
+    <message>
+        <source>Robot: module %1 limp since %2 s</source>
+        <translation>Robot: modul %1 bez síly od %2 s</translation>
+    </message>
+    <message>
+        <source>Robot: module %1 weak (%2 % of its torque left) since %3 s</source>
+        <translation>Robot: modul %1 slabý (zbývá %2 % momentu) od %3 s</translation>
+    </message>
+    <message>
+        <source>Robot: every module follows its commands (robot time %1 s).</source>
+        <translation>Robot: každý modul sleduje své povely (čas robota %1 s).</translation>
+    </message>
+    <message>
+        <source>Use the robot&apos;s diagnosis</source>
+        <translation>Použít diagnózu robota</translation>
+    </message>
+    <message>
+        <source>Make what the robot diagnosed the failures the view, the map and training play (one undo step).</source>
+        <translation>Z diagnózy robota udělat poruchy, které přehrává pohled, mapa i trénink (jeden krok zpět).</translation>
+    </message>
+</context>
+<context>
     <name>loco::RobotInfoView</name>
     <message>
         <source>Robot</source>
@@ -3348,6 +3676,17 @@ Organismus: %4 (%5)</translation>
     <message>
         <source>Continue from checkpoint…</source>
         <translation>Pokračovat z kontrolního bodu…</translation>
+    </message>
+</context>
+<context>
+    <name>loco::SetFailuresCommand</name>
+    <message>
+        <source>Use the robot&apos;s diagnosis: every module healthy</source>
+        <translation>Použít diagnózu robota: všechny moduly zdravé</translation>
+    </message>
+    <message>
+        <source>Use the robot&apos;s diagnosis: %1</source>
+        <translation>Použít diagnózu robota: %1</translation>
     </message>
 </context>
 <context>

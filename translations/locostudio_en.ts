@@ -73,6 +73,37 @@
     </message>
 </context>
 <context>
+    <name>loco::GaitLibraryDialog</name>
+    <message numerus="yes">
+        <source>Build a gait library for %1 (%n gait(s))</source>
+        <translation>
+            <numerusform>Build a gait library for %1 (%n gait)</numerusform>
+            <numerusform>Build a gait library for %1 (%n gaits)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Done: %n gait(s) in the library, stored in the project.</source>
+        <translation>
+            <numerusform>Done: %n gait in the library, stored in the project.</numerusform>
+            <numerusform>Done: %n gaits in the library, stored in the project.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Keep a partial gait library (%n gait(s))</source>
+        <translation>
+            <numerusform>Keep a partial gait library (%n gait)</numerusform>
+            <numerusform>Keep a partial gait library (%n gaits)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Cancelled. %n finished gait(s) kept in the project; Build resumes from them.</source>
+        <translation>
+            <numerusform>Cancelled. %n finished gait kept in the project; Build resumes from them.</numerusform>
+            <numerusform>Cancelled. %n finished gaits kept in the project; Build resumes from them.</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
     <name>loco::GaitTableModel</name>
     <message numerus="yes">
         <source>Over the %n scenario(s) it was trained on (%1).</source>
@@ -110,6 +141,27 @@
         <translation>
             <numerusform>Pushing “%1” (%n byte) to %2…</numerusform>
             <numerusform>Pushing “%1” (%n bytes) to %2…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Pushing the gait library (%n gait(s)) to %1…</source>
+        <translation>
+            <numerusform>Pushing the gait library (%n gait) to %1…</numerusform>
+            <numerusform>Pushing the gait library (%n gaits) to %1…</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>gait library (%n gait(s))</source>
+        <translation>
+            <numerusform>gait library (%n gait)</numerusform>
+            <numerusform>gait library (%n gaits)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Pushed the gait library (%n gait(s)) to %1; it switches by its own diagnosis.</source>
+        <translation>
+            <numerusform>Pushed the gait library (%n gait) to %1; it switches by its own diagnosis.</numerusform>
+            <numerusform>Pushed the gait library (%n gaits) to %1; it switches by its own diagnosis.</numerusform>
         </translation>
     </message>
 </context>

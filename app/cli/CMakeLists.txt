@@ -22,13 +22,13 @@ add_executable(loco
 target_sources(loco PRIVATE
   linkcommand.h linkcommand.cpp
   pushcommand.h pushcommand.cpp
+  pushlibrary.h pushlibrary.cpp
   stopcommand.h stopcommand.cpp
   setfailedcommand.h setfailedcommand.cpp
   telemetrycommand.h telemetrycommand.cpp
   robotinfocommand.h robotinfocommand.cpp
   paircommand.h paircommand.cpp
   calibratecommand.h calibratecommand.cpp
-  gaitbytes.h gaitbytes.cpp
   trialcommand.h trialcommand.cpp
   poseoption.h poseoption.cpp
 )

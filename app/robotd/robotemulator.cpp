@@ -186,9 +186,6 @@ void RobotEmulator::tick()
         const std::uint64_t t = std::uint64_t(double(m_stepsDone + 1) * dt * 1e6);
         if (!m_schedule.empty())
             applyFailures(t);
-        // The robot's diagnosis of the last period picks its library's gait
-        // (nothing without a library or with adaptation off).
-        m_session.adaptTo(t, m_session.diagnosis().scenario());
         const std::vector<double> &cmd = m_session.control(t, dt, m_plant->angles(), m_plant->rates());
         m_plant->step(cmd);
         if (m_tracker && m_tracker->due(t))
@@ -205,6 +202,16 @@ void RobotEmulator::tick()
                 .arg(pose.y, 0, 'f', 4)
                 .arg(pose.heading, 0, 'f', 4));
         m_lastState = m_session.state();
+    }
+    // Gait library switches, for the robot's log (a new motion starts its list again).
+    const std::vector<GaitSwitched> &switches = m_session.switches();
+    if (switches.size() < m_loggedSwitches)
+        m_loggedSwitches = 0;
+    for (; m_loggedSwitches < switches.size(); ++m_loggedSwitches) {
+        const GaitSwitched &g = switches[m_loggedSwitches];
+        log(QStringLiteral("gait switch at robot time %1 s: %2")
+                .arg(double(g.robotTimeUs) * 1e-6, 0, 'f', 3)
+                .arg(QString::fromStdString(g.note)));
     }
     for (const auto &[peer, frame] : m_session.telemetryDue(now))
         send(peer, frame);

@@ -43,8 +43,8 @@ enum class MessageType : std::uint8_t {
     Setpoints = 0x31,
     TelemetryRequest = 0x40,
     Telemetry = 0x41,
-    GaitSwitched = 0x43, // gait libraries: the robot switched (or kept) its gait
     Diagnosis = 0x42,    // the robot's own diagnosis of its modules
+    GaitSwitched = 0x43, // gait libraries: the robot switched (or kept) its gait
     Ack = 0x50,
     Nack = 0x51,
 };

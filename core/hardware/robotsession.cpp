@@ -505,8 +505,10 @@ const std::vector<double> &RobotSession::control(std::uint64_t nowUs, double dt,
         m_trackingFor[i] = std::fabs(cmd[i] - m_actual[i]) > m_identity.trackingLimit ? m_trackingFor[i] + dt : 0.0;
     // Only while a gait drives the modules: at rest nothing is asked of
     // them, and an emergency hold is no motion to follow.
-    if (!rates.empty() && (m_state == RobotState::Running || m_state == RobotState::Streaming))
+    if (!rates.empty() && (m_state == RobotState::Running || m_state == RobotState::Streaming)) {
         m_diagnoser.observe(nowUs, cmd, m_actual, rates);
+        adaptTo(nowUs, m_diagnoser.scenario()); // a switch takes effect from the next period
+    }
     return cmd;
 }
 

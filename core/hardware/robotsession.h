@@ -113,9 +113,10 @@ public:
     // library is played by the switcher; the committed gait is its starting one.
     const GaitSwitcher *library() const { return m_switcher ? &*m_switcher : nullptr; }
     bool adapting() const { return m_adapt; }
-    // The robot's own diagnosis for this control period (ModuleDiagnoser::
-    // scenario()), given before control(): while oscillators run a library
-    // and adaptation is on, switches to the gait it calls for.
+    // The robot's diagnosis for this control period: while oscillators run
+    // a library and adaptation is on, switches to the gait it calls for.
+    // control() calls it with its diagnoser's scenario() when given the
+    // measured rates; tests may call it with a scenario of their own.
     void adaptTo(std::uint64_t nowUs, const FailureScenario &diagnosed);
     // Every switch reported since the motion started.
     const std::vector<GaitSwitched> &switches() const { return m_switches; }

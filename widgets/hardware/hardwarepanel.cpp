@@ -429,7 +429,7 @@ void HardwarePanel::onTelemetry(const Telemetry &telemetry)
         case ModuleFault::Tracking: faults[m.moduleId] = tr("tracking"); break;
         case ModuleFault::Disabled: faults[m.moduleId] = tr("disabled"); break;
         case ModuleFault::Clamped: faults[m.moduleId] = tr("clamped"); break;
-        // The robot's own diagnosis (its lines with values: the diagnosis above the table).
+        // The robot's own diagnosis (docs/protocol.md, "Diagnosis").
         case ModuleFault::Stuck: faults[m.moduleId] = tr("stuck"); break;
         case ModuleFault::Limp: faults[m.moduleId] = tr("limp"); break;
         case ModuleFault::Weak: faults[m.moduleId] = tr("weak"); break;

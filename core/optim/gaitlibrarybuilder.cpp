@@ -11,7 +11,6 @@
 #include <QJsonDocument>
 
 #include <cstdio>
-#include <set>
 
 namespace loco {
 
@@ -87,13 +86,14 @@ Result<std::vector<ModuleFailure>> parseFailureModes(std::string_view text)
     for (std::size_t pos = 0; pos <= text.size();) {
         const std::size_t end = std::min(text.find(',', pos), text.size());
         const std::string item(text.substr(pos, end - pos));
+        const std::string state = item.substr(0, item.find('='));
+        if (state != "stuck" && state != "limp" && state != "weak")
+            return Error{"", 1, static_cast<int>(pos) + 1,
+                         "unknown failure mode '" + item + "' (expected stuck[=ANGLE], limp or weak=FRACTION)"};
         auto parsed = FailureScenario::parse("1:" + item, 1);
-        if (!parsed || parsed->isHealthy()) {
-            const int column = parsed ? 1 : std::max(1, parsed.error().column - 2);
-            return Error{"", 1, static_cast<int>(pos) + column,
-                         "expected a failure mode: stuck[=ANGLE], limp or weak=FRACTION, got '" + item + "'"
-                             + (parsed ? std::string() : " (" + parsed.error().message + ")")};
-        }
+        if (!parsed)
+            return Error{"", 1, static_cast<int>(pos) + std::max(1, parsed.error().column - 2),
+                         "'" + item + "': " + parsed.error().message};
         const ModuleFailure mode = parsed->failure(1);
         for (const ModuleFailure &m : modes)
             if (m == mode)
@@ -126,7 +126,7 @@ Result<void> checkLibrarySettings(const Organism &organism, const LibrarySetting
     if (settings.evaluationsPerScenario < 1 || settings.evaluationsPerScenario > 1000000000)
         return Error{"--evaluations", 0, 0, "must be a whole number 1..1000000000"};
     if (settings.robustEvaluations < 0 || settings.robustEvaluations > 1000000000)
-        return Error{"--robust-evaluations", 0, 0, "must be a whole number 1..1000000000"};
+        return Error{"--robust-evaluations", 0, 0, "must be a whole number 1..1000000000 (0 in code: automatic)"};
     // A library is for a robot's memory and a person's map: thousands of
     // gaits are neither (10 modules, pairs, 3 modes: 436).
     constexpr std::size_t kMaxScenarios = 5000;
@@ -218,6 +218,9 @@ std::optional<GaitLibrary> buildGaitLibrary(const Organism &organism, const Libr
     library.provenance.settings = librarySettingsText(organism, settings);
 
     auto kept = [&](const Gait &gait) { return gaitFitsOrganism(gait, organism) && gait.kind == settings.kind; };
+    // A robust gait already made stays in every partial library written from here on.
+    if (resumeFrom && resumeFrom->robust && kept(*resumeFrom->robust))
+        library.robust = resumeFrom->robust;
     // One optimisation with its progress; nullopt when cancelled.
     auto optimise = [&](int index, const std::string &label, const OptimizationRequest &request) -> std::optional<Gait> {
         auto problem = request.problem(organism);
@@ -264,9 +267,7 @@ std::optional<GaitLibrary> buildGaitLibrary(const Organism &organism, const Libr
     }
 
     const int robustIndex = static_cast<int>(scenarios.size());
-    if (resumeFrom && resumeFrom->robust && kept(*resumeFrom->robust)) {
-        library.robust = resumeFrom->robust;
-    } else {
+    if (!library.robust) {
         const auto robust = optimise(robustIndex, std::string(kRobustKey),
                                      requestFor(settings, scenarioSeed(settings.seed, kRobustKey),
                                                 settings.robustBudget(scenarios.size()), scenarios));

@@ -1847,18 +1847,6 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Nahrát knihovnu chůzí dokumentu; robot ji ověří a přepíná podle své diagnózy</translation>
     </message>
     <message>
-        <source>stuck</source>
-        <translation>zaseknutý</translation>
-    </message>
-    <message>
-        <source>limp</source>
-        <translation>volný</translation>
-    </message>
-    <message>
-        <source>weak</source>
-        <translation>slabý</translation>
-    </message>
-    <message>
         <source>At %1 s of the gait: %2.</source>
         <translation>V %1 s chůze: %2.</translation>
     </message>

@@ -142,6 +142,7 @@ HardwarePanel::HardwarePanel(StudioDocument *document, QSettings &settings, QWid
     gaitLayout->addLayout(runRow);
     m_record = new RobotResultButton(m_document, m_gaitBox);
     gaitLayout->addWidget(m_record);
+    setUpAdaptation();
 
     m_trialBox = new TrialBox(m_settings, this);
     // A trial's Δx goes into the document as the manual button's does: one undo step.
@@ -244,6 +245,10 @@ void HardwarePanel::pushCurrentGait()
     if (!mayCommand()) {
         // A keyed robot refuses every frame of the upload: say what to do instead of sending them.
         setStatus(pairFirst(), Tone::Warning);
+        return;
+    }
+    if (isAdapting()) {
+        pushLibrary();
         return;
     }
     // The user's choice goes to the robot, also a gait made for another one:
@@ -497,6 +502,8 @@ void HardwarePanel::updateControls()
         m_push->setToolTip(tr("Upload the current gait. It was made for %1, not for this robot: the robot will "
                               "refuse it.")
                                .arg(QString::fromStdString(gait->organismName)));
+    else if (isAdapting())
+        m_push->setToolTip(tr("Upload the document's gait library; the robot verifies it and switches by its diagnosis"));
     else
         m_push->setToolTip(tr("Upload the current gait; the robot verifies it (SHA-256) before it accepts it"));
 
@@ -550,6 +557,7 @@ void HardwarePanel::retranslate()
     m_stop->setText(tr("S&top"));
     m_estopAction->setText(tr("EMERGENCY STOP"));
     m_estopAction->setToolTip(tr("Freeze every module where it is now (Esc)"));
+    retranslateAdaptation();
     checkOrganism();
     updateRobotState();
 }

@@ -30,6 +30,7 @@ target_sources(loco PRIVATE
   paircommand.h paircommand.cpp
   calibratecommand.h calibratecommand.cpp
   trialcommand.h trialcommand.cpp
+  trialwindow.h trialwindow.cpp
   poseoption.h poseoption.cpp
 )
 target_link_libraries(loco PRIVATE Qt6::Network Qt6::SerialPort)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "trialcommand.h"
 
+#include "trialwindow.h"
+
 #include "clisupport.h"
 #include "exitcode.h"
 #include "linkcommand.h"
@@ -86,6 +88,9 @@ int runTrial(const QStringList &arguments)
         {QStringLiteral("sim-config"), QStringLiteral("Physics of the prediction (a JSON SimConfig; default: the gait's\n"
                                                       "sim_config)."),
          QStringLiteral("FILE")},
+        {QStringLiteral("window"), QStringLiteral("Also measure the motion between these seconds of gait, e.g. 5:25\n"
+                                                  "(the seconds after a module broke); repeatable."),
+         QStringLiteral("FROM:TO")},
         {QStringLiteral("json"), QStringLiteral("Print a JSON object.")},
         {QStringLiteral("no-adapt"), QStringLiteral("Library: the robot keeps its starting gait whatever it diagnoses.")},
     });
@@ -93,7 +98,7 @@ int runTrial(const QStringList &arguments)
         return *stop;
     if (parser.positionalArguments().size() != 1) {
         printUsageError(verb, QStringLiteral("usage: loco trial GAIT --to URL [--seconds S] [--pose-from URL] [--reset] "
-                                             "[--sim-config F] [--json]"));
+                                             "[--sim-config F] [--window FROM:TO] [--json]"));
         return BadInput;
     }
     bool bad = false;
@@ -153,6 +158,13 @@ int runTrial(const QStringList &arguments)
     }
     TrialSettings settings;
     settings.seconds = seconds.value_or(gait.duration);
+    std::vector<TrialWindow> windows;
+    for (const QString &text : parser.values(QStringLiteral("window"))) {
+        const auto window = parseTrialWindow(text, settings.seconds, verb);
+        if (!window)
+            return BadInput;
+        windows.push_back(*window);
+    }
     settings.requestReset = reset;
     settings.adapt = !parser.isSet(QStringLiteral("no-adapt"));
 
@@ -219,6 +231,13 @@ int runTrial(const QStringList &arguments)
                 {QStringLiteral("sim_config"), simConfigToJson(config)},
                 {QStringLiteral("tool"), QStringLiteral("loco " LOCO_VERSION)},
             };
+            out.insert(QStringLiteral("diagnosed"), diagnosedFaultsJson(r));
+            if (!windows.empty()) {
+                QJsonArray measured;
+                for (const TrialWindow &window : windows)
+                    measured.append(trialWindowJson(r, window));
+                out.insert(QStringLiteral("windows"), measured);
+            }
             if (library) {
                 out.insert(QStringLiteral("library"), QJsonObject{{QStringLiteral("entries"), int(library->entries.size())},
                                                                   {QStringLiteral("robust"), library->robust.has_value()},
@@ -250,6 +269,15 @@ int runTrial(const QStringList &arguments)
                                     : qPrintable(o.value(QStringLiteral("scenario")).toString()),
                                 qPrintable(o.value(QStringLiteral("gait")).toString()));
                 }
+            }
+            for (const TrialWindow &window : windows) {
+                const QJsonObject w = trialWindowJson(r, window);
+                if (w.contains(QStringLiteral("error")))
+                    std::printf("window     %g..%g s: %s\n", window.from, window.to,
+                                qPrintable(w.value(QStringLiteral("error")).toString()));
+                else
+                    std::printf("window     %g..%g s: dx %.4f m, dy %.4f m\n", window.from, window.to,
+                                w.value(QStringLiteral("dx")).toDouble(), w.value(QStringLiteral("dy")).toDouble());
             }
             if (hasRatio)
                 std::printf("ratio      %.3f (robot dx / predicted dx)\n", ratio);

@@ -3,6 +3,7 @@
 // tracker and --allow-reset (ODE engine, no profile, snake5), over loopback.
 #include "../hardware/robotdrunner.h"
 
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QTcpServer>
@@ -188,4 +189,45 @@ TEST(CliTrial, TimeScaleOutOfRangeIsRefused)
     EXPECT_EQ(run.exitCode, 2);
     EXPECT_TRUE(QString::fromUtf8(run.err).contains(QLatin1String("--time-scale expects a factor in [1, 20]")))
         << run.err.toStdString();
+}
+
+// --window measures stretches of the same trial with the same interpolation
+// as the whole: two halves add up to the whole run (the tracker's pose at
+// the cut is shared), and a module that sticks mid-run (--fail-at, robot
+// time from the start) shows in "diagnosed" as the robot's telemetry told it.
+TEST(CliTrial, WindowsSplitTheRunAndTheRobotsDiagnosisIsListed)
+{
+    Robotd robotd;
+    ASSERT_TRUE(startRobot(robotd, {QStringLiteral("--fail-at"), QStringLiteral("1:3:stuck=0")}));
+    const QJsonObject out = trialJson(robotd.url(), {QStringLiteral("--pose-from"), robotd.poseUrl(), QStringLiteral("--window"),
+                                                     QStringLiteral("0:1.5"), QStringLiteral("--window"), QStringLiteral("1.5:3")});
+    ASSERT_FALSE(out.isEmpty());
+    const QJsonArray windows = out.value(QStringLiteral("windows")).toArray();
+    ASSERT_EQ(windows.size(), 2);
+    const QJsonObject first = windows[0].toObject();
+    const QJsonObject second = windows[1].toObject();
+    EXPECT_EQ(first.value(QStringLiteral("from")).toDouble(), 0.0);
+    EXPECT_EQ(second.value(QStringLiteral("to")).toDouble(), 3.0);
+    ASSERT_TRUE(first.value(QStringLiteral("dx")).isDouble()) << first.value(QStringLiteral("error")).toString().toStdString();
+    ASSERT_TRUE(second.value(QStringLiteral("dx")).isDouble());
+    EXPECT_NEAR(first.value(QStringLiteral("dx")).toDouble() + second.value(QStringLiteral("dx")).toDouble(),
+                out.value(QStringLiteral("robot")).toObject().value(QStringLiteral("dx")).toDouble(), 1e-9);
+    EXPECT_GT(first.value(QStringLiteral("samples")).toDouble(), 50);
+
+    const QJsonArray diagnosed = out.value(QStringLiteral("diagnosed")).toArray();
+    ASSERT_FALSE(diagnosed.isEmpty()) << "module 3 stuck from 1 s was not diagnosed within the 3 s run";
+    const QJsonObject d = diagnosed[0].toObject();
+    EXPECT_EQ(d.value(QStringLiteral("module")).toInt(), 3);
+    EXPECT_EQ(d.value(QStringLiteral("fault")).toString(), QStringLiteral("stuck"));
+    EXPECT_GT(d.value(QStringLiteral("t")).toDouble(), 1.0);
+    EXPECT_LT(d.value(QStringLiteral("t")).toDouble(), 3.0);
+}
+
+TEST(CliTrial, AWindowOutsideTheRunIsBadInput)
+{
+    const LocoRun r = runLoco({QStringLiteral("trial"), kGait, QStringLiteral("--to"), QStringLiteral("tcp://127.0.0.1:1"),
+                               QStringLiteral("--reset"), QStringLiteral("--seconds"), QStringLiteral("3"),
+                               QStringLiteral("--window"), QStringLiteral("2:5")});
+    EXPECT_EQ(r.exitCode, 2);
+    EXPECT_TRUE(r.err.contains(QLatin1String("--window '2:5'"))) << r.err.toStdString();
 }

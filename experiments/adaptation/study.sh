@@ -1,0 +1,149 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
+# The adaptation study of docs/adaptation.md: per robot, a gait library
+# (every single stuck-at-0 failure, the default method, 1,000 evaluations
+# per scenario, seed 7); then on loco-robotd (the ODE emulator, --time-scale,
+# reset requests, its tracker) every single stuck-at-0 failure struck at
+# three gait times into a 30 s run of (a) the healthy gait kept, (b) the
+# thesis's robust gait (loco optimize --failures all:1 --aggregate mean, the
+# budget of one library gait) and the library's robust gait (as many
+# candidates as all its gaits), (c) the library with switching; the scenario's own
+# gait with the failure from the start; and healthy minutes for false
+# alarms. Every step is a loco verb whose JSON is kept in OUT/ROBOT/, and
+# adaptation_table.py turns them into the tables.
+#
+#   experiments/adaptation/study.sh [--loco DIR] [--out DIR] [--robots "snake3 lizard"]
+#                                   [--onsets "4 7 10"] [--healthy-minutes M] [--port P]
+#                                   [--modes stuck=0] [--quick]
+#
+# --quick (a check of the script, not a measurement): 100 evaluations per
+# scenario, one onset, one healthy minute.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+
+bin=build/release/bin
+out=build/adaptation
+robots="snake3 snake4 snake5 cross s-shape lizard"
+onsets="4 7 10"
+minutes=10
+port=47330
+modes=stuck=0
+evaluations=1000
+scale=20
+seconds=30
+after=20 # seconds measured after the onset
+while (($#)); do
+  case "$1" in
+    --loco) bin=$2; shift 2 ;;
+    --out) out=$2; shift 2 ;;
+    --robots) robots=$2; shift 2 ;;
+    --onsets) onsets=$2; shift 2 ;;
+    --healthy-minutes) minutes=$2; shift 2 ;;
+    --port) port=$2; shift 2 ;;
+    --modes) modes=$2; shift 2 ;;
+    --quick) evaluations=100 onsets=4 minutes=1; shift ;;
+    *) echo "study.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+done
+
+daemon_pid=""
+stop_daemon() {
+  if [[ -n $daemon_pid ]]; then
+    kill "$daemon_pid" 2>/dev/null || true
+    wait "$daemon_pid" 2>/dev/null || true
+  fi
+  daemon_pid=""
+}
+trap stop_daemon EXIT
+
+# Starts loco-robotd for ROBOT with the failures FAIL_AT (--fail-at values,
+# may be empty) and sets $url and $pose (its tracker).
+start_daemon() {
+  local robot=$1 log=$2
+  shift 2
+  local args=(--robot "robots/$robot.grid" --listen "tcp://127.0.0.1:$port" --no-key --allow-reset
+              --tracker --time-scale "$scale" --quiet)
+  for f in "$@"; do args+=(--fail-at "$f"); done
+  coproc ROBOTD { exec "$bin/loco-robotd" "${args[@]}" 2> "$log"; }
+  daemon_pid=$ROBOTD_PID
+  local line
+  read -r -t 20 line <&"${ROBOTD[0]}" || { echo "loco-robotd did not start (see $log)" >&2; exit 1; }
+  url=$(awk '{print $2}' <<< "$line")
+  pose=$(awk '{print $4}' <<< "$line")
+}
+
+# step OUT COMMAND...: runs COMMAND into OUT unless OUT is already there.
+step() {
+  local out=$1
+  shift
+  [[ -s $out ]] && return 0
+  if ! "$@" > "$out.part"; then
+    rm -f "$out.part"
+    return 1
+  fi
+  mv "$out.part" "$out"
+}
+
+trial() { "$bin/loco" trial "$@" --to "$url" --pose-from "$pose" --reset --json; }
+
+# The library's gaits as gait files: healthy.json, robust.json, entry-K.json.
+split_library() {
+  python3 - "$1" "$2" <<'EOF'
+import json, sys
+library, into = sys.argv[1], sys.argv[2]
+lib = json.load(open(library))
+for k, e in enumerate(lib["entries"]):
+    name = "healthy" if e["scenario"] == "" else "entry-%d" % k
+    json.dump(e["gait"], open("%s/%s.json" % (into, name), "w"), indent=1)
+json.dump(lib["robust"], open("%s/robust.json" % into, "w"), indent=1)
+for k, e in enumerate(lib["entries"]):
+    print(k, e["scenario"])
+EOF
+}
+
+for robot in $robots; do
+  dir="$out/$robot"
+  mkdir -p "$dir/gaits"
+  echo "== $robot"
+  [[ -s $dir/library.json ]] || "$bin/loco" library "robots/$robot.grid" --failures single --modes "$modes" \
+    --evaluations "$evaluations" --seed 7 --out "$dir/library.json" --resume > "$dir/library.log"
+  split_library "$dir/library.json" "$dir/gaits" > "$dir/gaits/index.txt"
+  # The thesis's robust gait at one scenario gait's budget (the library's
+  # own robust gait had as many candidates as all its entries together).
+  [[ -s $dir/gaits/thesis-robust.json ]] || "$bin/loco" optimize "robots/$robot.grid" --failures all:1 --aggregate mean \
+    --evaluations "$evaluations" --seed 7 --out "$dir/gaits/thesis-robust.json" > "$dir/thesis-robust.log"
+
+  # Healthy minutes: the library on a healthy robot; a diagnosis or a switch is a false alarm.
+  if [[ ! -s $dir/healthy-run.json ]]; then
+    start_daemon "$robot" "$dir/robotd-healthy.log"
+    step "$dir/healthy-run.json" trial "$dir/library.json" --seconds "$((minutes * 60))"
+    stop_daemon
+  fi
+
+  while read -r k scenario; do
+    [[ -z $scenario ]] && continue
+    # The scenario's own gait with the failure from the start, over the same windows.
+    windows=()
+    for t in $onsets; do windows+=(--window "$t:$((t + after))"); done
+    if [[ ! -s $dir/own-$k.json ]]; then
+      start_daemon "$robot" "$dir/robotd.log" "0:$scenario"
+      step "$dir/own-$k.json" trial "$dir/gaits/entry-$k.json" --seconds "$seconds" "${windows[@]}"
+      stop_daemon
+    fi
+    for t in $onsets; do
+      [[ -s $dir/library-$k-at-$t.json && -s $dir/thesis-$k-at-$t.json ]] && continue
+      start_daemon "$robot" "$dir/robotd.log" "$t:$scenario"
+      for variant in kept thesis robust library; do
+        case $variant in
+          kept) gait=$dir/gaits/healthy.json ;;
+          thesis) gait=$dir/gaits/thesis-robust.json ;;
+          robust) gait=$dir/gaits/robust.json ;;
+          library) gait=$dir/library.json ;;
+        esac
+        step "$dir/$variant-$k-at-$t.json" trial "$gait" --seconds "$seconds" --window "$t:$((t + after))"
+      done
+      stop_daemon
+    done
+  done < "$dir/gaits/index.txt"
+done
+echo "study.sh: results in $out; tables: experiments/adaptation/adaptation_table.py $out"

@@ -78,13 +78,14 @@ def robot_rows(directory):
         switches = [s for s in lib.get("switches", []) if s["t"] >= onset]
         to_entry = [s["t"] - onset for s in switches if s.get("entry") == k]
         cases.append({
-            "scenario": scenario, "onset": onset,
+            "index": k, "scenario": scenario, "onset": onset,
             "diagnosis": right[0] if right else None, "switch": to_entry[0] if to_entry else None,
             "wrong": len(wrong),
             "kept": window_dx(load(kept_path)), "robust": window_dx(load(robust_path)),
             "thesis": window_dx(load(thesis_path)) if os.path.exists(thesis_path) else None,
             "library": window_dx(lib), "own": own_dx,
         })
+    cases.sort(key=lambda c: (c["index"], c["onset"]))
     healthy = os.path.join(directory, "healthy-run.json")
     alarms = None
     minutes = None

@@ -55,7 +55,8 @@ gtest_discover_tests(test_cli_trial
   PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS "cli;hardware" TIMEOUT 300)
 
 # mpirun -n 3 loco library against one process: only where loco is built
-# with MPI and mpirun exists; label "mpi" (the sanitizer run leaves it out).
+# with MPI and mpirun exists; label "mpi" alone (the sanitizer run leaves it
+# out; a quoted list of labels would not survive gtest_discover_tests).
 find_package(MPI COMPONENTS C QUIET)
 if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
   add_executable(test_cli_librarympi test_cli_librarympi.cpp clirunner.h)
@@ -67,5 +68,5 @@ if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
   add_dependencies(test_cli_librarympi loco)
   gtest_discover_tests(test_cli_librarympi
     TEST_PREFIX "cli."
-    PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS "cli;mpi" TIMEOUT 300)
+    PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS mpi TIMEOUT 300)
 endif()

@@ -2,6 +2,7 @@
 // The robot's gait library player alone: which gait a diagnosis calls for,
 // what it reports, and that the targets never jump at a switch.
 #include "hardware/gaitswitcher.h"
+#include "librarytestsupport.h"
 #include "hardware/motionlimiter.h"
 
 #include "organism/gridfile.h"
@@ -11,30 +12,9 @@
 #include <cmath>
 
 using namespace loco;
+using namespace loco::librarytest;
 
 namespace {
-
-Organism robot(const char *name)
-{
-    GridParseResult r = loadGridFile(std::string(LOCO_SOURCE_DIR) + "/robots/" + name + ".grid");
-    EXPECT_TRUE(r.ok());
-    return r.organism;
-}
-
-Gait sine(const Organism &o, double f, double a, double phaseStep)
-{
-    std::vector<double> p;
-    for (int i = 0; i < o.moduleCount(); ++i)
-        p.insert(p.end(), {f, a, phaseStep * i});
-    return gaitFor(o, CpgKind::Sine, p);
-}
-
-FailureScenario scenario(const char *text)
-{
-    auto s = FailureScenario::parse(text, 0);
-    EXPECT_TRUE(s) << text;
-    return s ? *s : FailureScenario{};
-}
 
 // Healthy, 2 stuck at 0, 2 stuck at 0.8, 4 limp; robust optional.
 GaitLibrary library(const Organism &o, bool robust)

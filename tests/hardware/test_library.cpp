@@ -3,6 +3,7 @@
 // the bundle signed for a paired robot, refused for another organism, and a
 // detached library run that goes on when the studio has gone.
 #include "robotdrunner.h"
+#include "librarytestsupport.h"
 
 #include "gait/gaitlibrary.h"
 #include "hardware/librarybundle.h"
@@ -16,24 +17,10 @@
 #include <cmath>
 
 using namespace loco;
+using namespace loco::librarytest;
 using namespace loco::hwtest;
 
 namespace {
-
-Organism robot(const char *name)
-{
-    GridParseResult r = loadGridFile((kSourceDir + QStringLiteral("/robots/") + QLatin1String(name) + QStringLiteral(".grid")).toStdString());
-    EXPECT_TRUE(r.ok());
-    return r.organism;
-}
-
-Gait sine(const Organism &o, double f, double a, double phaseStep)
-{
-    std::vector<double> p;
-    for (int i = 0; i < o.moduleCount(); ++i)
-        p.insert(p.end(), {f, a, phaseStep * i});
-    return gaitFor(o, CpgKind::Sine, p);
-}
 
 GaitLibrary library(const Organism &o)
 {

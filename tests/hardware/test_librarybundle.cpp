@@ -3,6 +3,7 @@
 // refuses (unsigned on a paired robot, wrongly signed, wrongly sized, for
 // another organism, not sine).
 #include "hardware/librarybundle.h"
+#include "librarytestsupport.h"
 
 #include "cpg/travellingwave.h"
 #include "organism/gridfile.h"
@@ -12,22 +13,14 @@
 #include <cstring>
 
 using namespace loco;
+using namespace loco::librarytest;
 
 namespace {
 
-Organism robot(const char *name)
-{
-    GridParseResult r = loadGridFile(std::string(LOCO_SOURCE_DIR) + "/robots/" + name + ".grid");
-    EXPECT_TRUE(r.ok());
-    return r.organism;
-}
-
+// Its gaits step the phase by 0.5 rad per module.
 Gait sine(const Organism &o, double f, double a)
 {
-    std::vector<double> p;
-    for (int i = 0; i < o.moduleCount(); ++i)
-        p.insert(p.end(), {f, a, 0.5 * i});
-    return gaitFor(o, CpgKind::Sine, p);
+    return librarytest::sine(o, f, a, 0.5);
 }
 
 FailureScenario stuck(int module, double angle)

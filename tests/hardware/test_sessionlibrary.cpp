@@ -4,6 +4,7 @@
 // telemetry subscriber, set-adaptation, and a detached run that survives
 // its studio leaving.
 #include "hardware/librarybundle.h"
+#include "librarytestsupport.h"
 #include "hardware/robotsession.h"
 #include "hardware/uploadassembler.h"
 
@@ -14,30 +15,9 @@
 #include <cmath>
 
 using namespace loco;
+using namespace loco::librarytest;
 
 namespace {
-
-Organism robot(const char *name)
-{
-    GridParseResult r = loadGridFile(std::string(LOCO_SOURCE_DIR) + "/robots/" + name + ".grid");
-    EXPECT_TRUE(r.ok());
-    return r.organism;
-}
-
-Gait sine(const Organism &o, double f, double a, double phaseStep)
-{
-    std::vector<double> p;
-    for (int i = 0; i < o.moduleCount(); ++i)
-        p.insert(p.end(), {f, a, phaseStep * i});
-    return gaitFor(o, CpgKind::Sine, p);
-}
-
-FailureScenario scenario(const char *text)
-{
-    auto s = FailureScenario::parse(text, 0);
-    EXPECT_TRUE(s) << text;
-    return s ? *s : FailureScenario{};
-}
 
 GaitLibrary library(const Organism &o)
 {

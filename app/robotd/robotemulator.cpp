@@ -127,7 +127,13 @@ void RobotEmulator::process(int id, const DecodeEvent &event)
 {
     if (!event.ok)
         log(QStringLiteral("peer %1: damaged frame").arg(id));
-    const std::vector<Frame> replies = m_session.handle(id, event, nowUs());
+    // The body first catches up to the present, so that a message acts at
+    // the robot time it carries: a start handled after a stalled tick would
+    // otherwise be followed by steps stamped before it, and a --fail-at
+    // clock begun on the first of them struck seconds early at --time-scale 20.
+    const std::uint64_t now = nowUs();
+    stepTo(now);
+    const std::vector<Frame> replies = m_session.handle(id, event, now);
     if (m_session.takeResetRequest()) {
         // Before the ack leaves: whoever reads it finds the body at rest.
         m_plant->reset();
@@ -172,10 +178,9 @@ void RobotEmulator::write(int id, const std::vector<std::uint8_t> &bytes)
         QByteArray(reinterpret_cast<const char *>(bytes.data()), static_cast<qsizetype>(bytes.size())));
 }
 
-void RobotEmulator::tick()
+void RobotEmulator::stepTo(std::uint64_t now)
 {
     const double dt = m_plant->dt();
-    const std::uint64_t now = nowUs();
     const long long due = static_cast<long long>(double(now) * 1e-6 / dt);
     const long long catchUp = static_cast<long long>(std::ceil(kMaxCatchUp * m_timeScale));
     if (due - m_stepsDone > catchUp)
@@ -191,6 +196,12 @@ void RobotEmulator::tick()
         if (m_tracker && m_tracker->due(t))
             m_tracker->publish(t, m_plant->pose());
     }
+}
+
+void RobotEmulator::tick()
+{
+    const std::uint64_t now = nowUs();
+    stepTo(now);
     if (m_session.state() != m_lastState) {
         // Where the body is, as a tracker would see it: the log's record of
         // how far a gait took it.

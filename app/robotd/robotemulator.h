@@ -57,6 +57,8 @@ private:
     void send(int id, const Frame &frame);
     void write(int id, const std::vector<std::uint8_t> &bytes);
     void tick();
+    // Runs the physics steps due by robot time `now` (the catch-up bounded).
+    void stepTo(std::uint64_t now);
     // Robot time: what the protocol, the physics and the tracker count in.
     std::uint64_t nowUs() const
     {

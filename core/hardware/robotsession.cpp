@@ -482,7 +482,9 @@ const std::vector<double> &RobotSession::control(std::uint64_t nowUs, double dt,
         break;
     }
     if (m_state == RobotState::Running && m_gait) {
-        const double t = double(nowUs - m_startUs) * 1e-6;
+        // A caller's clock may lag the start it was told of: time before the
+        // start is the gait's first instant, not an unsigned wrap-around.
+        const double t = nowUs > m_startUs ? double(nowUs - m_startUs) * 1e-6 : 0.0;
         // Each module's oscillator (f, A, phi; ParameterLayout) as a sine.
         using L = ParameterLayout;
         const auto &q = m_gait->parameters;
@@ -534,7 +536,7 @@ std::vector<std::pair<int, Frame>> RobotSession::telemetryDue(std::uint64_t nowU
         t.state = static_cast<std::uint8_t>(m_state);
         t.stopReason = static_cast<std::uint8_t>(m_stopReason);
         t.gaitTime = m_state == RobotState::Running || m_state == RobotState::Streaming
-                         ? static_cast<float>(double(nowUs - m_startUs) * 1e-6)
+                         ? static_cast<float>(nowUs > m_startUs ? double(nowUs - m_startUs) * 1e-6 : 0.0)
                          : 0.0f;
         t.streamUnderruns = m_underruns;
         t.bufferLevel = static_cast<std::uint16_t>(m_stream.size());

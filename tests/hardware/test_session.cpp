@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -213,6 +214,25 @@ TEST(RobotSession, OscillatorsRunAndTheWatchdogStopsASilentStudio)
     for (const double c : h.session.control(h.now, 0.01, h.angles()))
         moved = std::max(moved, std::fabs(c));
     EXPECT_EQ(moved, 0.0);
+}
+
+// A control step stamped before the start it follows (an emulator whose
+// steps lag its messages, a firmware whose clocks differ) plays the gait's
+// first instant, not the sine at an unsigned wrap-around of the time.
+TEST(RobotSession, AStepStampedBeforeTheStartPlaysTheGaitsFirstInstant)
+{
+    Harness h("snake5");
+    const std::string json = gaitToJson(gaitFor(h.organism, CpgKind::Sine, sineParameters(5, 0.2, 0.6)));
+    ASSERT_TRUE(decodeAck(h.upload(json, shaOf(json))));
+    ASSERT_TRUE(h.acked(encodeMessage(Start{StartMode::Oscillators, 0, 0}, h.seq++)));
+    ASSERT_EQ(h.session.state(), RobotState::Running);
+    // The limiter starts from the rest pose and slews at most 3 rad/s x 10 ms
+    // toward 0.6 sin(0.7 i): module i's first command is that target clamped.
+    const std::vector<double> early = h.session.control(h.now - 20000, 0.01, h.angles());
+    for (std::size_t i = 0; i < early.size(); ++i) {
+        const double first = 0.6 * std::sin(0.7 * double(i));
+        EXPECT_NEAR(early[i], std::clamp(first, -0.03, 0.03), 1e-9) << "module " << i + 1;
+    }
 }
 
 // A reset request: refused by a robot started without --allow-reset, and by

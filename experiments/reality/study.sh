@@ -10,6 +10,11 @@
 #
 #   experiments/reality/study.sh [--loco DIR] [--out DIR] [--robots "snake5 cross"]
 #                                [--profiles "none slippery ..."] [--port P] [--quick]
+#                                [--fit-solver quickstep]
+#
+# --fit-solver: the ODE stepper of the calibration fit, and so of the
+# calibrated physics (docs/reality.md: the lizard's replays on the exact
+# stepper take over 15 s each, a fit of some 270 of them over an hour).
 #
 # --quick (a check of the script, not a measurement): 200 evaluations,
 # quick probes, 4 refinement trials, 3 s gaits.
@@ -21,6 +26,7 @@ out=build/reality
 robots="snake5 cross s-shape lizard"
 profiles="none slippery noisy-sensors worn-snake5 heavy-snake5 tired-servos carpet"
 quick=0
+fit_solver=()
 port=47310 # fixed, so that a refinement's record (it names the robot's URL) resumes
 while (($#)); do
   case "$1" in
@@ -30,6 +36,7 @@ while (($#)); do
     --profiles) profiles=$2; shift 2 ;;
     --port) port=$2; shift 2 ;;
     --quick) quick=1; shift ;;
+    --fit-solver) fit_solver=(--solver "$2"); shift 2 ;;
     *) echo "study.sh: unknown option $1" >&2; exit 2 ;;
   esac
 done
@@ -121,9 +128,14 @@ for robot in $robots; do
     # Calibration streams its probes as setpoints at the wall clock's stream
     # period: a robot running faster than real time would starve between
     # them, so it runs at 1x; the trials at 10x.
+    if [[ ! -s $dir/calibration.json && -s $dir/recording.json ]]; then
+      # A fit stopped half-way: fit its recording again, without the robot.
+      step "$dir/calibration.json" "$bin/loco" calibrate --from-recording "$dir/recording.json" --robot "robots/$robot.grid" \
+        "${fit_solver[@]}" --out "$dir/cal.json" --json
+    fi
     if [[ ! -s $dir/calibration.json ]]; then
       start_daemon "$robot" "$file" "$dir/robotd-calibration.log" 1
-      step "$dir/calibration.json" "$bin/loco" calibrate --to "$url" --pose-from "$pose" --reset "${quick_flag[@]}" \
+      step "$dir/calibration.json" "$bin/loco" calibrate --to "$url" --pose-from "$pose" --reset "${quick_flag[@]}" "${fit_solver[@]}" \
         --out "$dir/cal.json" --recording "$dir/recording.json" --json
       stop_daemon
     fi

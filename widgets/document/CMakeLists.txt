@@ -18,6 +18,9 @@ add_library(loco_document STATIC
   gaitcommands.h gaitcommands.cpp
   setrobotresultcommand.h setrobotresultcommand.cpp
   setlibrarycommand.h setlibrarycommand.cpp
+  shaperun.h shaperun.cpp
+  setshaperuncommand.h setshaperuncommand.cpp
+  shapedocument.h shapedocument.cpp
   updateruncommand.h updateruncommand.cpp
   runobjective.h runobjective.cpp
   projectfile.h projectfile.cpp

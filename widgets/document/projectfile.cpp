@@ -71,6 +71,9 @@ QJsonObject ProjectFile::toObject(const StudioDocument &document)
     if (const auto &library = document.library())
         root.insert(QStringLiteral("gait_library"),
                     QJsonDocument::fromJson(QByteArray::fromStdString(gaitLibraryToJson(*library))).object());
+    // Absent without a run, so older projects and older studios read each other.
+    if (const auto &run = document.shapeRun())
+        root.insert(QStringLiteral("shape_search"), shapeRunToJson(*run));
     // The built-in wave's results, with the wave they belong to: another
     // version's or another physics' wave does not take them.
     if (const auto wave = document.builtInWave()) {
@@ -169,6 +172,13 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
             return fail("gait_library: " + read.error().message);
         library = std::move(*read);
     }
+    std::optional<ShapeRun> shapeRun;
+    if (root.contains(QStringLiteral("shape_search"))) {
+        QString why;
+        shapeRun = shapeRunFromJson(root.value(QStringLiteral("shape_search")).toObject(), &why);
+        if (!shapeRun)
+            return fail("shape_search: " + why.toStdString());
+    }
     std::vector<RunRecord> runs;
     for (const QJsonValue &v : root.value(QStringLiteral("runs")).toArray()) {
         const QJsonObject r = v.toObject();
@@ -193,6 +203,7 @@ std::optional<Error> ProjectFile::fromJson(const QByteArray &json, const QString
     content.runs = std::move(runs);
     content.results = std::move(results);
     content.library = std::move(library);
+    content.shapeRun = std::move(shapeRun);
     document.replace(std::move(content));
     return std::nullopt;
 }

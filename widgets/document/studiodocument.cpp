@@ -55,6 +55,7 @@ void StudioDocument::replace(Content content)
         it = it->second.isEmpty() ? m_results.erase(it) : std::next(it);
     }
     m_library = std::move(content.library);
+    m_shapeRun = std::move(content.shapeRun);
     m_undo.setClean();
     Q_EMIT fileNameChanged(m_fileName);
     Q_EMIT organismChanged();
@@ -64,6 +65,7 @@ void StudioDocument::replace(Content content)
     Q_EMIT settingsChanged();
     Q_EMIT runsChanged();
     Q_EMIT libraryChanged();
+    Q_EMIT shapeRunChanged();
     Q_EMIT documentReplaced();
 }
 
@@ -316,6 +318,12 @@ void StudioDocument::setLibrary(std::optional<GaitLibrary> library)
     m_library = std::move(library);
     // Libraries hold many gaits: no comparison, every set is a change.
     Q_EMIT libraryChanged();
+}
+
+void StudioDocument::setShapeRun(std::optional<ShapeRun> run)
+{
+    m_shapeRun = std::move(run);
+    Q_EMIT shapeRunChanged();
 }
 
 void StudioDocument::markModified()

@@ -10,6 +10,7 @@
 #include "organism/orientation.h"
 #include "playedscene.h"
 #include "runobjective.h"
+#include "shaperun.h"
 #include "sim/failurescenario.h"
 
 #include <QObject>
@@ -70,6 +71,7 @@ public:
         std::vector<RunRecord> runs;
         std::map<QByteArray, GaitResults> results; // by gaitKey
         std::optional<GaitLibrary> library;
+        std::optional<ShapeRun> shapeRun;
     };
 
     explicit StudioDocument(QObject *parent = nullptr);
@@ -171,6 +173,14 @@ public:
     // Without an undo command (for loading and for SetLibraryCommand).
     void setLibrary(std::optional<GaitLibrary> library);
 
+    // --- shape search -----------------------------------------------------
+    // The last Suggest shapes… run (shaperun.h): its settings and scored
+    // shapes, also a cancelled run's, which the next run with the same
+    // settings continues. Nullopt: none.
+    const std::optional<ShapeRun> &shapeRun() const { return m_shapeRun; }
+    // Without an undo command (for loading and for SetShapeRunCommand).
+    void setShapeRun(std::optional<ShapeRun> run);
+
     // --- run histories ----------------------------------------------------
     const std::vector<RunRecord> &runs() const { return m_runs; }
     void addRun(const RunRecord &run);
@@ -199,6 +209,7 @@ Q_SIGNALS:
     void runsChanged();
     void resultsChanged(const QByteArray &key);
     void libraryChanged();
+    void shapeRunChanged();
     // After replace(): the document is another one; views drop whatever
     // they keep of the old one.
     void documentReplaced();
@@ -220,6 +231,7 @@ private:
     std::vector<RunRecord> m_runs;
     std::map<QByteArray, GaitResults> m_results;
     std::optional<GaitLibrary> m_library;
+    std::optional<ShapeRun> m_shapeRun;
     QString m_fileName;
 };
 

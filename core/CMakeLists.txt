@@ -21,6 +21,7 @@ add_subdirectory(export)
 add_subdirectory(experiment)
 add_subdirectory(calibration)
 add_subdirectory(refine)
+add_subdirectory(shapes)
 target_include_directories(loco_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(loco_core
   PUBLIC loco::flags Qt6::Core Eigen3::Eigen PkgConfig::ODE

@@ -4,6 +4,7 @@
 #include "shapekey.h"
 
 #include "organism/organism.h"
+#include "result.h"
 
 #include <bitset>
 #include <functional>
@@ -45,7 +46,9 @@ struct Footprint
 // Every free polyomino of `modules` cells (one per class under the eight
 // symmetries), in key order: 1, 1, 2, 5, 12, 35 for 1..6 cells.
 std::vector<Footprint> freeFootprints(int modules);
-// Every fixed polyomino (no symmetry applied): 1, 2, 6, 19, 63, 216.
+// Every fixed polyomino (no symmetry applied): 1, 2, 6, 19, 63, 216; in
+// key order, then by their own cells. Footprints that would not fit the
+// format's 32 x 32 cells are left out.
 std::vector<Footprint> fixedFootprints(int modules);
 
 struct FootprintRobots
@@ -68,6 +71,11 @@ struct ShapeCounts
 // allowed orientations under `symmetry`, each once, as its canonicalShape, in
 // a fixed order (by key). `visit` returns false to stop. Feasible to about
 // five modules with all eight orientations (two million placements).
+// When the allowed set is not closed under the symmetry (only '^', say:
+// a mirror turns it into 'v'), the robot visited is the least of its
+// placements that use allowed orientations only; its shapeKey is the same.
+// At most kMaxEnumeratedModules modules.
+inline constexpr int kMaxEnumeratedModules = 10;
 void forEachShape(int modules, const OrientationSet &allowed, ShapeSymmetry symmetry,
                   const std::function<bool(const Organism &)> &visit);
 ShapeCounts countShapes(int modules, const OrientationSet &allowed, ShapeSymmetry symmetry);

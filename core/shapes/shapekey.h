@@ -6,6 +6,8 @@
 
 #include <span>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace loco {
 
@@ -33,6 +35,9 @@ std::span<const SquareSymmetry> allSquareSymmetries();
 
 Direction transformed(Direction d, SquareSymmetry s);
 Orientation transformed(Orientation o, SquareSymmetry s);
+// A grid cell (row, column) under the symmetry, about the cell 0, 0; rows
+// grow to -y, so a quarter turn maps (row, col) to (-col, row).
+std::pair<int, int> transformedCell(std::pair<int, int> cell, SquareSymmetry s);
 // The organism with every cell and head direction transformed, renumbered
 // in reading order and shifted to row 0, column 0 (Organism's constructor);
 // name and description kept.
@@ -45,7 +50,10 @@ std::string shapeKey(const Organism &organism, ShapeSymmetry symmetry);
 // The organism in the placement whose grid is the key.
 Organism canonicalShape(const Organism &organism, ShapeSymmetry symmetry);
 // Cells only (orientations ignored) under all eight symmetries: free
-// polyomino classes. One line per row, '#' for a cell, '.' for none.
+// polyomino classes. One line per row, '#' for a cell, '.' for none, no
+// trailing '.' (as canonicalGrid()).
 std::string footprintKey(const Organism &organism);
+// The same for (row, col) cells, in any order and position.
+std::string footprintKey(const std::vector<std::pair<int, int>> &cells);
 
 } // namespace loco

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <string>
@@ -222,6 +224,25 @@ TEST(ShapeEnumeration, EveryRobotOnceWithItsKeyInKeyOrder)
     }
 }
 
+TEST(ShapeEnumeration, FiveModulesWithAllOrientationsExhaustively)
+{
+    // The largest enumeration a search starts from (two million
+    // placements, about a second in a release build): each robot once.
+    std::string previous;
+    long long visited = 0;
+    bool ordered = true;
+    forEachShape(5, OrientationSet::all(), ShapeSymmetry::AlongAxis, [&](const Organism &o) {
+        std::string grid = o.canonicalGrid();
+        ordered = ordered && (visited == 0 || previous < grid);
+        previous = std::move(grid);
+        ++visited;
+        return true;
+    });
+    EXPECT_TRUE(ordered);
+    EXPECT_EQ(visited, burnsideRobots(5, OrientationSet::all(), ShapeSymmetry::AlongAxis));
+    EXPECT_EQ(visited, countShapes(5, OrientationSet::all(), ShapeSymmetry::AlongAxis).robots);
+}
+
 TEST(ShapeEnumeration, PerFootprintCountsForFourModules)
 {
     // All eight orientations along the axis: the straight tetromino gives
@@ -295,6 +316,37 @@ TEST(ShapeEnumeration, OrientationSetsParseAndPrint)
     EXPECT_TRUE(bad.error().file.empty());
     EXPECT_FALSE(OrientationSet::parse("").ok());
     EXPECT_FALSE(OrientationSet::parse("> <").ok());
+}
+
+// The figures of docs/shapes.md, run by hand:
+//   test_shapeenumeration --gtest_also_run_disabled_tests --gtest_filter='*CountTable*'
+// Five modules with all eight orientations visits two million placements.
+TEST(ShapeEnumeration, DISABLED_CountTable)
+{
+    for (int n = 1; n <= 5; ++n) {
+        const ShapeCounts all = countShapes(n, OrientationSet::all(), ShapeSymmetry::AlongAxis);
+        const ShapeCounts pitch = countShapes(n, OrientationSet::pitchOnly(), ShapeSymmetry::AlongAxis);
+        const ShapeCounts turning = countShapes(n, OrientationSet::all(), ShapeSymmetry::Turning);
+        const ShapeCounts turningPitch = countShapes(n, OrientationSet::pitchOnly(), ShapeSymmetry::Turning);
+        std::printf("| %d | %lld | %lld | %lld | %lld | %lld | %lld | %lld | %lld |\n", n, all.fixedFootprints,
+                    all.freeFootprints, all.placements, all.robots, pitch.placements, pitch.robots, turning.robots,
+                    turningPitch.robots);
+        for (std::size_t f = 0; f < all.perFootprint.size(); ++f) {
+            std::string picture = all.perFootprint[f].footprint;
+            std::replace(picture.begin(), picture.end(), '\n', '/');
+            std::printf("    %-22s all %8lld  pitch %6lld\n", picture.c_str(), all.perFootprint[f].robots,
+                        pitch.perFootprint[f].robots);
+        }
+    }
+    const auto start = std::chrono::steady_clock::now();
+    long long visited = 0;
+    forEachShape(5, OrientationSet::all(), ShapeSymmetry::AlongAxis, [&](const Organism &) { return ++visited > 0; });
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto countStart = std::chrono::steady_clock::now();
+    const ShapeCounts five = countShapes(5, OrientationSet::all(), ShapeSymmetry::AlongAxis);
+    const double countSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - countStart).count();
+    std::printf("forEachShape(5, all): %lld robots in %.2f s; countShapes: %.2f s\n", visited, seconds, countSeconds);
+    EXPECT_EQ(visited, five.robots);
 }
 
 } // namespace

@@ -347,6 +347,11 @@ TEST(ShapeEnumeration, DISABLED_CountTable)
     const double countSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - countStart).count();
     std::printf("forEachShape(5, all): %lld robots in %.2f s; countShapes: %.2f s\n", visited, seconds, countSeconds);
     EXPECT_EQ(visited, five.robots);
+    const auto sixStart = std::chrono::steady_clock::now();
+    const ShapeCounts six = countShapes(6, OrientationSet::all(), ShapeSymmetry::AlongAxis);
+    const double sixSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sixStart).count();
+    std::printf("countShapes(6, all): %lld placements, %lld robots in %.2f s\n", six.placements, six.robots, sixSeconds);
+    EXPECT_EQ(six.robots, burnsideRobots(6, OrientationSet::all(), ShapeSymmetry::AlongAxis));
 }
 
 } // namespace

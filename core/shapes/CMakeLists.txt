@@ -6,4 +6,6 @@ target_sources(loco_core PRIVATE
   shapekey.h shapekey.cpp
   shapeenumeration.h shapeenumeration.cpp
   shapemutation.h shapemutation.cpp
+  shapesearch.h shapesearch.cpp
+  shapesearchjson.h shapesearchjson.cpp
 )

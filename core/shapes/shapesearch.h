@@ -91,7 +91,9 @@ struct ShapeResult
     QJsonObject checkpoint;       // its gait search, to continue at a larger budget
 };
 
-// What happened: a shape scored (new, or promoted to a larger budget).
+// What happened: a shape scored (new, or promoted to a larger budget), or
+// with shape null an iteration of the shape under way (so a caller can stop
+// between iterations; that shape's work is then not kept).
 struct ShapeSearchEvent
 {
     const ShapeResult *shape = nullptr;
@@ -130,12 +132,52 @@ public:
     std::vector<const ShapeResult *> ranking() const;
     long long evaluationsDone() const;
 
+    // The budget levels of successive halving: firstBudget, twice it, ...,
+    // finalBudget.
+    const std::vector<long long> &levels() const { return m_levels; }
+    // Whether candidates come from the enumeration of every robot (they fit
+    // the first generations) rather than from mutations.
+    bool exhaustive() const { return m_exhaustive; }
+    int generation() const { return m_generation; }
+    int promotions() const { return m_promotions; }
+
 private:
+    struct Candidate
+    {
+        Organism organism; // canonical placement
+        std::string key;
+        std::string origin;
+    };
+    struct Promotion
+    {
+        std::size_t shape = 0;
+        int level = 0;
+    };
+
+    std::optional<ShapeResult> scoreAtLevel(const ShapeResult &base, int level, bool promoted,
+                                            const std::function<bool(const ShapeSearchEvent &)> &progress);
+    void score(ShapeResult &shape, const Gait &gait) const;
+    std::optional<Promotion> nextPromotion() const;
+    std::vector<Candidate> nextGeneration();
+    std::vector<Candidate> enumeratedCandidates() const;
+    void keepCheckpointsBounded();
+    int levelOf(const ShapeResult &shape) const { return levelOfBudget(shape.budget); }
+    int levelOfBudget(long long budget) const;
+    QJsonObject planToJson() const;
+    bool seen(const std::string &key) const;
+    bool limitReached(double elapsedSeconds) const;
+
     ShapeSearchSettings m_settings;
     Evaluator &m_evaluator;
     std::vector<ShapeResult> m_shapes;
+    std::vector<std::vector<double>> m_levelScores; // per shape: its score at each level it reached
+    std::vector<Candidate> m_pending;               // this generation's shapes not scored yet
+    std::vector<long long> m_levels;
     Random m_random;
     int m_generation = 0;
+    int m_promotions = 0;
+    bool m_exhaustive = false;
+    double m_elapsedBefore = 0;                     // seconds spent before a restore
 };
 
 } // namespace loco

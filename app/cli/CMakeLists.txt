@@ -45,7 +45,8 @@ if(MPI_C_FOUND)
   target_sources(loco PRIVATE
     mpisession.h mpisession.cpp
     mpischeduler.h mpischeduler.cpp
-    mpibatchspreader.h mpibatchspreader.cpp)
+    mpibatchspreader.h mpibatchspreader.cpp
+    mpishapespreader.h mpishapespreader.cpp)
   # The C API only: mpi.h in C++ would otherwise pull in the removed C++ bindings.
   target_compile_definitions(loco PRIVATE LOCO_HAVE_MPI OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1)
   target_link_libraries(loco PRIVATE MPI::MPI_C)
@@ -58,6 +59,8 @@ target_link_libraries(loco PRIVATE loco_core Qt6::Gui)
 target_sources(loco PRIVATE
   reportcommand.h reportcommand.cpp)
 target_link_libraries(loco PRIVATE loco_report)
+# loco shapes (docs/shapes-search.md): thumbnails through OSMesa, PNG through QImage.
+target_sources(loco PRIVATE shapescommand.h shapescommand.cpp shapesoutput.h shapesoutput.cpp)
 # loco refine (docs/refinement.md): --emulate steps loco-robotd's own plant in process.
 target_sources(loco PRIVATE refinecommand.h refinecommand.cpp ../robotd/plantfactory.h ../robotd/plantfactory.cpp)
 if(TARGET loco_mujoco)

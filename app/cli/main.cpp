@@ -14,6 +14,7 @@
 #include "paircommand.h"
 #include "robotinfocommand.h"
 #include "setfailedcommand.h"
+#include "shapescommand.h"
 #include "stopcommand.h"
 #include "telemetrycommand.h"
 #include "calibratecommand.h"
@@ -47,6 +48,7 @@ const char *const kUsage =
     "  optimize ROBOT --cpg K --method M   tune a CPG (pso, ga, fe-*, cmaes, hybrid; also under mpirun)\n"
     "  failures ROBOT --gait G --max-failed K   a gait under every failure\n"
     "  library ROBOT --failures single|pairs --out LIB.json   a gait for every failure (also under mpirun)\n"
+    "  shapes --modules N --out DIR [--minutes M]   search robot shapes and their gaits (also under mpirun)\n"
     "  experiment SPEC --out DIR [--resume]   run a study (also under mpirun)\n"
     "  report DIR              report.html, tables and figures of a study\n"
     "  export urdf|mjcf ROBOT | export c GAIT   URDF or MuJoCo model of the robot, C99 firmware of a gait\n"
@@ -113,6 +115,7 @@ int main(int argc, char **argv)
         {QStringLiteral("calibrate"), loco::cli::runCalibrate},
         {QStringLiteral("report"), loco::cli::runReport},
         {QStringLiteral("experiment"), loco::cli::runExperiment},
+        {QStringLiteral("shapes"), loco::cli::runShapes},
         {QStringLiteral("export"), loco::cli::runExport},
     };
     const auto it = verbs.find(verb);

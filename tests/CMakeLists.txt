@@ -25,6 +25,7 @@ add_subdirectory(mujoco)
 add_subdirectory(experiment)
 add_subdirectory(calibration)
 add_subdirectory(refine)
+add_subdirectory(shapes)
 add_subdirectory(install)
 
 # Every source file states its licence (tools/spdx-headers.sh adds the line).

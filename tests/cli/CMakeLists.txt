@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-foreach(unit cli cli_engine cli_optimize cli_headless cli_ranges cli_library)
+foreach(unit cli cli_engine cli_optimize cli_headless cli_ranges cli_library cli_shapes)
   add_executable(test_${unit} test_${unit}.cpp clirunner.h)
   target_link_libraries(test_${unit} PRIVATE loco::flags Qt6::Gui GTest::gtest_main)
   target_compile_definitions(test_${unit} PRIVATE
@@ -38,6 +38,9 @@ gtest_discover_tests(test_cli_ranges
   TEST_PREFIX "cli."
   PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS cli TIMEOUT 300)
 gtest_discover_tests(test_cli_library
+  TEST_PREFIX "cli."
+  PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS cli TIMEOUT 300)
+gtest_discover_tests(test_cli_shapes
   TEST_PREFIX "cli."
   PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS cli TIMEOUT 300)
 

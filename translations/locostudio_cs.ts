@@ -408,6 +408,21 @@
     </message>
 </context>
 <context>
+    <name>ShapeDocument</name>
+    <message>
+        <source>Suggested by a shape search (seed %1): Δx %2 m</source>
+        <translation>Navrženo hledáním tvarů (semínko %1): Δx %2 m</translation>
+    </message>
+    <message>
+        <source>, %1 m with %2</source>
+        <translation>, %1 m při %2</translation>
+    </message>
+    <message>
+        <source>%1 gait</source>
+        <translation>Chůze %1</translation>
+    </message>
+</context>
+<context>
     <name>loco::CalibrateDialog</name>
     <message>
         <source>Calibrate the simulator</source>
@@ -2255,6 +2270,14 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Select a gait of this robot to refine it on the robot.</source>
         <translation>Vyberte chůzi tohoto robota, kterou chcete doladit na robotu.</translation>
     </message>
+    <message>
+        <source>Suggest shapes…</source>
+        <translation>Navrhnout tvary…</translation>
+    </message>
+    <message>
+        <source>Search robot shapes and their gaits together, with failures in the score if you like; double-click a suggestion to open it in a new window</source>
+        <translation>Hledat tvary robota spolu s jejich chůzí, podle přání i s poruchami ve skóre; dvojklikem otevřete návrh v novém okně</translation>
+    </message>
 </context>
 <context>
     <name>loco::MethodForm</name>
@@ -3697,6 +3720,49 @@ Organismus: %4 (%5)</translation>
     </message>
 </context>
 <context>
+    <name>loco::ShapeGallery</name>
+    <message>
+        <source>Suggested shapes</source>
+        <translation>Navržené tvary</translation>
+    </message>
+    <message>
+        <source>%1. %2</source>
+        <translation>%1. %2</translation>
+    </message>
+    <message>
+        <source>Δx %1 m</source>
+        <translation>Δx %1 m</translation>
+    </message>
+    <message>
+        <source>worst %1 m</source>
+        <translation>nejhorší %1 m</translation>
+    </message>
+    <message>
+        <source>%1: score %2, from %3</source>
+        <translation>%1: skóre %2, původ %3</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n module(s); budget %1, %2 true evaluations</source>
+        <translation>
+            <numerusform>%n modul; rozpočet %1, %2 skutečných vyhodnocení</numerusform>
+            <numerusform>%n moduly; rozpočet %1, %2 skutečných vyhodnocení</numerusform>
+            <numerusform>%n modulů; rozpočet %1, %2 skutečných vyhodnocení</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Worst single failure: %1</source>
+        <translation>Nejhorší jednotlivá porucha: %1</translation>
+    </message>
+    <message>
+        <source>Dropped: it did not move at its first budget.</source>
+        <translation>Vyřazen: při prvním rozpočtu se nepohnul.</translation>
+    </message>
+    <message>
+        <source>Double-click to open it with its gait in a new window.</source>
+        <translation>Dvojklikem jej otevřete i s chůzí v novém okně.</translation>
+    </message>
+</context>
+<context>
     <name>loco::ShapeLibrary</name>
     <message>
         <source>Shape library</source>
@@ -4003,6 +4069,173 @@ Organismus: %4 (%5)</translation>
     <message>
         <source>Cannot draw the robot: %1</source>
         <translation>Robota nelze vykreslit: %1</translation>
+    </message>
+</context>
+<context>
+    <name>loco::SuggestShapesDialog</name>
+    <message>
+        <source>Allow at least one module orientation.</source>
+        <translation>Povolte alespoň jednu orientaci modulu.</translation>
+    </message>
+    <message>
+        <source>Start from my shape: the robot is not valid yet.</source>
+        <translation>Začít od mého tvaru: robot zatím není platný.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Start from my shape: the robot has %n module(s), more than the search&apos;s %1.</source>
+        <translation>
+            <numerusform>Začít od mého tvaru: robot má %n modul, víc než hledání (%1).</numerusform>
+            <numerusform>Začít od mého tvaru: robot má %n moduly, víc než hledání (%1).</numerusform>
+            <numerusform>Začít od mého tvaru: robot má %n modulů, víc než hledání (%1).</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Start from my shape: module %1 has an orientation the search does not allow (%2).</source>
+        <translation>Začít od mého tvaru: modul %1 má orientaci, kterou hledání nepovoluje (%2).</translation>
+    </message>
+    <message>
+        <source>The search could not run: %1</source>
+        <translation>Hledání nelze spustit: %1</translation>
+    </message>
+    <message>
+        <source>Continuing the search…</source>
+        <translation>Pokračuje se v hledání…</translation>
+    </message>
+    <message>
+        <source>Searching…</source>
+        <translation>Hledá se…</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n shape(s) scored, %1 true evaluations; best so far %2, Δx %3 m</source>
+        <translation>
+            <numerusform>Ohodnocen %n tvar, %1 skutečných vyhodnocení; zatím nejlepší %2, Δx %3 m</numerusform>
+            <numerusform>Ohodnoceny %n tvary, %1 skutečných vyhodnocení; zatím nejlepší %2, Δx %3 m</numerusform>
+            <numerusform>Ohodnoceno %n tvarů, %1 skutečných vyhodnocení; zatím nejlepší %2, Δx %3 m</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Suggest shapes (%n shape(s))</source>
+        <translation>
+            <numerusform>Navrhnout tvary (%n tvar)</numerusform>
+            <numerusform>Navrhnout tvary (%n tvary)</numerusform>
+            <numerusform>Navrhnout tvary (%n tvarů)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Done: %n shape(s) scored, stored in the project. Double-click one to open it.</source>
+        <translation>
+            <numerusform>Hotovo: ohodnocen %n tvar, uložen v projektu. Dvojklikem jej otevřete.</numerusform>
+            <numerusform>Hotovo: ohodnoceny %n tvary, uloženy v projektu. Dvojklikem některý otevřete.</numerusform>
+            <numerusform>Hotovo: ohodnoceno %n tvarů, uloženy v projektu. Dvojklikem některý otevřete.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Keep a cancelled shape search (%n shape(s))</source>
+        <translation>
+            <numerusform>Ponechat zrušené hledání tvarů (%n tvar)</numerusform>
+            <numerusform>Ponechat zrušené hledání tvarů (%n tvary)</numerusform>
+            <numerusform>Ponechat zrušené hledání tvarů (%n tvarů)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Cancelled. %n scored shape(s) kept in the project; Continue goes on from them.</source>
+        <translation>
+            <numerusform>Zrušeno. %n ohodnocený tvar zůstává v projektu; Pokračovat naváže na něj.</numerusform>
+            <numerusform>Zrušeno. %n ohodnocené tvary zůstávají v projektu; Pokračovat na ně naváže.</numerusform>
+            <numerusform>Zrušeno. %n ohodnocených tvarů zůstává v projektu; Pokračovat na ně naváže.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cancelled before the first shape was scored.</source>
+        <translation>Zrušeno dříve, než byl ohodnocen první tvar.</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Zrušit</translation>
+    </message>
+    <message>
+        <source>Continue</source>
+        <translation>Pokračovat</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Spustit</translation>
+    </message>
+    <message>
+        <source>Suggest shapes</source>
+        <translation>Navrhnout tvary</translation>
+    </message>
+    <message>
+        <source>&amp;Modules:</source>
+        <translation>&amp;Moduly:</translation>
+    </message>
+    <message>
+        <source>How many modules every suggested shape has.</source>
+        <translation>Kolik modulů má každý navržený tvar.</translation>
+    </message>
+    <message>
+        <source>Orientations:</source>
+        <translation>Orientace:</translation>
+    </message>
+    <message>
+        <source>Allow %1</source>
+        <translation>Povolit %1</translation>
+    </message>
+    <message>
+        <source>Pitch only</source>
+        <translation>Jen klopení</translation>
+    </message>
+    <message>
+        <source>All</source>
+        <translation>Všechny</translation>
+    </message>
+    <message>
+        <source>Start from &amp;my shape</source>
+        <translation>Začít od &amp;mého tvaru</translation>
+    </message>
+    <message>
+        <source>The current robot is the search&apos;s first parent; its variations follow.</source>
+        <translation>Současný robot je prvním rodičem hledání; následují jeho obměny.</translation>
+    </message>
+    <message>
+        <source>&amp;Failures in the score:</source>
+        <translation>&amp;Poruchy ve skóre:</translation>
+    </message>
+    <message>
+        <source>none (healthy robot only)</source>
+        <translation>žádné (jen zdravý robot)</translation>
+    </message>
+    <message>
+        <source>worst single stuck module</source>
+        <translation>nejhorší jednotlivý zaseknutý modul</translation>
+    </message>
+    <message>
+        <source>mean over single stuck modules</source>
+        <translation>průměr přes jednotlivé zaseknuté moduly</translation>
+    </message>
+    <message>
+        <source>&amp;Weight:</source>
+        <translation>&amp;Váha:</translation>
+    </message>
+    <message>
+        <source>The score is (1 − weight) × healthy + weight × the failures&apos; fitness.</source>
+        <translation>Skóre je (1 − váha) × zdravý + váha × fitness při poruchách.</translation>
+    </message>
+    <message>
+        <source>&amp;Time budget:</source>
+        <translation>Časový &amp;rozpočet:</translation>
+    </message>
+    <message>
+        <source> min</source>
+        <translation> min</translation>
+    </message>
+    <message>
+        <source>Wall-clock minutes; the search stops at the end of the shape under way.</source>
+        <translation>Minuty skutečného času; hledání skončí po dokončení právě hodnoceného tvaru.</translation>
+    </message>
+    <message>
+        <source>S&amp;eed:</source>
+        <translation>S&amp;emínko:</translation>
     </message>
 </context>
 <context>

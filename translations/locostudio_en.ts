@@ -256,4 +256,59 @@
         </translation>
     </message>
 </context>
+<context>
+    <name>loco::ShapeGallery</name>
+    <message numerus="yes">
+        <source>%n module(s); budget %1, %2 true evaluations</source>
+        <translation>
+            <numerusform>%n module; budget %1, %2 true evaluations</numerusform>
+            <numerusform>%n modules; budget %1, %2 true evaluations</numerusform>
+        </translation>
+    </message>
+</context>
+<context>
+    <name>loco::SuggestShapesDialog</name>
+    <message numerus="yes">
+        <source>Start from my shape: the robot has %n module(s), more than the search&apos;s %1.</source>
+        <translation>
+            <numerusform>Start from my shape: the robot has %n module, more than the search&apos;s %1.</numerusform>
+            <numerusform>Start from my shape: the robot has %n modules, more than the search&apos;s %1.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n shape(s) scored, %1 true evaluations; best so far %2, Δx %3 m</source>
+        <translation>
+            <numerusform>%n shape scored, %1 true evaluations; best so far %2, Δx %3 m</numerusform>
+            <numerusform>%n shapes scored, %1 true evaluations; best so far %2, Δx %3 m</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Suggest shapes (%n shape(s))</source>
+        <translation>
+            <numerusform>Suggest shapes (%n shape)</numerusform>
+            <numerusform>Suggest shapes (%n shapes)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Done: %n shape(s) scored, stored in the project. Double-click one to open it.</source>
+        <translation>
+            <numerusform>Done: %n shape scored, stored in the project. Double-click it to open it.</numerusform>
+            <numerusform>Done: %n shapes scored, stored in the project. Double-click one to open it.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Keep a cancelled shape search (%n shape(s))</source>
+        <translation>
+            <numerusform>Keep a cancelled shape search (%n shape)</numerusform>
+            <numerusform>Keep a cancelled shape search (%n shapes)</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Cancelled. %n scored shape(s) kept in the project; Continue goes on from them.</source>
+        <translation>
+            <numerusform>Cancelled. %n scored shape kept in the project; Continue goes on from it.</numerusform>
+            <numerusform>Cancelled. %n scored shapes kept in the project; Continue goes on from them.</numerusform>
+        </translation>
+    </message>
+</context>
 </TS>

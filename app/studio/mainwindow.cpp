@@ -26,6 +26,7 @@
 #include "view3d/playbackbar.h"
 #include "view3d/simview.h"
 #include "refine/refinedialog.h"
+#include "shapes/suggestshapesdialog.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -39,6 +40,7 @@
 #include <QMap>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QScreen>
 #include <QSettings>
 #include <QSplitter>
@@ -143,6 +145,10 @@ void MainWindow::createDocks()
     split->setStretchFactor(0, 3);
     split->setChildrenCollapsible(false); // a short screen scrolls the dock, never hides the grid
     organismLayout->addWidget(split, 1);
+    m_suggestShapes = new QPushButton(organism);
+    m_suggestShapes->setObjectName(QStringLiteral("SuggestShapesButton"));
+    connect(m_suggestShapes, &QPushButton::clicked, this, &MainWindow::suggestShapes);
+    organismLayout->addWidget(m_suggestShapes);
     m_organismDock = addDock(organism, QStringLiteral("OrganismDock"), Qt::LeftDockWidgetArea);
 
     m_optimizer = new OptimizerPanel(this);
@@ -433,6 +439,9 @@ void MainWindow::retranslateUi()
                                        ? tr("Save the gait in the view as an animated GIF or MP4 (Ctrl+Shift+E)")
                                        : tr("Exporting clips needs ffmpeg: install Debian's ffmpeg package"));
     m_refineAction->setText(tr("&Refine on robot…"));
+    m_suggestShapes->setText(tr("Suggest shapes…"));
+    m_suggestShapes->setToolTip(tr("Search robot shapes and their gaits together, with failures in the score if you "
+                                   "like; double-click a suggestion to open it in a new window"));
     m_settingsMenu->setTitle(tr("&Settings"));
     m_languageMenu->setTitle(tr("&Language"));
     m_englishAction->setText(tr("English"));
@@ -686,6 +695,40 @@ void MainWindow::refineOnRobot()
     auto *dialog = new RefineDialog(m_document, gait, m_hardware->urlBox()->currentText(), this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     dialog->show();
+}
+
+SuggestShapesDialog *MainWindow::shapesDialog()
+{
+    if (!m_shapesDialog) {
+        m_shapesDialog = new SuggestShapesDialog(m_document, this);
+        connect(m_shapesDialog, &SuggestShapesDialog::openShapeRequested, this,
+                [this](const StudioDocument::Content &content) { openInNewWindow(content); });
+    }
+    return m_shapesDialog;
+}
+
+void MainWindow::suggestShapes()
+{
+    shapesDialog()->show();
+    m_shapesDialog->raise();
+}
+
+// A window in this process, not a second studio: the shape and its gait
+// pass as values (no file written for the hand-over, nothing to clean up),
+// it opens at once, and it shares the language and settings of this one.
+MainWindow *MainWindow::openInNewWindow(const StudioDocument::Content &content)
+{
+    auto *window = new MainWindow(m_settings, m_languages);
+    window->setAttribute(Qt::WA_DeleteOnClose);
+    window->document()->replace(content);
+    // Saved nowhere yet: the title shows it and closing asks, as for any unsaved work.
+    window->document()->markModified();
+    window->updateTitle();
+    if (m_recovery)
+        window->useRecoveryFolder(m_recovery->folder());
+    window->show();
+    window->raise();
+    return window;
 }
 
 } // namespace loco

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "document/studiodocument.h"
 #include "recoverystore.h"
 
 #include <QMainWindow>
@@ -10,6 +11,7 @@ class QActionGroup;
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QPushButton;
 class QSettings;
 class QTimer;
 class QToolBar;
@@ -31,7 +33,7 @@ class RecentFiles;
 class ShapeLibrary;
 class SignalsPlot;
 class SimView;
-class StudioDocument;
+class SuggestShapesDialog;
 
 // The studio's main window: a central 3D view and dockable panels, menus,
 // a toolbar and a status bar. It builds them and connects signals; the logic
@@ -68,6 +70,12 @@ public:
     DocumentFiles *files() const { return m_files; }
     DocumentExports *exports() const { return m_exports; }
     QString currentFile() const;
+    // Organism dock ▸ Suggest shapes… and its dialog (made on first use).
+    QPushButton *suggestShapesButton() const { return m_suggestShapes; }
+    SuggestShapesDialog *shapesDialog();
+    // A new studio window in this process holding `content` as unsaved
+    // work (a suggested shape with its gait); it deletes itself on close.
+    MainWindow *openInNewWindow(const StudioDocument::Content &content);
 
     // Where this window's crash-recovery copy goes, with no store (tests).
     void setRecoveryPath(const QString &path);
@@ -103,6 +111,7 @@ private:
     void showAbout();
     void selectLanguage(const QString &code);
     void refineOnRobot(); // Hardware ▸ Refine on robot… (docs/refinement.md)
+    void suggestShapes();  // Organism dock ▸ Suggest shapes… (docs/shapes-studio.md)
     void restoreLayout();
     void saveLayout();
     // Side docks scroll their form unless `ownScrolling` (the dock keeps its
@@ -119,6 +128,8 @@ private:
     SimView *m_view = nullptr;
     OrganismEditor *m_editor = nullptr;
     ShapeLibrary *m_library = nullptr;
+    QPushButton *m_suggestShapes = nullptr;
+    SuggestShapesDialog *m_shapesDialog = nullptr;
     OptimizerPanel *m_optimizer = nullptr;
     ProgressPlot *m_progress = nullptr;
     SignalsPlot *m_signals = nullptr;

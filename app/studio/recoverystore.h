@@ -34,6 +34,7 @@ public:
     // cannot be written (then there is no copy).
     bool claim();
     QString ownCopyPath() const { return m_ownCopy; }
+    QString folder() const { return m_folder; }
 
     // Copies whose owner is gone, newest first.
     std::vector<Orphan> orphans() const;

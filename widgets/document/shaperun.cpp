@@ -34,9 +34,7 @@ QJsonObject gaitObject(const Gait &gait)
     return QJsonDocument::fromJson(QByteArray::fromStdString(gaitToJson(gait))).object();
 }
 
-} // namespace
-
-QJsonObject shapeSearchSettingsToJson(const ShapeSearchSettings &s)
+QJsonObject settingsToJson(const ShapeSearchSettings &s)
 {
     QJsonObject out{
         {QStringLiteral("modules"), s.modules},
@@ -58,8 +56,6 @@ QJsonObject shapeSearchSettingsToJson(const ShapeSearchSettings &s)
         out.insert(QStringLiteral("start"), QString::fromStdString(writeGrid(*s.start)));
     return out;
 }
-
-namespace {
 
 QJsonObject shapeToJson(const ShapeResult &r)
 {
@@ -144,7 +140,7 @@ QJsonObject shapeRunToJson(const ShapeRun &run)
     QJsonArray shapes;
     for (const ShapeResult &s : run.shapes)
         shapes.append(shapeToJson(s));
-    QJsonObject out{{QStringLiteral("settings"), shapeSearchSettingsToJson(run.settings)},
+    QJsonObject out{{QStringLiteral("settings"), settingsToJson(run.settings)},
                     {QStringLiteral("shapes"), shapes},
                     {QStringLiteral("complete"), run.complete}};
     if (!run.state.isEmpty())

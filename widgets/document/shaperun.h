@@ -32,10 +32,6 @@ struct ShapeRun
     void update(ShapeResult shape);
 };
 
-// The settings' JSON as the project keeps them: two searches of equal JSON
-// are one search (a cancelled run continues only under the same settings).
-QJsonObject shapeSearchSettingsToJson(const ShapeSearchSettings &settings);
-
 // The project file's form ("shape_search", docs/shapes-studio.md). Shapes
 // keep their .grid text and gait JSON, not the search's checkpoints (those
 // are in "state").

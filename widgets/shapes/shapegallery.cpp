@@ -43,11 +43,11 @@ void ShapeGallery::showRun(const ShapeRun &run)
                        + tr("Δx %1 m").arg(locale.toString(shape->healthyDx, 'f', 3));
         if (shape->worstFailureDx)
             text += QLatin1Char('\n') + tr("worst %1 m").arg(locale.toString(*shape->worstFailureDx, 'f', 3));
-        QString tip = tr("%1: score %2, %3 module(s), from %4\nBudget %5, %6 true evaluations")
-                          .arg(name, locale.toString(shape->score, 'f', 3))
-                          .arg(shape->organism.moduleCount())
-                          .arg(QString::fromStdString(shape->origin), locale.toString(shape->budget),
-                               locale.toString(shape->evaluations));
+        QString tip = tr("%1: score %2, from %3")
+                          .arg(name, locale.toString(shape->score, 'f', 3), QString::fromStdString(shape->origin))
+                      + QLatin1Char('\n')
+                      + tr("%n module(s); budget %1, %2 true evaluations", nullptr, shape->organism.moduleCount())
+                            .arg(locale.toString(shape->budget), locale.toString(shape->evaluations));
         if (shape->worstFailureDx)
             tip += QLatin1Char('\n') + tr("Worst single failure: %1").arg(QString::fromStdString(shape->worstFailure));
         if (shape->dropped)

@@ -7,6 +7,7 @@
 #include "editor/orientationpalette.h"
 #include "shapegallery.h"
 #include "shapesearchjob.h"
+#include "shapes/shapesearchjson.h"
 
 #include <QCheckBox>
 #include <QCloseEvent>
@@ -175,8 +176,9 @@ bool SuggestShapesDialog::settings(ShapeSearchSettings &s, QString *error) const
         const auto &organism = m_document->organism();
         if (!organism || organism->isEmpty())
             return refuse(tr("Start from my shape: the robot is not valid yet."));
-        if (organism->moduleCount() > s.modules)
-            return refuse(tr("Start from my shape: the robot has %n module(s), more than the search's %1.", nullptr,
+        // Every candidate has exactly the form's count, the first parent too.
+        if (organism->moduleCount() != s.modules)
+            return refuse(tr("Start from my shape: the robot has %n module(s), the search's shapes %1.", nullptr,
                              organism->moduleCount())
                               .arg(s.modules));
         for (const Module &m : organism->modules())
@@ -260,7 +262,8 @@ QString SuggestShapesDialog::statusText() const
     return m_status->text();
 }
 
-// The document's run is a cancelled one of exactly these settings.
+// The document's run is a cancelled one of these settings; its limits
+// (minutes, evaluations) may differ, as a resumed search allows.
 bool SuggestShapesDialog::canContinue() const
 {
     const auto &run = m_document->shapeRun();

@@ -4081,14 +4081,6 @@ Organismus: %4 (%5)</translation>
         <source>Start from my shape: the robot is not valid yet.</source>
         <translation>Začít od mého tvaru: robot zatím není platný.</translation>
     </message>
-    <message numerus="yes">
-        <source>Start from my shape: the robot has %n module(s), more than the search&apos;s %1.</source>
-        <translation>
-            <numerusform>Začít od mého tvaru: robot má %n modul, víc než hledání (%1).</numerusform>
-            <numerusform>Začít od mého tvaru: robot má %n moduly, víc než hledání (%1).</numerusform>
-            <numerusform>Začít od mého tvaru: robot má %n modulů, víc než hledání (%1).</numerusform>
-        </translation>
-    </message>
     <message>
         <source>Start from my shape: module %1 has an orientation the search does not allow (%2).</source>
         <translation>Začít od mého tvaru: modul %1 má orientaci, kterou hledání nepovoluje (%2).</translation>
@@ -4236,6 +4228,14 @@ Organismus: %4 (%5)</translation>
     <message>
         <source>S&amp;eed:</source>
         <translation>S&amp;emínko:</translation>
+    </message>
+    <message numerus="yes">
+        <source>Start from my shape: the robot has %n module(s), the search&apos;s shapes %1.</source>
+        <translation>
+            <numerusform>Začít od mého tvaru: robot má %n modul, tvary hledání %1.</numerusform>
+            <numerusform>Začít od mého tvaru: robot má %n moduly, tvary hledání %1.</numerusform>
+            <numerusform>Začít od mého tvaru: robot má %n modulů, tvary hledání %1.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

@@ -269,13 +269,6 @@
 <context>
     <name>loco::SuggestShapesDialog</name>
     <message numerus="yes">
-        <source>Start from my shape: the robot has %n module(s), more than the search&apos;s %1.</source>
-        <translation>
-            <numerusform>Start from my shape: the robot has %n module, more than the search&apos;s %1.</numerusform>
-            <numerusform>Start from my shape: the robot has %n modules, more than the search&apos;s %1.</numerusform>
-        </translation>
-    </message>
-    <message numerus="yes">
         <source>%n shape(s) scored, %1 true evaluations; best so far %2, Δx %3 m</source>
         <translation>
             <numerusform>%n shape scored, %1 true evaluations; best so far %2, Δx %3 m</numerusform>
@@ -308,6 +301,13 @@
         <translation>
             <numerusform>Cancelled. %n scored shape kept in the project; Continue goes on from it.</numerusform>
             <numerusform>Cancelled. %n scored shapes kept in the project; Continue goes on from them.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Start from my shape: the robot has %n module(s), the search&apos;s shapes %1.</source>
+        <translation>
+            <numerusform>Start from my shape: the robot has %n module, the search&apos;s shapes %1.</numerusform>
+            <numerusform>Start from my shape: the robot has %n modules, the search&apos;s shapes %1.</numerusform>
         </translation>
     </message>
 </context>

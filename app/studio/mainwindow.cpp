@@ -138,17 +138,23 @@ void MainWindow::createDocks()
     auto *organism = new QWidget(this);
     auto *organismLayout = new QVBoxLayout(organism);
     m_editor = new OrganismEditor(m_document, organism);
-    m_library = new ShapeLibrary(robotsDirectory(), organism);
+    // The library and Suggest shapes… share the lower pane: the button takes
+    // its height from the list, never from the grid.
+    auto *shapes = new QWidget(organism);
+    auto *shapesLayout = new QVBoxLayout(shapes);
+    shapesLayout->setContentsMargins(0, 0, 0, 0);
+    m_library = new ShapeLibrary(robotsDirectory(), shapes);
+    m_suggestShapes = new QPushButton(shapes);
+    m_suggestShapes->setObjectName(QStringLiteral("SuggestShapesButton"));
+    connect(m_suggestShapes, &QPushButton::clicked, this, &MainWindow::suggestShapes);
+    shapesLayout->addWidget(m_library, 1);
+    shapesLayout->addWidget(m_suggestShapes);
     auto *split = new QSplitter(Qt::Vertical, organism);
     split->addWidget(m_editor);
-    split->addWidget(m_library);
+    split->addWidget(shapes);
     split->setStretchFactor(0, 3);
     split->setChildrenCollapsible(false); // a short screen scrolls the dock, never hides the grid
     organismLayout->addWidget(split, 1);
-    m_suggestShapes = new QPushButton(organism);
-    m_suggestShapes->setObjectName(QStringLiteral("SuggestShapesButton"));
-    connect(m_suggestShapes, &QPushButton::clicked, this, &MainWindow::suggestShapes);
-    organismLayout->addWidget(m_suggestShapes);
     m_organismDock = addDock(organism, QStringLiteral("OrganismDock"), Qt::LeftDockWidgetArea);
 
     m_optimizer = new OptimizerPanel(this);

@@ -78,6 +78,10 @@ void ShapeSearchJob::run()
                                    event.shapesScored};
                 scored.shape.checkpoint = {};
                 post([this, scored = std::move(scored)] { Q_EMIT shapeScored(scored); });
+            } else {
+                post([this, done = event.evaluationsDone, total = event.evaluationsTotal] {
+                    Q_EMIT evaluationsDone(done, total);
+                });
             }
             return !m_worker.cancelRequested();
         });

@@ -60,6 +60,8 @@ public:
 
 Q_SIGNALS:
     void shapeScored(const loco::ShapeScored &scored);
+    // Between shapes: each iteration of a shape's gait search.
+    void evaluationsDone(long long done, long long total);
     void finished();  // result() is complete
     void cancelled(); // result() holds what was scored
     void failed(const QString &message);

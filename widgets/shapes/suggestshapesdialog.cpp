@@ -296,6 +296,7 @@ bool SuggestShapesDialog::start()
     m_job = std::make_unique<ShapeSearchJob>(std::move(input));
     ShapeSearchJob *job = m_job.get();
     connect(job, &ShapeSearchJob::shapeScored, this, &SuggestShapesDialog::showScored);
+    connect(job, &ShapeSearchJob::evaluationsDone, this, &SuggestShapesDialog::showEvaluations);
     connect(job, &ShapeSearchJob::finished, this, [this, job] {
         keepRun(job->result(), true);
         jobEnded();
@@ -340,10 +341,7 @@ void SuggestShapesDialog::showScored(const ShapeScored &scored)
     }
     m_live.update(scored.shape);
     m_gallery->showRun(m_live);
-    if (scored.evaluationsTotal > 0)
-        m_progress->setValue(static_cast<int>(std::min<long long>(scored.evaluationsDone, m_progress->maximum())));
-    else
-        m_progress->setValue(static_cast<int>(std::min<qint64>(m_clock.elapsed() / 1000, m_progress->maximum())));
+    showEvaluations(scored.evaluationsDone, scored.evaluationsTotal);
     const std::vector<const ShapeResult *> ranked = m_live.ranking();
     const int shapes = static_cast<int>(m_live.shapes.size());
     const long long evaluations = scored.evaluationsDone;
@@ -353,6 +351,15 @@ void SuggestShapesDialog::showScored(const ShapeScored &scored)
         return tr("%n shape(s) scored, %1 true evaluations; best so far %2, Δx %3 m", nullptr, shapes)
             .arg(QLocale().toString(evaluations), best, QLocale().toString(dx, 'f', 3));
     });
+}
+
+// The bar counts true evaluations under an evaluation limit, else seconds of the time budget.
+void SuggestShapesDialog::showEvaluations(long long done, long long total)
+{
+    if (total > 0)
+        m_progress->setValue(static_cast<int>(std::min<long long>(done, m_progress->maximum())));
+    else
+        m_progress->setValue(static_cast<int>(std::min<qint64>(m_clock.elapsed() / 1000, m_progress->maximum())));
 }
 
 void SuggestShapesDialog::keepRun(const ShapeRun &run, bool complete)

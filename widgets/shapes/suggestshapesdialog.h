@@ -93,6 +93,7 @@ protected:
 
 private:
     void showScored(const ShapeScored &scored);
+    void showEvaluations(long long done, long long total);
     void keepRun(const ShapeRun &run, bool complete);
     void openShape(const QString &key);
     void showDocumentRun();

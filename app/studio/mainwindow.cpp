@@ -147,8 +147,9 @@ void MainWindow::createDocks()
     m_suggestShapes = new QPushButton(shapes);
     m_suggestShapes->setObjectName(QStringLiteral("SuggestShapesButton"));
     connect(m_suggestShapes, &QPushButton::clicked, this, &MainWindow::suggestShapes);
-    shapesLayout->addWidget(m_library, 1);
+    // Above the list: in view whenever any of the library is, on a laptop too.
     shapesLayout->addWidget(m_suggestShapes);
+    shapesLayout->addWidget(m_library, 1);
     auto *split = new QSplitter(Qt::Vertical, organism);
     split->addWidget(m_editor);
     split->addWidget(shapes);

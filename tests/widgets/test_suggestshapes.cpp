@@ -25,6 +25,7 @@
 #include <QTest>
 #include <QUndoStack>
 
+#include <cmath>
 #include <memory>
 
 using namespace loco;
@@ -225,7 +226,7 @@ private Q_SLOTS:
         for (int i = 1; i < static_cast<int>(ranked.size()); ++i)
             QVERIFY(ranked[i - 1]->score >= ranked[i]->score);
         QVERIFY(gallery->item(0)->text().startsWith(QStringLiteral("1. ") + QString::fromStdString(ranked[0]->organism.name())));
-        QVERIFY(gallery->item(0)->text().contains(QStringLiteral("Δx %1 m").arg(ranked[0]->healthyDx, 0, 'f', 3)));
+        QVERIFY(gallery->item(0)->text().contains(QStringLiteral("Δx %1 m").arg(std::abs(ranked[0]->healthyDx) < 0.0005 ? 0.0 : ranked[0]->healthyDx, 0, 'f', 3)));
         QVERIFY(!gallery->item(0)->icon().isNull());
         if (const char *dir = qgetenv("LOCO_GRAB_DIR").isEmpty() ? nullptr : qgetenv("LOCO_GRAB_DIR").constData())
             QVERIFY(dialog->grab().save(QDir(QString::fromLocal8Bit(dir)).filePath(QStringLiteral("shapes-dialog.png"))));

@@ -6,7 +6,19 @@
 #include <QEvent>
 #include <QLocale>
 
+#include <cmath>
+
 namespace loco {
+
+namespace {
+
+// Metres to the millimetre, without the "-0.000" of a shape that stayed put.
+QString metres(const QLocale &locale, double m)
+{
+    return locale.toString(std::abs(m) < 0.0005 ? 0.0 : m, 'f', 3);
+}
+
+} // namespace
 
 ShapeGallery::ShapeGallery(QWidget *parent) : QListWidget(parent)
 {
@@ -17,7 +29,6 @@ ShapeGallery::ShapeGallery(QWidget *parent) : QListWidget(parent)
     setResizeMode(QListView::Adjust);
     setMovement(QListView::Static);
     setWordWrap(true);
-    setUniformItemSizes(true);
     setSelectionMode(QAbstractItemView::SingleSelection);
     setAccessibleName(tr("Suggested shapes"));
     connect(this, &QListWidget::itemActivated, this, [this](QListWidgetItem *item) {
@@ -40,9 +51,9 @@ void ShapeGallery::showRun(const ShapeRun &run)
         ++rank;
         const QString name = QString::fromStdString(shape->organism.name());
         QString text = tr("%1. %2").arg(rank).arg(name) + QLatin1Char('\n')
-                       + tr("Δx %1 m").arg(locale.toString(shape->healthyDx, 'f', 3));
+                       + tr("Δx %1 m").arg(metres(locale, shape->healthyDx));
         if (shape->worstFailureDx)
-            text += QLatin1Char('\n') + tr("worst %1 m").arg(locale.toString(*shape->worstFailureDx, 'f', 3));
+            text += QLatin1Char('\n') + tr("worst %1 m").arg(metres(locale, *shape->worstFailureDx));
         QString tip = tr("%1: score %2, from %3")
                           .arg(name, locale.toString(shape->score, 'f', 3), QString::fromStdString(shape->origin))
                       + QLatin1Char('\n')

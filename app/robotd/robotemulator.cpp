@@ -183,8 +183,11 @@ void RobotEmulator::stepTo(std::uint64_t now)
     const double dt = m_plant->dt();
     const long long due = static_cast<long long>(double(now) * 1e-6 / dt);
     const long long catchUp = static_cast<long long>(std::ceil(kMaxCatchUp * m_timeScale));
-    if (due - m_stepsDone > catchUp)
+    if (due - m_stepsDone > catchUp) {
+        m_droppedSteps += due - catchUp - m_stepsDone;
         m_stepsDone = due - catchUp;
+        warnDroppedTime();
+    }
     if (m_schedule.empty())
         applyFailures(now); // set-failed between steps; with a schedule the steps do it
     for (; m_stepsDone < due; ++m_stepsDone) {
@@ -196,6 +199,21 @@ void RobotEmulator::stepTo(std::uint64_t now)
         if (m_tracker && m_tracker->due(t))
             m_tracker->publish(t, m_plant->pose());
     }
+}
+
+void RobotEmulator::warnDroppedTime()
+{
+    // Even with --quiet: a study whose robot skips time measures nothing
+    // (a ten-module robot lying flat costs ODE's exact stepper about 1.6 ms a
+    // step here, so it cannot run at --time-scale 20).
+    const std::uint64_t wall = wallUs();
+    if (m_lastDropWarningUs != 0 && wall < m_lastDropWarningUs + 10'000'000)
+        return;
+    m_lastDropWarningUs = wall;
+    std::fprintf(stderr,
+                 "loco-robotd: warning: this machine cannot step the robot at %g times real time: %.1f s of robot "
+                 "time dropped so far (lower --time-scale)\n",
+                 m_timeScale, double(m_droppedSteps) * m_plant->dt());
 }
 
 void RobotEmulator::tick()

@@ -59,6 +59,7 @@ private:
     void tick();
     // Runs the physics steps due by robot time `now` (the catch-up bounded).
     void stepTo(std::uint64_t now);
+    void warnDroppedTime();
     // Robot time: what the protocol, the physics and the tracker count in.
     std::uint64_t nowUs() const
     {
@@ -80,6 +81,8 @@ private:
     QElapsedTimer m_clock;
     QTimer m_timer;
     long long m_stepsDone = 0;
+    long long m_droppedSteps = 0;        // steps skipped because the machine fell behind
+    std::uint64_t m_lastDropWarningUs = 0;
     PoseTracker *m_tracker = nullptr;
     double m_timeScale = 1;
     RobotState m_lastState = RobotState::Idle;

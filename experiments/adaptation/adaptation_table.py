@@ -72,6 +72,9 @@ def robot_rows(directory):
         own = load(own_path)
         onsets = [w["from"] for w in own.get("windows", [])]
         own_dx = window_dx(own, onsets.index(onset)) if onset in onsets else None
+        # A diagnosis of the failed module before its onset would mean the
+        # failure struck early: counted, so a table shows it if it happens.
+        early = [d for d in lib.get("diagnosed", []) if d["t"] < onset and d["fault"] != "none"]
         diagnosed = [d for d in lib.get("diagnosed", []) if d["t"] >= onset and d["fault"] != "none"]
         right = [d["t"] - onset for d in diagnosed if d["module"] == module]
         wrong = [d for d in diagnosed if d["module"] != module]
@@ -80,7 +83,7 @@ def robot_rows(directory):
         cases.append({
             "index": k, "scenario": scenario, "onset": onset,
             "diagnosis": right[0] if right else None, "switch": to_entry[0] if to_entry else None,
-            "wrong": len(wrong),
+            "wrong": len(wrong), "early": len(early),
             "kept": window_dx(load(kept_path)), "robust": window_dx(load(robust_path)),
             "thesis": window_dx(load(thesis_path)) if os.path.exists(thesis_path) else None,
             "library": window_dx(lib), "own": own_dx,
@@ -96,16 +99,46 @@ def robot_rows(directory):
     return cases, alarms, minutes
 
 
+def sequence_rows(directory, robot):
+    """One row per --sequence run: each variant's windows, the library's events."""
+    rows = []
+    for text_path in sorted(glob.glob(os.path.join(directory, "sequence-*.txt"))):
+        n = re.match(r".*sequence-(\d+)\.txt$", text_path).group(1)
+        with open(text_path) as f:
+            failures = f.read().strip().replace("+", ", then ")
+        cells = []
+        for variant in ("kept", "thesis", "robust", "library"):
+            path = os.path.join(directory, f"sequence-{n}-{variant}.json")
+            if not os.path.exists(path):
+                cells.append("—")
+                continue
+            trial = load(path)
+            cells.append(" / ".join(fmt(window_dx(trial, i), 3) for i in range(len(trial.get("windows", [])))))
+        events = []
+        lib_path = os.path.join(directory, f"sequence-{n}-library.json")
+        if os.path.exists(lib_path):
+            lib = load(lib_path)
+            for d in lib.get("diagnosed", []):
+                if d["fault"] != "none":
+                    events.append((d["t"], f"{d['t']:.2f} s module {d['module']} {d['fault']}"))
+            for sw in lib.get("switches", []):
+                events.append((sw["t"], f"{sw['t']:.2f} s → {sw.get('gait', sw.get('choice'))}"))
+        events.sort()
+        rows.append(f"| {robot} | {failures} | " + " | ".join(cells) + " | " + "; ".join(e for _, e in events) + " |")
+    return rows
+
+
 def main():
     if len(sys.argv) < 2:
         sys.exit(__doc__)
     out = sys.argv[1]
     detail = "--detail" in sys.argv[2:]
-    print("| robot | cases | diagnosis: median / worst (s) | switch: median / worst (s) | missed | wrong module | "
+    print("| robot | cases | diagnosis: median / worst (s) | switch: median / worst (s) | missed | wrong module | before onset | "
           "Δx after onset (m): kept / thesis robust / library robust / library / own gait | library ÷ kept | "
           "library ÷ thesis robust | library ÷ library robust | library ÷ own gait | false alarms (healthy min) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     details = []
+    sequences = []
     for directory in sorted(glob.glob(os.path.join(out, "*"))):
         if not os.path.exists(os.path.join(directory, "gaits", "index.txt")):
             continue
@@ -117,6 +150,7 @@ def main():
         sw = [c["switch"] for c in cases]
         missed = sum(1 for c in cases if c["switch"] is None)
         wrong = sum(c["wrong"] for c in cases)
+        early = sum(c["early"] for c in cases)
         # Ratios of the medians over the cases: a gait that walks backwards
         # under one failure makes a per-case ratio meaningless (its sign flips).
         m = {v: median([c[v] for c in cases]) for v in ("kept", "thesis", "robust", "library", "own")}
@@ -127,9 +161,18 @@ def main():
         dx = " / ".join(fmt(m[v], 3) for v in ("kept", "thesis", "robust", "library", "own"))
         fa = "—" if alarms is None else f"{alarms} ({minutes:g})"
         print(f"| {robot} | {len(cases)} | {fmt(median(diag))} / {fmt(worst(diag))} | {fmt(median(sw))} / {fmt(worst(sw))} "
-              f"| {missed} | {wrong} | {dx} | {fmt(r_kept)}× | {fmt(r_thesis)}× | {fmt(r_robust)}× | {fmt(r_own)}× | {fa} |")
+              f"| {missed} | {wrong} | {early} | {dx} | {fmt(r_kept)}× | {fmt(r_thesis)}× | {fmt(r_robust)}× | {fmt(r_own)}× | {fa} |")
         for c in cases:
             details.append((robot, c))
+        sequences += sequence_rows(directory, robot)
+    if sequences:
+        print()
+        print("Failures one after the other: Δx (m) between the onsets / after the second / from the first to the end")
+        print()
+        print("| robot | failures | kept | thesis robust | library robust | library | the library's switches and diagnoses |")
+        print("|---|---|---|---|---|---|---|")
+        for row in sequences:
+            print(row)
     if detail:
         print()
         print("| robot | scenario | onset (s) | diagnosis (s) | switch (s) | kept | thesis robust | library robust | library | own gait |")

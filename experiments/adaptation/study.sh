@@ -14,7 +14,13 @@
 #
 #   experiments/adaptation/study.sh [--loco DIR] [--out DIR] [--robots "snake3 lizard"]
 #                                   [--onsets "4 7 10"] [--healthy-minutes M] [--port P]
-#                                   [--modes stuck=0] [--quick]
+#                                   [--time-scale F]
+#                                   [--modes stuck=0] [--robust-evaluations N]
+#                                   [--sequence "5:3:stuck=0+12:6:stuck=0"]... [--quick]
+#
+# --time-scale: robot time per wall time (default 20). A robot the machine
+# cannot step that fast skips time, and loco-robotd says so in
+# OUT/ROBOT/robotd*.log: the lizard lying flat needs --time-scale 2 here.
 #
 # --quick (a check of the script, not a measurement): 100 evaluations per
 # scenario, one onset, one healthy minute.
@@ -29,6 +35,8 @@ minutes=10
 port=47330
 modes=stuck=0
 evaluations=1000
+sequences=() # failures one after the other: "5:3:stuck=0+12:6:stuck=0"
+robust=() # the library's robust gait: as many candidates as all its gaits unless given
 scale=20
 seconds=30
 after=20 # seconds measured after the onset
@@ -40,7 +48,10 @@ while (($#)); do
     --onsets) onsets=$2; shift 2 ;;
     --healthy-minutes) minutes=$2; shift 2 ;;
     --port) port=$2; shift 2 ;;
+    --time-scale) scale=$2; shift 2 ;;
     --modes) modes=$2; shift 2 ;;
+    --sequence) sequences+=("$2"); shift 2 ;;
+    --robust-evaluations) robust=(--robust-evaluations "$2"); shift 2 ;;
     --quick) evaluations=100 onsets=4 minutes=1; shift ;;
     *) echo "study.sh: unknown option $1" >&2; exit 2 ;;
   esac
@@ -64,7 +75,8 @@ start_daemon() {
   local args=(--robot "robots/$robot.grid" --listen "tcp://127.0.0.1:$port" --no-key --allow-reset
               --tracker --time-scale "$scale" --quiet)
   for f in "$@"; do args+=(--fail-at "$f"); done
-  coproc ROBOTD { exec "$bin/loco-robotd" "${args[@]}" 2> "$log"; }
+  # Appended: a warning that the machine dropped robot time must survive the next daemon.
+  coproc ROBOTD { exec "$bin/loco-robotd" "${args[@]}" 2>> "$log"; }
   daemon_pid=$ROBOTD_PID
   local line
   read -r -t 20 line <&"${ROBOTD[0]}" || { echo "loco-robotd did not start (see $log)" >&2; exit 1; }
@@ -106,7 +118,7 @@ for robot in $robots; do
   mkdir -p "$dir/gaits"
   echo "== $robot"
   [[ -s $dir/library.json ]] || "$bin/loco" library "robots/$robot.grid" --failures single --modes "$modes" \
-    --evaluations "$evaluations" --seed 7 --out "$dir/library.json" --resume > "$dir/library.log"
+    --evaluations "$evaluations" "${robust[@]}" --seed 7 --out "$dir/library.json" --resume > "$dir/library.log"
   split_library "$dir/library.json" "$dir/gaits" > "$dir/gaits/index.txt"
   # The thesis's robust gait at one scenario gait's budget (the library's
   # own robust gait had as many candidates as all its entries together).
@@ -145,5 +157,33 @@ for robot in $robots; do
       stop_daemon
     done
   done < "$dir/gaits/index.txt"
+
+  # Failures one after the other (--sequence): each variant over the whole
+  # run, measured from the first onset and between the onsets.
+  for n in "${!sequences[@]}"; do
+    IFS=+ read -r -a entries <<< "${sequences[$n]}"
+    windows=()
+    onset_times=()
+    for e in "${entries[@]}"; do onset_times+=("${e%%:*}"); done
+    for i in "${!onset_times[@]}"; do
+      next=$seconds
+      ((i + 1 < ${#onset_times[@]})) && next=${onset_times[$((i + 1))]}
+      windows+=(--window "${onset_times[$i]}:$next")
+    done
+    windows+=(--window "${onset_times[0]}:$seconds")
+    [[ -s $dir/sequence-$n-library.json ]] && continue
+    echo "${sequences[$n]}" > "$dir/sequence-$n.txt"
+    start_daemon "$robot" "$dir/robotd.log" "${entries[@]}"
+    for variant in kept thesis robust library; do
+      case $variant in
+        kept) gait=$dir/gaits/healthy.json ;;
+        thesis) gait=$dir/gaits/thesis-robust.json ;;
+        robust) gait=$dir/gaits/robust.json ;;
+        library) gait=$dir/library.json ;;
+      esac
+      step "$dir/sequence-$n-$variant.json" trial "$gait" --seconds "$seconds" "${windows[@]}"
+    done
+    stop_daemon
+  done
 done
 echo "study.sh: results in $out; tables: experiments/adaptation/adaptation_table.py $out"

@@ -98,6 +98,62 @@ step() {
 
 trial() { "$bin/loco" trial "$@" --to "$url" --pose-from "$pose" --reset --json; }
 
+# How many times LOG says the robot dropped time (the machine fell behind).
+dropped_count() {
+  local n
+  n=$(grep -c 'robot time dropped' "$1" 2>/dev/null) || true
+  echo "${n:-0}"
+}
+
+# under_daemon LOG "OUTPUTS" FUNCTION FAIL_AT...: runs FUNCTION's trials on
+# a daemon with these failures. A daemon that dropped robot time meanwhile
+# measured a robot that skipped time: its OUTPUTS go and FUNCTION runs again
+# on a new daemon (three attempts).
+under_daemon() {
+  local log=$1 outputs=$2 group=$3
+  shift 3
+  local attempt before
+  for attempt in 1 2 3; do
+    before=$(dropped_count "$log")
+    start_daemon "$robot" "$log" "$@"
+    local ok=1
+    "$group" || ok=0
+    stop_daemon
+    ((ok && $(dropped_count "$log") == before)) && return 0
+    echo "study.sh: $robot: a trial failed or the robot dropped time (the machine is too busy); those trials run again" >&2
+    # shellcheck disable=SC2086 # a list of paths without blanks
+    rm -f $outputs
+  done
+  echo "study.sh: $robot: three attempts failed: lower --time-scale, or see $log" >&2
+  return 1
+}
+
+variant_gait() {
+  case $1 in
+    kept) echo "$dir/gaits/healthy.json" ;;
+    thesis) echo "$dir/gaits/thesis-robust.json" ;;
+    robust) echo "$dir/gaits/robust.json" ;;
+    library) echo "$dir/library.json" ;;
+  esac
+}
+
+# Each returns failure when a trial fails (they run where set -e does not apply).
+healthy_group() { step "$dir/healthy-run.json" trial "$dir/library.json" --seconds "$((minutes * 60))" || return 1; }
+own_group() { step "$dir/own-$k.json" trial "$dir/gaits/entry-$k.json" --seconds "$seconds" "${windows[@]}" || return 1; }
+onset_group() {
+  local variant
+  for variant in kept thesis robust library; do
+    step "$dir/$variant-$k-at-$t.json" trial "$(variant_gait $variant)" --seconds "$seconds" --window "$t:$((t + after))" \
+      || return 1
+  done
+}
+sequence_group() {
+  local variant
+  for variant in kept thesis robust library; do
+    step "$dir/sequence-$n-$variant.json" trial "$(variant_gait $variant)" --seconds "$seconds" "${windows[@]}" || return 1
+  done
+}
+
 # The library's gaits as gait files: healthy.json, robust.json, entry-K.json.
 split_library() {
   python3 - "$1" "$2" <<'EOF'
@@ -126,35 +182,18 @@ for robot in $robots; do
     --evaluations "$evaluations" --seed 7 --out "$dir/gaits/thesis-robust.json" > "$dir/thesis-robust.log"
 
   # Healthy minutes: the library on a healthy robot; a diagnosis or a switch is a false alarm.
-  if [[ ! -s $dir/healthy-run.json ]]; then
-    start_daemon "$robot" "$dir/robotd-healthy.log"
-    step "$dir/healthy-run.json" trial "$dir/library.json" --seconds "$((minutes * 60))"
-    stop_daemon
-  fi
+  [[ -s $dir/healthy-run.json ]] || under_daemon "$dir/robotd-healthy.log" "$dir/healthy-run.json" healthy_group
 
   while read -r k scenario; do
     [[ -z $scenario ]] && continue
     # The scenario's own gait with the failure from the start, over the same windows.
     windows=()
     for t in $onsets; do windows+=(--window "$t:$((t + after))"); done
-    if [[ ! -s $dir/own-$k.json ]]; then
-      start_daemon "$robot" "$dir/robotd.log" "0:$scenario"
-      step "$dir/own-$k.json" trial "$dir/gaits/entry-$k.json" --seconds "$seconds" "${windows[@]}"
-      stop_daemon
-    fi
+    [[ -s $dir/own-$k.json ]] || under_daemon "$dir/robotd.log" "$dir/own-$k.json" own_group "0:$scenario"
     for t in $onsets; do
       [[ -s $dir/library-$k-at-$t.json && -s $dir/thesis-$k-at-$t.json ]] && continue
-      start_daemon "$robot" "$dir/robotd.log" "$t:$scenario"
-      for variant in kept thesis robust library; do
-        case $variant in
-          kept) gait=$dir/gaits/healthy.json ;;
-          thesis) gait=$dir/gaits/thesis-robust.json ;;
-          robust) gait=$dir/gaits/robust.json ;;
-          library) gait=$dir/library.json ;;
-        esac
-        step "$dir/$variant-$k-at-$t.json" trial "$gait" --seconds "$seconds" --window "$t:$((t + after))"
-      done
-      stop_daemon
+      under_daemon "$dir/robotd.log" "$dir/kept-$k-at-$t.json $dir/thesis-$k-at-$t.json $dir/robust-$k-at-$t.json \
+        $dir/library-$k-at-$t.json" onset_group "$t:$scenario"
     done
   done < "$dir/gaits/index.txt"
 
@@ -173,17 +212,8 @@ for robot in $robots; do
     windows+=(--window "${onset_times[0]}:$seconds")
     [[ -s $dir/sequence-$n-library.json ]] && continue
     echo "${sequences[$n]}" > "$dir/sequence-$n.txt"
-    start_daemon "$robot" "$dir/robotd.log" "${entries[@]}"
-    for variant in kept thesis robust library; do
-      case $variant in
-        kept) gait=$dir/gaits/healthy.json ;;
-        thesis) gait=$dir/gaits/thesis-robust.json ;;
-        robust) gait=$dir/gaits/robust.json ;;
-        library) gait=$dir/library.json ;;
-      esac
-      step "$dir/sequence-$n-$variant.json" trial "$gait" --seconds "$seconds" "${windows[@]}"
-    done
-    stop_daemon
+    under_daemon "$dir/robotd.log" "$dir/sequence-$n-kept.json $dir/sequence-$n-thesis.json \
+      $dir/sequence-$n-robust.json $dir/sequence-$n-library.json" sequence_group "${entries[@]}"
   done
 done
 echo "study.sh: results in $out; tables: experiments/adaptation/adaptation_table.py $out"

@@ -97,6 +97,7 @@ TEST(ShapeSearch, ContinuingAGaitSearchFromItsCheckpointEqualsOneLongerRun)
     r.structuredStarts = kDefaultStructuredStarts;
     r.seconds = 2;
     r.iterations = 0;
+    r.evaluations = 60;
     r.seed = 11;
     const Organism snake("snake2", "", {Module{1, 0, 0, {}, 0, 0}, Module{2, 0, 1, {}, 0, 0}});
     Evaluator evaluator(2);
@@ -135,9 +136,11 @@ TEST(ShapeSearch, ScoresEveryRobotOnceWhenTheyFitAndRanksBestFirst)
         EXPECT_GE(s.evaluations, s.budget); // the iteration that crosses a budget completes
     }
     const auto ranking = search.ranking();
-    for (std::size_t i = 1; i < ranking.size(); ++i)
-        if (ranking[i - 1]->dropped == ranking[i]->dropped)
+    for (std::size_t i = 1; i < ranking.size(); ++i) {
+        if (ranking[i - 1]->dropped == ranking[i]->dropped) {
             EXPECT_GE(ranking[i - 1]->score, ranking[i]->score);
+        }
+    }
     EXPECT_EQ(search.levels(), (std::vector<long long>{16, 32, 64}));
 }
 
@@ -188,7 +191,8 @@ TEST(ShapeSearch, RestoredStateRunsToTheSameRankingAsOneUninterruptedRun)
             EXPECT_FALSE(first.run([&](const ShapeSearchEvent &e) {
                 if (e.shape)
                     return ++scored < 3;
-                return !(midShape && scored == 2 && ++iterations == 2);
+                // The third shape's first iteration: its budget is not spent yet.
+                return !(midShape && scored == 2 && ++iterations == 1);
             }));
             EXPECT_EQ(first.shapes().size(), midShape ? 2u : 3u);
             state = QJsonDocument::fromJson(QJsonDocument(first.state()).toJson(QJsonDocument::Compact)).object();

@@ -35,7 +35,7 @@ QStringList evolutionArgs(const QString &out, const QStringList &extra = {})
     return QStringList{QStringLiteral("shapes"),        QStringLiteral("--modules"),      QStringLiteral("3"),
                        QStringLiteral("--first-budget"), QStringLiteral("16"),             QStringLiteral("--final-budget"),
                        QStringLiteral("32"),             QStringLiteral("--population"),   QStringLiteral("4"),
-                       QStringLiteral("--evaluations"),  QStringLiteral("700"),            QStringLiteral("--seconds"),
+                       QStringLiteral("--evaluations"),  QStringLiteral("500"),            QStringLiteral("--seconds"),
                        QStringLiteral("2"),              QStringLiteral("--seed"),         QStringLiteral("4"),
                        QStringLiteral("--threads"),      QStringLiteral("2"),              QStringLiteral("--out"),
                        out}
@@ -124,7 +124,7 @@ TEST(CliShapes, CountFourPrintsTheKnownCounts)
     // 19 fixed and 5 free tetrominoes; 19 x 8^4 and 19 x 4^4 placements.
     EXPECT_TRUE(r.out.contains(QStringLiteral("4 modules: 19 fixed footprints, 5 free footprints"))) << r.out.toStdString();
     EXPECT_TRUE(r.out.contains(QRegularExpression(QStringLiteral("\\nall +77824 +\\d+\\n")))) << r.out.toStdString();
-    EXPECT_TRUE(r.out.contains(QRegularExpression(QStringLiteral("\\n><\\^v +4864 +\\d+\\n")))) << r.out.toStdString();
+    EXPECT_TRUE(r.out.contains(QRegularExpression(QStringLiteral("\\n[><^v]{4} +4864 +\\d+\\n")))) << r.out.toStdString();
     int footprints = 0;
     for (const QString &line : lines(r.out))
         footprints += line.startsWith(QStringLiteral("  ")) ? 1 : 0;

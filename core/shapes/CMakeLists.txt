@@ -5,5 +5,6 @@
 target_sources(loco_core PRIVATE
   shapekey.h shapekey.cpp
   shapeenumeration.h shapeenumeration.cpp
+  placementtable.h placementtable.cpp
   shapemutation.h shapemutation.cpp
 )

@@ -36,30 +36,6 @@ std::pair<int, int> directionVector(Direction d)
     return {columnStep(d), -rowStep(d)};
 }
 
-std::string cellsText(const std::vector<std::pair<int, int>> &cells)
-{
-    int minRow = INT_MAX, minCol = INT_MAX, maxRow = INT_MIN, maxCol = INT_MIN;
-    for (const auto &[row, col] : cells) {
-        minRow = std::min(minRow, row);
-        minCol = std::min(minCol, col);
-        maxRow = std::max(maxRow, row);
-        maxCol = std::max(maxCol, col);
-    }
-    if (cells.empty())
-        return {};
-    std::vector<std::string> lines(static_cast<std::size_t>(maxRow - minRow + 1),
-                                   std::string(static_cast<std::size_t>(maxCol - minCol + 1), '.'));
-    for (const auto &[row, col] : cells)
-        lines[static_cast<std::size_t>(row - minRow)][static_cast<std::size_t>(col - minCol)] = '#';
-    std::string text;
-    for (std::string &line : lines) {
-        line.erase(line.find_last_not_of('.') + 1);
-        text += line;
-        text += '\n';
-    }
-    return text;
-}
-
 } // namespace
 
 ShapeSymmetry symmetryFor(Task task)
@@ -159,6 +135,30 @@ Organism canonicalShape(const Organism &organism, ShapeSymmetry symmetry)
     return best;
 }
 
+std::string footprintText(const std::vector<std::pair<int, int>> &cells)
+{
+    int minRow = INT_MAX, minCol = INT_MAX, maxRow = INT_MIN, maxCol = INT_MIN;
+    for (const auto &[row, col] : cells) {
+        minRow = std::min(minRow, row);
+        minCol = std::min(minCol, col);
+        maxRow = std::max(maxRow, row);
+        maxCol = std::max(maxCol, col);
+    }
+    if (cells.empty())
+        return {};
+    std::vector<std::string> lines(static_cast<std::size_t>(maxRow - minRow + 1),
+                                   std::string(static_cast<std::size_t>(maxCol - minCol + 1), '.'));
+    for (const auto &[row, col] : cells)
+        lines[static_cast<std::size_t>(row - minRow)][static_cast<std::size_t>(col - minCol)] = '#';
+    std::string text;
+    for (std::string &line : lines) {
+        line.erase(line.find_last_not_of('.') + 1);
+        text += line;
+        text += '\n';
+    }
+    return text;
+}
+
 std::string footprintKey(const std::vector<std::pair<int, int>> &cells)
 {
     std::string best;
@@ -167,7 +167,7 @@ std::string footprintKey(const std::vector<std::pair<int, int>> &cells)
     for (SquareSymmetry s : kAll) {
         std::transform(cells.begin(), cells.end(), image.begin(),
                        [s](std::pair<int, int> c) { return transformedCell(c, s); });
-        std::string text = cellsText(image);
+        std::string text = footprintText(image);
         if (first || text < best)
             best = std::move(text);
         first = false;

@@ -55,5 +55,7 @@ Organism canonicalShape(const Organism &organism, ShapeSymmetry symmetry);
 std::string footprintKey(const Organism &organism);
 // The same for (row, col) cells, in any order and position.
 std::string footprintKey(const std::vector<std::pair<int, int>> &cells);
+// The cells as they lie, shifted to row 0, column 0, in the key's notation.
+std::string footprintText(const std::vector<std::pair<int, int>> &cells);
 
 } // namespace loco

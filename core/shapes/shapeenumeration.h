@@ -67,6 +67,13 @@ struct ShapeCounts
     std::vector<FootprintRobots> perFootprint; // in freeFootprints order
 };
 
+// The most modules forEachShape and countShapes take; more is a broken
+// precondition, so a caller checks a user's N. Time grows with the
+// placements, fixed footprints x allowed^N: six modules with all eight
+// orientations are 57 million (seconds to count), eight with pitch only 179
+// million, seven with all eight 1.6 billion.
+inline constexpr int kMaxEnumeratedModules = 10;
+
 // Exhaustive: every distinct robot of exactly `modules` modules with the
 // allowed orientations under `symmetry`, each once, as its canonicalShape, in
 // a fixed order (by key). `visit` returns false to stop. Feasible to about
@@ -74,8 +81,6 @@ struct ShapeCounts
 // When the allowed set is not closed under the symmetry (only '^', say:
 // a mirror turns it into 'v'), the robot visited is the least of its
 // placements that use allowed orientations only; its shapeKey is the same.
-// At most kMaxEnumeratedModules modules.
-inline constexpr int kMaxEnumeratedModules = 10;
 void forEachShape(int modules, const OrientationSet &allowed, ShapeSymmetry symmetry,
                   const std::function<bool(const Organism &)> &visit);
 ShapeCounts countShapes(int modules, const OrientationSet &allowed, ShapeSymmetry symmetry);

@@ -5,6 +5,7 @@
 target_sources(loco_core PRIVATE
   shapekey.h shapekey.cpp
   shapeenumeration.h shapeenumeration.cpp
+  placementtable.h placementtable.cpp
   shapemutation.h shapemutation.cpp
   shapesearch.h shapesearch.cpp
   shapesearchjson.h shapesearchjson.cpp

@@ -59,7 +59,7 @@ target_link_libraries(loco PRIVATE loco_core Qt6::Gui)
 target_sources(loco PRIVATE
   reportcommand.h reportcommand.cpp)
 target_link_libraries(loco PRIVATE loco_report)
-# loco shapes (docs/shapes-search.md): thumbnails through OSMesa, PNG through QImage.
+# loco shapes (docs/shapes.md): thumbnails through OSMesa, PNG through QImage.
 target_sources(loco PRIVATE shapescommand.h shapescommand.cpp shapesoutput.h shapesoutput.cpp)
 # loco refine (docs/refinement.md): --emulate steps loco-robotd's own plant in process.
 target_sources(loco PRIVATE refinecommand.h refinecommand.cpp ../robotd/plantfactory.h ../robotd/plantfactory.cpp)

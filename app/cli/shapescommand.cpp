@@ -307,7 +307,7 @@ int runShapes(const QStringList &arguments)
         "given by successive halving: every new shape a small budget, the better half twice it, ... Shapes\n"
         "that do not move are dropped. DIR gets shape-K.grid, shape-K.gait.json and shape-K.png per shape,\n"
         "ranking.csv, ranking.json, index.html (a gallery) and search.json, the state written after every\n"
-        "scored shape: Ctrl-C keeps it and --resume continues to the same ranking (docs/shapes-search.md).\n"
+        "scored shape: Ctrl-C keeps it and --resume continues to the same ranking (docs/shapes.md).\n"
         "Under mpirun or srun every rank simulates a share of each batch; rank 0 writes."));
     parser.addOptions(shapesOptions());
     parser.addOptions(physicsOptions());

@@ -8,7 +8,7 @@
 
 namespace loco::cli {
 
-// What `loco shapes --out DIR` holds (docs/shapes-search.md): per shape
+// What `loco shapes --out DIR` holds (docs/shapes.md): per shape
 // shape-K.grid, shape-K.gait.json and shape-K.png; ranking.csv,
 // ranking.json and index.html. Each returns the first file it could not
 // write.

@@ -31,7 +31,7 @@ constexpr int kExhaustiveGenerations = 4;
 constexpr int kTournament = 3;
 // Unpromoted shapes per level whose checkpoints are kept: the nearest to the
 // promotion line. Any other shape promoted later starts its gait search again
-// from its seed, which gives the same gait (docs/shapes-search.md), only
+// from its seed, which gives the same gait (docs/shapes.md), only
 // slower; so the state stays bounded without changing a result.
 constexpr int kKeptPerLevelFactor = 2;
 

@@ -8,7 +8,7 @@ foreach(unit shapekey shapeenumeration shapemutation)
     PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS core TIMEOUT 60)
 endforeach()
 
-# The shape search (docs/shapes-search.md): tiny budgets on the real simulator.
+# The shape search (docs/shapes.md): tiny budgets on the real simulator.
 add_executable(test_shapesearch test_shapesearch.cpp)
 target_link_libraries(test_shapesearch PRIVATE loco_core GTest::gtest_main)
 target_compile_definitions(test_shapesearch PRIVATE LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -72,4 +72,15 @@ if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
   gtest_discover_tests(test_cli_librarympi
     TEST_PREFIX "cli."
     PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS mpi TIMEOUT 300)
+  # mpirun -n 2 loco shapes: another robot for every shape (docs/shapes.md, "MPI").
+  add_executable(test_cli_shapesmpi test_cli_shapesmpi.cpp clirunner.h)
+  target_link_libraries(test_cli_shapesmpi PRIVATE loco::flags Qt6::Core GTest::gtest_main)
+  target_compile_definitions(test_cli_shapesmpi PRIVATE
+    LOCO_BIN="$<TARGET_FILE:loco>"
+    LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LOCO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(test_cli_shapesmpi loco)
+  gtest_discover_tests(test_cli_shapesmpi
+    TEST_PREFIX "cli."
+    PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS mpi TIMEOUT 300)
 endif()

@@ -2,6 +2,8 @@
 // The shape search on the real simulator with tiny budgets: the same
 // ranking on one and two threads and after a resume, shapes that do not
 // move dropped, successive halving promoting the better half.
+#include "optim/failurematrix.h"
+#include "optim/failuretraining.h"
 #include "optim/optimizationrequest.h"
 #include "optim/optimizationrun.h"
 #include "shapes/shapesearch.h"
@@ -152,6 +154,31 @@ TEST(ShapeSearch, BitIdenticalRankingOnOneAndTwoThreads)
     const std::vector<Ranked> two = runToEnd(s, 2);
     ASSERT_FALSE(one.empty());
     EXPECT_TRUE(one == two);
+}
+
+TEST(ShapeSearch, WithFailuresTheScoreWeighsHealthyAgainstTheWorstSingleFailure)
+{
+    ShapeSearchSettings s = tiny();
+    s.failures = "single";
+    s.failureWeight = 0.25;
+    s.modulePenalty = 0.01;
+    Evaluator evaluator(2);
+    ShapeSearch search(s, evaluator);
+    ASSERT_TRUE(search.run({}));
+    for (const ShapeResult &r : search.shapes()) {
+        ASSERT_TRUE(r.gait.training.has_value()) << r.key;
+        EXPECT_EQ(r.gait.training->failures, "all:1");
+        EXPECT_EQ(r.gait.training->aggregate, "min");
+        // The gait simulated again under every single failure, apart from the search.
+        const std::vector<FailureScenario> scenarios = stuckCombinations(2, 1);
+        const auto v = fitnessUnderFailures(r.organism, r.gait, s.seconds, scenarios, evaluator);
+        ASSERT_TRUE(v && v->size() == 3u);
+        const std::size_t worst = (*v)[2] < (*v)[1] ? 2 : 1;
+        EXPECT_DOUBLE_EQ(r.healthyFitness, (*v)[0]);
+        EXPECT_DOUBLE_EQ(r.score, 0.75 * (*v)[0] + 0.25 * (*v)[worst] - 0.02) << r.key;
+        EXPECT_EQ(r.worstFailure, scenarios[worst].toString());
+        EXPECT_TRUE(r.worstFailureDx.has_value());
+    }
 }
 
 TEST(ShapeSearch, EvolutionaryRankingBitIdenticalOnOneAndTwoThreads)

@@ -178,7 +178,7 @@ Result<void> writeGallery(const QString &dir, const ShapeSearch &search, bool fi
     }
     QString budgets;
     for (const auto &[budget, count] : perBudget)
-        budgets += QStringLiteral("<li>%1 shape%2 reached %3 evaluations</li>")
+        budgets += QStringLiteral("<li>%1 shape%2 at a budget of %3 true evaluations</li>")
                        .arg(count)
                        .arg(count == 1 ? QString() : QStringLiteral("s"))
                        .arg(budget);

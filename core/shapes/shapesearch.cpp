@@ -390,7 +390,8 @@ std::vector<ShapeSearch::Candidate> ShapeSearch::nextGeneration()
             if (!taken(c.key))
                 out.push_back(std::move(c));
         }
-        ++m_generation;
+        if (!out.empty())
+            ++m_generation;
         return out;
     }
 
@@ -437,7 +438,8 @@ std::vector<ShapeSearch::Candidate> ShapeSearch::nextGeneration()
         const Organism child = mutateAny(parent, constraints, m_random);
         offer(child, mutationName(parent, child) + " of " + parent.name());
     }
-    ++m_generation;
+    if (!out.empty()) // an empty generation is none: the search ends
+        ++m_generation;
     return out;
 }
 

@@ -9,6 +9,7 @@
 #include "physicsoptions.h"
 #include "shapes/shapeenumeration.h"
 #include "shapes/shapesearch.h"
+#include "shapes/shapesearchjson.h"
 #include "shapesoutput.h"
 
 #include <QDir>
@@ -340,7 +341,7 @@ int runShapes(const QStringList &arguments)
 #ifdef LOCO_HAVE_MPI
     std::unique_ptr<MpiShapeSpreader> spreader;
     if (mpi && mpi->size() > 1) {
-        const QByteArray identity = QJsonDocument(ShapeSearch(settings, evaluator).state().value(QStringLiteral("settings")).toObject()).toJson(QJsonDocument::Compact);
+        const QByteArray identity = QJsonDocument(shapeSearchSettingsToJson(settings)).toJson(QJsonDocument::Compact);
         if (!mpi->sameAsRankZero(identity.toStdString())) {
             if (mpi->rank() == 0)
                 std::fprintf(stderr, "loco shapes: the MPI ranks read different settings; every rank must see the "

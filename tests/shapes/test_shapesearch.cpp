@@ -197,6 +197,42 @@ TEST(ShapeSearch, EvolutionaryRankingBitIdenticalOnOneAndTwoThreads)
     EXPECT_TRUE(one == two);
 }
 
+TEST(ShapeSearch, EvolutionScoresEachRobotOnceAndCapsAFootprintPerGeneration)
+{
+    ShapeSearchSettings s = tiny();
+    s.modules = 3;
+    s.minModules = 2;
+    s.orientations = OrientationSet::all();
+    s.population = 8;
+    s.totalEvaluations = 500;
+    s.finalBudget = 32;
+    Evaluator evaluator(2);
+    ShapeSearch search(s, evaluator);
+    ASSERT_TRUE(search.run({}));
+    ASSERT_GE(search.generation(), 2);
+    std::set<std::string> keys;
+    std::map<std::pair<int, std::string>, int> perFootprint;
+    int children = 0;
+    for (const ShapeResult &r : search.shapes()) {
+        EXPECT_TRUE(keys.insert(r.key).second) << "scored twice: " << r.key;
+        EXPECT_GE(r.organism.moduleCount(), 2);
+        EXPECT_LE(r.organism.moduleCount(), 3);
+        ++perFootprint[{r.generation, footprintKey(r.organism)}];
+        if (r.origin == "random")
+            continue;
+        // "add of shape-3": a mutation of a shape scored before it.
+        const auto of = r.origin.find(" of shape-");
+        ASSERT_NE(of, std::string::npos) << r.origin;
+        const std::string kind = r.origin.substr(0, of);
+        EXPECT_TRUE(kind == "add" || kind == "remove" || kind == "move" || kind == "turn") << r.origin;
+        EXPECT_LT(std::stoi(r.origin.substr(of + 10)), r.order) << r.origin;
+        ++children;
+    }
+    EXPECT_GT(children, 0);
+    for (const auto &[where, count] : perFootprint)
+        EXPECT_LE(count, 2) << "generation " << where.first << ", footprint " << where.second;
+}
+
 TEST(ShapeSearch, RestoredStateRunsToTheSameRankingAsOneUninterruptedRun)
 {
     ShapeSearchSettings s = tiny();

@@ -4,6 +4,7 @@
 #include "shapekey.h"
 
 #include "organism/organism.h"
+#include "result.h"
 
 #include <bitset>
 #include <functional>
@@ -45,7 +46,9 @@ struct Footprint
 // Every free polyomino of `modules` cells (one per class under the eight
 // symmetries), in key order: 1, 1, 2, 5, 12, 35 for 1..6 cells.
 std::vector<Footprint> freeFootprints(int modules);
-// Every fixed polyomino (no symmetry applied): 1, 2, 6, 19, 63, 216.
+// Every fixed polyomino (no symmetry applied): 1, 2, 6, 19, 63, 216; in
+// key order, then by their own cells. Footprints that would not fit the
+// format's 32 x 32 cells are left out.
 std::vector<Footprint> fixedFootprints(int modules);
 
 struct FootprintRobots
@@ -64,10 +67,20 @@ struct ShapeCounts
     std::vector<FootprintRobots> perFootprint; // in freeFootprints order
 };
 
+// The most modules forEachShape and countShapes take; more is a broken
+// precondition, so a caller checks a user's N. Time grows with the
+// placements, fixed footprints x allowed^N: six modules with all eight
+// orientations are 57 million (seconds to count), eight with pitch only 179
+// million, seven with all eight 1.6 billion.
+inline constexpr int kMaxEnumeratedModules = 10;
+
 // Exhaustive: every distinct robot of exactly `modules` modules with the
 // allowed orientations under `symmetry`, each once, as its canonicalShape, in
 // a fixed order (by key). `visit` returns false to stop. Feasible to about
 // five modules with all eight orientations (two million placements).
+// When the allowed set is not closed under the symmetry (only '^', say:
+// a mirror turns it into 'v'), the robot visited is the least of its
+// placements that use allowed orientations only; its shapeKey is the same.
 void forEachShape(int modules, const OrientationSet &allowed, ShapeSymmetry symmetry,
                   const std::function<bool(const Organism &)> &visit);
 ShapeCounts countShapes(int modules, const OrientationSet &allowed, ShapeSymmetry symmetry);

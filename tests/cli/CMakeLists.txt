@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
-foreach(unit cli cli_engine cli_optimize cli_headless cli_ranges cli_library)
+foreach(unit cli cli_engine cli_optimize cli_headless cli_ranges cli_library cli_shapes)
   add_executable(test_${unit} test_${unit}.cpp clirunner.h)
   target_link_libraries(test_${unit} PRIVATE loco::flags Qt6::Gui GTest::gtest_main)
   target_compile_definitions(test_${unit} PRIVATE
@@ -40,6 +40,9 @@ gtest_discover_tests(test_cli_ranges
 gtest_discover_tests(test_cli_library
   TEST_PREFIX "cli."
   PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS cli TIMEOUT 300)
+gtest_discover_tests(test_cli_shapes
+  TEST_PREFIX "cli."
+  PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS cli TIMEOUT 300)
 
 # loco trial against the real loco-robotd with its tracker (docs/pose-source.md).
 add_executable(test_cli_trial test_cli_trial.cpp ../hardware/robotdrunner.h)
@@ -67,6 +70,17 @@ if(MPI_C_FOUND AND MPIEXEC_EXECUTABLE)
     LOCO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
   add_dependencies(test_cli_librarympi loco)
   gtest_discover_tests(test_cli_librarympi
+    TEST_PREFIX "cli."
+    PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS mpi TIMEOUT 300)
+  # mpirun -n 2 loco shapes: another robot for every shape (docs/shapes.md, "MPI").
+  add_executable(test_cli_shapesmpi test_cli_shapesmpi.cpp clirunner.h)
+  target_link_libraries(test_cli_shapesmpi PRIVATE loco::flags Qt6::Core GTest::gtest_main)
+  target_compile_definitions(test_cli_shapesmpi PRIVATE
+    LOCO_BIN="$<TARGET_FILE:loco>"
+    LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    LOCO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  add_dependencies(test_cli_shapesmpi loco)
+  gtest_discover_tests(test_cli_shapesmpi
     TEST_PREFIX "cli."
     PROPERTIES ENVIRONMENT "LC_ALL=C.UTF-8" LABELS mpi TIMEOUT 300)
 endif()

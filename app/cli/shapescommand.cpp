@@ -9,6 +9,7 @@
 #include "physicsoptions.h"
 #include "shapes/shapeenumeration.h"
 #include "shapes/shapesearch.h"
+#include "shapes/shapesearchjson.h"
 #include "shapesoutput.h"
 
 #include <QDir>
@@ -307,7 +308,7 @@ int runShapes(const QStringList &arguments)
         "given by successive halving: every new shape a small budget, the better half twice it, ... Shapes\n"
         "that do not move are dropped. DIR gets shape-K.grid, shape-K.gait.json and shape-K.png per shape,\n"
         "ranking.csv, ranking.json, index.html (a gallery) and search.json, the state written after every\n"
-        "scored shape: Ctrl-C keeps it and --resume continues to the same ranking (docs/shapes-search.md).\n"
+        "scored shape: Ctrl-C keeps it and --resume continues to the same ranking (docs/shapes.md).\n"
         "Under mpirun or srun every rank simulates a share of each batch; rank 0 writes."));
     parser.addOptions(shapesOptions());
     parser.addOptions(physicsOptions());
@@ -340,7 +341,7 @@ int runShapes(const QStringList &arguments)
 #ifdef LOCO_HAVE_MPI
     std::unique_ptr<MpiShapeSpreader> spreader;
     if (mpi && mpi->size() > 1) {
-        const QByteArray identity = QJsonDocument(ShapeSearch(settings, evaluator).state().value(QStringLiteral("settings")).toObject()).toJson(QJsonDocument::Compact);
+        const QByteArray identity = QJsonDocument(shapeSearchSettingsToJson(settings)).toJson(QJsonDocument::Compact);
         if (!mpi->sameAsRankZero(identity.toStdString())) {
             if (mpi->rank() == 0)
                 std::fprintf(stderr, "loco shapes: the MPI ranks read different settings; every rank must see the "

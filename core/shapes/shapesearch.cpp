@@ -31,7 +31,7 @@ constexpr int kExhaustiveGenerations = 4;
 constexpr int kTournament = 3;
 // Unpromoted shapes per level whose checkpoints are kept: the nearest to the
 // promotion line. Any other shape promoted later starts its gait search again
-// from its seed, which gives the same gait (docs/shapes-search.md), only
+// from its seed, which gives the same gait (docs/shapes.md), only
 // slower; so the state stays bounded without changing a result.
 constexpr int kKeptPerLevelFactor = 2;
 
@@ -390,7 +390,8 @@ std::vector<ShapeSearch::Candidate> ShapeSearch::nextGeneration()
             if (!taken(c.key))
                 out.push_back(std::move(c));
         }
-        ++m_generation;
+        if (!out.empty())
+            ++m_generation;
         return out;
     }
 
@@ -437,7 +438,8 @@ std::vector<ShapeSearch::Candidate> ShapeSearch::nextGeneration()
         const Organism child = mutateAny(parent, constraints, m_random);
         offer(child, mutationName(parent, child) + " of " + parent.name());
     }
-    ++m_generation;
+    if (!out.empty()) // an empty generation is none: the search ends
+        ++m_generation;
     return out;
 }
 

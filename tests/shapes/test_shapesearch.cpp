@@ -2,6 +2,8 @@
 // The shape search on the real simulator with tiny budgets: the same
 // ranking on one and two threads and after a resume, shapes that do not
 // move dropped, successive halving promoting the better half.
+#include "optim/failurematrix.h"
+#include "optim/failuretraining.h"
 #include "optim/optimizationrequest.h"
 #include "optim/optimizationrun.h"
 #include "shapes/shapesearch.h"
@@ -97,6 +99,7 @@ TEST(ShapeSearch, ContinuingAGaitSearchFromItsCheckpointEqualsOneLongerRun)
     r.structuredStarts = kDefaultStructuredStarts;
     r.seconds = 2;
     r.iterations = 0;
+    r.evaluations = 60;
     r.seed = 11;
     const Organism snake("snake2", "", {Module{1, 0, 0, {}, 0, 0}, Module{2, 0, 1, {}, 0, 0}});
     Evaluator evaluator(2);
@@ -135,9 +138,11 @@ TEST(ShapeSearch, ScoresEveryRobotOnceWhenTheyFitAndRanksBestFirst)
         EXPECT_GE(s.evaluations, s.budget); // the iteration that crosses a budget completes
     }
     const auto ranking = search.ranking();
-    for (std::size_t i = 1; i < ranking.size(); ++i)
-        if (ranking[i - 1]->dropped == ranking[i]->dropped)
+    for (std::size_t i = 1; i < ranking.size(); ++i) {
+        if (ranking[i - 1]->dropped == ranking[i]->dropped) {
             EXPECT_GE(ranking[i - 1]->score, ranking[i]->score);
+        }
+    }
     EXPECT_EQ(search.levels(), (std::vector<long long>{16, 32, 64}));
 }
 
@@ -149,6 +154,31 @@ TEST(ShapeSearch, BitIdenticalRankingOnOneAndTwoThreads)
     const std::vector<Ranked> two = runToEnd(s, 2);
     ASSERT_FALSE(one.empty());
     EXPECT_TRUE(one == two);
+}
+
+TEST(ShapeSearch, WithFailuresTheScoreWeighsHealthyAgainstTheWorstSingleFailure)
+{
+    ShapeSearchSettings s = tiny();
+    s.failures = "single";
+    s.failureWeight = 0.25;
+    s.modulePenalty = 0.01;
+    Evaluator evaluator(2);
+    ShapeSearch search(s, evaluator);
+    ASSERT_TRUE(search.run({}));
+    for (const ShapeResult &r : search.shapes()) {
+        ASSERT_TRUE(r.gait.training.has_value()) << r.key;
+        EXPECT_EQ(r.gait.training->failures, "all:1");
+        EXPECT_EQ(r.gait.training->aggregate, "min");
+        // The gait simulated again under every single failure, apart from the search.
+        const std::vector<FailureScenario> scenarios = stuckCombinations(2, 1);
+        const auto v = fitnessUnderFailures(r.organism, r.gait, s.seconds, scenarios, evaluator);
+        ASSERT_TRUE(v && v->size() == 3u);
+        const std::size_t worst = (*v)[2] < (*v)[1] ? 2 : 1;
+        EXPECT_DOUBLE_EQ(r.healthyFitness, (*v)[0]);
+        EXPECT_DOUBLE_EQ(r.score, 0.75 * (*v)[0] + 0.25 * (*v)[worst] - 0.02) << r.key;
+        EXPECT_EQ(r.worstFailure, scenarios[worst].toString());
+        EXPECT_TRUE(r.worstFailureDx.has_value());
+    }
 }
 
 TEST(ShapeSearch, EvolutionaryRankingBitIdenticalOnOneAndTwoThreads)
@@ -165,6 +195,42 @@ TEST(ShapeSearch, EvolutionaryRankingBitIdenticalOnOneAndTwoThreads)
     const std::vector<Ranked> two = runToEnd(s, 2);
     ASSERT_GE(one.size(), 4u);
     EXPECT_TRUE(one == two);
+}
+
+TEST(ShapeSearch, EvolutionScoresEachRobotOnceAndCapsAFootprintPerGeneration)
+{
+    ShapeSearchSettings s = tiny();
+    s.modules = 3;
+    s.minModules = 2;
+    s.orientations = OrientationSet::all();
+    s.population = 8;
+    s.totalEvaluations = 500;
+    s.finalBudget = 32;
+    Evaluator evaluator(2);
+    ShapeSearch search(s, evaluator);
+    ASSERT_TRUE(search.run({}));
+    ASSERT_GE(search.generation(), 2);
+    std::set<std::string> keys;
+    std::map<std::pair<int, std::string>, int> perFootprint;
+    int children = 0;
+    for (const ShapeResult &r : search.shapes()) {
+        EXPECT_TRUE(keys.insert(r.key).second) << "scored twice: " << r.key;
+        EXPECT_GE(r.organism.moduleCount(), 2);
+        EXPECT_LE(r.organism.moduleCount(), 3);
+        ++perFootprint[{r.generation, footprintKey(r.organism)}];
+        if (r.origin == "random")
+            continue;
+        // "add of shape-3": a mutation of a shape scored before it.
+        const auto of = r.origin.find(" of shape-");
+        ASSERT_NE(of, std::string::npos) << r.origin;
+        const std::string kind = r.origin.substr(0, of);
+        EXPECT_TRUE(kind == "add" || kind == "remove" || kind == "move" || kind == "turn") << r.origin;
+        EXPECT_LT(std::stoi(r.origin.substr(of + 10)), r.order) << r.origin;
+        ++children;
+    }
+    EXPECT_GT(children, 0);
+    for (const auto &[where, count] : perFootprint)
+        EXPECT_LE(count, 2) << "generation " << where.first << ", footprint " << where.second;
 }
 
 TEST(ShapeSearch, RestoredStateRunsToTheSameRankingAsOneUninterruptedRun)
@@ -188,7 +254,8 @@ TEST(ShapeSearch, RestoredStateRunsToTheSameRankingAsOneUninterruptedRun)
             EXPECT_FALSE(first.run([&](const ShapeSearchEvent &e) {
                 if (e.shape)
                     return ++scored < 3;
-                return !(midShape && scored == 2 && ++iterations == 2);
+                // The third shape's first iteration: its budget is not spent yet.
+                return !(midShape && scored == 2 && ++iterations == 1);
             }));
             EXPECT_EQ(first.shapes().size(), midShape ? 2u : 3u);
             state = QJsonDocument::fromJson(QJsonDocument(first.state()).toJson(QJsonDocument::Compact)).object();

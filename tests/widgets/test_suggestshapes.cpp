@@ -228,8 +228,8 @@ private Q_SLOTS:
         QVERIFY(gallery->item(0)->text().startsWith(QStringLiteral("1. ") + QString::fromStdString(ranked[0]->organism.name())));
         QVERIFY(gallery->item(0)->text().contains(QStringLiteral("Δx %1 m").arg(std::abs(ranked[0]->healthyDx) < 0.0005 ? 0.0 : ranked[0]->healthyDx, 0, 'f', 3)));
         QVERIFY(!gallery->item(0)->icon().isNull());
-        if (const char *dir = qgetenv("LOCO_GRAB_DIR").isEmpty() ? nullptr : qgetenv("LOCO_GRAB_DIR").constData())
-            QVERIFY(dialog->grab().save(QDir(QString::fromLocal8Bit(dir)).filePath(QStringLiteral("shapes-dialog.png"))));
+        if (const QString dir = qEnvironmentVariable("LOCO_GRAB_DIR"); !dir.isEmpty())
+            QVERIFY(dialog->grab().save(QDir(dir).filePath(QStringLiteral("shapes-dialog.png"))));
 
         // One undo step: undo takes the run and the gallery away, redo gives both back.
         QVERIFY(doc.undoStack()->undoText().contains(QStringLiteral("Suggest shapes")));

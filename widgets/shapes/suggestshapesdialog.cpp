@@ -18,6 +18,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLocale>
+#include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
@@ -53,7 +54,19 @@ SuggestShapesDialog::SuggestShapesDialog(StudioDocument *document, QWidget *pare
         auto *button = new QToolButton(this);
         button->setCheckable(true);
         button->setChecked(true);
-        button->setIcon(orientationIcon(OrientationPalette::orientations()[i], kGlyphSize));
+        // Left out is drawn faded, so the allowed set reads at a glance.
+        const QPixmap glyph = orientationIcon(OrientationPalette::orientations()[i], kGlyphSize).pixmap(kGlyphSize);
+        QPixmap faded(glyph.size());
+        faded.fill(Qt::transparent);
+        {
+            QPainter painter(&faded);
+            painter.setOpacity(0.3);
+            painter.drawPixmap(0, 0, glyph);
+        }
+        QIcon icon;
+        icon.addPixmap(glyph, QIcon::Normal, QIcon::On);
+        icon.addPixmap(faded, QIcon::Normal, QIcon::Off);
+        button->setIcon(icon);
         button->setIconSize(QSize(kGlyphSize, kGlyphSize));
         connect(button, &QToolButton::toggled, this, &SuggestShapesDialog::updateButtons);
         m_orientationButtons[i] = button;

@@ -112,10 +112,15 @@ private Q_SLOTS:
         QCOMPARE(s.failures, std::string("none"));
         QCOMPARE(s.minutes, 10.0);
 
+        // Starting from the robot asks for shapes of its size; the first
+        // parent has the candidates' count, so four modules are refused.
+        dialog.setModules(4);
+        dialog.setStartFromShape(true);
+        QVERIFY2(dialog.settings(s, &why), qPrintable(why));
+        QCOMPARE(s.modules, 2);
+        QVERIFY(s.start && s.start->sameShape(*doc.organism()));
         dialog.setModules(4);
         dialog.setOrientations(OrientationSet::pitchOnly());
-        dialog.setStartFromShape(true);
-        // The first parent has the candidates' count: four modules are not the pair's two.
         QVERIFY(!dialog.settings(s, &why));
         QVERIFY2(why.contains(QStringLiteral("has 2 module")), qPrintable(why));
         dialog.setStartFromShape(false);
@@ -139,12 +144,6 @@ private Q_SLOTS:
         QVERIFY(dialog.settings(s));
         QVERIFY(s.worstFailure);
         QCOMPARE(s.failureWeight, 0.8);
-        dialog.setModules(2);
-        dialog.setStartFromShape(true);
-        QVERIFY2(dialog.settings(s, &why), qPrintable(why));
-        QVERIFY(s.start && s.start->sameShape(*doc.organism()));
-        dialog.setModules(4);
-        dialog.setStartFromShape(false);
         // An evaluation limit replaces the time budget.
         dialog.setBudgets({16, 64, 6, 320});
         QVERIFY(dialog.settings(s));

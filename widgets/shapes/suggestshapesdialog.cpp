@@ -82,6 +82,12 @@ SuggestShapesDialog::SuggestShapesDialog(StudioDocument *document, QWidget *pare
     glyphs->addStretch(1);
 
     m_start = new QCheckBox(this);
+    // The first parent has the candidates' count: starting from the robot
+    // asks for shapes of its size.
+    connect(m_start, &QCheckBox::toggled, this, [this](bool on) {
+        if (on && m_document->organism())
+            m_modules->setValue(std::clamp(m_document->organism()->moduleCount(), kMinModules, kMaxModules));
+    });
     m_failuresLabel = new QLabel(this);
     m_failures = new QComboBox(this);
     for (int i = 0; i < 3; ++i)

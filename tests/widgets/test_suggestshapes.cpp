@@ -365,6 +365,17 @@ private Q_SLOTS:
                  error->message.c_str());
         QVERIFY(!loaded.shapeRun());
         QVERIFY(loaded.organism());
+
+        // A count no search takes is refused by name, not wrapped into an int.
+        QJsonObject huge = shapeRunToJson(run);
+        QJsonObject settings = huge.value(QStringLiteral("settings")).toObject();
+        settings.insert(QStringLiteral("modules"), 1e12);
+        huge.insert(QStringLiteral("settings"), settings);
+        root.insert(QStringLiteral("shape_search"), huge);
+        const auto tooMany = ProjectFile::fromJson(QJsonDocument(root).toJson(), QStringLiteral("huge.locoproj"), loaded);
+        QVERIFY(tooMany);
+        QVERIFY2(QString::fromStdString(tooMany->message).startsWith(QStringLiteral("shape_search: settings.modules")),
+                 tooMany->message.c_str());
     }
 
 private:

@@ -97,9 +97,12 @@ std::optional<Organism> readGrid(const QJsonValue &value, QString &why)
     return std::move(parsed.organism);
 }
 
+// A whole number from `least` up to a billion: any larger count is no
+// setting a search would take, and would not fit the int it is read into.
 bool isCount(const QJsonValue &v, double least)
 {
-    return v.isDouble() && std::isfinite(v.toDouble()) && v.toDouble() >= least && std::floor(v.toDouble()) == v.toDouble();
+    const double d = v.toDouble();
+    return v.isDouble() && std::isfinite(d) && d >= least && d <= 1e9 && std::floor(d) == d;
 }
 
 } // namespace

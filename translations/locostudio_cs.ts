@@ -2278,6 +2278,10 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <source>Search robot shapes and their gaits together, with failures in the score if you like; double-click a suggestion to open it in a new window</source>
         <translation>Hledat tvary robota spolu s jejich chůzí, podle přání i s poruchami ve skóre; dvojklikem otevřete návrh v novém okně</translation>
     </message>
+    <message>
+        <source>Opened %1 in a new window</source>
+        <translation>%1 otevřen v novém okně</translation>
+    </message>
 </context>
 <context>
     <name>loco::MethodForm</name>

@@ -733,8 +733,12 @@ MainWindow *MainWindow::openInNewWindow(const StudioDocument::Content &content)
     window->updateTitle();
     if (m_recovery)
         window->useRecoveryFolder(m_recovery->folder());
+    // Offset from this one, so the new window is seen to open rather than
+    // covering this one exactly (both restore the same saved layout).
+    window->move(pos() + QPoint(40, 40));
     window->show();
     window->raise();
+    statusBar()->showMessage(tr("Opened %1 in a new window").arg(content.name), 6000);
     return window;
 }
 

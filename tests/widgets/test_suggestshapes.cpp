@@ -289,6 +289,8 @@ private Q_SLOTS:
         QVERIFY(!shapeDoc.undoStack()->isClean());
         QVERIFY(opened->isWindowModified());
         QCOMPARE(doc.undoStack()->count(), stepsBefore);
+        QVERIFY(opened->isVisible());
+        QVERIFY(opened->pos() != window.pos()); // seen to open, not stacked exactly on this one
     }
 
     // Cancel keeps what was scored as an undo step; Continue goes on from

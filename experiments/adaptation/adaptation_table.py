@@ -72,8 +72,8 @@ def robot_rows(directory):
         own = load(own_path)
         onsets = [w["from"] for w in own.get("windows", [])]
         own_dx = window_dx(own, onsets.index(onset)) if onset in onsets else None
-        # A diagnosis of the failed module before its onset would mean the
-        # failure struck early: counted, so a table shows it if it happens.
+        # A diagnosis before the onset is a failure that struck early or a
+        # false alarm: counted, so a table shows it if it happens.
         early = [d for d in lib.get("diagnosed", []) if d["t"] < onset and d["fault"] != "none"]
         diagnosed = [d for d in lib.get("diagnosed", []) if d["t"] >= onset and d["fault"] != "none"]
         right = [d["t"] - onset for d in diagnosed if d["module"] == module]

@@ -18,7 +18,7 @@
 #                                   [--modes stuck=0] [--robust-evaluations N]
 #                                   [--sequence "5:3:stuck=0+12:6:stuck=0"]... [--quick]
 #
-# --time-scale: robot time per wall time (default 20). A robot the machine
+# --time-scale: robot time per wall time (default 10, the tables of docs/adaptation.md). A robot the machine
 # cannot step that fast skips time, and loco-robotd says so in
 # OUT/ROBOT/robotd*.log: the lizard lying flat needs --time-scale 2 here.
 #
@@ -37,7 +37,7 @@ modes=stuck=0
 evaluations=1000
 sequences=() # failures one after the other: "5:3:stuck=0+12:6:stuck=0"
 robust=() # the library's robust gait: as many candidates as all its gaits unless given
-scale=20
+scale=10
 seconds=30
 after=20 # seconds measured after the onset
 while (($#)); do

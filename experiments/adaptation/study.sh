@@ -18,9 +18,11 @@
 #                                   [--modes stuck=0] [--robust-evaluations N]
 #                                   [--sequence "5:3:stuck=0+12:6:stuck=0"]... [--quick]
 #
-# --time-scale: robot time per wall time (default 10, the tables of docs/adaptation.md). A robot the machine
-# cannot step that fast skips time, and loco-robotd says so in
-# OUT/ROBOT/robotd*.log: the lizard lying flat needs --time-scale 2 here.
+# --time-scale: robot time per wall time (default 10, as the tables of
+# docs/adaptation.md were measured). A robot the machine cannot step that
+# fast skips time, loco-robotd says so in OUT/ROBOT/robotd*.log and the
+# study runs those trials again: the lizard lying flat needs
+# --time-scale 2 here.
 #
 # --quick (a check of the script, not a measurement): 100 evaluations per
 # scenario, one onset, one healthy minute.

@@ -17,6 +17,7 @@ target_sources(loco_core PRIVATE
   methodcoefficients.h methodcoefficients.cpp
   optimizationrun.h optimizationrun.cpp
   optimizationrequest.h optimizationrequest.cpp
+  defaultrequest.h
   bestgait.h bestgait.cpp
   gaitlibrarybuilder.h gaitlibrarybuilder.cpp
   rangespread.h rangespread.cpp

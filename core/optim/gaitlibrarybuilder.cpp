@@ -3,6 +3,7 @@
 
 #include "bestgait.h"
 #include "contract.h"
+#include "defaultrequest.h"
 #include "failurematrix.h"
 #include "gait/simconfigjson.h"
 #include "optimizationrequest.h"
@@ -56,17 +57,7 @@ std::string shownName(const FailureScenario &scenario)
 OptimizationRequest requestFor(const LibrarySettings &s, std::uint64_t seed, long long budget,
                                std::optional<std::vector<FailureScenario>> scenarios)
 {
-    OptimizationRequest r;
-    r.kind = s.kind;
-    r.method = std::string(kDefaultMethod);
-    r.structuredStarts = r.method == "cmaes" && kDefaultStructuredStarts;
-    r.task = s.task;
-    r.weights = s.weights;
-    r.sim = s.sim;
-    r.seconds = s.seconds;
-    r.iterations = 0;
-    r.evaluations = budget;
-    r.seed = seed;
+    OptimizationRequest r = defaultMethodRequest(s.kind, s.task, s.weights, s.sim, s.seconds, seed, budget);
     r.aggregate = FailureTraining::Aggregate::Mean;
     r.scenarios = std::move(scenarios);
     r.scenarioSource = "library";

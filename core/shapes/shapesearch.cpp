@@ -3,6 +3,7 @@
 
 #include "contract.h"
 #include "optim/bestgait.h"
+#include "optim/defaultrequest.h"
 #include "optim/failuretraining.h"
 #include "optim/gaitlibrarybuilder.h"
 #include "optim/optimizationrequest.h"
@@ -48,17 +49,7 @@ ShapeConstraints constraintsOf(const ShapeSearchSettings &s)
 // The request `loco optimize` would make for one shape's gait search.
 OptimizationRequest requestFor(const ShapeSearchSettings &s, std::uint64_t seed, long long budget)
 {
-    OptimizationRequest r;
-    r.kind = s.kind;
-    r.method = std::string(kDefaultMethod);
-    r.structuredStarts = r.method == "cmaes" && kDefaultStructuredStarts;
-    r.task = s.task;
-    r.weights = s.weights;
-    r.sim = s.sim;
-    r.seconds = s.seconds;
-    r.iterations = 0;
-    r.evaluations = budget;
-    r.seed = seed;
+    OptimizationRequest r = defaultMethodRequest(s.kind, s.task, s.weights, s.sim, s.seconds, seed, budget);
     r.failures = s.failures == "single" ? "all:1" : "none";
     r.aggregate = s.failures == "single" && s.worstFailure ? FailureTraining::Aggregate::Min
                                                            : FailureTraining::Aggregate::Mean;

@@ -20,8 +20,9 @@ endforeach()
 # (test_linksecurity.cpp: pairing, signed frames, one controller), its
 # tracker and reset request (test_tracker.cpp), trials (test_trialrunner.cpp),
 # the robot's own diagnosis of a module broken mid-walk (test_diagnosislink.cpp),
-# gait libraries and the switch on the robot (test_library.cpp).
-foreach(unit link linksecurity robotprofile tracker trialrunner diagnosislink library)
+# gait libraries and the switch on the robot (test_library.cpp), its clock
+# through a stall of its process (test_robotclock.cpp).
+foreach(unit link linksecurity robotprofile tracker trialrunner diagnosislink library robotclock)
   add_executable(test_hw_${unit} test_${unit}.cpp robotdrunner.h)
   target_link_libraries(test_hw_${unit} PRIVATE loco_core Qt6::Network GTest::gtest_main)
   target_compile_definitions(test_hw_${unit} PRIVATE

@@ -88,6 +88,8 @@ public:
         m_process.waitForFinished(5000);
     }
     const QString &url() const { return m_url; }
+    // For a test that freezes the robot process (SIGSTOP) as a busy machine would.
+    qint64 pid() const { return m_process.processId(); }
     // Its tracker's URL (docs/pose-source.md); empty without one.
     const QString &poseUrl() const { return m_poseUrl; }
     // The key file a paired robot uses (made by loco-robotd on first start).

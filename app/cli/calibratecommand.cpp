@@ -41,6 +41,12 @@ void printSensitivity(const Organism &organism, const CalibrationRecording &reco
 int fitAndWrite(const QString &verb, const Organism &organism, const CalibrationRecording &recording,
                 const FitRequest &request)
 {
+    for (const TelemetryGap &gap : telemetryGaps(recording))
+        std::fprintf(stderr,
+                     "loco calibrate: warning: probe %s has no telemetry for %.2f s from %.2f s (frames lost, or a "
+                     "robot that fell behind its clock); its replay holds the last command there and the fit may be "
+                     "off\n",
+                     gap.probe.c_str(), gap.seconds, gap.from);
     if (request.sensitivity)
         printSensitivity(organism, recording, request.base);
     const auto fit = fitCalibration(organism, recording, request.base, request.settings);

@@ -24,6 +24,19 @@ bool CalibrationRecording::hasPoses() const
     return false;
 }
 
+std::vector<TelemetryGap> telemetryGaps(const CalibrationRecording &recording, double longerThan)
+{
+    std::vector<TelemetryGap> gaps;
+    for (const ProbeRecording &p : recording.probes) {
+        for (std::size_t i = 1; i < p.telemetry.size(); ++i) {
+            const double gap = p.telemetry[i].t - p.telemetry[i - 1].t;
+            if (gap > longerThan)
+                gaps.push_back({p.probe.name, p.telemetry[i - 1].t, gap});
+        }
+    }
+    return gaps;
+}
+
 namespace {
 
 const QLatin1String kFormat("locostudio-calibration-recording");

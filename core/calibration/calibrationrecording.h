@@ -62,6 +62,21 @@ struct CalibrationRecording
     bool operator==(const CalibrationRecording &) const = default;
 };
 
+// A stretch of a probe without telemetry: frames lost on the link, or a
+// robot that fell behind its own clock. A replay holds the last command
+// over it, so a long one biases the fit.
+struct TelemetryGap
+{
+    std::string probe;
+    double from = 0;    // s into the probe, the last sample before it
+    double seconds = 0; // to the next sample
+};
+// Half a tenth of a second: five samples at the robot's highest rate.
+inline constexpr double kTelemetryGapWarning = 0.05;
+// Every gap between two samples of a probe longer than `longerThan` s.
+std::vector<TelemetryGap> telemetryGaps(const CalibrationRecording &recording,
+                                        double longerThan = kTelemetryGapWarning);
+
 // The recording as its file holds it; doubles round-trip exactly, so a fit
 // of a saved and reloaded recording is bit-identical to the fit of the
 // original.

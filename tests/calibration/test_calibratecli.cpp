@@ -7,6 +7,8 @@
 // refused with its place.
 #include "../hardware/robotdrunner.h"
 
+#include "calibration/calibrationrecording.h"
+
 #include <QDir>
 
 #include <cmath>
@@ -59,6 +61,8 @@ TEST(CalibrateCli, FitsTheGainOfARobotdAndWritesAPhysicsFileEveryVerbTakes)
                                  robot.poseUrl(), QStringLiteral("--reset")},
                                 240000);
     ASSERT_EQ(run.exitCode, 0) << run.err.toStdString() << robot.log().toStdString();
+    // The robot samples its telemetry on its own clock: no probe lost any.
+    EXPECT_FALSE(run.err.contains(QStringLiteral("no telemetry for"))) << run.err.toStdString() << robot.log().toStdString();
     const QJsonObject file = readJson(cal);
     const QJsonObject calibration = file.value(QStringLiteral("calibration")).toObject();
     EXPECT_EQ(QJsonDocument::fromJson(run.out.toUtf8()).object(), calibration);
@@ -105,6 +109,25 @@ TEST(CalibrateCli, FitsTheGainOfARobotdAndWritesAPhysicsFileEveryVerbTakes)
     for (const QString &key : {QStringLiteral("gain"), QStringLiteral("max_joint_speed"), QStringLiteral("torque_limit"),
                                QStringLiteral("friction")})
         EXPECT_EQ(a.value(key).toDouble(), b.value(key).toDouble()) << key.toStdString();
+
+    // With a fifth of a second of one probe's telemetry gone, the fit warns
+    // where, and still fits.
+    auto recording = loadCalibrationRecording(rec);
+    ASSERT_TRUE(recording.ok()) << recording.error().toString();
+    ProbeRecording &probe = recording->probes.at(1);
+    ASSERT_GT(probe.telemetry.size(), 100u);
+    probe.telemetry.erase(probe.telemetry.begin() + 50, probe.telemetry.begin() + 70);
+    const QString gapped = dir.filePath(QStringLiteral("gapped.json"));
+    ASSERT_TRUE(saveCalibrationRecording(*recording, gapped).ok());
+    const LocoRun warned = runLoco({QStringLiteral("calibrate"), QStringLiteral("--from-recording"), gapped,
+                                    QStringLiteral("--robot"), QStringLiteral("robots/snake5.grid"), QStringLiteral("--out"),
+                                    dir.filePath(QStringLiteral("gapped-cal.json")), QStringLiteral("--max-evaluations"),
+                                    QStringLiteral("1")},
+                                   240000);
+    EXPECT_EQ(warned.exitCode, 0) << warned.err.toStdString();
+    EXPECT_TRUE(warned.err.contains(QStringLiteral("warning: probe %1 has no telemetry for 0.2")
+                                        .arg(QString::fromStdString(probe.probe.name))))
+        << warned.err.toStdString();
 }
 
 TEST(CalibrateCli, CorruptOrForeignRecordingIsRefusedWithItsPlace)

@@ -95,6 +95,24 @@ TEST(CalibrationRecording, SmallFileParses)
     EXPECT_EQ(r->probes[0].telemetry[0].actual, (std::vector<double>{0.1, 0.2, 0.3}));
 }
 
+// A recording made at the robot's rate has no gap; one with samples
+// missing names the probe, where and how long.
+TEST(CalibrationRecording, GapsInTheTelemetryAreFoundWithTheirProbe)
+{
+    CalibrationRecording r = quickRecording();
+    EXPECT_TRUE(telemetryGaps(r).empty());
+    ProbeRecording &probe = r.probes.at(2);
+    ASSERT_GT(probe.telemetry.size(), 60u);
+    const double from = probe.telemetry[39].t, to = probe.telemetry[52].t;
+    probe.telemetry.erase(probe.telemetry.begin() + 40, probe.telemetry.begin() + 52);
+    const std::vector<TelemetryGap> gaps = telemetryGaps(r);
+    ASSERT_EQ(gaps.size(), 1u);
+    EXPECT_EQ(gaps[0].probe, probe.probe.name);
+    EXPECT_DOUBLE_EQ(gaps[0].from, from);
+    EXPECT_DOUBLE_EQ(gaps[0].seconds, to - from);
+    EXPECT_TRUE(telemetryGaps(r, to - from).empty());
+}
+
 TEST(CalibrationRecording, CorruptFileGivesTheLineAndColumn)
 {
     QByteArray text = smallRecording();

@@ -2203,8 +2203,8 @@ Slabý: zbývající podíl limitu točivého momentu (0..1).</translation>
         <translation>Krátký průvodce studiem (F1)</translation>
     </message>
     <message>
-        <source>&lt;b&gt;Organism&lt;/b&gt;: draw the robot on the grid (left click places, right click erases, R rotates) or pick a shape from the library below.</source>
-        <translation>&lt;b&gt;Organismus&lt;/b&gt;: nakreslete robota na mřížku (levé tlačítko umisťuje, pravé maže, R otáčí) nebo vyberte tvar z knihovny níže.</translation>
+        <source>&lt;b&gt;Organism&lt;/b&gt;: draw the robot on the grid (left click places, right click erases, R rotates) or pick a shape from the library below; Suggest shapes… searches shapes and their gaits together and lists the best.</source>
+        <translation>&lt;b&gt;Organismus&lt;/b&gt;: nakreslete robota na mřížku (levé tlačítko umisťuje, pravé maže, R otáčí) nebo vyberte tvar z knihovny níže; Navrhnout tvary… hledá tvary spolu s jejich chůzemi a ukáže nejlepší.</translation>
     </message>
     <message>
         <source>&lt;b&gt;Optimizer&lt;/b&gt;: tune the CPG&apos;s parameters with PSO, GA, their fitness-estimation variants, CMA-ES or the hybrid. The best gait lands in the Gaits dock.</source>

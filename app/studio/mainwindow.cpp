@@ -466,7 +466,8 @@ void MainWindow::retranslateUi()
     // Shift+F1, then a click on a dock: what it is for.
     const std::pair<QDockWidget *, QString> whatsThis[] = {
         {m_organismDock, tr("<b>Organism</b>: draw the robot on the grid (left click places, right click "
-                            "erases, R rotates) or pick a shape from the library below.")},
+                            "erases, R rotates) or pick a shape from the library below; Suggest shapes… searches "
+                            "shapes and their gaits together and lists the best.")},
         {m_optimizerDock, tr("<b>Optimizer</b>: tune the CPG's parameters with PSO, GA, their fitness-estimation "
                              "variants, CMA-ES or the hybrid. The best gait lands in the Gaits dock.")},
         {m_failuresDock, tr("<b>Failures</b>: mark modules stuck, limp or weak; evaluate every combination of at "

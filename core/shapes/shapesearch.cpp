@@ -460,6 +460,11 @@ bool ShapeSearch::run(const std::function<bool(const ShapeSearchEvent &)> &progr
             base.order = static_cast<int>(m_shapes.size()) + 1;
             base.organism = c.organism;
             base.organism.setName("shape-" + std::to_string(base.order));
+            // A child is not its parent: the start's "five modules in a row"
+            // would otherwise follow every shape grown from it into its file.
+            if (c.origin != "start")
+                base.organism.setDescription("Shape search, generation " + std::to_string(m_generation) + ": " +
+                                             c.origin + ".");
             base.generation = m_generation;
             base.origin = c.origin;
             auto scored = scoreAtLevel(base, 0, false, progress);

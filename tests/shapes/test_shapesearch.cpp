@@ -7,6 +7,7 @@
 #include "optim/optimizationrequest.h"
 #include "optim/optimizationrun.h"
 #include "shapes/shapesearch.h"
+#include "shapetestsupport.h"
 
 #include <QJsonDocument>
 
@@ -231,6 +232,32 @@ TEST(ShapeSearch, EvolutionScoresEachRobotOnceAndCapsAFootprintPerGeneration)
     EXPECT_GT(children, 0);
     for (const auto &[where, count] : perFootprint)
         EXPECT_LE(count, 2) << "generation " << where.first << ", footprint " << where.second;
+}
+
+// The start is scored first and keeps its own description; every
+// other shape's description says where it came from, not the start's.
+TEST(ShapeSearch, AStartIsScoredFirstAndItsChildrenDoNotInheritItsDescription)
+{
+    ShapeSearchSettings s = tiny();
+    s.modules = 3;
+    s.orientations = OrientationSet::all();
+    s.population = 4;
+    s.totalEvaluations = 200;
+    s.finalBudget = 32;
+    s.start = test::shapeFromGrid("name: row\ndescription: Three in a row.\n>>>\n");
+    Evaluator evaluator(2);
+    ShapeSearch search(s, evaluator);
+    ASSERT_TRUE(search.run({}));
+    ASSERT_GE(search.shapes().size(), 3u);
+    const ShapeResult &first = search.shapes().front();
+    EXPECT_EQ(first.origin, "start");
+    EXPECT_EQ(first.organism.description(), "Three in a row.");
+    EXPECT_TRUE(first.organism.sameShape(canonicalShape(*s.start, symmetryFor(s.task))));
+    for (std::size_t i = 1; i < search.shapes().size(); ++i) {
+        const ShapeResult &r = search.shapes()[i];
+        EXPECT_EQ(r.organism.description(),
+                  "Shape search, generation " + std::to_string(r.generation) + ": " + r.origin + ".");
+    }
 }
 
 TEST(ShapeSearch, RestoredStateRunsToTheSameRankingAsOneUninterruptedRun)

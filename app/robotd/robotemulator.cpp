@@ -205,7 +205,7 @@ void RobotEmulator::stepTo(std::uint64_t now)
         // Telemetry is sampled on the robot's clock, like the tracker's
         // poses: after a stalled tick the steps run in a burst, and one
         // sample at its end would leave a gap that a calibration replay
-        // fills with a held command (a fitted gain 16 % low under stalls).
+        // fills with a held command (the fitted gain 14 % off under 0.15 s stalls).
         for (const auto &[peer, frame] : m_session.telemetryDue(t))
             send(peer, frame);
     }

@@ -23,7 +23,7 @@ endforeach()
 # gait libraries and the switch on the robot (test_library.cpp), its clock
 # through a stall of its process (test_robotclock.cpp).
 foreach(unit link linksecurity robotprofile tracker trialrunner diagnosislink library robotclock)
-  add_executable(test_hw_${unit} test_${unit}.cpp robotdrunner.h)
+  add_executable(test_hw_${unit} test_${unit}.cpp robotdrunner.h eventloop.h)
   target_link_libraries(test_hw_${unit} PRIVATE loco_core Qt6::Network GTest::gtest_main)
   target_compile_definitions(test_hw_${unit} PRIVATE
     LOCO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -2,6 +2,7 @@
 // Gait libraries through the real loco and loco-robotd over loopback TCP:
 // the bundle signed for a paired robot, refused for another organism, and a
 // detached library run that goes on when the studio has gone.
+#include "eventloop.h"
 #include "robotdrunner.h"
 #include "librarytestsupport.h"
 
@@ -53,20 +54,7 @@ QString committedHash(const QString &url)
 
 void ensureApp()
 {
-    static int argc = 1;
-    static char name[] = "test_hw_library";
-    static char *argv[] = {name, nullptr};
-    static QCoreApplication app(argc, argv);
-}
-
-template <typename Done>
-bool waitFor(Done done, int timeoutMs)
-{
-    QElapsedTimer clock;
-    clock.start();
-    while (!done() && clock.elapsed() < timeoutMs)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    return done();
+    ensureCoreApp("test_hw_library");
 }
 
 } // namespace

@@ -3,13 +3,12 @@
 // makes one: telemetry is sampled on the robot's clock, every period, and a
 // stall shorter than half a second costs no robot time. A calibration
 // replays exactly these samples; a gap in them is a gap in its fit.
+#include "eventloop.h"
 #include "robotdrunner.h"
 
 #include "hardware/linkurl.h"
 #include "hardware/robotclient.h"
 
-#include <QCoreApplication>
-#include <QElapsedTimer>
 #include <QThread>
 
 #include <csignal>
@@ -19,31 +18,9 @@
 using namespace loco;
 using namespace loco::hwtest;
 
-namespace {
-
-void ensureApp()
-{
-    static int argc = 1;
-    static char name[] = "test_hw_robotclock";
-    static char *argv[] = {name, nullptr};
-    static QCoreApplication app(argc, argv);
-}
-
-template <typename Done>
-bool waitFor(Done done, int timeoutMs)
-{
-    QElapsedTimer clock;
-    clock.start();
-    while (!done() && clock.elapsed() < timeoutMs)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    return done();
-}
-
-} // namespace
-
 TEST(RobotClock, AStalledRobotStillSendsEveryTelemetrySampleOfItsClock)
 {
-    ensureApp();
+    ensureCoreApp("test_hw_robotclock");
     constexpr int kHz = 100;              // the most a robot session sends
     constexpr std::uint64_t kStallMs = 250; // longer than the old catch-up's fifth of a second
     Robotd robotd;

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // loco-robotd's tracker (docs/pose-source.md) and reset request
 // (docs/protocol.md) against the real binary over loopback sockets.
+#include "eventloop.h"
 #include "robotdrunner.h"
 
 #include "hardware/linkurl.h"
@@ -22,20 +23,7 @@ namespace {
 
 void ensureApp()
 {
-    static int argc = 1;
-    static char name[] = "test_hw_tracker";
-    static char *argv[] = {name, nullptr};
-    static QCoreApplication app(argc, argv);
-}
-
-template <typename Done>
-bool waitFor(Done done, int timeoutMs = 10000)
-{
-    QElapsedTimer clock;
-    clock.start();
-    while (!done() && clock.elapsed() < timeoutMs)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    return done();
+    ensureCoreApp("test_hw_tracker");
 }
 
 QString robotFile(const QString &name)

@@ -2,6 +2,7 @@
 // TrialRunner against the real loco-robotd with its tracker: a sequence of
 // trials with reset requests, a put back by hand, and the failures a user
 // must be told about.
+#include "eventloop.h"
 #include "robotdrunner.h"
 
 #include "fitness/evaluation.h"
@@ -24,20 +25,7 @@ namespace {
 
 void ensureApp()
 {
-    static int argc = 1;
-    static char name[] = "test_hw_trialrunner";
-    static char *argv[] = {name, nullptr};
-    static QCoreApplication app(argc, argv);
-}
-
-template <typename Done>
-bool waitFor(Done done, int timeoutMs = 30000)
-{
-    QElapsedTimer clock;
-    clock.start();
-    while (!done() && clock.elapsed() < timeoutMs)
-        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
-    return done();
+    ensureCoreApp("test_hw_trialrunner");
 }
 
 const QString kGaitPath = kSourceDir + QStringLiteral("/tests/data/reference-gaits/snake5.json");

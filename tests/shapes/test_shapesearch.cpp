@@ -35,6 +35,19 @@ ShapeSearchSettings tiny()
     return s;
 }
 
+// Three modules of any orientation: hundreds of robots, so the search
+// mutates instead of enumerating; `evaluations` over all shapes.
+ShapeSearchSettings tinyEvolution(int population, long long evaluations)
+{
+    ShapeSearchSettings s = tiny();
+    s.modules = 3;
+    s.orientations = OrientationSet::all();
+    s.population = population;
+    s.totalEvaluations = evaluations;
+    s.finalBudget = 32;
+    return s;
+}
+
 // What a ranking is: every shape in its place with its score and gait.
 struct Ranked
 {
@@ -184,12 +197,7 @@ TEST(ShapeSearch, WithFailuresTheScoreWeighsHealthyAgainstTheWorstSingleFailure)
 
 TEST(ShapeSearch, EvolutionaryRankingBitIdenticalOnOneAndTwoThreads)
 {
-    ShapeSearchSettings s = tiny();
-    s.modules = 3;
-    s.orientations = OrientationSet::all(); // hundreds of robots: mutations, not enumeration
-    s.population = 4;
-    s.totalEvaluations = 300;
-    s.finalBudget = 32;
+    const ShapeSearchSettings s = tinyEvolution(4, 300);
     Evaluator evaluator(1);
     EXPECT_FALSE(ShapeSearch(s, evaluator).exhaustive());
     const std::vector<Ranked> one = runToEnd(s, 1);
@@ -200,13 +208,8 @@ TEST(ShapeSearch, EvolutionaryRankingBitIdenticalOnOneAndTwoThreads)
 
 TEST(ShapeSearch, EvolutionScoresEachRobotOnceAndCapsAFootprintPerGeneration)
 {
-    ShapeSearchSettings s = tiny();
-    s.modules = 3;
+    ShapeSearchSettings s = tinyEvolution(8, 500);
     s.minModules = 2;
-    s.orientations = OrientationSet::all();
-    s.population = 8;
-    s.totalEvaluations = 500;
-    s.finalBudget = 32;
     Evaluator evaluator(2);
     ShapeSearch search(s, evaluator);
     ASSERT_TRUE(search.run({}));
@@ -238,12 +241,7 @@ TEST(ShapeSearch, EvolutionScoresEachRobotOnceAndCapsAFootprintPerGeneration)
 // other shape's description says where it came from, not the start's.
 TEST(ShapeSearch, AStartIsScoredFirstAndItsChildrenDoNotInheritItsDescription)
 {
-    ShapeSearchSettings s = tiny();
-    s.modules = 3;
-    s.orientations = OrientationSet::all();
-    s.population = 4;
-    s.totalEvaluations = 200;
-    s.finalBudget = 32;
+    ShapeSearchSettings s = tinyEvolution(4, 200);
     s.start = test::shapeFromGrid("name: row\ndescription: Three in a row.\n>>>\n");
     Evaluator evaluator(2);
     ShapeSearch search(s, evaluator);
@@ -262,12 +260,7 @@ TEST(ShapeSearch, AStartIsScoredFirstAndItsChildrenDoNotInheritItsDescription)
 
 TEST(ShapeSearch, RestoredStateRunsToTheSameRankingAsOneUninterruptedRun)
 {
-    ShapeSearchSettings s = tiny();
-    s.modules = 3;
-    s.orientations = OrientationSet::all();
-    s.population = 4;
-    s.totalEvaluations = 300;
-    s.finalBudget = 32;
+    ShapeSearchSettings s = tinyEvolution(4, 300);
     const std::vector<Ranked> whole = runToEnd(s, 2);
 
     // Stopped once after the third scored shape, once in the middle of a
